@@ -1,0 +1,17 @@
+# Writes OUTPUT: a C++ file holding each file in INPUTS as a string, found by file name.
+# Usage: cmake -DOUTPUT=out.cpp "-DINPUTS=a.vert|b.frag" -P EmbedShaders.cmake
+string(REPLACE "|" ";" INPUTS "${INPUTS}")
+set(body "")
+foreach(path IN LISTS INPUTS)
+  get_filename_component(name "${path}" NAME)
+  file(READ "${path}" text)
+  string(APPEND body "    {\"${name}\", R\"skyglsl(${text})skyglsl\"},\n")
+endforeach()
+set(content "// Generated from shaders/ by cmake/EmbedShaders.cmake: do not edit.\n#include \"render/shader_program.h\"\n\nnamespace sky {\n\nconst EmbeddedShader kEmbeddedShaders[] = {\n${body}    {nullptr, nullptr},\n};\n\n}  // namespace sky\n")
+if(EXISTS "${OUTPUT}")
+  file(READ "${OUTPUT}" old)
+  if(old STREQUAL content)
+    return()
+  endif()
+endif()
+file(WRITE "${OUTPUT}" "${content}")

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Installs what Skyscape needs on Debian 12 (or Ubuntu): compilers, libraries, test tools,
+# Dear ImGui's sources (Debian's source package of the same version as libimgui-dev) and
+# the npm packages locked in package-lock.json. Safe to run again: it skips what is there.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+deps="$root/build/deps"
+mkdir -p "$deps"
+
+packages=(cmake g++ make pkg-config emscripten libglfw3-dev libglm-dev libimgui-dev libepoxy-dev
+          libstb-dev googletest libgtest-dev xvfb xauth chromium imagemagick nodejs npm)
+
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+# Node may come from elsewhere (nodesource, nvm): accept any node >= 18 with npm.
+if command -v node >/dev/null && command -v npm >/dev/null; then
+  missing=("${missing[@]/nodejs}"); missing=("${missing[@]/npm}")
+fi
+read -r -a missing <<<"${missing[*]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  command -v apt-get >/dev/null || { echo "install-deps: missing ${missing[*]} and no apt-get; install them by hand (see README)" >&2; exit 1; }
+  echo "install-deps: installing ${missing[*]}"
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# Dear ImGui: its core .cpp files are not in libimgui-dev, so fetch Debian's source package of
+# the installed version. A private deb-src list is derived from the machine's own apt sources.
+imgui_dir="$deps/imgui"
+if [ ! -f "$imgui_dir/imgui.cpp" ]; then
+  echo "install-deps: fetching Dear ImGui sources (Debian source package)"
+  apt_dir="$deps/apt"
+  rm -rf "$apt_dir"; mkdir -p "$apt_dir/sources.list.d" "$apt_dir/lists/partial" "$deps/imgui-src"
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] && sed 's/^Types:.*/Types: deb-src/' "$f" >"$apt_dir/sources.list.d/$(basename "$f")"
+  done
+  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+    [ -f "$f" ] && sed -n 's/^deb \(.*\)/deb-src \1/p' "$f" >>"$apt_dir/sources.list.d/derived.list"
+  done
+  apt_opts=(-o "Dir::Etc::SourceList=/dev/null" -o "Dir::Etc::SourceParts=$apt_dir/sources.list.d"
+            -o "Dir::State::Lists=$apt_dir/lists" -o "APT::Sandbox::User=root")
+  "${sudo_cmd[@]}" apt-get "${apt_opts[@]}" update -q
+  version=$(dpkg-query -W -f='${source:Version}' libimgui-dev)
+  (cd "$deps/imgui-src" && "${sudo_cmd[@]}" apt-get "${apt_opts[@]}" source --download-only "imgui=$version")
+  tarball=$(ls "$deps"/imgui-src/imgui_*.orig.tar.* | head -n 1)
+  rm -rf "$imgui_dir"; mkdir -p "$imgui_dir"
+  tar -xf "$tarball" -C "$imgui_dir" --strip-components=1
+  [ -f "$imgui_dir/imgui.cpp" ] || { echo "install-deps: ImGui sources not found in $tarball" >&2; exit 1; }
+fi
+
+# npm packages (playwright-core drives the system Chromium; no browser download).
+if [ ! -d "$root/node_modules/playwright-core" ]; then
+  echo "install-deps: npm ci"
+  (cd "$root" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+fi

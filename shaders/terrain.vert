@@ -1,0 +1,23 @@
+// Terrain tiles, drawn relative to the camera. The model transform of a tile is a pure
+// translation (uTileOffset), so its normal matrix is the identity and normals pass through.
+layout(location = 0) in vec3 aPosition;  // metres from the tile origin
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec4 aColour;
+
+uniform mat4 uViewProjection;  // projection * rotation-only view (camera at the origin)
+uniform vec3 uTileOffset;      // tile origin minus camera position, computed in double
+
+out vec3 vRelative;  // fragment position relative to the camera (lighting, fog)
+out vec3 vNormal;
+out vec3 vColour;
+out float vWaterDepth;  // metres below sea level; 0 on land
+
+void main() {
+  vec3 p = aPosition;
+  vWaterDepth = max(-p.y, 0.0);
+  p.y = max(p.y, 0.0);  // the sea is a flat surface at y = 0 over the drowned terrain
+  vRelative = p + uTileOffset;
+  vNormal = aNormal;
+  vColour = aColour.rgb;
+  gl_Position = uViewProjection * vec4(vRelative, 1.0);
+}

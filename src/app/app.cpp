@@ -1,0 +1,322 @@
+#include "app/app.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <imgui.h>
+
+#include "core/sky_model.h"
+#include "render/frame.h"
+#include "render/imgui_renderer.h"
+
+namespace sky {
+
+namespace {
+
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+Key keyFromScriptName(const std::string& name) {
+  static const std::pair<const char*, Key> kNames[] = {
+      {"W", Key::W}, {"A", Key::A}, {"S", Key::S}, {"D", Key::D}, {"Q", Key::Q}, {"E", Key::E},
+      {"R", Key::R}, {"C", Key::C}, {"P", Key::P}, {"SHIFT", Key::Shift}, {"SPACE", Key::Space},
+      {"UP", Key::Up}, {"DOWN", Key::Down}, {"LEFT", Key::Left}, {"RIGHT", Key::Right},
+      {"F1", Key::F1}, {"F12", Key::F12}};
+  for (const auto& [n, k] : kNames) {
+    if (name == n) return k;
+  }
+  return Key::Unknown;
+}
+
+}  // namespace
+
+App::App(Platform& platform, const Settings& settings) : platform_(platform), settings_(settings) {}
+
+App::~App() {
+  if (imgui_) {
+    imguiRendererShutdown();
+    platform_.imguiShutdown();
+    ImGui::DestroyContext();
+  }
+}
+
+GroundQuery App::ground() const {
+  return [this](double x, double z) { return world_->terrain().heightAt(x, z); };
+}
+
+bool App::init(std::string& error) {
+  if (!settings_.scriptPath.empty()) {
+    std::ifstream in(settings_.scriptPath);
+    if (!in) {
+      error = "cannot read script file '" + settings_.scriptPath + "'";
+      return false;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    ScriptParseResult parsed = parseInputScript(text.str());
+    if (!parsed.ok()) {
+      error = settings_.scriptPath + ": " + parsed.error;
+      return false;
+    }
+    script_.emplace(std::move(parsed.events));
+  }
+
+  PlatformConfig config;
+  config.width = settings_.width;
+  config.height = settings_.height;
+  config.msaa = settings_.msaa;
+  if (!platform_.init(config, error)) return false;
+  if (!terrainRenderer_.init(Terrain(settings_.seed).params().cellsPerTile, settings_.shaderDir, error)) return false;
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the HUD's layout is fixed; no imgui.ini beside the binary
+  ImGui::StyleColorsDark();
+  platform_.imguiInit();
+  if (!imguiRendererInit()) {
+    error = "cannot initialise the HUD renderer";
+    return false;
+  }
+  imgui_ = true;
+  hud_.wireframeAvailable = TerrainRenderer::wireframeSupported();
+
+  regenerate();
+  applyTimeOfDay();
+  lastTime_ = platform_.seconds();
+  return true;
+}
+
+void App::regenerate() {
+  StreamParams stream;
+  stream.loadRadius = settings_.viewDistanceTiles;
+  stream.unloadRadius = settings_.viewDistanceTiles + 2;
+  world_.reset();  // joins the old workers before the new terrain starts
+  world_ = std::make_unique<WorldTerrain>(settings_.seed, stream, platform_.workerThreads(), terrainRenderer_);
+  applyViewDistance();
+
+  const double heading = settings_.headingDegrees / kDegrees;
+  glm::dvec3 start = settings_.startPosition.value_or(glm::dvec3(0.0, -1.0, 0.0));
+  if (!settings_.startPosition) start.y = surfaceHeight(ground(), start.x, start.z) + 120.0;
+  flight_.reset(start, heading);
+  if (!settings_.startPosition) flight_.respawn(ground());  // clear of the terrain ahead too
+  previousState_ = flight_.state();
+  chase_.snapTo(flight_.state().position, flight_.front(), flight_.up(), ground());
+}
+
+void App::applyViewDistance() {
+  const double viewMetres = settings_.viewDistanceTiles * tileSize(world_->terrain().params(), 0);
+  lighting_.fogStart = static_cast<float>(viewMetres * 0.35);
+  lighting_.fogEnd = static_cast<float>(viewMetres * 0.92);  // the loaded edge is never seen
+  camera_.farPlane = static_cast<float>(viewMetres * 1.1);
+}
+
+void App::applyTimeOfDay() {
+  const SkyState sky = skyAt(settings_.timeOfDay);
+  lighting_.sunDirection = sky.sunDirection;
+  lighting_.sunColour = sky.sunColour;
+  lighting_.ambient = sky.ambient;
+  lighting_.fogColour = sky.horizonColour;
+}
+
+void App::handleEvents() {
+  const bool imguiKeyboard = imgui_ && ImGui::GetIO().WantCaptureKeyboard;
+  const bool imguiMouse = imgui_ && ImGui::GetIO().WantCaptureMouse;
+  for (const InputEvent& e : platform_.pollEvents()) {
+    switch (e.type) {
+      case InputEvent::Type::KeyDown:
+        if (imguiKeyboard && !platform_.mouseCaptured()) break;
+        controls_.setKey(e.key, true);
+        if (e.key == Key::R) flight_.respawn(ground());
+        if (e.key == Key::C) {
+          chase_.setViewMode(chase_.viewMode() == ViewMode::Chase ? ViewMode::Cockpit : ViewMode::Chase);
+        }
+        if (e.key == Key::P) paused_ = !paused_;
+        if (e.key == Key::F1) hud_.showHelp = !hud_.showHelp;
+        if (e.key == Key::Escape) platform_.setMouseCaptured(false);
+        if (e.key == Key::F12) {
+          const glm::ivec2 fb = platform_.framebufferSize();
+          const std::string where = platform_.saveImage("", fb.x, fb.y, readFrame(fb));
+          message_ = where.empty() ? "Screenshot failed" : "Screenshot: " + where;
+        }
+        break;
+      case InputEvent::Type::KeyUp:
+        controls_.setKey(e.key, false);
+        break;
+      case InputEvent::Type::MouseButtonDown:
+        if (e.button == 0 && !imguiMouse && !platform_.mouseCaptured()) platform_.setMouseCaptured(true);
+        break;
+      case InputEvent::Type::FocusLost:
+        controls_.releaseAll();
+        break;
+      case InputEvent::Type::Hidden:
+        hidden_ = true;
+        controls_.releaseAll();
+        break;
+      case InputEvent::Type::Visible:
+        hidden_ = false;
+        lastTime_ = platform_.seconds();  // no time jump on return
+        break;
+      case InputEvent::Type::ContextLost:
+      case InputEvent::Type::ContextRestored:
+        break;
+    }
+  }
+}
+
+void App::simulate(double dt) {
+  if (script_) {
+    script_->advanceTo(simTime_, [&](const ScriptEvent& e) {
+      if (e.kind == ScriptEvent::Axis) {
+        double* target = e.key_or_axis == "pitch" ? &scriptedAxes_.pitch
+                       : e.key_or_axis == "roll"  ? &scriptedAxes_.roll
+                       : e.key_or_axis == "yaw"   ? &scriptedAxes_.yaw
+                                                  : &scriptedAxes_.throttle;
+        *target = e.value;
+        return;
+      }
+      const Key key = keyFromScriptName(e.key_or_axis);
+      const bool down = e.kind == ScriptEvent::Press;
+      controls_.setKey(key, down);
+      if (down && key == Key::R) flight_.respawn(ground());
+    });
+  }
+  const glm::dvec2 moved = platform_.mouseDelta();  // always read, so motion never piles up
+  const glm::dvec2 mouse = platform_.mouseCaptured() ? moved : glm::dvec2(0.0);
+  const FlightInput input = controls_.combine(mouse, dt, platform_.gamepad(), flight_.params(), hud_.controls, scriptedAxes_);
+  const int steps = stepper_.advance(dt);
+  for (int i = 0; i < steps; ++i) {
+    previousState_ = flight_.state();
+    flight_.step(input, stepper_.step(), ground());
+    simTime_ += stepper_.step();
+  }
+}
+
+void App::updateCamera(double dt) {
+  const FlightState shown = interpolate(previousState_, flight_.state(), stepper_.alpha());
+  chase_.update(shown.position, shown.front(), shown.up(), dt, ground());
+  camera_.position = chase_.position();
+  camera_.lookAlong(chase_.front(), chase_.up());
+}
+
+HudView App::hudView() const {
+  HudView v;
+  const FlightState& s = flight_.state();
+  v.fps = timer_.lastMs() > 0 ? 1000.0 / timer_.lastMs() : 0.0;
+  v.frameMs = timer_.lastMs();
+  v.frameHistoryMs = timer_.historyMs();
+  v.tiles = world_->liveTiles();
+  v.pendingTiles = world_->pendingTiles();
+  v.drawCalls = drawStats_.drawCalls;
+  v.triangles = drawStats_.triangles;
+  v.position = s.position;
+  const TileKey tile = tileAt(world_->terrain().params(), s.position.x, s.position.z);
+  v.tileX = tile.x;
+  v.tileZ = tile.z;
+  v.airspeed = s.speed;
+  v.altitude = s.position.y;
+  v.heightAboveGround = s.position.y - surfaceHeight(ground(), s.position.x, s.position.z);
+  v.heading = s.headingDegrees();
+  v.verticalSpeed = flight_.verticalSpeed();
+  v.throttle = s.throttle;
+  v.boost = s.boost;
+  v.crashed = s.crashed;
+  v.paused = paused_ || hidden_;
+  v.mouseCaptured = platform_.mouseCaptured();
+  v.renderer = platform_.renderer();
+  v.message = message_;
+  return v;
+}
+
+void App::render() {
+  const glm::ivec2 fb = platform_.framebufferSize();
+  if (fb.x <= 0 || fb.y <= 0) return;  // minimised: nothing to draw into
+  camera_.aspect = static_cast<float>(fb.x) / static_cast<float>(fb.y);
+  beginFrame(fb, lighting_.fogColour);
+  drawStats_ = terrainRenderer_.draw(camera_, lighting_, simTime_, hud_.wireframe);
+
+  if (settings_.hud) {
+    imguiRendererNewFrame();
+    platform_.imguiNewFrame();
+    ImGui::NewFrame();
+    const HudActions actions = drawHud(hudView(), settings_, hud_, platform_.uiScale());
+    ImGui::Render();
+    imguiRendererDraw();
+    if (actions.regenerate || actions.viewChanged) regenerate();
+    if (actions.timeChanged) applyTimeOfDay();
+  }
+}
+
+std::string App::statsJson() const {
+  const FlightState& s = flight_.state();
+  const glm::ivec2 fb = platform_.framebufferSize();
+  JsonObject o;
+  o.add("frames", timer_.frames())
+      .add("meanFrameMs", timer_.meanMs())
+      .add("worstFrameMs", timer_.worstMs())
+      .add("renderer", platform_.renderer())
+      .add("width", fb.x)
+      .add("height", fb.y)
+      .add("seed", static_cast<long long>(settings_.seed))
+      .add("simTime", simTime_)
+      .addArray("position", {s.position.x, s.position.y, s.position.z})
+      .add("speed", s.speed)
+      .add("headingDeg", s.headingDegrees())
+      .add("pitchDeg", flight_.pitch() * kDegrees)
+      .add("rollDeg", flight_.roll() * kDegrees)
+      .add("groundHeight", surfaceHeight(ground(), s.position.x, s.position.z))
+      .add("crashed", s.crashed)
+      .add("paused", paused_ || hidden_)
+      .add("tiles", world_->liveTiles())
+      .add("pendingTiles", world_->pendingTiles())
+      .add("drawCalls", drawStats_.drawCalls)
+      .add("triangles", drawStats_.triangles)
+      .addArray("cameraPosition", {camera_.position.x, camera_.position.y, camera_.position.z});
+  return o.str();
+}
+
+void App::finish() {
+  const glm::ivec2 fb = platform_.framebufferSize();
+  if (!settings_.screenshotPath.empty()) {
+    if (fb.x <= 0 || fb.y <= 0 || platform_.saveImage(settings_.screenshotPath, fb.x, fb.y, readFrame(fb)).empty()) {
+      platform_.fatal("cannot write screenshot '" + settings_.screenshotPath + "'");
+      exitCode_ = 1;
+    }
+  }
+  if (!settings_.statsPath.empty()) {
+    std::ofstream out(settings_.statsPath);
+    out << statsJson() << "\n";
+    if (!out) {
+      platform_.fatal("cannot write stats '" + settings_.statsPath + "'");
+      exitCode_ = 1;
+    }
+  }
+}
+
+bool App::frame() {
+  const double now = platform_.seconds();
+  const double realDt = std::max(0.0, now - lastTime_);
+  lastTime_ = now;
+  handleEvents();
+
+  double dt = settings_.fixedDt > 0.0 ? settings_.fixedDt : realDt;
+  const bool running = !(paused_ || hidden_);
+  simulate(running ? dt : 0.0);
+  updateCamera(running ? std::min(dt, 0.25) : 0.0);
+  world_->update(camera_.position, camera_.front, TerrainBudget{});
+  render();
+  timer_.record(realDt);
+  platform_.publishStats(statsJson());
+
+  const bool last = settings_.frames > 0 && timer_.frames() >= settings_.frames;
+  if (last) finish();  // reads the back buffer before it is presented
+  platform_.present();
+  if (!firstFrameShown_) {
+    firstFrameShown_ = true;
+    platform_.firstFrameShown();
+  }
+  return !last;
+}
+
+}  // namespace sky

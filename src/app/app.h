@@ -1,0 +1,74 @@
+// The app: owns the world (terrain, plane, camera), reads input, steps the simulation at a
+// fixed rate, draws the scene and the HUD, and writes the outputs tests read.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/controls.h"
+#include "app/hud.h"
+#include "app/world_terrain.h"
+#include "core/camera.h"
+#include "core/chase_camera.h"
+#include "core/fixed_step.h"
+#include "core/flight_model.h"
+#include "core/input_script.h"
+#include "core/settings.h"
+#include "core/stats.h"
+#include "platform/platform.h"
+#include "render/lighting.h"
+#include "render/terrain_renderer.h"
+
+namespace sky {
+
+class App {
+ public:
+  App(Platform& platform, const Settings& settings);
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  bool init(std::string& error);
+  bool frame();  // false: stop
+  int exitCode() const { return exitCode_; }
+  std::string statsJson() const;
+
+ private:
+  void handleEvents();
+  void simulate(double dt);
+  void updateCamera(double dt);
+  void render();
+  void finish();
+  void applyTimeOfDay();
+  void applyViewDistance();
+  void regenerate();
+  GroundQuery ground() const;
+  HudView hudView() const;
+
+  Platform& platform_;
+  Settings settings_;
+  TerrainRenderer terrainRenderer_;
+  std::unique_ptr<WorldTerrain> world_;
+  FlightModel flight_;
+  FlightState previousState_;
+  FixedStepper stepper_;
+  ChaseCamera chase_;
+  Camera camera_;
+  Controls controls_;
+  HudState hud_;
+  Lighting lighting_;
+  FrameTimer timer_;
+  std::optional<ScriptPlayer> script_;
+  FlightInput scriptedAxes_;
+
+  double lastTime_ = -1.0;
+  double simTime_ = 0.0;
+  bool paused_ = false, hidden_ = false, imgui_ = false;
+  bool firstFrameShown_ = false;
+  DrawStats drawStats_;
+  std::string message_;
+  int exitCode_ = 0;
+};
+
+}  // namespace sky

@@ -1,0 +1,41 @@
+// Wires terrain streaming together: the streamer decides, the builder builds off the main
+// thread (or time-sliced), and finished tiles are uploaded within a per-frame budget,
+// nearest first.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/terrain.h"
+#include "core/tile_builder.h"
+#include "core/tile_streamer.h"
+#include "render/terrain_renderer.h"
+
+namespace sky {
+
+struct TerrainBudget {
+  double buildSecondsPerFrame = 0.004;  // time-sliced building (no worker threads)
+  int uploadsPerFrame = 6;
+};
+
+class WorldTerrain {
+ public:
+  WorldTerrain(std::uint32_t seed, const StreamParams& stream, int workers, TerrainRenderer& renderer);
+
+  void update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget);
+  const Terrain& terrain() const { return *terrain_; }
+  std::shared_ptr<const Terrain> terrainPtr() const { return terrain_; }
+  std::size_t liveTiles() const { return streamer_.liveCount(); }
+  std::size_t pendingTiles() const { return streamer_.inFlightCount() + streamer_.wantedMissingCount(); }
+  TileKey centreTile() const { return streamer_.centre(); }
+
+ private:
+  std::shared_ptr<const Terrain> terrain_;
+  TileStreamer streamer_;
+  TileBuilder builder_;
+  TerrainRenderer& renderer_;
+  std::vector<std::unique_ptr<TileMesh>> uploads_;  // built, waiting for the upload budget
+  glm::dvec3 focus_{0.0};
+};
+
+}  // namespace sky

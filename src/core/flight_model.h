@@ -1,0 +1,128 @@
+// FlightModel: an arcade flight model over a height field (thrust, per-second drag,
+// body-rate steering, bank-to-turn, crash and respawn).
+//
+// Conventions used by all of core/:
+//   - Y is up; lengths in metres, time in seconds, angles in radians (degrees only for the HUD).
+//   - The front vector follows the original design (report section 6.1.1):
+//       Dx = cos(pitch) cos(yaw), Dy = sin(pitch), Dz = cos(pitch) sin(yaw)
+//     so yaw 0 faces +X and yaw +90 deg faces +Z; right = front x up (+Z at yaw 0).
+//   - Positions are glm::dvec3: the world is endless and doubles stay exact to well under
+//     a millimetre 1e8 m from the origin.
+//   - Orientation is a quaternion taking body axes to world axes: body +X is the nose,
+//     body +Y the top of the plane, body +Z the right wing. Yaw/pitch/roll are derived from
+//     it for the HUD only; steering never goes through Euler angles, so loops work.
+#pragma once
+
+#include <functional>
+
+#include <glm/glm.hpp>             // dvec3
+#include <glm/gtc/quaternion.hpp>  // dquat
+
+namespace sky {
+
+// Terrain height in metres at world (x, z). An empty query means open sea.
+using GroundQuery = std::function<double(double x, double z)>;
+
+constexpr double kSeaLevel = 0.0;  // metres; water is as solid as rock for the plane
+
+// What the plane collides with: max(ground(x, z), sea level).
+double surfaceHeight(const GroundQuery& ground, double x, double z);
+
+// Level-flight orientation turned by yaw (right is positive), then pitch (nose up is
+// positive), then roll (right wing down is positive); radians.
+glm::dquat orientationFromAngles(double yaw, double pitch, double roll);
+
+// Control inputs for one step, already combined from keys, mouse and gamepad by the app.
+// Each axis is in [-1, 1] (values outside are clamped, non-finite ones read as 0).
+struct FlightInput {
+  double throttle = 0.0;  // W = +1 (thrust), S = -1 (air brake)
+  double yaw = 0.0;       // D = +1 turns right
+  double pitch = 0.0;     // +1 raises the nose
+  double roll = 0.0;      // +1 lowers the right wing
+  bool boost = false;     // afterburner: full throttle at boostMultiplier times the thrust
+};
+
+struct FlightParams {
+  // Speed follows dv/dt = thrustAccel * throttle - drag * v, with drag = dragPerSecond()
+  // chosen so that full throttle settles exactly at topSpeed. Integrated in closed form,
+  // so the result does not depend on the step size. Releasing the throttle lets the
+  // speed decay by exp(-drag * t): 10 % per second with the defaults.
+  double thrustAccel = 12.0;     // m/s^2 at full throttle
+  double topSpeed = 120.0;       // m/s reached at full throttle
+  double boostMultiplier = 2.0;  // multiplies thrust, hence also the top speed (240 m/s)
+  double minSpeed = 25.0;        // m/s; the plane never slows below this (no hovering)
+  double cruiseSpeed = 50.0;     // m/s at spawn and respawn
+
+  double yawRate = glm::radians(40.0);    // rad/s at full yaw input
+  double pitchRate = glm::radians(60.0);  // rad/s at full pitch input
+  double rollRate = glm::radians(120.0);  // rad/s at full roll input
+  // Bank-to-turn: heading turns at bankTurnRate * sin(bank), bank being how far the right
+  // wing points below the horizon, so a banked plane turns with no rudder (30 deg/s at 90 deg).
+  double bankTurnRate = glm::radians(30.0);
+
+  double crashClearance = 0.5;      // m; flying closer than this to the surface is a crash
+  double sweepSpacing = 1.0;        // m between ground checks along one step's path
+  double respawnDelay = 2.0;        // s from crash to automatic respawn
+  double respawnClearance = 60.0;   // m above the highest surface under and ahead of the plane
+  double respawnLookAhead = 200.0;  // m along the heading that must be clear after respawn
+
+  double dragPerSecond() const { return thrustAccel / topSpeed; }
+};
+
+struct FlightState {
+  glm::dvec3 position{0.0};
+  glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // body -> world (w, x, y, z)
+  double speed = 0.0;                          // m/s along front()
+  double throttle = 0.0;  // throttle applied in the last step, [-1, 1], for the HUD
+  bool boost = false;     // afterburner lit in the last step
+  bool crashed = false;
+  double timeSinceCrash = 0.0;  // s; meaningful while crashed
+
+  glm::dvec3 front() const;
+  glm::dvec3 up() const;
+  glm::dvec3 right() const;
+  double yaw() const;             // radians, atan2(front.z, front.x)
+  double pitch() const;           // radians, asin(front.y)
+  double roll() const;            // radians, right wing down is positive
+  double headingDegrees() const;  // yaw in degrees wrapped to [0, 360)
+};
+
+class FlightModel {
+ public:
+  explicit FlightModel(FlightParams params = {});
+
+  // Level flight at cruise speed; heading in radians (same as yaw).
+  void reset(glm::dvec3 position, double headingRadians);
+
+  // Advances dt seconds (non-positive or non-finite dt does nothing; flight beyond 1 s per
+  // call is dropped, as a stalled app should not fly blind). dt is split into sub-steps of
+  // at most 1/60 s, and every sub-step's path is checked against the surface every
+  // sweepSpacing metres, so no speed tunnels through a ridge wider than that. On contact
+  // the plane stops ON the surface and counts down to respawn; inputs are ignored while
+  // crashed.
+  void step(const FlightInput& input, double dt, const GroundQuery& ground);
+
+  // Lifts the plane to a safe height at its current x, z (clear of the terrain ahead too),
+  // level, same heading, cruise speed. Called after the crash delay and by the R key.
+  void respawn(const GroundQuery& ground);
+
+  const FlightState& state() const { return state_; }
+  const FlightParams& params() const { return params_; }
+  glm::dvec3 front() const { return state_.front(); }
+  glm::dvec3 up() const { return state_.up(); }
+  glm::dvec3 right() const { return state_.right(); }
+  double yaw() const { return state_.yaw(); }
+  double pitch() const { return state_.pitch(); }
+  double roll() const { return state_.roll(); }
+  double verticalSpeed() const;  // m/s, climbing is positive
+  bool crashed() const { return state_.crashed; }
+
+ private:
+  void flySubstep(const FlightInput& input, double dt, const GroundQuery& ground);
+  void crashAt(glm::dvec3 contact, double surface);
+
+  FlightParams params_;
+  FlightState state_;
+};
+
+}  // namespace sky

@@ -1,0 +1,92 @@
+// Seeded 2D gradient (Perlin) noise with the quintic fade, its analytic gradient, and FBM.
+//
+// Contract: pure functions of (seed, x, z) in double precision. No libm calls, no fused
+// multiply-add (the build pins -ffp-contract=off), one fixed evaluation order: the same seed
+// gives bit-identical results natively and in WebAssembly. Lattice cells are hashed from
+// 64-bit integer coordinates, so the noise has no period a flight could reach.
+#pragma once
+
+#include <cstdint>
+
+namespace sky {
+
+// Quintic fade 6t^5 - 15t^4 + 10t^3 and its derivative 30t^4 - 60t^3 + 30t^2.
+constexpr double fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+constexpr double fadeDerivative(double t) { return 30.0 * t * t * (t * (t - 2.0) + 1.0); }
+
+// A noise value with its partial derivatives d/dx and d/dz.
+struct NoiseSample {
+  double value = 0.0;
+  double ddx = 0.0;
+  double ddz = 0.0;
+};
+
+// One axis of a lattice lookup: integer cell, offset inside it, and the fade weights.
+// Splitting the evaluation per axis lets a regular grid precompute a row or column once.
+struct LatticeAxis {
+  std::int64_t cell;
+  double t;      // offset in [0, 1)
+  double w;      // fade(t)
+  double dw;     // fadeDerivative(t)
+};
+
+LatticeAxis latticeAxis(double u);
+
+// Hash of a lattice corner; the gradient is one of 8 directions chosen by its low bits.
+std::uint32_t latticeHash(std::uint32_t seed, std::int64_t ix, std::int64_t iz);
+
+// Gradient noise from precomputed axes and the four corner hashes (h00 at (ix, iz),
+// h10 at (ix+1, iz), h01 at (ix, iz+1), h11 at (ix+1, iz+1)). Range about [-1, 1].
+NoiseSample gradientNoise(const LatticeAxis& ax, const LatticeAxis& az, std::uint32_t h00,
+                          std::uint32_t h10, std::uint32_t h01, std::uint32_t h11);
+
+class PerlinNoise {
+ public:
+  explicit PerlinNoise(std::uint32_t seed) : seed_(seed) {}
+  std::uint32_t seed() const { return seed_; }
+  NoiseSample sample(double x, double z) const;
+  double value(double x, double z) const { return sample(x, z).value; }
+
+ private:
+  std::uint32_t seed_;
+};
+
+// height(x, z) = offset + sum_{i<octaves} amplitude * persistence^i * noise_i(frequency * lacunarity^i * (x, z))
+// Each octave hashes with its own seed so octaves are uncorrelated.
+struct FbmParams {
+  int octaves = 6;
+  double persistence = 0.5;
+  double lacunarity = 2.0;
+  double frequency = 1.0 / 640.0;  // cycles per metre of the first octave
+  double amplitude = 150.0;        // metres of the first octave
+  double offset = 12.0;            // metres: lifts the world so land outweighs sea
+};
+
+// Seed of octave i for a world seed (shared by every evaluation path).
+std::uint32_t octaveSeed(std::uint32_t worldSeed, int octave);
+
+// FBM of seeded Perlin noise: height in metres with its analytic gradient.
+class Fbm {
+ public:
+  Fbm(std::uint32_t seed, const FbmParams& params);
+  const FbmParams& params() const { return params_; }
+  std::uint32_t seed() const { return seed_; }
+  NoiseSample sample(double x, double z) const;
+  double height(double x, double z) const { return sample(x, z).value; }
+
+  // Per-octave frequency, amplitude and seed, computed once (powers by repeated multiplication).
+  double octaveFrequency(int i) const { return frequencies_[i]; }
+  double octaveAmplitude(int i) const { return amplitudes_[i]; }
+  std::uint32_t octaveSeed(int i) const { return octaveSeeds_[i]; }
+
+  static constexpr int kMaxOctaves = 12;
+
+ private:
+  std::uint32_t seed_;
+  FbmParams params_;
+  std::uint32_t octaveSeeds_[kMaxOctaves];
+  double frequencies_[kMaxOctaves];
+  double amplitudes_[kMaxOctaves];
+};
+
+}  // namespace sky

@@ -1,0 +1,47 @@
+// One settings struct, read by the command line, the page's URL parameters and the HUD.
+// The same parser serves both: strictly on the desktop (a bad flag is an error, exit 2) and
+// leniently in the page (a bad value becomes a visible warning and the default stays).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace sky {
+
+struct Settings {
+  std::uint32_t seed = 1;
+  int width = 1280, height = 720;    // window size in screen units (desktop)
+  int frames = 0;                    // render this many frames then exit; 0 = until closed
+  double fixedDt = 0.0;              // seconds simulated per frame; 0 = real time
+  std::string screenshotPath;        // PNG of the last frame (desktop)
+  std::string statsPath;             // JSON stats at exit (desktop)
+  std::string scriptPath;            // timed input script
+  std::string shaderDir;             // read shaders from here instead of the embedded copies
+  std::optional<glm::dvec3> startPosition;  // metres; default: above the terrain at the origin
+  double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)
+  double timeOfDay = 15.5;           // hours, 0-24
+  int viewDistanceTiles = 8;         // load radius
+  bool msaa = true;
+  bool hud = true;
+};
+
+struct ParsedSettings {
+  Settings settings;
+  std::vector<std::string> warnings;  // lenient mode: one per bad value (default kept)
+  std::string error;                  // strict mode: the first problem; empty when fine
+  bool helpRequested = false;
+  bool ok() const { return error.empty(); }
+};
+
+enum class ParseMode { Strict, Lenient };
+
+// Parses `--name value` or `--name=value` arguments (argv without the program name).
+ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mode);
+
+std::string settingsUsage();
+
+}  // namespace sky

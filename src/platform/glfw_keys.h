@@ -1,0 +1,62 @@
+// GLFW key codes to Skyscape keys, shared by both platform files (both run on a GLFW API).
+#pragma once
+
+#include <GLFW/glfw3.h>
+
+#include "platform/platform.h"
+
+namespace sky {
+
+inline Key keyFromGlfw(int key) {
+  switch (key) {
+    case GLFW_KEY_W: return Key::W;
+    case GLFW_KEY_A: return Key::A;
+    case GLFW_KEY_S: return Key::S;
+    case GLFW_KEY_D: return Key::D;
+    case GLFW_KEY_Q: return Key::Q;
+    case GLFW_KEY_E: return Key::E;
+    case GLFW_KEY_R: return Key::R;
+    case GLFW_KEY_C: return Key::C;
+    case GLFW_KEY_P: return Key::P;
+    case GLFW_KEY_LEFT_SHIFT:
+    case GLFW_KEY_RIGHT_SHIFT: return Key::Shift;
+    case GLFW_KEY_SPACE: return Key::Space;
+    case GLFW_KEY_UP: return Key::Up;
+    case GLFW_KEY_DOWN: return Key::Down;
+    case GLFW_KEY_LEFT: return Key::Left;
+    case GLFW_KEY_RIGHT: return Key::Right;
+    case GLFW_KEY_ESCAPE: return Key::Escape;
+    case GLFW_KEY_F1: return Key::F1;
+    case GLFW_KEY_F11: return Key::F11;
+    case GLFW_KEY_F12: return Key::F12;
+    default: return Key::Unknown;
+  }
+}
+
+// Joystick axes as a dead-zoned gamepad (GLFW 3.2-level joystick API: works on both targets;
+// the layout is the common XInput/standard-gamepad one).
+inline GamepadState readJoystick(int jid) {
+  GamepadState g;
+  if (!glfwJoystickPresent(jid)) return g;
+  int axisCount = 0, buttonCount = 0;
+  const float* axes = glfwGetJoystickAxes(jid, &axisCount);
+  const unsigned char* buttons = glfwGetJoystickButtons(jid, &buttonCount);
+  const auto dead = [](float v) {
+    constexpr float kDeadZone = 0.15f;
+    if (v > -kDeadZone && v < kDeadZone) return 0.0f;
+    return (v - (v > 0 ? kDeadZone : -kDeadZone)) / (1.0f - kDeadZone);
+  };
+  const auto axis = [&](int i) { return i < axisCount && axes ? axes[i] : 0.0f; };
+  g.connected = true;
+  g.leftX = dead(axis(0));
+  g.leftY = -dead(axis(1));
+  g.rightX = dead(axis(2));
+  g.rightY = -dead(axis(3));
+  // Triggers rest at -1 on most pads; map to 0..1.
+  g.leftTrigger = axisCount > 4 ? (axis(4) + 1.0f) * 0.5f : 0.0f;
+  g.rightTrigger = axisCount > 5 ? (axis(5) + 1.0f) * 0.5f : 0.0f;
+  g.boost = buttonCount > 0 && buttons && buttons[0] == GLFW_PRESS;
+  return g;
+}
+
+}  // namespace sky

@@ -1,0 +1,232 @@
+// Web platform: Emscripten's GLFW emulation with a WebGL2 context on <canvas id="canvas">.
+// The browser owns the main loop; page hooks (loading screen, warnings, stats) live in
+// web/index.html and are reached through Module.
+#include <GLES3/gl3.h>
+#include <GLFW/glfw3.h>
+#include <emscripten.h>
+#include <emscripten/html5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <imgui_impl_glfw.h>
+
+#include "platform/glfw_keys.h"
+#include "platform/platform.h"
+
+// Page hooks: each is optional, so the module also runs in a bare page.
+EM_JS(void, sky_js_warn, (const char* text), {
+  const s = UTF8ToString(text);
+  if (Module['skyscapeWarn']) Module['skyscapeWarn'](s); else console.warn(s);
+});
+EM_JS(void, sky_js_fatal, (const char* text), {
+  const s = UTF8ToString(text);
+  if (Module['skyscapeFatal']) Module['skyscapeFatal'](s); else console.error(s);
+});
+EM_JS(void, sky_js_first_frame, (), {
+  if (Module['skyscapeFirstFrame']) Module['skyscapeFirstFrame']();
+});
+EM_JS(int, sky_js_cross_origin_isolated, (), { return self.crossOriginIsolated ? 1 : 0; });
+EM_JS(void, sky_js_download_png, (const char* name, int width, int height, const unsigned char* rgba), {
+  // Rows arrive bottom-up from glReadPixels: flip into a canvas, then download it as a PNG.
+  const canvas = document.createElement('canvas');
+  canvas.width = width; canvas.height = height;
+  const ctx = canvas.getContext('2d');
+  const image = ctx.createImageData(width, height);
+  const row = width * 4;
+  for (let y = 0; y < height; ++y) {
+    image.data.set(HEAPU8.subarray(rgba + (height - 1 - y) * row, rgba + (height - y) * row), y * row);
+  }
+  ctx.putImageData(image, 0, 0);
+  const a = document.createElement('a');
+  a.download = UTF8ToString(name);
+  a.href = canvas.toDataURL('image/png');
+  a.click();
+});
+
+namespace sky {
+
+namespace {
+
+class WebPlatform;
+WebPlatform* gPlatform = nullptr;  // the one instance, for C callbacks from the browser
+
+class WebPlatform final : public Platform {
+ public:
+  ~WebPlatform() override {
+    if (window_) glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+
+  bool init(const PlatformConfig& config, std::string& error) override {
+    gPlatform = this;
+    if (!glfwInit()) {
+      error = "cannot initialise the page's GLFW layer";
+      return false;
+    }
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+    glfwWindowHint(GLFW_SAMPLES, config.msaa ? 4 : 0);
+    fitCanvas();
+    window_ = glfwCreateWindow(size_.x, size_.y, config.title.c_str(), nullptr, nullptr);
+    if (!window_) {
+      error = "this browser could not create a WebGL2 context";
+      return false;
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, [](GLFWwindow*, int key, int, int action, int) {
+      if (action == GLFW_REPEAT) return;
+      gPlatform->events_.push_back({action == GLFW_PRESS ? InputEvent::Type::KeyDown : InputEvent::Type::KeyUp,
+                                    keyFromGlfw(key)});
+    });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow*, int button, int action, int) {
+      if (action == GLFW_PRESS) gPlatform->events_.push_back({InputEvent::Type::MouseButtonDown, Key::Unknown, button});
+    });
+    // Track the CSS size of the canvas and the devicePixelRatio.
+    emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, false,
+                                   [](int, const EmscriptenUiEvent*, void*) -> EM_BOOL {
+                                     gPlatform->resizePending_ = true;
+                                     return EM_FALSE;
+                                   });
+    emscripten_set_blur_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, false,
+                                 [](int, const EmscriptenFocusEvent*, void*) -> EM_BOOL {
+                                   gPlatform->events_.push_back({InputEvent::Type::FocusLost});
+                                   return EM_FALSE;
+                                 });
+    emscripten_set_visibilitychange_callback(nullptr, false,
+                                             [](int, const EmscriptenVisibilityChangeEvent* e, void*) -> EM_BOOL {
+                                               gPlatform->events_.push_back({e->hidden ? InputEvent::Type::Hidden
+                                                                                       : InputEvent::Type::Visible});
+                                               return EM_FALSE;
+                                             });
+    emscripten_set_pointerlockchange_callback(EMSCRIPTEN_EVENT_TARGET_DOCUMENT, nullptr, false,
+                                              [](int, const EmscriptenPointerlockChangeEvent* e, void*) -> EM_BOOL {
+                                                gPlatform->captured_ = e->isActive;
+                                                return EM_FALSE;
+                                              });
+    emscripten_set_mousemove_callback("#canvas", nullptr, false,
+                                      [](int, const EmscriptenMouseEvent* e, void*) -> EM_BOOL {
+                                        if (gPlatform->captured_) {
+                                          gPlatform->mouse_.x += e->movementX;
+                                          gPlatform->mouse_.y += e->movementY;
+                                        }
+                                        return EM_FALSE;
+                                      });
+    const EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = emscripten_webgl_get_current_context();
+    (void)context;
+    emscripten_set_webglcontextlost_callback("#canvas", nullptr, false,
+                                             [](int, const void*, void*) -> EM_BOOL {
+                                               gPlatform->events_.push_back({InputEvent::Type::ContextLost});
+                                               return EM_TRUE;  // preventDefault: allows a restore
+                                             });
+    emscripten_set_webglcontextrestored_callback("#canvas", nullptr, false,
+                                                 [](int, const void*, void*) -> EM_BOOL {
+                                                   gPlatform->events_.push_back({InputEvent::Type::ContextRestored});
+                                                   return EM_FALSE;
+                                                 });
+    return true;
+  }
+
+  void run(const std::function<bool()>& frame) override {
+    frame_ = frame;
+    emscripten_set_main_loop([] {
+      if (!gPlatform->frame_()) emscripten_cancel_main_loop();
+    }, 0, true);
+  }
+
+  double seconds() const override { return emscripten_get_now() / 1000.0; }
+  glm::ivec2 framebufferSize() const override { return size_; }
+  float uiScale() const override { return ratio_; }
+
+  std::vector<InputEvent> pollEvents() override {
+    if (resizePending_) {
+      resizePending_ = false;
+      fitCanvas();
+      glfwSetWindowSize(window_, size_.x, size_.y);
+    }
+    glfwPollEvents();
+    std::vector<InputEvent> out;
+    out.swap(events_);
+    return out;
+  }
+
+  glm::dvec2 mouseDelta() override {
+    const glm::dvec2 d = mouse_;
+    mouse_ = glm::dvec2(0.0);
+    return d;
+  }
+
+  bool mouseCaptured() const override { return captured_; }
+  void setMouseCaptured(bool captured) override {
+    // The browser grants pointer lock only during a user gesture; the request is deferred to it.
+    if (captured) {
+      emscripten_request_pointerlock("#canvas", true);
+    } else {
+      emscripten_exit_pointerlock();
+    }
+  }
+
+  GamepadState gamepad() const override { return readJoystick(GLFW_JOYSTICK_1); }
+  void present() override {}  // the browser presents when the frame callback returns
+
+  void imguiInit() override { ImGui_ImplGlfw_InitForOpenGL(window_, true); }
+  void imguiNewFrame() override { ImGui_ImplGlfw_NewFrame(); }
+  void imguiShutdown() override { ImGui_ImplGlfw_Shutdown(); }
+
+  int workerThreads() const override { return 0; }  // this build has no threads: time-sliced
+  std::string renderer() const override {
+    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    return std::string(r ? r : "?") + " / " + (v ? v : "?");
+  }
+
+  void warn(const std::string& message) override { sky_js_warn(message.c_str()); }
+  void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }
+  void firstFrameShown() override { sky_js_first_frame(); }
+  void publishStats(const std::string& json) override { stats_ = json; }
+  const std::string& stats() const { return stats_; }
+
+  std::string saveImage(const std::string& suggestedName, int width, int height,
+                        const std::vector<unsigned char>& rgba) override {
+    const std::string name = suggestedName.empty() ? "skyscape.png" : suggestedName;
+    sky_js_download_png(name.c_str(), width, height, rgba.data());
+    return "downloaded " + name;
+  }
+
+ private:
+  // Canvas drawing buffer = CSS size x devicePixelRatio (capped at 2 for fill rate).
+  void fitCanvas() {
+    double cssW = 0, cssH = 0;
+    emscripten_get_element_css_size("#canvas", &cssW, &cssH);
+    ratio_ = static_cast<float>(std::min(emscripten_get_device_pixel_ratio(), 2.0));
+    size_.x = std::max(1, static_cast<int>(std::lround(cssW * ratio_)));
+    size_.y = std::max(1, static_cast<int>(std::lround(cssH * ratio_)));
+    emscripten_set_canvas_element_size("#canvas", size_.x, size_.y);
+  }
+
+  GLFWwindow* window_ = nullptr;
+  std::function<bool()> frame_;
+  std::vector<InputEvent> events_;
+  glm::ivec2 size_{1, 1};
+  float ratio_ = 1.0f;
+  bool resizePending_ = false;
+  bool captured_ = false;
+  glm::dvec2 mouse_{0.0};
+  std::string stats_ = "{}";
+};
+
+}  // namespace
+
+ParseMode Platform::argumentMode() { return ParseMode::Lenient; }
+
+std::unique_ptr<Platform> Platform::create() { return std::make_unique<WebPlatform>(); }
+
+}  // namespace sky
+
+extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_stats_json() {
+  return sky::gPlatform ? sky::gPlatform->stats().c_str() : "{}";
+}

@@ -1,0 +1,15 @@
+// Per-frame GL state that is not any one object's: viewport, clearing, reading the frame back.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace sky {
+
+void beginFrame(const glm::ivec2& framebuffer, const glm::vec3& clearColour);
+// The default framebuffer as RGBA, rows bottom-up.
+std::vector<unsigned char> readFrame(const glm::ivec2& framebuffer);
+
+}  // namespace sky

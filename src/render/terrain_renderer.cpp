@@ -1,0 +1,109 @@
+#include "render/terrain_renderer.h"
+
+#include <cstdint>
+#include <vector>
+
+#include "core/frustum.h"
+
+namespace sky {
+
+TerrainRenderer::~TerrainRenderer() {
+  clear();
+  if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);
+}
+
+bool TerrainRenderer::init(int cellsPerTile, const std::string& shaderDir, std::string& error) {
+  if (!program_.build("terrain.vert", "terrain.frag", shaderDir, error)) return false;
+  cells_ = cellsPerTile;
+  const std::vector<std::uint16_t> indices = buildTileIndices(cellsPerTile);
+  indexCount_ = static_cast<GLsizei>(indices.size());
+  if (!indexBuffer_) glGenBuffers(1, &indexBuffer_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint16_t)),
+               indices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  return true;
+}
+
+void TerrainRenderer::upload(const TileMesh& mesh) {
+  remove(mesh.key);
+  GpuTile t;
+  t.origin = mesh.origin;
+  t.size = static_cast<double>(mesh.vertices.back().px);
+  t.minHeight = mesh.minHeight;
+  t.maxHeight = mesh.maxHeight;
+  glGenVertexArrays(1, &t.vao);
+  glGenBuffers(1, &t.vbo);
+  glBindVertexArray(t.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, t.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(TerrainVertex)),
+               mesh.vertices.data(), GL_STATIC_DRAW);
+  const GLsizei stride = sizeof(TerrainVertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(TerrainVertex, px)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(TerrainVertex, nx)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(TerrainVertex, r)));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);  // recorded in the VAO
+  glBindVertexArray(0);
+  tiles_.emplace(mesh.key, t);
+}
+
+void TerrainRenderer::release(GpuTile& t) {
+  glDeleteBuffers(1, &t.vbo);
+  glDeleteVertexArrays(1, &t.vao);
+}
+
+void TerrainRenderer::remove(const TileKey& key) {
+  const auto it = tiles_.find(key);
+  if (it == tiles_.end()) return;
+  release(it->second);
+  tiles_.erase(it);
+}
+
+void TerrainRenderer::clear() {
+  for (auto& [key, t] : tiles_) release(t);
+  tiles_.clear();
+}
+
+DrawStats TerrainRenderer::draw(const Camera& camera, const Lighting& light, double seconds, bool wireframe) {
+  DrawStats stats;
+  const glm::mat4 viewProjection = camera.projectionMatrix() * camera.rotationViewMatrix();
+  const Frustum frustum(viewProjection);
+  program_.use();
+  program_.set("uViewProjection", viewProjection);
+  program_.set("uSunDirection", light.sunDirection);
+  program_.set("uSunColour", light.sunColour);
+  program_.set("uAmbient", light.ambient);
+  program_.set("uFogColour", light.fogColour);
+  program_.set("uFogStart", light.fogStart);
+  program_.set("uFogEnd", light.fogEnd);
+  program_.set("uTime", static_cast<float>(seconds));
+#if SKY_GL_HAS_POLYGON_MODE
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+#else
+  (void)wireframe;
+#endif
+  const GLint offsetLocation = program_.uniform("uTileOffset");
+  for (const auto& [key, t] : tiles_) {
+    const glm::vec3 offset = camera.relative(t.origin);  // double subtraction, then float
+    const float size = static_cast<float>(t.size);
+    // Water is drawn flat at sea level, so a tile's box reaches at least y = 0.
+    const glm::vec3 lo = offset + glm::vec3(0.0f, glm::min(t.minHeight, 0.0f), 0.0f);
+    const glm::vec3 hi = offset + glm::vec3(size, glm::max(t.maxHeight, 0.0f), size);
+    if (!frustum.intersects(lo, hi)) continue;
+    glUniform3f(offsetLocation, offset.x, offset.y, offset.z);
+    glBindVertexArray(t.vao);
+    glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_SHORT, nullptr);
+    ++stats.drawCalls;
+    stats.triangles += indexCount_ / 3;
+  }
+  glBindVertexArray(0);
+#if SKY_GL_HAS_POLYGON_MODE
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+#endif
+  return stats;
+}
+
+}  // namespace sky

@@ -1,0 +1,30 @@
+# Core unit tests: the same sources natively and as WebAssembly under Node (CTest runs the
+# .js through CMAKE_CROSSCOMPILING_EMULATOR, set by the web preset).
+include(GoogleTest)
+
+add_library(skyscape_reference STATIC support/reference_terrain.cpp)
+target_include_directories(skyscape_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(skyscape_reference PUBLIC skyscape_core)
+
+add_executable(skyscape_unit_tests
+  unit/test_camera.cpp
+  unit/test_chase_camera.cpp
+  unit/test_flight.cpp
+  unit/test_input_script.cpp
+  unit/test_noise.cpp
+  unit/test_settings.cpp
+  unit/test_sky.cpp
+  unit/test_terrain.cpp
+  unit/test_tiles.cpp)
+target_link_libraries(skyscape_unit_tests PRIVATE skyscape_core skyscape_reference GTest::gtest_main)
+if(EMSCRIPTEN)
+  target_link_options(skyscape_unit_tests PRIVATE -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1)
+endif()
+gtest_discover_tests(skyscape_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+
+# The terrain benchmark (prints figures; ./skyscape.sh bench runs it natively and in Node).
+add_executable(skyscape-bench bench/bench_terrain.cpp)
+target_link_libraries(skyscape-bench PRIVATE skyscape_core skyscape_reference)
+if(EMSCRIPTEN)
+  target_link_options(skyscape-bench PRIVATE -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1)
+endif()

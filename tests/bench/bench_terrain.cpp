@@ -1,0 +1,92 @@
+// skyscape-bench: terrain generation speed. Prints figures; asserts nothing about time.
+//   (a) the original design literally: scalar Perlin, FBM per point, 4 extra height queries
+//       per vertex for central-difference normals;
+//   (b) the project's generator: per-row/column lattice axes, hashes per lattice cell,
+//       analytic gradients.
+// Both single-threaded in one run; their ratio is what matters on a noisy machine.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "core/tile_builder.h"
+#include "support/reference_terrain.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace sky;
+  const int tiles = argc > 1 ? std::max(1, std::atoi(argv[1])) : 24;
+  const Terrain terrain(42);
+  const int n = terrain.params().cellsPerTile + 1;
+  const double verticesPerTile = static_cast<double>(n) * n;
+  std::vector<TileKey> keys;
+  for (int i = 0; i < tiles; ++i) keys.push_back({0, i * 7 - 40, i * 3 - 20});
+
+  // Agreement first: a benchmark of a wrong generator is worthless.
+  double worstHeight = 0.0, worstNormal = 0.0;
+  TileScratch scratch;
+  for (int i = 0; i < std::min(tiles, 4); ++i) {
+    TileMesh a, b;
+    reference::buildTile(terrain, keys[static_cast<std::size_t>(i)], a);
+    terrain.buildTile(keys[static_cast<std::size_t>(i)], b, scratch);
+    for (std::size_t v = 0; v < a.vertices.size(); ++v) {
+      const TerrainVertex &va = a.vertices[v], &vb = b.vertices[v];
+      worstHeight = std::max(worstHeight, static_cast<double>(std::fabs(va.py - vb.py)));
+      worstNormal = std::max({worstNormal, static_cast<double>(std::fabs(va.nx - vb.nx)),
+                              static_cast<double>(std::fabs(va.ny - vb.ny)), static_cast<double>(std::fabs(va.nz - vb.nz))});
+    }
+  }
+  std::printf("agreement: max |height a-b| = %.2e m (limit 1e-3), max |normal a-b| = %.2e (limit 1e-2)\n",
+              worstHeight, worstNormal);
+  if (worstHeight > 1e-3 || worstNormal > 1e-2) {
+    std::printf("FAIL: the generators disagree\n");
+    return 1;
+  }
+
+  // Interleave rounds of (a) and (b) so drift in machine speed hits both alike; keep the best.
+  double bestA = 1e30, bestB = 1e30;
+  TileMesh mesh;
+  for (int round = 0; round < 3; ++round) {
+    auto t = Clock::now();
+    for (const TileKey& k : keys) reference::buildTile(terrain, k, mesh);
+    bestA = std::min(bestA, secondsSince(t));
+    t = Clock::now();
+    for (const TileKey& k : keys) terrain.buildTile(k, mesh, scratch);
+    bestB = std::min(bestB, secondsSince(t));
+  }
+  const double nsA = bestA * 1e9 / (tiles * verticesPerTile);
+  const double nsB = bestB * 1e9 / (tiles * verticesPerTile);
+  std::printf("(a) original design : %8.1f ns/vertex (height + normal + colour)\n", nsA);
+  std::printf("(b) skyscape        : %8.1f ns/vertex\n", nsB);
+  std::printf("speed-up a/b        : %8.1fx\n", nsA / nsB);
+
+  // Throughput with every worker thread (where this runtime has threads).
+  const int workers = SKYSCAPE_HAS_THREADS ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 0;
+  if (workers > 0) {
+    auto shared = std::make_shared<const Terrain>(42);
+    TileBuilder builder(shared, workers);
+    const int count = tiles * 8;
+    const auto t = Clock::now();
+    for (int i = 0; i < count; ++i) builder.submit({0, i, -i});
+    int done = 0;
+    while (done < count) {
+      done += static_cast<int>(builder.collect().size());
+      std::this_thread::yield();
+    }
+    const double s = secondsSince(t);
+    std::printf("throughput          : %8.0f tiles/s with %d worker threads (%d x %d vertices)\n", count / s, workers, n, n);
+  } else {
+    std::printf("throughput          : %8.0f tiles/s on the main thread (no threads in this runtime)\n", tiles / bestB);
+  }
+  return 0;
+}
