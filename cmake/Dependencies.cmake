@@ -22,7 +22,11 @@ target_compile_definitions(skyscape_glm INTERFACE GLM_ENABLE_EXPERIMENTAL)
 
 if(SKYSCAPE_BUILD_APP)
   # Dear ImGui: one version (1.86, Debian's) built from source for both targets.
-  set(SKYSCAPE_IMGUI_DIR "${PROJECT_SOURCE_DIR}/build/deps/imgui" CACHE PATH
+  set(_sky_imgui_default "${PROJECT_SOURCE_DIR}/build/deps/imgui")
+  if(DEFINED ENV{SKYSCAPE_IMGUI_DIR})
+    set(_sky_imgui_default "$ENV{SKYSCAPE_IMGUI_DIR}")
+  endif()
+  set(SKYSCAPE_IMGUI_DIR "${_sky_imgui_default}" CACHE PATH
       "Dear ImGui source tree (imgui.cpp, backends/); scripts/install-deps.sh fetches it")
   if(NOT EXISTS "${SKYSCAPE_IMGUI_DIR}/imgui.cpp")
     message(FATAL_ERROR "Dear ImGui sources not found in ${SKYSCAPE_IMGUI_DIR}: run scripts/install-deps.sh "
@@ -37,10 +41,13 @@ if(SKYSCAPE_BUILD_APP)
   # The demo window is not shipped; keep the page small.
   target_compile_definitions(skyscape_imgui PUBLIC IMGUI_DISABLE_DEMO_WINDOWS IMGUI_DISABLE_DEBUG_TOOLS)
   target_compile_options(skyscape_imgui PRIVATE -w)
+  if(SKYSCAPE_SANITIZE)
+    # ImGui's GL loader indexes past a table on purpose; the sanitizers are for our code.
+    target_compile_options(skyscape_imgui PRIVATE -fno-sanitize=undefined)
+  endif()
 
   if(EMSCRIPTEN)
     # Emscripten's built-in GLFW 3 emulation and WebGL2 (no ports are downloaded).
-    target_compile_options(skyscape_imgui PUBLIC -sUSE_GLFW=3)
     target_link_options(skyscape_imgui PUBLIC -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2)
   else()
     find_package(glfw3 3.3 REQUIRED)
@@ -68,6 +75,8 @@ if(SKYSCAPE_BUILD_TESTS)
     set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
     set(gtest_disable_pthreads ON CACHE BOOL "" FORCE)
     add_subdirectory(${SKYSCAPE_GTEST_SOURCE_DIR} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
-    add_library(GTest::gtest_main ALIAS gtest_main)
+    if(NOT TARGET GTest::gtest_main)  # GoogleTest >= 1.11 defines it itself
+      add_library(GTest::gtest_main ALIAS gtest_main)
+    endif()
   endif()
 endif()

@@ -7,21 +7,36 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 deps="$root/build/deps"
 mkdir -p "$deps"
 
-packages=(cmake g++ make pkg-config emscripten libglfw3-dev libglm-dev libimgui-dev libepoxy-dev
-          libstb-dev googletest libgtest-dev xvfb xauth chromium imagemagick nodejs npm)
+# What is needed, as "probe|Debian package": a probe is a command (cmd:NAME), a pkg-config
+# module (pc:NAME) or a file (file:PATH). Only what a probe misses is installed, so emsdk, a
+# browser of your own (CHROMIUM=...) or locally built libraries are used as they are.
+needs=(
+  "cmd:cmake|cmake" "cmd:c++|g++" "cmd:make|make" "cmd:pkg-config|pkg-config"
+  "cmd:em++|emscripten" "pc:glfw3|libglfw3-dev" "pc:epoxy|libepoxy-dev"
+  "file:/usr/include/glm/glm.hpp|libglm-dev" "file:/usr/include/stb/stb_image_write.h|libstb-dev"
+  "file:/usr/src/googletest/CMakeLists.txt|googletest" "file:/usr/include/gtest/gtest.h|libgtest-dev"
+  "cmd:Xvfb|xvfb" "cmd:${CHROMIUM:-chromium}|chromium" "cmd:node|nodejs" "cmd:npm|npm"
+)
+# Dear ImGui's sources are fetched for the installed libimgui-dev version (below).
+[ -n "${SKYSCAPE_IMGUI_DIR:-}" ] || needs+=("dpkg:libimgui-dev|libimgui-dev")
+
+have() {
+  local probe=$1
+  case "$probe" in
+    cmd:*) command -v "${probe#cmd:}" >/dev/null 2>&1 ;;
+    pc:*) pkg-config --exists "${probe#pc:}" 2>/dev/null ;;
+    file:*) [ -e "${probe#file:}" ] ;;
+    dpkg:*) dpkg-query -W -f='${Status}' "${probe#dpkg:}" 2>/dev/null | grep -q 'install ok installed' ;;
+  esac
+}
 
 sudo_cmd=()
 [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
 
 missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+for need in "${needs[@]}"; do
+  have "${need%%|*}" || missing+=("${need##*|}")
 done
-# Node may come from elsewhere (nodesource, nvm): accept any node >= 18 with npm.
-if command -v node >/dev/null && command -v npm >/dev/null; then
-  missing=("${missing[@]/nodejs}"); missing=("${missing[@]/npm}")
-fi
-read -r -a missing <<<"${missing[*]}"
 if [ ${#missing[@]} -gt 0 ]; then
   command -v apt-get >/dev/null || { echo "install-deps: missing ${missing[*]} and no apt-get; install them by hand (see README)" >&2; exit 1; }
   echo "install-deps: installing ${missing[*]}"
@@ -32,7 +47,7 @@ fi
 # Dear ImGui: its core .cpp files are not in libimgui-dev, so fetch Debian's source package of
 # the installed version. A private deb-src list is derived from the machine's own apt sources.
 imgui_dir="$deps/imgui"
-if [ ! -f "$imgui_dir/imgui.cpp" ]; then
+if [ -z "${SKYSCAPE_IMGUI_DIR:-}" ] && [ ! -f "$imgui_dir/imgui.cpp" ]; then
   echo "install-deps: fetching Dear ImGui sources (Debian source package)"
   apt_dir="$deps/apt"
   rm -rf "$apt_dir"; mkdir -p "$apt_dir/sources.list.d" "$apt_dir/lists/partial" "$deps/imgui-src"

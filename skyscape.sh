@@ -1,0 +1,135 @@
+#!/usr/bin/env bash
+# Skyscape's entry script.
+#   ./skyscape.sh play [--native] [-- ARGS]   build and serve the page (or run the desktop binary)
+#   ./skyscape.sh test                        install what is missing, build both targets, run every test
+#   ./skyscape.sh bench                       terrain generator (native and WebAssembly) and page size/start-up
+#   ./skyscape.sh build [native|web|native-debug]
+set -uo pipefail
+root=$(cd "$(dirname "$0")" && pwd)
+cd "$root"
+export NODE_PATH="/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}"  # Debian's em++ needs its node modules
+
+usage() {
+  sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
+}
+
+die() { echo "skyscape.sh: $*" >&2; exit 1; }
+
+deps() { "$root/scripts/install-deps.sh" || die "installing dependencies failed"; }
+
+build() {  # build PRESET
+  local preset=$1
+  [ -f "build/$preset/CMakeCache.txt" ] || cmake --preset "$preset" || die "configuring $preset failed"
+  cmake --build --preset "$preset" || die "building $preset failed"
+}
+
+# Runs a command with a virtual X display when there is no display (CI, ssh).
+with_display() {
+  if [ -n "${DISPLAY:-}" ]; then "$@"; return; fi
+  local n=95
+  while [ -e "/tmp/.X11-unix/X$n" ] || [ -e "/tmp/.X$n-lock" ]; do n=$((n + 1)); done
+  Xvfb ":$n" -screen 0 1920x1080x24 -nolisten tcp >/dev/null 2>&1 &
+  local xvfb=$!
+  for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$n" ] && break; sleep 0.1; done
+  DISPLAY=":$n" "$@"
+  local rc=$?
+  kill "$xvfb" 2>/dev/null; wait "$xvfb" 2>/dev/null
+  return $rc
+}
+
+cmd_play() {
+  local native=0 args=()
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --native) native=1 ;;
+      --) shift; args+=("$@"); break ;;
+      *) args+=("$1") ;;
+    esac
+    shift
+  done
+  deps
+  if [ $native -eq 1 ]; then
+    build native
+    echo "Starting the desktop build (F1 for help)"
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+      exec build/native/src/skyscape "${args[@]}"
+    fi
+    echo "(no display found: running under a virtual one; pass --frames N --screenshot FILE.png to see it)"
+    with_display build/native/src/skyscape "${args[@]}"
+    exit $?
+  fi
+  build web
+  echo "Open http://127.0.0.1:8080/ in a browser (Ctrl-C stops the server)"
+  exec node web/serve.mjs --dir build/web/dist --port "${SKYSCAPE_PORT:-8080}"
+}
+
+# Counts "N passed, M failed" from each suite and prints the total last.
+passed=0 failed=0
+count() {  # count LOGFILE: adds the suite's figures, from CTest's or our runners' closing line
+  local log=$1 line p f t
+  line=$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -n 1)
+  if [ -n "$line" ]; then
+    f=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<<"$line")
+    t=$(sed -E 's/.* failed out of ([0-9]+).*/\1/' <<<"$line")
+    passed=$((passed + t - f)); failed=$((failed + f)); return
+  fi
+  line=$(grep -E '[0-9]+ passed, [0-9]+ failed' "$log" | tail -n 1)
+  if [ -n "$line" ]; then
+    p=$(grep -oE '[0-9]+ passed' <<<"$line" | grep -oE '[0-9]+')
+    f=$(grep -oE '[0-9]+ failed' <<<"$line" | grep -oE '[0-9]+')
+    passed=$((passed + p)); failed=$((failed + f)); return
+  fi
+  failed=$((failed + 1))  # the suite did not even report: count it as one failure
+}
+
+suite() {  # suite NAME COMMAND...: runs one suite, shows its output, records its figures
+  local name=$1; shift
+  local log="build/test-logs/$name.log"
+  echo "== $name"
+  "$@" 2>&1 | tee "$log"
+  local rc=${PIPESTATUS[0]}
+  count "$log"
+  [ "$rc" -eq 0 ] || { echo "== $name FAILED (exit $rc)"; suites_failed+=("$name"); }
+}
+
+cmd_test() {
+  deps
+  mkdir -p build/test-logs
+  suites_failed=()
+  local t0=$SECONDS
+  build native; local native_s=$((SECONDS - t0)); t0=$SECONDS
+  build web; local web_s=$((SECONDS - t0)); t0=$SECONDS
+  build native-debug; local debug_s=$((SECONDS - t0))
+  echo "build times: native ${native_s}s, web ${web_s}s, native-debug ${debug_s}s"
+  suite unit-native ctest --preset native
+  suite unit-sanitizers ctest --preset native-debug
+  suite unit-wasm ctest --preset web
+  suite desktop-e2e with_display node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape --out build/native/e2e
+  suite page-e2e node tests/e2e/page_test.mjs --dist build/web/dist --out build/web/e2e
+  if [ ${#suites_failed[@]} -gt 0 ]; then
+    echo "failed suites: ${suites_failed[*]}"
+  fi
+  echo "skyscape tests: $passed passed, $failed failed"
+  [ ${#suites_failed[@]} -eq 0 ] && [ "$failed" -eq 0 ]
+}
+
+cmd_bench() {
+  deps
+  build native
+  build web
+  echo "== terrain generator, native"
+  build/native/tests/skyscape-bench || die "native benchmark failed"
+  echo "== terrain generator, WebAssembly (Node)"
+  node --no-experimental-fetch build/web/tests/skyscape-bench.js || die "wasm benchmark failed"
+  echo "== page"
+  node tests/e2e/page_bench.mjs --dist build/web/dist || die "page benchmark failed"
+}
+
+case "${1:-}" in
+  play) shift; cmd_play "$@" ;;
+  test) shift; cmd_test "$@" ;;
+  bench) shift; cmd_bench "$@" ;;
+  build) shift; deps; build "${1:-native}" ;;
+  -h|--help|help) usage ;;
+  *) usage >&2; exit 2 ;;
+esac

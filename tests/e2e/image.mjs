@@ -1,0 +1,73 @@
+// Screenshot pixels for the end-to-end tests (page and desktop): a small PNG decoder (no
+// packages) and colour helpers.
+import assert from 'node:assert/strict';
+import zlib from 'node:zlib';
+
+/* Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium's screenshots are). */
+export function decodePng(buffer) {
+  assert.equal(buffer.toString('latin1', 1, 4), 'PNG', 'screenshot is not a PNG');
+  let offset = 8;
+  let width = 0, height = 0, channels = 0;
+  const idat = [];
+  while (offset < buffer.length) {
+    const length = buffer.readUInt32BE(offset);
+    const type = buffer.toString('latin1', offset + 4, offset + 8);
+    const data = buffer.subarray(offset + 8, offset + 8 + length);
+    if (type === 'IHDR') {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      const [bitDepth, colourType, , , interlace] = data.subarray(8, 13);
+      assert.ok(bitDepth === 8 && (colourType === 2 || colourType === 6) && interlace === 0,
+        `unsupported PNG (bit depth ${bitDepth}, colour type ${colourType}, interlace ${interlace})`);
+      channels = colourType === 6 ? 4 : 3;
+    } else if (type === 'IDAT') {
+      idat.push(data);
+    } else if (type === 'IEND') {
+      break;
+    }
+    offset += 12 + length;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const pixels = Buffer.alloc(height * stride);
+  for (let y = 0; y < height; ++y) {
+    const filter = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    const out = pixels.subarray(y * stride, (y + 1) * stride);
+    const above = y > 0 ? pixels.subarray((y - 1) * stride, y * stride) : Buffer.alloc(stride);
+    for (let i = 0; i < stride; ++i) {
+      const a = i >= channels ? out[i - channels] : 0;
+      const b = above[i];
+      const c = i >= channels ? above[i - channels] : 0;
+      let predictor = 0;
+      if (filter === 1) predictor = a;
+      else if (filter === 2) predictor = b;
+      else if (filter === 3) predictor = (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        predictor = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      out[i] = (line[i] + predictor) & 0xff;
+    }
+  }
+  return { width, height, channels, pixels };
+}
+
+/* Mean colour {r, g, b} of a rectangle given in fractions of the image size. */
+export function meanColour(image, { x0, y0, x1, y1 }) {
+  const left = Math.floor(x0 * image.width), right = Math.ceil(x1 * image.width);
+  const top = Math.floor(y0 * image.height), bottom = Math.ceil(y1 * image.height);
+  const sum = [0, 0, 0];
+  for (let y = top; y < bottom; ++y) {
+    for (let x = left; x < right; ++x) {
+      const i = (y * image.width + x) * image.channels;
+      for (let k = 0; k < 3; ++k) sum[k] += image.pixels[i + k];
+    }
+  }
+  const n = (right - left) * (bottom - top);
+  return { r: Math.round(sum[0] / n), g: Math.round(sum[1] / n), b: Math.round(sum[2] / n) };
+}
+
+export const colourDistance = (p, q) => Math.abs(p.r - q.r) + Math.abs(p.g - q.g) + Math.abs(p.b - q.b);
+export const luminance = (p) => 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
+export const show = (p) => `rgb(${p.r}, ${p.g}, ${p.b})`;
