@@ -68,19 +68,15 @@ bool App::init(std::string& error) {
   config.height = settings_.height;
   config.msaa = settings_.msaa;
   if (!platform_.init(config, error)) return false;
-  if (!terrainRenderer_.init(Terrain(settings_.seed).params().cellsPerTile, settings_.shaderDir, error)) return false;
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the HUD's layout is fixed; no imgui.ini beside the binary
   ImGui::StyleColorsDark();
   platform_.imguiInit();
-  if (!imguiRendererInit()) {
-    error = "cannot initialise the HUD renderer";
-    return false;
-  }
   imgui_ = true;
   hud_.wireframeAvailable = TerrainRenderer::wireframeSupported();
+  if (!initGpu(error)) return false;
 
   regenerate();
   applyTimeOfDay();
@@ -88,13 +84,42 @@ bool App::init(std::string& error) {
   return true;
 }
 
-void App::regenerate() {
+// Everything that lives in the GL context; run again after a lost context is restored.
+bool App::initGpu(std::string& error) {
+  if (!terrainRenderer_.init(Terrain(settings_.seed).params().cellsPerTile, settings_.shaderDir, error)) return false;
+  if (!imguiRendererInit()) {
+    error = "cannot initialise the HUD renderer";
+    return false;
+  }
+  return true;
+}
+
+void App::onContextRestored() {
+  // Every GL object died with the old context: rebuild them, and stream the terrain again
+  // around where the plane is now (the flight itself goes on where it was).
+  imguiRendererShutdown();
+  terrainRenderer_.clear();
+  std::string error;
+  if (!initGpu(error)) {
+    platform_.fatal("after the graphics context came back: " + error);
+    return;
+  }
+  rebuildTerrain();
+  contextLost_ = false;
+  lastTime_ = platform_.seconds();
+}
+
+void App::rebuildTerrain() {
   StreamParams stream;
   stream.loadRadius = settings_.viewDistanceTiles;
   stream.unloadRadius = settings_.viewDistanceTiles + 2;
   world_.reset();  // joins the old workers before the new terrain starts
   world_ = std::make_unique<WorldTerrain>(settings_.seed, stream, platform_.workerThreads(), terrainRenderer_);
   applyViewDistance();
+}
+
+void App::regenerate() {
+  rebuildTerrain();
 
   const double heading = settings_.headingDegrees / kDegrees;
   glm::dvec3 start = settings_.startPosition.value_or(glm::dvec3(0.0, -1.0, 0.0));
@@ -159,7 +184,11 @@ void App::handleEvents() {
         lastTime_ = platform_.seconds();  // no time jump on return
         break;
       case InputEvent::Type::ContextLost:
+        contextLost_ = true;  // no GL calls until it is back
+        controls_.releaseAll();
+        break;
       case InputEvent::Type::ContextRestored:
+        onContextRestored();
         break;
     }
   }
@@ -243,7 +272,11 @@ void App::render() {
     const HudActions actions = drawHud(hudView(), settings_, hud_, platform_.uiScale());
     ImGui::Render();
     imguiRendererDraw();
-    if (actions.regenerate || actions.viewChanged) regenerate();
+    if (actions.regenerate) {
+      regenerate();
+    } else if (actions.viewChanged) {
+      rebuildTerrain();
+    }
     if (actions.timeChanged) applyTimeOfDay();
   }
 }
@@ -259,6 +292,7 @@ std::string App::statsJson() const {
       .add("width", fb.x)
       .add("height", fb.y)
       .add("seed", static_cast<long long>(settings_.seed))
+      .add("timeOfDay", settings_.timeOfDay)
       .add("simTime", simTime_)
       .addArray("position", {s.position.x, s.position.y, s.position.z})
       .add("speed", s.speed)
@@ -301,9 +335,10 @@ bool App::frame() {
   handleEvents();
 
   double dt = settings_.fixedDt > 0.0 ? settings_.fixedDt : realDt;
-  const bool running = !(paused_ || hidden_);
+  const bool running = !(paused_ || hidden_ || contextLost_);
   simulate(running ? dt : 0.0);
   updateCamera(running ? std::min(dt, 0.25) : 0.0);
+  if (contextLost_) return true;  // paused until the browser restores the context
   world_->update(camera_.position, camera_.front, TerrainBudget{});
   render();
   timer_.record(realDt);

@@ -42,7 +42,10 @@ class App {
   void finish();
   void applyTimeOfDay();
   void applyViewDistance();
-  void regenerate();
+  void regenerate();     // new world (seed): terrain and the plane's start
+  void rebuildTerrain();  // stream the terrain again (seed, view distance, lost context)
+  bool initGpu(std::string& error);
+  void onContextRestored();
   GroundQuery ground() const;
   HudView hudView() const;
 
@@ -64,7 +67,7 @@ class App {
 
   double lastTime_ = -1.0;
   double simTime_ = 0.0;
-  bool paused_ = false, hidden_ = false, imgui_ = false;
+  bool paused_ = false, hidden_ = false, imgui_ = false, contextLost_ = false;
   bool firstFrameShown_ = false;
   DrawStats drawStats_;
   std::string message_;

@@ -170,7 +170,12 @@ class WebPlatform final : public Platform {
     }
   }
 
-  GamepadState gamepad() const override { return readJoystick(GLFW_JOYSTICK_1); }
+  // A connected gamepad wins; otherwise the page's on-screen touch controls act as one.
+  GamepadState gamepad() const override {
+    const GamepadState pad = readJoystick(GLFW_JOYSTICK_1);
+    return pad.connected ? pad : touch_;
+  }
+  void setTouch(const GamepadState& touch) { touch_ = touch; }
   void present() override {}  // the browser presents when the frame callback returns
 
   void imguiInit() override { ImGui_ImplGlfw_InitForOpenGL(window_, true); }
@@ -217,6 +222,7 @@ class WebPlatform final : public Platform {
   bool captured_ = false;
   glm::dvec2 mouse_{0.0};
   std::string stats_ = "{}";
+  GamepadState touch_;
 };
 
 }  // namespace
@@ -226,6 +232,19 @@ ParseMode Platform::argumentMode() { return ParseMode::Lenient; }
 std::unique_ptr<Platform> Platform::create() { return std::make_unique<WebPlatform>(); }
 
 }  // namespace sky
+
+// The page's touch controls: stick (-1..1, y up = nose up), throttle 0..1; active = 0 releases.
+extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stickY, float throttle, int active) {
+  if (!sky::gPlatform) return;
+  sky::GamepadState t;
+  t.connected = active != 0;
+  if (t.connected) {
+    t.leftX = std::clamp(stickX, -1.0f, 1.0f);
+    t.leftY = std::clamp(stickY, -1.0f, 1.0f);
+    t.rightTrigger = std::clamp(throttle, 0.0f, 1.0f);
+  }
+  sky::gPlatform->setTouch(t);
+}
 
 extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_stats_json() {
   return sky::gPlatform ? sky::gPlatform->stats().c_str() : "{}";
