@@ -76,7 +76,7 @@ if(EMSCRIPTEN)
     -sALLOW_MEMORY_GROWTH=1
     -sINITIAL_MEMORY=64MB
     -sENVIRONMENT=web
-    -sEXPORTED_FUNCTIONS=_main,_skyscape_stats_json,_skyscape_set_touch
+    -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_skyscape_stats_json,_skyscape_set_touch
     -sEXPORTED_RUNTIME_METHODS=UTF8ToString
     -sDYNAMIC_EXECUTION=0  # no eval: the page's Content-Security-Policy forbids it
     -sFILESYSTEM=0

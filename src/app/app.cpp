@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include <imgui.h>
 
@@ -32,11 +31,14 @@ Key keyFromScriptName(const std::string& name) {
 
 }  // namespace
 
-App::App(Platform& platform, const Settings& settings) : platform_(platform), settings_(settings) {}
+App::App(Platform& platform, const Settings& settings, std::vector<ScriptEvent> script)
+    : platform_(platform), settings_(settings) {
+  if (!script.empty()) script_.emplace(std::move(script));
+}
 
 App::~App() {
   if (imgui_) {
-    imguiRendererShutdown();
+    if (hudRenderer_) imguiRendererShutdown();
     platform_.imguiShutdown();
     ImGui::DestroyContext();
   }
@@ -47,22 +49,6 @@ GroundQuery App::ground() const {
 }
 
 bool App::init(std::string& error) {
-  if (!settings_.scriptPath.empty()) {
-    std::ifstream in(settings_.scriptPath);
-    if (!in) {
-      error = "cannot read script file '" + settings_.scriptPath + "'";
-      return false;
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    ScriptParseResult parsed = parseInputScript(text.str());
-    if (!parsed.ok()) {
-      error = settings_.scriptPath + ": " + parsed.error;
-      return false;
-    }
-    script_.emplace(std::move(parsed.events));
-  }
-
   PlatformConfig config;
   config.width = settings_.width;
   config.height = settings_.height;
@@ -87,7 +73,8 @@ bool App::init(std::string& error) {
 // Everything that lives in the GL context; run again after a lost context is restored.
 bool App::initGpu(std::string& error) {
   if (!terrainRenderer_.init(Terrain(settings_.seed).params().cellsPerTile, settings_.shaderDir, error)) return false;
-  if (!imguiRendererInit()) {
+  hudRenderer_ = imguiRendererInit();
+  if (!hudRenderer_) {
     error = "cannot initialise the HUD renderer";
     return false;
   }
@@ -97,7 +84,8 @@ bool App::initGpu(std::string& error) {
 void App::onContextRestored() {
   // Every GL object died with the old context: rebuild them, and stream the terrain again
   // around where the plane is now (the flight itself goes on where it was).
-  imguiRendererShutdown();
+  if (hudRenderer_) imguiRendererShutdown();
+  hudRenderer_ = false;
   terrainRenderer_.clear();
   std::string error;
   if (!initGpu(error)) {
@@ -132,9 +120,17 @@ void App::regenerate() {
 
 void App::applyViewDistance() {
   const double viewMetres = settings_.viewDistanceTiles * tileSize(world_->terrain().params(), 0);
-  lighting_.fogStart = static_cast<float>(viewMetres * 0.35);
-  lighting_.fogEnd = static_cast<float>(viewMetres * 0.92);  // the loaded edge is never seen
+  // Automatic fog ends before the loaded edge, so the world's edge is never seen.
+  const double fogEnd = settings_.fogEnd > 0.0 ? settings_.fogEnd : viewMetres * 0.92;
+  const double fogStart = settings_.fogStart > 0.0 ? std::min(settings_.fogStart, fogEnd - 1.0) : fogEnd * 0.38;
+  lighting_.fogStart = static_cast<float>(fogStart);
+  lighting_.fogEnd = static_cast<float>(fogEnd);
   camera_.farPlane = static_cast<float>(viewMetres * 1.1);
+}
+
+void App::saveSettings() {
+  if (settings_.frames > 0 && settings_.settingsPath.empty()) return;  // automation runs leave no trace
+  platform_.storeSettings(settings_.settingsPath, serializeSettings(settings_));
 }
 
 void App::applyTimeOfDay() {
@@ -213,12 +209,13 @@ void App::simulate(double dt) {
   }
   const glm::dvec2 moved = platform_.mouseDelta();  // always read, so motion never piles up
   const glm::dvec2 mouse = platform_.mouseCaptured() ? moved : glm::dvec2(0.0);
-  const FlightInput input = controls_.combine(mouse, dt, platform_.gamepad(), flight_.params(), hud_.controls, scriptedAxes_);
+  const FlightInput input = controls_.combine(mouse, dt, platform_.gamepad(), flight_.params(), settings_, scriptedAxes_);
   const int steps = stepper_.advance(dt);
   for (int i = 0; i < steps; ++i) {
     previousState_ = flight_.state();
     flight_.step(input, stepper_.step(), ground());
-    simTime_ += stepper_.step();
+    ++simSteps_;
+    simTime_ = static_cast<double>(simSteps_) * stepper_.step();  // no drift from summing steps
   }
 }
 
@@ -263,7 +260,7 @@ void App::render() {
   if (fb.x <= 0 || fb.y <= 0) return;  // minimised: nothing to draw into
   camera_.aspect = static_cast<float>(fb.x) / static_cast<float>(fb.y);
   beginFrame(fb, lighting_.fogColour);
-  drawStats_ = terrainRenderer_.draw(camera_, lighting_, simTime_, hud_.wireframe);
+  drawStats_ = terrainRenderer_.draw(camera_, lighting_, simTime_, settings_.wireframe);
 
   if (settings_.hud) {
     imguiRendererNewFrame();
@@ -272,6 +269,7 @@ void App::render() {
     const HudActions actions = drawHud(hudView(), settings_, hud_, platform_.uiScale());
     ImGui::Render();
     imguiRendererDraw();
+    if (actions.settingsChanged) saveSettings();
     if (actions.regenerate) {
       regenerate();
     } else if (actions.viewChanged) {

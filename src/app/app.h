@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/controls.h"
 #include "app/hud.h"
@@ -24,7 +25,7 @@ namespace sky {
 
 class App {
  public:
-  App(Platform& platform, const Settings& settings);
+  App(Platform& platform, const Settings& settings, std::vector<ScriptEvent> script);
   ~App();
   App(const App&) = delete;
   App& operator=(const App&) = delete;
@@ -41,6 +42,7 @@ class App {
   void render();
   void finish();
   void applyTimeOfDay();
+  void saveSettings();
   void applyViewDistance();
   void regenerate();     // new world (seed): terrain and the plane's start
   void rebuildTerrain();  // stream the terrain again (seed, view distance, lost context)
@@ -67,7 +69,9 @@ class App {
 
   double lastTime_ = -1.0;
   double simTime_ = 0.0;
-  bool paused_ = false, hidden_ = false, imgui_ = false, contextLost_ = false;
+  bool paused_ = false, hidden_ = false, contextLost_ = false;
+  bool imgui_ = false, hudRenderer_ = false;  // ImGui's context + window side; its GL side
+  long long simSteps_ = 0;
   bool firstFrameShown_ = false;
   DrawStats drawStats_;
   std::string message_;

@@ -5,7 +5,7 @@
 namespace sky {
 
 FlightInput Controls::combine(const glm::dvec2& mouse, double frameDt, const GamepadState& pad,
-                              const FlightParams& params, const ControlSettings& settings,
+                              const FlightParams& params, const Settings& settings,
                               const FlightInput& scripted) const {
   const auto axis = [&](Key plus, Key minus) { return (held(plus) ? 1.0 : 0.0) - (held(minus) ? 1.0 : 0.0); };
   FlightInput in;
@@ -17,8 +17,9 @@ FlightInput Controls::combine(const glm::dvec2& mouse, double frameDt, const Gam
   if (frameDt > 1e-6) {
     // Mouse: an angle this frame, expressed as a fraction of the full rate over the frame.
     const double pitchSign = settings.invertPitch ? 1.0 : -1.0;  // mouse up (dy < 0) = nose up
-    in.pitch += pitchSign * mouse.y * settings.mouseRadiansPerPixel / (params.pitchRate * frameDt);
-    in.roll += mouse.x * settings.mouseRadiansPerPixel / (params.rollRate * frameDt);
+    const double radiansPerPixel = settings.mouseSensitivity / 1000.0;
+    in.pitch += pitchSign * mouse.y * radiansPerPixel / (params.pitchRate * frameDt);
+    in.roll += mouse.x * radiansPerPixel / (params.rollRate * frameDt);
   }
   const auto clamp1 = [](double v) { return std::clamp(v, -1.0, 1.0); };
   in.throttle = clamp1(in.throttle);

@@ -7,14 +7,10 @@
 #include <glm/vec2.hpp>
 
 #include "core/flight_model.h"
+#include "core/settings.h"
 #include "platform/platform.h"
 
 namespace sky {
-
-struct ControlSettings {
-  double mouseRadiansPerPixel = 0.0025;
-  bool invertPitch = false;
-};
 
 class Controls {
  public:
@@ -25,7 +21,7 @@ class Controls {
   // `mouse` = pixels moved this frame while captured; `frameDt` seconds; scripted axes in
   // [-1, 1] are added (a script drives the same inputs a person would).
   FlightInput combine(const glm::dvec2& mouse, double frameDt, const GamepadState& pad,
-                      const FlightParams& params, const ControlSettings& settings,
+                      const FlightParams& params, const Settings& settings,
                       const FlightInput& scripted) const;
 
  private:

@@ -68,16 +68,30 @@ HudActions drawHud(const HudView& v, Settings& settings, HudState& state, float 
       settings.timeOfDay = hours;
       actions.timeChanged = true;
     }
-    float sensitivity = static_cast<float>(state.controls.mouseRadiansPerPixel * 1000.0);
+    float sensitivity = static_cast<float>(settings.mouseSensitivity);
     if (ImGui::SliderFloat("Mouse sensitivity", &sensitivity, 0.5f, 10.0f, "%.1f mrad/px")) {
-      state.controls.mouseRadiansPerPixel = sensitivity / 1000.0;
+      settings.mouseSensitivity = sensitivity;
+      actions.settingsChanged = true;
     }
-    ImGui::Checkbox("Invert pitch", &state.controls.invertPitch);
-    if (state.wireframeAvailable) ImGui::Checkbox("Wireframe", &state.wireframe);
+    actions.settingsChanged |= ImGui::Checkbox("Invert pitch", &settings.invertPitch);
+    float fog[2] = {static_cast<float>(settings.fogStart), static_cast<float>(settings.fogEnd)};
+    if (ImGui::DragFloat2("Fog start/end (m)", fog, 10.0f, 0.0f, 20000.0f, "%.0f")) {
+      settings.fogStart = fog[0];
+      settings.fogEnd = fog[1];
+      actions.viewChanged = true;
+    }
+    ImGui::TextDisabled("fog 0 / 0 follows the view distance");
+    if (state.wireframeAvailable) actions.settingsChanged |= ImGui::Checkbox("Wireframe", &settings.wireframe);
+    bool msaa = settings.msaa;
+    if (ImGui::Checkbox("MSAA 4x (after a restart)", &msaa)) {
+      settings.msaa = msaa;
+      actions.settingsChanged = true;
+    }
     ImGui::TextDisabled("%s", v.renderer.c_str());
   }
   ImGui::End();
   if (state.showHelp) helpOverlay();
+  actions.settingsChanged |= actions.regenerate || actions.viewChanged || actions.timeChanged;
   return actions;
 }
 

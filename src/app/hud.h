@@ -7,7 +7,6 @@
 
 #include <glm/vec3.hpp>
 
-#include "app/controls.h"
 #include "core/settings.h"
 #include "core/stats.h"
 
@@ -29,9 +28,7 @@ struct HudView {
 
 struct HudState {
   bool showHelp = false;
-  bool wireframe = false;
   bool wireframeAvailable = true;
-  ControlSettings controls;
 };
 
 // What the person asked for this frame.
@@ -39,6 +36,7 @@ struct HudActions {
   bool regenerate = false;    // seed changed
   bool viewChanged = false;   // view distance or fog changed
   bool timeChanged = false;
+  bool settingsChanged = false;  // anything in the panel: save the settings
 };
 
 HudActions drawHud(const HudView& view, Settings& settings, HudState& state, float uiScale);

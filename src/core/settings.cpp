@@ -124,6 +124,26 @@ const std::vector<Option>& options() {
        [](const std::string& v, Settings& s) { return doubleOption(v, 0.0, 24.0, s.timeOfDay); }},
       {"view", "TILES", "view distance in tiles (2..24)",
        [](const std::string& v, Settings& s) { return integerOption(v, 2, 24, s.viewDistanceTiles); }},
+      {"fog-start", "METRES", "fog start distance (0 = follow the view distance)",
+       [](const std::string& v, Settings& s) { return doubleOption(v, 0.0, 100000.0, s.fogStart); }},
+      {"fog-end", "METRES", "fog end distance (0 = follow the view distance)",
+       [](const std::string& v, Settings& s) { return doubleOption(v, 0.0, 100000.0, s.fogEnd); }},
+      {"mouse", "MRAD", "mouse sensitivity in milliradians per pixel (0.5..10)",
+       [](const std::string& v, Settings& s) { return doubleOption(v, 0.5, 10.0, s.mouseSensitivity); }},
+      {"invert-pitch", "on|off", "mouse forward = nose up",
+       [](const std::string& v, Settings& s) -> std::string {
+         return parseBool(v, s.invertPitch) ? std::string() : "on or off";
+       }},
+      {"wireframe", "on|off", "draw the terrain as lines (desktop)",
+       [](const std::string& v, Settings& s) -> std::string {
+         return parseBool(v, s.wireframe) ? std::string() : "on or off";
+       }},
+      {"settings", "FILE", "read and save settings in FILE (default: the user's config folder)",
+       [](const std::string& v, Settings& s) -> std::string {
+         if (v.empty()) return "a file name";
+         s.settingsPath = v;
+         return {};
+       }},
       {"msaa", "on|off", "4x multisample anti-aliasing",
        [](const std::string& v, Settings& s) -> std::string {
          return parseBool(v, s.msaa) ? std::string() : "on or off";
@@ -138,8 +158,9 @@ const std::vector<Option>& options() {
 
 }  // namespace
 
-ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mode) {
+ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mode, const Settings& base) {
   ParsedSettings out;
+  out.settings = base;
   const auto problem = [&](const std::string& text) {
     if (mode == ParseMode::Lenient) {
       out.warnings.push_back(text);
@@ -187,6 +208,48 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       problem("invalid value '" + value + "' for --" + name + " (expected " + expected + ")" +
               (mode == ParseMode::Lenient ? "; using the default" : ""));
     }
+  }
+  return out;
+}
+
+std::string serializeSettings(const Settings& s) {
+  std::ostringstream o;
+  o.precision(17);
+  const auto onOff = [](bool b) { return b ? "on" : "off"; };
+  o << "# Skyscape settings (the names are the command-line flags)\n"
+    << "seed=" << s.seed << "\n"
+    << "view=" << s.viewDistanceTiles << "\n"
+    << "time=" << s.timeOfDay << "\n"
+    << "fog-start=" << s.fogStart << "\n"
+    << "fog-end=" << s.fogEnd << "\n"
+    << "mouse=" << s.mouseSensitivity << "\n"
+    << "invert-pitch=" << onOff(s.invertPitch) << "\n"
+    << "msaa=" << onOff(s.msaa) << "\n"
+    << "wireframe=" << onOff(s.wireframe) << "\n";
+  return o.str();
+}
+
+ParsedSettings parseSettingsText(const std::string& text, const Settings& base) {
+  static const char* kPersisted[] = {"seed", "view", "time", "fog-start", "fog-end",
+                                     "mouse", "invert-pitch", "msaa", "wireframe"};
+  ParsedSettings out;
+  out.settings = base;
+  std::istringstream in(text);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t eq = line.find('=');
+    const std::string name = line.substr(0, eq);
+    bool persisted = false;
+    for (const char* k : kPersisted) persisted |= name == k;
+    if (eq == std::string::npos || !persisted) {
+      out.warnings.push_back("settings line " + std::to_string(number) + ": ignored '" + line + "'");
+      continue;
+    }
+    ParsedSettings one = parseSettings({"--" + line}, ParseMode::Lenient, out.settings);
+    for (const std::string& w : one.warnings) out.warnings.push_back("settings line " + std::to_string(number) + ": " + w);
+    out.settings = one.settings;
   }
   return out;
 }

@@ -25,8 +25,13 @@ struct Settings {
   double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)
   double timeOfDay = 15.5;           // hours, 0-24
   int viewDistanceTiles = 8;         // load radius
+  double fogStart = 0.0, fogEnd = 0.0;  // metres; 0 = follow the view distance
+  double mouseSensitivity = 2.5;     // milliradians of pitch/roll per pixel of mouse motion
+  bool invertPitch = false;
   bool msaa = true;
+  bool wireframe = false;
   bool hud = true;
+  std::string settingsPath;          // where settings persist (desktop); empty = the default place
 };
 
 struct ParsedSettings {
@@ -39,8 +44,14 @@ struct ParsedSettings {
 
 enum class ParseMode { Strict, Lenient };
 
-// Parses `--name value` or `--name=value` arguments (argv without the program name).
-ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mode);
+// Parses `--name value` or `--name=value` arguments (argv without the program name) over `base`.
+ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mode, const Settings& base = {});
+
+// Persistence: the settings a person changes in the HUD, as `name=value` lines (the flag
+// names). Reading is lenient: an unknown, unreadable or out-of-range line is a warning and
+// that setting keeps its value from `base`.
+std::string serializeSettings(const Settings& s);
+ParsedSettings parseSettingsText(const std::string& text, const Settings& base = {});
 
 std::string settingsUsage();
 

@@ -78,6 +78,10 @@ class Platform {
   virtual void fatal(const std::string& message) = 0;  // shown before the app stops
   virtual void firstFrameShown() = 0;
   virtual void publishStats(const std::string& json) = 0;  // for tests and curious users
+  // Persisted settings text: a file (`path`, or the user's config folder when empty) on the
+  // desktop, the browser's localStorage in the page. Empty when there is none.
+  virtual std::string loadSettings(const std::string& path) = 0;
+  virtual void storeSettings(const std::string& path, const std::string& text) = 0;
   // Saves an RGBA image (rows bottom-up, as GL reads them); returns where it went.
   virtual std::string saveImage(const std::string& suggestedName, int width, int height,
                                 const std::vector<unsigned char>& rgba) = 0;

@@ -4,7 +4,11 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <imgui_impl_glfw.h>
@@ -125,6 +129,23 @@ class DesktopPlatform final : public Platform {
   void firstFrameShown() override {}
   void publishStats(const std::string&) override {}
 
+  std::string loadSettings(const std::string& path) override {
+    std::ifstream in(settingsFile(path));
+    if (!in) return {};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  void storeSettings(const std::string& path, const std::string& text) override {
+    const std::filesystem::path file = settingsFile(path);
+    std::error_code ec;
+    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
+    std::ofstream out(file);
+    out << text;
+    if (!out) warn("cannot save settings to '" + file.string() + "'");
+  }
+
   std::string saveImage(const std::string& suggestedName, int width, int height,
                         const std::vector<unsigned char>& rgba) override {
     std::string path = suggestedName;
@@ -140,6 +161,15 @@ class DesktopPlatform final : public Platform {
   }
 
  private:
+  // $XDG_CONFIG_HOME/skyscape/settings.ini, else ~/.config/skyscape/settings.ini.
+  static std::filesystem::path settingsFile(const std::string& path) {
+    if (!path.empty()) return path;
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "skyscape" / "settings.ini";
+    if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".config" / "skyscape" / "settings.ini";
+    if (const char* appData = std::getenv("APPDATA"); appData && *appData) return std::filesystem::path(appData) / "skyscape" / "settings.ini";
+    return "skyscape-settings.ini";
+  }
+
   static DesktopPlatform* self(GLFWwindow* w) { return static_cast<DesktopPlatform*>(glfwGetWindowUserPointer(w)); }
 
   GLFWwindow* window_ = nullptr;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <imgui_impl_glfw.h>
@@ -28,7 +29,19 @@ EM_JS(void, sky_js_fatal, (const char* text), {
 EM_JS(void, sky_js_first_frame, (), {
   if (Module['skyscapeFirstFrame']) Module['skyscapeFirstFrame']();
 });
-EM_JS(int, sky_js_cross_origin_isolated, (), { return self.crossOriginIsolated ? 1 : 0; });
+// localStorage may be missing or throw (private modes, sandboxed frames): then nothing persists.
+EM_JS(char*, sky_js_load_settings, (), {
+  let text = null;
+  try { text = window.localStorage.getItem('skyscape.settings'); } catch (e) {}
+  if (!text) return 0;
+  const size = lengthBytesUTF8(text) + 1;
+  const ptr = _malloc(size);
+  stringToUTF8(text, ptr, size);
+  return ptr;
+});
+EM_JS(void, sky_js_store_settings, (const char* text), {
+  try { window.localStorage.setItem('skyscape.settings', UTF8ToString(text)); } catch (e) {}
+});
 EM_JS(void, sky_js_download_png, (const char* name, int width, int height, const unsigned char* rgba), {
   // Rows arrive bottom-up from glReadPixels: flip into a canvas, then download it as a PNG.
   const canvas = document.createElement('canvas');
@@ -193,6 +206,15 @@ class WebPlatform final : public Platform {
   void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }
   void firstFrameShown() override { sky_js_first_frame(); }
   void publishStats(const std::string& json) override { stats_ = json; }
+
+  std::string loadSettings(const std::string&) override {
+    char* text = sky_js_load_settings();
+    if (!text) return {};
+    std::string out(text);
+    std::free(text);
+    return out;
+  }
+  void storeSettings(const std::string&, const std::string& text) override { sky_js_store_settings(text.c_str()); }
   const std::string& stats() const { return stats_; }
 
   std::string saveImage(const std::string& suggestedName, int width, int height,

@@ -9,6 +9,7 @@
 // CHROMIUM=/path/to/chrome overrides the browser (default /usr/bin/chromium); none is downloaded.
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
+import zlib from 'node:zlib';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';

@@ -55,3 +55,52 @@ TEST(Settings, UsageListsEveryFlag) {
 
 }  // namespace
 }  // namespace sky
+
+namespace sky {
+namespace {
+
+TEST(SettingsPersistence, RoundTripsWhatThePanelChanges) {
+  Settings s;
+  s.seed = 777;
+  s.viewDistanceTiles = 12;
+  s.timeOfDay = 7.25;
+  s.mouseSensitivity = 4.5;
+  s.invertPitch = true;
+  s.msaa = false;
+  s.wireframe = true;
+  s.fogStart = 300;
+  s.fogEnd = 1800;
+  const ParsedSettings back = parseSettingsText(serializeSettings(s));
+  EXPECT_TRUE(back.warnings.empty());
+  EXPECT_EQ(back.settings.seed, 777u);
+  EXPECT_EQ(back.settings.viewDistanceTiles, 12);
+  EXPECT_EQ(back.settings.timeOfDay, 7.25);
+  EXPECT_EQ(back.settings.mouseSensitivity, 4.5);
+  EXPECT_TRUE(back.settings.invertPitch);
+  EXPECT_FALSE(back.settings.msaa);
+  EXPECT_TRUE(back.settings.wireframe);
+  EXPECT_EQ(back.settings.fogEnd, 1800.0);
+}
+
+TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {
+  const ParsedSettings p = parseSettingsText("seed=12\nview=999\ngarbage\nmouse=abc\nscreenshot=/tmp/x.png\n\r\n# comment\ntime=9\n");
+  EXPECT_EQ(p.settings.seed, 12u);
+  EXPECT_EQ(p.settings.viewDistanceTiles, Settings{}.viewDistanceTiles);
+  EXPECT_EQ(p.settings.mouseSensitivity, Settings{}.mouseSensitivity);
+  EXPECT_TRUE(p.settings.screenshotPath.empty());  // not a persisted setting
+  EXPECT_EQ(p.settings.timeOfDay, 9.0);
+  ASSERT_EQ(p.warnings.size(), 4u);
+  EXPECT_NE(p.warnings[0].find("line 2"), std::string::npos);
+  EXPECT_NE(p.warnings[0].find("--view"), std::string::npos);
+  EXPECT_NE(p.warnings[1].find("line 3"), std::string::npos);
+}
+
+TEST(SettingsPersistence, CommandLineWinsOverStoredSettings) {
+  const ParsedSettings stored = parseSettingsText("seed=5\nview=10\n");
+  const ParsedSettings p = parseSettings({"--seed", "6"}, ParseMode::Strict, stored.settings);
+  EXPECT_EQ(p.settings.seed, 6u);
+  EXPECT_EQ(p.settings.viewDistanceTiles, 10);
+}
+
+}  // namespace
+}  // namespace sky

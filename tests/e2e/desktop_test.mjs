@@ -1,0 +1,354 @@
+#!/usr/bin/env node
+// End-to-end test of the Skyscape desktop binary under Xvfb (Mesa llvmpipe: real GL, in software).
+//
+//   node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape [--out DIR] [--timeout SECONDS]
+//
+// Starts its own Xvfb on the first free display from :90 up, runs the binary once or more per
+// test with --frames/--dt (fixed simulated time, so every run is repeatable), checks its exit
+// code, stderr, --stats JSON and --screenshot PNG, and ends with one line:
+// "desktop e2e: N passed, M failed" (exit 1 if M > 0). Every run of the binary is killed after
+// --timeout seconds (default 90). OUT (default build/native/e2e) receives desktop.png, the
+// stats files and one log per test (command lines, exit codes, stdout and stderr).
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
+
+const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
+const FIRST_DISPLAY = 90;
+const XVFB_START_MS = 10000;
+// Software GL is slow: small windows and a short view distance keep each run to seconds.
+const SMALL = ['--width', '320', '--height', '180', '--view', '4'];
+
+// ---- Command line -------------------------------------------------------------------------
+
+function parseArgs(argv) {
+  const options = { binary: null, out: path.join(REPO_ROOT, 'build', 'native', 'e2e'), timeoutS: 90 };
+  for (let i = 0; i < argv.length; ++i) {
+    const value = () => {
+      if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`);
+      return argv[++i];
+    };
+    if (argv[i] === '--binary') options.binary = path.resolve(value());
+    else if (argv[i] === '--out') options.out = path.resolve(value());
+    else if (argv[i] === '--timeout') options.timeoutS = Number(value());
+    else throw new Error(`unknown argument "${argv[i]}"`);
+  }
+  if (!options.binary) throw new Error('--binary FILE is required');
+  try {
+    fs.accessSync(options.binary, fs.constants.X_OK);
+  } catch {
+    throw new Error(`${options.binary} is not an executable file (build it: cmake --build --preset native)`);
+  }
+  if (!(options.timeoutS > 0)) throw new Error('--timeout expects seconds > 0');
+  return options;
+}
+
+// ---- Processes ----------------------------------------------------------------------------
+
+const running = new Set();  // children to kill if we are interrupted
+
+/* Runs a command to its end, or kills it after timeoutMs; resolves to { code, stdout, stderr, timedOut }. */
+function runProcess(command, args, { env, cwd, timeoutMs }) {
+  return new Promise((resolve) => {
+    const child = spawn(command, args, { env, cwd, stdio: ['ignore', 'pipe', 'pipe'] });
+    running.add(child);
+    let stdout = '', stderr = '', timedOut = false;
+    child.stdout.on('data', (d) => { stdout += d; });
+    child.stderr.on('data', (d) => { stderr += d; });
+    const timer = setTimeout(() => { timedOut = true; child.kill('SIGKILL'); }, timeoutMs);
+    const finish = (code, error) => {
+      clearTimeout(timer);
+      running.delete(child);
+      resolve({ code, stdout, stderr: error ? `${stderr}${error.message}\n` : stderr, timedOut });
+    };
+    child.on('error', (error) => finish(null, error));
+    child.on('close', (code, signal) => finish(code ?? signal, null));
+  });
+}
+
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+
+/* Ends Xvfb and waits (up to 3 s, then SIGKILL) until it has removed its socket and lock file. */
+async function stopXvfb(xvfb) {
+  if (xvfb.process.exitCode !== null || xvfb.process.signalCode !== null) return;
+  const exited = new Promise((resolve) => xvfb.process.once('exit', resolve));
+  xvfb.process.kill('SIGTERM');
+  let timer;
+  const late = new Promise((resolve) => { timer = setTimeout(() => resolve('late'), 3000); });
+  if (await Promise.race([exited, late]) === 'late') xvfb.process.kill('SIGKILL');
+  clearTimeout(timer);
+}
+
+/* Starts Xvfb on the first display from :90 up with no socket or lock file; returns { display, process }. */
+async function startXvfb() {
+  for (let n = FIRST_DISPLAY; n < FIRST_DISPLAY + 20; ++n) {
+    const socket = `/tmp/.X11-unix/X${n}`;
+    if (fs.existsSync(socket) || fs.existsSync(`/tmp/.X${n}-lock`)) continue;
+    const xvfb = spawn('Xvfb', [`:${n}`, '-screen', '0', '1280x720x24', '-nolisten', 'tcp'],
+      { stdio: ['ignore', 'ignore', 'pipe'] });
+    let log = '';
+    xvfb.stderr.on('data', (d) => { log += d; });
+    let exited = false;
+    xvfb.on('exit', () => { exited = true; });
+    xvfb.on('error', (error) => { exited = true; log += error.message; });
+    for (const started = Date.now(); Date.now() - started < XVFB_START_MS && !exited;) {
+      if (fs.existsSync(socket)) return { display: `:${n}`, process: xvfb };
+      await sleep(50);
+    }
+    if (!exited) {
+      xvfb.kill('SIGKILL');
+      throw new Error(`Xvfb :${n} made no socket within ${XVFB_START_MS / 1000} s`);
+    }
+    // Lost a race for this display (or Xvfb is missing): say why if it is not a busy display.
+    if (!/already active|lock/i.test(log)) throw new Error(`Xvfb :${n} did not start: ${log.trim()}`);
+  }
+  throw new Error(`no free X display in :${FIRST_DISPLAY}..:${FIRST_DISPLAY + 19}`);
+}
+
+// ---- Helpers for the tests -----------------------------------------------------------------
+
+const readJson = (file) => JSON.parse(fs.readFileSync(file, 'utf8'));
+const firstLine = (text) => text.split('\n')[0];
+
+/* code: a number, or 'non-zero' for a clean failure exit (a crash by a signal is never one). */
+function expectExit(result, code, what) {
+  assert.ok(!result.timedOut, `${what}: still running after the timeout, killed`);
+  const detail = result.stderr.trim() ? `; stderr:\n${result.stderr.trim()}` : '';
+  assert.ok(typeof result.code === 'number', `${what}: ended by ${result.code} instead of exiting${detail}`);
+  if (code === 'non-zero') assert.ok(result.code !== 0, `${what}: exited 0, expected a failure${detail}`);
+  else assert.ok(result.code === code, `${what}: exit code ${result.code}, expected ${code}${detail}`);
+}
+
+/* The flight stats of a scripted run with a fixed start, read back from --stats. */
+async function fly(t, name, { frames, dt, start, heading, script }) {
+  const stats = path.join(t.out, `${name}.json`);
+  fs.rmSync(stats, { force: true });
+  const args = [...SMALL, '--frames', String(frames), '--dt', String(dt), '--pos', start.join(','),
+    '--heading', String(heading), '--stats', stats];
+  if (script) args.push('--script', path.join(DATA, script));
+  expectExit(await t.run(args), 0, name);
+  return readJson(stats);
+}
+
+const showStats = (s) => `pos (${s.position.map((v) => v.toFixed(1)).join(', ')}), speed ${s.speed.toFixed(1)} m/s, ` +
+  `ground ${s.groundHeight.toFixed(1)} m, crashed ${s.crashed}, t ${s.simTime.toFixed(2)} s`;
+
+// ---- Tests -------------------------------------------------------------------------------------
+
+function defineTests() {
+  const tests = [];
+  const test = (name, fn) => tests.push({ name, fn });
+
+  test('a. renders sky, ground and HUD and reports its stats', async (t) => {
+    const png = path.join(t.out, 'desktop.png');
+    const statsFile = path.join(t.out, 'desktop.json');
+    for (const file of [png, statsFile]) fs.rmSync(file, { force: true });
+    expectExit(await t.run(['--width', '480', '--height', '270', '--view', '5', '--frames', '40', '--dt', '0.02',
+      '--screenshot', png, '--stats', statsFile]), 0, 'skyscape');
+
+    const s = readJson(statsFile);
+    t.note(`renderer "${s.renderer}", ${s.tiles} tiles (${s.pendingTiles} pending), ${s.drawCalls} draws, ` +
+      `${s.triangles} triangles, mean frame ${s.meanFrameMs.toFixed(1)} ms`);
+    assert.equal(s.frames, 40);
+    assert.ok(typeof s.renderer === 'string' && s.renderer.length > 0, 'renderer is empty');
+    assert.ok(s.tiles > 0 && s.drawCalls > 0 && s.triangles > 0,
+      `nothing drawn: ${s.tiles} tiles, ${s.drawCalls} draws, ${s.triangles} triangles`);
+    assert.equal(s.width, 480);
+    assert.equal(s.height, 270);
+
+    const image = decodePng(fs.readFileSync(png));
+    assert.equal(`${image.width}x${image.height}`, '480x270', 'screenshot size');
+    // The HUD window covers about x 10..370, y 10..230 px at this size: sky is sampled right of it,
+    // ground below it, and the HUD itself just inside its top-left corner.
+    const sky = meanColour(image, { x0: 0.8, y0: 0.01, x1: 0.98, y1: 0.08 });
+    const ground = meanColour(image, { x0: 0.2, y0: 0.87, x1: 0.8, y1: 0.98 });
+    const hud = meanColour(image, { x0: 12 / 480, y0: 12 / 270, x1: 60 / 480, y1: 40 / 270 });
+    t.note(`sky ${show(sky)}, ground ${show(ground)}, HUD ${show(hud)}`);
+    assert.ok(sky.b > sky.r && sky.b > 120, `top rows are not sky-blue: ${show(sky)}`);
+    assert.ok(colourDistance(ground, sky) > 40, `the lower area looks like sky: ${show(ground)} vs ${show(sky)}`);
+    assert.ok(colourDistance(hud, sky) > 40 && luminance(hud) < luminance(sky),
+      `no dark HUD window at the top left: ${show(hud)} vs sky ${show(sky)}`);
+  });
+
+  test('b. holding W speeds the plane up along its heading', async (t) => {
+    // 400 m is far above the terrain near the origin (seed 1: under 40 m along this path).
+    const flight = { frames: 50, dt: 0.05, start: [0, 400, 0], heading: 0 };
+    const coasting = await fly(t, 'coast', flight);
+    const thrust = await fly(t, 'hold-w', { ...flight, script: 'hold_w.txt' });
+    t.note(`without W: ${showStats(coasting)}`);
+    t.note(`with W:    ${showStats(thrust)}`);
+    for (const s of [coasting, thrust]) {
+      assert.ok(!s.crashed && s.groundHeight < 300, `the start was not clear of the ground: ${showStats(s)}`);
+    }
+    assert.ok(thrust.speed > coasting.speed + 5,
+      `W did not speed the plane up: ${thrust.speed.toFixed(1)} vs ${coasting.speed.toFixed(1)} m/s`);
+    // Heading 0 faces +x: the flight must go that way, further with thrust than without.
+    const [dx, dy, dz] = thrust.position.map((v, i) => v - flight.start[i]);
+    assert.ok(dx >= 50, `moved only ${dx.toFixed(1)} m along +x`);
+    assert.ok(Math.abs(dz) < 0.1 * dx && Math.abs(dy) < 0.1 * dx,
+      `the displacement (${dx.toFixed(1)}, ${dy.toFixed(1)}, ${dz.toFixed(1)}) is not along +x`);
+    assert.ok(thrust.position[0] > coasting.position[0] + 10, 'with W the plane got no further than without');
+  });
+
+  test('c. a dive into the ground crashes and stops on the surface', async (t) => {
+    // Nose down to 60 degrees from 150 m: the impact comes at about 2.7 s, the respawn 2 s later,
+    // so at 3.5 s the plane lies crashed where it hit.
+    const s = await fly(t, 'dive', { frames: 70, dt: 0.05, start: [0, 150, 0], heading: 0, script: 'dive.txt' });
+    t.note(showStats(s));
+    assert.equal(s.crashed, true, `no crash: ${showStats(s)}`);
+    assert.ok(s.position[1] >= s.groundHeight - 0.01,
+      `the plane is below the surface: y ${s.position[1]} vs ground ${s.groundHeight}`);
+    assert.ok(s.position[1] <= s.groundHeight + 1, `the crashed plane hangs ${(s.position[1] - s.groundHeight).toFixed(2)} m above the surface`);
+  });
+
+  test('d. a bad flag exits 2 naming the flag, with the usage', async (t) => {
+    for (const [args, flag] of [[['--bogus'], '--bogus'], [['--seed', 'abc'], '--seed']]) {
+      const result = await t.run(args);
+      t.note(`${args.join(' ')}: exit ${result.code}, "${firstLine(result.stderr)}"`);
+      expectExit(result, 2, args.join(' '));
+      const lines = result.stderr.split('\n');
+      assert.ok(lines[0].includes(flag), `stderr's first line does not name ${flag}: "${lines[0]}"`);
+      assert.match(lines[1] ?? '', /^usage:/, `no usage after the error: "${lines[1]}"`);
+    }
+  });
+
+  test('e. a broken shader fails with the driver log and its line number', async (t) => {
+    const dir = path.join(t.out, 'broken-shaders');
+    fs.rmSync(dir, { recursive: true, force: true });
+    fs.mkdirSync(dir);
+    const shaders = path.join(REPO_ROOT, 'shaders');
+    for (const name of fs.readdirSync(shaders).filter((n) => /\.(vert|frag)$/.test(n))) {
+      fs.copyFileSync(path.join(shaders, name), path.join(dir, name));
+    }
+    const frag = path.join(dir, 'terrain.frag');
+    const lines = fs.readFileSync(frag, 'utf8').split('\n');
+    assert.ok(lines.length >= 20, 'terrain.frag has fewer than 20 lines');
+    lines[19] = 'this is not glsl;';  // line 20
+    fs.writeFileSync(frag, lines.join('\n'));
+
+    const result = await t.run(['--shader-dir', dir, '--frames', '2', '--width', '64', '--height', '64']);
+    t.note(`exit ${result.code}: ${result.stderr.trim().split('\n').join(' | ')}`);
+    expectExit(result, 'non-zero', 'broken shader');
+    assert.match(result.stderr, /terrain\.frag/, 'stderr does not name terrain.frag');
+    assert.match(result.stderr, /\b0:20\b|\(20\)/, 'the compile log does not point at line 20');
+  });
+
+  test('f. a missing or malformed script is reported with its file and line', async (t) => {
+    const missing = '/nonexistent/skyscape-script.txt';
+    const gone = await t.run(['--script', missing, '--frames', '2']);
+    t.note(`missing: exit ${gone.code}, "${firstLine(gone.stderr)}"`);
+    expectExit(gone, 2, 'missing script');
+    assert.ok(gone.stderr.includes(missing), 'stderr does not name the missing file');
+
+    const bad = await t.run(['--script', path.join(DATA, 'malformed.txt'), '--frames', '2']);
+    t.note(`malformed: exit ${bad.code}, "${firstLine(bad.stderr)}"`);
+    expectExit(bad, 2, 'malformed script');
+    assert.match(bad.stderr, /malformed\.txt/, 'stderr does not name the script');
+    assert.match(bad.stderr, /line 2\b/, 'stderr does not name line 2');
+  });
+
+  test('g. the smallest window (64x64) renders and exits cleanly', async (t) => {
+    const png = path.join(t.out, 'small.png');
+    const statsFile = path.join(t.out, 'small.json');
+    for (const file of [png, statsFile]) fs.rmSync(file, { force: true });
+    expectExit(await t.run(['--width', '64', '--height', '64', '--view', '4', '--frames', '5', '--dt', '0.05',
+      '--screenshot', png, '--stats', statsFile]), 0, 'skyscape');
+    const s = readJson(statsFile);
+    assert.deepEqual([s.frames, s.width, s.height], [5, 64, 64], 'stats frames, width, height');
+    const image = decodePng(fs.readFileSync(png));
+    assert.equal(`${image.width}x${image.height}`, '64x64', 'screenshot size');
+  });
+
+  return tests;
+}
+
+// ---- Runner ------------------------------------------------------------------------------------
+
+async function runTest(test, env) {
+  const log = [];
+  const notes = [];
+  const t = {
+    out: env.out,
+    note: (text) => notes.push(text),
+    /* Runs the binary in OUT on our display; the command, exit code and output go to the test's log. */
+    run: async (args) => {
+      const result = await runProcess(env.binary, args, { env: env.processEnv, cwd: env.out, timeoutMs: env.timeoutMs });
+      log.push(`$ ${[env.binary, ...args].join(' ')}\nexit ${result.code}${result.timedOut ? ' (killed: timeout)' : ''}` +
+        `\n--- stdout\n${result.stdout}--- stderr\n${result.stderr}`);
+      return result;
+    },
+  };
+  const started = Date.now();
+  let failure = null;
+  try {
+    await test.fn(t);
+  } catch (e) {
+    failure = e;
+  }
+  const slug = test.name.split('.')[0];
+  fs.writeFileSync(path.join(env.out, `log-${slug}.txt`), log.join('\n') + '\n');
+
+  const seconds = ((Date.now() - started) / 1000).toFixed(1);
+  console.log(`${failure ? 'FAIL' : 'ok  '} ${test.name} (${seconds} s)`);
+  for (const note of notes) console.log(`       ${note}`);
+  if (failure) console.log(`       ${String(failure.message || failure).trim().split('\n').join('\n       ')}`);
+  return !failure;
+}
+
+async function main() {
+  let options;
+  try {
+    options = parseArgs(process.argv.slice(2));
+  } catch (e) {
+    console.error(`desktop_test: ${e.message}\nusage: node tests/e2e/desktop_test.mjs --binary FILE [--out DIR] [--timeout SECONDS]`);
+    console.log('desktop e2e: 0 passed, 1 failed');
+    process.exit(2);
+  }
+  fs.mkdirSync(options.out, { recursive: true });
+
+  let passed = 0, failed = 0;
+  let xvfb = null;
+  const killChildren = () => {
+    for (const child of running) child.kill('SIGKILL');
+  };
+  // Last resort: whatever ends this process takes Xvfb down with it.
+  process.on('exit', () => {
+    killChildren();
+    xvfb?.process.kill('SIGTERM');  // Xvfb removes its socket and lock itself
+  });
+  // Ctrl-C / SIGTERM: the running binary is killed, so its test fails; no further test starts.
+  let interrupted = null;
+  for (const signal of ['SIGINT', 'SIGTERM']) {
+    process.once(signal, () => {
+      interrupted = signal;
+      killChildren();
+    });
+  }
+
+  try {
+    xvfb = await startXvfb();
+    console.log(`testing ${options.binary} on Xvfb ${xvfb.display}`);
+    const env = { binary: options.binary, out: options.out, timeoutMs: options.timeoutS * 1000,
+      processEnv: { ...process.env, DISPLAY: xvfb.display } };
+    for (const test of defineTests()) {
+      if (interrupted) break;
+      if (await runTest(test, env)) ++passed;
+      else ++failed;
+    }
+  } catch (e) {
+    console.log(`FAIL setting up: ${e.message}`);
+    ++failed;
+  } finally {
+    killChildren();
+    if (xvfb) await stopXvfb(xvfb);
+  }
+  if (interrupted) console.log(`stopped by ${interrupted}`);
+  console.log(`desktop e2e: ${passed} passed, ${failed} failed`);
+  process.exit(interrupted ? 130 : failed > 0 ? 1 : 0);
+}
+
+main();
