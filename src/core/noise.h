@@ -35,10 +35,40 @@ LatticeAxis latticeAxis(double u);
 // Hash of a lattice corner; the gradient is one of 8 directions chosen by its low bits.
 std::uint32_t latticeHash(std::uint32_t seed, std::int64_t ix, std::int64_t iz);
 
+// The 8 gradient directions: axes and diagonals (unnormalised, as in improved Perlin noise).
+inline constexpr double kGradX[8] = {1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 0.0, 0.0};
+inline constexpr double kGradZ[8] = {1.0, 1.0, -1.0, -1.0, 0.0, 0.0, 1.0, -1.0};
+
 // Gradient noise from precomputed axes and the four corner hashes (h00 at (ix, iz),
 // h10 at (ix+1, iz), h01 at (ix, iz+1), h11 at (ix+1, iz+1)). Range about [-1, 1].
-NoiseSample gradientNoise(const LatticeAxis& ax, const LatticeAxis& az, std::uint32_t h00,
-                          std::uint32_t h10, std::uint32_t h01, std::uint32_t h11);
+// Inline: it is the inner loop of every tile.
+inline NoiseSample gradientNoise(const LatticeAxis& ax, const LatticeAxis& az, std::uint32_t h00,
+                                 std::uint32_t h10, std::uint32_t h01, std::uint32_t h11) {
+  const double tx0 = ax.t, tx1 = ax.t - 1.0;
+  const double tz0 = az.t, tz1 = az.t - 1.0;
+  const std::uint32_t g00 = h00 & 7u, g10 = h10 & 7u, g01 = h01 & 7u, g11 = h11 & 7u;
+  // Corner contributions: dot(gradient, offset from corner).
+  const double n00 = kGradX[g00] * tx0 + kGradZ[g00] * tz0;
+  const double n10 = kGradX[g10] * tx1 + kGradZ[g10] * tz0;
+  const double n01 = kGradX[g01] * tx0 + kGradZ[g01] * tz1;
+  const double n11 = kGradX[g11] * tx1 + kGradZ[g11] * tz1;
+  // Bilinear blend with fade weights: n = n00 + b*wx + c*wz + d*wx*wz.
+  const double b = n10 - n00;
+  const double c = n01 - n00;
+  const double d = n00 - n10 - n01 + n11;
+  NoiseSample s;
+  s.value = n00 + b * ax.w + c * az.w + d * ax.w * az.w;
+  // Analytic gradient: the blended corner gradients plus the fade terms.
+  const double gx = kGradX[g00] + (kGradX[g10] - kGradX[g00]) * ax.w +
+                    (kGradX[g01] - kGradX[g00]) * az.w +
+                    (kGradX[g00] - kGradX[g10] - kGradX[g01] + kGradX[g11]) * ax.w * az.w;
+  const double gz = kGradZ[g00] + (kGradZ[g10] - kGradZ[g00]) * ax.w +
+                    (kGradZ[g01] - kGradZ[g00]) * az.w +
+                    (kGradZ[g00] - kGradZ[g10] - kGradZ[g01] + kGradZ[g11]) * ax.w * az.w;
+  s.ddx = gx + (b + d * az.w) * ax.dw;
+  s.ddz = gz + (c + d * ax.w) * az.dw;
+  return s;
+}
 
 class PerlinNoise {
  public:

@@ -51,7 +51,7 @@ glm::vec3 normalFromGradient(double ddx, double ddz) {
 }
 
 std::uint8_t toByte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
 }
 
 }  // namespace

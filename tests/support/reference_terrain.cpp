@@ -27,7 +27,7 @@ void buildTile(const Terrain& terrain, const TileKey& key, TileMesh& out) {
       const glm::dvec3 v1(2.0, hr - hl, 0.0), v2(0.0, hu - hd, 2.0);
       const glm::vec3 nrm(glm::normalize(glm::cross(v2, v1)));
       const glm::vec3 col = terrainColour(static_cast<float>(y), 1.0f - nrm.y);
-      const auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+      const auto byte = [](float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
       out.vertices[static_cast<std::size_t>(r) * n + c] = {
           static_cast<float>(c * step), static_cast<float>(y), static_cast<float>(r * step),
           nrm.x, nrm.y, nrm.z, byte(col.r), byte(col.g), byte(col.b), 255};
