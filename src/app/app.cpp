@@ -63,6 +63,7 @@ bool App::init(std::string& error) {
   imgui_ = true;
   hud_.wireframeAvailable = TerrainRenderer::wireframeSupported();
   if (!initGpu(error)) return false;
+  platform_.setScriptHandler([this](const std::string& text) { return startScript(text); });
 
   regenerate();
   applyTimeOfDay();
@@ -126,6 +127,16 @@ void App::applyViewDistance() {
   lighting_.fogStart = static_cast<float>(fogStart);
   lighting_.fogEnd = static_cast<float>(fogEnd);
   camera_.farPlane = static_cast<float>(viewMetres * 1.1);
+}
+
+std::string App::startScript(const std::string& text) {
+  ScriptParseResult parsed = parseInputScript(text);
+  if (!parsed.ok()) return parsed.error;
+  // Script times count from now.
+  for (ScriptEvent& e : parsed.events) e.time += simTime_;
+  script_.emplace(std::move(parsed.events));
+  scriptedAxes_ = FlightInput{};
+  return {};
 }
 
 void App::saveSettings() {

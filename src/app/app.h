@@ -43,6 +43,7 @@ class App {
   void finish();
   void applyTimeOfDay();
   void saveSettings();
+  std::string startScript(const std::string& text);  // "" or the parse error
   void applyViewDistance();
   void regenerate();     // new world (seed): terrain and the plane's start
   void rebuildTerrain();  // stream the terrain again (seed, view distance, lost context)

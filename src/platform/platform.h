@@ -81,6 +81,10 @@ class Platform {
   // Persisted settings text: a file (`path`, or the user's config folder when empty) on the
   // desktop, the browser's localStorage in the page. Empty when there is none.
   virtual std::string loadSettings(const std::string& path) = 0;
+  // Where the host can hand over an input script at run time (the page's
+  // Module.skyscapeRunScript(text)); the handler returns an error message or "".
+  using ScriptHandler = std::function<std::string(const std::string& text)>;
+  virtual void setScriptHandler(ScriptHandler handler) = 0;
   virtual void storeSettings(const std::string& path, const std::string& text) = 0;
   // Saves an RGBA image (rows bottom-up, as GL reads them); returns where it went.
   virtual std::string saveImage(const std::string& suggestedName, int width, int height,

@@ -128,6 +128,7 @@ class DesktopPlatform final : public Platform {
   void fatal(const std::string& message) override { std::fprintf(stderr, "skyscape: %s\n", message.c_str()); }
   void firstFrameShown() override {}
   void publishStats(const std::string&) override {}
+  void setScriptHandler(ScriptHandler) override {}  // the desktop takes --script FILE
 
   std::string loadSettings(const std::string& path) override {
     std::ifstream in(settingsFile(path));

@@ -206,6 +206,11 @@ class WebPlatform final : public Platform {
   void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }
   void firstFrameShown() override { sky_js_first_frame(); }
   void publishStats(const std::string& json) override { stats_ = json; }
+  void setScriptHandler(ScriptHandler handler) override { scriptHandler_ = std::move(handler); }
+  const std::string& runScript(const std::string& text) {
+    scriptResult_ = scriptHandler_ ? scriptHandler_(text) : "the app is not running yet";
+    return scriptResult_;
+  }
 
   std::string loadSettings(const std::string&) override {
     char* text = sky_js_load_settings();
@@ -245,6 +250,8 @@ class WebPlatform final : public Platform {
   glm::dvec2 mouse_{0.0};
   std::string stats_ = "{}";
   GamepadState touch_;
+  ScriptHandler scriptHandler_;
+  std::string scriptResult_;
 };
 
 }  // namespace
@@ -266,6 +273,11 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stic
     t.rightTrigger = std::clamp(throttle, 0.0f, 1.0f);
   }
   sky::gPlatform->setTouch(t);
+}
+
+// Starts an input script (the desktop's --script format) from now on; returns "" or the error.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_run_script(const char* text) {
+  return sky::gPlatform ? sky::gPlatform->runScript(text ? text : "").c_str() : "the app is not running yet";
 }
 
 extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_stats_json() {
