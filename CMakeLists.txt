@@ -14,6 +14,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SKYSCAPE_BUILD_APP "Build the app (needs GLFW and GL or Emscripten)" ON)
 option(SKYSCAPE_BUILD_TESTS "Build the unit tests and benchmark" ON)
 option(SKYSCAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The page comes in two builds: without threads (any static host) and with worker threads for
+# terrain (loaded when the page is cross-origin isolated). A web build makes the second one as
+# a nested build of this project with SKYSCAPE_WEB_THREADS=ON.
+option(SKYSCAPE_WEB_THREADS "Web: build the worker-thread variant (skyscape-mt)" OFF)
+option(SKYSCAPE_WEB_THREADED_VARIANT "Web: also build the worker-thread variant of the page" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -25,6 +30,11 @@ if(MSVC)
   add_compile_options(/fp:precise /W4)
 else()
   add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic)
+endif()
+
+if(EMSCRIPTEN AND SKYSCAPE_WEB_THREADS)
+  add_compile_options(-pthread)  # every object: shared memory and atomics
+  add_link_options(-pthread)
 endif()
 
 if(SKYSCAPE_SANITIZE)

@@ -148,6 +148,10 @@ const std::vector<Option>& options() {
        [](const std::string& v, Settings& s) -> std::string {
          return parseBool(v, s.msaa) ? std::string() : "on or off";
        }},
+      {"paused", "on|off", "start paused (P resumes)",
+       [](const std::string& v, Settings& s) -> std::string {
+         return parseBool(v, s.startPaused) ? std::string() : "on or off";
+       }},
       {"hud", "on|off", "show the HUD",
        [](const std::string& v, Settings& s) -> std::string {
          return parseBool(v, s.hud) ? std::string() : "on or off";

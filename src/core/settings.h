@@ -31,6 +31,7 @@ struct Settings {
   bool msaa = true;
   bool wireframe = false;
   bool hud = true;
+  bool startPaused = false;          // a still scene until P (image tests, screenshots)
   std::string settingsPath;          // where settings persist (desktop); empty = the default place
 };
 

@@ -33,6 +33,10 @@ class TileStreamer {
   // Ready tiles that left the unload radius since the last call: free their GPU data.
   std::vector<TileKey> takeEvictions();
 
+  bool isReady(const TileKey& key) const {
+    const auto it = tiles_.find(key);
+    return it != tiles_.end() && it->second == State::Ready;
+  }
   std::size_t liveCount() const { return ready_; }
   std::size_t inFlightCount() const { return inFlight_; }
   std::size_t wantedMissingCount() const { return missing_.size(); }

@@ -10,16 +10,14 @@
 // --timeout seconds (default 90). OUT (default build/native/e2e) receives desktop.png, the
 // stats files and one log per test (command lines, exit codes, stdout and stderr).
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
+import { running, runProcess, startXvfb, stopXvfb } from './processes.mjs';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
-const FIRST_DISPLAY = 90;
-const XVFB_START_MS = 10000;
 // Software GL is slow: small windows and a short view distance keep each run to seconds.
 const SMALL = ['--width', '320', '--height', '180', '--view', '4'];
 
@@ -45,68 +43,6 @@ function parseArgs(argv) {
   }
   if (!(options.timeoutS > 0)) throw new Error('--timeout expects seconds > 0');
   return options;
-}
-
-// ---- Processes ----------------------------------------------------------------------------
-
-const running = new Set();  // children to kill if we are interrupted
-
-/* Runs a command to its end, or kills it after timeoutMs; resolves to { code, stdout, stderr, timedOut }. */
-function runProcess(command, args, { env, cwd, timeoutMs }) {
-  return new Promise((resolve) => {
-    const child = spawn(command, args, { env, cwd, stdio: ['ignore', 'pipe', 'pipe'] });
-    running.add(child);
-    let stdout = '', stderr = '', timedOut = false;
-    child.stdout.on('data', (d) => { stdout += d; });
-    child.stderr.on('data', (d) => { stderr += d; });
-    const timer = setTimeout(() => { timedOut = true; child.kill('SIGKILL'); }, timeoutMs);
-    const finish = (code, error) => {
-      clearTimeout(timer);
-      running.delete(child);
-      resolve({ code, stdout, stderr: error ? `${stderr}${error.message}\n` : stderr, timedOut });
-    };
-    child.on('error', (error) => finish(null, error));
-    child.on('close', (code, signal) => finish(code ?? signal, null));
-  });
-}
-
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
-
-/* Ends Xvfb and waits (up to 3 s, then SIGKILL) until it has removed its socket and lock file. */
-async function stopXvfb(xvfb) {
-  if (xvfb.process.exitCode !== null || xvfb.process.signalCode !== null) return;
-  const exited = new Promise((resolve) => xvfb.process.once('exit', resolve));
-  xvfb.process.kill('SIGTERM');
-  let timer;
-  const late = new Promise((resolve) => { timer = setTimeout(() => resolve('late'), 3000); });
-  if (await Promise.race([exited, late]) === 'late') xvfb.process.kill('SIGKILL');
-  clearTimeout(timer);
-}
-
-/* Starts Xvfb on the first display from :90 up with no socket or lock file; returns { display, process }. */
-async function startXvfb() {
-  for (let n = FIRST_DISPLAY; n < FIRST_DISPLAY + 20; ++n) {
-    const socket = `/tmp/.X11-unix/X${n}`;
-    if (fs.existsSync(socket) || fs.existsSync(`/tmp/.X${n}-lock`)) continue;
-    const xvfb = spawn('Xvfb', [`:${n}`, '-screen', '0', '1280x720x24', '-nolisten', 'tcp'],
-      { stdio: ['ignore', 'ignore', 'pipe'] });
-    let log = '';
-    xvfb.stderr.on('data', (d) => { log += d; });
-    let exited = false;
-    xvfb.on('exit', () => { exited = true; });
-    xvfb.on('error', (error) => { exited = true; log += error.message; });
-    for (const started = Date.now(); Date.now() - started < XVFB_START_MS && !exited;) {
-      if (fs.existsSync(socket)) return { display: `:${n}`, process: xvfb };
-      await sleep(50);
-    }
-    if (!exited) {
-      xvfb.kill('SIGKILL');
-      throw new Error(`Xvfb :${n} made no socket within ${XVFB_START_MS / 1000} s`);
-    }
-    // Lost a race for this display (or Xvfb is missing): say why if it is not a busy display.
-    if (!/already active|lock/i.test(log)) throw new Error(`Xvfb :${n} did not start: ${log.trim()}`);
-  }
-  throw new Error(`no free X display in :${FIRST_DISPLAY}..:${FIRST_DISPLAY + 19}`);
 }
 
 // ---- Helpers for the tests -----------------------------------------------------------------
@@ -261,6 +197,52 @@ function defineTests() {
     assert.deepEqual([s.frames, s.width, s.height], [5, 64, 64], 'stats frames, width, height');
     const image = decodePng(fs.readFileSync(png));
     assert.equal(`${image.width}x${image.height}`, '64x64', 'screenshot size');
+  });
+
+  // Camera-relative rendering: 1e8 m out nothing jitters. A still scene renders the same
+  // frame twice, and in steady flight the aircraft stays on the same pixels frame after frame
+  // and sits where it sits near the origin.
+  test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a pixel', async (t) => {
+    const far = '100000000,400,100000000';
+    const view = ['--width', '480', '--height', '270', '--view', '4', '--hud', 'off', '--msaa', 'off'];
+    const shot = async (name, args) => {
+      const png = path.join(t.out, `${name}.png`);
+      fs.rmSync(png, { force: true });
+      expectExit(await t.run([...view, ...args, '--screenshot', png]), 0, name);
+      return decodePng(fs.readFileSync(png));
+    };
+    const still = ['--pos', far, '--heading', '30', '--paused', 'on'];
+    const a = await shot('far-still-40', [...still, '--frames', '40']);
+    const b = await shot('far-still-41', [...still, '--frames', '41']);
+    let differing = 0;
+    for (let i = 0; i < a.pixels.length; ++i) differing += a.pixels[i] !== b.pixels[i];
+    t.note(`still scene: ${differing} bytes differ between frames 40 and 41`);
+    assert.equal(differing, 0, 'a still scene 1e8 m out changes from frame to frame');
+
+    // Steady level flight: the throttle that holds cruise speed (drag balances thrust).
+    const script = path.join(t.out, 'steady.txt');
+    fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');
+    const flying = (pos, frames) => ['--pos', pos, '--heading', '30', '--dt', String(1 / 60), '--script', script,
+      '--frames', String(frames)];
+    const plane = (image) => {  // centroid of the aircraft's orange-red trim
+      let n = 0, sx = 0, sy = 0;
+      for (let y = 0; y < image.height; ++y) {
+        for (let x = 0; x < image.width; ++x) {
+          const i = (y * image.width + x) * image.channels;
+          const [r, g, bl] = [image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]];
+          if (r > 170 && g < 130 && bl < 90 && r > g + 70) { ++n; sx += x; sy += y; }
+        }
+      }
+      assert.ok(n >= 8, `the aircraft's trim is not in the picture (${n} pixels)`);
+      return { x: sx / n, y: sy / n, n };
+    };
+    const p40 = plane(await shot('far-fly-40', flying(far, 40)));
+    const p41 = plane(await shot('far-fly-41', flying(far, 41)));
+    const home = plane(await shot('near-fly-40', flying('0,400,0', 40)));
+    const fmt = (p) => `(${p.x.toFixed(2)}, ${p.y.toFixed(2)}) from ${p.n} px`;
+    t.note(`aircraft at 1e8 m: frame 40 ${fmt(p40)}, frame 41 ${fmt(p41)}; near the origin ${fmt(home)}`);
+    assert.ok(Math.hypot(p41.x - p40.x, p41.y - p40.y) <= 1, 'the aircraft moved on screen between frames');
+    assert.ok(Math.hypot(home.x - p40.x, home.y - p40.y) <= 1, 'the aircraft sits elsewhere 1e8 m out');
   });
 
   return tests;

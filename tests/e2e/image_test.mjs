@@ -1,0 +1,233 @@
+#!/usr/bin/env node
+// Image tests of the look, on both targets: the same still scenes (fixed seed, position,
+// heading and time of day, simulation paused, HUD and MSAA off) rendered by the desktop binary
+// (Xvfb, Mesa llvmpipe) and by the page (headless Chromium, SwiftShader). Each picture is checked
+// for what a person sees, and the two targets' pictures are compared with each other.
+//
+//   node tests/e2e/image_test.mjs --binary build/native/src/skyscape --dist build/web/dist [--out DIR]
+//
+// Last line: "image e2e: N passed, M failed".
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { startServer } from '../../web/serve.mjs';
+import { launchChromium } from './browser.mjs';
+import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
+import { running, runProcess, startXvfb, stopXvfb } from './processes.mjs';
+
+const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+const WIDTH = 640, HEIGHT = 360;
+const COMMON = { hud: 'off', msaa: 'off', paused: 'on', view: 6 };
+// The two targets run different GL stacks (llvmpipe vs SwiftShader through ANGLE): the same
+// scene, camera and colours, but not the same rasteriser. Mean absolute difference per channel
+// (0-255) must stay under this, and few pixels may differ a lot.
+const MAX_MEAN_DIFFERENCE = 10;
+const MAX_FAR_OFF_PIXELS = 0.05;  // fraction of pixels differing by more than 96 (sum of channels)
+
+const SCENES = [
+  // Over the coast east of the origin: a lake ahead, snow on the peaks behind it, afternoon sun.
+  { name: 'overview', flags: { seed: 1, pos: '0,150,0', heading: 0, time: 15.5 }, check: checkOverview },
+  // Low over water looking west into a low sun: the sun's glint on the water.
+  { name: 'glint', flags: { seed: 1, pos: '1500,40,-100', heading: 180, time: 17 }, check: checkGlint },
+];
+
+function parseArgs(argv) {
+  const options = { binary: null, dist: null, out: path.join(REPO_ROOT, 'build', 'image-e2e') };
+  for (let i = 0; i < argv.length; ++i) {
+    const value = () => {
+      if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`);
+      return argv[++i];
+    };
+    if (argv[i] === '--binary') options.binary = path.resolve(value());
+    else if (argv[i] === '--dist') options.dist = path.resolve(value());
+    else if (argv[i] === '--out') options.out = path.resolve(value());
+    else throw new Error(`unknown argument "${argv[i]}"`);
+  }
+  if (!options.binary || !options.dist) throw new Error('--binary FILE and --dist DIR are required');
+  return options;
+}
+
+// ---- What a person sees -----------------------------------------------------------------------
+
+const region = (x0, y0, x1, y1) => ({ x0, y0, x1, y1 });
+
+function pixel(image, x, y) {
+  const i = (y * image.width + x) * image.channels;
+  return { r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] };
+}
+
+/* Counts pixels of a region (fractions of the image) for which `test` holds. */
+function countPixels(image, { x0, y0, x1, y1 }, test) {
+  let n = 0;
+  for (let y = Math.floor(y0 * image.height); y < Math.ceil(y1 * image.height); ++y) {
+    for (let x = Math.floor(x0 * image.width); x < Math.ceil(x1 * image.width); ++x) n += test(pixel(image, x, y));
+  }
+  return n;
+}
+
+const isWater = (p) => p.b > p.r + 25 && p.b > 60 && p.b < 200 && p.g < p.b;
+const isSnow = (p) => p.r > 200 && p.g > 200 && p.b > 200;
+
+function checkSkyAndGround(image, t) {
+  const sky = meanColour(image, region(0.0, 0.0, 1.0, 0.08));
+  const ground = meanColour(image, region(0.0, 0.8, 1.0, 1.0));
+  t.note(`sky ${show(sky)}, ground ${show(ground)}`);
+  assert.ok(colourDistance(sky, ground) > 60, `the bottom rows ${show(ground)} look like the sky ${show(sky)}`);
+  return { sky, ground };
+}
+
+function checkOverview(image, t) {
+  const { sky } = checkSkyAndGround(image, t);
+  assert.ok(sky.b > sky.r && sky.b > 150, `the top rows are not a blue afternoon sky: ${show(sky)}`);
+  const below = region(0.0, 0.5, 1.0, 1.0);
+  const water = countPixels(image, below, isWater), snow = countPixels(image, below, isSnow);
+  const total = WIDTH * HEIGHT / 2;
+  t.note(`below the horizon: ${(100 * water / total).toFixed(1)} % water, ${(100 * snow / total).toFixed(1)} % snow`);
+  assert.ok(water > total * 0.02, 'no water below the horizon');
+  assert.ok(snow > total * 0.002, 'no snow below the horizon');
+  // Fog: terrain just below the horizon is nearer the sky's horizon colour than terrain near the bottom.
+  const horizon = meanColour(image, region(0.0, 0.40, 1.0, 0.44));
+  const far = meanColour(image, region(0.0, 0.52, 1.0, 0.58));
+  const near = meanColour(image, region(0.0, 0.9, 1.0, 1.0));
+  t.note(`horizon sky ${show(horizon)}, far ground ${show(far)}, near ground ${show(near)}`);
+  assert.ok(colourDistance(far, horizon) < colourDistance(near, horizon),
+    'the far ground is not foggier (nearer the horizon colour) than the near ground');
+}
+
+function checkGlint(image, t) {
+  checkSkyAndGround(image, t);
+  // The glint: near-white pixels on the water below the horizon, around the sun's bearing.
+  const glint = countPixels(image, region(0.2, 0.5, 0.8, 0.8), (p) => luminance(p) > 195 && p.b > 150);
+  t.note(`${glint} glint pixels below the horizon`);
+  assert.ok(glint >= 15, `no sun glint on the water (${glint} bright pixels below the horizon)`);
+}
+
+/* Mean absolute difference per channel, and the fraction of pixels far apart. */
+function compareImages(a, b) {
+  assert.equal(a.width, b.width);
+  assert.equal(a.height, b.height);
+  let sum = 0, far = 0;
+  for (let y = 0; y < a.height; ++y) {
+    for (let x = 0; x < a.width; ++x) {
+      const p = pixel(a, x, y), q = pixel(b, x, y);
+      const d = colourDistance(p, q);
+      sum += d;
+      far += d > 96;
+    }
+  }
+  const n = a.width * a.height;
+  return { mean: sum / n / 3, farFraction: far / n };
+}
+
+// ---- Rendering on each target -------------------------------------------------------------------
+
+const flagList = (flags) => Object.entries({ ...COMMON, ...flags }).flatMap(([k, v]) => [`--${k}`, String(v)]);
+
+async function renderDesktop(options, display, scene) {
+  const png = path.join(options.out, `desktop-${scene.name}.png`);
+  const stats = path.join(options.out, `desktop-${scene.name}.json`);
+  fs.rmSync(png, { force: true });
+  const args = [...flagList(scene.flags), '--width', String(WIDTH), '--height', String(HEIGHT),
+    '--frames', '60', '--screenshot', png, '--stats', stats];
+  const result = await runProcess(options.binary, args, { env: { ...process.env, DISPLAY: display }, timeoutMs: 120000 });
+  assert.equal(result.code, 0, `the desktop binary exited ${result.code}: ${result.stderr.trim()}`);
+  const s = JSON.parse(fs.readFileSync(stats, 'utf8'));
+  assert.equal(s.pendingTiles, 0, `${s.pendingTiles} tiles were still loading in the last frame`);
+  return decodePng(fs.readFileSync(png));
+}
+
+async function renderPage(browser, url, options, scene) {
+  const context = await browser.newContext({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    const query = new URLSearchParams(Object.entries({ ...COMMON, ...scene.flags }).map(([k, v]) => [k, String(v)]));
+    await page.goto(`${url}?${query}`);
+    await page.waitForFunction(() => {
+      if (document.body.dataset.state !== 'running') return false;
+      const s = window.Module.skyscapeStats();
+      return s && s.frames > 5 && s.tiles > 0 && s.pendingTiles === 0;
+    }, null, { timeout: 120000, polling: 250 });
+    // Two more frames, so the last tiles uploaded are drawn.
+    const frames = await page.evaluate(() => window.Module.skyscapeStats().frames);
+    await page.waitForFunction((f) => window.Module.skyscapeStats().frames >= f + 2, frames, { timeout: 60000 });
+    const png = await page.screenshot();
+    fs.writeFileSync(path.join(options.out, `page-${scene.name}.png`), png);
+    assert.deepEqual(errors, [], 'the page logged errors');
+    return decodePng(png);
+  } finally {
+    await context.close();
+  }
+}
+
+// ---- Runner ---------------------------------------------------------------------------------------
+
+async function main() {
+  let options;
+  try {
+    options = parseArgs(process.argv.slice(2));
+  } catch (e) {
+    console.error(`image_test: ${e.message}`);
+    console.log('image e2e: 0 passed, 1 failed');
+    process.exit(2);
+  }
+  fs.mkdirSync(options.out, { recursive: true });
+  let passed = 0, failed = 0, xvfb = null, server = null, browser = null;
+  const record = async (name, fn) => {
+    const notes = [];
+    const started = Date.now();
+    try {
+      await fn({ note: (text) => notes.push(text) });
+      ++passed;
+      console.log(`ok   ${name} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
+    } catch (e) {
+      ++failed;
+      console.log(`FAIL ${name}\n       ${String(e.message || e).split('\n').join('\n       ')}`);
+    }
+    for (const n of notes) console.log(`       ${n}`);
+  };
+  for (const signal of ['SIGINT', 'SIGTERM']) {
+    process.once(signal, () => {
+      for (const child of running) child.kill('SIGKILL');
+      browser?.close().catch(() => {});
+    });
+  }
+  try {
+    xvfb = await startXvfb();
+    server = await startServer({ dir: options.dist, port: 0, isolation: true });
+    browser = await launchChromium();
+    for (const scene of SCENES) {
+      let desktop = null, page = null;
+      await record(`${scene.name}: desktop`, async (t) => {
+        desktop = await renderDesktop(options, xvfb.display, scene);
+        scene.check(desktop, t);
+      });
+      await record(`${scene.name}: page`, async (t) => {
+        page = await renderPage(browser, server.url, options, scene);
+        scene.check(page, t);
+      });
+      await record(`${scene.name}: desktop and page match`, async (t) => {
+        assert.ok(desktop && page, 'a target did not render');
+        const d = compareImages(desktop, page);
+        t.note(`mean difference ${d.mean.toFixed(2)} per channel (bound ${MAX_MEAN_DIFFERENCE}), ` +
+               `${(100 * d.farFraction).toFixed(2)} % of pixels far apart (bound ${100 * MAX_FAR_OFF_PIXELS} %)`);
+        assert.ok(d.mean <= MAX_MEAN_DIFFERENCE, 'the two targets differ too much on average');
+        assert.ok(d.farFraction <= MAX_FAR_OFF_PIXELS, 'too many pixels differ a lot between the targets');
+      });
+    }
+  } catch (e) {
+    ++failed;
+    console.log(`FAIL setting up: ${e.message}`);
+  } finally {
+    await browser?.close().catch(() => {});
+    await server?.close();
+    if (xvfb) await stopXvfb(xvfb);
+  }
+  console.log(`image e2e: ${passed} passed, ${failed} failed`);
+  process.exit(failed > 0 ? 1 : 0);
+}
+
+main();
