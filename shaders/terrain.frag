@@ -1,17 +1,20 @@
-// Phong lighting (ambient + Lambert diffuse + specular), shiny water, linear distance fog.
+// Phong lighting (ambient + Lambert diffuse + specular), shiny water, linear distance fog
+// towards the sky behind the fragment (the sky cube map), and logarithmic depth.
 in vec3 vRelative;
 in vec3 vNormal;
 in vec3 vColour;
 in float vWaterDepth;
+in float vLogZ;
 
 uniform vec3 uSunDirection;  // unit, towards the sun
 uniform vec3 uSunColour;
 uniform vec3 uAmbient;
-uniform vec3 uFogColour;
+uniform samplerCube uSky;  // fog colour: the sky behind the fragment (render/lighting.h)
 uniform float uFogStart;
 uniform float uFogEnd;
 uniform vec3 uTileOffset;
 uniform float uTime;  // seconds, for ripples
+uniform float uLogDepth;  // 2 / log2(far + 1)
 
 out vec4 fragColour;
 
@@ -40,5 +43,9 @@ void main() {
 
   float d = length(vRelative);
   float fog = clamp((uFogEnd - d) / (uFogEnd - uFogStart), 0.0, 1.0);
-  fragColour = vec4(mix(uFogColour, lit, fog), 1.0);
+  fragColour = vec4(mix(texture(uSky, vRelative).rgb, lit, fog), 1.0);
+  // Logarithmic depth (core/depth.h): exact enough from 1 m to the far plane at any altitude.
+  // WebGL2 has no glClipControl, so reversed-Z with a float depth buffer is not portable;
+  // writing the depth costs early-z, which this scene can afford.
+  gl_FragDepth = log2(vLogZ) * uLogDepth * 0.5;
 }

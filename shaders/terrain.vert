@@ -11,6 +11,7 @@ out vec3 vRelative;  // fragment position relative to the camera (lighting, fog)
 out vec3 vNormal;
 out vec3 vColour;
 out float vWaterDepth;  // metres below sea level; 0 on land
+out float vLogZ;        // 1 + clip w, for the logarithmic depth (see terrain.frag)
 
 void main() {
   vec3 p = aPosition;
@@ -20,4 +21,5 @@ void main() {
   vNormal = aNormal;
   vColour = aColour.rgb;
   gl_Position = uViewProjection * vec4(vRelative, 1.0);
+  vLogZ = 1.0 + gl_Position.w;
 }

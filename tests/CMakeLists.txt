@@ -7,14 +7,18 @@ target_include_directories(skyscape_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(skyscape_reference PUBLIC skyscape_core)
 
 add_executable(skyscape_unit_tests
+  unit/test_aircraft_mesh.cpp
   unit/test_camera.cpp
   unit/test_chase_camera.cpp
+  unit/test_depth.cpp
   unit/test_flight.cpp
   unit/test_input_script.cpp
   unit/test_noise.cpp
   unit/test_settings.cpp
   unit/test_sky.cpp
+  unit/test_sky_cubemap.cpp
   unit/test_terrain.cpp
+  unit/test_streaming_flight.cpp
   unit/test_tiles.cpp)
 target_link_libraries(skyscape_unit_tests PRIVATE skyscape_core skyscape_reference GTest::gtest_main)
 if(EMSCRIPTEN)

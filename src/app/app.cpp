@@ -32,7 +32,7 @@ Key keyFromScriptName(const std::string& name) {
 }  // namespace
 
 App::App(Platform& platform, const Settings& settings, std::vector<ScriptEvent> script)
-    : platform_(platform), settings_(settings) {
+    : platform_(platform), settings_(settings), paused_(settings.startPaused) {
   if (!script.empty()) script_.emplace(std::move(script));
 }
 
@@ -74,6 +74,9 @@ bool App::init(std::string& error) {
 // Everything that lives in the GL context; run again after a lost context is restored.
 bool App::initGpu(std::string& error) {
   if (!terrainRenderer_.init(Terrain(settings_.seed).params().cellsPerTile, settings_.shaderDir, error)) return false;
+  if (!skyRenderer_.init(settings_.shaderDir, error)) return false;  // re-uploads the last baked sky
+  lighting_.skyTexture = skyRenderer_.texture();  // the fog takes the sky's colour
+  if (!aircraftRenderer_.init(settings_.shaderDir, error)) return false;
   hudRenderer_ = imguiRendererInit();
   if (!hudRenderer_) {
     error = "cannot initialise the HUD renderer";
@@ -82,12 +85,21 @@ bool App::initGpu(std::string& error) {
   return true;
 }
 
-void App::onContextRestored() {
-  // Every GL object died with the old context: rebuild them, and stream the terrain again
-  // around where the plane is now (the flight itself goes on where it was).
+void App::onContextLost() {
+  // Let go of every GL object now, while the lost context ignores the calls: after the
+  // restore nothing refers to the old context's objects.
+  contextLost_ = true;
+  controls_.releaseAll();
   if (hudRenderer_) imguiRendererShutdown();
   hudRenderer_ = false;
-  terrainRenderer_.clear();
+  terrainRenderer_.release();
+  skyRenderer_.release();
+  aircraftRenderer_.release();
+}
+
+void App::onContextRestored() {
+  // Rebuild every GL object, and stream the terrain again around where the plane is now
+  // (the flight itself goes on where it was).
   std::string error;
   if (!initGpu(error)) {
     platform_.fatal("after the graphics context came back: " + error);
@@ -150,6 +162,7 @@ void App::applyTimeOfDay() {
   lighting_.sunColour = sky.sunColour;
   lighting_.ambient = sky.ambient;
   lighting_.fogColour = sky.horizonColour;
+  skyRenderer_.setSky(sky);  // bakes the cube map: its horizon is this fog colour
 }
 
 void App::handleEvents() {
@@ -191,8 +204,7 @@ void App::handleEvents() {
         lastTime_ = platform_.seconds();  // no time jump on return
         break;
       case InputEvent::Type::ContextLost:
-        contextLost_ = true;  // no GL calls until it is back
-        controls_.releaseAll();
+        onContextLost();  // no GL calls until it is back
         break;
       case InputEvent::Type::ContextRestored:
         onContextRestored();
@@ -272,6 +284,12 @@ void App::render() {
   camera_.aspect = static_cast<float>(fb.x) / static_cast<float>(fb.y);
   beginFrame(fb, lighting_.fogColour);
   drawStats_ = terrainRenderer_.draw(camera_, lighting_, simTime_, settings_.wireframe);
+  if (chase_.viewMode() != ViewMode::Cockpit) {
+    aircraftRenderer_.draw(camera_, lighting_, interpolate(previousState_, flight_.state(), stepper_.alpha()));
+    drawStats_.drawCalls += 1;
+    drawStats_.triangles += aircraftRenderer_.triangleCount();
+  }
+  skyRenderer_.draw(camera_);  // last: fills only what the terrain and the plane left empty
 
   if (settings_.hud) {
     imguiRendererNewFrame();
@@ -311,6 +329,7 @@ std::string App::statsJson() const {
       .add("groundHeight", surfaceHeight(ground(), s.position.x, s.position.z))
       .add("crashed", s.crashed)
       .add("paused", paused_ || hidden_)
+      .add("workers", platform_.workerThreads())
       .add("tiles", world_->liveTiles())
       .add("pendingTiles", world_->pendingTiles())
       .add("drawCalls", drawStats_.drawCalls)

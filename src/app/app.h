@@ -18,7 +18,9 @@
 #include "core/settings.h"
 #include "core/stats.h"
 #include "platform/platform.h"
+#include "render/aircraft_renderer.h"
 #include "render/lighting.h"
+#include "render/sky_renderer.h"
 #include "render/terrain_renderer.h"
 
 namespace sky {
@@ -48,6 +50,7 @@ class App {
   void regenerate();     // new world (seed): terrain and the plane's start
   void rebuildTerrain();  // stream the terrain again (seed, view distance, lost context)
   bool initGpu(std::string& error);
+  void onContextLost();
   void onContextRestored();
   GroundQuery ground() const;
   HudView hudView() const;
@@ -55,6 +58,8 @@ class App {
   Platform& platform_;
   Settings settings_;
   TerrainRenderer terrainRenderer_;
+  SkyRenderer skyRenderer_;
+  AircraftRenderer aircraftRenderer_;
   std::unique_ptr<WorldTerrain> world_;
   FlightModel flight_;
   FlightState previousState_;

@@ -22,7 +22,8 @@ const Fbm& cloudNoise() {
   return noise;
 }
 
-constexpr float kSunRadius = 0.0125f;  // radians: a disc a little larger than the real sun's
+// The sun's disc: 0.7 degrees in radius (the real one is 0.27), with a soft rim from 0.5.
+const float kCosSunRadius = std::cos(0.0125f), kCosSunCore = std::cos(0.0088f);
 // Sun and clouds fade in over this band of elevation (sine) above the horizon, so the
 // horizon itself stays the fog colour; the low sun dims as it sets, as if behind haze.
 constexpr float kHorizonBandLow = 0.02f, kHorizonBandHigh = 0.12f;
@@ -66,7 +67,7 @@ CubeCoords cubeCoords(const glm::vec3& d) {
   return c;
 }
 
-glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d) {
+glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d, float cloudOpacity) {
   const float e = d.y;  // sine of the elevation
   if (e <= 0.0f) {
     // Below the horizon: the haze darkens (and greys) slowly towards the ground far below.
@@ -77,24 +78,25 @@ glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d) {
   glm::vec3 c = glm::mix(sky.horizonColour, sky.zenithColour, smooth01(0.0f, 0.55f, e));
 
   const float band = smooth01(kHorizonBandLow, kHorizonBandHigh, e);
-  // Clouds on a layer overhead: x, z where the ray meets it, softened towards the horizon.
+  if (band <= 0.0f) return c;
+  // Clouds on a layer overhead: x, z where the ray meets it. Soft edges, so the texels of a
+  // 128 px face do not show as steps.
   const float k = 1.6f / (e + 0.15f);
   const float n = static_cast<float>(cloudNoise().height(d.x * k, d.z * k));
-  const float cover = smooth01(0.05f, 0.55f, n) * 0.85f * band;
-  const float towardSun = glm::max(glm::dot(d, sky.sunDirection), 0.0f);
+  const float cover = smooth01(-0.05f, 0.75f, n) * glm::clamp(cloudOpacity, 0.0f, 1.0f) * band;
+  const float cosAngle = glm::dot(d, sky.sunDirection);
+  const float towardSun = glm::max(cosAngle, 0.0f);
   const glm::vec3 cloud = sky.ambient * 1.4f + sky.sunColour * (0.55f + 0.35f * towardSun * towardSun);
   c = glm::mix(c, glm::min(cloud, glm::vec3(1.0f)), cover);
 
   // The sun: a soft-edged disc and two glows (wide and tight), dimmed where clouds cover it.
-  const float cosAngle = glm::dot(d, sky.sunDirection);
-  const float angle = std::acos(glm::clamp(cosAngle, -1.0f, 1.0f));
-  const float disc = 1.0f - smooth01(kSunRadius * 0.7f, kSunRadius, angle);
+  const float disc = smooth01(kCosSunRadius, kCosSunCore, cosAngle);
   const float glow = 0.30f * std::pow(towardSun, 6.0f) + 0.45f * std::pow(towardSun, 90.0f);
   c += sky.sunColour * (glow * (1.0f - 0.6f * cover) + 1.6f * disc * (1.0f - cover)) * band;
   return glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
-SkyCubemap bakeSkyCubemap(const SkyState& sky, int size) {
+SkyCubemap bakeSkyCubemap(const SkyState& sky, int size, float cloudOpacity) {
   SkyCubemap map;
   map.size = size;
   for (int face = 0; face < kCubeFaces; ++face) {
@@ -105,7 +107,7 @@ SkyCubemap bakeSkyCubemap(const SkyState& sky, int size) {
       for (int i = 0; i < size; ++i) {
         const float s = (static_cast<float>(i) + 0.5f) / static_cast<float>(size);
         const float t = (static_cast<float>(j) + 0.5f) / static_cast<float>(size);
-        const glm::vec3 c = skyColour(sky, glm::normalize(cubeDirection(face, s, t)));
+        const glm::vec3 c = skyColour(sky, glm::normalize(cubeDirection(face, s, t)), cloudOpacity);
         out[0] = static_cast<std::uint8_t>(std::lround(c.r * 255.0f));
         out[1] = static_cast<std::uint8_t>(std::lround(c.g * 255.0f));
         out[2] = static_cast<std::uint8_t>(std::lround(c.b * 255.0f));

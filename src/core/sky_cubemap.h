@@ -1,8 +1,9 @@
 // The sky as a cube map, baked on the CPU from a SkyState (no image files): a gradient from
 // the horizon colour up to the zenith colour, a haze below the horizon that darkens away from
 // it, soft clouds, and the sun's disc and glow. At the horizon the colour is exactly
-// SkyState::horizonColour in every direction (the sun and clouds fade out just above it),
-// so the terrain's fog, which is that colour, meets the sky without a seam.
+// SkyState::horizonColour, the fog colour, in every direction (the sun and clouds fade out
+// just above it). The terrain's fog samples this map behind each fragment, so fogged terrain
+// meets the sky without a seam, at the horizon and below it when seen from high up.
 //
 // Faces and texel order follow OpenGL's cube map rule, so face f uploads as
 // GL_TEXTURE_CUBE_MAP_POSITIVE_X + f and texture(samplerCube, d) reads skyColour(sky, d).
@@ -37,10 +38,13 @@ struct CubeCoords {
 };
 CubeCoords cubeCoords(const glm::vec3& direction);
 
-// The sky's colour (display RGB, 0..1) along unit `direction`.
-glm::vec3 skyColour(const SkyState& sky, const glm::vec3& direction);
+// How opaque the clouds are: 0 is a clear sky, 1 thick cloud where there is any.
+constexpr float kDefaultCloudOpacity = 0.8f;
 
-// Bakes all six faces; deterministic (a fixed cloud seed). 128 texels take a few ms.
-SkyCubemap bakeSkyCubemap(const SkyState& sky, int size = 128);
+// The sky's colour (display RGB, 0..1) along unit `direction`.
+glm::vec3 skyColour(const SkyState& sky, const glm::vec3& direction, float cloudOpacity = kDefaultCloudOpacity);
+
+// Bakes all six faces; deterministic (a fixed cloud seed). 128 texels take under 10 ms.
+SkyCubemap bakeSkyCubemap(const SkyState& sky, int size = 128, float cloudOpacity = kDefaultCloudOpacity);
 
 }  // namespace sky

@@ -3,14 +3,20 @@
 
 #include <glm/vec3.hpp>
 
+#include "render/gl.h"  // GLuint
+
 namespace sky {
 
 struct Lighting {
   glm::vec3 sunDirection{0.4f, 0.6f, 0.2f};  // unit vector towards the sun
   glm::vec3 sunColour{1.0f, 0.97f, 0.9f};
   glm::vec3 ambient{0.28f, 0.32f, 0.38f};    // faint blue-grey sky light
-  glm::vec3 fogColour{0.62f, 0.74f, 0.88f};  // the sky at the horizon
+  glm::vec3 fogColour{0.62f, 0.74f, 0.88f};  // the sky at the horizon (and the clear colour)
   float fogStart = 500.0f, fogEnd = 1500.0f; // metres
+  // The sky cube map (SkyRenderer::texture()). Fog takes the sky's colour behind each
+  // fragment: fogColour at the horizon, the haze below it, so a fully fogged terrain edge
+  // seen from high up vanishes into the sky as well.
+  GLuint skyTexture = 0;
 };
 
 }  // namespace sky

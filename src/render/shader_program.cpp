@@ -50,8 +50,12 @@ GLuint compile(GLenum stage, const std::string& name, const std::string& body, s
 
 }  // namespace
 
-ShaderProgram::~ShaderProgram() {
+ShaderProgram::~ShaderProgram() { release(); }
+
+void ShaderProgram::release() {
   if (id_) glDeleteProgram(id_);
+  id_ = 0;
+  uniforms_.clear();
 }
 
 ShaderProgram::ShaderProgram(ShaderProgram&& o) noexcept

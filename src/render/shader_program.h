@@ -37,6 +37,7 @@ class ShaderProgram {
   bool build(const std::string& vertexName, const std::string& fragmentName,
              const std::string& dir, std::string& error);
   void use() const { glUseProgram(id_); }
+  void release();  // deletes the program (a no-op on a lost context)
   GLuint id() const { return id_; }
 
   GLint uniform(const char* name) const;

@@ -3,21 +3,27 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/depth.h"
 #include "core/frustum.h"
 
 namespace sky {
 
-TerrainRenderer::~TerrainRenderer() {
+TerrainRenderer::~TerrainRenderer() { release(); }
+
+void TerrainRenderer::release() {
   clear();
   if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);
+  indexBuffer_ = 0;
+  program_.release();
 }
 
 bool TerrainRenderer::init(int cellsPerTile, const std::string& shaderDir, std::string& error) {
+  release();
   if (!program_.build("terrain.vert", "terrain.frag", shaderDir, error)) return false;
   cells_ = cellsPerTile;
   const std::vector<std::uint16_t> indices = buildTileIndices(cellsPerTile);
   indexCount_ = static_cast<GLsizei>(indices.size());
-  if (!indexBuffer_) glGenBuffers(1, &indexBuffer_);
+  glGenBuffers(1, &indexBuffer_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint16_t)),
                indices.data(), GL_STATIC_DRAW);
@@ -50,7 +56,7 @@ void TerrainRenderer::upload(const TileMesh& mesh) {
   tiles_.emplace(mesh.key, t);
 }
 
-void TerrainRenderer::release(GpuTile& t) {
+void TerrainRenderer::releaseTile(GpuTile& t) {
   glDeleteBuffers(1, &t.vbo);
   glDeleteVertexArrays(1, &t.vao);
 }
@@ -58,12 +64,12 @@ void TerrainRenderer::release(GpuTile& t) {
 void TerrainRenderer::remove(const TileKey& key) {
   const auto it = tiles_.find(key);
   if (it == tiles_.end()) return;
-  release(it->second);
+  releaseTile(it->second);
   tiles_.erase(it);
 }
 
 void TerrainRenderer::clear() {
-  for (auto& [key, t] : tiles_) release(t);
+  for (auto& [key, t] : tiles_) releaseTile(t);
   tiles_.clear();
 }
 
@@ -76,10 +82,13 @@ DrawStats TerrainRenderer::draw(const Camera& camera, const Lighting& light, dou
   program_.set("uSunDirection", light.sunDirection);
   program_.set("uSunColour", light.sunColour);
   program_.set("uAmbient", light.ambient);
-  program_.set("uFogColour", light.fogColour);
+  program_.set("uSky", 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, light.skyTexture);
   program_.set("uFogStart", light.fogStart);
   program_.set("uFogEnd", light.fogEnd);
   program_.set("uTime", static_cast<float>(seconds));
+  program_.set("uLogDepth", static_cast<float>(logDepthScale(camera.farPlane)));
 #if SKY_GL_HAS_POLYGON_MODE
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
 #else

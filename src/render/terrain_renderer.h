@@ -27,6 +27,10 @@ class TerrainRenderer {
   TerrainRenderer(const TerrainRenderer&) = delete;
   TerrainRenderer& operator=(const TerrainRenderer&) = delete;
 
+  // Creates the GL objects: once at start, and again after a lost context is restored.
+  // Deletes every GL object it holds; run when the context is lost (the calls are then
+  // ignored), so a restored context starts from nothing. init() starts with it.
+  void release();
   bool init(int cellsPerTile, const std::string& shaderDir, std::string& error);
   void upload(const TileMesh& mesh);
   void remove(const TileKey& key);
@@ -42,7 +46,7 @@ class TerrainRenderer {
     double size = 0.0;
     float minHeight = 0.0f, maxHeight = 0.0f;
   };
-  void release(GpuTile& t);
+  void releaseTile(GpuTile& t);
 
   ShaderProgram program_;
   GLuint indexBuffer_ = 0;

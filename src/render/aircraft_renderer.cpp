@@ -1,0 +1,70 @@
+#include "render/aircraft_renderer.h"
+
+#include <cstddef>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>  // translate, scale
+#include <glm/gtc/type_ptr.hpp>          // value_ptr
+#include <glm/mat3x3.hpp>
+
+#include "core/aircraft_mesh.h"
+#include "core/depth.h"
+
+namespace sky {
+
+AircraftRenderer::~AircraftRenderer() { release(); }
+
+void AircraftRenderer::release() {
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  vao_ = vbo_ = 0;
+  program_.release();
+}
+
+bool AircraftRenderer::init(const std::string& shaderDir, std::string& error) {
+  release();
+  if (!program_.build("aircraft.vert", "aircraft.frag", shaderDir, error)) return false;
+  const std::vector<AircraftVertex> mesh = buildAircraftMesh();
+  vertexCount_ = static_cast<GLsizei>(mesh.size());
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.size() * sizeof(AircraftVertex)), mesh.data(),
+               GL_STATIC_DRAW);
+  const GLsizei stride = sizeof(AircraftVertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(AircraftVertex, px)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(AircraftVertex, nx)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(AircraftVertex, r)));
+  glBindVertexArray(0);
+  return true;
+}
+
+void AircraftRenderer::draw(const Camera& camera, const Lighting& light, const FlightState& plane, float scale) {
+  const glm::mat4 t = glm::translate(glm::mat4(1.0f), camera.relative(plane.position));  // double, then float
+  const glm::mat4 r = glm::mat4(glm::mat3_cast(glm::quat(plane.orientation)));
+  const glm::mat4 model = t * r * glm::scale(glm::mat4(1.0f), glm::vec3(scale));
+  const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
+
+  program_.use();
+  program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
+  program_.set("uModel", model);
+  glUniformMatrix3fv(program_.uniform("uNormalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
+  program_.set("uSunDirection", light.sunDirection);
+  program_.set("uSunColour", light.sunColour);
+  program_.set("uAmbient", light.ambient);
+  program_.set("uSky", 0);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, light.skyTexture);
+  program_.set("uFogStart", light.fogStart);
+  program_.set("uFogEnd", light.fogEnd);
+  program_.set("uLogDepth", static_cast<float>(logDepthScale(camera.farPlane)));
+  glBindVertexArray(vao_);
+  glDrawArrays(GL_TRIANGLES, 0, vertexCount_);
+  glBindVertexArray(0);
+}
+
+}  // namespace sky

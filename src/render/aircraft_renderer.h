@@ -1,0 +1,37 @@
+// Draws the player's plane (core/aircraft_mesh.h) lit and fogged like the terrain, relative to
+// the camera: model = T * R * S, T the plane's offset from the camera computed in double.
+#pragma once
+
+#include <string>
+
+#include "core/camera.h"
+#include "core/flight_model.h"
+#include "render/gl.h"
+#include "render/lighting.h"
+#include "render/shader_program.h"
+
+namespace sky {
+
+class AircraftRenderer {
+ public:
+  AircraftRenderer() = default;
+  ~AircraftRenderer();
+  AircraftRenderer(const AircraftRenderer&) = delete;
+  AircraftRenderer& operator=(const AircraftRenderer&) = delete;
+
+  // Builds the mesh and its GL objects (again after a lost context).
+  // Deletes every GL object it holds; run when the context is lost (the calls are then
+  // ignored), so a restored context starts from nothing. init() starts with it.
+  void release();
+  bool init(const std::string& shaderDir, std::string& error);
+  // `plane` is the state to show (interpolated between fixed steps); scale is uniform.
+  void draw(const Camera& camera, const Lighting& light, const FlightState& plane, float scale = 1.0f);
+  int triangleCount() const { return vertexCount_ / 3; }
+
+ private:
+  ShaderProgram program_;
+  GLuint vao_ = 0, vbo_ = 0;
+  GLsizei vertexCount_ = 0;
+};
+
+}  // namespace sky

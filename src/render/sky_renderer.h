@@ -1,0 +1,42 @@
+// Draws the sky: a cube map baked on the CPU (core/sky_cubemap.h) on a cube around the
+// camera, after everything else, at the far plane. Keeps the baked faces so a lost GL context
+// can be rebuilt without baking again.
+#pragma once
+
+#include <string>
+
+#include "core/camera.h"
+#include "core/sky_cubemap.h"
+#include "core/sky_model.h"
+#include "render/gl.h"
+#include "render/shader_program.h"
+
+namespace sky {
+
+class SkyRenderer {
+ public:
+  SkyRenderer() = default;
+  ~SkyRenderer();
+  SkyRenderer(const SkyRenderer&) = delete;
+  SkyRenderer& operator=(const SkyRenderer&) = delete;
+
+  // Creates the GL objects (again after a lost context) and uploads the last baked sky.
+  // Deletes every GL object it holds; run when the context is lost (the calls are then
+  // ignored), so a restored context starts from nothing. init() starts with it.
+  void release();
+  bool init(const std::string& shaderDir, std::string& error);
+  // Bakes the sky for a time of day (a few ms) and uploads it.
+  void setSky(const SkyState& sky);
+  // Last in the frame (before the HUD): fills the pixels nothing else covered.
+  void draw(const Camera& camera);
+  GLuint texture() const { return texture_; }  // the cube map, for the fog (render/lighting.h)
+
+ private:
+  void upload();
+
+  ShaderProgram program_;
+  GLuint vao_ = 0, vbo_ = 0, texture_ = 0;
+  SkyCubemap cubemap_;
+};
+
+}  // namespace sky
