@@ -1,5 +1,6 @@
 # Core: no GL, no window. Built for every target, tests included.
 add_library(skyscape_core STATIC
+  core/aircraft_mesh.cpp
   core/camera.cpp
   core/chase_camera.cpp
   core/flight_model.cpp
@@ -7,6 +8,7 @@ add_library(skyscape_core STATIC
   core/frustum.cpp
   core/noise.cpp
   core/settings.cpp
+  core/sky_cubemap.cpp
   core/sky_model.cpp
   core/stats.cpp
   core/terrain.cpp
@@ -15,8 +17,10 @@ add_library(skyscape_core STATIC
   core/tile_streamer.cpp)
 target_include_directories(skyscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skyscape_core PUBLIC skyscape_glm)
-if(EMSCRIPTEN)
+if(EMSCRIPTEN AND NOT SKYSCAPE_WEB_THREADS)
   target_compile_definitions(skyscape_core PUBLIC SKYSCAPE_HAS_THREADS=0)  # no pthreads in this build
+elseif(EMSCRIPTEN)
+  target_compile_definitions(skyscape_core PUBLIC SKYSCAPE_HAS_THREADS=1)
 else()
   find_package(Threads REQUIRED)
   target_link_libraries(skyscape_core PUBLIC Threads::Threads)
@@ -29,6 +33,10 @@ endif()
 
 # Shaders are written once in shaders/ and embedded into the binary at build time.
 set(SKYSCAPE_SHADERS
+  ${PROJECT_SOURCE_DIR}/shaders/aircraft.vert
+  ${PROJECT_SOURCE_DIR}/shaders/aircraft.frag
+  ${PROJECT_SOURCE_DIR}/shaders/sky.vert
+  ${PROJECT_SOURCE_DIR}/shaders/sky.frag
   ${PROJECT_SOURCE_DIR}/shaders/terrain.vert
   ${PROJECT_SOURCE_DIR}/shaders/terrain.frag)
 set(SKYSCAPE_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
@@ -43,9 +51,11 @@ add_custom_command(
 
 # Render: the only code that calls GL.
 add_library(skyscape_render STATIC
+  render/aircraft_renderer.cpp
   render/frame.cpp
   render/imgui_renderer.cpp
   render/shader_program.cpp
+  render/sky_renderer.cpp
   render/terrain_renderer.cpp
   ${SKYSCAPE_EMBEDDED_SHADERS})
 target_link_libraries(skyscape_render PUBLIC skyscape_core skyscape_imgui)
@@ -75,24 +85,56 @@ if(EMSCRIPTEN)
   target_link_options(skyscape PRIVATE
     -sALLOW_MEMORY_GROWTH=1
     -sINITIAL_MEMORY=64MB
-    -sENVIRONMENT=web
+    $<IF:$<BOOL:${SKYSCAPE_WEB_THREADS}>,-sENVIRONMENT=web$<COMMA>worker,-sENVIRONMENT=web>
     -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_skyscape_stats_json,_skyscape_set_touch,_skyscape_run_script
-    -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8
+    -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8,abort
     -sDYNAMIC_EXECUTION=0  # no eval: the page's Content-Security-Policy forbids it
     -sFILESYSTEM=0
     -sEXIT_RUNTIME=0
     -sDISABLE_EXCEPTION_CATCHING=1
     $<$<CONFIG:Release>:-O3>
     --closure=0)
+  set(SKYSCAPE_DIST ${CMAKE_BINARY_DIR}/dist CACHE PATH "Where the page is assembled")
+  if(SKYSCAPE_WEB_THREADS)
+    # Terrain workers: a pool made at start-up, so threads start without waiting for the
+    # browser's event loop. Loaded by the page only when it is cross-origin isolated.
+    set_target_properties(skyscape PROPERTIES OUTPUT_NAME skyscape-mt)
+    target_link_options(skyscape PRIVATE -sPTHREAD_POOL_SIZE=2 -sMAXIMUM_MEMORY=1GB)
+    add_custom_command(TARGET skyscape POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${SKYSCAPE_DIST}
+      COMMAND ${CMAKE_COMMAND} -E copy skyscape-mt.js skyscape-mt.wasm skyscape-mt.worker.js ${SKYSCAPE_DIST}
+      WORKING_DIRECTORY $<TARGET_FILE_DIR:skyscape>
+      COMMENT "Adding the worker-thread page to ${SKYSCAPE_DIST}")
+    return()
+  endif()
   # The page: our own shell next to skyscape.js and skyscape.wasm (web/serve.mjs is the
   # development server, not part of the page).
   file(GLOB SKYSCAPE_WEB_FILES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/web/*.html ${PROJECT_SOURCE_DIR}/web/*.css
     ${PROJECT_SOURCE_DIR}/web/*.svg ${PROJECT_SOURCE_DIR}/web/*.js)
-  set(SKYSCAPE_DIST ${CMAKE_BINARY_DIR}/dist)
   add_custom_command(TARGET skyscape POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SKYSCAPE_DIST}
     COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE_DIR:skyscape>/skyscape.js $<TARGET_FILE_DIR:skyscape>/skyscape.wasm ${SKYSCAPE_DIST}
     COMMAND ${CMAKE_COMMAND} -E copy ${SKYSCAPE_WEB_FILES} ${SKYSCAPE_DIST}
     COMMENT "Assembling the page in ${SKYSCAPE_DIST}")
+  if(SKYSCAPE_WEB_THREADED_VARIANT)
+    include(ExternalProject)
+    cmake_host_system_information(RESULT SKYSCAPE_CORES QUERY NUMBER_OF_LOGICAL_CORES)
+    ExternalProject_Add(skyscape_mt
+      SOURCE_DIR ${PROJECT_SOURCE_DIR}
+      BINARY_DIR ${CMAKE_BINARY_DIR}/threads
+      CMAKE_ARGS
+        -DCMAKE_TOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE}
+        -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+        -DSKYSCAPE_WEB_THREADS=ON
+        -DSKYSCAPE_BUILD_TESTS=OFF
+        -DSKYSCAPE_DIST=${SKYSCAPE_DIST}
+        -DSKYSCAPE_IMGUI_DIR=${SKYSCAPE_IMGUI_DIR}
+        -DSKYSCAPE_GLM_DIR=${SKYSCAPE_GLM_DIR}
+      BUILD_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> --target skyscape --parallel ${SKYSCAPE_CORES}
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON
+      USES_TERMINAL_BUILD ON)
+    add_dependencies(skyscape_mt skyscape)  # after the single-thread page, into the same folder
+  endif()
 endif()

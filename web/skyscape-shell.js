@@ -1,18 +1,27 @@
 // Skyscape page shell: checks the browser, downloads skyscape.wasm with a progress bar, hands it
-// to the Emscripten glue (skyscape.js) through the global Module object, and shows what the
-// C++ side reports (first frame, warnings, fatal errors).
+// to the Emscripten glue (skyscape.js) through the global Module object, shows what the C++ side
+// reports (first frame, warnings, fatal errors, a lost graphics context), and adds the page's own
+// controls: fullscreen, a link to the current place, and on-screen touch controls.
 //
 // Contract with the C++ build:
 //   Module.skyscapeFirstFrame()   called once the first frame is drawn: hide the loading screen
 //   Module.skyscapeWarn(text)     show a dismissable warning banner (e.g. a bad URL parameter)
 //   Module.skyscapeFatal(text)    show the error overlay (e.g. a shader that failed to compile)
 //   _skyscape_stats_json()        exported; returns a pointer to a UTF-8 JSON string
+//   _skyscape_set_touch(x, y, throttle, active)   exported; the touch controls act as a gamepad
+// The program pauses itself while the WebGL context is lost and rebuilds its GL objects when
+// the browser restores it; this page only says what is going on meanwhile.
 // URL parameters become program arguments: ?seed=42&demo -> ['--seed', '42', '--demo'].
+// Performance marks (for tests and benchmarks): skyscape:wasm-downloaded,
+// skyscape:runtime-initialized, skyscape:first-frame.
 'use strict';
 
 (() => {
-  const WASM_URL = 'skyscape.wasm';
-  const GLUE_URL = 'skyscape.js';
+  // Two builds of the same program: with worker threads for the terrain (needs a cross-origin
+  // isolated page, i.e. SharedArrayBuffer), and without (any static host).
+  const THREADED = self.crossOriginIsolated === true && typeof SharedArrayBuffer === 'function';
+  let WASM_URL = THREADED ? 'skyscape-mt.wasm' : 'skyscape.wasm';
+  let GLUE_URL = THREADED ? 'skyscape-mt.js' : 'skyscape.js';
   const TRY_CURRENT_BROWSER = 'try a current Chrome, Firefox, Edge or Safari';
 
   const byId = (id) => document.getElementById(id);
@@ -28,6 +37,17 @@
     errorTitle: byId('error-title'),
     errorMessage: byId('error-message'),
     errorHint: byId('error-hint'),
+    contextLost: byId('context-lost'),
+    contextLostHint: byId('context-lost-hint'),
+    copyLink: byId('copy-link'),
+    fullscreen: byId('fullscreen'),
+    share: byId('share'),
+    shareUrl: byId('share-url'),
+    shareClose: byId('share-close'),
+    toast: byId('toast'),
+    touchControls: byId('touch-controls'),
+    stick: byId('stick'),
+    throttle: byId('throttle'),
   };
 
   // The page's state, also on <body data-state> for styling and tests:
@@ -95,6 +115,21 @@
     return reason === 'unwind' || (reason && reason.name === 'ExitStatus' && reason.status === 0);
   }
 
+  // The last lines the program wrote to stderr: an assertion prints its message there, then
+  // calls abort(), which reaches onAbort with no text of its own.
+  const recentErrors = [];
+  function rememberError(text) {
+    recentErrors.push(String(text));
+    if (recentErrors.length > 8) recentErrors.shift();
+  }
+
+  function showAbort(what) {
+    const text = what === undefined || what === null || String(what) === '' ? '' : describe(what);
+    const details = [text, ...recentErrors].filter((line) => line !== '').join('\n');
+    showFatal('Skyscape stopped', details || 'The program aborted (abort() or a failed assertion).',
+      'Reload the page to try again. If it happens again, the browser console has details.');
+  }
+
   function showCrash(reason) {
     const wasmRejected = phase === 'compiling' &&
       (reason instanceof WebAssembly.CompileError || reason instanceof WebAssembly.LinkError);
@@ -130,6 +165,9 @@
         hint: `Skyscape draws with WebGL2: enable hardware (graphics) acceleration in the browser settings, update the graphics driver, or ${TRY_CURRENT_BROWSER}.`,
       };
     }
+    // Give the probe's context back at once: browsers keep only a few alive per page.
+    const lose = gl.getExtension('WEBGL_lose_context');
+    if (lose) lose.loseContext();
     return null;
   }
 
@@ -164,8 +202,10 @@
     }
     if (!response.ok) {
       const status = `${response.status} ${response.statusText}`.trim();
-      throw new LoadError(title, `The server answered ${status}.`,
+      const error = new LoadError(title, `The server answered ${status}.`,
         'Check that the page is served from the folder the build wrote, next to skyscape.js.');
+      error.status = response.status;
+      throw error;
     }
 
     // With Content-Encoding, Content-Length counts compressed bytes, not the bytes we read.
@@ -228,18 +268,26 @@
     canvas: ui.canvas,
     arguments: argumentsFromQuery(location.search),
     print: (text) => console.log(text),
-    printErr: (text) => console.warn(text),
-    onAbort: (what) => showCrash(what),
+    printErr: (text) => {
+      rememberError(text);
+      console.warn(text);
+    },
+    // While compiling, abort() carries the CompileError or LinkError, which showCrash explains;
+    // afterwards it means the program stopped itself (abort(), a failed assertion).
+    onAbort: (what) => (phase === 'compiling' ? showCrash(what) : showAbort(what)),
     onRuntimeInitialized: () => {
       phase = 'starting';
+      performance.mark('skyscape:runtime-initialized');
       showProgress('Starting…', 1);
     },
 
     skyscapeFirstFrame: () => {
       if (state !== 'loading') return;
+      performance.mark('skyscape:first-frame');
       phase = 'running';
       ui.loading.hidden = true;
       setState('running');
+      if (touchWanted) showTouchControls();
     },
     skyscapeWarn: (text) => showWarning(String(text)),
     skyscapeFatal: (text) => showFatal('Skyscape stopped', String(text),
@@ -262,13 +310,199 @@
     if (!isNormalExit(event.reason)) showCrash(event.reason);
   });
 
-  // Nothing restores a lost context (that would need preventDefault() and a rebuild of every GL
-  // object), so say what happened instead of leaving a frozen picture.
+  // ---- A lost WebGL context --------------------------------------------------------------
+  // The browser may take WebGL away (a GPU reset, a driver update, too many tabs using WebGL).
+  // The program pauses and, once the context is back, rebuilds everything and flies on.
+
+  const CONTEXT_HINT_AFTER_MS = 10000;
+  let contextHintTimer = 0;
   ui.canvas.addEventListener('webglcontextlost', () => {
-    showFatal('The graphics context was lost',
-      'The browser took WebGL away from this page (a GPU reset, a driver update, or too many tabs using WebGL).',
-      'Reload the page to continue flying.');
+    ui.contextLost.hidden = false;
+    ui.contextLostHint.hidden = true;
+    clearTimeout(contextHintTimer);
+    contextHintTimer = setTimeout(() => { ui.contextLostHint.hidden = false; }, CONTEXT_HINT_AFTER_MS);
+    console.warn('Skyscape: the WebGL context was lost; waiting for the browser to restore it');
   });
+  ui.canvas.addEventListener('webglcontextrestored', () => {
+    clearTimeout(contextHintTimer);
+    ui.contextLost.hidden = true;
+    console.log('Skyscape: the WebGL context was restored');
+  });
+
+  // ---- Buttons -----------------------------------------------------------------------------
+
+  // A button clicked with the mouse gives its focus back, so that Space and Enter keep flying
+  // instead of pressing it again; one pressed from the keyboard (detail 0) keeps its focus.
+  function onClick(button, action) {
+    button.addEventListener('click', (event) => {
+      if (event.detail > 0) button.blur();
+      action();
+    });
+  }
+
+  // ---- Fullscreen (button, F11, double-click on the view) ----------------------------------
+
+  const root = document.documentElement;
+  const fullscreenElement = () => document.fullscreenElement || document.webkitFullscreenElement || null;
+  const fullscreenEnabled = Boolean(document.fullscreenEnabled || document.webkitFullscreenEnabled);
+
+  function toggleFullscreen() {
+    if (!fullscreenEnabled) return;
+    // Refusals (no user gesture, a permissions policy) leave the page as it is.
+    const refused = (e) => console.warn(`Skyscape: fullscreen refused (${describe(e)})`);
+    try {
+      if (fullscreenElement()) {
+        const result = document.exitFullscreen ? document.exitFullscreen() : document.webkitExitFullscreen();
+        if (result) result.catch(refused);
+      } else {
+        const result = root.requestFullscreen ? root.requestFullscreen() : root.webkitRequestFullscreen();
+        if (result) result.catch(refused);
+      }
+    } catch (e) {
+      refused(e);
+    }
+  }
+
+  function showFullscreenState() {
+    const on = fullscreenElement() !== null;
+    document.body.dataset.fullscreen = on ? 'on' : 'off';
+    ui.fullscreen.setAttribute('aria-pressed', String(on));
+    ui.fullscreen.title = on ? 'Leave fullscreen (F11, Esc or double-click)' : 'Fullscreen (F11 or double-click)';
+  }
+
+  ui.fullscreen.hidden = !fullscreenEnabled;  // e.g. Safari on the iPhone
+  onClick(ui.fullscreen, toggleFullscreen);
+  ui.canvas.addEventListener('dblclick', toggleFullscreen);
+  document.addEventListener('fullscreenchange', showFullscreenState);
+  document.addEventListener('webkitfullscreenchange', showFullscreenState);
+  showFullscreenState();
+
+  // ---- A link to this place ----------------------------------------------------------------
+
+  const roundTo = (value, digits) => String(Number(value.toFixed(digits)));  // no "-0", no "1.50"
+
+  /* The page's address with the seed, position, heading and time of day the program has now. */
+  function linkToHere(s) {
+    const heading = ((s.headingDeg % 360) + 360) % 360;
+    const query = [
+      `seed=${s.seed}`,
+      `pos=${s.position.map((v) => roundTo(v, 1)).join(',')}`,
+      `heading=${roundTo(heading, 1) === '360' ? '0' : roundTo(heading, 1)}`,
+    ];
+    if (typeof s.timeOfDay === 'number') query.push(`time=${roundTo(s.timeOfDay, 2)}`);
+    return `${location.href.split(/[?#]/)[0]}?${query.join('&')}`;
+  }
+
+  let toastTimer = 0;
+  function showToast(text) {
+    ui.toast.textContent = text;
+    ui.toast.hidden = false;
+    clearTimeout(toastTimer);
+    toastTimer = setTimeout(() => { ui.toast.hidden = true; }, 2500);
+  }
+
+  /* Where the clipboard is not available (an insecure origin, a refused permission). */
+  function showLinkBox(link) {
+    ui.shareUrl.value = link;
+    ui.share.hidden = false;
+    ui.shareUrl.focus();
+    ui.shareUrl.select();
+  }
+
+  async function copyLink() {
+    if (state !== 'running') return;
+    const link = linkToHere(Module.skyscapeStats());
+    try {
+      await navigator.clipboard.writeText(link);
+      ui.share.hidden = true;
+      showToast('Link copied');
+    } catch (e) {
+      showLinkBox(link);
+    }
+  }
+
+  onClick(ui.copyLink, copyLink);
+  ui.shareClose.addEventListener('click', () => { ui.share.hidden = true; });
+  ui.shareUrl.addEventListener('keydown', (event) => {
+    if (event.key === 'Escape') ui.share.hidden = true;
+  });
+
+  // ---- Touch controls ------------------------------------------------------------------------
+  // A stick (bottom left) for pitch and roll that springs back when let go, and a throttle
+  // slider (bottom right) that stays where it is put. Pointer events cover fingers, pens and a
+  // mouse alike; each control follows the one pointer that pressed it.
+
+  const touch = { stickX: 0, stickY: 0, throttle: 0, stickHeld: false };
+  let touchWanted = matchMedia('(pointer: coarse)').matches;
+
+  function sendTouch() {
+    if (state !== 'running' || typeof Module._skyscape_set_touch !== 'function') return;
+    const active = touch.stickHeld || touch.throttle > 0;
+    Module._skyscape_set_touch(touch.stickX, touch.stickY, touch.throttle, active ? 1 : 0);
+  }
+
+  function showTouchControls() {
+    touchWanted = true;
+    if (state === 'running') ui.touchControls.hidden = false;
+  }
+
+  /* Calls move(event) from press to release of one pointer on element, then end(). */
+  function followPointer(element, move, end) {
+    let pointer = null;
+    element.addEventListener('pointerdown', (event) => {
+      if (pointer !== null) return;
+      pointer = event.pointerId;
+      element.setPointerCapture(pointer);
+      event.preventDefault();
+      move(event);
+    });
+    element.addEventListener('pointermove', (event) => {
+      if (event.pointerId === pointer) move(event);
+    });
+    const release = (event) => {
+      if (event.pointerId !== pointer) return;
+      pointer = null;
+      end();
+    };
+    element.addEventListener('pointerup', release);
+    element.addEventListener('pointercancel', release);
+    element.addEventListener('lostpointercapture', release);
+  }
+
+  followPointer(ui.stick, (event) => {
+    const box = ui.stick.getBoundingClientRect();
+    const reach = box.width / 2;
+    let x = (event.clientX - (box.left + reach)) / reach;
+    let y = ((box.top + box.height / 2) - event.clientY) / reach;  // up = nose up
+    const length = Math.hypot(x, y);
+    if (length > 1) {
+      x /= length;
+      y /= length;
+    }
+    Object.assign(touch, { stickX: x, stickY: y, stickHeld: true });
+    ui.stick.style.setProperty('--stick-x', x.toFixed(3));
+    ui.stick.style.setProperty('--stick-y', y.toFixed(3));
+    sendTouch();
+  }, () => {
+    Object.assign(touch, { stickX: 0, stickY: 0, stickHeld: false });
+    ui.stick.style.setProperty('--stick-x', '0');
+    ui.stick.style.setProperty('--stick-y', '0');
+    sendTouch();
+  });
+
+  followPointer(ui.throttle, (event) => {
+    const box = ui.throttle.getBoundingClientRect();
+    const inset = box.width / 2;  // the handle's centre stays inside the track
+    const value = 1 - (event.clientY - box.top - inset) / Math.max(1, box.height - 2 * inset);
+    touch.throttle = Math.min(1, Math.max(0, value));
+    ui.throttle.style.setProperty('--throttle', touch.throttle.toFixed(3));
+    sendTouch();
+  }, () => {});
+
+  window.addEventListener('touchstart', showTouchControls, { once: true, passive: true });
+  window.addEventListener('pointerdown', (event) => {
+    if (event.pointerType === 'touch') showTouchControls();
+  }, { passive: true });
 
   // Arrow and page keys would scroll the page (or a page embedding this one) instead of flying.
   // Space scrolls on keypress, so it is stopped there: preventing its keydown would suppress
@@ -279,6 +513,11 @@
     (target.closest('button, input, select, textarea, [contenteditable]') !== null);
   window.addEventListener('keydown', (event) => {
     if (SCROLL_KEYS.has(event.key) && !isFormControl(event.target)) event.preventDefault();
+    // F11 would make the browser window fullscreen; the page's fullscreen has Esc to leave it.
+    if (event.key === 'F11' && fullscreenEnabled) {
+      event.preventDefault();
+      if (!event.repeat) toggleFullscreen();
+    }
   });
   window.addEventListener('keypress', (event) => {
     if (event.key === ' ' && !isFormControl(event.target)) event.preventDefault();
@@ -294,7 +533,17 @@
     }
     phase = 'downloading';
     try {
-      Module.wasmBinary = await download(WASM_URL);
+      try {
+        Module.wasmBinary = await download(WASM_URL);
+      } catch (e) {
+        // A build made without the threaded variant: fall back to the single-thread page.
+        if (!(THREADED && e instanceof LoadError && e.status === 404)) throw e;
+        console.info(`${WASM_URL} is not there; loading the single-thread build`);
+        WASM_URL = 'skyscape.wasm';
+        GLUE_URL = 'skyscape.js';
+        Module.wasmBinary = await download(WASM_URL);
+      }
+      performance.mark('skyscape:wasm-downloaded');
     } catch (e) {
       if (e instanceof LoadError) showFatal(e.title, e.message, e.hint);
       else showFatal(`Could not download ${WASM_URL}`, describe(e), 'Reload the page to try again.');

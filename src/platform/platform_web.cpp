@@ -195,7 +195,9 @@ class WebPlatform final : public Platform {
   void imguiNewFrame() override { ImGui_ImplGlfw_NewFrame(); }
   void imguiShutdown() override { ImGui_ImplGlfw_Shutdown(); }
 
-  int workerThreads() const override { return 0; }  // this build has no threads: time-sliced
+  // The worker-thread build (skyscape-mt, loaded only in a cross-origin isolated page) has a
+  // pool of two; the other build time-slices terrain on the main thread.
+  int workerThreads() const override { return SKYSCAPE_HAS_THREADS ? 2 : 0; }
   std::string renderer() const override {
     const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));

@@ -1,20 +1,23 @@
 #!/usr/bin/env node
 // End-to-end test of the Skyscape web page in headless Chromium (SwiftShader WebGL2).
 //
-//   node tests/e2e/page_test.mjs --dist build/web/dist [--out DIR] [--timeout SECONDS]
+//   node tests/e2e/page_test.mjs --dist build/web/dist [--out DIR] [--timeout SECONDS] [--only a,k,...]
 //
 // Serves DIST in-process on a free 127.0.0.1 port, drives /usr/bin/chromium through
 // playwright-core, and ends with one line: "page e2e: N passed, M failed" (exit 1 if M > 0).
-// OUT (default build/web/e2e) receives page.png and one console log per test.
+// A test that cannot run against this build (e.g. a hook it needs is not exported) says
+// "skip" with the reason; skips are counted on a line of their own, before the closing one.
+// OUT (default build/web/e2e) receives page.png, restored.png (after a lost context) and one
+// console log per test.
 // CHROMIUM=/path/to/chrome overrides the browser (default /usr/bin/chromium); none is downloaded.
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import zlib from 'node:zlib';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { startServer } from '../../web/serve.mjs';
 import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
+import { fitsBudget, kB, PAGE_BUDGET, pageSize } from './page_bench.mjs';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
@@ -24,11 +27,16 @@ const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable
   '--enable-unsafe-swiftshader', '--use-angle=swiftshader'];
 const VIEWPORT = { width: 1280, height: 720 };
 const MIN_FRAMES = 30;
+// Tests of the page's controls, not of the picture, run small and near-sighted: software WebGL
+// then draws several frames a second instead of two or three, and input events (which wait
+// for a frame to end) arrive sooner.
+const SMALL = { viewport: { width: 640, height: 360 } };
+const NEAR = 'view=2';
 
 // ---- Command line -------------------------------------------------------------------------
 
 function parseArgs(argv) {
-  const options = { dist: null, out: path.join(REPO_ROOT, 'build', 'web', 'e2e'), timeoutS: 60 };
+  const options = { dist: null, out: path.join(REPO_ROOT, 'build', 'web', 'e2e'), timeoutS: 60, only: null };
   for (let i = 0; i < argv.length; ++i) {
     const value = () => {
       if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`);
@@ -37,6 +45,7 @@ function parseArgs(argv) {
     if (argv[i] === '--dist') options.dist = path.resolve(value());
     else if (argv[i] === '--out') options.out = path.resolve(value());
     else if (argv[i] === '--timeout') options.timeoutS = Number(value());
+    else if (argv[i] === '--only') options.only = value().split(',').map((letter) => letter.trim());
     else throw new Error(`unknown argument "${argv[i]}"`);
   }
   if (!options.dist) throw new Error('--dist DIR is required');
@@ -49,9 +58,9 @@ function parseArgs(argv) {
 
 // ---- Page helpers -----------------------------------------------------------------------------
 
-/* A fresh context and page, with everything the console says collected. */
-async function openPage(browser, { initScript } = {}) {
-  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+/* A fresh context (options: playwright's newContext options) and page, with everything the console says collected. */
+async function openPage(browser, { initScript, options } = {}) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1, ...options });
   if (initScript) await context.addInitScript(initScript);
   const page = await context.newPage();
   const log = [];
@@ -126,9 +135,33 @@ async function waitForFrames(page, frames, timeoutMs) {
   return stats(page);
 }
 
+/* Waits until the program has simulated `seconds` more than it had (it may be paused: then it fails). */
+async function waitForSimTime(page, seconds, timeoutMs) {
+  const start = (await stats(page)).simTime;
+  try {
+    await page.waitForFunction((t) => Module.skyscapeStats().simTime >= t, start + seconds,
+      { timeout: timeoutMs, polling: 100 });
+  } catch (e) {
+    throw new Error(`simulated time did not pass ${start + seconds} s within ${timeoutMs / 1000} s`);
+  }
+  return stats(page);
+}
+
 function assertNoErrors(errors) {
   assert.ok(errors.length === 0, `the page reported errors:\n  ${errors.join('\n  ')}`);
 }
+
+/* Sky in the top rows (right of the HUD), something else in the lower middle of the view. */
+function checkSkyAndGround(t, png) {
+  const image = decodePng(png);
+  const sky = meanColour(image, { x0: 0.55, y0: 0.01, x1: 0.98, y1: 0.08 });
+  const ground = meanColour(image, { x0: 0.2, y0: 0.75, x1: 0.8, y1: 0.95 });
+  t.note(`sky ${show(sky)}, ground ${show(ground)}`);
+  assert.ok(sky.b > sky.r && sky.b > 100, `top rows are not sky-blue: ${show(sky)}`);
+  assert.ok(colourDistance(ground, sky) > 40, `the lower area looks like sky: ${show(ground)} vs ${show(sky)}`);
+}
+
+const isVisible = (page, selector) => page.locator(selector).isVisible();
 
 // ---- Tests -------------------------------------------------------------------------------------
 
@@ -143,9 +176,10 @@ function defineTests(env) {
     await expectRunning(page, timeoutMs);
     const statuses = await page.evaluate(() => window.loadingStatuses);
     t.note(`loading screen said: ${statuses.join(' | ')}`);
-    assert.ok(statuses.some((s) => /^Downloading skyscape\.wasm: [\d.]+ [kM]B of [\d.]+ [kM]B \(progress 1\)$/.test(s)),
+    assert.ok(statuses.some((s) => /^Downloading skyscape-mt\.wasm: [\d.]+ [kM]B of [\d.]+ [kM]B \(progress 1\)$/.test(s)),
       'the loading screen never showed the finished download as bytes received of Content-Length');
-    assert.ok(statuses.some((s) => s.startsWith('Compiling skyscape.wasm')), 'no "Compiling" step was shown');
+    assert.ok(statuses.some((s) => s.startsWith('Compiling skyscape-mt.wasm')),
+      'no "Compiling" step was shown for the worker-thread build');
     assert.equal(await page.evaluate(() => self.crossOriginIsolated), true,
       'the page is not cross-origin isolated although the server sent COOP/COEP');
 
@@ -156,6 +190,7 @@ function defineTests(env) {
     assert.equal(typeof s.worstFrameMs, 'number');
     assert.match(String(s.renderer), /WebGL|OpenGL ES/i, 'renderer should name WebGL / OpenGL ES');
     assert.ok(s.width > 0 && s.height > 0, `drawing buffer is ${s.width}x${s.height}`);
+    assert.equal(s.workers, 2, 'the cross-origin isolated page should build terrain on 2 worker threads');
 
     const png = await page.screenshot({ path: path.join(out, 'page.png') });
     const image = decodePng(png);
@@ -171,6 +206,8 @@ function defineTests(env) {
     assert.ok(colourDistance(ground, sky) > 40, `the lower area looks like sky: ${show(ground)} vs ${show(sky)}`);
     assert.ok(colourDistance(hud, sky) > 40 && luminance(hud) < luminance(sky),
       `no dark HUD window at the top left: ${show(hud)} vs sky ${show(sky)}`);
+    assert.ok(await isVisible(page, '#copy-link') && await isVisible(page, '#fullscreen'), 'the toolbar is not shown');
+    assert.ok(!(await isVisible(page, '#touch-controls')), 'touch controls are shown on a screen without touch');
     assertNoErrors(errors);
   });
 
@@ -217,12 +254,12 @@ function defineTests(env) {
       ['404', (r) => r.fulfill({ status: 404, contentType: 'text/plain', body: 'Not found' })],
     ]) {
       const { page } = t.open(await openPage(browser));
-      await page.route('**/skyscape.wasm', route);
+      await page.route(/\/skyscape(-mt)?\.wasm$/, route);
       await page.goto(url);
       assert.equal(await waitForStart(page, timeoutMs), 'error', `${how}: no error shown`);
       const text = await overlayText(page);
       t.note(`${how}: ${JSON.stringify(text)}`);
-      assert.match(text, /could not download skyscape\.wasm/i, `${how}: message does not name the download`);
+      assert.match(text, /could not download skyscape(-mt)?\.wasm/i, `${how}: message does not name the download`);
       if (how === '404') assert.match(text, /404/, 'the HTTP status is not shown');
     }
   });
@@ -233,14 +270,15 @@ function defineTests(env) {
     await expectRunning(page, timeoutMs);
     assert.equal(await page.evaluate(() => self.crossOriginIsolated), false);
     const s = await waitForFrames(page, MIN_FRAMES, timeoutMs);
-    t.note(`frames ${s.frames}, mean ${s.meanFrameMs} ms`);
+    t.note(`frames ${s.frames}, mean ${s.meanFrameMs} ms, ${s.workers} worker threads (time-sliced terrain)`);
+    assert.equal(s.workers, 0, 'without isolation the single-thread build should run');
     assertNoErrors(errors);
   });
 
   test('f. URL parameters become program arguments', async (t) => {
     const { page } = t.open(await openPage(browser));
     // Only the mapping is checked; skyscape.wasm is held back so the program never starts.
-    await page.route('**/skyscape.wasm', () => {});
+    await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
     await page.goto(`${url}?seed=7&demo&speed=&name=a%20b`);
     const args = await page.evaluate(() => Module.arguments);
     assert.deepEqual(args, ['--seed', '7', '--demo', '--speed', '--name', 'a b']);
@@ -248,7 +286,7 @@ function defineTests(env) {
 
   test('g. arrow keys and Space do not scroll the page but still reach the program', async (t) => {
     const { page } = t.open(await openPage(browser));
-    await page.route('**/skyscape.wasm', () => {});
+    await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
     await page.goto(url);
     await page.evaluate(() => {
       window.seenKeys = [];
@@ -269,14 +307,14 @@ function defineTests(env) {
 
   test('h. a damaged skyscape.wasm is reported as a compile error', async (t) => {
     const { page } = t.open(await openPage(browser));
-    await page.route('**/skyscape.wasm', (r) => r.fulfill({
+    await page.route(/\/skyscape(-mt)?\.wasm$/, (r) => r.fulfill({
       status: 200, contentType: 'application/wasm', body: Buffer.from('this is not WebAssembly'),
     }));
     await page.goto(url);
     assert.equal(await waitForStart(page, timeoutMs), 'error');
     const text = await overlayText(page);
     t.note(`overlay: ${JSON.stringify(text)}`);
-    assert.match(text, /could not compile skyscape\.wasm/i);
+    assert.match(text, /could not compile skyscape(-mt)?\.wasm/i);
   });
 
   test('i. Module.skyscapeFatal shows the error overlay with its message', async (t) => {
@@ -290,20 +328,267 @@ function defineTests(env) {
   });
 
   test('j. the whole page fits in 1 MB, 400 kB gzipped', async (t) => {
-    let raw = 0, gzipped = 0;
-    const sizes = [];
-    for (const name of fs.readdirSync(env.dist)) {
-      const file = path.join(env.dist, name);
-      if (!fs.statSync(file).isFile()) continue;
-      const bytes = fs.readFileSync(file);
-      const packed = zlib.gzipSync(bytes, { level: 9 }).length;
-      raw += bytes.length;
-      gzipped += packed;
-      sizes.push(`${name} ${(bytes.length / 1024).toFixed(1)} kB (${(packed / 1024).toFixed(1)} gz)`);
+    // One download: the shared files and one build (skyscape, or skyscape-mt where it is built).
+    const size = pageSize(env.dist);
+    t.note(size.files.map((f) => `${f.name} ${kB(f.raw)} (${kB(f.gzip)} gz)`).join(', '));
+    assert.ok(size.downloads.length > 0, 'no .wasm in the page');
+    for (const d of size.downloads) {
+      t.note(`with ${d.build}: ${kB(d.raw)}, ${kB(d.gzip)} gzipped`);
+      assert.ok(fitsBudget(d), `the page with ${d.build} is ${kB(d.raw)} uncompressed, ${kB(d.gzip)} gzipped ` +
+        `(limits ${kB(PAGE_BUDGET.raw)}, ${kB(PAGE_BUDGET.gzip)})`);
     }
-    t.note(`${(raw / 1024).toFixed(1)} kB, ${(gzipped / 1024).toFixed(1)} kB gzipped: ${sizes.join(', ')}`);
-    assert.ok(raw < 1024 * 1024, `the page is ${(raw / 1024).toFixed(1)} kB uncompressed (limit 1024 kB)`);
-    assert.ok(gzipped < 400 * 1024, `the page is ${(gzipped / 1024).toFixed(1)} kB gzipped (limit 400 kB)`);
+  });
+
+  test('k. the fullscreen button, F11 and a double-click on the view toggle fullscreen', async (t) => {
+    const { page, errors } = t.open(await openPage(browser, { options: SMALL }));
+    await page.goto(`${url}?${NEAR}`);
+    await expectRunning(page, timeoutMs);
+    const waitFullscreen = async (on, how) => {
+      try {
+        await page.waitForFunction((want) => (document.fullscreenElement === document.documentElement) === want,
+          on, { timeout: 5000, polling: 50 });
+      } catch (e) {
+        throw new Error(`${how} did not ${on ? 'enter' : 'leave'} fullscreen`);
+      }
+    };
+    await page.click('#fullscreen');
+    await waitFullscreen(true, 'the button');
+    assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'true');
+    await page.click('#fullscreen');
+    await waitFullscreen(false, 'the button');
+    assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'false');
+
+    await page.evaluate(() => {
+      window.f11 = [];
+      window.addEventListener('keydown', (e) => { if (e.key === 'F11') window.f11.push(e.defaultPrevented); });
+    });
+    await page.keyboard.press('F11');
+    await waitFullscreen(true, 'F11');
+    await page.keyboard.press('F11');
+    await waitFullscreen(false, 'F11');
+    assert.deepEqual(await page.evaluate(() => window.f11), [true, true], 'F11 was left to the browser');
+
+    await page.dblclick('#canvas');
+    await waitFullscreen(true, 'a double-click on the view');
+    await page.dblclick('#canvas');
+    await waitFullscreen(false, 'a double-click on the view');
+    assertNoErrors(errors);
+  });
+
+  test('l. "Copy link" copies a link to this place, and opening it starts there', async (t) => {
+    const { page, context, errors } = t.open(await openPage(browser, { options: SMALL }));
+    await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
+    await page.goto(`${url}?seed=42&pos=100,300,-50&heading=90&time=18.5&${NEAR}`);
+    await expectRunning(page, timeoutMs);
+    // Paused (P), the program stays where the link says, so the two can be compared exactly.
+    await page.keyboard.press('KeyP');
+    await page.waitForFunction(() => Module.skyscapeStats().paused, null, { timeout: timeoutMs, polling: 100 });
+    const s = await stats(page);
+    await page.click('#copy-link');
+    await page.locator('#toast').waitFor({ state: 'visible', timeout: 5000 });
+    const link = await page.evaluate(() => navigator.clipboard.readText());
+    t.note(`copied ${link} at ${JSON.stringify({ position: s.position, headingDeg: s.headingDeg, timeOfDay: s.timeOfDay })}`);
+
+    const copied = new URL(link);
+    assert.equal(`${copied.origin}${copied.pathname}`, url, 'the link is not to this page');
+    const keys = ['seed', 'pos', 'heading', ...(typeof s.timeOfDay === 'number' ? ['time'] : [])];
+    assert.deepEqual([...copied.searchParams.keys()], keys);
+    assert.equal(copied.searchParams.get('seed'), '42');
+    assert.deepEqual(copied.searchParams.get('pos').split(',').map(Number), s.position.map((v) => Number(v.toFixed(1))));
+    assert.equal(Number(copied.searchParams.get('heading')), Number(s.headingDeg.toFixed(1)));
+    if (typeof s.timeOfDay === 'number') assert.equal(Number(copied.searchParams.get('time')), Number(s.timeOfDay.toFixed(2)));
+    else t.note('stats have no timeOfDay: the link has no time');
+
+    // Without the clipboard (refused, or an insecure origin) the link is shown, selected.
+    await page.evaluate(() => {
+      navigator.clipboard.writeText = () => Promise.reject(new DOMException('refused', 'NotAllowedError'));
+    });
+    await page.click('#copy-link');
+    await page.locator('#share').waitFor({ state: 'visible', timeout: 5000 });
+    const box = await page.evaluate(() => {
+      const input = document.getElementById('share-url');
+      return { value: input.value, focused: document.activeElement === input,
+        selected: input.selectionStart === 0 && input.selectionEnd === input.value.length };
+    });
+    assert.deepEqual(box, { value: link, focused: true, selected: true });
+    await page.click('#share-close');
+    assert.ok(!(await isVisible(page, '#share')), 'the close button does not hide the link box');
+
+    await page.goto(link);
+    await expectRunning(page, timeoutMs);
+    const there = await stats(page);
+    const linkPos = copied.searchParams.get('pos').split(',').map(Number);
+    const distance = Math.hypot(...there.position.map((v, i) => v - linkPos[i]));
+    t.note(`opened: ${JSON.stringify({ position: there.position, headingDeg: there.headingDeg, simTime: there.simTime })}`);
+    assert.equal(there.seed, 42);
+    // It flies on from there: at most cruise speed (50 m/s) times the time it has flown.
+    assert.ok(distance <= 60 * there.simTime + 0.2, `started ${distance.toFixed(1)} m from the link's position after ${there.simTime} s`);
+    assert.ok(Math.abs(there.headingDeg - Number(copied.searchParams.get('heading'))) < 0.5, 'the heading differs');
+    if (typeof s.timeOfDay === 'number') assert.equal(there.timeOfDay, s.timeOfDay);
+    assertNoErrors(errors);
+  });
+
+  test('m. on a touch screen a stick steers pitch and roll and a slider sets the throttle', async (t) => {
+    const { page, errors } = t.open(await openPage(browser, {
+      options: { viewport: { width: 640, height: 400 }, hasTouch: true, isMobile: true },
+    }));
+    await page.goto(`${url}?${NEAR}`);
+    await expectRunning(page, timeoutMs);
+    await page.locator('#stick').waitFor({ state: 'visible', timeout: 5000 });
+    assert.ok(await isVisible(page, '#throttle'), 'no throttle slider');
+    await page.evaluate(() => {
+      window.touchCalls = [];
+      // The glue's export binds itself on its first call, replacing Module._skyscape_set_touch;
+      // call it once (a release, as if untouched) so that the recorder below stays in place.
+      Module._skyscape_set_touch(0, 0, 0, 0);
+      const setTouch = Module._skyscape_set_touch;
+      Module._skyscape_set_touch = (...args) => {
+        window.touchCalls.push(args);
+        return setTouch(...args);
+      };
+    });
+    const lastCall = () => page.evaluate(() => window.touchCalls.at(-1));
+    const angles = (s) => `roll ${s.rollDeg.toFixed(1)}, pitch ${s.pitchDeg.toFixed(1)} deg`;
+
+    // Untouched, the plane flies level.
+    const s0 = await waitForSimTime(page, 0, timeoutMs);
+    const s1 = await waitForSimTime(page, 0.8, timeoutMs);
+    t.note(`untouched: ${angles(s0)} -> ${angles(s1)} over ${(s1.simTime - s0.simTime).toFixed(1)} s`);
+    assert.ok(Math.abs(s1.rollDeg - s0.rollDeg) < 1 && Math.abs(s1.pitchDeg - s0.pitchDeg) < 1, 'the plane turns untouched');
+
+    // A finger on the stick, pushed up and right: nose up, right wing down.
+    const cdp = await page.context().newCDPSession(page);
+    const stick = await page.locator('#stick').boundingBox();
+    const centre = { x: stick.x + stick.width / 2, y: stick.y + stick.height / 2 };
+    const reach = stick.width / 2;
+    const finger = (type, x, y) => cdp.send('Input.dispatchTouchEvent',
+      { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
+    await finger('touchStart', centre.x, centre.y);
+    await finger('touchMove', centre.x + 0.2 * reach, centre.y - 0.2 * reach);
+    await finger('touchMove', centre.x + 0.4 * reach, centre.y - 0.4 * reach);
+    // Moves are delivered with the next animation frame.
+    await page.waitForFunction(() => window.touchCalls.at(-1)[0] > 0.3, null, { timeout: 5000, polling: 50 })
+      .catch(() => {});
+    const held = await lastCall();
+    t.note(`stick held: set_touch(${held.map((v) => v.toFixed(2)).join(', ')})`);
+    assert.ok(Math.abs(held[0] - 0.4) < 0.05 && Math.abs(held[1] - 0.4) < 0.05 && held[3] === 1,
+      `the stick sent ${held} for (0.4, 0.4)`);
+    const before = await stats(page);
+    const s2 = await waitForSimTime(page, 0.8, timeoutMs);
+    t.note(`stick held: ${angles(before)} -> ${angles(s2)} over ${(s2.simTime - before.simTime).toFixed(1)} s`);
+    assert.ok(s2.rollDeg - before.rollDeg > 5, `the plane did not roll right: ${angles(before)} -> ${angles(s2)}`);
+    assert.ok(s2.pitchDeg - before.pitchDeg > 2, `the nose did not rise: ${angles(before)} -> ${angles(s2)}`);
+
+    // Let go: the knob springs back and the plane stops rolling.
+    await finger('touchEnd');
+    assert.deepEqual(await lastCall(), [0, 0, 0, 0], 'letting go did not release the touch controls');
+    assert.deepEqual(await page.evaluate(() => {
+      const style = getComputedStyle(document.getElementById('stick'));
+      return [style.getPropertyValue('--stick-x').trim(), style.getPropertyValue('--stick-y').trim()];
+    }), ['0', '0'], 'the stick did not recentre');
+    const s3 = await waitForSimTime(page, 0.1, timeoutMs);
+    const s4 = await waitForSimTime(page, 0.8, timeoutMs);
+    assert.ok(Math.abs(s4.rollDeg - s3.rollDeg) < 1, `still rolling after letting go: ${angles(s3)} -> ${angles(s4)}`);
+
+    // A tap near the top of the slider: full throttle, which stays after the finger lifts.
+    const slider = await page.locator('#throttle').boundingBox();
+    await page.touchscreen.tap(slider.x + slider.width / 2, slider.y + 4);
+    const throttle = await lastCall();
+    assert.ok(throttle[2] > 0.95 && throttle[3] === 1, `the slider sent ${throttle} for its top`);
+    const s5 = await stats(page);
+    const s6 = await waitForSimTime(page, 0.8, timeoutMs);
+    t.note(`full throttle: ${s5.speed.toFixed(1)} -> ${s6.speed.toFixed(1)} m/s`);
+    assert.ok(s6.speed > s5.speed + 2, `full throttle did not speed the plane up: ${s5.speed} -> ${s6.speed} m/s`);
+    assertNoErrors(errors);
+  });
+
+  test('n. the drawing buffer is CSS size x devicePixelRatio and follows window resizes', async (t) => {
+    const { page, errors } = t.open(await openPage(browser, {
+      options: { viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 },
+    }));
+    await page.goto(url);
+    await expectRunning(page, timeoutMs);
+    const size = async () => {
+      const s = await stats(page);
+      const canvas = await page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
+      return `${s.width}x${s.height} (canvas ${canvas[0]}x${canvas[1]})`;
+    };
+    const first = await size();
+    t.note(`800x600 CSS px at devicePixelRatio 2: ${first}`);
+    assert.equal(first, '1600x1200 (canvas 1600x1200)');
+    await page.setViewportSize({ width: 1000, height: 500 });
+    try {
+      await page.waitForFunction(() => Module.skyscapeStats().width === 2000, null, { timeout: timeoutMs, polling: 100 });
+    } catch (e) {
+      throw new Error(`after resizing to 1000x500 the drawing buffer is ${await size()}`);
+    }
+    const resized = await size();
+    t.note(`resized to 1000x500: ${resized}`);
+    assert.equal(resized, '2000x1000 (canvas 2000x1000)');
+    assertNoErrors(errors);
+  });
+
+  test('o. a lost WebGL context pauses the scene with a notice, and it carries on once restored', async (t) => {
+    const { page, errors, log } = t.open(await openPage(browser, { options: { viewport: { width: 800, height: 450 } } }));
+    await page.goto(url);
+    await expectRunning(page, timeoutMs);
+    const before = await waitForFrames(page, 5, timeoutMs);
+    // The canvas hands back the context the program draws with.
+    await page.evaluate(() => {
+      window.loseContext = document.getElementById('canvas').getContext('webgl2').getExtension('WEBGL_lose_context');
+      window.loseContext.loseContext();
+    });
+    await page.locator('#context-lost').waitFor({ state: 'visible', timeout: 5000 });
+    const notice = await page.locator('#context-lost').innerText();
+    t.note(`notice: ${JSON.stringify(notice)}`);
+    assert.match(notice, /Graphics context lost/);
+    const lost1 = (await stats(page)).frames;
+    await page.waitForTimeout(1500);
+    const lost2 = (await stats(page)).frames;
+    t.note(`frames: ${before.frames} before (tiles ${before.tiles}, ${before.drawCalls} draw calls), ${lost1} -> ${lost2} while lost`);
+    assert.ok(lost2 - lost1 <= 1, `the scene kept drawing without a context (${lost1} -> ${lost2} frames)`);
+    assert.equal(await page.evaluate(() => document.body.dataset.state), 'running', 'a lost context was treated as fatal');
+
+    const restoredAt = log.length;
+    await page.evaluate(() => window.loseContext.restoreContext());
+    await page.locator('#context-lost').waitFor({ state: 'hidden', timeout: timeoutMs });
+    const after = await waitForFrames(page, lost2 + 15, timeoutMs);
+    t.note(`restored: frames ${after.frames}, tiles ${after.tiles} (${after.pendingTiles} pending), ${after.drawCalls} draw calls`);
+    // Objects left from the lost context make WebGL warn (warnings, not errors, in the console).
+    // Deleting one is harmless; binding or drawing with one means something was not rebuilt.
+    const glWarnings = log.slice(restoredAt).filter((line) => /INVALID_|GL_INVALID/.test(line));
+    const staleDeletes = glWarnings.filter((line) => /delete\w*: object does not belong to this context/.test(line));
+    const glComplaints = glWarnings.filter((line) => !staleDeletes.includes(line));
+    if (staleDeletes.length > 0) t.note(`${staleDeletes.length} glDelete* calls on objects of the lost context (harmless, but noisy)`);
+    checkSkyAndGround(t, await page.screenshot({ path: path.join(out, 'restored.png') }));
+    assert.ok(glComplaints.length === 0, `WebGL complained ${glComplaints.length} times after the restore, first: ${glComplaints[0]}`);
+    assertNoErrors(errors);
+  });
+
+  test('p. a runtime abort shows the error overlay with the message', async (t) => {
+    const { page } = t.open(await openPage(browser, { options: SMALL }));
+    await page.goto(`${url}?${NEAR}`);
+    await expectRunning(page, timeoutMs);
+    const abort = await page.evaluate(() => ['abort', '_abort'].find((name) => typeof Module[name] === 'function'));
+    // As a failed assert() does it: the message to stderr, then abort() from the main loop. Where
+    // the build does not export abort, the same happens through the hook the glue's abort() calls
+    // first (Module.onAbort), and the test says it was skipped.
+    await page.evaluate((name) => setTimeout(() => {
+      Module.printErr('Assertion failed: tile < kMaxTiles, at src/core/tile_streamer.cpp:42');
+      if (name) {
+        Module[name]('test abort');
+      } else {
+        Module.onAbort('test abort');
+        throw new WebAssembly.RuntimeError('Aborted(test abort)');
+      }
+    }), abort || null);
+    await page.waitForFunction(() => document.body.dataset.state === 'error', null, { timeout: 5000, polling: 50 });
+    const text = await overlayText(page);
+    t.note(`overlay: ${JSON.stringify(text)}`);
+    assert.match(text, /Skyscape stopped/);
+    // abort() from C++ (Module._abort) has no message of its own; the stderr lines follow any.
+    assert.match(text, abort === '_abort' ? /Assertion failed: tile < kMaxTiles/ : /test abort\nAssertion failed: tile < kMaxTiles/);
+    if (!abort) t.skip('the build exports neither Module.abort nor Module._abort: only the page\'s Module.onAbort hook was checked');
   });
 
   return tests;
@@ -319,6 +604,9 @@ function withTimeout(promise, ms, what) {
   return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
 }
 
+class Skip extends Error {}
+
+/* Runs one test; resolves to 'passed', 'failed' or 'skipped'. */
 async function runTest(test, out, timeoutMs) {
   const contexts = [];
   const logs = [];
@@ -330,6 +618,7 @@ async function runTest(test, out, timeoutMs) {
       return opened;
     },
     note: (text) => notes.push(text),
+    skip: (reason) => { throw new Skip(reason); },
   };
   const started = Date.now();
   let failure = null;
@@ -344,6 +633,11 @@ async function runTest(test, out, timeoutMs) {
   fs.writeFileSync(path.join(out, `console-${slug}.txt`), logs.map((l) => l.join('\n')).join('\n----\n') + '\n');
 
   const seconds = ((Date.now() - started) / 1000).toFixed(1);
+  if (failure instanceof Skip) {
+    console.log(`skip ${test.name} (${seconds} s): ${failure.message}`);
+    for (const note of notes) console.log(`       ${note}`);
+    return 'skipped';
+  }
   console.log(`${failure ? 'FAIL' : 'ok  '} ${test.name} (${seconds} s)`);
   for (const note of notes) console.log(`       ${note}`);
   if (failure) {
@@ -351,7 +645,7 @@ async function runTest(test, out, timeoutMs) {
     const text = String(failure.message || failure).split('Call log:')[0].replace(/\x1b\[[0-9;]*m/g, '').trim();
     console.log(`       ${text.split('\n').join('\n       ')}`);
   }
-  return !failure;
+  return failure ? 'failed' : 'passed';
 }
 
 async function main() {
@@ -359,7 +653,7 @@ async function main() {
   try {
     options = parseArgs(process.argv.slice(2));
   } catch (e) {
-    console.error(`page_test: ${e.message}\nusage: node tests/e2e/page_test.mjs --dist DIR [--out DIR] [--timeout SECONDS]`);
+    console.error(`page_test: ${e.message}\nusage: node tests/e2e/page_test.mjs --dist DIR [--out DIR] [--timeout SECONDS] [--only a,k,...]`);
     console.log('page e2e: 0 passed, 1 failed');
     process.exit(2);
   }
@@ -367,6 +661,7 @@ async function main() {
   const timeoutMs = options.timeoutS * 1000;
 
   let passed = 0, failed = 0;
+  const skipped = [];
   let isolated = null, plain = null, browser = null;
   const cleanUp = async () => {
     await browser?.close().catch(() => {});
@@ -391,8 +686,11 @@ async function main() {
     const tests = defineTests({ browser, url: isolated.url, plainUrl: plain.url, dist: options.dist, out: options.out, timeoutMs });
     for (const test of tests) {
       if (interrupted) break;
-      if (await runTest(test, options.out, timeoutMs)) ++passed;
-      else ++failed;
+      if (options.only && !options.only.includes(test.name.split('.')[0])) continue;
+      const result = await runTest(test, options.out, timeoutMs);
+      if (result === 'passed') ++passed;
+      else if (result === 'failed') ++failed;
+      else skipped.push(test.name.split('.')[0]);
     }
   } catch (e) {
     console.log(`FAIL setting up: ${e.message}`);
@@ -401,6 +699,7 @@ async function main() {
     await cleanUp();
   }
   if (interrupted) console.log(`stopped by ${interrupted}`);
+  if (skipped.length > 0) console.log(`page e2e: skipped ${skipped.join(', ')}`);
   console.log(`page e2e: ${passed} passed, ${failed} failed`);
   process.exit(interrupted ? 130 : failed > 0 ? 1 : 0);
 }

@@ -1,0 +1,159 @@
+#!/usr/bin/env node
+// What the Skyscape page costs a visitor: its download size against the budget, and the time
+// from navigation to the first drawn frame in headless Chromium (SwiftShader) on 127.0.0.1.
+//
+//   node tests/e2e/page_bench.mjs --dist build/web/dist [--loads 3]
+//
+// Sizes: every file in DIST, as stored and gzip-compressed (level 9). A DIST may hold more than
+// one build of the program (skyscape.js + .wasm, and skyscape-mt.js + .wasm + .worker.js for
+// cross-origin isolated pages); a visitor downloads the shared files and one of them, so that
+// sum, for each build, is held against the budget of 1 MB / 400 kB (1 kB = 1024 bytes here). Times: the page's own performance marks
+// (skyscape:wasm-downloaded, skyscape:runtime-initialized, skyscape:first-frame), each measured
+// from navigation start in a fresh browser context (nothing cached), median of the loads.
+// Figures only: the times are not checked (software WebGL on a shared machine), and the size
+// line says OVER BUDGET rather than failing. Exit 1 only if a load did not reach a first frame.
+// As a module: pageSize(dist) and PAGE_BUDGET, also used by the page test.
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import zlib from 'node:zlib';
+
+export const PAGE_BUDGET = { raw: 1024 * 1024, gzip: 400 * 1024 };
+
+/* The files one build of the program consists of, given its .wasm. */
+const buildFiles = (wasm) => ['.wasm', '.js', '.worker.js'].map((ext) => wasm.replace(/\.wasm$/, ext));
+
+/*
+ * Sizes in bytes, as stored (raw) and gzipped, of every file directly in dist ({ raw, gzip, files:
+ * [{ name, raw, gzip }] }) and of each download a visitor may get (downloads: [{ build, raw,
+ * gzip }]): the files of no build plus those of one build.
+ */
+export function pageSize(dist) {
+  const files = [];
+  for (const name of fs.readdirSync(dist).sort()) {
+    const file = path.join(dist, name);
+    if (!fs.statSync(file).isFile()) continue;
+    const bytes = fs.readFileSync(file);
+    files.push({ name, raw: bytes.length, gzip: zlib.gzipSync(bytes, { level: 9 }).length });
+  }
+  const sum = (list, key) => list.reduce((total, f) => total + f[key], 0);
+  const builds = files.filter((f) => f.name.endsWith('.wasm')).map((f) => f.name);
+  const inBuild = new Set(builds.flatMap(buildFiles));
+  const shared = files.filter((f) => !inBuild.has(f.name));
+  const downloads = builds.map((wasm) => {
+    const own = new Set(buildFiles(wasm));
+    const list = [...shared, ...files.filter((f) => own.has(f.name))];
+    return { build: wasm.replace(/\.wasm$/, ''), raw: sum(list, 'raw'), gzip: sum(list, 'gzip') };
+  });
+  return { raw: sum(files, 'raw'), gzip: sum(files, 'gzip'), files, downloads };
+}
+
+export const fitsBudget = (d) => d.raw <= PAGE_BUDGET.raw && d.gzip <= PAGE_BUDGET.gzip;
+
+export const kB = (bytes) => `${(bytes / 1024).toFixed(1)} kB`;
+
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--enable-unsafe-swiftshader', '--use-angle=swiftshader'];
+const VIEWPORT = { width: 1280, height: 720 };
+const MARKS = ['skyscape:wasm-downloaded', 'skyscape:runtime-initialized', 'skyscape:first-frame'];
+
+function parseArgs(argv) {
+  const options = { dist: null, loads: 3, timeoutS: 90 };
+  for (let i = 0; i < argv.length; ++i) {
+    const value = () => {
+      if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`);
+      return argv[++i];
+    };
+    if (argv[i] === '--dist') options.dist = path.resolve(value());
+    else if (argv[i] === '--loads') options.loads = Number(value());
+    else if (argv[i] === '--timeout') options.timeoutS = Number(value());
+    else throw new Error(`unknown argument "${argv[i]}"`);
+  }
+  if (!options.dist) throw new Error('--dist DIR is required');
+  if (!fs.existsSync(path.join(options.dist, 'index.html'))) throw new Error(`${options.dist} has no index.html`);
+  if (!(Number.isInteger(options.loads) && options.loads > 0)) throw new Error('--loads expects a whole number > 0');
+  if (!(options.timeoutS > 0)) throw new Error('--timeout expects seconds > 0');
+  return options;
+}
+
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+};
+
+/* One cold load: the performance marks' times in ms from navigation start. */
+async function timeLoad(browser, url, timeoutMs) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    await page.goto(url);
+    await page.waitForFunction(() => performance.getEntriesByName('skyscape:first-frame').length > 0 ||
+      document.body.dataset.state === 'error', null, { timeout: timeoutMs, polling: 50 });
+    return await page.evaluate((marks) => {
+      if (document.body.dataset.state === 'error') {
+        throw new Error(`the page stopped: ${document.getElementById('error').innerText}`);
+      }
+      const times = Object.fromEntries(marks.map((m) => [m, performance.getEntriesByName(m)[0]?.startTime ?? NaN]));
+      const wasm = performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname.split('/').pop())
+        .filter((name) => name.endsWith('.wasm'));
+      return { ...times, wasm: wasm.join(', ') };
+    }, MARKS);
+  } finally {
+    await context.close();
+  }
+}
+
+async function main() {
+  let options;
+  try {
+    options = parseArgs(process.argv.slice(2));
+  } catch (e) {
+    console.error(`page_bench: ${e.message}\nusage: node tests/e2e/page_bench.mjs --dist DIR [--loads N] [--timeout SECONDS]`);
+    process.exit(2);
+  }
+
+  const size = pageSize(options.dist);
+  console.log(`page files: ${size.files.map((f) => `${f.name} ${kB(f.raw)} (${kB(f.gzip)} gz)`).join(', ')}`);
+  console.log(`all files in ${path.relative(process.cwd(), options.dist) || '.'}: ${kB(size.raw)} uncompressed, ${kB(size.gzip)} gzipped`);
+  const percent = (part, whole) => `${(100 * part / whole).toFixed(0)} %`;
+  for (const d of size.downloads) {
+    console.log(`page size with ${d.build}: ${kB(d.raw)} uncompressed, ${kB(d.gzip)} gzipped; ` +
+      `budget ${kB(PAGE_BUDGET.raw)} / ${kB(PAGE_BUDGET.gzip)}: ${fitsBudget(d) ? 'fits' : 'OVER BUDGET'} ` +
+      `(${percent(d.raw, PAGE_BUDGET.raw)} / ${percent(d.gzip, PAGE_BUDGET.gzip)} of it)`);
+  }
+
+  // Imported here, so that pageSize() works without playwright-core installed.
+  const { chromium } = await import('playwright-core');
+  const { startServer } = await import('../../web/serve.mjs');
+  const server = await startServer({ dir: options.dist, port: 0, isolation: true });
+  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS });
+  let rc = 0;
+  try {
+    const loads = [];
+    for (let i = 0; i < options.loads; ++i) {
+      const marks = await timeLoad(browser, server.url, options.timeoutS * 1000);
+      loads.push(marks);
+      console.log(`load ${i + 1}: first frame at ${marks['skyscape:first-frame'].toFixed(0)} ms ` +
+        `(wasm downloaded at ${marks['skyscape:wasm-downloaded'].toFixed(0)} ms, ` +
+        `runtime initialised at ${marks['skyscape:runtime-initialized'].toFixed(0)} ms; loaded ${marks.wasm})`);
+    }
+    const med = (mark) => median(loads.map((l) => l[mark])).toFixed(0);
+    console.log(`time to first frame: median ${med('skyscape:first-frame')} ms of ${loads.length} loads ` +
+      `(wasm downloaded at ${med('skyscape:wasm-downloaded')} ms, runtime initialised at ${med('skyscape:runtime-initialized')} ms) ` +
+      `in headless Chromium ${browser.version()}, software WebGL (SwiftShader), ${VIEWPORT.width}x${VIEWPORT.height}, 127.0.0.1`);
+  } catch (e) {
+    console.error(`page_bench: ${String(e.message || e).split('Call log:')[0].trim()}`);
+    rc = 1;
+  } finally {
+    await browser.close().catch(() => {});
+    await server.close();
+  }
+  process.exit(rc);
+}
+
+if (process.argv[1] && fs.realpathSync(process.argv[1]) === fileURLToPath(import.meta.url)) {
+  main();
+}
