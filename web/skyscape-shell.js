@@ -299,6 +299,19 @@
       const toString = typeof UTF8ToString === 'function' ? UTF8ToString : Module.UTF8ToString;
       return JSON.parse(toString(Module._skyscape_stats_json()));
     },
+
+    // Plays an input script (the desktop's --script format: "0.0 press W", "2.0 release W",
+    // "1.0 axis pitch 0.3") from now on. Returns "" or what is wrong with it (line number).
+    skyscapeRunScript: (text) => {
+      const size = Module.lengthBytesUTF8(text) + 1;
+      const ptr = Module._malloc(size);
+      try {
+        Module.stringToUTF8(text, ptr, size);
+        return Module.UTF8ToString(Module._skyscape_run_script(ptr));
+      } finally {
+        Module._free(ptr);
+      }
+    },
   };
   window.Module = Module;
 

@@ -121,6 +121,7 @@ void App::rebuildTerrain() {
 
 void App::regenerate() {
   rebuildTerrain();
+  terrainWarm_ = false;
 
   const double heading = settings_.headingDegrees / kDegrees;
   glm::dvec3 start = settings_.startPosition.value_or(glm::dvec3(0.0, -1.0, 0.0));
@@ -165,6 +166,38 @@ void App::applyTimeOfDay() {
   skyRenderer_.setSky(sky);  // bakes the cube map: its horizon is this fog colour
 }
 
+// Evidence that streaming keeps up: once the first view has loaded, the worst main-thread
+// time spent on terrain in a frame, and the frames with a hole on the ground track ahead
+// (up to where the fog has nearly hidden the terrain).
+void App::trackTerrain() {
+  if (!terrainWarm_) {
+    terrainWarm_ = world_->pendingTiles() == 0;
+    return;
+  }
+  worstTerrainMs_ = std::max(worstTerrainMs_, world_->lastUpdateMs());
+  const glm::dvec3 front = flight_.front();
+  holeFrames_ += world_->missingAhead(flight_.state().position, front, lighting_.fogEnd * 0.8) > 0;
+}
+
+// A key going down, from a person or a script: held keys steer, these keys act.
+void App::keyDown(Key key) {
+  controls_.setKey(key, true);
+  switch (key) {
+    case Key::R: flight_.respawn(ground()); break;
+    case Key::C: chase_.setViewMode(chase_.viewMode() == ViewMode::Chase ? ViewMode::Cockpit : ViewMode::Chase); break;
+    case Key::P: paused_ = !paused_; break;
+    case Key::F1: hud_.showHelp = !hud_.showHelp; break;
+    case Key::Escape: platform_.setMouseCaptured(false); break;
+    case Key::F12: {
+      const glm::ivec2 fb = platform_.framebufferSize();
+      const std::string where = platform_.saveImage("", fb.x, fb.y, readFrame(fb));
+      message_ = where.empty() ? "Screenshot failed" : "Screenshot: " + where;
+      break;
+    }
+    default: break;
+  }
+}
+
 void App::handleEvents() {
   const bool imguiKeyboard = imgui_ && ImGui::GetIO().WantCaptureKeyboard;
   const bool imguiMouse = imgui_ && ImGui::GetIO().WantCaptureMouse;
@@ -172,19 +205,7 @@ void App::handleEvents() {
     switch (e.type) {
       case InputEvent::Type::KeyDown:
         if (imguiKeyboard && !platform_.mouseCaptured()) break;
-        controls_.setKey(e.key, true);
-        if (e.key == Key::R) flight_.respawn(ground());
-        if (e.key == Key::C) {
-          chase_.setViewMode(chase_.viewMode() == ViewMode::Chase ? ViewMode::Cockpit : ViewMode::Chase);
-        }
-        if (e.key == Key::P) paused_ = !paused_;
-        if (e.key == Key::F1) hud_.showHelp = !hud_.showHelp;
-        if (e.key == Key::Escape) platform_.setMouseCaptured(false);
-        if (e.key == Key::F12) {
-          const glm::ivec2 fb = platform_.framebufferSize();
-          const std::string where = platform_.saveImage("", fb.x, fb.y, readFrame(fb));
-          message_ = where.empty() ? "Screenshot failed" : "Screenshot: " + where;
-        }
+        keyDown(e.key);
         break;
       case InputEvent::Type::KeyUp:
         controls_.setKey(e.key, false);
@@ -225,9 +246,11 @@ void App::simulate(double dt) {
         return;
       }
       const Key key = keyFromScriptName(e.key_or_axis);
-      const bool down = e.kind == ScriptEvent::Press;
-      controls_.setKey(key, down);
-      if (down && key == Key::R) flight_.respawn(ground());
+      if (e.kind == ScriptEvent::Press) {
+        keyDown(key);
+      } else {
+        controls_.setKey(key, false);
+      }
     });
   }
   const glm::dvec2 moved = platform_.mouseDelta();  // always read, so motion never piles up
@@ -332,6 +355,8 @@ std::string App::statsJson() const {
       .add("workers", platform_.workerThreads())
       .add("tiles", world_->liveTiles())
       .add("pendingTiles", world_->pendingTiles())
+      .add("worstTerrainMs", worstTerrainMs_)
+      .add("holeFrames", holeFrames_)
       .add("drawCalls", drawStats_.drawCalls)
       .add("triangles", drawStats_.triangles)
       .addArray("cameraPosition", {camera_.position.x, camera_.position.y, camera_.position.z});
@@ -368,6 +393,7 @@ bool App::frame() {
   updateCamera(running ? std::min(dt, 0.25) : 0.0);
   if (contextLost_) return true;  // paused until the browser restores the context
   world_->update(camera_.position, camera_.front, TerrainBudget{});
+  trackTerrain();
   render();
   timer_.record(realDt);
   platform_.publishStats(statsJson());

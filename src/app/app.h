@@ -39,6 +39,8 @@ class App {
 
  private:
   void handleEvents();
+  void keyDown(Key key);
+  void trackTerrain();
   void simulate(double dt);
   void updateCamera(double dt);
   void render();
@@ -78,6 +80,9 @@ class App {
   bool paused_ = false, hidden_ = false, contextLost_ = false;
   bool imgui_ = false, hudRenderer_ = false;  // ImGui's context + window side; its GL side
   long long simSteps_ = 0;
+  bool terrainWarm_ = false;
+  double worstTerrainMs_ = 0.0;
+  long long holeFrames_ = 0;
   bool firstFrameShown_ = false;
   DrawStats drawStats_;
   std::string message_;

@@ -54,7 +54,7 @@ HudActions drawHud(const HudView& v, Settings& settings, HudState& state, float 
                    "frame ms", 0.0f, 50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
   ImGui::Text("Tiles %zu (+%zu pending)  Draws %d  Tris %lld", v.tiles, v.pendingTiles, v.drawCalls, v.triangles);
   if (!v.message.empty()) ImGui::TextUnformatted(v.message.c_str());
-  if (!v.mouseCaptured) ImGui::TextDisabled("Click the view to fly with the mouse; F1 for help");
+  if (!v.mouseCaptured) ImGui::TextDisabled("Click the view to steer with the mouse; F1 for help");
 
   if (ImGui::CollapsingHeader("Settings")) {
     int seed = static_cast<int>(settings.seed);

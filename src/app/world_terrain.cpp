@@ -1,6 +1,8 @@
 #include "app/world_terrain.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 
 namespace sky {
 
@@ -14,6 +16,7 @@ WorldTerrain::WorldTerrain(std::uint32_t seed, const StreamParams& stream, int w
 }
 
 void WorldTerrain::update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget) {
+  const auto start = std::chrono::steady_clock::now();
   focus_ = focus;
   streamer_.update(focus, viewDir);
   for (const TileKey& key : streamer_.takeEvictions()) {
@@ -43,6 +46,19 @@ void WorldTerrain::update(const glm::dvec3& focus, const glm::dvec3& viewDir, co
   const int n = std::min<int>(budget.uploadsPerFrame, static_cast<int>(uploads_.size()));
   for (int i = 0; i < n; ++i) renderer_.upload(*uploads_[i]);
   uploads_.erase(uploads_.begin(), uploads_.begin() + n);
+  lastUpdateMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+int WorldTerrain::missingAhead(const glm::dvec3& focus, const glm::dvec3& dir, double metres) const {
+  const double len = std::sqrt(dir.x * dir.x + dir.z * dir.z);
+  if (len < 1e-9) return 0;
+  const double step = tileSize(terrain_->params(), 0) * 0.5;
+  int missing = 0;
+  for (double d = 0.0; d <= metres; d += step) {
+    const double x = focus.x + dir.x / len * d, z = focus.z + dir.z / len * d;
+    missing += !renderer_.hasTile(tileAt(terrain_->params(), x, z));
+  }
+  return missing;
 }
 
 }  // namespace sky

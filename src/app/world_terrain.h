@@ -28,6 +28,10 @@ class WorldTerrain {
   std::size_t liveTiles() const { return streamer_.liveCount(); }
   std::size_t pendingTiles() const { return streamer_.inFlightCount() + streamer_.wantedMissingCount(); }
   TileKey centreTile() const { return streamer_.centre(); }
+  double lastUpdateMs() const { return lastUpdateMs_; }  // main-thread time spent in update()
+  // Tiles not ready along the ground track from `focus` to `metres` ahead: holes a person
+  // flying that way would see.
+  int missingAhead(const glm::dvec3& focus, const glm::dvec3& dir, double metres) const;
 
  private:
   std::shared_ptr<const Terrain> terrain_;
@@ -36,6 +40,7 @@ class WorldTerrain {
   TerrainRenderer& renderer_;
   std::vector<std::unique_ptr<TileMesh>> uploads_;  // built, waiting for the upload budget
   glm::dvec3 focus_{0.0};
+  double lastUpdateMs_ = 0.0;
 };
 
 }  // namespace sky

@@ -37,6 +37,7 @@ class TerrainRenderer {
   void clear();  // frees every tile (new seed)
   DrawStats draw(const Camera& camera, const Lighting& light, double seconds, bool wireframe);
   std::size_t tileCount() const { return tiles_.size(); }
+  bool hasTile(const TileKey& key) const { return tiles_.count(key) != 0; }
   static bool wireframeSupported() { return SKY_GL_HAS_POLYGON_MODE != 0; }
 
  private:

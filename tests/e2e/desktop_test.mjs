@@ -245,6 +245,25 @@ function defineTests() {
     assert.ok(Math.hypot(home.x - p40.x, home.y - p40.y) <= 1, 'the aircraft sits elsewhere 1e8 m out');
   });
 
+  // Streaming keeps up: straight ahead at full boost (240 m/s), no frame spends more than the
+  // terrain budget on the main thread and no hole opens on the ground track ahead.
+  test('i. a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
+    const script = path.join(t.out, 'boost.txt');
+    fs.writeFileSync(script, '0.0 press SHIFT\n');
+    const statsFile = path.join(t.out, 'boost.json');
+    fs.rmSync(statsFile, { force: true });
+    expectExit(await t.run(['--width', '160', '--height', '90', '--view', '4', '--hud', 'off', '--pos', '0,400,0',
+      '--heading', '20', '--dt', String(1 / 30), '--frames', '600', '--script', script, '--stats', statsFile]), 0, 'skyscape');
+    const s = readJson(statsFile);
+    const travelled = Math.hypot(s.position[0], s.position[2]);
+    t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; ` +
+           `worst terrain time ${s.worstTerrainMs.toFixed(2)} ms a frame; ${s.holeFrames} frames with a hole ahead`);
+    assert.ok(s.speed > 200 && travelled > 3000, 'the boost did not reach full speed');
+    assert.equal(s.crashed, false, 'crashed on the way');
+    assert.equal(s.holeFrames, 0, 'the terrain ahead was missing in some frames');
+    assert.ok(s.worstTerrainMs < 8, `a frame spent ${s.worstTerrainMs} ms on terrain (budget: a few ms)`);
+  });
+
   return tests;
 }
 

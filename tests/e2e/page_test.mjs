@@ -591,6 +591,30 @@ function defineTests(env) {
     if (!abort) t.skip('the build exports neither Module.abort nor Module._abort: only the page\'s Module.onAbort hook was checked');
   });
 
+  test('q. a real key press (W) speeds the plane up along its heading; Module.skyscapeRunScript plays a script', async (t) => {
+    const { page, errors } = t.open(await openPage(browser, { options: SMALL }));
+    await page.goto(`${url}?${NEAR}&pos=0,400,0&heading=0`);
+    await expectRunning(page, timeoutMs);
+    const s0 = await waitForSimTime(page, 0.3, timeoutMs);
+    await page.keyboard.down('KeyW');
+    const s1 = await waitForSimTime(page, 2.0, timeoutMs);
+    await page.keyboard.up('KeyW');
+    t.note(`W held ${(s1.simTime - s0.simTime).toFixed(1)} s: ${s0.speed.toFixed(1)} -> ${s1.speed.toFixed(1)} m/s, ` +
+           `x ${s0.position[0].toFixed(0)} -> ${s1.position[0].toFixed(0)} m, z ${s1.position[2].toFixed(1)} m`);
+    assert.ok(s1.speed > s0.speed + 5, 'holding W did not speed the plane up');
+    assert.ok(s1.position[0] - s0.position[0] > 50 && Math.abs(s1.position[2]) < 5, 'the plane did not fly along +x (heading 0)');
+
+    const bad = await page.evaluate(() => Module.skyscapeRunScript('0.0 press W\n0.5 jump\n'));
+    t.note(`malformed script: ${JSON.stringify(bad)}`);
+    assert.match(bad, /line 2/, 'a malformed script is not reported with its line');
+    const ok = await page.evaluate(() => Module.skyscapeRunScript('0.0 axis pitch 1\n0.4 axis pitch 0\n'));
+    assert.equal(ok, '', 'a valid script was refused');
+    const s2 = await waitForSimTime(page, 1.0, timeoutMs);
+    t.note(`after a scripted pull-up: pitch ${s2.pitchDeg.toFixed(1)} deg`);
+    assert.ok(s2.pitchDeg > 10, 'the script did not raise the nose');
+    assertNoErrors(errors);
+  });
+
   return tests;
 }
 
