@@ -54,6 +54,7 @@ add_library(skyscape_render STATIC
   render/aircraft_renderer.cpp
   render/frame.cpp
   render/imgui_renderer.cpp
+  render/lighting.cpp
   render/shader_program.cpp
   render/sky_renderer.cpp
   render/terrain_renderer.cpp

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>  // translate, scale
-#include <glm/gtc/type_ptr.hpp>          // value_ptr
 #include <glm/mat3x3.hpp>
 
 #include "core/aircraft_mesh.h"
@@ -52,15 +51,8 @@ void AircraftRenderer::draw(const Camera& camera, const Lighting& light, const F
   program_.use();
   program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
   program_.set("uModel", model);
-  glUniformMatrix3fv(program_.uniform("uNormalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
-  program_.set("uSunDirection", light.sunDirection);
-  program_.set("uSunColour", light.sunColour);
-  program_.set("uAmbient", light.ambient);
-  program_.set("uSky", 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_CUBE_MAP, light.skyTexture);
-  program_.set("uFogStart", light.fogStart);
-  program_.set("uFogEnd", light.fogEnd);
+  program_.set("uNormalMatrix", normalMatrix);
+  setLightingUniforms(program_, light);
   program_.set("uLogDepth", static_cast<float>(logDepthScale(camera.farPlane)));
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLES, 0, vertexCount_);

@@ -4,6 +4,7 @@
 #include <glm/vec3.hpp>
 
 #include "render/gl.h"  // GLuint
+#include "render/shader_program.h"
 
 namespace sky {
 
@@ -18,5 +19,9 @@ struct Lighting {
   // seen from high up vanishes into the sky as well.
   GLuint skyTexture = 0;
 };
+
+// Sets the uniforms every lit, fogged shader shares (uSun*, uAmbient, uFog*, uSky on unit 0)
+// on the program in use.
+void setLightingUniforms(const ShaderProgram& program, const Lighting& light);
 
 }  // namespace sky

@@ -116,4 +116,8 @@ void ShaderProgram::set(const char* name, const glm::mat4& m) const {
   glUniformMatrix4fv(uniform(name), 1, GL_FALSE, glm::value_ptr(m));
 }
 
+void ShaderProgram::set(const char* name, const glm::mat3& m) const {
+  glUniformMatrix3fv(uniform(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+
 }  // namespace sky

@@ -7,6 +7,7 @@
 #include <string>
 #include <unordered_map>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -45,6 +46,7 @@ class ShaderProgram {
   void set(const char* name, int v) const { glUniform1i(uniform(name), v); }
   void set(const char* name, const glm::vec3& v) const { glUniform3f(uniform(name), v.x, v.y, v.z); }
   void set(const char* name, const glm::mat4& m) const;
+  void set(const char* name, const glm::mat3& m) const;
 
  private:
   GLuint id_ = 0;

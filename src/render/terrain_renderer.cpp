@@ -79,14 +79,7 @@ DrawStats TerrainRenderer::draw(const Camera& camera, const Lighting& light, dou
   const Frustum frustum(viewProjection);
   program_.use();
   program_.set("uViewProjection", viewProjection);
-  program_.set("uSunDirection", light.sunDirection);
-  program_.set("uSunColour", light.sunColour);
-  program_.set("uAmbient", light.ambient);
-  program_.set("uSky", 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_CUBE_MAP, light.skyTexture);
-  program_.set("uFogStart", light.fogStart);
-  program_.set("uFogEnd", light.fogEnd);
+  setLightingUniforms(program_, light);
   program_.set("uTime", static_cast<float>(seconds));
   program_.set("uLogDepth", static_cast<float>(logDepthScale(camera.farPlane)));
 #if SKY_GL_HAS_POLYGON_MODE
