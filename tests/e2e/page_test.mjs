@@ -615,6 +615,22 @@ function defineTests(env) {
     assertNoErrors(errors);
   });
 
+  test('r. a scripted dive into the ground crashes the plane, which stops on the surface', async (t) => {
+    const { page, errors } = t.open(await openPage(browser, { options: SMALL }));
+    await page.goto(`${url}?${NEAR}&pos=0,150,0&heading=0`);
+    await expectRunning(page, timeoutMs);
+    await waitForSimTime(page, 0.2, timeoutMs);
+    // Nose down for a second (a 60 degree dive), then hold it, with thrust.
+    const error = await page.evaluate(() => Module.skyscapeRunScript('0.0 press W\n0.0 axis pitch -1\n1.0 axis pitch 0\n'));
+    assert.equal(error, '', 'the dive script was refused');
+    await page.waitForFunction(() => Module.skyscapeStats().crashed === true, null, { timeout: timeoutMs, polling: 50 });
+    const s = await stats(page);
+    t.note(`crashed at (${s.position.map((v) => v.toFixed(1)).join(', ')}), ground ${s.groundHeight.toFixed(2)} m, speed ${s.speed}`);
+    assert.ok(s.position[1] >= s.groundHeight - 0.01, 'the plane is below the surface');
+    assert.equal(s.speed, 0, 'the crashed plane still moves');
+    assertNoErrors(errors);
+  });
+
   return tests;
 }
 
