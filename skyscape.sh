@@ -104,7 +104,7 @@ cmd_test() {
   suite unit-native ctest --preset native
   suite unit-sanitizers ctest --preset native-debug
   suite unit-wasm ctest --preset web
-  suite desktop-e2e with_display node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape --out build/native/e2e
+  suite desktop-e2e node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape --out build/native/e2e
   suite page-e2e node tests/e2e/page_test.mjs --dist build/web/dist --out build/web/e2e
   suite image-e2e node tests/e2e/image_test.mjs --binary build/native/src/skyscape --dist build/web/dist --out build/image-e2e
   if [ ${#suites_failed[@]} -gt 0 ]; then
