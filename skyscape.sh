@@ -59,19 +59,22 @@ cmd_play() {
     exit $?
   fi
   build web
-  echo "Open http://127.0.0.1:8080/ in a browser (Ctrl-C stops the server)"
-  exec node web/serve.mjs --dir build/web/dist --port "${SKYSCAPE_PORT:-8080}"
+  local port=${SKYSCAPE_PORT:-8080}
+  echo "Open http://127.0.0.1:$port/ in a browser (Ctrl-C stops the server)"
+  exec node web/serve.mjs --dir build/web/dist --port "$port"
 }
 
 # Counts "N passed, M failed" from each suite and prints the total last.
-passed=0 failed=0
+passed=0 failed=0 skipped=0
 count() {  # count LOGFILE: adds the suite's figures, from CTest's or our runners' closing line
   local log=$1 line p f t
   line=$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -n 1)
   if [ -n "$line" ]; then
     f=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<<"$line")
     t=$(sed -E 's/.* failed out of ([0-9]+).*/\1/' <<<"$line")
-    passed=$((passed + t - f)); failed=$((failed + f)); return
+    local s
+    s=$(grep -cE '^[[:space:]]*[0-9]+ - .*\(Skipped\)$' "$log")  # CTest counts a skipped test as passed
+    passed=$((passed + t - f - s)); failed=$((failed + f)); skipped=$((skipped + s)); return
   fi
   line=$(grep -E '[0-9]+ passed, [0-9]+ failed' "$log" | tail -n 1)
   if [ -n "$line" ]; then
@@ -110,7 +113,7 @@ cmd_test() {
   if [ ${#suites_failed[@]} -gt 0 ]; then
     echo "failed suites: ${suites_failed[*]}"
   fi
-  echo "skyscape tests: $passed passed, $failed failed"
+  echo "skyscape tests: $passed passed, $failed failed, $skipped skipped"
   [ ${#suites_failed[@]} -eq 0 ] && [ "$failed" -eq 0 ]
 }
 

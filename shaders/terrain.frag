@@ -3,7 +3,7 @@
 in vec3 vRelative;
 in vec3 vNormal;
 in vec3 vColour;
-in float vWaterDepth;
+in float vHeight;
 in float vLogZ;
 
 uniform vec3 uSunDirection;  // unit, towards the sun
@@ -23,14 +23,14 @@ void main() {
   vec3 albedo = vColour;
   float shininess = 2.0;  // matte land
   float specularStrength = 0.02;
-  float water = step(0.001, vWaterDepth);
-  if (water > 0.5) {
+  // Per fragment, from the interpolated height: the coast runs smoothly across triangles.
+  if (vHeight < 0.0) {
     // Gentle ripples: a few travelling waves perturb the flat normal.
     vec2 w = (vRelative.xz - uTileOffset.xz) * 0.35;  // tile-local: small numbers at any distance
     vec2 ripple = vec2(sin(w.x * 1.3 + uTime * 1.7) + sin(w.x * 0.7 + w.y * 1.1 + uTime * 1.1),
                        sin(w.y * 1.5 + uTime * 1.3) + sin(w.y * 0.6 - w.x * 0.9 + uTime * 0.9));
     n = normalize(vec3(ripple.x * 0.03, 1.0, ripple.y * 0.03));
-    albedo = mix(vec3(0.10, 0.36, 0.50), vec3(0.02, 0.10, 0.24), clamp(vWaterDepth / 40.0, 0.0, 1.0));
+    albedo = mix(vec3(0.10, 0.36, 0.50), vec3(0.02, 0.10, 0.24), clamp(-vHeight / 40.0, 0.0, 1.0));
     shininess = 64.0;
     specularStrength = 0.9;
   }

@@ -10,12 +10,12 @@ uniform vec3 uTileOffset;      // tile origin minus camera position, computed in
 out vec3 vRelative;  // fragment position relative to the camera (lighting, fog)
 out vec3 vNormal;
 out vec3 vColour;
-out float vWaterDepth;  // metres below sea level; 0 on land
+out float vHeight;  // metres above sea level, negative under water (before flattening)
 out float vLogZ;        // 1 + clip w, for the logarithmic depth (see terrain.frag)
 
 void main() {
   vec3 p = aPosition;
-  vWaterDepth = max(-p.y, 0.0);
+  vHeight = p.y;
   p.y = max(p.y, 0.0);  // the sea is a flat surface at y = 0 over the drowned terrain
   vRelative = p + uTileOffset;
   vNormal = aNormal;

@@ -366,9 +366,13 @@ std::string App::statsJson() const {
 void App::finish() {
   const glm::ivec2 fb = platform_.framebufferSize();
   if (!settings_.screenshotPath.empty()) {
-    if (fb.x <= 0 || fb.y <= 0 || platform_.saveImage(settings_.screenshotPath, fb.x, fb.y, readFrame(fb)).empty()) {
+    const std::string where = fb.x > 0 && fb.y > 0 ? platform_.saveImage(settings_.screenshotPath, fb.x, fb.y, readFrame(fb))
+                                                   : std::string();
+    if (where.empty()) {
       platform_.fatal("cannot write screenshot '" + settings_.screenshotPath + "'");
       exitCode_ = 1;
+    } else {
+      std::printf("skyscape: screenshot written to %s\n", where.c_str());
     }
   }
   if (!settings_.statsPath.empty()) {

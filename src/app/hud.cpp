@@ -50,8 +50,8 @@ HudActions drawHud(const HudView& v, Settings& settings, HudState& state, float 
   ImGui::Text("Position %.0f, %.0f, %.0f  tile %lld, %lld", v.position.x, v.position.y, v.position.z, v.tileX, v.tileZ);
   ImGui::Separator();
   ImGui::Text("%.0f FPS  %.2f ms", v.fps, v.frameMs);
-  ImGui::PlotLines("##frametime", v.frameHistoryMs.data(), static_cast<int>(v.frameHistoryMs.size()), 0,
-                   "frame ms", 0.0f, 50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
+  ImGui::PlotLines("frame ms", v.frameHistoryMs.data(), static_cast<int>(v.frameHistoryMs.size()), 0,
+                   nullptr, 0.0f, 50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
   ImGui::Text("Tiles %zu (+%zu pending)  Draws %d  Tris %lld", v.tiles, v.pendingTiles, v.drawCalls, v.triangles);
   if (!v.message.empty()) ImGui::TextUnformatted(v.message.c_str());
   if (!v.mouseCaptured) ImGui::TextDisabled("Click the view to steer with the mouse; F1 for help");

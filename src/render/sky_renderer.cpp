@@ -1,32 +1,13 @@
 #include "render/sky_renderer.h"
 
-#include <vector>
+#include <glm/matrix.hpp>  // inverse
 
 namespace sky {
 
 namespace {
 
-// The 12 triangles of the cube [-1, 1]^3, counter-clockwise seen from inside (the camera).
-std::vector<float> insideOutCube() {
-  // Corners counter-clockwise seen from outside the +axis face (u x w = axis); mirroring w
-  // makes them so for the -axis face. Each triangle is then listed backwards: seen from inside.
-  const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  const int order[6] = {0, 2, 1, 0, 3, 2};
-  std::vector<float> v;
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-    for (const float sign : {1.0f, -1.0f}) {
-      for (const int k : order) {
-        float p[3];
-        p[axis] = sign;
-        p[u] = corners[k][0];
-        p[w] = corners[k][1] * sign;
-        v.insert(v.end(), p, p + 3);
-      }
-    }
-  }
-  return v;
-}
+// One triangle covering the whole screen (normalised device coordinates).
+constexpr float kScreenTriangle[6] = {-1.0f, -1.0f, 3.0f, -1.0f, -1.0f, 3.0f};
 
 }  // namespace
 
@@ -43,14 +24,13 @@ void SkyRenderer::release() {
 bool SkyRenderer::init(const std::string& shaderDir, std::string& error) {
   release();
   if (!program_.build("sky.vert", "sky.frag", shaderDir, error)) return false;
-  const std::vector<float> cube = insideOutCube();
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(cube.size() * sizeof(float)), cube.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, sizeof kScreenTriangle, kScreenTriangle, GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
   glBindVertexArray(0);
 
   glGenTextures(1, &texture_);
@@ -85,14 +65,14 @@ void SkyRenderer::upload() {
 
 void SkyRenderer::draw(const Camera& camera) {
   program_.use();
-  program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
+  program_.set("uInverseViewProjection", glm::inverse(camera.projectionMatrix() * camera.rotationViewMatrix()));
   program_.set("uSky", 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_CUBE_MAP, texture_);
   glDepthFunc(GL_LEQUAL);  // equal to the cleared 1.0: only where nothing was drawn
   glDepthMask(GL_FALSE);
   glBindVertexArray(vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 36);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);  // the frame's default (render/frame.cpp)

@@ -1,5 +1,5 @@
-// Draws the sky: a cube map baked on the CPU (core/sky_cubemap.h) on a cube around the
-// camera, after everything else, at the far plane. Keeps the baked faces so a lost GL context
+// Draws the sky: a cube map baked on the CPU (core/sky_cubemap.h), looked up along each
+// pixel's view ray by one screen-covering triangle, after everything else, at the far plane. Keeps the baked faces so a lost GL context
 // can be rebuilt without baking again.
 #pragma once
 

@@ -28,6 +28,8 @@ const MAX_FAR_OFF_PIXELS = 0.05;  // fraction of pixels differing by more than 9
 const SCENES = [
   // Over the coast east of the origin: a lake ahead, snow on the peaks behind it, afternoon sun.
   { name: 'overview', flags: { seed: 1, pos: '0,150,0', heading: 0, time: 15.5 }, check: checkOverview },
+  // A diagonal heading: the sky is looked up between two cube faces (once broken in SwiftShader).
+  { name: 'diagonal', flags: { seed: 1, pos: '-200,140,60', heading: 45, time: 15.5 }, check: checkDiagonal },
   // Low over water looking west into a low sun: the sun's glint on the water.
   { name: 'glint', flags: { seed: 1, pos: '1500,40,-100', heading: 180, time: 17 }, check: checkGlint },
 ];
@@ -93,6 +95,15 @@ function checkOverview(image, t) {
   t.note(`horizon sky ${show(horizon)}, far ground ${show(far)}, near ground ${show(near)}`);
   assert.ok(colourDistance(far, horizon) < colourDistance(near, horizon),
     'the far ground is not foggier (nearer the horizon colour) than the near ground');
+}
+
+function checkDiagonal(image, t) {
+  const { sky } = checkSkyAndGround(image, t);
+  // Both halves of the sky are the same blue sky (no face drawn flat or missing).
+  const left = meanColour(image, region(0.0, 0.0, 0.45, 0.3)), right = meanColour(image, region(0.55, 0.0, 1.0, 0.3));
+  t.note(`sky left ${show(left)}, right ${show(right)}`);
+  assert.ok(sky.b > sky.r && sky.b > 150, `the top rows are not a blue sky: ${show(sky)}`);
+  assert.ok(colourDistance(left, right) < 60, 'the two halves of the sky differ: a cube face is drawn wrong');
 }
 
 function checkGlint(image, t) {
