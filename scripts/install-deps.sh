@@ -68,6 +68,13 @@ if [ -z "${SKYSCAPE_IMGUI_DIR:-}" ] && [ ! -f "$imgui_dir/imgui.cpp" ]; then
   [ -f "$imgui_dir/imgui.cpp" ] || { echo "install-deps: ImGui sources not found in $tarball" >&2; exit 1; }
 fi
 
+# Node 18 or newer (Debian 12's nodejs is 18) runs the tests, the server and the benchmark.
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+if [ "$node_major" -lt 18 ]; then
+  echo "install-deps: Node.js $(node --version 2>/dev/null || echo '(none)') is too old; Skyscape needs Node 18 or newer" >&2
+  exit 1
+fi
+
 # npm packages (playwright-core drives the system Chromium; no browser download).
 if [ ! -d "$root/node_modules/playwright-core" ]; then
   echo "install-deps: npm ci"
