@@ -31,7 +31,7 @@ const SCENES = [
   // A diagonal heading: the sky is looked up between two cube faces (once broken in SwiftShader).
   { name: 'diagonal', flags: { seed: 1, pos: '-200,140,60', heading: 45, time: 15.5 }, check: checkDiagonal },
   // Low over water looking west into a low sun: the sun's glint on the water.
-  { name: 'glint', flags: { seed: 1, pos: '1500,40,-100', heading: 180, time: 17 }, check: checkGlint },
+  { name: 'glint', flags: { seed: 1, pos: '1400,25,0', heading: 180, time: 17 }, check: checkGlint },
 ];
 
 function parseArgs(argv) {
@@ -111,7 +111,7 @@ function checkGlint(image, t) {
   // The glint: near-white pixels on the water below the horizon, around the sun's bearing.
   const glint = countPixels(image, region(0.2, 0.5, 0.8, 0.8), (p) => luminance(p) > 195 && p.b > 150);
   t.note(`${glint} glint pixels below the horizon`);
-  assert.ok(glint >= 15, `no sun glint on the water (${glint} bright pixels below the horizon)`);
+  assert.ok(glint >= 20, `no sun glint on the water (${glint} bright pixels below the horizon)`);
 }
 
 /* Mean absolute difference per channel, and the fraction of pixels far apart. */
