@@ -52,10 +52,6 @@ export const fitsBudget = (d) => d.raw <= PAGE_BUDGET.raw && d.gzip <= PAGE_BUDG
 
 export const kB = (bytes) => `${(bytes / 1024).toFixed(1)} kB`;
 
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--enable-unsafe-swiftshader', '--use-angle=swiftshader'];
 const VIEWPORT = { width: 1280, height: 720 };
 const MARKS = ['skyscape:wasm-downloaded', 'skyscape:runtime-initialized', 'skyscape:first-frame'];
 
@@ -126,10 +122,10 @@ async function main() {
   }
 
   // Imported here, so that pageSize() works without playwright-core installed.
-  const { chromium } = await import('playwright-core');
+  const { launchChromium } = await import('./browser.mjs');
   const { startServer } = await import('../../web/serve.mjs');
   const server = await startServer({ dir: options.dist, port: 0, isolation: true });
-  const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS });
+  const browser = await launchChromium();
   let rc = 0;
   try {
     const loads = [];

@@ -14,17 +14,12 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import { startServer } from '../../web/serve.mjs';
+import { launchChromium } from './browser.mjs';
 import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
 import { fitsBudget, kB, PAGE_BUDGET, pageSize } from './page_bench.mjs';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-// WebGL2 in software through SwiftShader, so the test needs no GPU (slow, but real WebGL2).
-const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--enable-unsafe-swiftshader', '--use-angle=swiftshader'];
 const VIEWPORT = { width: 1280, height: 720 };
 const MIN_FRAMES = 30;
 // Tests of the page's controls, not of the picture, run small and near-sighted: software WebGL
@@ -720,8 +715,7 @@ async function main() {
   try {
     isolated = await startServer({ dir: options.dist, port: 0, isolation: true });
     plain = await startServer({ dir: options.dist, port: 0, isolation: false });
-    browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS,
-      handleSIGINT: false, handleSIGTERM: false });
+    browser = await launchChromium();
     console.log(`serving ${options.dist} at ${isolated.url} (isolated) and ${plain.url} (plain); Chromium ${browser.version()}`);
     const tests = defineTests({ browser, url: isolated.url, plainUrl: plain.url, dist: options.dist, out: options.out, timeoutMs });
     for (const test of tests) {
