@@ -73,7 +73,7 @@ bool App::init(std::string& error) {
 
 // Everything that lives in the GL context; run again after a lost context is restored.
 bool App::initGpu(std::string& error) {
-  if (!terrainRenderer_.init(Terrain(settings_.seed).params().cellsPerTile, settings_.shaderDir, error)) return false;
+  if (!terrainRenderer_.init(TerrainParams{}.cellsPerTile, settings_.shaderDir, error)) return false;
   if (!skyRenderer_.init(settings_.shaderDir, error)) return false;  // re-uploads the last baked sky
   lighting_.skyTexture = skyRenderer_.texture();  // the fog takes the sky's colour
   if (!aircraftRenderer_.init(settings_.shaderDir, error)) return false;
