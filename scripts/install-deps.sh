@@ -15,8 +15,13 @@ needs=(
   "cmd:em++|emscripten" "pc:glfw3|libglfw3-dev" "pc:epoxy|libepoxy-dev"
   "file:/usr/include/glm/glm.hpp|libglm-dev" "file:/usr/include/stb/stb_image_write.h|libstb-dev"
   "file:/usr/src/googletest/CMakeLists.txt|googletest" "file:/usr/include/gtest/gtest.h|libgtest-dev"
-  "cmd:Xvfb|xvfb" "cmd:${CHROMIUM:-chromium}|chromium" "cmd:node|nodejs" "cmd:npm|npm"
+  "cmd:Xvfb|xvfb" "cmd:node|nodejs" "cmd:npm|npm"
 )
+# A browser for the page tests: the one named by CHROMIUM, or any Chromium or Chrome on PATH.
+if [ -z "${CHROMIUM:-}" ] && ! command -v chromium >/dev/null && ! command -v chromium-browser >/dev/null \
+   && ! command -v google-chrome >/dev/null; then
+  needs+=("cmd:chromium|chromium")
+fi
 # Dear ImGui's sources are fetched for the installed libimgui-dev version (below).
 [ -n "${SKYSCAPE_IMGUI_DIR:-}" ] || needs+=("dpkg:libimgui-dev|libimgui-dev")
 
@@ -38,7 +43,13 @@ for need in "${needs[@]}"; do
   have "${need%%|*}" || missing+=("${need##*|}")
 done
 if [ ${#missing[@]} -gt 0 ]; then
-  command -v apt-get >/dev/null || { echo "install-deps: missing ${missing[*]} and no apt-get; install them by hand (see README)" >&2; exit 1; }
+  if ! command -v apt-get >/dev/null; then
+    # Another system: say what seems missing and go on; CMake names what is really absent.
+    echo "install-deps: no apt-get here; if the build fails, install the equivalents of: ${missing[*]}" >&2
+    missing=()
+  fi
+fi
+if [ ${#missing[@]} -gt 0 ]; then
   echo "install-deps: installing ${missing[*]}"
   "${sudo_cmd[@]}" apt-get update -q
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
@@ -48,6 +59,10 @@ fi
 # the installed version. A private deb-src list is derived from the machine's own apt sources.
 imgui_dir="$deps/imgui"
 if [ -z "${SKYSCAPE_IMGUI_DIR:-}" ] && [ ! -f "$imgui_dir/imgui.cpp" ]; then
+  if ! command -v apt-get >/dev/null; then
+    echo "install-deps: set SKYSCAPE_IMGUI_DIR to a Dear ImGui source tree (imgui.cpp, backends/)" >&2
+    exit 1
+  fi
   echo "install-deps: fetching Dear ImGui sources (Debian source package)"
   apt_dir="$deps/apt"
   rm -rf "$apt_dir"; mkdir -p "$apt_dir/sources.list.d" "$apt_dir/lists/partial" "$deps/imgui-src"

@@ -13,7 +13,10 @@ uniform samplerCube uSky;  // fog colour: the sky behind the fragment (render/li
 uniform float uFogStart;
 uniform float uFogEnd;
 uniform vec3 uTileOffset;
-uniform float uTime;  // seconds, for ripples
+uniform float uTime;         // seconds, wrapped to the waves' 60 s period
+uniform float uWavePeriod;   // metres: the edge of a level-0 tile
+uniform vec3 uShallowWater;  // core/terrain_colour.h
+uniform vec3 uDeepWater;
 uniform float uLogDepth;  // 2 / log2(far + 1)
 
 out vec4 fragColour;
@@ -25,12 +28,15 @@ void main() {
   float specularStrength = 0.02;
   // Per fragment, from the interpolated height: the coast runs smoothly across triangles.
   if (vHeight < 0.0) {
-    // Gentle ripples: a few travelling waves perturb the flat normal.
-    vec2 w = (vRelative.xz - uTileOffset.xz) * 0.35;  // tile-local: small numbers at any distance
-    vec2 ripple = vec2(sin(w.x * 1.3 + uTime * 1.7) + sin(w.x * 0.7 + w.y * 1.1 + uTime * 1.1),
-                       sin(w.y * 1.5 + uTime * 1.3) + sin(w.y * 0.6 - w.x * 0.9 + uTime * 0.9));
+    // Gentle ripples: travelling waves perturb the flat normal. Positions are tile-local (small
+    // numbers at any distance), so every wave fits a whole number of times into a tile and
+    // into 60 s: the pattern runs on across tile edges and the clock wraps without a jump.
+    vec2 k = (vRelative.xz - uTileOffset.xz) * (6.2831853 / uWavePeriod);
+    float t = uTime * (6.2831853 / 60.0);
+    vec2 ripple = vec2(sin(19.0 * k.x + 16.0 * t) + sin(10.0 * k.x + 16.0 * k.y + 11.0 * t),
+                       sin(21.0 * k.y + 12.0 * t) + sin(9.0 * k.y - 13.0 * k.x + 9.0 * t));
     n = normalize(vec3(ripple.x * 0.03, 1.0, ripple.y * 0.03));
-    albedo = mix(vec3(0.10, 0.36, 0.50), vec3(0.02, 0.10, 0.24), clamp(-vHeight / 40.0, 0.0, 1.0));
+    albedo = mix(uShallowWater, uDeepWater, clamp(-vHeight / 40.0, 0.0, 1.0));
     shininess = 64.0;
     specularStrength = 0.9;
   }

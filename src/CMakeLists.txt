@@ -5,6 +5,7 @@ add_library(skyscape_core STATIC
   core/chase_camera.cpp
   core/flight_model.cpp
   core/input_script.cpp
+  core/keys.cpp
   core/frustum.cpp
   core/noise.cpp
   core/settings.cpp
@@ -71,7 +72,7 @@ else()
   add_library(skyscape_platform STATIC platform/platform_desktop.cpp)
   target_include_directories(skyscape_platform SYSTEM PRIVATE ${SKYSCAPE_STB_DIR})
 endif()
-target_link_libraries(skyscape_platform PUBLIC skyscape_core skyscape_imgui skyscape_render)
+target_link_libraries(skyscape_platform PUBLIC skyscape_core skyscape_imgui)
 
 # The app.
 add_executable(skyscape
@@ -103,7 +104,9 @@ if(EMSCRIPTEN)
     target_link_options(skyscape PRIVATE -sPTHREAD_POOL_SIZE=2 -sMAXIMUM_MEMORY=1GB)
     add_custom_command(TARGET skyscape POST_BUILD
       COMMAND ${CMAKE_COMMAND} -E make_directory ${SKYSCAPE_DIST}
-      COMMAND ${CMAKE_COMMAND} -E copy skyscape-mt.js skyscape-mt.wasm skyscape-mt.worker.js ${SKYSCAPE_DIST}
+      COMMAND ${CMAKE_COMMAND} -E copy skyscape-mt.js skyscape-mt.wasm ${SKYSCAPE_DIST}
+      # Emscripten before 3.1.58 writes the pthread worker as a file of its own.
+      COMMAND ${CMAKE_COMMAND} -DFILE=skyscape-mt.worker.js -DTO=${SKYSCAPE_DIST} -P ${PROJECT_SOURCE_DIR}/cmake/CopyIfExists.cmake
       WORKING_DIRECTORY $<TARGET_FILE_DIR:skyscape>
       COMMENT "Adding the worker-thread page to ${SKYSCAPE_DIST}")
     return()

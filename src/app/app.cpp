@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include <imgui.h>
 
@@ -17,22 +18,10 @@ namespace {
 
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 
-Key keyFromScriptName(const std::string& name) {
-  static const std::pair<const char*, Key> kNames[] = {
-      {"W", Key::W}, {"A", Key::A}, {"S", Key::S}, {"D", Key::D}, {"Q", Key::Q}, {"E", Key::E},
-      {"R", Key::R}, {"C", Key::C}, {"P", Key::P}, {"SHIFT", Key::Shift}, {"SPACE", Key::Space},
-      {"UP", Key::Up}, {"DOWN", Key::Down}, {"LEFT", Key::Left}, {"RIGHT", Key::Right},
-      {"F1", Key::F1}, {"F12", Key::F12}};
-  for (const auto& [n, k] : kNames) {
-    if (name == n) return k;
-  }
-  return Key::Unknown;
-}
-
 }  // namespace
 
-App::App(Platform& platform, const Settings& settings, std::vector<ScriptEvent> script)
-    : platform_(platform), settings_(settings), paused_(settings.startPaused) {
+App::App(Platform& platform, const Settings& settings, const Settings& stored, std::vector<ScriptEvent> script)
+    : platform_(platform), settings_(settings), stored_(stored), paused_(settings.startPaused) {
   if (!script.empty()) script_.emplace(std::move(script));
 }
 
@@ -73,10 +62,11 @@ bool App::init(std::string& error) {
 
 // Everything that lives in the GL context; run again after a lost context is restored.
 bool App::initGpu(std::string& error) {
-  if (!terrainRenderer_.init(TerrainParams{}.cellsPerTile, settings_.shaderDir, error)) return false;
+  if (!terrainRenderer_.init(TerrainParams{}, settings_.shaderDir, error)) return false;
   if (!skyRenderer_.init(settings_.shaderDir, error)) return false;  // re-uploads the last baked sky
   lighting_.skyTexture = skyRenderer_.texture();  // the fog takes the sky's colour
   if (!aircraftRenderer_.init(settings_.shaderDir, error)) return false;
+  renderer_ = glRendererName();
   hudRenderer_ = imguiRendererInit();
   if (!hudRenderer_) {
     error = "cannot initialise the HUD renderer";
@@ -124,12 +114,11 @@ void App::regenerate() {
   terrainWarm_ = false;
 
   const double heading = settings_.headingDegrees / kDegrees;
-  glm::dvec3 start = settings_.startPosition.value_or(glm::dvec3(0.0, -1.0, 0.0));
-  if (!settings_.startPosition) start.y = surfaceHeight(ground(), start.x, start.z) + 120.0;
+  // Without --pos: above the origin, lifted clear of the terrain there and ahead.
+  const glm::dvec3 start = settings_.startPosition.value_or(glm::dvec3(0.0));
   flight_.reset(start, heading);
   if (!settings_.startPosition) flight_.respawn(ground());  // clear of the terrain ahead too
-  previousState_ = flight_.state();
-  chase_.snapTo(flight_.state().position, flight_.front(), flight_.up(), ground());
+  snapToPlane();
 }
 
 void App::applyViewDistance() {
@@ -152,9 +141,17 @@ std::string App::startScript(const std::string& text) {
   return {};
 }
 
-void App::saveSettings() {
+// Saves what the person changed in the panel (the lines that differ from `before`) on top of
+// what was stored: values that came from the command line or a shared link stay this run's.
+void App::saveSettings(const std::string& before) {
   if (settings_.frames > 0 && settings_.settingsPath.empty()) return;  // automation runs leave no trace
-  platform_.storeSettings(settings_.settingsPath, serializeSettings(settings_));
+  std::istringstream old(before), now(serializeSettings(settings_));
+  std::string a, b, changed;
+  while (std::getline(old, a) && std::getline(now, b)) {
+    if (a != b) changed += b + "\n";
+  }
+  stored_ = parseSettingsText(changed, stored_).settings;
+  platform_.storeSettings(settings_.settingsPath, serializeSettings(stored_));
 }
 
 void App::applyTimeOfDay() {
@@ -179,21 +176,27 @@ void App::trackTerrain() {
   holeFrames_ += world_->missingAhead(flight_.state().position, front, lighting_.fogEnd * 0.8) > 0;
 }
 
+void App::respawn() {
+  flight_.respawn(ground());
+  snapToPlane();
+}
+
+// No interpolation from, and no camera swoop from, where the plane was before a jump.
+void App::snapToPlane() {
+  previousState_ = flight_.state();
+  chase_.snapTo(flight_.state().position, flight_.front(), flight_.up(), ground());
+}
+
 // A key going down, from a person or a script: held keys steer, these keys act.
 void App::keyDown(Key key) {
   controls_.setKey(key, true);
   switch (key) {
-    case Key::R: flight_.respawn(ground()); break;
+    case Key::R: respawn(); break;
     case Key::C: chase_.setViewMode(chase_.viewMode() == ViewMode::Chase ? ViewMode::Cockpit : ViewMode::Chase); break;
     case Key::P: paused_ = !paused_; break;
     case Key::F1: hud_.showHelp = !hud_.showHelp; break;
     case Key::Escape: platform_.setMouseCaptured(false); break;
-    case Key::F12: {
-      const glm::ivec2 fb = platform_.framebufferSize();
-      const std::string where = platform_.saveImage("", fb.x, fb.y, readFrame(fb));
-      message_ = where.empty() ? "Screenshot failed" : "Screenshot: " + where;
-      break;
-    }
+    case Key::F12: screenshotPending_ = true; break;  // taken after this frame is drawn
     default: break;
   }
 }
@@ -245,7 +248,7 @@ void App::simulate(double dt) {
         *target = e.value;
         return;
       }
-      const Key key = keyFromScriptName(e.key_or_axis);
+      const Key key = keyFromName(e.key_or_axis);
       if (e.kind == ScriptEvent::Press) {
         keyDown(key);
       } else {
@@ -254,12 +257,13 @@ void App::simulate(double dt) {
     });
   }
   const glm::dvec2 moved = platform_.mouseDelta();  // always read, so motion never piles up
-  const glm::dvec2 mouse = platform_.mouseCaptured() ? moved : glm::dvec2(0.0);
-  const FlightInput input = controls_.combine(mouse, dt, platform_.gamepad(), flight_.params(), settings_, scriptedAxes_);
+  if (platform_.mouseCaptured() && dt > 0.0) controls_.addMouse(moved, flight_.params(), settings_);
+  const FlightInput input = controls_.combine(platform_.gamepad(), scriptedAxes_);
   const int steps = stepper_.advance(dt);
   for (int i = 0; i < steps; ++i) {
     previousState_ = flight_.state();
-    flight_.step(input, stepper_.step(), ground());
+    flight_.step(controls_.forStep(input, stepper_.step(), flight_.params()), stepper_.step(), ground());
+    if (previousState_.crashed && !flight_.crashed()) snapToPlane();  // respawned after the delay
     ++simSteps_;
     simTime_ = static_cast<double>(simSteps_) * stepper_.step();  // no drift from summing steps
   }
@@ -296,7 +300,7 @@ HudView App::hudView() const {
   v.crashed = s.crashed;
   v.paused = paused_ || hidden_;
   v.mouseCaptured = platform_.mouseCaptured();
-  v.renderer = platform_.renderer();
+  v.renderer = renderer_;
   v.message = message_;
   return v;
 }
@@ -318,15 +322,17 @@ void App::render() {
     imguiRendererNewFrame();
     platform_.imguiNewFrame();
     ImGui::NewFrame();
+    const std::string before = serializeSettings(settings_);
     const HudActions actions = drawHud(hudView(), settings_, hud_, platform_.uiScale());
     ImGui::Render();
     imguiRendererDraw();
-    if (actions.settingsChanged) saveSettings();
+    if (actions.settingsChanged) saveSettings(before);
     if (actions.regenerate) {
       regenerate();
     } else if (actions.viewChanged) {
       rebuildTerrain();
     }
+    if (actions.fogChanged) applyViewDistance();
     if (actions.timeChanged) applyTimeOfDay();
   }
 }
@@ -338,7 +344,7 @@ std::string App::statsJson() const {
   o.add("frames", timer_.frames())
       .add("meanFrameMs", timer_.meanMs())
       .add("worstFrameMs", timer_.worstMs())
-      .add("renderer", platform_.renderer())
+      .add("renderer", renderer_)
       .add("width", fb.x)
       .add("height", fb.y)
       .add("seed", static_cast<long long>(settings_.seed))
@@ -402,6 +408,12 @@ bool App::frame() {
   timer_.record(realDt);
   platform_.publishStats(statsJson());
 
+  if (screenshotPending_) {  // the frame just drawn, before it is presented
+    screenshotPending_ = false;
+    const glm::ivec2 fb = platform_.framebufferSize();
+    const std::string where = fb.x > 0 && fb.y > 0 ? platform_.saveImage("", fb.x, fb.y, readFrame(fb)) : std::string();
+    message_ = where.empty() ? "Screenshot failed" : "Screenshot: " + where;
+  }
   const bool last = settings_.frames > 0 && timer_.frames() >= settings_.frames;
   if (last) finish();  // reads the back buffer before it is presented
   platform_.present();

@@ -27,7 +27,9 @@ namespace sky {
 
 class App {
  public:
-  App(Platform& platform, const Settings& settings, std::vector<ScriptEvent> script);
+  // `settings`: this run's (stored settings under the command line); `stored`: what the
+  // settings file or browser storage held, which panel edits update and save.
+  App(Platform& platform, const Settings& settings, const Settings& stored, std::vector<ScriptEvent> script);
   ~App();
   App(const App&) = delete;
   App& operator=(const App&) = delete;
@@ -41,12 +43,14 @@ class App {
   void handleEvents();
   void keyDown(Key key);
   void trackTerrain();
+  void respawn();
+  void snapToPlane();
   void simulate(double dt);
   void updateCamera(double dt);
   void render();
   void finish();
   void applyTimeOfDay();
-  void saveSettings();
+  void saveSettings(const std::string& before);
   std::string startScript(const std::string& text);  // "" or the parse error
   void applyViewDistance();
   void regenerate();     // new world (seed): terrain and the plane's start
@@ -59,6 +63,7 @@ class App {
 
   Platform& platform_;
   Settings settings_;
+  Settings stored_;
   TerrainRenderer terrainRenderer_;
   SkyRenderer skyRenderer_;
   AircraftRenderer aircraftRenderer_;
@@ -81,11 +86,13 @@ class App {
   bool imgui_ = false, hudRenderer_ = false;  // ImGui's context + window side; its GL side
   long long simSteps_ = 0;
   bool terrainWarm_ = false;
+  bool screenshotPending_ = false;
   double worstTerrainMs_ = 0.0;
   long long holeFrames_ = 0;
   bool firstFrameShown_ = false;
   DrawStats drawStats_;
   std::string message_;
+  std::string renderer_;  // the GL driver's name, read once per context
   int exitCode_ = 0;
 };
 

@@ -1,5 +1,6 @@
 // Turns held keys, mouse motion and a gamepad into FlightInput. Mouse motion is an angle
-// (radians per pixel), turned into a rate for the step, so it feels the same at any frame rate.
+// (radians per pixel) that waits until the fixed steps have turned the plane by it, at most at
+// the full rate: the same motion steers the same at any frame rate.
 #pragma once
 
 #include <array>
@@ -16,16 +17,21 @@ class Controls {
  public:
   void setKey(Key key, bool down) { held_[static_cast<int>(key)] = down; }
   bool held(Key key) const { return held_[static_cast<int>(key)]; }
-  void releaseAll() { held_.fill(false); }
+  void releaseAll() {  // focus lost: nothing stays held, no motion waits
+    held_.fill(false);
+    pendingMouse_ = glm::dvec2(0.0);
+  }
 
-  // `mouse` = pixels moved this frame while captured; `frameDt` seconds; scripted axes in
-  // [-1, 1] are added (a script drives the same inputs a person would).
-  FlightInput combine(const glm::dvec2& mouse, double frameDt, const GamepadState& pad,
-                      const FlightParams& params, const Settings& settings,
-                      const FlightInput& scripted) const;
+  // Keys, gamepad and scripted axes (clamped to [-1, 1]).
+  FlightInput combine(const GamepadState& pad, const FlightInput& scripted) const;
+  // Mouse motion (pixels, while captured) to be turned.
+  void addMouse(const glm::dvec2& pixels, const FlightParams& params, const Settings& settings);
+  // `base` plus the part of the pending mouse angle that one fixed step of `step` s can turn.
+  FlightInput forStep(const FlightInput& base, double step, const FlightParams& params);
 
  private:
-  std::array<bool, static_cast<int>(Key::F12) + 1> held_{};
+  std::array<bool, kKeyCount> held_{};
+  glm::dvec2 pendingMouse_{0.0};  // radians of pitch (x) and roll (y) still to turn
 };
 
 }  // namespace sky

@@ -57,29 +57,37 @@ HudActions drawHud(const HudView& v, Settings& settings, HudState& state, float 
   if (!v.mouseCaptured) ImGui::TextDisabled("Click the view to steer with the mouse; F1 for help");
 
   if (ImGui::CollapsingHeader("Settings")) {
-    int seed = static_cast<int>(settings.seed);
-    if (ImGui::InputInt("Seed", &seed, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue)) {
-      settings.seed = static_cast<std::uint32_t>(seed);
+    // Sliders act while dragged where that is cheap, and are saved once let go.
+    const auto released = [&] { actions.settingsChanged |= ImGui::IsItemDeactivatedAfterEdit(); };
+    std::uint32_t seed = settings.seed;
+    const std::uint32_t step = 1, fastStep = 100;
+    if (ImGui::InputScalar("Seed", ImGuiDataType_U32, &seed, &step, &fastStep, "%u",
+                           ImGuiInputTextFlags_EnterReturnsTrue)) {
+      settings.seed = seed;
       actions.regenerate = true;
     }
-    actions.viewChanged |= ImGui::SliderInt("View (tiles)", &settings.viewDistanceTiles, 2, 24);
+    ImGui::SliderInt("View (tiles)", &settings.viewDistanceTiles, 2, 24);
+    actions.viewChanged |= ImGui::IsItemDeactivatedAfterEdit();  // streaming restarts: on release
+    released();
     float hours = static_cast<float>(settings.timeOfDay);
     if (ImGui::SliderFloat("Time of day", &hours, 0.0f, 24.0f, "%.1f h")) {
       settings.timeOfDay = hours;
       actions.timeChanged = true;
     }
+    released();
     float sensitivity = static_cast<float>(settings.mouseSensitivity);
     if (ImGui::SliderFloat("Mouse sensitivity", &sensitivity, 0.5f, 10.0f, "%.1f mrad/px")) {
       settings.mouseSensitivity = sensitivity;
-      actions.settingsChanged = true;
     }
+    released();
     actions.settingsChanged |= ImGui::Checkbox("Invert pitch", &settings.invertPitch);
     float fog[2] = {static_cast<float>(settings.fogStart), static_cast<float>(settings.fogEnd)};
     if (ImGui::DragFloat2("Fog start/end (m)", fog, 10.0f, 0.0f, 20000.0f, "%.0f")) {
       settings.fogStart = fog[0];
       settings.fogEnd = fog[1];
-      actions.viewChanged = true;
+      actions.fogChanged = true;
     }
+    released();
     ImGui::TextDisabled("fog 0 / 0 follows the view distance");
     if (state.wireframeAvailable) actions.settingsChanged |= ImGui::Checkbox("Wireframe", &settings.wireframe);
     bool msaa = settings.msaa;
@@ -91,7 +99,7 @@ HudActions drawHud(const HudView& v, Settings& settings, HudState& state, float 
   }
   ImGui::End();
   if (state.showHelp) helpOverlay();
-  actions.settingsChanged |= actions.regenerate || actions.viewChanged || actions.timeChanged;
+  actions.settingsChanged |= actions.regenerate || actions.viewChanged;
   return actions;
 }
 

@@ -34,9 +34,10 @@ struct HudState {
 // What the person asked for this frame.
 struct HudActions {
   bool regenerate = false;    // seed changed
-  bool viewChanged = false;   // view distance or fog changed
+  bool viewChanged = false;   // view distance changed (the slider was let go)
+  bool fogChanged = false;
   bool timeChanged = false;
-  bool settingsChanged = false;  // anything in the panel: save the settings
+  bool settingsChanged = false;  // an edit finished: save the settings
 };
 
 HudActions drawHud(const HudView& view, Settings& settings, HudState& state, float uiScale);

@@ -45,22 +45,23 @@ int main(int argc, char** argv) {
     script = std::move(result.events);
   }
 
-  // Lives until the process ends: in the browser, main returns while the loop goes on.
+  // Lives until the process ends: in the browser the loop outlives main's stack frame.
   static std::unique_ptr<sky::Platform> platform = sky::Platform::create();
   std::vector<std::string> warnings = parsed.warnings;
-  sky::Settings settings = parsed.settings;
+  sky::Settings settings = parsed.settings, stored;
   // Saved settings sit under the command line (which wins). Automation runs (--frames) read
   // none unless --settings names a file, so they behave the same on every machine.
   if (settings.frames == 0 || !settings.settingsPath.empty()) {
     const std::string text = platform->loadSettings(settings.settingsPath);
     if (!text.empty()) {
-      const sky::ParsedSettings stored = sky::parseSettingsText(text);
-      warnings.insert(warnings.end(), stored.warnings.begin(), stored.warnings.end());
-      settings = sky::parseSettings(args, sky::Platform::argumentMode(), stored.settings).settings;
+      const sky::ParsedSettings saved = sky::parseSettingsText(text);
+      warnings.insert(warnings.end(), saved.warnings.begin(), saved.warnings.end());
+      stored = saved.settings;
+      settings = sky::parseSettings(args, sky::Platform::argumentMode(), stored).settings;
     }
   }
   for (const std::string& w : warnings) platform->warn(w);
-  static sky::App app(*platform, settings, std::move(script));
+  static sky::App app(*platform, settings, stored, std::move(script));
   std::string error;
   if (!app.init(error)) {
     platform->fatal(error);

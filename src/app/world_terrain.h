@@ -25,8 +25,11 @@ class WorldTerrain {
   void update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget);
   const Terrain& terrain() const { return *terrain_; }
   std::shared_ptr<const Terrain> terrainPtr() const { return terrain_; }
-  std::size_t liveTiles() const { return streamer_.liveCount(); }
-  std::size_t pendingTiles() const { return streamer_.inFlightCount() + streamer_.wantedMissingCount(); }
+  std::size_t liveTiles() const { return renderer_.tileCount(); }  // on the GPU
+  // Wanted but not drawable yet: not requested, being built, or waiting to be uploaded.
+  std::size_t pendingTiles() const {
+    return streamer_.inFlightCount() + streamer_.wantedMissingCount() + uploads_.size();
+  }
   TileKey centreTile() const { return streamer_.centre(); }
   double lastUpdateMs() const { return lastUpdateMs_; }  // main-thread time spent in update()
   // Tiles not ready along the ground track from `focus` to `metres` ahead: holes a person

@@ -1,6 +1,8 @@
 #include "core/input_script.h"
 
-#include <algorithm>  // stable_sort, find
+#include "core/keys.h"
+
+#include <algorithm>  // stable_sort
 #include <cctype>     // toupper, tolower, isspace
 #include <cmath>      // isfinite
 #include <iterator>   // begin, end
@@ -25,18 +27,7 @@ std::string lower(std::string_view word) {
   return out;
 }
 
-bool isKnownKey(const std::string& name) {
-  if (name.size() == 1) {
-    return (name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= '0' && name[0] <= '9');
-  }
-  if (name[0] == 'F' && name.size() <= 3 && name[1] >= '1' && name[1] <= '9') {
-    if (name.size() == 2) return true;
-    return name[1] == '1' && name[2] >= '0' && name[2] <= '2';  // F10-F12
-  }
-  static const char* const kNamed[] = {"SPACE",  "SHIFT", "CTRL", "ALT",  "TAB",  "ENTER",
-                                       "ESCAPE", "UP",    "DOWN", "LEFT", "RIGHT"};
-  return std::find(std::begin(kNamed), std::end(kNamed), name) != std::end(kNamed);
-}
+bool isKnownKey(const std::string& name) { return keyFromName(name) != Key::Unknown; }
 
 bool isAxisName(const std::string& name) {
   return name == "pitch" || name == "roll" || name == "yaw" || name == "throttle";

@@ -4,8 +4,9 @@
 //     TIME release KEY              3   release w
 //     TIME axis NAME VALUE          1.2 axis roll -0.5
 // TIME is in seconds, >= 0, never smaller than the line before. Words are case-insensitive;
-// KEY is A-Z, 0-9, F1-F12, SPACE, SHIFT, CTRL, ALT, TAB, ENTER, ESCAPE, UP, DOWN, LEFT or
-// RIGHT; NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1]. '#' starts a comment.
+// KEY is one the app reacts to (core/keys.h: W A S D Q E R C P SHIFT SPACE UP DOWN LEFT
+// RIGHT ESCAPE F1 F11 F12); NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1].
+// '#' starts a comment.
 #pragma once
 
 #include <cstddef>  // size_t

@@ -2,8 +2,9 @@
 //
 // Contract: pure functions of (seed, x, z) in double precision. No libm calls, no fused
 // multiply-add (the build pins -ffp-contract=off), one fixed evaluation order: the same seed
-// gives bit-identical results natively and in WebAssembly. Lattice cells are hashed from
-// 64-bit integer coordinates, so the noise has no period a flight could reach.
+// gives bit-identical results natively and in WebAssembly. Lattice cells are hashed from the
+// low 32 bits of their integer coordinates: the finest octave first repeats 8.6e10 m out
+// (start positions are limited to 1e10 m).
 #pragma once
 
 #include <cstdint>

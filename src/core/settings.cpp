@@ -38,7 +38,7 @@ bool parseBool(const std::string& s, bool& out) {
 
 struct Option {
   const char* name;
-  const char* valueHint;  // nullptr: a flag without value
+  const char* valueHint;  // what the value looks like, for usage and errors
   const char* help;
   // Applies the value; returns an explanation of what is expected when it is bad.
   std::function<std::string(const std::string&, Settings&)> apply;
@@ -110,9 +110,10 @@ const std::vector<Option>& options() {
          for (int i = 0; i < 3; ++i) {
            const std::size_t comma = v.find(',', start);
            const bool last = i == 2;
-           if (last != (comma == std::string::npos)) return "three numbers X,Y,Z";
+           if (last != (comma == std::string::npos)) return "three numbers X,Y,Z within 1e10 m";
            const std::string part = v.substr(start, last ? std::string::npos : comma - start);
-           if (!parseDouble(part, c[i]) || std::fabs(c[i]) > 1e12) return "three numbers X,Y,Z";
+           // 1e10 m: lattice cells are hashed from 32 bits, which the finest octave reaches near 8.6e10 m.
+           if (!parseDouble(part, c[i]) || std::fabs(c[i]) > 1e10) return "three numbers X,Y,Z within 1e10 m";
            start = comma + 1;
          }
          s.startPosition = glm::dvec3(c[0], c[1], c[2]);
@@ -175,7 +176,11 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
   for (std::size_t i = 0; i < args.size() && out.error.empty(); ++i) {
     const std::string& arg = args[i];
     if (arg == "--help" || arg == "-h") {
-      out.helpRequested = true;
+      if (mode == ParseMode::Lenient) {
+        problem("--help is for the desktop build; ignored");
+      } else {
+        out.helpRequested = true;
+      }
       continue;
     }
     if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
@@ -197,8 +202,18 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       problem("unknown flag '--" + name + "'");
       continue;
     }
+    // The page has no files to read or write, and runs until closed.
+    static const char* kDesktopOnly[] = {"screenshot", "stats", "script", "shader-dir", "settings", "frames"};
+    bool desktopOnly = false;
+    for (const char* d : kDesktopOnly) desktopOnly |= name == d;
+    if (mode == ParseMode::Lenient && desktopOnly) {
+      problem("--" + name + " is for the desktop build; ignored");
+      if (!hasValue && i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) ++i;  // skip its value
+      continue;
+    }
     if (!hasValue) {
-      if (i + 1 >= args.size()) {
+      // The next word is the value, unless it is the next flag (write --name=--x for that).
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
         problem("--" + name + " needs a value (" + opt->valueHint + ")");
         continue;
       }

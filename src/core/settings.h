@@ -43,6 +43,9 @@ struct ParsedSettings {
   bool ok() const { return error.empty(); }
 };
 
+// Strict (desktop flags): the first problem is an error. Lenient (the page's URL parameters):
+// each problem is a warning and the default stays; flags that need files or end the run
+// (--screenshot, --stats, --script, --shader-dir, --settings, --frames, --help) are ignored.
 enum class ParseMode { Strict, Lenient };
 
 // Parses `--name value` or `--name=value` arguments (argv without the program name) over `base`.

@@ -11,11 +11,6 @@ namespace sky {
 
 namespace {
 
-float smooth01(float e0, float e1, float x) {
-  const float t = glm::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
-
 // Soft clouds: FBM on a flat layer overhead, seen through the direction.
 const Fbm& cloudNoise() {
   static const Fbm noise(0xc10d5u, FbmParams{4, 0.5, 2.0, 1.0, 1.0, 0.0});
@@ -72,25 +67,25 @@ glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d, float cloudOpacity)
   if (e <= 0.0f) {
     // Below the horizon: the haze darkens (and greys) slowly towards the ground far below.
     const glm::vec3 haze = sky.horizonColour * glm::vec3(0.72f, 0.74f, 0.78f);
-    return glm::mix(sky.horizonColour, haze, smooth01(0.0f, 1.0f, -e));
+    return glm::mix(sky.horizonColour, haze, glm::smoothstep(0.0f, 1.0f, -e));
   }
   // Flat at the horizon (smoothstep has zero slope there), the zenith colour from ~30 deg up.
-  glm::vec3 c = glm::mix(sky.horizonColour, sky.zenithColour, smooth01(0.0f, 0.55f, e));
+  glm::vec3 c = glm::mix(sky.horizonColour, sky.zenithColour, glm::smoothstep(0.0f, 0.55f, e));
 
-  const float band = smooth01(kHorizonBandLow, kHorizonBandHigh, e);
+  const float band = glm::smoothstep(kHorizonBandLow, kHorizonBandHigh, e);
   if (band <= 0.0f) return c;
   // Clouds on a layer overhead: x, z where the ray meets it. Soft edges, so the texels of a
   // 128 px face do not show as steps.
   const float k = 1.6f / (e + 0.15f);
   const float n = static_cast<float>(cloudNoise().height(d.x * k, d.z * k));
-  const float cover = smooth01(-0.05f, 0.75f, n) * glm::clamp(cloudOpacity, 0.0f, 1.0f) * band;
+  const float cover = glm::smoothstep(-0.05f, 0.75f, n) * glm::clamp(cloudOpacity, 0.0f, 1.0f) * band;
   const float cosAngle = glm::dot(d, sky.sunDirection);
   const float towardSun = glm::max(cosAngle, 0.0f);
   const glm::vec3 cloud = sky.ambient * 1.4f + sky.sunColour * (0.55f + 0.35f * towardSun * towardSun);
   c = glm::mix(c, glm::min(cloud, glm::vec3(1.0f)), cover);
 
   // The sun: a soft-edged disc and two glows (wide and tight), dimmed where clouds cover it.
-  const float disc = smooth01(kCosSunRadius, kCosSunCore, cosAngle);
+  const float disc = glm::smoothstep(kCosSunRadius, kCosSunCore, cosAngle);
   const float glow = 0.30f * std::pow(towardSun, 6.0f) + 0.45f * std::pow(towardSun, 90.0f);
   c += sky.sunColour * (glow * (1.0f - 0.6f * cover) + 1.6f * disc * (1.0f - cover)) * band;
   return glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));

@@ -11,23 +11,18 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-float smooth01(float e0, float e1, float x) {
-  const float t = glm::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
-
 }  // namespace
 
 SkyState skyAt(double hours) {
   const double h = std::fmod(std::fmod(hours, 24.0) + 24.0, 24.0);
   const double angle = (h - 6.0) / 12.0 * kPi;  // 0 at sunrise, pi at sunset
-  constexpr double kTilt = 0.85;                // highest elevation ~58 degrees
+  constexpr double kTilt = 0.85;                // the noon sun stands about 62 degrees high
   const glm::dvec3 dir(std::cos(angle), std::sin(angle) * std::sin(kTilt), std::sin(angle) * std::cos(kTilt) * 0.6);
   SkyState s;
   s.sunDirection = glm::vec3(glm::normalize(dir));
   const float elevation = s.sunDirection.y;            // -1..1
-  const float day = smooth01(-0.10f, 0.15f, elevation);  // 0 night, 1 day
-  const float low = 1.0f - smooth01(0.0f, 0.35f, elevation);  // 1 near the horizon
+  const float day = glm::smoothstep(-0.10f, 0.15f, elevation);  // 0 night, 1 day
+  const float low = 1.0f - glm::smoothstep(0.0f, 0.35f, elevation);  // 1 near the horizon
 
   const glm::vec3 noonSun(1.0f, 0.97f, 0.90f), lowSun(1.0f, 0.62f, 0.32f);
   s.sunColour = glm::mix(lowSun, noonSun, 1.0f - low) * day;

@@ -4,25 +4,16 @@
 
 namespace sky {
 
-namespace {
-
-float smoothstep(float e0, float e1, float x) {
-  const float t = glm::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
-
-}  // namespace
-
 glm::vec3 terrainColour(float h, float steepness) {
   using namespace colours;
   // Water darkens with depth; each boundary blends over a few metres.
-  glm::vec3 c = glm::mix(kDeepWater, kShallowWater, smoothstep(-40.0f, 0.0f, h));
-  c = glm::mix(c, kSand, smoothstep(-0.5f, 0.5f, h));
-  c = glm::mix(c, kGrass, smoothstep(1.5f, 3.0f, h));
-  c = glm::mix(c, kRock, smoothstep(30.0f, 35.0f, h));
-  c = glm::mix(c, kSnow, smoothstep(50.0f, 55.0f, h));
+  glm::vec3 c = glm::mix(kDeepWater, kShallowWater, glm::smoothstep(-40.0f, 0.0f, h));
+  c = glm::mix(c, kSand, glm::smoothstep(-0.5f, 0.5f, h));
+  c = glm::mix(c, kGrass, glm::smoothstep(1.5f, 3.0f, h));
+  c = glm::mix(c, kRock, glm::smoothstep(30.0f, 35.0f, h));
+  c = glm::mix(c, kSnow, glm::smoothstep(50.0f, 55.0f, h));
   // Steep faces above the beach show bare rock (snow does not hold on cliffs either).
-  const float cliff = smoothstep(0.25f, 0.45f, steepness) * smoothstep(2.0f, 6.0f, h);
+  const float cliff = glm::smoothstep(0.25f, 0.45f, steepness) * glm::smoothstep(2.0f, 6.0f, h);
   return glm::mix(c, kRock, cliff);
 }
 

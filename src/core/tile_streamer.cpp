@@ -12,7 +12,6 @@ TileStreamer::TileStreamer(const TerrainParams& terrain, const StreamParams& par
 }
 
 void TileStreamer::update(const glm::dvec3& focus, const glm::dvec3& viewDir) {
-  focus_ = focus;
   centre_ = tileAt(terrain_, focus.x, focus.z, 0);
   const double size = tileSize(terrain_, 0);
   const auto distanceInTiles = [&](const TileKey& k) {

@@ -52,7 +52,6 @@ class TileStreamer {
   std::vector<TileKey> evicted_;
   std::size_t ready_ = 0, inFlight_ = 0;
   TileKey centre_;
-  glm::dvec3 focus_{0.0};
 };
 
 }  // namespace sky

@@ -1,6 +1,7 @@
 // GLFW key codes to Skyscape keys, shared by both platform files (both run on a GLFW API).
 #pragma once
 
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 #include "platform/platform.h"

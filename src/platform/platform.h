@@ -11,13 +11,10 @@
 
 #include <glm/vec2.hpp>
 
+#include "core/keys.h"
 #include "core/settings.h"  // ParseMode
 
 namespace sky {
-
-enum class Key {
-  Unknown, W, A, S, D, Q, E, R, C, P, Shift, Space, Up, Down, Left, Right, Escape, F1, F11, F12
-};
 
 struct InputEvent {
   enum class Type {
@@ -72,7 +69,6 @@ class Platform {
   virtual void imguiShutdown() = 0;
 
   virtual int workerThreads() const = 0;  // background threads for terrain; 0 = time-slice
-  virtual std::string renderer() const = 0;
 
   virtual void warn(const std::string& message) = 0;   // seen by the person, and logged
   virtual void fatal(const std::string& message) = 0;  // shown before the app stops

@@ -1,6 +1,5 @@
 // Desktop platform: GLFW window with an OpenGL 3.3 core context (epoxy loads the functions).
-#include <epoxy/gl.h>  // before GLFW, which must not include a GL header itself
-#define GLFW_INCLUDE_NONE
+#define GLFW_INCLUDE_NONE  // GL itself is the render layer's
 #include <GLFW/glfw3.h>
 
 #include <cstdio>
@@ -118,11 +117,6 @@ class DesktopPlatform final : public Platform {
     return n > 2 ? static_cast<int>(n) - 1 : 1;
   }
 
-  std::string renderer() const override {
-    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    return std::string(r ? r : "?") + " / " + (v ? v : "?");
-  }
 
   void warn(const std::string& message) override { std::fprintf(stderr, "skyscape: warning: %s\n", message.c_str()); }
   void fatal(const std::string& message) override { std::fprintf(stderr, "skyscape: %s\n", message.c_str()); }
@@ -142,9 +136,18 @@ class DesktopPlatform final : public Platform {
     const std::filesystem::path file = settingsFile(path);
     std::error_code ec;
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
-    std::ofstream out(file);
-    out << text;
-    if (!out) warn("cannot save settings to '" + file.string() + "'");
+    // Written beside, then renamed over: a crash mid-write never leaves half a file.
+    const std::filesystem::path partial = file.string() + ".partial";
+    {
+      std::ofstream out(partial);
+      out << text;
+      if (!out) {
+        warn("cannot save settings to '" + file.string() + "'");
+        return;
+      }
+    }
+    std::filesystem::rename(partial, file, ec);
+    if (ec) warn("cannot save settings to '" + file.string() + "': " + ec.message());
   }
 
   std::string saveImage(const std::string& suggestedName, int width, int height,

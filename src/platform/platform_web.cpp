@@ -1,7 +1,7 @@
 // Web platform: Emscripten's GLFW emulation with a WebGL2 context on <canvas id="canvas">.
 // The browser owns the main loop; page hooks (loading screen, warnings, stats) live in
 // web/index.html and are reached through Module.
-#include <GLES3/gl3.h>
+#define GLFW_INCLUDE_NONE  // GL itself is the render layer's
 #include <GLFW/glfw3.h>
 #include <emscripten.h>
 #include <emscripten/html5.h>
@@ -129,8 +129,6 @@ class WebPlatform final : public Platform {
                                         }
                                         return EM_FALSE;
                                       });
-    const EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = emscripten_webgl_get_current_context();
-    (void)context;
     emscripten_set_webglcontextlost_callback("#canvas", nullptr, false,
                                              [](int, const void*, void*) -> EM_BOOL {
                                                gPlatform->events_.push_back({InputEvent::Type::ContextLost});
@@ -198,11 +196,6 @@ class WebPlatform final : public Platform {
   // The worker-thread build (skyscape-mt, loaded only in a cross-origin isolated page) has a
   // pool of two; the other build time-slices terrain on the main thread.
   int workerThreads() const override { return SKYSCAPE_HAS_THREADS ? 2 : 0; }
-  std::string renderer() const override {
-    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    return std::string(r ? r : "?") + " / " + (v ? v : "?");
-  }
 
   void warn(const std::string& message) override { sky_js_warn(message.c_str()); }
   void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }

@@ -19,10 +19,10 @@ class AircraftRenderer {
   AircraftRenderer(const AircraftRenderer&) = delete;
   AircraftRenderer& operator=(const AircraftRenderer&) = delete;
 
-  // Builds the mesh and its GL objects (again after a lost context).
   // Deletes every GL object it holds; run when the context is lost (the calls are then
   // ignored), so a restored context starts from nothing. init() starts with it.
   void release();
+  // Builds the mesh and its GL objects (again after a lost context).
   bool init(const std::string& shaderDir, std::string& error);
   // `plane` is the state to show (interpolated between fixed steps); scale is uniform.
   void draw(const Camera& camera, const Lighting& light, const FlightState& plane, float scale = 1.0f);

@@ -40,8 +40,8 @@ bool SkyRenderer::init(const std::string& shaderDir, std::string& error) {
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-#ifdef GL_TEXTURE_CUBE_MAP_SEAMLESS
-  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // GLES 3 always filters across faces; desktop GL asks
+#if SKY_GL_NEEDS_SEAMLESS_CUBEMAP_ENABLE
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 #endif
   glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
   if (cubemap_.size > 0) upload();

@@ -20,10 +20,10 @@ class SkyRenderer {
   SkyRenderer(const SkyRenderer&) = delete;
   SkyRenderer& operator=(const SkyRenderer&) = delete;
 
-  // Creates the GL objects (again after a lost context) and uploads the last baked sky.
   // Deletes every GL object it holds; run when the context is lost (the calls are then
   // ignored), so a restored context starts from nothing. init() starts with it.
   void release();
+  // Creates the GL objects (again after a lost context) and uploads the last baked sky.
   bool init(const std::string& shaderDir, std::string& error);
   // Bakes the sky for a time of day (a few ms) and uploads it.
   void setSky(const SkyState& sky);

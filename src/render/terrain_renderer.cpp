@@ -1,10 +1,12 @@
 #include "render/terrain_renderer.h"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "core/depth.h"
 #include "core/frustum.h"
+#include "core/terrain_colour.h"
 
 namespace sky {
 
@@ -17,10 +19,11 @@ void TerrainRenderer::release() {
   program_.release();
 }
 
-bool TerrainRenderer::init(int cellsPerTile, const std::string& shaderDir, std::string& error) {
+bool TerrainRenderer::init(const TerrainParams& params, const std::string& shaderDir, std::string& error) {
   release();
+  const int cellsPerTile = params.cellsPerTile;
+  wavePeriod_ = tileSize(params, 0);
   if (!program_.build("terrain.vert", "terrain.frag", shaderDir, error)) return false;
-  cells_ = cellsPerTile;
   const std::vector<std::uint16_t> indices = buildTileIndices(cellsPerTile);
   indexCount_ = static_cast<GLsizei>(indices.size());
   glGenBuffers(1, &indexBuffer_);
@@ -80,7 +83,10 @@ DrawStats TerrainRenderer::draw(const Camera& camera, const Lighting& light, dou
   program_.use();
   program_.set("uViewProjection", viewProjection);
   setLightingUniforms(program_, light);
-  program_.set("uTime", static_cast<float>(seconds));
+  program_.set("uTime", static_cast<float>(std::fmod(seconds, 60.0)));  // wrapped in double
+  program_.set("uWavePeriod", static_cast<float>(wavePeriod_));
+  program_.set("uShallowWater", colours::kShallowWater);
+  program_.set("uDeepWater", colours::kDeepWater);
   program_.set("uLogDepth", static_cast<float>(logDepthScale(camera.farPlane)));
 #if SKY_GL_HAS_POLYGON_MODE
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);

@@ -27,11 +27,11 @@ class TerrainRenderer {
   TerrainRenderer(const TerrainRenderer&) = delete;
   TerrainRenderer& operator=(const TerrainRenderer&) = delete;
 
-  // Creates the GL objects: once at start, and again after a lost context is restored.
   // Deletes every GL object it holds; run when the context is lost (the calls are then
   // ignored), so a restored context starts from nothing. init() starts with it.
   void release();
-  bool init(int cellsPerTile, const std::string& shaderDir, std::string& error);
+  // Creates the GL objects: once at start, and again after a lost context is restored.
+  bool init(const TerrainParams& params, const std::string& shaderDir, std::string& error);
   void upload(const TileMesh& mesh);
   void remove(const TileKey& key);
   void clear();  // frees every tile (new seed)
@@ -52,7 +52,7 @@ class TerrainRenderer {
   ShaderProgram program_;
   GLuint indexBuffer_ = 0;
   GLsizei indexCount_ = 0;
-  int cells_ = 0;
+  double wavePeriod_ = 256.0;  // metres
   std::unordered_map<TileKey, GpuTile, TileKeyHash> tiles_;
 };
 

@@ -46,6 +46,22 @@ TEST(Settings, LenientModeWarnsAndKeepsDefaults) {
   EXPECT_NE(p.warnings[0].find("default"), std::string::npos);
 }
 
+TEST(Settings, AFlagIsNeverTakenAsTheValueOfTheOneBefore) {
+  const ParsedSettings p = parseSettings({"--screenshot", "--seed", "5"}, ParseMode::Strict);
+  EXPECT_NE(p.error.find("--screenshot needs a value"), std::string::npos) << p.error;
+  EXPECT_EQ(parseSettings({"--screenshot=--odd.png"}, ParseMode::Strict).settings.screenshotPath, "--odd.png");
+}
+
+TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
+  const ParsedSettings p = parseSettings({"--script", "x.txt", "--shader-dir=dir", "--help", "--seed", "3"}, ParseMode::Lenient);
+  EXPECT_TRUE(p.settings.scriptPath.empty());
+  EXPECT_TRUE(p.settings.shaderDir.empty());
+  EXPECT_FALSE(p.helpRequested);
+  EXPECT_EQ(p.settings.seed, 3u);
+  ASSERT_EQ(p.warnings.size(), 3u);
+  EXPECT_NE(p.warnings[0].find("desktop"), std::string::npos);
+}
+
 TEST(Settings, UsageListsEveryFlag) {
   const std::string u = settingsUsage();
   for (const char* flag : {"--seed", "--width", "--height", "--frames", "--screenshot", "--stats", "--script", "--pos"}) {

@@ -1,0 +1,17 @@
+// The keys Skyscape reacts to, and their names in input scripts ("W", "SHIFT", "F1"): one
+// table for the script parser, the app and the platform layer's key mapping.
+#pragma once
+
+#include <string_view>
+
+namespace sky {
+
+enum class Key {
+  Unknown, W, A, S, D, Q, E, R, C, P, Shift, Space, Up, Down, Left, Right, Escape, F1, F11, F12
+};
+inline constexpr int kKeyCount = static_cast<int>(Key::F12) + 1;
+
+// Upper-case script name to key; Key::Unknown for any other name.
+Key keyFromName(std::string_view name);
+
+}  // namespace sky
