@@ -1,6 +1,5 @@
 #include "render/aircraft_renderer.h"
 
-#include <cstddef>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>  // translate, scale
@@ -8,6 +7,7 @@
 
 #include "core/aircraft_mesh.h"
 #include "core/depth.h"
+#include "render/lit_vertex.h"
 
 namespace sky {
 
@@ -31,13 +31,7 @@ bool AircraftRenderer::init(const std::string& shaderDir, std::string& error) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.size() * sizeof(AircraftVertex)), mesh.data(),
                GL_STATIC_DRAW);
-  const GLsizei stride = sizeof(AircraftVertex);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(AircraftVertex, px)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(AircraftVertex, nx)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(AircraftVertex, r)));
+  setLitVertexAttributes<AircraftVertex>();
   glBindVertexArray(0);
   return true;
 }

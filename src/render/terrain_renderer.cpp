@@ -7,6 +7,7 @@
 #include "core/depth.h"
 #include "core/frustum.h"
 #include "core/terrain_colour.h"
+#include "render/lit_vertex.h"
 
 namespace sky {
 
@@ -47,13 +48,7 @@ void TerrainRenderer::upload(const TileMesh& mesh) {
   glBindBuffer(GL_ARRAY_BUFFER, t.vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(TerrainVertex)),
                mesh.vertices.data(), GL_STATIC_DRAW);
-  const GLsizei stride = sizeof(TerrainVertex);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(TerrainVertex, px)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(TerrainVertex, nx)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(TerrainVertex, r)));
+  setLitVertexAttributes<TerrainVertex>();
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);  // recorded in the VAO
   glBindVertexArray(0);
   tiles_.emplace(mesh.key, t);
