@@ -1,21 +1,21 @@
 # Core: no GL, no window. Built for every target, tests included.
 add_library(skyscape_core STATIC
-  core/aircraft_mesh.cpp
-  core/camera.cpp
-  core/chase_camera.cpp
-  core/flight_model.cpp
-  core/input_script.cpp
-  core/keys.cpp
-  core/frustum.cpp
-  core/noise.cpp
-  core/settings.cpp
-  core/sky_cubemap.cpp
-  core/sky_model.cpp
-  core/stats.cpp
-  core/terrain.cpp
-  core/terrain_colour.cpp
-  core/tile_builder.cpp
-  core/tile_streamer.cpp)
+  core/config/settings.cpp
+  core/flight/aircraft_mesh.cpp
+  core/flight/chase_camera.cpp
+  core/flight/flight_model.cpp
+  core/input/input_script.cpp
+  core/input/keys.cpp
+  core/math/camera.cpp
+  core/math/frustum.cpp
+  core/report/stats.cpp
+  core/sky/sky_cubemap.cpp
+  core/sky/sky_model.cpp
+  core/terrain/noise.cpp
+  core/terrain/terrain.cpp
+  core/terrain/terrain_colour.cpp
+  core/terrain/tile_builder.cpp
+  core/terrain/tile_streamer.cpp)
 target_include_directories(skyscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skyscape_core PUBLIC skyscape_glm)
 if(EMSCRIPTEN AND NOT SKYSCAPE_WEB_THREADS)

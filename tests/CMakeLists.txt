@@ -7,19 +7,19 @@ target_include_directories(skyscape_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(skyscape_reference PUBLIC skyscape_core)
 
 add_executable(skyscape_unit_tests
-  unit/test_aircraft_mesh.cpp
-  unit/test_camera.cpp
-  unit/test_chase_camera.cpp
-  unit/test_depth.cpp
-  unit/test_flight.cpp
-  unit/test_input_script.cpp
-  unit/test_noise.cpp
-  unit/test_settings.cpp
-  unit/test_sky.cpp
-  unit/test_sky_cubemap.cpp
-  unit/test_terrain.cpp
-  unit/test_streaming_flight.cpp
-  unit/test_tiles.cpp)
+  unit/config/test_settings.cpp
+  unit/flight/test_aircraft_mesh.cpp
+  unit/flight/test_chase_camera.cpp
+  unit/flight/test_flight.cpp
+  unit/input/test_input_script.cpp
+  unit/math/test_camera.cpp
+  unit/math/test_depth.cpp
+  unit/sky/test_sky.cpp
+  unit/sky/test_sky_cubemap.cpp
+  unit/terrain/test_noise.cpp
+  unit/terrain/test_streaming_flight.cpp
+  unit/terrain/test_terrain.cpp
+  unit/terrain/test_tiles.cpp)
 target_link_libraries(skyscape_unit_tests PRIVATE skyscape_core skyscape_reference GTest::gtest_main)
 if(EMSCRIPTEN)
   target_link_options(skyscape_unit_tests PRIVATE -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1)

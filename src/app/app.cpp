@@ -8,7 +8,7 @@
 
 #include <imgui.h>
 
-#include "core/sky_model.h"
+#include "core/sky/sky_model.h"
 #include "render/frame.h"
 #include "render/imgui_renderer.h"
 

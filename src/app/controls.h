@@ -7,8 +7,8 @@
 
 #include <glm/vec2.hpp>
 
-#include "core/flight_model.h"
-#include "core/settings.h"
+#include "core/flight/flight_model.h"
+#include "core/config/settings.h"
 #include "platform/platform.h"
 
 namespace sky {

@@ -7,8 +7,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "core/settings.h"
-#include "core/stats.h"
+#include "core/config/settings.h"
+#include "core/report/stats.h"
 
 namespace sky {
 

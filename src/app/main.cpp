@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "app/app.h"
-#include "core/input_script.h"
-#include "core/settings.h"
+#include "core/input/input_script.h"
+#include "core/config/settings.h"
 #include "platform/platform.h"
 
 int main(int argc, char** argv) {

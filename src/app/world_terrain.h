@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
-#include "core/terrain.h"
-#include "core/tile_builder.h"
-#include "core/tile_streamer.h"
+#include "core/terrain/terrain.h"
+#include "core/terrain/tile_builder.h"
+#include "core/terrain/tile_streamer.h"
 #include "render/terrain_renderer.h"
 
 namespace sky {

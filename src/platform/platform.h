@@ -11,8 +11,8 @@
 
 #include <glm/vec2.hpp>
 
-#include "core/keys.h"
-#include "core/settings.h"  // ParseMode
+#include "core/input/keys.h"
+#include "core/config/settings.h"  // ParseMode
 
 namespace sky {
 

@@ -5,8 +5,8 @@
 #include <glm/gtc/matrix_transform.hpp>  // translate, scale
 #include <glm/mat3x3.hpp>
 
-#include "core/aircraft_mesh.h"
-#include "core/depth.h"
+#include "core/flight/aircraft_mesh.h"
+#include "core/math/depth.h"
 #include "render/lit_vertex.h"
 
 namespace sky {

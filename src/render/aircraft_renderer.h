@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "core/camera.h"
-#include "core/flight_model.h"
+#include "core/math/camera.h"
+#include "core/flight/flight_model.h"
 #include "render/gl.h"
 #include "render/lighting.h"
 #include "render/shader_program.h"

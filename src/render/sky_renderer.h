@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "core/camera.h"
-#include "core/sky_cubemap.h"
-#include "core/sky_model.h"
+#include "core/math/camera.h"
+#include "core/sky/sky_cubemap.h"
+#include "core/sky/sky_model.h"
 #include "render/gl.h"
 #include "render/shader_program.h"
 

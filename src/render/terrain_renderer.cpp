@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/depth.h"
-#include "core/frustum.h"
-#include "core/terrain_colour.h"
+#include "core/math/depth.h"
+#include "core/math/frustum.h"
+#include "core/terrain/terrain_colour.h"
 #include "render/lit_vertex.h"
 
 namespace sky {

@@ -7,8 +7,8 @@
 #include <string>
 #include <unordered_map>
 
-#include "core/camera.h"
-#include "core/terrain.h"
+#include "core/math/camera.h"
+#include "core/terrain/terrain.h"
 #include "render/gl.h"
 #include "render/lighting.h"
 #include "render/shader_program.h"

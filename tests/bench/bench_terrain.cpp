@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/tile_builder.h"
+#include "core/terrain/tile_builder.h"
 #include "support/reference_terrain.h"
 
 namespace {

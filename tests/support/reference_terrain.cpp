@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/terrain_colour.h"
+#include "core/terrain/terrain_colour.h"
 
 namespace sky::reference {
 

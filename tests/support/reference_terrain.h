@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/noise.h"
-#include "core/terrain.h"
+#include "core/terrain/noise.h"
+#include "core/terrain/terrain.h"
 
 namespace sky::reference {
 

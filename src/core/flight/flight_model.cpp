@@ -1,0 +1,158 @@
+#include "core/flight/flight_model.h"
+
+#include <algorithm>  // clamp, max
+#include <cmath>      // exp, ceil, atan2, asin, fmod, isfinite
+
+namespace sky {
+
+namespace {
+
+const glm::dvec3 kBodyFront{1.0, 0.0, 0.0};
+const glm::dvec3 kBodyUp{0.0, 1.0, 0.0};
+const glm::dvec3 kBodyRight{0.0, 0.0, 1.0};
+const glm::dvec3 kWorldUp{0.0, 1.0, 0.0};
+
+constexpr double kMaxSubstep = 1.0 / 60.0;      // s; keeps turns and the midpoint rule accurate
+constexpr double kMaxStep = 1.0;                // s; a longer gap is a stalled app, not flight
+constexpr double kRespawnSampleSpacing = 10.0;  // m between look-ahead checks at respawn
+
+double cleanAxis(double value) { return std::isfinite(value) ? std::clamp(value, -1.0, 1.0) : 0.0; }
+
+}  // namespace
+
+double surfaceHeight(const GroundQuery& ground, double x, double z) {
+  if (!ground) return kSeaLevel;
+  const double h = ground(x, z);
+  // A broken query must not put NaN or infinity into the plane's state.
+  return std::isfinite(h) && h > kSeaLevel ? h : kSeaLevel;
+}
+
+glm::dquat orientationFromAngles(double yaw, double pitch, double roll) {
+  // Positive yaw turns the nose from +X towards +Z, i.e. about -Y.
+  return glm::angleAxis(yaw, -kWorldUp) * glm::angleAxis(pitch, kBodyRight) *
+         glm::angleAxis(roll, kBodyFront);
+}
+
+glm::dvec3 FlightState::front() const { return orientation * kBodyFront; }
+glm::dvec3 FlightState::up() const { return orientation * kBodyUp; }
+glm::dvec3 FlightState::right() const { return orientation * kBodyRight; }
+
+double FlightState::yaw() const {
+  const glm::dvec3 f = front();
+  return std::atan2(f.z, f.x);
+}
+
+double FlightState::pitch() const { return std::asin(std::clamp(front().y, -1.0, 1.0)); }
+
+double FlightState::roll() const {
+  // right.y = -sin(roll) cos(pitch), up.y = cos(roll) cos(pitch).
+  return std::atan2(-right().y, up().y);
+}
+
+double FlightState::headingDegrees() const {
+  double degrees = std::fmod(glm::degrees(yaw()), 360.0);
+  if (degrees < 0.0) degrees += 360.0;
+  return degrees >= 360.0 ? 0.0 : degrees;  // -1e-20 + 360 rounds to 360
+}
+
+FlightModel::FlightModel(FlightParams params) : params_(params) { reset(glm::dvec3(0.0), 0.0); }
+
+void FlightModel::reset(glm::dvec3 position, double headingRadians) {
+  state_ = FlightState{};
+  state_.position = position;
+  state_.orientation = orientationFromAngles(headingRadians, 0.0, 0.0);
+  state_.speed = params_.cruiseSpeed;
+}
+
+double FlightModel::verticalSpeed() const { return state_.speed * front().y; }
+
+void FlightModel::step(const FlightInput& input, double dt, const GroundQuery& ground) {
+  if (!std::isfinite(dt) || dt <= 0.0) return;
+  if (state_.crashed) {
+    state_.timeSinceCrash += dt;
+    if (state_.timeSinceCrash >= params_.respawnDelay) respawn(ground);
+    return;
+  }
+  const FlightInput clean{cleanAxis(input.throttle), cleanAxis(input.yaw), cleanAxis(input.pitch),
+                          cleanAxis(input.roll), input.boost};
+  dt = std::min(dt, kMaxStep);
+  const int substeps = static_cast<int>(std::ceil(dt / kMaxSubstep));
+  for (int i = 0; i < substeps && !state_.crashed; ++i) {
+    flySubstep(clean, dt / substeps, ground);
+  }
+}
+
+void FlightModel::flySubstep(const FlightInput& input, double dt, const GroundQuery& ground) {
+  const glm::dvec3 frontBefore = front();
+
+  // Body rates: roll about the nose, pitch about the right wing, yaw about -top.
+  const glm::dvec3 bodyRate(params_.rollRate * input.roll, -params_.yawRate * input.yaw,
+                            params_.pitchRate * input.pitch);
+  const double rate = glm::length(bodyRate);
+  if (rate > 0.0) {
+    state_.orientation = state_.orientation * glm::angleAxis(rate * dt, bodyRate / rate);
+  }
+  // Bank-to-turn: lift tilts with the wings, so the heading follows the bank.
+  const double bankSine = -right().y;
+  state_.orientation =
+      glm::angleAxis(params_.bankTurnRate * bankSine * dt, -kWorldUp) * state_.orientation;
+  state_.orientation = glm::normalize(state_.orientation);
+
+  // dv/dt = a - k v solved exactly over dt; the distance is its integral.
+  state_.throttle = input.boost ? 1.0 : input.throttle;
+  state_.boost = input.boost;
+  const double accel =
+      params_.thrustAccel * state_.throttle * (input.boost ? params_.boostMultiplier : 1.0);
+  const double drag = params_.dragPerSecond();
+  const double settled = accel / drag;
+  const double decay = std::exp(-drag * dt);
+  const double v0 = state_.speed;
+  state_.speed = std::max(settled + (v0 - settled) * decay, params_.minSpeed);
+  const double distance =
+      std::max(settled * dt + (v0 - settled) * (1.0 - decay) / drag, params_.minSpeed * dt);
+
+  // Midpoint front: second-order accurate along the arc the nose swept.
+  const glm::dvec3 from = state_.position;
+  const glm::dvec3 to = from + glm::normalize(frontBefore + front()) * distance;
+
+  // Sweep the path so a fast plane cannot step over a ridge between two checks.
+  const int checks = std::max(1, static_cast<int>(std::ceil(distance / params_.sweepSpacing)));
+  for (int i = 1; i <= checks; ++i) {
+    const glm::dvec3 p = glm::mix(from, to, static_cast<double>(i) / checks);
+    const double surface = surfaceHeight(ground, p.x, p.z);
+    if (p.y < surface + params_.crashClearance) {
+      crashAt(p, surface);
+      return;
+    }
+  }
+  state_.position = to;
+}
+
+void FlightModel::crashAt(glm::dvec3 contact, double surface) {
+  state_.position = glm::dvec3(contact.x, surface, contact.z);
+  state_.speed = 0.0;
+  state_.throttle = 0.0;
+  state_.boost = false;
+  state_.crashed = true;
+  state_.timeSinceCrash = 0.0;
+}
+
+void FlightModel::respawn(const GroundQuery& ground) {
+  const double yaw = state_.yaw();
+  const glm::dvec3 heading(std::cos(yaw), 0.0, std::sin(yaw));
+  const glm::dvec3 here = state_.position;
+
+  double highest = surfaceHeight(ground, here.x, here.z);
+  const int samples = static_cast<int>(std::ceil(params_.respawnLookAhead / kRespawnSampleSpacing));
+  for (int i = 1; i <= samples; ++i) {
+    const glm::dvec3 p = here + heading * (params_.respawnLookAhead * i / samples);
+    highest = std::max(highest, surfaceHeight(ground, p.x, p.z));
+  }
+
+  state_ = FlightState{};
+  state_.position = glm::dvec3(here.x, highest + params_.respawnClearance, here.z);
+  state_.orientation = orientationFromAngles(yaw, 0.0, 0.0);
+  state_.speed = params_.cruiseSpeed;
+}
+
+}  // namespace sky

@@ -1,0 +1,134 @@
+#include "core/terrain/terrain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "core/terrain/terrain_colour.h"
+
+namespace sky {
+
+double tileSize(const TerrainParams& p, int level) {
+  return p.cellSize * p.cellsPerTile * std::ldexp(1.0, level);
+}
+
+TileKey tileAt(const TerrainParams& p, double x, double z, int level) {
+  const double size = tileSize(p, level);
+  return {level, static_cast<std::int64_t>(std::floor(x / size)),
+          static_cast<std::int64_t>(std::floor(z / size))};
+}
+
+glm::dvec3 tileOrigin(const TerrainParams& p, const TileKey& key) {
+  const double size = tileSize(p, key.level);
+  return {static_cast<double>(key.x) * size, 0.0, static_cast<double>(key.z) * size};
+}
+
+std::vector<std::uint16_t> buildTileIndices(int cells) {
+  std::vector<std::uint16_t> indices;
+  indices.reserve(static_cast<std::size_t>(cells) * cells * 6);
+  const int stride = cells + 1;
+  for (int r = 0; r < cells; ++r) {
+    for (int c = 0; c < cells; ++c) {
+      const auto i00 = static_cast<std::uint16_t>(r * stride + c);
+      const auto i10 = static_cast<std::uint16_t>(i00 + 1);
+      const auto i01 = static_cast<std::uint16_t>(i00 + stride);
+      const auto i11 = static_cast<std::uint16_t>(i01 + 1);
+      // Counter-clockwise seen from +y (x east, z south).
+      indices.insert(indices.end(), {i00, i01, i10, i10, i01, i11});
+    }
+  }
+  return indices;
+}
+
+Terrain::Terrain(std::uint32_t seed, const TerrainParams& params)
+    : params_(params), fbm_(seed, params.fbm) {}
+
+namespace {
+
+glm::vec3 normalFromGradient(double ddx, double ddz) {
+  return glm::normalize(glm::vec3(static_cast<float>(-ddx), 1.0f, static_cast<float>(-ddz)));
+}
+
+std::uint8_t toByte(float v) {
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
+}  // namespace
+
+glm::vec3 Terrain::normalAt(double x, double z) const {
+  const NoiseSample s = fbm_.sample(x, z);
+  return normalFromGradient(s.ddx, s.ddz);
+}
+
+void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const {
+  const int cells = params_.cellsPerTile;
+  const int n = cells + 1;
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  const double step = params_.cellSize * std::ldexp(1.0, key.level);
+  const glm::dvec3 origin = tileOrigin(params_, key);
+
+  s.columns.resize(n);
+  s.rows.resize(n);
+  s.value.assign(count, fbm_.params().offset);
+  s.ddx.assign(count, 0.0);
+  s.ddz.assign(count, 0.0);
+
+  for (int i = 0; i < fbm_.params().octaves; ++i) {
+    const double f = fbm_.octaveFrequency(i), a = fbm_.octaveAmplitude(i);
+    const std::uint32_t seed = fbm_.octaveSeed(i);
+    // World coordinates exactly as heightAt() forms them: origin + index * step.
+    for (int k = 0; k < n; ++k) {
+      s.columns[k] = latticeAxis((origin.x + k * step) * f);
+      s.rows[k] = latticeAxis((origin.z + k * step) * f);
+    }
+    const std::int64_t firstCell = s.columns.front().cell;
+    const std::size_t span = static_cast<std::size_t>(s.columns.back().cell - firstCell) + 2;
+    s.hashRow0.resize(span);
+    s.hashRow1.resize(span);
+    std::int64_t hashedRowCell = s.rows.front().cell - 1;
+    for (int r = 0; r < n; ++r) {
+      const LatticeAxis& az = s.rows[r];
+      if (az.cell != hashedRowCell) {  // corner hashes change only when the row enters a new cell
+        for (std::size_t k = 0; k < span; ++k) {
+          s.hashRow0[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell);
+          s.hashRow1[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell + 1);
+        }
+        hashedRowCell = az.cell;
+      }
+      double* value = &s.value[static_cast<std::size_t>(r) * n];
+      double* ddx = &s.ddx[static_cast<std::size_t>(r) * n];
+      double* ddz = &s.ddz[static_cast<std::size_t>(r) * n];
+      for (int c = 0; c < n; ++c) {
+        const LatticeAxis& ax = s.columns[c];
+        const std::size_t k = static_cast<std::size_t>(ax.cell - firstCell);
+        const NoiseSample ns =
+            gradientNoise(ax, az, s.hashRow0[k], s.hashRow0[k + 1], s.hashRow1[k], s.hashRow1[k + 1]);
+        value[c] += a * ns.value;
+        ddx[c] += a * f * ns.ddx;
+        ddz[c] += a * f * ns.ddz;
+      }
+    }
+  }
+
+  out.key = key;
+  out.origin = origin;
+  out.vertices.resize(count);
+  float minH = INFINITY, maxH = -INFINITY;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * n + c;
+      const float h = static_cast<float>(s.value[i]);
+      const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
+      const glm::vec3 col = terrainColour(h, 1.0f - nrm.y);
+      out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),
+                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), 255};
+      minH = std::min(minH, h);
+      maxH = std::max(maxH, h);
+    }
+  }
+  out.minHeight = minH;
+  out.maxHeight = maxH;
+}
+
+}  // namespace sky

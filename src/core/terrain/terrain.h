@@ -1,0 +1,102 @@
+// The terrain: one height function (FBM of seeded Perlin noise) used by the mesh builder, the
+// collision query and the tests, and the square tiles the endless world is cut into.
+//
+// World axes: x east, y up, z south; metres; double precision for world positions.
+// Tiles carry a level (size doubles per level) so a quadtree LOD can reuse the same store.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/terrain/noise.h"
+
+namespace sky {
+
+struct TerrainParams {
+  FbmParams fbm;
+  int cellsPerTile = 64;  // cells along each side of a tile (vertices: cellsPerTile + 1)
+  double cellSize = 4.0;  // metres per cell at level 0
+};
+
+// floor(a / b) for integers, correct for negatives (C++ division truncates toward zero).
+constexpr std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
+  const std::int64_t q = a / b;
+  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
+}
+
+struct TileKey {
+  int level = 0;
+  std::int64_t x = 0;  // tile column: world x in [x * size, (x + 1) * size)
+  std::int64_t z = 0;
+  bool operator==(const TileKey& o) const { return level == o.level && x == o.x && z == o.z; }
+  bool operator!=(const TileKey& o) const { return !(*this == o); }
+};
+
+struct TileKeyHash {
+  std::size_t operator()(const TileKey& k) const {
+    std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9e3779b97f4a7c15ull;
+    h ^= static_cast<std::uint64_t>(k.z) * 0xc2b2ae3d27d4eb4full + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(k.level) * 0x165667b19e3779f9ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+// Edge length of a tile of `level` in metres.
+double tileSize(const TerrainParams& p, int level);
+// The tile of `level` that holds world point (x, z) (floor division, negatives included).
+TileKey tileAt(const TerrainParams& p, double x, double z, int level = 0);
+// World position of a tile's corner with the smallest x and z (y = 0).
+glm::dvec3 tileOrigin(const TerrainParams& p, const TileKey& key);
+
+// One vertex as uploaded to the GPU: position relative to the tile origin, unit normal, sRGB
+// colour. 28 bytes.
+struct TerrainVertex {
+  float px, py, pz;
+  float nx, ny, nz;
+  std::uint8_t r, g, b, a;
+};
+static_assert(sizeof(TerrainVertex) == 28, "TerrainVertex is uploaded as is");
+
+struct TileMesh {
+  TileKey key;
+  glm::dvec3 origin{0.0};          // world position of vertex (0, 0) before its height
+  std::vector<TerrainVertex> vertices;  // (cells + 1)^2, row-major in z then x
+  float minHeight = 0.0f, maxHeight = 0.0f;
+};
+
+// Two triangles per cell, counter-clockwise seen from above, for a tile of `cells` cells.
+std::vector<std::uint16_t> buildTileIndices(int cells);
+
+// Reusable buffers for building tiles: one per worker thread, no allocation per tile.
+struct TileScratch {
+  std::vector<LatticeAxis> columns, rows;
+  std::vector<std::uint32_t> hashRow0, hashRow1;
+  std::vector<double> value, ddx, ddz;
+};
+
+class Terrain {
+ public:
+  Terrain(std::uint32_t seed, const TerrainParams& params = {});
+
+  std::uint32_t seed() const { return fbm_.seed(); }
+  const TerrainParams& params() const { return params_; }
+
+  // Height in metres and its gradient at a world point: the function the mesh is built from.
+  NoiseSample sampleAt(double x, double z) const { return fbm_.sample(x, z); }
+  double heightAt(double x, double z) const { return fbm_.sample(x, z).value; }
+  glm::vec3 normalAt(double x, double z) const;
+
+  // Builds the mesh of one tile. Heights equal heightAt() bit for bit at every vertex; the
+  // octave lattice axes are computed once per row and column instead of per vertex.
+  void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch) const;
+
+ private:
+  TerrainParams params_;
+  Fbm fbm_;
+};
+
+}  // namespace sky

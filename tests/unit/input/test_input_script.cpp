@@ -1,0 +1,129 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/input/input_script.h"
+
+namespace sky {
+namespace {
+
+TEST(InputScript, ParsesEveryKindWithCommentsAndBlankLines) {
+  const char* text =
+      "# take off, bank right, boost\n"
+      "\n"
+      "0 press W\n"
+      "0.5   axis  Roll 0.75   # trailing comment\r\n"
+      "0.5 press shift\n"
+      "\t2 release w\n"
+      "2.25 AXIS throttle -1\n"
+      "3 press F12\n"
+      "3 release SHIFT";  // no final newline
+  const ScriptParseResult result = parseInputScript(text);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_EQ(result.errorLine, 0);
+  ASSERT_EQ(result.events.size(), 7u);
+
+  EXPECT_EQ(result.events[0].kind, ScriptEvent::Press);
+  EXPECT_EQ(result.events[0].key_or_axis, "W");
+  EXPECT_EQ(result.events[0].time, 0.0);
+
+  EXPECT_EQ(result.events[1].kind, ScriptEvent::Axis);
+  EXPECT_EQ(result.events[1].key_or_axis, "roll");
+  EXPECT_DOUBLE_EQ(result.events[1].value, 0.75);
+  EXPECT_DOUBLE_EQ(result.events[1].time, 0.5);
+
+  EXPECT_EQ(result.events[2].key_or_axis, "SHIFT");
+  EXPECT_EQ(result.events[3].kind, ScriptEvent::Release);
+  EXPECT_EQ(result.events[3].key_or_axis, "W");
+  EXPECT_DOUBLE_EQ(result.events[4].value, -1.0);
+  EXPECT_EQ(result.events[5].key_or_axis, "F12");
+  EXPECT_DOUBLE_EQ(result.events[6].time, 3.0);
+}
+
+TEST(InputScript, EmptyScriptIsValid) {
+  EXPECT_TRUE(parseInputScript("").ok());
+  const ScriptParseResult onlyComments = parseInputScript("# nothing\n\n   \n");
+  EXPECT_TRUE(onlyComments.ok());
+  EXPECT_TRUE(onlyComments.events.empty());
+}
+
+struct BadLine {
+  const char* text;
+  int line;
+  const char* message;
+};
+
+TEST(InputScript, ReportsEachErrorWithItsLine) {
+  const BadLine cases[] = {
+      {"0 press W\n1 press Q\n2 press X1\n", 3, "line 3: unknown key 'X1'"},
+      {"abc press W\n", 1, "line 1: bad time 'abc' (expected seconds >= 0)"},
+      {"# c\n-1 press W\n", 2, "line 2: bad time '-1' (expected seconds >= 0)"},
+      {"1.5x press W\n", 1, "line 1: bad time '1.5x' (expected seconds >= 0)"},
+      {"2 press W\n1.5 release W\n", 2, "line 2: time 1.5 is earlier than the line before (2)"},
+      {"1\n", 1, "line 1: missing command after the time"},
+      {"1 hold W\n", 1, "line 1: unknown command 'hold' (expected press, release or axis)"},
+      {"\n\n1 release\n", 3, "line 3: 'release' needs a key"},
+      {"1 press F13\n", 1, "line 1: unknown key 'F13'"},
+      {"1 axis roll\n", 1, "line 1: 'axis' needs a name and a value"},
+      {"1 axis flaps 0.5\n", 1,
+       "line 1: unknown axis 'flaps' (expected pitch, roll, yaw or throttle)"},
+      {"1 axis yaw left\n", 1, "line 1: bad axis value 'left'"},
+      {"1 axis pitch 1.5\n", 1, "line 1: axis value 1.5 is outside [-1, 1]"},
+      {"1 axis pitch nan\n", 1, "line 1: bad axis value 'nan'"},
+      {"1 press W now\n", 1, "line 1: unexpected 'now' at the end of the line"},
+      {"1 axis yaw 0.5 0.6\n", 1, "line 1: unexpected '0.6' at the end of the line"},
+  };
+  for (const BadLine& bad : cases) {
+    const ScriptParseResult result = parseInputScript(bad.text);
+    EXPECT_FALSE(result.ok()) << bad.text;
+    EXPECT_EQ(result.errorLine, bad.line) << bad.text;
+    EXPECT_EQ(result.error, bad.message) << bad.text;
+    EXPECT_TRUE(result.events.empty()) << bad.text;
+  }
+}
+
+TEST(ScriptPlayer, DeliversDueEventsOnceAndInOrder) {
+  const ScriptParseResult script = parseInputScript(
+      "0 press W\n"
+      "1 press D\n"
+      "1 axis roll 0.5\n"
+      "2.5 release W\n");
+  ASSERT_TRUE(script.ok()) << script.error;
+  ScriptPlayer player(script.events);
+  std::vector<std::string> seen;
+  const auto record = [&seen](const ScriptEvent& e) { seen.push_back(e.key_or_axis); };
+
+  player.advanceTo(0.0, record);
+  EXPECT_EQ(seen, (std::vector<std::string>{"W"}));
+  player.advanceTo(0.5, record);
+  EXPECT_EQ(seen.size(), 1u);
+  player.advanceTo(1.0, record);  // same time: file order
+  EXPECT_EQ(seen, (std::vector<std::string>{"W", "D", "roll"}));
+  player.advanceTo(0.2, record);  // time going back delivers nothing again
+  EXPECT_EQ(seen.size(), 3u);
+  EXPECT_FALSE(player.finished());
+  player.advanceTo(100.0, record);
+  EXPECT_EQ(seen, (std::vector<std::string>{"W", "D", "roll", "W"}));
+  EXPECT_TRUE(player.finished());
+}
+
+TEST(ScriptPlayer, SortsEventsBuiltInCode) {
+  std::vector<ScriptEvent> events(3);
+  events[0] = {2.0, ScriptEvent::Release, "A", 0.0};
+  events[1] = {1.0, ScriptEvent::Press, "A", 0.0};
+  events[2] = {1.0, ScriptEvent::Axis, "yaw", -0.5};
+  ScriptPlayer player(events);
+  std::vector<double> times;
+  std::vector<ScriptEvent::Kind> kinds;
+  player.advanceTo(5.0, [&](const ScriptEvent& e) {
+    times.push_back(e.time);
+    kinds.push_back(e.kind);
+  });
+  EXPECT_EQ(times, (std::vector<double>{1.0, 1.0, 2.0}));
+  EXPECT_EQ(kinds, (std::vector<ScriptEvent::Kind>{ScriptEvent::Press, ScriptEvent::Axis,
+                                                   ScriptEvent::Release}));
+}
+
+}  // namespace
+}  // namespace sky

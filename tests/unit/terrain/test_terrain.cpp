@@ -1,0 +1,141 @@
+// Terrain meshes: the one height function, seamless tiles, precision far from the origin,
+// agreement with the original design's generator, colour bands.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "core/terrain/terrain.h"
+#include "core/terrain/terrain_colour.h"
+#include "support/reference_terrain.h"
+
+namespace sky {
+namespace {
+
+TileMesh build(const Terrain& t, const TileKey& key) {
+  TileMesh m;
+  TileScratch s;
+  t.buildTile(key, m, s);
+  return m;
+}
+
+TEST(TileMesh, VertexHeightsAreHeightAtBitForBit) {
+  const Terrain terrain(42);
+  const TileKey key{0, -3, 5};
+  const TileMesh m = build(terrain, key);
+  const int n = terrain.params().cellsPerTile + 1;
+  ASSERT_EQ(m.vertices.size(), static_cast<std::size_t>(n * n));
+  const double step = terrain.params().cellSize;
+  for (int r = 0; r < n; r += 7) {
+    for (int c = 0; c < n; c += 5) {
+      const TerrainVertex& v = m.vertices[static_cast<std::size_t>(r * n + c)];
+      const double x = m.origin.x + c * step, z = m.origin.z + r * step;
+      EXPECT_EQ(v.py, static_cast<float>(terrain.heightAt(x, z)));
+      const glm::vec3 nrm = terrain.normalAt(x, z);
+      EXPECT_EQ(v.nx, nrm.x);
+      EXPECT_EQ(v.nz, nrm.z);
+    }
+  }
+}
+
+TEST(TileMesh, NeighbouringTilesShareEdgePositionsAndNormals) {
+  const Terrain terrain(7);
+  const int n = terrain.params().cellsPerTile + 1;
+  const TileMesh a = build(terrain, {0, -1, -1});
+  const TileMesh east = build(terrain, {0, 0, -1});
+  const TileMesh south = build(terrain, {0, -1, 0});
+  for (int i = 0; i < n; ++i) {
+    // a's east edge (c = n-1) against east's west edge (c = 0), in world space.
+    const TerrainVertex& va = a.vertices[static_cast<std::size_t>(i * n + n - 1)];
+    const TerrainVertex& vb = east.vertices[static_cast<std::size_t>(i * n)];
+    EXPECT_NEAR(a.origin.x + va.px, east.origin.x + vb.px, 1e-6);
+    EXPECT_NEAR(a.origin.z + va.pz, east.origin.z + vb.pz, 1e-6);
+    EXPECT_NEAR(va.py, vb.py, 1e-6);
+    EXPECT_NEAR(va.nx, vb.nx, 1e-6);
+    EXPECT_NEAR(va.ny, vb.ny, 1e-6);
+    EXPECT_NEAR(va.nz, vb.nz, 1e-6);
+    // a's south edge (r = n-1) against south's north edge (r = 0).
+    const TerrainVertex& vs = a.vertices[static_cast<std::size_t>((n - 1) * n + i)];
+    const TerrainVertex& vn = south.vertices[static_cast<std::size_t>(i)];
+    EXPECT_NEAR(a.origin.z + vs.pz, south.origin.z + vn.pz, 1e-6);
+    EXPECT_NEAR(vs.py, vn.py, 1e-6);
+    EXPECT_NEAR(vs.nx, vn.nx, 1e-6);
+    EXPECT_NEAR(vs.nz, vn.nz, 1e-6);
+  }
+}
+
+TEST(TileMesh, AgreesWithTheOriginalDesignsGenerator) {
+  const Terrain terrain(3);
+  for (const TileKey key : {TileKey{0, 0, 0}, TileKey{0, -17, 9}}) {
+    const TileMesh fast = build(terrain, key);
+    TileMesh ref;
+    reference::buildTile(terrain, key, ref);
+    ASSERT_EQ(fast.vertices.size(), ref.vertices.size());
+    for (std::size_t i = 0; i < fast.vertices.size(); ++i) {
+      EXPECT_NEAR(fast.vertices[i].py, ref.vertices[i].py, 1e-3) << i;
+      EXPECT_NEAR(fast.vertices[i].nx, ref.vertices[i].nx, 1e-2) << i;
+      EXPECT_NEAR(fast.vertices[i].ny, ref.vertices[i].ny, 1e-2) << i;
+      EXPECT_NEAR(fast.vertices[i].nz, ref.vertices[i].nz, 1e-2) << i;
+    }
+  }
+}
+
+TEST(TileMesh, IndicesMakeTwoCounterClockwiseTrianglesPerCell) {
+  const std::vector<std::uint16_t> idx = buildTileIndices(4);
+  ASSERT_EQ(idx.size(), 4u * 4u * 6u);
+  // The first triangle's winding seen from above (+y): cross of its edges points up.
+  const auto pos = [](int i) { return glm::vec3(i % 5, 0.0f, i / 5); };
+  const glm::vec3 a = pos(idx[0]), b = pos(idx[1]), c = pos(idx[2]);
+  EXPECT_GT(glm::cross(b - a, c - a).y, 0.0f);
+  for (std::uint16_t i : idx) EXPECT_LT(i, 25);
+}
+
+TEST(FarOrigin, HeightsStaySmoothAndExact1e8MetresOut) {
+  // Along a 20 m line at (1e8, 1e8): the double evaluation against extended precision, and
+  // steps between 10 cm samples no larger than the slope allows (no quantisation).
+  const Terrain terrain(42);
+  const FbmParams& p = terrain.params().fbm;
+  double worstError = 0.0, worstStep = 0.0;
+  double previous = terrain.heightAt(1e8, 1e8);
+  for (int i = 1; i <= 200; ++i) {
+    const double x = 1e8 + i * 0.1, z = 1e8 + i * 0.05;
+    const double h = terrain.heightAt(x, z);
+    const long double exact = reference::height<long double>(42, p, static_cast<long double>(x), static_cast<long double>(z));
+    worstError = std::max(worstError, std::fabs(h - static_cast<double>(exact)));
+    worstStep = std::max(worstStep, std::fabs(h - previous));
+    previous = h;
+  }
+  EXPECT_LT(worstError, 0.01);  // 1 cm
+  EXPECT_LT(worstStep, 0.2);    // 10 cm apart: a slope of 2 at most, never a jump
+  // And the mesh there is as smooth as near the origin (its vertices are local floats).
+  const TileKey key = tileAt(terrain.params(), 1e8, 1e8);
+  const TileMesh m = build(terrain, key);
+  const int n = terrain.params().cellsPerTile + 1;
+  for (int c = 0; c + 1 < n; ++c) {
+    EXPECT_NEAR(m.vertices[static_cast<std::size_t>(c + 1)].px - m.vertices[static_cast<std::size_t>(c)].px,
+                terrain.params().cellSize, 1e-4);
+  }
+}
+
+TEST(Colours, BandsByHeightWithSmoothBlends) {
+  using namespace colours;
+  const auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 0.02f; };
+  EXPECT_TRUE(near(terrainColour(-60.0f, 0.0f), kDeepWater));
+  EXPECT_TRUE(near(terrainColour(1.0f, 0.0f), kSand));
+  EXPECT_TRUE(near(terrainColour(15.0f, 0.0f), kGrass));
+  EXPECT_TRUE(near(terrainColour(42.0f, 0.0f), kRock));
+  EXPECT_TRUE(near(terrainColour(70.0f, 0.0f), kSnow));
+  // Blends: halfway through 30-35 is between grass and rock; no jump anywhere.
+  const glm::vec3 mid = terrainColour(32.5f, 0.0f);
+  EXPECT_FALSE(near(mid, kGrass));
+  EXPECT_FALSE(near(mid, kRock));
+  for (float h = -10.0f; h < 80.0f; h += 0.05f) {
+    EXPECT_LT(glm::length(terrainColour(h + 0.05f, 0.0f) - terrainColour(h, 0.0f)), 0.08f) << h;
+  }
+  // Steep grass slopes show rock.
+  EXPECT_TRUE(near(terrainColour(15.0f, 0.6f), kRock));
+}
+
+}  // namespace
+}  // namespace sky
