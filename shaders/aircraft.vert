@@ -1,5 +1,5 @@
-// The player's plane, drawn relative to the camera: uModel = T * R * S with T the plane's
-// offset from the camera (computed in double on the CPU), R its orientation, S its scale.
+// The player's plane, drawn relative to the camera: uModel = T * R with T the plane's
+// offset from the camera (computed in double on the CPU) and R its orientation.
 layout(location = 0) in vec3 aPosition;  // metres, body axes (+x nose, +y top, +z right wing)
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec4 aColour;

@@ -32,6 +32,10 @@ if(NOT SKYSCAPE_BUILD_APP)
   return()
 endif()
 
+# Terrain worker threads of the page's threaded build: the pthread pool is made this size at
+# start-up, and the platform layer starts as many workers.
+set(SKYSCAPE_WEB_WORKERS 2)
+
 # Shaders are written once in shaders/ and embedded into the binary at build time.
 set(SKYSCAPE_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/aircraft.vert
@@ -68,6 +72,8 @@ endif()
 # Platform: one implementation per target behind platform/platform.h.
 if(EMSCRIPTEN)
   add_library(skyscape_platform STATIC platform/platform_web.cpp)
+  target_compile_definitions(skyscape_platform PRIVATE
+    SKYSCAPE_WEB_WORKERS=$<IF:$<BOOL:${SKYSCAPE_WEB_THREADS}>,${SKYSCAPE_WEB_WORKERS},0>)
 else()
   add_library(skyscape_platform STATIC platform/platform_desktop.cpp)
   target_include_directories(skyscape_platform SYSTEM PRIVATE ${SKYSCAPE_STB_DIR})
@@ -101,7 +107,7 @@ if(EMSCRIPTEN)
     # Terrain workers: a pool made at start-up, so threads start without waiting for the
     # browser's event loop. Loaded by the page only when it is cross-origin isolated.
     set_target_properties(skyscape PROPERTIES OUTPUT_NAME skyscape-mt)
-    target_link_options(skyscape PRIVATE -sPTHREAD_POOL_SIZE=2 -sMAXIMUM_MEMORY=1GB)
+    target_link_options(skyscape PRIVATE -sPTHREAD_POOL_SIZE=${SKYSCAPE_WEB_WORKERS} -sMAXIMUM_MEMORY=1GB)
     add_custom_command(TARGET skyscape POST_BUILD
       COMMAND ${CMAKE_COMMAND} -E make_directory ${SKYSCAPE_DIST}
       COMMAND ${CMAKE_COMMAND} -E copy skyscape-mt.js skyscape-mt.wasm ${SKYSCAPE_DIST}

@@ -194,8 +194,8 @@ class WebPlatform final : public Platform {
   void imguiShutdown() override { ImGui_ImplGlfw_Shutdown(); }
 
   // The worker-thread build (skyscape-mt, loaded only in a cross-origin isolated page) has a
-  // pool of two; the other build time-slices terrain on the main thread.
-  int workerThreads() const override { return SKYSCAPE_HAS_THREADS ? 2 : 0; }
+  // pool of SKYSCAPE_WEB_WORKERS (src/CMakeLists.txt); the other build time-slices terrain.
+  int workerThreads() const override { return SKYSCAPE_WEB_WORKERS; }
 
   void warn(const std::string& message) override { sky_js_warn(message.c_str()); }
   void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }

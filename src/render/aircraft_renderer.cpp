@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include <glm/gtc/matrix_transform.hpp>  // translate, scale
+#include <glm/gtc/matrix_transform.hpp>  // translate
 #include <glm/mat3x3.hpp>
 
 #include "core/flight/aircraft_mesh.h"
@@ -36,10 +36,10 @@ bool AircraftRenderer::init(const std::string& shaderDir, std::string& error) {
   return true;
 }
 
-void AircraftRenderer::draw(const Camera& camera, const Lighting& light, const FlightState& plane, float scale) {
+void AircraftRenderer::draw(const Camera& camera, const Lighting& light, const FlightState& plane) {
   const glm::mat4 t = glm::translate(glm::mat4(1.0f), camera.relative(plane.position));  // double, then float
   const glm::mat4 r = glm::mat4(glm::mat3_cast(glm::quat(plane.orientation)));
-  const glm::mat4 model = t * r * glm::scale(glm::mat4(1.0f), glm::vec3(scale));
+  const glm::mat4 model = t * r;  // the mesh is modelled in metres: no scale
   const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
 
   program_.use();

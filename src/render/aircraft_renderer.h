@@ -1,5 +1,5 @@
 // Draws the player's plane (core/aircraft_mesh.h) lit and fogged like the terrain, relative to
-// the camera: model = T * R * S, T the plane's offset from the camera computed in double.
+// the camera: model = T * R, T the plane's offset from the camera computed in double.
 #pragma once
 
 #include <string>
@@ -24,8 +24,8 @@ class AircraftRenderer {
   void release();
   // Builds the mesh and its GL objects (again after a lost context).
   bool init(const std::string& shaderDir, std::string& error);
-  // `plane` is the state to show (interpolated between fixed steps); scale is uniform.
-  void draw(const Camera& camera, const Lighting& light, const FlightState& plane, float scale = 1.0f);
+  // `plane` is the state to show (interpolated between fixed steps).
+  void draw(const Camera& camera, const Lighting& light, const FlightState& plane);
   int triangleCount() const { return vertexCount_ / 3; }
 
  private:

@@ -39,7 +39,6 @@ class ShaderProgram {
              const std::string& dir, std::string& error);
   void use() const { glUseProgram(id_); }
   void release();  // deletes the program (a no-op on a lost context)
-  GLuint id() const { return id_; }
 
   GLint uniform(const char* name) const;
   void set(const char* name, float v) const { glUniform1f(uniform(name), v); }

@@ -1,4 +1,4 @@
-// ChaseCamera: the view that follows the plane (report section 6.2), with inertia lag.
+// ChaseCamera: the view that follows the plane, with inertia lag.
 // Chase view: the ideal spot is planePos - planeFront * distance + planeUp * height,
 // and each update closes the fraction 1 - exp(-sharpness * dt) of the gap to it (position)
 // and to the plane's front and up (direction), so the lag is the same at any frame rate.

@@ -3,7 +3,7 @@
 //
 // Conventions used by all of core/:
 //   - Y is up; lengths in metres, time in seconds, angles in radians (degrees only for the HUD).
-//   - The front vector follows the original design (report section 6.1.1):
+//   - The front vector from yaw and pitch:
 //       Dx = cos(pitch) cos(yaw), Dy = sin(pitch), Dz = cos(pitch) sin(yaw)
 //     so yaw 0 faces +X and yaw +90 deg faces +Z; right = front x up (+Z at yaw 0).
 //   - Positions are glm::dvec3: the world is endless and doubles stay exact to well under

@@ -31,13 +31,6 @@ glm::mat4 perspectiveMatrix(float fovY, float aspect, float n, float f) {
   return m;
 }
 
-void Camera::updateVectors() {
-  front = glm::normalize(glm::dvec3(std::cos(pitch) * std::cos(yaw), std::sin(pitch),
-                                    std::cos(pitch) * std::sin(yaw)));
-  right = glm::normalize(glm::cross(front, worldUp));
-  up = glm::normalize(glm::cross(right, front));
-}
-
 void Camera::lookAlong(const glm::dvec3& direction, const glm::dvec3& upHint) {
   front = glm::normalize(direction);
   glm::dvec3 r = glm::cross(front, upHint);
@@ -45,8 +38,6 @@ void Camera::lookAlong(const glm::dvec3& direction, const glm::dvec3& upHint) {
   if (glm::dot(r, r) < 1e-12) r = glm::dvec3(0.0, 0.0, 1.0);
   right = glm::normalize(r);
   up = glm::normalize(glm::cross(right, front));
-  yaw = std::atan2(front.z, front.x);
-  pitch = std::asin(glm::clamp(front.y, -1.0, 1.0));
 }
 
 glm::dmat4 Camera::viewMatrix() const { return lookAtMatrix(position, position + front, up); }

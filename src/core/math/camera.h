@@ -1,5 +1,5 @@
-// The camera of the original design (position, front, up, right, yaw, pitch) with the
-// textbook LookAt and perspective matrices. Rendering is camera-relative: the GPU gets the
+// The camera: position and front/up/right vectors, with the textbook LookAt and perspective
+// matrices. Rendering is camera-relative: the GPU gets the
 // rotation-only view and every object's offset from the camera, computed in double.
 #pragma once
 
@@ -8,15 +8,13 @@
 
 namespace sky {
 
-// Textbook LookAt (formula 3 of the design): eye P, target T, world up U.
+// Textbook LookAt: eye P, target T, world up U; rows r, u, -f with r = normalize(f x U).
 glm::dmat4 lookAtMatrix(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& worldUp);
-// Textbook OpenGL perspective (formula 4): vertical fov in radians, depth to [-1, 1].
+// Textbook OpenGL perspective (gluPerspective): vertical fov in radians, depth to [-1, 1].
 glm::mat4 perspectiveMatrix(float fovY, float aspect, float nearPlane, float farPlane);
 
 struct Camera {
   glm::dvec3 position{0.0};     // metres, world
-  double yaw = 0.0;             // radians; 0 faces +x, +pi/2 faces +z
-  double pitch = 0.0;           // radians; positive looks up
   glm::dvec3 front{1.0, 0.0, 0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};
   glm::dvec3 right{0.0, 0.0, 1.0};
@@ -26,8 +24,6 @@ struct Camera {
   float nearPlane = 1.0f;       // metres (the original's fix for z-fighting)
   float farPlane = 4000.0f;
 
-  // Recomputes front/right/up from yaw and pitch: front = (cos p cos y, sin p, cos p sin y).
-  void updateVectors();
   // Points the camera along `direction` with `upHint` (roll follows the hint).
   void lookAlong(const glm::dvec3& direction, const glm::dvec3& upHint);
 

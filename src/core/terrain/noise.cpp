@@ -24,15 +24,6 @@ std::uint32_t latticeHash(std::uint32_t seed, std::int64_t ix, std::int64_t iz) 
   return h;
 }
 
-NoiseSample PerlinNoise::sample(double x, double z) const {
-  const LatticeAxis ax = latticeAxis(x);
-  const LatticeAxis az = latticeAxis(z);
-  return gradientNoise(ax, az, latticeHash(seed_, ax.cell, az.cell),
-                       latticeHash(seed_, ax.cell + 1, az.cell),
-                       latticeHash(seed_, ax.cell, az.cell + 1),
-                       latticeHash(seed_, ax.cell + 1, az.cell + 1));
-}
-
 std::uint32_t octaveSeed(std::uint32_t worldSeed, int octave) {
   return latticeHash(worldSeed, octave, 0x5eed) ^ (0x9e3779b9u * static_cast<std::uint32_t>(octave + 1));
 }
@@ -54,12 +45,7 @@ NoiseSample Fbm::sample(double x, double z) const {
   sum.value = params_.offset;
   for (int i = 0; i < params_.octaves; ++i) {
     const double f = frequencies_[i], a = amplitudes_[i];
-    const LatticeAxis ax = latticeAxis(x * f);
-    const LatticeAxis az = latticeAxis(z * f);
-    const std::uint32_t s = octaveSeeds_[i];
-    const NoiseSample n =
-        gradientNoise(ax, az, latticeHash(s, ax.cell, az.cell), latticeHash(s, ax.cell + 1, az.cell),
-                      latticeHash(s, ax.cell, az.cell + 1), latticeHash(s, ax.cell + 1, az.cell + 1));
+    const NoiseSample n = perlinNoise(octaveSeeds_[i], x * f, z * f);
     sum.value += a * n.value;
     sum.ddx += a * f * n.ddx;
     sum.ddz += a * f * n.ddz;

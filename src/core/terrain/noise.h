@@ -71,16 +71,13 @@ inline NoiseSample gradientNoise(const LatticeAxis& ax, const LatticeAxis& az, s
   return s;
 }
 
-class PerlinNoise {
- public:
-  explicit PerlinNoise(std::uint32_t seed) : seed_(seed) {}
-  std::uint32_t seed() const { return seed_; }
-  NoiseSample sample(double x, double z) const;
-  double value(double x, double z) const { return sample(x, z).value; }
-
- private:
-  std::uint32_t seed_;
-};
+// One octave of seeded gradient noise at (x, z) in lattice units: what Fbm sums per octave.
+inline NoiseSample perlinNoise(std::uint32_t seed, double x, double z) {
+  const LatticeAxis ax = latticeAxis(x);
+  const LatticeAxis az = latticeAxis(z);
+  return gradientNoise(ax, az, latticeHash(seed, ax.cell, az.cell), latticeHash(seed, ax.cell + 1, az.cell),
+                       latticeHash(seed, ax.cell, az.cell + 1), latticeHash(seed, ax.cell + 1, az.cell + 1));
+}
 
 // height(x, z) = offset + sum_{i<octaves} amplitude * persistence^i * noise_i(frequency * lacunarity^i * (x, z))
 // Each octave hashes with its own seed so octaves are uncorrelated.

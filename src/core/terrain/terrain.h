@@ -22,12 +22,6 @@ struct TerrainParams {
   double cellSize = 4.0;  // metres per cell at level 0
 };
 
-// floor(a / b) for integers, correct for negatives (C++ division truncates toward zero).
-constexpr std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
-  const std::int64_t q = a / b;
-  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
-}
-
 struct TileKey {
   int level = 0;
   std::int64_t x = 0;  // tile column: world x in [x * size, (x + 1) * size)
@@ -86,7 +80,6 @@ class Terrain {
   const TerrainParams& params() const { return params_; }
 
   // Height in metres and its gradient at a world point: the function the mesh is built from.
-  NoiseSample sampleAt(double x, double z) const { return fbm_.sample(x, z); }
   double heightAt(double x, double z) const { return fbm_.sample(x, z).value; }
   glm::vec3 normalAt(double x, double z) const;
 

@@ -31,7 +31,6 @@ class TileBuilder {
 
   std::size_t queued() const;
   int workers() const { return static_cast<int>(threads_.size()); }
-  const Terrain& terrain() const { return *terrain_; }
 
  private:
   bool buildOne(TileScratch& scratch);

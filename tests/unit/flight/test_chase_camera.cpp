@@ -24,7 +24,7 @@ TEST(ChaseCamera, SnapPlacesCameraBehindAndAbove) {
   ChaseCamera camera;
   const glm::dvec3 plane(100.0, 500.0, -40.0);
   camera.snapTo(plane, kEast, kUp, kFlat);
-  const glm::dvec3 expected = plane - kEast * 18.0 + kUp * 5.0;  // formula 21 of the design
+  const glm::dvec3 expected = plane - kEast * 18.0 + kUp * 5.0;  // behind and above
   EXPECT_LT(glm::length(camera.position() - expected), 1e-12);
   EXPECT_LT(glm::length(camera.front() - kEast), 1e-12);
   EXPECT_LT(glm::length(camera.up() - kUp), 1e-12);

@@ -44,7 +44,7 @@ FlightModel levelAt(double height, double heading = 0.0) {
   return model;
 }
 
-// --- Orientation and the design's front vector --------------------------------------------
+// --- Orientation and the front vector from yaw and pitch --------------------------------------
 
 TEST(FlightOrientation, FrontMatchesDesignFormula) {
   const double angles[][2] = {{0, 0}, {90, 0}, {200, 30}, {-45, -60}, {135, 80}};

@@ -1,4 +1,4 @@
-// Camera math against the textbook formulas of the design (LookAt, perspective).
+// Camera math against the textbook formulas (LookAt, perspective), and frustum culling.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,17 +52,19 @@ TEST(Camera, PerspectiveMatchesFormula4) {
   EXPECT_NEAR(pf.z / pf.w, 1.0f, 1e-4f);
 }
 
-TEST(Camera, FrontFollowsYawAndPitchAsInTheDesign) {
+TEST(Camera, LookAlongGivesAnOrthonormalUprightBasis) {
   Camera c;
-  c.yaw = 0.7;
-  c.pitch = 0.3;
-  c.updateVectors();
-  EXPECT_NEAR(c.front.x, std::cos(0.3) * std::cos(0.7), 1e-12);
-  EXPECT_NEAR(c.front.y, std::sin(0.3), 1e-12);
-  EXPECT_NEAR(c.front.z, std::cos(0.3) * std::sin(0.7), 1e-12);
+  c.lookAlong({2.0, 0.6, -1.0}, {0.1, 1.0, 0.0});
+  EXPECT_NEAR(glm::length(c.front), 1.0, 1e-12);
+  EXPECT_NEAR(glm::dot(c.front, glm::normalize(glm::dvec3(2.0, 0.6, -1.0))), 1.0, 1e-12);
   EXPECT_NEAR(glm::dot(c.front, c.right), 0.0, 1e-12);
   EXPECT_NEAR(glm::dot(c.front, c.up), 0.0, 1e-12);
+  EXPECT_NEAR(glm::dot(c.right, c.up), 0.0, 1e-12);
   EXPECT_GT(c.up.y, 0.0);
+  // Looking straight along the hint still gives a basis.
+  c.lookAlong({0.0, 1.0, 0.0}, {0.0, 1.0, 0.0});
+  EXPECT_NEAR(glm::length(c.right), 1.0, 1e-12);
+  EXPECT_NEAR(glm::dot(c.front, c.up), 0.0, 1e-12);
 }
 
 TEST(Camera, RelativeRenderingEqualsTheFullTransformFarFromTheOrigin) {

@@ -27,11 +27,11 @@ TEST(Fade, QuinticEndpointsAndShape) {
 }
 
 TEST(Perlin, ZeroAtLatticePointsAndBoundedRange) {
-  const PerlinNoise noise(7);
-  EXPECT_EQ(noise.value(3.0, -5.0), 0.0);
+  const auto noise = [](double x, double z) { return perlinNoise(7, x, z).value; };
+  EXPECT_EQ(noise(3.0, -5.0), 0.0);
   double lo = 1e9, hi = -1e9;
   for (int i = 0; i < 20000; ++i) {
-    const double v = noise.value(i * 0.1373, i * 0.0917 - 400.0);
+    const double v = noise(i * 0.1373, i * 0.0917 - 400.0);
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
@@ -42,29 +42,29 @@ TEST(Perlin, ZeroAtLatticePointsAndBoundedRange) {
 }
 
 TEST(Perlin, ContinuousAcrossCellBorders) {
-  const PerlinNoise noise(3);
+  const auto noise = [](double x, double z) { return perlinNoise(3, x, z).value; };
   for (double x = -3.0; x <= 3.0; x += 1.0) {
-    const double a = noise.value(x - 1e-9, 0.37), b = noise.value(x + 1e-9, 0.37);
+    const double a = noise(x - 1e-9, 0.37), b = noise(x + 1e-9, 0.37);
     EXPECT_NEAR(a, b, 1e-8) << x;
   }
 }
 
 TEST(Perlin, AnalyticGradientMatchesFiniteDifferences) {
-  const PerlinNoise noise(11);
+  const auto noise = [](double x, double z) { return perlinNoise(11, x, z).value; };
   const double e = 1e-6;
   for (int i = 0; i < 200; ++i) {
     const double x = -7.3 + i * 0.0731, z = 2.9 - i * 0.0443;
-    const NoiseSample s = noise.sample(x, z);
-    EXPECT_NEAR(s.ddx, (noise.value(x + e, z) - noise.value(x - e, z)) / (2 * e), 1e-6);
-    EXPECT_NEAR(s.ddz, (noise.value(x, z + e) - noise.value(x, z - e)) / (2 * e), 1e-6);
+    const NoiseSample s = perlinNoise(11, x, z);
+    EXPECT_NEAR(s.ddx, (noise(x + e, z) - noise(x - e, z)) / (2 * e), 1e-6);
+    EXPECT_NEAR(s.ddz, (noise(x, z + e) - noise(x, z - e)) / (2 * e), 1e-6);
   }
 }
 
 TEST(Perlin, MatchesTheReferenceImplementation) {
-  const PerlinNoise noise(99);
+  const auto noise = [](double x, double z) { return perlinNoise(99, x, z).value; };
   for (int i = 0; i < 500; ++i) {
     const double x = i * 0.377 - 90.0, z = i * -0.211 + 13.0;
-    EXPECT_NEAR(noise.value(x, z), reference::perlin<double>(99, x, z), 1e-12);
+    EXPECT_NEAR(noise(x, z), reference::perlin<double>(99, x, z), 1e-12);
   }
 }
 
@@ -79,7 +79,7 @@ TEST(Fbm, EqualsTheDirectSum) {
     double sum = p.offset;
     for (int o = 0; o < 6; ++o) {
       const double f = p.frequency * std::pow(2.0, o), a = p.amplitude * std::pow(0.5, o);
-      sum += a * PerlinNoise(octaveSeed(5, o)).value(f * x, f * z);
+      sum += a * perlinNoise(octaveSeed(5, o), f * x, f * z).value;
     }
     EXPECT_NEAR(fbm.height(x, z), sum, 1e-9);
   }

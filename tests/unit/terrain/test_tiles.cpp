@@ -14,11 +14,7 @@
 namespace sky {
 namespace {
 
-TEST(TileKeys, FloorDivisionIsCorrectForNegatives) {
-  EXPECT_EQ(floorDiv(7, 2), 3);
-  EXPECT_EQ(floorDiv(-7, 2), -4);
-  EXPECT_EQ(floorDiv(-8, 2), -4);
-  EXPECT_EQ(floorDiv(0, 5), 0);
+TEST(TileKeys, TileAtFloorsNegativesToo) {
   const TerrainParams p;
   const double size = tileSize(p, 0);
   EXPECT_EQ(tileAt(p, 0.0, 0.0).x, 0);
