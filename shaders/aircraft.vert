@@ -11,7 +11,7 @@ uniform mat3 uNormalMatrix;    // transpose(inverse(mat3(uModel))), computed on 
 out vec3 vRelative;  // position relative to the camera (lighting, fog)
 out vec3 vNormal;
 out vec3 vColour;
-out float vLogZ;     // 1 + clip w, for the logarithmic depth (see terrain.frag)
+out float vLogZ;     // 1 + clip w, for the logarithmic depth (lit_surface.glsl)
 
 void main() {
   vRelative = (uModel * vec4(aPosition, 1.0)).xyz;

@@ -1,23 +1,16 @@
-// Phong lighting (ambient + Lambert diffuse + specular), shiny water, linear distance fog
-// towards the sky behind the fragment (the sky cube map), and logarithmic depth.
+// The terrain: height-banded land (colours from the vertices), shiny rippled water at sea
+// level, lit and fogged by lit_surface.glsl.
 in vec3 vRelative;
 in vec3 vNormal;
 in vec3 vColour;
 in float vHeight;
 in float vLogZ;
 
-uniform vec3 uSunDirection;  // unit, towards the sun
-uniform vec3 uSunColour;
-uniform vec3 uAmbient;
-uniform samplerCube uSky;  // fog colour: the sky behind the fragment (render/lighting.h)
-uniform float uFogStart;
-uniform float uFogEnd;
 uniform vec3 uTileOffset;
 uniform float uTime;         // seconds, wrapped to the waves' 60 s period
 uniform float uWavePeriod;   // metres: the edge of a level-0 tile
-uniform vec3 uShallowWater;  // core/terrain_colour.h
+uniform vec3 uShallowWater;  // core/terrain/terrain_colour.h
 uniform vec3 uDeepWater;
-uniform float uLogDepth;  // 2 / log2(far + 1)
 
 out vec4 fragColour;
 
@@ -40,18 +33,6 @@ void main() {
     shininess = 64.0;
     specularStrength = 0.9;
   }
-  vec3 l = normalize(uSunDirection);
-  vec3 v = normalize(-vRelative);
-  float diffuse = max(dot(n, l), 0.0);
-  vec3 r = reflect(-l, n);
-  float specular = specularStrength * pow(max(dot(v, r), 0.0), shininess) * step(0.0, dot(n, l));
-  vec3 lit = albedo * (uAmbient + diffuse * uSunColour) + specular * uSunColour;
-
-  float d = length(vRelative);
-  float fog = clamp((uFogEnd - d) / (uFogEnd - uFogStart), 0.0, 1.0);
-  fragColour = vec4(mix(texture(uSky, vRelative).rgb, lit, fog), 1.0);
-  // Logarithmic depth (core/depth.h): exact enough from 1 m to the far plane at any altitude.
-  // WebGL2 has no glClipControl, so reversed-Z with a float depth buffer is not portable;
-  // writing the depth costs early-z, which this scene can afford.
-  gl_FragDepth = log2(vLogZ) * uLogDepth * 0.5;
+  fragColour = fogged(phong(albedo, n, vRelative, shininess, specularStrength), vRelative);
+  gl_FragDepth = logDepth(vLogZ);
 }

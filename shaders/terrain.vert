@@ -11,7 +11,7 @@ out vec3 vRelative;  // fragment position relative to the camera (lighting, fog)
 out vec3 vNormal;
 out vec3 vColour;
 out float vHeight;  // metres above sea level, negative under water (before flattening)
-out float vLogZ;        // 1 + clip w, for the logarithmic depth (see terrain.frag)
+out float vLogZ;        // 1 + clip w, for the logarithmic depth (lit_surface.glsl)
 
 void main() {
   vec3 p = aPosition;

@@ -1,6 +1,9 @@
 # Core: no GL, no window. Built for every target, tests included.
 add_library(skyscape_core STATIC
   core/config/settings.cpp
+  core/input/bindings.cpp
+  core/io/file_write.cpp
+  core/input/controls.cpp
   core/flight/aircraft_mesh.cpp
   core/flight/chase_camera.cpp
   core/flight/flight_model.cpp
@@ -8,14 +11,18 @@ add_library(skyscape_core STATIC
   core/input/keys.cpp
   core/math/camera.cpp
   core/math/frustum.cpp
+  core/report/frame_report.cpp
   core/report/stats.cpp
+  core/sim/simulation.cpp
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp
   core/terrain/noise.cpp
   core/terrain/terrain.cpp
   core/terrain/terrain_colour.cpp
+  core/terrain/terrain_pipeline.cpp
   core/terrain/tile_builder.cpp
-  core/terrain/tile_streamer.cpp)
+  core/terrain/tile_streamer.cpp
+  core/terrain/view_range.cpp)
 target_include_directories(skyscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skyscape_core PUBLIC skyscape_glm)
 if(EMSCRIPTEN AND NOT SKYSCAPE_WEB_THREADS)
@@ -40,6 +47,7 @@ set(SKYSCAPE_WEB_WORKERS 2)
 set(SKYSCAPE_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/aircraft.vert
   ${PROJECT_SOURCE_DIR}/shaders/aircraft.frag
+  ${PROJECT_SOURCE_DIR}/shaders/lit_surface.glsl
   ${PROJECT_SOURCE_DIR}/shaders/sky.vert
   ${PROJECT_SOURCE_DIR}/shaders/sky.frag
   ${PROJECT_SOURCE_DIR}/shaders/terrain.vert
@@ -60,6 +68,7 @@ add_library(skyscape_render STATIC
   render/frame.cpp
   render/imgui_renderer.cpp
   render/lighting.cpp
+  render/scene_renderer.cpp
   render/shader_program.cpp
   render/sky_renderer.cpp
   render/terrain_renderer.cpp
@@ -71,11 +80,11 @@ endif()
 
 # Platform: one implementation per target behind platform/platform.h.
 if(EMSCRIPTEN)
-  add_library(skyscape_platform STATIC platform/platform_web.cpp)
+  add_library(skyscape_platform STATIC platform/platform_web.cpp platform/glfw_window.cpp)
   target_compile_definitions(skyscape_platform PRIVATE
     SKYSCAPE_WEB_WORKERS=$<IF:$<BOOL:${SKYSCAPE_WEB_THREADS}>,${SKYSCAPE_WEB_WORKERS},0>)
 else()
-  add_library(skyscape_platform STATIC platform/platform_desktop.cpp)
+  add_library(skyscape_platform STATIC platform/platform_desktop.cpp platform/glfw_window.cpp)
   target_include_directories(skyscape_platform SYSTEM PRIVATE ${SKYSCAPE_STB_DIR})
 endif()
 target_link_libraries(skyscape_platform PUBLIC skyscape_core skyscape_imgui)
@@ -84,9 +93,8 @@ target_link_libraries(skyscape_platform PUBLIC skyscape_core skyscape_imgui)
 add_executable(skyscape
   app/main.cpp
   app/app.cpp
-  app/controls.cpp
-  app/world_terrain.cpp
-  app/hud.cpp)
+  app/hud.cpp
+  app/outputs.cpp)
 target_link_libraries(skyscape PRIVATE skyscape_platform skyscape_render skyscape_imgui skyscape_core)
 
 if(EMSCRIPTEN)

@@ -11,15 +11,19 @@ add_executable(skyscape_unit_tests
   unit/flight/test_aircraft_mesh.cpp
   unit/flight/test_chase_camera.cpp
   unit/flight/test_flight.cpp
+  unit/input/test_bindings.cpp
+  unit/io/test_file_write.cpp
   unit/input/test_input_script.cpp
   unit/math/test_camera.cpp
   unit/math/test_depth.cpp
+  unit/sim/test_simulation.cpp
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp
   unit/terrain/test_noise.cpp
   unit/terrain/test_streaming_flight.cpp
   unit/terrain/test_terrain.cpp
-  unit/terrain/test_tiles.cpp)
+  unit/terrain/test_tiles.cpp
+  unit/terrain/test_view_range.cpp)
 target_link_libraries(skyscape_unit_tests PRIVATE skyscape_core skyscape_reference GTest::gtest_main)
 if(EMSCRIPTEN)
   target_link_options(skyscape_unit_tests PRIVATE -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1)

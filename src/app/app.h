@@ -1,27 +1,22 @@
-// The app: owns the world (terrain, plane, camera), reads input, steps the simulation at a
-// fixed rate, draws the scene and the HUD, and writes the outputs tests read.
+// The app: wires the layers together. Each frame it reads the window's input, advances the
+// simulation (core/sim), streams the terrain (core/terrain), draws the scene (render/) and the
+// HUD, and reports what it shows. What the HUD asks for is applied between frames.
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "app/controls.h"
 #include "app/hud.h"
-#include "app/world_terrain.h"
-#include "core/math/camera.h"
-#include "core/flight/chase_camera.h"
-#include "core/flight/fixed_step.h"
-#include "core/flight/flight_model.h"
-#include "core/input/input_script.h"
 #include "core/config/settings.h"
+#include "core/input/input_script.h"
+#include "core/math/camera.h"
+#include "core/report/frame_report.h"
 #include "core/report/stats.h"
+#include "core/sim/simulation.h"
+#include "core/terrain/terrain_pipeline.h"
 #include "platform/platform.h"
-#include "render/aircraft_renderer.h"
-#include "render/lighting.h"
-#include "render/sky_renderer.h"
-#include "render/terrain_renderer.h"
+#include "render/scene_renderer.h"
 
 namespace sky {
 
@@ -29,7 +24,7 @@ class App {
  public:
   // `settings`: this run's (stored settings under the command line); `stored`: what the
   // settings file or browser storage held, which panel edits update and save.
-  App(Platform& platform, const Settings& settings, const Settings& stored, std::vector<ScriptEvent> script);
+  App(Window& window, Host& host, const Settings& settings, const Settings& stored, std::vector<ScriptEvent> script);
   ~App();
   App(const App&) = delete;
   App& operator=(const App&) = delete;
@@ -37,62 +32,46 @@ class App {
   bool init(std::string& error);
   bool frame();  // false: stop
   int exitCode() const { return exitCode_; }
-  std::string statsJson() const;
 
  private:
   void handleEvents();
-  void keyDown(Key key);
-  void trackTerrain();
-  void respawn();
-  void snapToPlane();
-  void simulate(double dt);
-  void updateCamera(double dt);
-  void render();
-  void finish();
+  void act(Action action);  // the app's actions, from a person or a script
+  void applyHud(const HudActions& actions);
+  void newWorld();        // new seed: terrain and the plane's start
+  void streamTerrain();   // stream the terrain again (seed, view distance, lost context)
+  void applyViewRange();
   void applyTimeOfDay();
-  void saveSettings(const std::string& before);
-  std::string startScript(const std::string& text);  // "" or the parse error
-  void applyViewDistance();
-  void regenerate();     // new world (seed): terrain and the plane's start
-  void rebuildTerrain();  // stream the terrain again (seed, view distance, lost context)
-  bool initGpu(std::string& error);
+  void saveSettings();
+  void watchTerrain();
   void onContextLost();
   void onContextRestored();
-  GroundQuery ground() const;
-  HudView hudView() const;
+  FrameReport report() const;
 
-  Platform& platform_;
+  Window& window_;
+  Host& host_;
+  const TerrainParams terrainParams_;  // the world's tiles and noise (the same for every seed)
   Settings settings_;
-  Settings stored_;
-  TerrainRenderer terrainRenderer_;
-  SkyRenderer skyRenderer_;
-  AircraftRenderer aircraftRenderer_;
-  std::unique_ptr<WorldTerrain> world_;
-  FlightModel flight_;
-  FlightState previousState_;
-  FixedStepper stepper_;
-  ChaseCamera chase_;
+  Settings stored_;      // what the settings file holds
+  Settings panelBase_;   // settings_ as of the last save: the panel's edits since differ from it
+  SceneRenderer scene_;
+  std::unique_ptr<TerrainPipeline> terrain_;
+  ViewRange range_;
+  Simulation sim_;
   Camera camera_;
-  Controls controls_;
   HudState hud_;
-  Lighting lighting_;
+  HudActions pendingHud_;  // asked during the last frame's HUD, applied before this one
   FrameTimer timer_;
-  std::optional<ScriptPlayer> script_;
-  FlightInput scriptedAxes_;
+  DrawStats drawStats_;
 
   double lastTime_ = -1.0;
-  double simTime_ = 0.0;
   bool paused_ = false, hidden_ = false, contextLost_ = false;
-  bool imgui_ = false, hudRenderer_ = false;  // ImGui's context + window side; its GL side
-  long long simSteps_ = 0;
-  bool terrainWarm_ = false;
+  bool imgui_ = false;  // ImGui's context and window side exist
   bool screenshotPending_ = false;
+  bool firstFrameShown_ = false;
+  bool terrainWarm_ = false;  // the first view has loaded
   double worstTerrainMs_ = 0.0;
   long long holeFrames_ = 0;
-  bool firstFrameShown_ = false;
-  DrawStats drawStats_;
   std::string message_;
-  std::string renderer_;  // the GL driver's name, read once per context
   int exitCode_ = 0;
 };
 

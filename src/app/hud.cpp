@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "core/input/bindings.h"
+
 namespace sky {
 
 namespace {
@@ -11,50 +13,54 @@ void helpOverlay() {
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x * 0.5f, vp->Size.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.85f);
   ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
-  static const char* kRows[][2] = {
-      {"W / S", "thrust / air brake"},       {"A / D", "yaw left / right"},
-      {"Mouse X, Q / E, Left / Right", "roll"}, {"Mouse Y, Up / Down", "pitch (nose up / down)"},
-      {"Shift", "boost (top speed x2)"},      {"R", "respawn"},
-      {"C", "chase / cockpit view"},         {"P", "pause"},
-      {"Click / Esc", "capture / release the mouse"}, {"F1", "this help"},
-      {"F12", "screenshot"},                 {"Gamepad", "left stick pitch/roll, right stick yaw, triggers thrust, A boost"},
-  };
+  static const std::vector<HelpRow> kRows = controlsHelp();
   if (ImGui::BeginTable("keys", 2)) {
-    for (const auto& row : kRows) {
+    for (const HelpRow& row : kRows) {
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(row[0]);
+      ImGui::TextUnformatted(row.keys.c_str());
       ImGui::TableSetColumnIndex(1);
-      ImGui::TextUnformatted(row[1]);
+      ImGui::TextUnformatted(row.does.c_str());
     }
     ImGui::EndTable();
   }
   ImGui::End();
 }
 
+// A slider over a double setting within the range its option allows (typed values too).
+bool sliderSetting(const char* label, Settings& settings, double Settings::*field, const char* format) {
+  const SettingRange range = settingRange(field);
+  float value = static_cast<float>(settings.*field);
+  if (!ImGui::SliderFloat(label, &value, static_cast<float>(range.lo), static_cast<float>(range.hi), format,
+                          ImGuiSliderFlags_AlwaysClamp)) {
+    return false;
+  }
+  settings.*field = value;
+  return true;
+}
+
 }  // namespace
 
-HudActions drawHud(const HudView& v, Settings& settings, HudState& state, float uiScale) {
+HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, float uiScale) {
   HudActions actions;
   ImGui::GetIO().FontGlobalScale = uiScale;
   ImGui::SetNextWindowPos(ImVec2(10.0f * uiScale, 10.0f * uiScale), ImGuiCond_Once);
   ImGui::SetNextWindowBgAlpha(0.6f);
   ImGui::Begin("Skyscape", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
 
-  if (v.crashed) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED - respawning (R)");
-  if (v.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
-  ImGui::Text("Airspeed %6.1f m/s   Heading %5.1f deg", v.airspeed, v.heading);
-  ImGui::Text("Altitude %6.1f m ASL  %6.1f m AGL", v.altitude, v.heightAboveGround);
-  ImGui::Text("Vertical %+6.1f m/s   Throttle %+4.0f%%%s", v.verticalSpeed, v.throttle * 100.0,
-              v.boost ? "  BOOST" : "");
-  ImGui::Text("Position %.0f, %.0f, %.0f  tile %lld, %lld", v.position.x, v.position.y, v.position.z, v.tileX, v.tileZ);
+  if (r.crashed) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED - respawning (R)");
+  if (r.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
+  ImGui::Text("Airspeed %6.1f m/s   Heading %5.1f deg", r.speed, r.headingDeg);
+  ImGui::Text("Altitude %6.1f m ASL  %6.1f m AGL", r.position.y, r.heightAboveGround());
+  ImGui::Text("Vertical %+6.1f m/s   Throttle %+4.0f%%%s", r.verticalSpeed, r.throttle * 100.0, r.boost ? "  BOOST" : "");
+  ImGui::Text("Position %.0f, %.0f, %.0f  tile %lld, %lld", r.position.x, r.position.y, r.position.z, r.tileX, r.tileZ);
   ImGui::Separator();
-  ImGui::Text("%.0f FPS  %.2f ms", v.fps, v.frameMs);
-  ImGui::PlotLines("frame ms", v.frameHistoryMs.data(), static_cast<int>(v.frameHistoryMs.size()), 0,
-                   nullptr, 0.0f, 50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
-  ImGui::Text("Tiles %zu (+%zu pending)  Draws %d  Tris %lld", v.tiles, v.pendingTiles, v.drawCalls, v.triangles);
-  if (!v.message.empty()) ImGui::TextUnformatted(v.message.c_str());
-  if (!v.mouseCaptured) ImGui::TextDisabled("Click the view to steer with the mouse; F1 for help");
+  ImGui::Text("%.0f FPS  %.2f ms", r.fps(), r.lastFrameMs);
+  ImGui::PlotLines("frame ms", r.frameHistoryMs.data(), static_cast<int>(r.frameHistoryMs.size()), 0, nullptr, 0.0f,
+                   50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
+  ImGui::Text("Tiles %zu (+%zu pending)  Draws %d  Tris %lld", r.tiles, r.pendingTiles, r.drawCalls, r.triangles);
+  if (!r.message.empty()) ImGui::TextUnformatted(r.message.c_str());
+  if (!r.mouseCaptured) ImGui::TextDisabled("Click the view to steer with the mouse; F1 for help");
 
   if (ImGui::CollapsingHeader("Settings")) {
     // Sliders act while dragged where that is cheap, and are saved once let go.
@@ -66,23 +72,18 @@ HudActions drawHud(const HudView& v, Settings& settings, HudState& state, float 
       settings.seed = seed;
       actions.regenerate = true;
     }
-    ImGui::SliderInt("View (tiles)", &settings.viewDistanceTiles, 2, 24);
+    sliderSetting("View (m)", settings, &Settings::viewDistance, "%.0f m");
     actions.viewChanged |= ImGui::IsItemDeactivatedAfterEdit();  // streaming restarts: on release
     released();
-    float hours = static_cast<float>(settings.timeOfDay);
-    if (ImGui::SliderFloat("Time of day", &hours, 0.0f, 24.0f, "%.1f h")) {
-      settings.timeOfDay = hours;
-      actions.timeChanged = true;
-    }
+    actions.timeChanged |= sliderSetting("Time of day", settings, &Settings::timeOfDay, "%.1f h");
     released();
-    float sensitivity = static_cast<float>(settings.mouseSensitivity);
-    if (ImGui::SliderFloat("Mouse sensitivity", &sensitivity, 0.5f, 10.0f, "%.1f mrad/px")) {
-      settings.mouseSensitivity = sensitivity;
-    }
+    sliderSetting("Mouse sensitivity", settings, &Settings::mouseSensitivity, "%.1f mrad/px");
     released();
     actions.settingsChanged |= ImGui::Checkbox("Invert pitch", &settings.invertPitch);
+    const SettingRange fogRange = settingRange(&Settings::fogEnd);
     float fog[2] = {static_cast<float>(settings.fogStart), static_cast<float>(settings.fogEnd)};
-    if (ImGui::DragFloat2("Fog start/end (m)", fog, 10.0f, 0.0f, 20000.0f, "%.0f")) {
+    if (ImGui::DragFloat2("Fog start/end (m)", fog, 10.0f, static_cast<float>(fogRange.lo),
+                          static_cast<float>(fogRange.hi), "%.0f", ImGuiSliderFlags_AlwaysClamp)) {
       settings.fogStart = fog[0];
       settings.fogEnd = fog[1];
       actions.fogChanged = true;
@@ -90,12 +91,8 @@ HudActions drawHud(const HudView& v, Settings& settings, HudState& state, float 
     released();
     ImGui::TextDisabled("fog 0 / 0 follows the view distance");
     if (state.wireframeAvailable) actions.settingsChanged |= ImGui::Checkbox("Wireframe", &settings.wireframe);
-    bool msaa = settings.msaa;
-    if (ImGui::Checkbox("MSAA 4x (after a restart)", &msaa)) {
-      settings.msaa = msaa;
-      actions.settingsChanged = true;
-    }
-    ImGui::TextDisabled("%s", v.renderer.c_str());
+    actions.settingsChanged |= ImGui::Checkbox("MSAA 4x (after a restart)", &settings.msaa);
+    ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   ImGui::End();
   if (state.showHelp) helpOverlay();

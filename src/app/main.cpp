@@ -3,20 +3,42 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/app.h"
-#include "core/input/input_script.h"
 #include "core/config/settings.h"
+#include "core/input/input_script.h"
 #include "platform/platform.h"
 
+namespace {
+
+// A script is input like a flag: a missing, unreadable or malformed one is a usage error.
+bool readScript(const std::string& path, std::vector<sky::ScriptEvent>& events, std::string& error) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return error = "script '" + path + "' is a folder, not a file", false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return error = "cannot read script file '" + path + "': " + std::strerror(errno), false;
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return error = "cannot read script file '" + path + "'", false;
+  sky::ScriptParseResult result = sky::parseInputScript(text.str());
+  if (!result.ok()) return error = path + ": " + result.error, false;
+  events = std::move(result.events);
+  return true;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  // Lives until the process ends: in the browser the loop outlives main's stack frame.
+  static sky::Platform platform = sky::createPlatform();
+  sky::Host& host = *platform.host;
   const std::vector<std::string> args(argv + 1, argv + argc);
-  const sky::ParsedSettings parsed = sky::parseSettings(args, sky::Platform::argumentMode());
+  const sky::ParsedSettings parsed = sky::parseSettings(args, host.argumentMode());
   if (parsed.helpRequested) {
     std::fputs(sky::settingsUsage().c_str(), stdout);
     return 0;
@@ -26,47 +48,31 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  // A script is input like a flag: a missing or malformed one is a usage error (exit 2).
   std::vector<sky::ScriptEvent> script;
-  if (!parsed.settings.scriptPath.empty()) {
-    const std::string& path = parsed.settings.scriptPath;
-    std::ifstream in(path);
-    if (!in) {
-      std::fprintf(stderr, "skyscape: cannot read script file '%s': %s\n", path.c_str(), std::strerror(errno));
-      return 2;
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    sky::ScriptParseResult result = sky::parseInputScript(text.str());
-    if (!result.ok()) {
-      std::fprintf(stderr, "skyscape: %s: %s\n", path.c_str(), result.error.c_str());
-      return 2;
-    }
-    script = std::move(result.events);
+  std::string error;
+  if (!parsed.settings.scriptPath.empty() && !readScript(parsed.settings.scriptPath, script, error)) {
+    std::fprintf(stderr, "skyscape: %s\n", error.c_str());
+    return 2;
   }
 
-  // Lives until the process ends: in the browser the loop outlives main's stack frame.
-  static std::unique_ptr<sky::Platform> platform = sky::Platform::create();
+  // Saved settings sit under the command line (which wins).
   std::vector<std::string> warnings = parsed.warnings;
   sky::Settings settings = parsed.settings, stored;
-  // Saved settings sit under the command line (which wins). Automation runs (--frames) read
-  // none unless --settings names a file, so they behave the same on every machine.
-  if (settings.frames == 0 || !settings.settingsPath.empty()) {
-    const std::string text = platform->loadSettings(settings.settingsPath);
+  if (sky::usesSavedSettings(settings)) {
+    const std::string text = host.loadSettings(settings.settingsPath);
     if (!text.empty()) {
       const sky::ParsedSettings saved = sky::parseSettingsText(text);
       warnings.insert(warnings.end(), saved.warnings.begin(), saved.warnings.end());
       stored = saved.settings;
-      settings = sky::parseSettings(args, sky::Platform::argumentMode(), stored).settings;
+      settings = sky::parseSettings(args, host.argumentMode(), stored).settings;
     }
   }
-  for (const std::string& w : warnings) platform->warn(w);
-  static sky::App app(*platform, settings, stored, std::move(script));
-  std::string error;
+  for (const std::string& w : warnings) host.warn(w);
+  static sky::App app(*platform.window, host, settings, stored, std::move(script));
   if (!app.init(error)) {
-    platform->fatal(error);
+    host.fatal(error);
     return 1;
   }
-  platform->run([] { return app.frame(); });
+  platform.window->run([] { return app.frame(); });
   return app.exitCode();
 }

@@ -1,8 +1,6 @@
 // Web platform: Emscripten's GLFW emulation with a WebGL2 context on <canvas id="canvas">.
 // The browser owns the main loop; page hooks (loading screen, warnings, stats) live in
 // web/index.html and are reached through Module.
-#define GLFW_INCLUDE_NONE  // GL itself is the render layer's
-#include <GLFW/glfw3.h>
 #include <emscripten.h>
 #include <emscripten/html5.h>
 
@@ -12,10 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include <imgui_impl_glfw.h>
-
-#include "platform/glfw_keys.h"
-#include "platform/platform.h"
+#include "platform/glfw_window.h"
 
 // Page hooks: each is optional, so the module also runs in a bare page.
 EM_JS(void, sky_js_warn, (const char* text), {
@@ -39,8 +34,8 @@ EM_JS(char*, sky_js_load_settings, (), {
   stringToUTF8(text, ptr, size);
   return ptr;
 });
-EM_JS(void, sky_js_store_settings, (const char* text), {
-  try { window.localStorage.setItem('skyscape.settings', UTF8ToString(text)); } catch (e) {}
+EM_JS(int, sky_js_store_settings, (const char* text), {
+  try { window.localStorage.setItem('skyscape.settings', UTF8ToString(text)); return 1; } catch (e) { return 0; }
 });
 EM_JS(void, sky_js_download_png, (const char* name, int width, int height, const unsigned char* rgba), {
   // Rows arrive bottom-up from glReadPixels: flip into a canvas, then download it as a PNG.
@@ -63,18 +58,15 @@ namespace sky {
 
 namespace {
 
-class WebPlatform;
-WebPlatform* gPlatform = nullptr;  // the one instance, for C callbacks from the browser
+class WebWindow;
+WebWindow* gWindow = nullptr;  // the one window, for C callbacks from the browser
+class WebHost;
+WebHost* gHost = nullptr;      // the one host, for the page's calls into the module
 
-class WebPlatform final : public Platform {
+class WebWindow final : public GlfwWindow {
  public:
-  ~WebPlatform() override {
-    if (window_) glfwDestroyWindow(window_);
-    glfwTerminate();
-  }
-
-  bool init(const PlatformConfig& config, std::string& error) override {
-    gPlatform = this;
+  bool open(const WindowConfig& config, std::string& error) override {
+    gWindow = this;
     if (!glfwInit()) {
       error = "cannot initialise the page's GLFW layer";
       return false;
@@ -84,59 +76,47 @@ class WebPlatform final : public Platform {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
     glfwWindowHint(GLFW_SAMPLES, config.msaa ? 4 : 0);
     fitCanvas();
-    window_ = glfwCreateWindow(size_.x, size_.y, config.title.c_str(), nullptr, nullptr);
-    if (!window_) {
+    if (!create(size_.x, size_.y, config.title)) {
       error = "this browser could not create a WebGL2 context";
       return false;
     }
-    glfwMakeContextCurrent(window_);
-    glfwSetWindowUserPointer(window_, this);
-    glfwSetKeyCallback(window_, [](GLFWwindow*, int key, int, int action, int) {
-      if (action == GLFW_REPEAT) return;
-      gPlatform->events_.push_back({action == GLFW_PRESS ? InputEvent::Type::KeyDown : InputEvent::Type::KeyUp,
-                                    keyFromGlfw(key)});
-    });
-    glfwSetMouseButtonCallback(window_, [](GLFWwindow*, int button, int action, int) {
-      if (action == GLFW_PRESS) gPlatform->events_.push_back({InputEvent::Type::MouseButtonDown, Key::Unknown, button});
-    });
     // Track the CSS size of the canvas and the devicePixelRatio.
     emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, false,
                                    [](int, const EmscriptenUiEvent*, void*) -> EM_BOOL {
-                                     gPlatform->resizePending_ = true;
+                                     gWindow->resizePending_ = true;
                                      return EM_FALSE;
                                    });
     emscripten_set_blur_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, false,
                                  [](int, const EmscriptenFocusEvent*, void*) -> EM_BOOL {
-                                   gPlatform->events_.push_back({InputEvent::Type::FocusLost});
+                                   gWindow->push({InputEvent::Type::FocusLost});
                                    return EM_FALSE;
                                  });
     emscripten_set_visibilitychange_callback(nullptr, false,
                                              [](int, const EmscriptenVisibilityChangeEvent* e, void*) -> EM_BOOL {
-                                               gPlatform->events_.push_back({e->hidden ? InputEvent::Type::Hidden
-                                                                                       : InputEvent::Type::Visible});
+                                               gWindow->push({e->hidden ? InputEvent::Type::Hidden : InputEvent::Type::Visible});
                                                return EM_FALSE;
                                              });
     emscripten_set_pointerlockchange_callback(EMSCRIPTEN_EVENT_TARGET_DOCUMENT, nullptr, false,
                                               [](int, const EmscriptenPointerlockChangeEvent* e, void*) -> EM_BOOL {
-                                                gPlatform->captured_ = e->isActive;
+                                                gWindow->captured_ = e->isActive;
                                                 return EM_FALSE;
                                               });
     emscripten_set_mousemove_callback("#canvas", nullptr, false,
                                       [](int, const EmscriptenMouseEvent* e, void*) -> EM_BOOL {
-                                        if (gPlatform->captured_) {
-                                          gPlatform->mouse_.x += e->movementX;
-                                          gPlatform->mouse_.y += e->movementY;
+                                        if (gWindow->captured_) {
+                                          gWindow->mouse_.x += e->movementX;
+                                          gWindow->mouse_.y += e->movementY;
                                         }
                                         return EM_FALSE;
                                       });
     emscripten_set_webglcontextlost_callback("#canvas", nullptr, false,
                                              [](int, const void*, void*) -> EM_BOOL {
-                                               gPlatform->events_.push_back({InputEvent::Type::ContextLost});
+                                               gWindow->push({InputEvent::Type::ContextLost});
                                                return EM_TRUE;  // preventDefault: allows a restore
                                              });
     emscripten_set_webglcontextrestored_callback("#canvas", nullptr, false,
                                                  [](int, const void*, void*) -> EM_BOOL {
-                                                   gPlatform->events_.push_back({InputEvent::Type::ContextRestored});
+                                                   gWindow->push({InputEvent::Type::ContextRestored});
                                                    return EM_FALSE;
                                                  });
     return true;
@@ -145,7 +125,7 @@ class WebPlatform final : public Platform {
   void run(const std::function<bool()>& frame) override {
     frame_ = frame;
     emscripten_set_main_loop([] {
-      if (!gPlatform->frame_()) emscripten_cancel_main_loop();
+      if (!gWindow->frame_()) emscripten_cancel_main_loop();
     }, 0, true);
   }
 
@@ -159,10 +139,7 @@ class WebPlatform final : public Platform {
       fitCanvas();
       glfwSetWindowSize(window_, size_.x, size_.y);
     }
-    glfwPollEvents();
-    std::vector<InputEvent> out;
-    out.swap(events_);
-    return out;
+    return GlfwWindow::pollEvents();
   }
 
   glm::dvec2 mouseDelta() override {
@@ -183,46 +160,11 @@ class WebPlatform final : public Platform {
 
   // A connected gamepad wins; otherwise the page's on-screen touch controls act as one.
   GamepadState gamepad() const override {
-    const GamepadState pad = readJoystick(GLFW_JOYSTICK_1);
+    const GamepadState pad = GlfwWindow::gamepad();
     return pad.connected ? pad : touch_;
   }
   void setTouch(const GamepadState& touch) { touch_ = touch; }
   void present() override {}  // the browser presents when the frame callback returns
-
-  void imguiInit() override { ImGui_ImplGlfw_InitForOpenGL(window_, true); }
-  void imguiNewFrame() override { ImGui_ImplGlfw_NewFrame(); }
-  void imguiShutdown() override { ImGui_ImplGlfw_Shutdown(); }
-
-  // The worker-thread build (skyscape-mt, loaded only in a cross-origin isolated page) has a
-  // pool of SKYSCAPE_WEB_WORKERS (src/CMakeLists.txt); the other build time-slices terrain.
-  int workerThreads() const override { return SKYSCAPE_WEB_WORKERS; }
-
-  void warn(const std::string& message) override { sky_js_warn(message.c_str()); }
-  void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }
-  void firstFrameShown() override { sky_js_first_frame(); }
-  void publishStats(const std::string& json) override { stats_ = json; }
-  void setScriptHandler(ScriptHandler handler) override { scriptHandler_ = std::move(handler); }
-  const std::string& runScript(const std::string& text) {
-    scriptResult_ = scriptHandler_ ? scriptHandler_(text) : "the app is not running yet";
-    return scriptResult_;
-  }
-
-  std::string loadSettings(const std::string&) override {
-    char* text = sky_js_load_settings();
-    if (!text) return {};
-    std::string out(text);
-    std::free(text);
-    return out;
-  }
-  void storeSettings(const std::string&, const std::string& text) override { sky_js_store_settings(text.c_str()); }
-  const std::string& stats() const { return stats_; }
-
-  std::string saveImage(const std::string& suggestedName, int width, int height,
-                        const std::vector<unsigned char>& rgba) override {
-    const std::string name = suggestedName.empty() ? "skyscape.png" : suggestedName;
-    sky_js_download_png(name.c_str(), width, height, rgba.data());
-    return "downloaded " + name;
-  }
 
  private:
   // Canvas drawing buffer = CSS size x devicePixelRatio (capped at 2 for fill rate).
@@ -235,31 +177,78 @@ class WebPlatform final : public Platform {
     emscripten_set_canvas_element_size("#canvas", size_.x, size_.y);
   }
 
-  GLFWwindow* window_ = nullptr;
   std::function<bool()> frame_;
-  std::vector<InputEvent> events_;
   glm::ivec2 size_{1, 1};
   float ratio_ = 1.0f;
   bool resizePending_ = false;
   bool captured_ = false;
   glm::dvec2 mouse_{0.0};
-  std::string stats_ = "{}";
   GamepadState touch_;
+};
+
+class WebHost final : public Host {
+ public:
+  WebHost() { gHost = this; }
+
+  HostCapabilities capabilities() const override {
+    HostCapabilities c;
+    c.statsExport = true;
+    c.runtimeScripts = true;
+    return c;
+  }
+  ParseMode argumentMode() const override { return ParseMode::Lenient; }
+  // The worker-thread build (skyscape-mt, loaded only in a cross-origin isolated page) has a
+  // pool of SKYSCAPE_WEB_WORKERS (src/CMakeLists.txt); the other build time-slices terrain.
+  int workerThreads() const override { return SKYSCAPE_WEB_WORKERS; }
+
+  void warn(const std::string& message) override { sky_js_warn(message.c_str()); }
+  void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }
+  void firstFrameShown() override { sky_js_first_frame(); }
+
+  std::string loadSettings(const std::string&) override {
+    char* text = sky_js_load_settings();
+    if (!text) return {};
+    std::string out(text);
+    std::free(text);
+    return out;
+  }
+  bool storeSettings(const std::string&, const std::string& text, std::string& error) override {
+    if (sky_js_store_settings(text.c_str())) return true;
+    error = "this browser does not let the page keep settings (localStorage is unavailable or full)";
+    return false;
+  }
+
+  std::string saveImage(const std::string& suggestedName, int width, int height,
+                        const std::vector<unsigned char>& rgba, std::string&) override {
+    const std::string name = suggestedName.empty() ? "skyscape.png" : suggestedName;
+    sky_js_download_png(name.c_str(), width, height, rgba.data());
+    return "downloaded " + name;
+  }
+
+  void publishStats(const std::string& json) override { stats_ = json; }
+  void setScriptHandler(ScriptHandler handler) override { scriptHandler_ = std::move(handler); }
+
+  const std::string& stats() const { return stats_; }
+  const std::string& runScript(const std::string& text) {
+    scriptResult_ = scriptHandler_ ? scriptHandler_(text) : "the app is not running yet";
+    return scriptResult_;
+  }
+
+ private:
+  std::string stats_ = "{}";
   ScriptHandler scriptHandler_;
   std::string scriptResult_;
 };
 
 }  // namespace
 
-ParseMode Platform::argumentMode() { return ParseMode::Lenient; }
-
-std::unique_ptr<Platform> Platform::create() { return std::make_unique<WebPlatform>(); }
+Platform createPlatform() { return {std::make_unique<WebWindow>(), std::make_unique<WebHost>()}; }
 
 }  // namespace sky
 
 // The page's touch controls: stick (-1..1, y up = nose up), throttle 0..1; active = 0 releases.
 extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stickY, float throttle, int active) {
-  if (!sky::gPlatform) return;
+  if (!sky::gWindow) return;
   sky::GamepadState t;
   t.connected = active != 0;
   if (t.connected) {
@@ -267,14 +256,14 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stic
     t.leftY = std::clamp(stickY, -1.0f, 1.0f);
     t.rightTrigger = std::clamp(throttle, 0.0f, 1.0f);
   }
-  sky::gPlatform->setTouch(t);
+  sky::gWindow->setTouch(t);
 }
 
 // Starts an input script (the desktop's --script format) from now on; returns "" or the error.
 extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_run_script(const char* text) {
-  return sky::gPlatform ? sky::gPlatform->runScript(text ? text : "").c_str() : "the app is not running yet";
+  return sky::gHost ? sky::gHost->runScript(text ? text : "").c_str() : "the app is not running yet";
 }
 
 extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_stats_json() {
-  return sky::gPlatform ? sky::gPlatform->stats().c_str() : "{}";
+  return sky::gHost ? sky::gHost->stats().c_str() : "{}";
 }

@@ -20,7 +20,7 @@ struct Lighting {
   GLuint skyTexture = 0;
 };
 
-// Sets the uniforms every lit, fogged shader shares (uSun*, uAmbient, uFog*, uSky on unit 0)
+// Sets the uniforms of shaders/lit_surface.glsl (uSun*, uAmbient, uFog*, uSky on unit 0)
 // on the program in use.
 void setLightingUniforms(const ShaderProgram& program, const Lighting& light);
 

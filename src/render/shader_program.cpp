@@ -31,10 +31,11 @@ std::string loadShaderSource(const std::string& name, const std::string& dir, st
 
 namespace {
 
-GLuint compile(GLenum stage, const std::string& name, const std::string& body, std::string& error) {
+GLuint compile(GLenum stage, const std::string& name, const std::string& chunkName, const std::string& chunk,
+               const std::string& body, std::string& error) {
   const GLuint shader = glCreateShader(stage);
-  const char* parts[] = {SKY_GLSL_PREAMBLE, "#line 1\n", body.c_str()};
-  glShaderSource(shader, 3, parts, nullptr);
+  const char* parts[] = {SKY_GLSL_PREAMBLE, "#line 1 1\n", chunk.c_str(), "\n#line 1 0\n", body.c_str()};
+  glShaderSource(shader, 5, parts, nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -44,7 +45,8 @@ GLuint compile(GLenum stage, const std::string& name, const std::string& body, s
   std::vector<char> log(static_cast<std::size_t>(length > 1 ? length : 1), '\0');
   glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
   glDeleteShader(shader);
-  error = "shader " + name + " failed to compile:\n" + std::string(log.data());
+  error = "shader " + name + " failed to compile" + (chunkName.empty() ? "" : " (source 1 is " + chunkName + ")") +
+          ":\n" + std::string(log.data());
   return 0;
 }
 
@@ -71,14 +73,16 @@ ShaderProgram& ShaderProgram::operator=(ShaderProgram&& o) noexcept {
 }
 
 bool ShaderProgram::build(const std::string& vertexName, const std::string& fragmentName,
-                          const std::string& dir, std::string& error) {
+                          const std::string& fragmentChunk, const std::string& dir, std::string& error) {
   const std::string vs = loadShaderSource(vertexName, dir, error);
   if (!error.empty()) return false;
   const std::string fs = loadShaderSource(fragmentName, dir, error);
   if (!error.empty()) return false;
-  const GLuint v = compile(GL_VERTEX_SHADER, vertexName, vs, error);
+  const std::string chunk = fragmentChunk.empty() ? std::string() : loadShaderSource(fragmentChunk, dir, error);
+  if (!error.empty()) return false;
+  const GLuint v = compile(GL_VERTEX_SHADER, vertexName, "", "", vs, error);
   if (!v) return false;
-  const GLuint f = compile(GL_FRAGMENT_SHADER, fragmentName, fs, error);
+  const GLuint f = compile(GL_FRAGMENT_SHADER, fragmentName, fragmentChunk, chunk, fs, error);
   if (!f) {
     glDeleteShader(v);
     return false;

@@ -1,6 +1,7 @@
 // A linked GLSL program built from files in shaders/. The #version line and precision
-// qualifiers are prepended per target; a `#line 1` keeps the driver's line numbers equal to
-// the file's. Sources come from the copies embedded at build time, or from a folder on disk
+// qualifiers are prepended per target, then any shared chunks the stage uses (e.g.
+// lit_surface.glsl, as source string 1), then the file after `#line 1 0`, so the driver's
+// line numbers for source 0 are the file's. Sources come from the copies embedded at build time, or from a folder on disk
 // (--shader-dir) for editing without rebuilding.
 #pragma once
 
@@ -33,9 +34,10 @@ class ShaderProgram {
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;
 
-  // Compiles and links; on failure returns false and `error` names the file and holds the
+  // Compiles and links; `fragmentChunk`, when not empty, is a shared file prepended to the
+  // fragment stage. On failure returns false and `error` names the file and holds the
   // driver's log (with the file's line numbers).
-  bool build(const std::string& vertexName, const std::string& fragmentName,
+  bool build(const std::string& vertexName, const std::string& fragmentName, const std::string& fragmentChunk,
              const std::string& dir, std::string& error);
   void use() const { glUseProgram(id_); }
   void release();  // deletes the program (a no-op on a lost context)

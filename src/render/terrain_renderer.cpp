@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "core/math/depth.h"
-#include "core/math/frustum.h"
 #include "core/terrain/terrain_colour.h"
 #include "render/lit_vertex.h"
 
@@ -24,7 +23,7 @@ bool TerrainRenderer::init(const TerrainParams& params, const std::string& shade
   release();
   const int cellsPerTile = params.cellsPerTile;
   wavePeriod_ = tileSize(params, 0);
-  if (!program_.build("terrain.vert", "terrain.frag", shaderDir, error)) return false;
+  if (!program_.build("terrain.vert", "terrain.frag", "lit_surface.glsl", shaderDir, error)) return false;
   const std::vector<std::uint16_t> indices = buildTileIndices(cellsPerTile);
   indexCount_ = static_cast<GLsizei>(indices.size());
   glGenBuffers(1, &indexBuffer_);
@@ -39,9 +38,6 @@ void TerrainRenderer::upload(const TileMesh& mesh) {
   remove(mesh.key);
   GpuTile t;
   t.origin = mesh.origin;
-  t.size = static_cast<double>(mesh.vertices.back().px);
-  t.minHeight = mesh.minHeight;
-  t.maxHeight = mesh.maxHeight;
   glGenVertexArrays(1, &t.vao);
   glGenBuffers(1, &t.vbo);
   glBindVertexArray(t.vao);
@@ -71,10 +67,16 @@ void TerrainRenderer::clear() {
   tiles_.clear();
 }
 
-DrawStats TerrainRenderer::draw(const Camera& camera, const Lighting& light, double seconds, bool wireframe) {
+void TerrainRenderer::apply(TerrainChanges& changes) {
+  if (changes.dropAll) clear();
+  for (const TileKey& key : changes.evictions) remove(key);
+  for (const auto& mesh : changes.uploads) upload(*mesh);
+}
+
+DrawStats TerrainRenderer::draw(const std::vector<TileKey>& list, const Camera& camera, const Lighting& light,
+                                double seconds, bool wireframe) {
   DrawStats stats;
   const glm::mat4 viewProjection = camera.projectionMatrix() * camera.rotationViewMatrix();
-  const Frustum frustum(viewProjection);
   program_.use();
   program_.set("uViewProjection", viewProjection);
   setLightingUniforms(program_, light);
@@ -89,13 +91,11 @@ DrawStats TerrainRenderer::draw(const Camera& camera, const Lighting& light, dou
   (void)wireframe;
 #endif
   const GLint offsetLocation = program_.uniform("uTileOffset");
-  for (const auto& [key, t] : tiles_) {
+  for (const TileKey& key : list) {
+    const auto it = tiles_.find(key);
+    if (it == tiles_.end()) continue;
+    const GpuTile& t = it->second;
     const glm::vec3 offset = camera.relative(t.origin);  // double subtraction, then float
-    const float size = static_cast<float>(t.size);
-    // Water is drawn flat at sea level, so a tile's box reaches at least y = 0.
-    const glm::vec3 lo = offset + glm::vec3(0.0f, glm::min(t.minHeight, 0.0f), 0.0f);
-    const glm::vec3 hi = offset + glm::vec3(size, glm::max(t.maxHeight, 0.0f), size);
-    if (!frustum.intersects(lo, hi)) continue;
     glUniform3f(offsetLocation, offset.x, offset.y, offset.z);
     glBindVertexArray(t.vao);
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_SHORT, nullptr);

@@ -1,4 +1,6 @@
-// Draws terrain tiles: one vertex buffer per tile, one index buffer shared by all, each tile
+// Draws terrain tiles: a cache of GPU tiles keyed by tile, filled and emptied by the changes
+// the terrain pipeline (core/terrain/terrain_pipeline.h) hands over, drawing the tiles its
+// draw list names. One vertex buffer per tile, one index buffer shared by all, each tile
 // drawn relative to the camera (its origin minus the camera position, computed in double), so
 // nothing jitters however far from the world origin the flight goes.
 #pragma once
@@ -8,7 +10,7 @@
 #include <unordered_map>
 
 #include "core/math/camera.h"
-#include "core/terrain/terrain.h"
+#include "core/terrain/terrain_pipeline.h"
 #include "render/gl.h"
 #include "render/lighting.h"
 #include "render/shader_program.h"
@@ -32,21 +34,21 @@ class TerrainRenderer {
   void release();
   // Creates the GL objects: once at start, and again after a lost context is restored.
   bool init(const TerrainParams& params, const std::string& shaderDir, std::string& error);
-  void upload(const TileMesh& mesh);
-  void remove(const TileKey& key);
-  void clear();  // frees every tile (new seed)
-  DrawStats draw(const Camera& camera, const Lighting& light, double seconds, bool wireframe);
-  std::size_t tileCount() const { return tiles_.size(); }
-  bool hasTile(const TileKey& key) const { return tiles_.count(key) != 0; }
+  // Evicts, then uploads, as the pipeline said this frame.
+  void apply(TerrainChanges& changes);
+  // Draws the tiles of `list` that it holds.
+  DrawStats draw(const std::vector<TileKey>& list, const Camera& camera, const Lighting& light, double seconds,
+                 bool wireframe);
   static bool wireframeSupported() { return SKY_GL_HAS_POLYGON_MODE != 0; }
 
  private:
   struct GpuTile {
     GLuint vao = 0, vbo = 0;
     glm::dvec3 origin{0.0};
-    double size = 0.0;
-    float minHeight = 0.0f, maxHeight = 0.0f;
   };
+  void upload(const TileMesh& mesh);
+  void remove(const TileKey& key);
+  void clear();
   void releaseTile(GpuTile& t);
 
   ShaderProgram program_;

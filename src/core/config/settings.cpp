@@ -2,13 +2,93 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <sstream>
+#include <type_traits>
+#include <variant>
+
+#include "core/terrain/view_range.h"  // the view distance's limits
 
 namespace sky {
 
 namespace {
+
+// ---- The table ------------------------------------------------------------------------------
+
+using Field = std::variant<std::uint32_t Settings::*, int Settings::*, double Settings::*, bool Settings::*,
+                           std::string Settings::*, std::optional<glm::dvec3> Settings::*>;
+
+enum Flags : unsigned {
+  kPersisted = 1u << 0,    // saved by the panel, read back from the settings file
+  kDesktopOnly = 1u << 1,  // files and run length: the page ignores it with a warning
+};
+
+struct Option {
+  const char* name;       // the flag without "--", and the settings file's key
+  const char* valueHint;  // what the value looks like, for usage and errors
+  const char* help;
+  Field field;
+  double lo = 0.0, hi = 0.0;  // numbers: the accepted range; positions: the largest |coordinate|
+  unsigned flags = 0;
+};
+
+// 1e10 m: lattice cells are hashed from 32 bits, which the finest octave reaches near 8.6e10 m.
+constexpr double kMaxCoordinate = 1e10;
+
+const std::vector<Option>& options() {
+  static const std::vector<Option> table = {
+      {"seed", "N", "world seed", &Settings::seed, 0, 4294967295.0, kPersisted},
+      {"width", "W", "window width", &Settings::width, 64, 16384},
+      {"height", "H", "window height", &Settings::height, 64, 16384},
+      {"frames", "N", "render N frames, then exit (0 = until closed)", &Settings::frames, 0, 100000000, kDesktopOnly},
+      {"dt", "SECONDS", "fixed simulated time per frame, simulated in full (0 = real time)", &Settings::fixedDt, 0, 1},
+      {"screenshot", "FILE.png", "write the last frame as PNG", &Settings::screenshotPath, 0, 0, kDesktopOnly},
+      {"stats", "FILE.json", "write frame statistics as JSON at exit", &Settings::statsPath, 0, 0, kDesktopOnly},
+      {"script", "FILE", "play a timed input script", &Settings::scriptPath, 0, 0, kDesktopOnly},
+      {"shader-dir", "DIR", "load shaders from DIR instead of the built-in copies", &Settings::shaderDir, 0, 0, kDesktopOnly},
+      {"pos", "X,Y,Z", "start position in metres", &Settings::startPosition, 0, kMaxCoordinate},
+      {"heading", "DEG", "start heading in degrees (0 = east, 90 = south)", &Settings::headingDegrees, -360, 360},
+      {"time", "HOURS", "time of day", &Settings::timeOfDay, 0, 24, kPersisted},
+      {"view", "METRES", "view distance", &Settings::viewDistance, kMinViewMetres, kMaxViewMetres, kPersisted},
+      {"fog-start", "METRES", "fog start distance (0 = follow the view distance)", &Settings::fogStart, 0, 100000, kPersisted},
+      {"fog-end", "METRES", "fog end distance (0 = follow the view distance)", &Settings::fogEnd, 0, 100000, kPersisted},
+      {"mouse", "MRAD", "mouse sensitivity in milliradians per pixel", &Settings::mouseSensitivity, 0.5, 10, kPersisted},
+      {"invert-pitch", "on|off", "mouse forward = nose up", &Settings::invertPitch, 0, 0, kPersisted},
+      {"wireframe", "on|off", "draw the terrain as lines (desktop GL)", &Settings::wireframe, 0, 0, kPersisted},
+      {"msaa", "on|off", "4x multisample anti-aliasing", &Settings::msaa, 0, 0, kPersisted},
+      {"hud", "on|off", "show the HUD", &Settings::hud},
+      {"paused", "on|off", "start paused (P resumes)", &Settings::startPaused},
+      {"settings", "FILE", "read and save settings in FILE (default: the user's config folder)", &Settings::settingsPath,
+       0, 0, kDesktopOnly},
+  };
+  return table;
+}
+
+// The type of the field a member pointer names.
+template <typename M>
+struct FieldOf;
+template <typename T>
+struct FieldOf<T Settings::*> {
+  using type = T;
+};
+template <typename M>
+using FieldType = typename FieldOf<M>::type;
+
+const Option* findOption(const std::string& name) {
+  for (const Option& o : options()) {
+    if (name == o.name) return &o;
+  }
+  return nullptr;
+}
+
+// ---- Values ---------------------------------------------------------------------------------
+
+std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 bool parseDouble(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -20,12 +100,12 @@ bool parseDouble(const std::string& s, double& out) {
   return true;
 }
 
-bool parseInteger(const std::string& s, long long lo, long long hi, long long& out) {
+bool parseInteger(const std::string& s, long long& out) {
   if (s.empty()) return false;
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (errno != 0 || end != s.c_str() + s.size() || v < lo || v > hi) return false;
+  if (errno != 0 || end != s.c_str() + s.size()) return false;
   out = v;
   return true;
 }
@@ -36,129 +116,74 @@ bool parseBool(const std::string& s, bool& out) {
   return false;
 }
 
-struct Option {
-  const char* name;
-  const char* valueHint;  // what the value looks like, for usage and errors
-  const char* help;
-  // Applies the value; returns an explanation of what is expected when it is bad.
-  std::function<std::string(const std::string&, Settings&)> apply;
-};
+std::string rangeText(const Option& o) { return formatNumber(o.lo) + ".." + formatNumber(o.hi); }
 
-std::string integerOption(const std::string& v, long long lo, long long hi, int& target) {
-  long long x;
-  if (!parseInteger(v, lo, hi, x)) return "an integer " + std::to_string(lo) + ".." + std::to_string(hi);
-  target = static_cast<int>(x);
-  return {};
+// Applies `value` to the option's field; returns what is expected when the value is bad.
+std::string applyValue(const Option& o, const std::string& value, Settings& s) {
+  return std::visit(
+      [&](auto member) -> std::string {
+        using T = FieldType<decltype(member)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          return parseBool(value, s.*member) ? std::string() : "on or off";
+        } else if constexpr (std::is_integral_v<T>) {
+          long long x;
+          if (!parseInteger(value, x) || x < o.lo || x > o.hi) return "an integer " + rangeText(o);
+          s.*member = static_cast<T>(x);
+          return {};
+        } else if constexpr (std::is_same_v<T, double>) {
+          double x;
+          if (!parseDouble(value, x) || x < o.lo || x > o.hi) return "a number " + rangeText(o);
+          s.*member = x;
+          return {};
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          if (value.empty()) return std::string(o.valueHint) == "DIR" ? "a folder" : "a file name";
+          s.*member = value;
+          return {};
+        } else {  // a position
+          const std::string expected = "three numbers X,Y,Z within " + formatNumber(o.hi) + " m";
+          double c[3];
+          std::size_t start = 0;
+          for (int i = 0; i < 3; ++i) {
+            const std::size_t comma = value.find(',', start);
+            const bool last = i == 2;
+            if (last != (comma == std::string::npos)) return expected;
+            const std::string part = value.substr(start, last ? std::string::npos : comma - start);
+            if (!parseDouble(part, c[i]) || std::fabs(c[i]) > o.hi) return expected;
+            start = comma + 1;
+          }
+          s.*member = glm::dvec3(c[0], c[1], c[2]);
+          return {};
+        }
+      },
+      o.field);
 }
 
-std::string doubleOption(const std::string& v, double lo, double hi, double& target) {
-  double x;
-  if (!parseDouble(v, x) || x < lo || x > hi) {
-    std::ostringstream s;
-    s << "a number " << lo << ".." << hi;
-    return s.str();
-  }
-  target = x;
-  return {};
+// The option's value as the settings file writes it (persisted options are never positions).
+std::string formatValue(const Option& o, const Settings& s) {
+  return std::visit(
+      [&](auto member) -> std::string {
+        using T = FieldType<decltype(member)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          return s.*member ? "on" : "off";
+        } else if constexpr (std::is_integral_v<T>) {
+          return std::to_string(s.*member);
+        } else if constexpr (std::is_same_v<T, double>) {
+          return formatNumber(s.*member);
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          return s.*member;
+        } else {
+          const auto& p = s.*member;
+          return p ? formatNumber(p->x) + "," + formatNumber(p->y) + "," + formatNumber(p->z) : std::string();
+        }
+      },
+      o.field);
 }
 
-const std::vector<Option>& options() {
-  static const std::vector<Option> table = {
-      {"seed", "N", "world seed (0..4294967295)",
-       [](const std::string& v, Settings& s) -> std::string {
-         long long x;
-         if (!parseInteger(v, 0, 4294967295LL, x)) return "an integer 0..4294967295";
-         s.seed = static_cast<std::uint32_t>(x);
-         return {};
-       }},
-      {"width", "W", "window width (64..16384)",
-       [](const std::string& v, Settings& s) { return integerOption(v, 64, 16384, s.width); }},
-      {"height", "H", "window height (64..16384)",
-       [](const std::string& v, Settings& s) { return integerOption(v, 64, 16384, s.height); }},
-      {"frames", "N", "render N frames, then exit (0 = until closed)",
-       [](const std::string& v, Settings& s) { return integerOption(v, 0, 100000000, s.frames); }},
-      {"dt", "SECONDS", "fixed simulated time per frame (0 = real time)",
-       [](const std::string& v, Settings& s) { return doubleOption(v, 0.0, 1.0, s.fixedDt); }},
-      {"screenshot", "FILE.png", "write the last frame as PNG",
-       [](const std::string& v, Settings& s) -> std::string {
-         if (v.empty()) return "a file name";
-         s.screenshotPath = v;
-         return {};
-       }},
-      {"stats", "FILE.json", "write frame statistics as JSON at exit",
-       [](const std::string& v, Settings& s) -> std::string {
-         if (v.empty()) return "a file name";
-         s.statsPath = v;
-         return {};
-       }},
-      {"script", "FILE", "play a timed input script",
-       [](const std::string& v, Settings& s) -> std::string {
-         if (v.empty()) return "a file name";
-         s.scriptPath = v;
-         return {};
-       }},
-      {"shader-dir", "DIR", "load shaders from DIR instead of the built-in copies",
-       [](const std::string& v, Settings& s) -> std::string {
-         if (v.empty()) return "a folder";
-         s.shaderDir = v;
-         return {};
-       }},
-      {"pos", "X,Y,Z", "start position in metres",
-       [](const std::string& v, Settings& s) -> std::string {
-         double c[3];
-         std::size_t start = 0;
-         for (int i = 0; i < 3; ++i) {
-           const std::size_t comma = v.find(',', start);
-           const bool last = i == 2;
-           if (last != (comma == std::string::npos)) return "three numbers X,Y,Z within 1e10 m";
-           const std::string part = v.substr(start, last ? std::string::npos : comma - start);
-           // 1e10 m: lattice cells are hashed from 32 bits, which the finest octave reaches near 8.6e10 m.
-           if (!parseDouble(part, c[i]) || std::fabs(c[i]) > 1e10) return "three numbers X,Y,Z within 1e10 m";
-           start = comma + 1;
-         }
-         s.startPosition = glm::dvec3(c[0], c[1], c[2]);
-         return {};
-       }},
-      {"heading", "DEG", "start heading in degrees (0 = east, 90 = south)",
-       [](const std::string& v, Settings& s) { return doubleOption(v, -360.0, 360.0, s.headingDegrees); }},
-      {"time", "HOURS", "time of day (0..24)",
-       [](const std::string& v, Settings& s) { return doubleOption(v, 0.0, 24.0, s.timeOfDay); }},
-      {"view", "TILES", "view distance in tiles (2..24)",
-       [](const std::string& v, Settings& s) { return integerOption(v, 2, 24, s.viewDistanceTiles); }},
-      {"fog-start", "METRES", "fog start distance (0 = follow the view distance)",
-       [](const std::string& v, Settings& s) { return doubleOption(v, 0.0, 100000.0, s.fogStart); }},
-      {"fog-end", "METRES", "fog end distance (0 = follow the view distance)",
-       [](const std::string& v, Settings& s) { return doubleOption(v, 0.0, 100000.0, s.fogEnd); }},
-      {"mouse", "MRAD", "mouse sensitivity in milliradians per pixel (0.5..10)",
-       [](const std::string& v, Settings& s) { return doubleOption(v, 0.5, 10.0, s.mouseSensitivity); }},
-      {"invert-pitch", "on|off", "mouse forward = nose up",
-       [](const std::string& v, Settings& s) -> std::string {
-         return parseBool(v, s.invertPitch) ? std::string() : "on or off";
-       }},
-      {"wireframe", "on|off", "draw the terrain as lines (desktop)",
-       [](const std::string& v, Settings& s) -> std::string {
-         return parseBool(v, s.wireframe) ? std::string() : "on or off";
-       }},
-      {"settings", "FILE", "read and save settings in FILE (default: the user's config folder)",
-       [](const std::string& v, Settings& s) -> std::string {
-         if (v.empty()) return "a file name";
-         s.settingsPath = v;
-         return {};
-       }},
-      {"msaa", "on|off", "4x multisample anti-aliasing",
-       [](const std::string& v, Settings& s) -> std::string {
-         return parseBool(v, s.msaa) ? std::string() : "on or off";
-       }},
-      {"paused", "on|off", "start paused (P resumes)",
-       [](const std::string& v, Settings& s) -> std::string {
-         return parseBool(v, s.startPaused) ? std::string() : "on or off";
-       }},
-      {"hud", "on|off", "show the HUD",
-       [](const std::string& v, Settings& s) -> std::string {
-         return parseBool(v, s.hud) ? std::string() : "on or off";
-       }},
-  };
-  return table;
+// An offending value quoted in a message, cut short: a message never echoes a megabyte.
+std::string quoteValue(const std::string& value) {
+  constexpr std::size_t kMax = 60;
+  return "'" + (value.size() > kMax ? value.substr(0, kMax) + "...' (" + std::to_string(value.size()) + " bytes)"
+                                    : value + "'");
 }
 
 }  // namespace
@@ -184,7 +209,7 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       continue;
     }
     if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
-      problem("unexpected argument '" + arg + "'");
+      problem("unexpected argument " + quoteValue(arg));
       continue;
     }
     std::string name = arg.substr(2), value;
@@ -194,19 +219,12 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       name.resize(eq);
       hasValue = true;
     }
-    const Option* opt = nullptr;
-    for (const Option& o : options()) {
-      if (name == o.name) opt = &o;
-    }
+    const Option* opt = findOption(name);
     if (!opt) {
-      problem("unknown flag '--" + name + "'");
+      problem("unknown flag '--" + quoteValue(name).substr(1));
       continue;
     }
-    // The page has no files to read or write, and runs until closed.
-    static const char* kDesktopOnly[] = {"screenshot", "stats", "script", "shader-dir", "settings", "frames"};
-    bool desktopOnly = false;
-    for (const char* d : kDesktopOnly) desktopOnly |= name == d;
-    if (mode == ParseMode::Lenient && desktopOnly) {
+    if (mode == ParseMode::Lenient && (opt->flags & kDesktopOnly)) {
       problem("--" + name + " is for the desktop build; ignored");
       if (!hasValue && i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) ++i;  // skip its value
       continue;
@@ -220,11 +238,11 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       value = args[++i];
     }
     Settings candidate = out.settings;
-    const std::string expected = opt->apply(value, candidate);
+    const std::string expected = applyValue(*opt, value, candidate);
     if (expected.empty()) {
       out.settings = candidate;
     } else {
-      problem("invalid value '" + value + "' for --" + name + " (expected " + expected + ")" +
+      problem("invalid value " + quoteValue(value) + " for --" + name + " (expected " + expected + ")" +
               (mode == ParseMode::Lenient ? "; using the default" : ""));
     }
   }
@@ -232,54 +250,87 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
 }
 
 std::string serializeSettings(const Settings& s) {
-  std::ostringstream o;
-  o.precision(17);
-  const auto onOff = [](bool b) { return b ? "on" : "off"; };
-  o << "# Skyscape settings (the names are the command-line flags)\n"
-    << "seed=" << s.seed << "\n"
-    << "view=" << s.viewDistanceTiles << "\n"
-    << "time=" << s.timeOfDay << "\n"
-    << "fog-start=" << s.fogStart << "\n"
-    << "fog-end=" << s.fogEnd << "\n"
-    << "mouse=" << s.mouseSensitivity << "\n"
-    << "invert-pitch=" << onOff(s.invertPitch) << "\n"
-    << "msaa=" << onOff(s.msaa) << "\n"
-    << "wireframe=" << onOff(s.wireframe) << "\n";
-  return o.str();
+  std::string out = "# Skyscape settings (the names are the command-line flags)\n";
+  for (const Option& o : options()) {
+    if (o.flags & kPersisted) out += std::string(o.name) + "=" + formatValue(o, s) + "\n";
+  }
+  return out;
 }
 
 ParsedSettings parseSettingsText(const std::string& text, const Settings& base) {
-  static const char* kPersisted[] = {"seed", "view", "time", "fog-start", "fog-end",
-                                     "mouse", "invert-pitch", "msaa", "wireframe"};
   ParsedSettings out;
   out.settings = base;
-  std::istringstream in(text);
+  std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);  // a UTF-8 BOM is no name
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     const std::size_t eq = line.find('=');
-    const std::string name = line.substr(0, eq);
-    bool persisted = false;
-    for (const char* k : kPersisted) persisted |= name == k;
-    if (eq == std::string::npos || !persisted) {
-      out.warnings.push_back("settings line " + std::to_string(number) + ": ignored '" + line + "'");
+    const Option* opt = eq == std::string::npos ? nullptr : findOption(line.substr(0, eq));
+    const std::string where = "settings line " + std::to_string(number) + ": ";
+    if (!opt || !(opt->flags & kPersisted)) {
+      out.warnings.push_back(where + "ignored " + quoteValue(line));
       continue;
     }
-    ParsedSettings one = parseSettings({"--" + line}, ParseMode::Lenient, out.settings);
-    for (const std::string& w : one.warnings) out.warnings.push_back("settings line " + std::to_string(number) + ": " + w);
+    const ParsedSettings one = parseSettings({"--" + line}, ParseMode::Lenient, out.settings);
+    for (const std::string& w : one.warnings) out.warnings.push_back(where + w);
     out.settings = one.settings;
   }
   return out;
 }
 
+Settings withChangedSettings(const Settings& before, const Settings& after, Settings into) {
+  for (const Option& o : options()) {
+    if (!(o.flags & kPersisted)) continue;
+    const std::string value = formatValue(o, after);
+    if (value != formatValue(o, before)) applyValue(o, value, into);
+  }
+  return into;
+}
+
+Settings clampSettings(Settings s) {
+  const Settings defaults;
+  for (const Option& o : options()) {
+    std::visit(
+        [&](auto member) {
+          using T = FieldType<decltype(member)>;
+          if constexpr (std::is_same_v<T, double>) {
+            double& v = s.*member;
+            v = std::isfinite(v) ? std::fmin(std::fmax(v, o.lo), o.hi) : defaults.*member;
+          } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+            T& v = s.*member;
+            if (static_cast<double>(v) < o.lo) v = static_cast<T>(o.lo);
+            if (static_cast<double>(v) > o.hi) v = static_cast<T>(o.hi);
+          }
+        },
+        o.field);
+  }
+  return s;
+}
+
+SettingRange settingRange(double Settings::*field) {
+  for (const Option& o : options()) {
+    if (const auto* member = std::get_if<double Settings::*>(&o.field); member && *member == field) return {o.lo, o.hi};
+  }
+  return {0.0, 0.0};
+}
+
+bool usesSavedSettings(const Settings& s) { return s.frames == 0 || !s.settingsPath.empty(); }
+
 std::string settingsUsage() {
+  const Settings defaults;
   std::ostringstream s;
   s << "usage: skyscape [options]\n";
   for (const Option& o : options()) {
     std::string lhs = std::string("  --") + o.name + " " + o.valueHint;
     if (lhs.size() < 26) lhs.resize(26, ' ');
-    s << lhs << " " << o.help << "\n";
+    std::string help = o.help;
+    if (o.hi > o.lo && !std::holds_alternative<std::optional<glm::dvec3> Settings::*>(o.field)) {
+      help += " (" + rangeText(o) + ", default " + formatValue(o, defaults) + ")";
+    } else if (std::holds_alternative<bool Settings::*>(o.field)) {
+      help += " (default " + formatValue(o, defaults) + ")";
+    }
+    s << lhs << " " << help << "\n";
   }
   s << "  --help                   show this help\n";
   return s.str();

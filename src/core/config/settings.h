@@ -1,6 +1,10 @@
-// One settings struct, read by the command line, the page's URL parameters and the HUD.
-// The same parser serves both: strictly on the desktop (a bad flag is an error, exit 2) and
-// leniently in the page (a bad value becomes a visible warning and the default stays).
+// One settings struct, read by the command line, the page's URL parameters, the settings file
+// and the HUD, and one table of options (settings.cpp) that every one of them reads: each
+// option knows its field, its range, whether it persists and whether it is desktop-only. The
+// struct's member initialisers are the defaults.
+// The same parser serves flags and URL parameters: strictly on the desktop (a bad flag is an
+// error, exit 2) and leniently in the page (a bad value becomes a visible warning and the
+// default stays).
 #pragma once
 
 #include <cstdint>
@@ -16,7 +20,7 @@ struct Settings {
   std::uint32_t seed = 1;
   int width = 1280, height = 720;    // window size in screen units (desktop)
   int frames = 0;                    // render this many frames then exit; 0 = until closed
-  double fixedDt = 0.0;              // seconds simulated per frame; 0 = real time
+  double fixedDt = 0.0;              // seconds simulated per frame, in full; 0 = real time
   std::string screenshotPath;        // PNG of the last frame (desktop)
   std::string statsPath;             // JSON stats at exit (desktop)
   std::string scriptPath;            // timed input script
@@ -24,7 +28,7 @@ struct Settings {
   std::optional<glm::dvec3> startPosition;  // metres; default: above the terrain at the origin
   double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)
   double timeOfDay = 15.5;           // hours, 0-24
-  int viewDistanceTiles = 8;         // load radius
+  double viewDistance = 2048.0;      // metres of terrain around the viewer (core/terrain/view_range.h)
   double fogStart = 0.0, fogEnd = 0.0;  // metres; 0 = follow the view distance
   double mouseSensitivity = 2.5;     // milliradians of pitch/roll per pixel of mouse motion
   bool invertPitch = false;
@@ -44,18 +48,36 @@ struct ParsedSettings {
 };
 
 // Strict (desktop flags): the first problem is an error. Lenient (the page's URL parameters):
-// each problem is a warning and the default stays; flags that need files or end the run
-// (--screenshot, --stats, --script, --shader-dir, --settings, --frames, --help) are ignored.
+// each problem is a warning and the default stays; desktop-only flags (files, --frames,
+// --help) are ignored with a warning.
 enum class ParseMode { Strict, Lenient };
 
 // Parses `--name value` or `--name=value` arguments (argv without the program name) over `base`.
 ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mode, const Settings& base = {});
 
-// Persistence: the settings a person changes in the HUD, as `name=value` lines (the flag
-// names). Reading is lenient: an unknown, unreadable or out-of-range line is a warning and
-// that setting keeps its value from `base`.
+// Persistence: the persisted options as `name=value` lines (the flag names). Reading is
+// lenient: an unknown, unreadable or out-of-range line is a warning and that setting keeps
+// its value from `base`.
 std::string serializeSettings(const Settings& s);
 ParsedSettings parseSettingsText(const std::string& text, const Settings& base = {});
+
+// The persisted options whose value differs between `before` and `after`, copied from
+// `after` onto `into`: what a person changed in the panel, over what was stored.
+Settings withChangedSettings(const Settings& before, const Settings& after, Settings into);
+
+// Every number brought back into its option's range (a non-finite one to its default): for
+// values typed into the HUD, which must obey the same limits as the flags.
+Settings clampSettings(Settings s);
+
+// The accepted range of a numeric option, for the HUD's sliders.
+struct SettingRange {
+  double lo, hi;
+};
+SettingRange settingRange(double Settings::*field);
+
+// Runs that read and write saved settings: interactive ones, and automation runs (--frames)
+// only when --settings names a file, so automation behaves the same on every machine.
+bool usesSavedSettings(const Settings& s);
 
 std::string settingsUsage();
 

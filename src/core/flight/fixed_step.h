@@ -15,16 +15,14 @@ namespace sky {
 
 class FixedStepper {
  public:
-  // hz > 0: simulation steps per second. maxFrameDt: the longest frame that is simulated
-  // in full (seconds); a pause, a breakpoint or a hidden browser tab must not teleport.
-  explicit FixedStepper(double hz = 120.0, double maxFrameDt = 0.25)
-      : step_(1.0 / hz), maxFrameDt_(maxFrameDt) {}
+  // hz > 0: simulation steps per second. How long a frame may be is the caller's policy
+  // (core/sim/simulation.h clamps real frames).
+  explicit FixedStepper(double hz = 120.0) : step_(1.0 / hz) {}
 
-  // Adds one frame's time (negative or NaN counts as 0, longer than maxFrameDt as
-  // maxFrameDt) and returns how many fixed steps to run now.
+  // Adds one frame's time (negative or NaN counts as 0) and returns how many fixed steps to
+  // run now.
   int advance(double frameDt) {
     if (!(frameDt > 0.0)) frameDt = 0.0;
-    if (frameDt > maxFrameDt_) frameDt = maxFrameDt_;
     accumulator_ += frameDt;
     // The tiny bias counts a step that rounding left a hair short (3 x 1/360 s must be
     // exactly one 1/120 s step), so equal time gives equal step counts at any frame rate.
@@ -40,7 +38,6 @@ class FixedStepper {
 
  private:
   double step_;
-  double maxFrameDt_;
   double accumulator_ = 0.0;  // seconds not yet simulated
 };
 

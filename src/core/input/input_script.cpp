@@ -27,10 +27,13 @@ std::string lower(std::string_view word) {
   return out;
 }
 
-bool isKnownKey(const std::string& name) { return keyFromName(name) != Key::Unknown; }
-
-bool isAxisName(const std::string& name) {
-  return name == "pitch" || name == "roll" || name == "yaw" || name == "throttle";
+bool axisFromName(const std::string& name, ScriptAxis& axis) {
+  static const std::pair<const char*, ScriptAxis> kAxes[] = {
+      {"pitch", ScriptAxis::Pitch}, {"roll", ScriptAxis::Roll}, {"yaw", ScriptAxis::Yaw}, {"throttle", ScriptAxis::Throttle}};
+  for (const auto& [n, a] : kAxes) {
+    if (name == n) return axis = a, true;
+  }
+  return false;
 }
 
 bool parseNumber(std::string_view word, double& out) {
@@ -40,11 +43,19 @@ bool parseNumber(std::string_view word, double& out) {
   return !in.fail() && in.peek() == std::char_traits<char>::eof() && std::isfinite(out);
 }
 
+// The shortest text that reads back as `value`: -1.0000001 is never shown as -1.
 std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.imbue(std::locale::classic());
-  out << value;
-  return out.str();
+  std::string text;
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream out;
+    out.imbue(std::locale::classic());
+    out.precision(digits);
+    out << value;
+    text = out.str();
+    double back = 0.0;
+    if (parseNumber(text, back) && back == value) break;
+  }
+  return text;
 }
 
 std::vector<std::string_view> splitWords(std::string_view line) {
@@ -78,14 +89,13 @@ std::string parseEvent(const std::vector<std::string_view>& words, double previo
   if (command == "press" || command == "release") {
     event.kind = command == "press" ? ScriptEvent::Press : ScriptEvent::Release;
     if (words.size() < 3) return quoted(words[1]) + " needs a key";
-    event.key_or_axis = upper(words[2]);
-    if (!isKnownKey(event.key_or_axis)) return "unknown key " + quoted(words[2]);
+    event.key = keyFromName(upper(words[2]));
+    if (event.key == Key::Unknown) return "unknown key " + quoted(words[2]);
     expectedWords = 3;
   } else if (command == "axis") {
     event.kind = ScriptEvent::Axis;
     if (words.size() < 4) return "'axis' needs a name and a value";
-    event.key_or_axis = lower(words[2]);
-    if (!isAxisName(event.key_or_axis)) {
+    if (!axisFromName(lower(words[2]), event.axis)) {
       return "unknown axis " + quoted(words[2]) + " (expected pitch, roll, yaw or throttle)";
     }
     if (!parseNumber(words[3], event.value)) return "bad axis value " + quoted(words[3]);

@@ -4,8 +4,8 @@
 //     TIME release KEY              3   release w
 //     TIME axis NAME VALUE          1.2 axis roll -0.5
 // TIME is in seconds, >= 0, never smaller than the line before. Words are case-insensitive;
-// KEY is one the app reacts to (core/keys.h: W A S D Q E R C P SHIFT SPACE UP DOWN LEFT
-// RIGHT ESCAPE F1 F11 F12); NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1].
+// KEY is one the app reacts to (core/input/keys.h: W A S D Q E R C P SHIFT SPACE UP DOWN
+// LEFT RIGHT ESCAPE F1 F11 F12); NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1].
 // '#' starts a comment.
 #pragma once
 
@@ -15,14 +15,19 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input/keys.h"
+
 namespace sky {
+
+enum class ScriptAxis { Pitch, Roll, Yaw, Throttle };
 
 struct ScriptEvent {
   enum Kind { Press, Release, Axis };
   double time = 0.0;  // seconds from the start of the script
   Kind kind = Press;
-  std::string key_or_axis;  // keys upper-case ("W", "SHIFT"), axes lower-case ("roll")
-  double value = 0.0;       // Axis only
+  Key key = Key::Unknown;             // Press and Release
+  ScriptAxis axis = ScriptAxis::Pitch;  // Axis
+  double value = 0.0;                 // Axis: in [-1, 1]
 };
 
 struct ScriptParseResult {

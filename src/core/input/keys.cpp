@@ -1,20 +1,38 @@
 #include "core/input/keys.h"
 
-#include <utility>
-
 namespace sky {
 
+namespace {
+
+struct KeyName {
+  Key key;
+  std::string_view script, label;
+};
+
+constexpr KeyName kNames[] = {
+    {Key::W, "W", "W"},           {Key::A, "A", "A"},          {Key::S, "S", "S"},
+    {Key::D, "D", "D"},           {Key::Q, "Q", "Q"},          {Key::E, "E", "E"},
+    {Key::R, "R", "R"},           {Key::C, "C", "C"},          {Key::P, "P", "P"},
+    {Key::Shift, "SHIFT", "Shift"}, {Key::Space, "SPACE", "Space"}, {Key::Up, "UP", "Up"},
+    {Key::Down, "DOWN", "Down"},  {Key::Left, "LEFT", "Left"}, {Key::Right, "RIGHT", "Right"},
+    {Key::Escape, "ESCAPE", "Esc"}, {Key::F1, "F1", "F1"},     {Key::F11, "F11", "F11"},
+    {Key::F12, "F12", "F12"},
+};
+
+}  // namespace
+
 Key keyFromName(std::string_view name) {
-  static constexpr std::pair<std::string_view, Key> kNames[] = {
-      {"W", Key::W},         {"A", Key::A},         {"S", Key::S},        {"D", Key::D},
-      {"Q", Key::Q},         {"E", Key::E},         {"R", Key::R},        {"C", Key::C},
-      {"P", Key::P},         {"SHIFT", Key::Shift}, {"SPACE", Key::Space}, {"UP", Key::Up},
-      {"DOWN", Key::Down},   {"LEFT", Key::Left},   {"RIGHT", Key::Right}, {"ESCAPE", Key::Escape},
-      {"F1", Key::F1},       {"F11", Key::F11},     {"F12", Key::F12}};
-  for (const auto& [n, k] : kNames) {
-    if (name == n) return k;
+  for (const KeyName& k : kNames) {
+    if (name == k.script) return k.key;
   }
   return Key::Unknown;
+}
+
+std::string_view keyLabel(Key key) {
+  for (const KeyName& k : kNames) {
+    if (key == k.key) return k.label;
+  }
+  return "?";
 }
 
 }  // namespace sky

@@ -1,5 +1,6 @@
-// The keys Skyscape reacts to, and their names in input scripts ("W", "SHIFT", "F1"): one
-// table for the script parser, the app and the platform layer's key mapping.
+// The keys Skyscape reacts to, with their names in input scripts ("W", "SHIFT", "F1") and in
+// the help overlay ("Shift", "Esc"): one table for the script parser, the bindings and the
+// platform layer's key mapping.
 #pragma once
 
 #include <string_view>
@@ -13,5 +14,7 @@ inline constexpr int kKeyCount = static_cast<int>(Key::F12) + 1;
 
 // Upper-case script name to key; Key::Unknown for any other name.
 Key keyFromName(std::string_view name);
+// How the help overlay writes the key ("Shift", "Up", "Esc").
+std::string_view keyLabel(Key key);
 
 }  // namespace sky

@@ -5,27 +5,28 @@
 
 namespace sky {
 
-TileStreamer::TileStreamer(const TerrainParams& terrain, const StreamParams& params)
-    : terrain_(terrain), params_(params) {
-  params_.loadRadius = std::max(params_.loadRadius, 1);
-  params_.unloadRadius = std::max(params_.unloadRadius, params_.loadRadius + 1);
+TileStreamer::TileStreamer(const TerrainParams& terrain, const ViewRange& range)
+    : terrain_(terrain), range_(range) {
+  // Whatever the caller asks, a bounded circle and an unload margin of at least one tile.
+  const double size = tileSize(terrain_, 0);
+  range_.loadMetres = std::clamp(range_.loadMetres, size, kMaxViewMetres);
+  range_.unloadMetres = std::max(range_.unloadMetres, range_.loadMetres + size);
 }
 
 void TileStreamer::update(const glm::dvec3& focus, const glm::dvec3& viewDir) {
-  centre_ = tileAt(terrain_, focus.x, focus.z, 0);
+  const TileKey centre = tileAt(terrain_, focus.x, focus.z, 0);
   const double size = tileSize(terrain_, 0);
-  const auto distanceInTiles = [&](const TileKey& k) {
+  const auto distance = [&](const TileKey& k) {  // metres from the focus to the tile's centre
     const glm::dvec3 o = tileOrigin(terrain_, k);
-    const double dx = (o.x + 0.5 * size - focus.x) / size;
-    const double dz = (o.z + 0.5 * size - focus.z) / size;
+    const double dx = o.x + 0.5 * size - focus.x;
+    const double dz = o.z + 0.5 * size - focus.z;
     return std::sqrt(dx * dx + dz * dz);
   };
 
-  // Free what is beyond the unload radius (in-flight tiles are simply dropped on arrival).
-  const double unload = params_.unloadRadius;
+  // Free what is beyond the unload distance (in-flight tiles are simply dropped on arrival).
   for (auto it = tiles_.begin(); it != tiles_.end();) {
-    if (distanceInTiles(it->first) > unload) {
-      if (it->second == State::Ready) {
+    if (distance(it->first) > range_.unloadMetres) {
+      if (it->second.state == State::Ready) {
         evicted_.push_back(it->first);
         --ready_;
       } else {
@@ -37,13 +38,14 @@ void TileStreamer::update(const glm::dvec3& focus, const glm::dvec3& viewDir) {
     }
   }
 
-  // Wanted: every tile whose centre is within the load radius.
+  // Wanted: every tile whose centre is within the load distance (and half a tile).
   missing_.clear();
-  const int r = params_.loadRadius;
+  const double reach = range_.loadMetres + 0.5 * size;
+  const int r = static_cast<int>(std::ceil(reach / size));
   for (int dz = -r; dz <= r; ++dz) {
     for (int dx = -r; dx <= r; ++dx) {
-      const TileKey k{0, centre_.x + dx, centre_.z + dz};
-      if (distanceInTiles(k) <= r + 0.5 && tiles_.find(k) == tiles_.end()) missing_.push_back(k);
+      const TileKey k{0, centre.x + dx, centre.z + dz};
+      if (distance(k) <= reach && tiles_.find(k) == tiles_.end()) missing_.push_back(k);
     }
   }
 
@@ -70,18 +72,24 @@ std::vector<TileKey> TileStreamer::takeRequests(std::size_t max) {
   const std::size_t n = std::min(max, missing_.size());
   std::vector<TileKey> out(missing_.begin(), missing_.begin() + static_cast<std::ptrdiff_t>(n));
   missing_.erase(missing_.begin(), missing_.begin() + static_cast<std::ptrdiff_t>(n));
-  for (const TileKey& k : out) tiles_.emplace(k, State::InFlight);
+  for (const TileKey& k : out) tiles_.emplace(k, Entry{});
   inFlight_ += n;
   return out;
 }
 
-bool TileStreamer::accept(const TileKey& key) {
+bool TileStreamer::accept(const TileKey& key, float minHeight, float maxHeight) {
   const auto it = tiles_.find(key);
-  if (it == tiles_.end() || it->second != State::InFlight) return false;
-  it->second = State::Ready;
+  if (it == tiles_.end() || it->second.state != State::InFlight) return false;
+  it->second = Entry{State::Ready, minHeight, maxHeight};
   --inFlight_;
   ++ready_;
   return true;
+}
+
+void TileStreamer::forEachReady(const std::function<void(const TileKey&, float, float)>& fn) const {
+  for (const auto& [key, e] : tiles_) {
+    if (e.state == State::Ready) fn(key, e.minHeight, e.maxHeight);
+  }
 }
 
 std::vector<TileKey> TileStreamer::takeEvictions() {

@@ -1,57 +1,59 @@
 // Decides which terrain tiles should exist around the viewer: requests missing ones nearest
-// (and in front) first, and frees those beyond the unload radius, so the number of live tiles
-// stays bounded however far the flight goes. Pure bookkeeping: building and uploading happen
-// elsewhere (TileBuilder, the render layer).
+// (and in front) first, and frees those beyond the unload distance, so the number of live
+// tiles stays bounded however far the flight goes. Pure bookkeeping, and the one record of
+// what is live: a tile is "ready" from the moment it is handed to the render layer until it
+// is evicted. Building and uploading happen elsewhere (TileBuilder, TerrainPipeline).
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "core/terrain/terrain.h"
+#include "core/terrain/view_range.h"
 
 namespace sky {
 
-struct StreamParams {
-  int loadRadius = 8;     // tiles (circular): requested when within this many tiles
-  int unloadRadius = 10;  // tiles: freed beyond this (> loadRadius, so tiles don't flicker)
-};
-
 class TileStreamer {
  public:
-  TileStreamer(const TerrainParams& terrain, const StreamParams& params);
+  TileStreamer(const TerrainParams& terrain, const ViewRange& range);
 
   // Recomputes the wanted set around `focus`; `viewDir` favours tiles in front.
   void update(const glm::dvec3& focus, const glm::dvec3& viewDir);
 
   // Up to `max` wanted tiles not yet requested, best first; they become "in flight".
   std::vector<TileKey> takeRequests(std::size_t max);
-  // A requested tile was built. False if it is no longer wanted (the caller drops it).
-  bool accept(const TileKey& key);
-  // Ready tiles that left the unload radius since the last call: free their GPU data.
+  // A requested tile is handed to the render layer, with its height range (for culling).
+  // False if it is no longer wanted (the caller drops it).
+  bool accept(const TileKey& key, float minHeight, float maxHeight);
+  // Ready tiles that left the unload distance since the last call: free their GPU data.
   std::vector<TileKey> takeEvictions();
 
   bool isReady(const TileKey& key) const {
     const auto it = tiles_.find(key);
-    return it != tiles_.end() && it->second == State::Ready;
+    return it != tiles_.end() && it->second.state == State::Ready;
   }
+  // Each ready tile with its height range, in no particular order.
+  void forEachReady(const std::function<void(const TileKey&, float minHeight, float maxHeight)>& fn) const;
   std::size_t liveCount() const { return ready_; }
   std::size_t inFlightCount() const { return inFlight_; }
   std::size_t wantedMissingCount() const { return missing_.size(); }
-  const StreamParams& params() const { return params_; }
-  TileKey centre() const { return centre_; }
 
  private:
   enum class State { InFlight, Ready };
+  struct Entry {
+    State state = State::InFlight;
+    float minHeight = 0.0f, maxHeight = 0.0f;
+  };
   TerrainParams terrain_;
-  StreamParams params_;
-  std::unordered_map<TileKey, State, TileKeyHash> tiles_;
+  ViewRange range_;
+  std::unordered_map<TileKey, Entry, TileKeyHash> tiles_;
   std::vector<TileKey> missing_;  // wanted, not requested; sorted best first
   std::vector<TileKey> evicted_;
   std::size_t ready_ = 0, inFlight_ = 0;
-  TileKey centre_;
 };
 
 }  // namespace sky

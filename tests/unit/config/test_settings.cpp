@@ -1,6 +1,9 @@
 // The one settings parser: desktop flags (strict) and URL parameters (lenient).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <iterator>
+
 #include "core/config/settings.h"
 
 namespace sky {
@@ -9,7 +12,7 @@ namespace {
 TEST(Settings, ParsesEveryFormOfFlag) {
   const ParsedSettings p = parseSettings({"--seed", "42", "--width=800", "--height", "600", "--frames", "10",
                                           "--pos", "1.5,-2,1e8", "--heading", "90", "--time", "18.5",
-                                          "--msaa", "off", "--view", "6", "--dt", "0.016"},
+                                          "--msaa", "off", "--view", "1536", "--dt", "0.016"},
                                          ParseMode::Strict);
   ASSERT_TRUE(p.ok()) << p.error;
   EXPECT_EQ(p.settings.seed, 42u);
@@ -21,7 +24,7 @@ TEST(Settings, ParsesEveryFormOfFlag) {
   EXPECT_EQ(p.settings.headingDegrees, 90.0);
   EXPECT_EQ(p.settings.timeOfDay, 18.5);
   EXPECT_FALSE(p.settings.msaa);
-  EXPECT_EQ(p.settings.viewDistanceTiles, 6);
+  EXPECT_EQ(p.settings.viewDistance, 1536.0);
   EXPECT_DOUBLE_EQ(p.settings.fixedDt, 0.016);
 }
 
@@ -62,11 +65,32 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
   EXPECT_NE(p.warnings[0].find("desktop"), std::string::npos);
 }
 
-TEST(Settings, UsageListsEveryFlag) {
+// The command line the README documents, flag by flag.
+const char* const kEveryFlag[] = {"seed", "width", "height", "frames", "dt", "screenshot", "stats", "script",
+                                  "shader-dir", "pos", "heading", "time", "view", "fog-start", "fog-end", "mouse",
+                                  "invert-pitch", "wireframe", "msaa", "hud", "paused", "settings"};
+
+TEST(Settings, UsageListsEveryFlagAndNothingElse) {
   const std::string u = settingsUsage();
-  for (const char* flag : {"--seed", "--width", "--height", "--frames", "--screenshot", "--stats", "--script", "--pos"}) {
-    EXPECT_NE(u.find(flag), std::string::npos) << flag;
+  int listed = 0;
+  for (std::size_t at = u.find("  --"); at != std::string::npos; at = u.find("\n  --", at + 1)) ++listed;
+  EXPECT_EQ(listed, static_cast<int>(std::size(kEveryFlag)) + 1);  // and --help
+  for (const char* flag : kEveryFlag) {
+    EXPECT_NE(u.find(std::string("  --") + flag + " "), std::string::npos) << flag;
+    // Each listed flag is one the parser knows.
+    EXPECT_EQ(parseSettings({std::string("--") + flag + "=x"}, ParseMode::Strict).error.find("unknown flag"),
+              std::string::npos) << flag;
   }
+  EXPECT_NE(u.find("--help"), std::string::npos);
+  EXPECT_NE(u.find("512..6144"), std::string::npos) << "ranges come from the table";
+}
+
+TEST(Settings, MessagesQuoteAHugeValueShortened) {
+  const std::string huge(1 << 20, '7');
+  const std::string error = parseSettings({"--seed", huge}, ParseMode::Strict).error;
+  EXPECT_NE(error.find("--seed"), std::string::npos);
+  EXPECT_LT(error.size(), 300u);
+  EXPECT_NE(error.find("1048576 bytes"), std::string::npos) << error;
 }
 
 }  // namespace
@@ -78,7 +102,7 @@ namespace {
 TEST(SettingsPersistence, RoundTripsWhatThePanelChanges) {
   Settings s;
   s.seed = 777;
-  s.viewDistanceTiles = 12;
+  s.viewDistance = 3072;
   s.timeOfDay = 7.25;
   s.mouseSensitivity = 4.5;
   s.invertPitch = true;
@@ -89,19 +113,68 @@ TEST(SettingsPersistence, RoundTripsWhatThePanelChanges) {
   const ParsedSettings back = parseSettingsText(serializeSettings(s));
   EXPECT_TRUE(back.warnings.empty());
   EXPECT_EQ(back.settings.seed, 777u);
-  EXPECT_EQ(back.settings.viewDistanceTiles, 12);
+  EXPECT_EQ(back.settings.viewDistance, 3072.0);
   EXPECT_EQ(back.settings.timeOfDay, 7.25);
   EXPECT_EQ(back.settings.mouseSensitivity, 4.5);
   EXPECT_TRUE(back.settings.invertPitch);
   EXPECT_FALSE(back.settings.msaa);
   EXPECT_TRUE(back.settings.wireframe);
+  EXPECT_EQ(back.settings.fogStart, 300.0);
   EXPECT_EQ(back.settings.fogEnd, 1800.0);
 }
 
+TEST(SettingsPersistence, ByteOrderMarkDoesNotCostTheFirstLine) {
+  const ParsedSettings p = parseSettingsText("\xEF\xBB\xBFseed=31\ntime=6\n");
+  EXPECT_TRUE(p.warnings.empty()) << p.warnings[0];
+  EXPECT_EQ(p.settings.seed, 31u);
+}
+
+TEST(SettingsPersistence, SavesWhatThePanelChangedOverWhatWasStored) {
+  // Stored: seed 5. This run: --time 9 on the command line, then the panel moves the time of
+  // day and the view. Saved: the panel's values, the stored seed, never the command line's.
+  Settings stored;
+  stored.seed = 5;
+  Settings run = stored;
+  run.timeOfDay = 9.0;  // from the command line
+  const Settings before = run;
+  Settings after = run;
+  after.timeOfDay = 4.3;
+  after.viewDistance = 4096.0;
+  const Settings saved = withChangedSettings(before, after, stored);
+  EXPECT_EQ(saved.seed, 5u);
+  EXPECT_EQ(saved.timeOfDay, 4.3);
+  EXPECT_EQ(saved.viewDistance, 4096.0);
+  EXPECT_EQ(withChangedSettings(before, run, stored).timeOfDay, stored.timeOfDay) << "the command line was saved";
+}
+
+TEST(SettingsPersistence, TypedValuesAreClampedToTheFlagsLimits) {
+  Settings s;
+  s.fogEnd = 1e30;
+  s.viewDistance = 60 * 256.0;
+  s.timeOfDay = std::nan("");
+  s.mouseSensitivity = -3.0;
+  const Settings c = clampSettings(s);
+  EXPECT_EQ(c.fogEnd, 100000.0);
+  EXPECT_EQ(c.viewDistance, 6144.0);
+  EXPECT_EQ(c.timeOfDay, Settings{}.timeOfDay);
+  EXPECT_EQ(c.mouseSensitivity, 0.5);
+  // What is clamped parses back as a flag would.
+  EXPECT_TRUE(parseSettingsText(serializeSettings(c)).warnings.empty());
+}
+
+TEST(SettingsPersistence, OnlyInteractiveRunsOrANamedFileUseSavedSettings) {
+  Settings s;
+  EXPECT_TRUE(usesSavedSettings(s));
+  s.frames = 10;
+  EXPECT_FALSE(usesSavedSettings(s));
+  s.settingsPath = "x.ini";
+  EXPECT_TRUE(usesSavedSettings(s));
+}
+
 TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {
-  const ParsedSettings p = parseSettingsText("seed=12\nview=999\ngarbage\nmouse=abc\nscreenshot=/tmp/x.png\n\r\n# comment\ntime=9\n");
+  const ParsedSettings p = parseSettingsText("seed=12\nview=99999\ngarbage\nmouse=abc\nscreenshot=/tmp/x.png\n\r\n# comment\ntime=9\n");
   EXPECT_EQ(p.settings.seed, 12u);
-  EXPECT_EQ(p.settings.viewDistanceTiles, Settings{}.viewDistanceTiles);
+  EXPECT_EQ(p.settings.viewDistance, Settings{}.viewDistance);
   EXPECT_EQ(p.settings.mouseSensitivity, Settings{}.mouseSensitivity);
   EXPECT_TRUE(p.settings.screenshotPath.empty());  // not a persisted setting
   EXPECT_EQ(p.settings.timeOfDay, 9.0);
@@ -112,10 +185,10 @@ TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {
 }
 
 TEST(SettingsPersistence, CommandLineWinsOverStoredSettings) {
-  const ParsedSettings stored = parseSettingsText("seed=5\nview=10\n");
+  const ParsedSettings stored = parseSettingsText("seed=5\nview=2560\n");
   const ParsedSettings p = parseSettings({"--seed", "6"}, ParseMode::Strict, stored.settings);
   EXPECT_EQ(p.settings.seed, 6u);
-  EXPECT_EQ(p.settings.viewDistanceTiles, 10);
+  EXPECT_EQ(p.settings.viewDistance, 2560.0);
 }
 
 }  // namespace

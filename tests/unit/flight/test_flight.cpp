@@ -229,27 +229,15 @@ TEST(FixedStep, StepAloneIsConsistentAcrossCallSizes) {
   EXPECT_NEAR(coarse.state().headingDegrees(), fine.state().headingDegrees(), 0.5);
 }
 
-TEST(FixedStep, ClampsLongAndInvalidFrames) {
-  FixedStepper stepper(120.0, 0.25);
+TEST(FixedStep, IgnoresInvalidFramesAndKeepsTheRemainder) {
+  FixedStepper stepper(120.0);
   EXPECT_EQ(stepper.advance(-1.0), 0);
   EXPECT_EQ(stepper.advance(std::numeric_limits<double>::quiet_NaN()), 0);
-  EXPECT_EQ(stepper.advance(30.0), 30);  // 0.25 s worth, not 30 s
+  EXPECT_EQ(stepper.advance(0.25), 30);
   EXPECT_NEAR(stepper.alpha(), 0.0, 1e-6);
   EXPECT_EQ(stepper.advance(1.0 / 240), 0);
   EXPECT_NEAR(stepper.alpha(), 0.5, 1e-9);
   EXPECT_EQ(stepper.advance(1.0 / 240), 1);
-}
-
-TEST(FixedStep, HugeFrameMovesPlaneAtMostMaxFrameDt) {
-  FlightModel model = levelAt(500);
-  FixedStepper stepper;
-  const glm::dvec3 start = model.state().position;
-  for (int n = stepper.advance(30.0); n > 0; --n) {
-    model.step({1.0, 0, 0, 0, true}, stepper.step(), kLowland);
-  }
-  const double maxSpeed = model.params().topSpeed * model.params().boostMultiplier;
-  EXPECT_LE(glm::length(model.state().position - start), maxSpeed * 0.25);
-  EXPECT_GT(glm::length(model.state().position - start), 0.0);
 }
 
 TEST(FixedStep, InterpolateBlendsPositionAndOrientation) {

@@ -25,19 +25,19 @@ TEST(InputScript, ParsesEveryKindWithCommentsAndBlankLines) {
   ASSERT_EQ(result.events.size(), 7u);
 
   EXPECT_EQ(result.events[0].kind, ScriptEvent::Press);
-  EXPECT_EQ(result.events[0].key_or_axis, "W");
+  EXPECT_EQ(result.events[0].key, Key::W);
   EXPECT_EQ(result.events[0].time, 0.0);
 
   EXPECT_EQ(result.events[1].kind, ScriptEvent::Axis);
-  EXPECT_EQ(result.events[1].key_or_axis, "roll");
+  EXPECT_EQ(result.events[1].axis, ScriptAxis::Roll);
   EXPECT_DOUBLE_EQ(result.events[1].value, 0.75);
   EXPECT_DOUBLE_EQ(result.events[1].time, 0.5);
 
-  EXPECT_EQ(result.events[2].key_or_axis, "SHIFT");
+  EXPECT_EQ(result.events[2].key, Key::Shift);
   EXPECT_EQ(result.events[3].kind, ScriptEvent::Release);
-  EXPECT_EQ(result.events[3].key_or_axis, "W");
+  EXPECT_EQ(result.events[3].key, Key::W);
   EXPECT_DOUBLE_EQ(result.events[4].value, -1.0);
-  EXPECT_EQ(result.events[5].key_or_axis, "F12");
+  EXPECT_EQ(result.events[5].key, Key::F12);
   EXPECT_DOUBLE_EQ(result.events[6].time, 3.0);
 }
 
@@ -92,27 +92,29 @@ TEST(ScriptPlayer, DeliversDueEventsOnceAndInOrder) {
   ASSERT_TRUE(script.ok()) << script.error;
   ScriptPlayer player(script.events);
   std::vector<std::string> seen;
-  const auto record = [&seen](const ScriptEvent& e) { seen.push_back(e.key_or_axis); };
+  const auto record = [&seen](const ScriptEvent& e) {
+    seen.push_back(e.kind == ScriptEvent::Axis ? "axis" : std::string(keyLabel(e.key)));
+  };
 
   player.advanceTo(0.0, record);
   EXPECT_EQ(seen, (std::vector<std::string>{"W"}));
   player.advanceTo(0.5, record);
   EXPECT_EQ(seen.size(), 1u);
   player.advanceTo(1.0, record);  // same time: file order
-  EXPECT_EQ(seen, (std::vector<std::string>{"W", "D", "roll"}));
+  EXPECT_EQ(seen, (std::vector<std::string>{"W", "D", "axis"}));
   player.advanceTo(0.2, record);  // time going back delivers nothing again
   EXPECT_EQ(seen.size(), 3u);
   EXPECT_FALSE(player.finished());
   player.advanceTo(100.0, record);
-  EXPECT_EQ(seen, (std::vector<std::string>{"W", "D", "roll", "W"}));
+  EXPECT_EQ(seen, (std::vector<std::string>{"W", "D", "axis", "W"}));
   EXPECT_TRUE(player.finished());
 }
 
 TEST(ScriptPlayer, SortsEventsBuiltInCode) {
   std::vector<ScriptEvent> events(3);
-  events[0] = {2.0, ScriptEvent::Release, "A", 0.0};
-  events[1] = {1.0, ScriptEvent::Press, "A", 0.0};
-  events[2] = {1.0, ScriptEvent::Axis, "yaw", -0.5};
+  events[0] = {2.0, ScriptEvent::Release, Key::A, ScriptAxis::Pitch, 0.0};
+  events[1] = {1.0, ScriptEvent::Press, Key::A, ScriptAxis::Pitch, 0.0};
+  events[2] = {1.0, ScriptEvent::Axis, Key::Unknown, ScriptAxis::Yaw, -0.5};
   ScriptPlayer player(events);
   std::vector<double> times;
   std::vector<ScriptEvent::Kind> kinds;

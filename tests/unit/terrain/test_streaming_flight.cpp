@@ -1,47 +1,80 @@
-// A long flight at full boost through the real streamer and builder: with the page's slowest
-// setting (one tile built per frame, no worker threads) the ground under and ahead of the
-// plane is always there, and the live tile count stays bounded.
+// A long flight at full boost through the real terrain pipeline (streamer, builder, upload
+// budget), as the app drives it: with the page's slowest setting (one tile built per frame, no
+// worker threads) the ground under and ahead of the plane is always there, the live tile
+// count stays bounded, and what the render layer is told to hold matches what is live.
 #include <gtest/gtest.h>
 
-#include <memory>
+#include <set>
 
 #include <glm/geometric.hpp>
 
-#include "core/terrain/tile_builder.h"
-#include "core/terrain/tile_streamer.h"
+#include "core/terrain/terrain_pipeline.h"
 
 namespace sky {
 namespace {
 
+struct KeyLess {
+  bool operator()(const TileKey& a, const TileKey& b) const {
+    return a.level != b.level ? a.level < b.level : a.x != b.x ? a.x < b.x : a.z < b.z;
+  }
+};
+
 TEST(StreamingFlight, NoHoleAheadAtFullBoostWithOneTilePerFrame) {
-  auto terrain = std::make_shared<const Terrain>(42);
-  const TerrainParams& p = terrain->params();
-  TileStreamer streamer(p, StreamParams{8, 10});
-  TileBuilder builder(terrain, 0);
+  const TerrainParams params;
+  const ViewRange range = viewRangeFor(params, 2048.0);
+  TerrainPipeline pipeline(42, range, 0, params);
+  TerrainBudget budget;
+  budget.buildSecondsPerFrame = 0.0;  // exactly one tile per frame, however fast the machine
   const double speed = 240.0, dt = 1.0 / 60.0;  // boost top speed, 60 fps
   const glm::dvec3 dir = glm::normalize(glm::dvec3(0.8, 0.0, -0.6));
   glm::dvec3 pos(-5000.0, 300.0, 7000.0);
-  const double size = tileSize(p, 0);
+  std::set<TileKey, KeyLess> held;  // what a render layer applying the changes holds
   std::size_t maxLive = 0;
   int holes = 0;
   for (int frame = 0; frame < 60 * 120; ++frame) {  // two minutes, ~29 km
     pos += dir * speed * dt;
-    streamer.update(pos, dir);
-    streamer.takeEvictions();
-    for (const TileKey& k : streamer.takeRequests(4 - std::min<std::size_t>(4, builder.queued()))) builder.submit(k);
-    builder.buildOnCaller(0.0);  // exactly one tile this frame
-    for (auto& mesh : builder.collect()) streamer.accept(mesh->key);
-    maxLive = std::max(maxLive, streamer.liveCount());
+    TerrainChanges changes = pipeline.update(pos, dir, budget);
+    if (changes.dropAll) held.clear();
+    for (const TileKey& k : changes.evictions) ASSERT_EQ(held.erase(k), 1u) << "evicted a tile it never uploaded";
+    for (const auto& mesh : changes.uploads) ASSERT_TRUE(held.insert(mesh->key).second) << "uploaded twice";
+    ASSERT_EQ(held.size(), pipeline.liveTiles());
+    maxLive = std::max(maxLive, pipeline.liveTiles());
     if (frame < 60 * 8) continue;  // the first seconds fill the whole circle
     // The tile under the plane and those up to 1.5 km ahead (the visible distance at this
     // speed before fog) must be ready.
-    for (double ahead = 0.0; ahead <= 1500.0; ahead += size / 2) {
-      const glm::dvec3 q = pos + dir * ahead;
-      holes += !streamer.isReady(tileAt(p, q.x, q.z));
-    }
+    holes += pipeline.missingAhead(pos, dir, 1500.0);
   }
   EXPECT_EQ(holes, 0);
-  EXPECT_LT(maxLive, 350u);
+  EXPECT_LT(maxLive, 350u);  // the unload circle: pi * 10.5^2 tiles
+}
+
+TEST(StreamingFlight, DrawListHoldsOnlyReadyTilesInView) {
+  const TerrainParams params;
+  TerrainPipeline pipeline(7, viewRangeFor(params, 1024.0), 0, params);
+  TerrainBudget budget;
+  budget.uploadsPerFrame = 1000;
+  const glm::dvec3 pos(100.0, 400.0, 100.0), dir(1.0, 0.0, 0.0);
+  for (int frame = 0; frame < 400 && (frame == 0 || pipeline.pendingTiles() > 0); ++frame) pipeline.update(pos, dir, budget);
+  ASSERT_EQ(pipeline.pendingTiles(), 0u);
+  Camera camera;
+  camera.position = pos;
+  camera.lookAlong(dir, {0.0, 1.0, 0.0});
+  camera.farPlane = 2000.0f;
+  const std::vector<TileKey> list = pipeline.drawList(camera);
+  EXPECT_GT(list.size(), 5u);
+  EXPECT_LT(list.size(), pipeline.liveTiles());  // the tiles behind are culled
+  for (const TileKey& k : list) {
+    EXPECT_TRUE(pipeline.isReady(k));
+    EXPECT_GT(tileOrigin(params, k).x + tileSize(params, 0), pos.x - 1.0) << "a tile behind the camera";
+  }
+}
+
+TEST(StreamingFlight, DistanceLoopsAreBoundedWhateverTheInput) {
+  const TerrainParams params;
+  TerrainPipeline pipeline(3, viewRangeFor(params, 1e30, 1e30, 1e30), 0, params);
+  pipeline.update({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, TerrainBudget{});
+  EXPECT_LE(pipeline.pendingTiles(), 2000u);  // at most the largest view's circle
+  EXPECT_GT(pipeline.missingAhead({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, 1e30), 0);  // returns at all
 }
 
 }  // namespace

@@ -14,6 +14,14 @@
 namespace sky {
 namespace {
 
+// Load and unload distances in tiles of the finest level.
+ViewRange inTiles(double load, double unload) {
+  ViewRange r;
+  r.loadMetres = load * tileSize(TerrainParams{}, 0);
+  r.unloadMetres = unload * tileSize(TerrainParams{}, 0);
+  return r;
+}
+
 TEST(TileKeys, TileAtFloorsNegativesToo) {
   const TerrainParams p;
   const double size = tileSize(p, 0);
@@ -30,7 +38,7 @@ TEST(TileKeys, TileAtFloorsNegativesToo) {
 
 TEST(Streamer, LoadsWithinTheRadiusNearestFirst) {
   const TerrainParams p;
-  TileStreamer s(p, StreamParams{4, 6});
+  TileStreamer s(p, inTiles(4, 6));
   const double half = tileSize(p, 0) / 2;
   s.update({half, 100.0, half}, {1.0, 0.0, 0.0});  // the centre of tile (0, 0), facing +x
   const std::vector<TileKey> order = s.takeRequests(100000);
@@ -42,7 +50,7 @@ TEST(Streamer, LoadsWithinTheRadiusNearestFirst) {
   EXPECT_LT(rank({0, 0, 1}), rank({0, -1, 0}));
   EXPECT_LT(rank({0, 0, -1}), rank({0, -1, 0}));
   EXPECT_LT(rank({0, -1, 0}), rank({0, -3, 0}));
-  for (const TileKey& k : order) EXPECT_TRUE(s.accept(k));
+  for (const TileKey& k : order) EXPECT_TRUE(s.accept(k, 0.0f, 0.0f));
   // Circle of radius 4 (+half a tile) around the centre.
   EXPECT_GT(s.liveCount(), 45u);
   EXPECT_LT(s.liveCount(), 81u);
@@ -50,7 +58,7 @@ TEST(Streamer, LoadsWithinTheRadiusNearestFirst) {
 
 TEST(Streamer, FreesBeyondTheUnloadRadiusAndStaysBoundedOverALongFlight) {
   const TerrainParams p;
-  TileStreamer s(p, StreamParams{8, 10});
+  TileStreamer s(p, inTiles(8, 10));
   std::set<std::pair<std::int64_t, std::int64_t>> live;
   std::size_t maxLive = 0, evicted = 0;
   glm::dvec3 pos{0.0, 100.0, 0.0};
@@ -58,7 +66,7 @@ TEST(Streamer, FreesBeyondTheUnloadRadiusAndStaysBoundedOverALongFlight) {
     pos += glm::dvec3(40.0, 0.0, 30.0);
     s.update(pos, {0.8, 0.0, 0.6});
     for (const TileKey& k : s.takeRequests(100000)) {
-      ASSERT_TRUE(s.accept(k));
+      ASSERT_TRUE(s.accept(k, 0.0f, 0.0f));
       live.insert({k.x, k.z});
     }
     for (const TileKey& k : s.takeEvictions()) {
@@ -80,11 +88,11 @@ TEST(Streamer, FreesBeyondTheUnloadRadiusAndStaysBoundedOverALongFlight) {
 
 TEST(Streamer, TilesThatLeftWhileBuildingAreDropped) {
   const TerrainParams p;
-  TileStreamer s(p, StreamParams{2, 3});
+  TileStreamer s(p, inTiles(2, 3));
   s.update({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
   const std::vector<TileKey> requested = s.takeRequests(100);
   s.update({1e6, 0.0, 0.0}, {1.0, 0.0, 0.0});  // teleported far away meanwhile
-  for (const TileKey& k : requested) EXPECT_FALSE(s.accept(k));
+  for (const TileKey& k : requested) EXPECT_FALSE(s.accept(k, 0.0f, 0.0f));
   EXPECT_EQ(s.liveCount(), 0u);
   EXPECT_EQ(s.inFlightCount(), 0u);
   EXPECT_TRUE(s.takeEvictions().empty());  // nothing had been uploaded

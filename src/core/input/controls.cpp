@@ -1,12 +1,18 @@
-#include "app/controls.h"
+#include "core/input/controls.h"
 
 #include <algorithm>
 
 namespace sky {
 
-void Controls::addMouse(const glm::dvec2& pixels, const FlightParams& params, const Settings& settings) {
-  const double pitchSign = settings.invertPitch ? 1.0 : -1.0;  // mouse up (dy < 0) = nose up
-  const double radiansPerPixel = settings.mouseSensitivity / 1000.0;
+bool Controls::isDown(Action action) const {
+  for (int k = 0; k < kKeyCount; ++k) {
+    if ((person_[k] || script_[k]) && actionFor(static_cast<Key>(k)) == action) return true;
+  }
+  return false;
+}
+
+void Controls::addMouse(const glm::dvec2& pixels, double radiansPerPixel, bool invertPitch, const FlightParams& params) {
+  const double pitchSign = invertPitch ? 1.0 : -1.0;  // mouse up (dy < 0) = nose up
   pendingMouse_.x += pitchSign * pixels.y * radiansPerPixel;
   pendingMouse_.y += pixels.x * radiansPerPixel;
   // At most a quarter second of full-rate turning waits: a flick must not steer for seconds.
@@ -26,18 +32,15 @@ FlightInput Controls::forStep(const FlightInput& base, double step, const Flight
 }
 
 FlightInput Controls::combine(const GamepadState& pad, const FlightInput& scripted) const {
-  const auto axis = [&](Key plus, Key minus) { return (held(plus) ? 1.0 : 0.0) - (held(minus) ? 1.0 : 0.0); };
-  FlightInput in;
-  in.throttle = axis(Key::W, Key::S) + (pad.rightTrigger - pad.leftTrigger) + scripted.throttle;
-  in.yaw = axis(Key::D, Key::A) + pad.rightX + scripted.yaw;
-  in.pitch = axis(Key::Up, Key::Down) + pad.leftY + scripted.pitch;
-  in.roll = axis(Key::E, Key::Q) + axis(Key::Right, Key::Left) + pad.leftX + scripted.roll;
-  in.boost = held(Key::Shift) || pad.boost || scripted.boost;
+  const auto axis = [&](Action plus, Action minus) { return (isDown(plus) ? 1.0 : 0.0) - (isDown(minus) ? 1.0 : 0.0); };
   const auto clamp1 = [](double v) { return std::clamp(v, -1.0, 1.0); };
-  in.throttle = clamp1(in.throttle);
-  in.yaw = clamp1(in.yaw);
-  in.pitch = clamp1(in.pitch);
-  in.roll = clamp1(in.roll);
+  FlightInput in;
+  in.throttle = clamp1(axis(Action::ThrottleUp, Action::ThrottleDown) + (pad.rightTrigger - pad.leftTrigger) +
+                       scripted.throttle);
+  in.yaw = clamp1(axis(Action::YawRight, Action::YawLeft) + pad.rightX + scripted.yaw);
+  in.pitch = clamp1(axis(Action::PitchUp, Action::PitchDown) + pad.leftY + scripted.pitch);
+  in.roll = clamp1(axis(Action::RollRight, Action::RollLeft) + pad.leftX + scripted.roll);
+  in.boost = isDown(Action::Boost) || pad.boost || scripted.boost;
   return in;
 }
 

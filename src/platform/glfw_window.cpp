@@ -1,14 +1,12 @@
-// GLFW key codes to Skyscape keys, shared by both platform files (both run on a GLFW API).
-#pragma once
+#include "platform/glfw_window.h"
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-
-#include "platform/platform.h"
+#include <imgui_impl_glfw.h>
 
 namespace sky {
 
-inline Key keyFromGlfw(int key) {
+namespace {
+
+Key keyFromGlfw(int key) {
   switch (key) {
     case GLFW_KEY_W: return Key::W;
     case GLFW_KEY_A: return Key::A;
@@ -34,14 +32,43 @@ inline Key keyFromGlfw(int key) {
   }
 }
 
+}  // namespace
+
+GlfwWindow::~GlfwWindow() {
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+GLFWwindow* GlfwWindow::create(int width, int height, const std::string& title) {
+  window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window_) return nullptr;
+  glfwMakeContextCurrent(window_);
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+    if (action == GLFW_REPEAT) return;
+    self(w)->push({action == GLFW_PRESS ? InputEvent::Type::KeyDown : InputEvent::Type::KeyUp, keyFromGlfw(key)});
+  });
+  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+    if (action == GLFW_PRESS) self(w)->push({InputEvent::Type::MouseButtonDown, Key::Unknown, button});
+  });
+  return window_;
+}
+
+std::vector<InputEvent> GlfwWindow::pollEvents() {
+  glfwPollEvents();
+  std::vector<InputEvent> out;
+  out.swap(events_);
+  return out;
+}
+
 // Joystick axes as a dead-zoned gamepad (GLFW 3.2-level joystick API: works on both targets;
 // the layout is the common XInput/standard-gamepad one).
-inline GamepadState readJoystick(int jid) {
+GamepadState GlfwWindow::gamepad() const {
   GamepadState g;
-  if (!glfwJoystickPresent(jid)) return g;
+  if (!glfwJoystickPresent(GLFW_JOYSTICK_1)) return g;
   int axisCount = 0, buttonCount = 0;
-  const float* axes = glfwGetJoystickAxes(jid, &axisCount);
-  const unsigned char* buttons = glfwGetJoystickButtons(jid, &buttonCount);
+  const float* axes = glfwGetJoystickAxes(GLFW_JOYSTICK_1, &axisCount);
+  const unsigned char* buttons = glfwGetJoystickButtons(GLFW_JOYSTICK_1, &buttonCount);
   const auto dead = [](float v) {
     constexpr float kDeadZone = 0.15f;
     if (v > -kDeadZone && v < kDeadZone) return 0.0f;
@@ -59,5 +86,9 @@ inline GamepadState readJoystick(int jid) {
   g.boost = buttonCount > 0 && buttons && buttons[0] == GLFW_PRESS;
   return g;
 }
+
+void GlfwWindow::imguiInit() { ImGui_ImplGlfw_InitForOpenGL(window_, true); }
+void GlfwWindow::imguiNewFrame() { ImGui_ImplGlfw_NewFrame(); }
+void GlfwWindow::imguiShutdown() { ImGui_ImplGlfw_Shutdown(); }
 
 }  // namespace sky

@@ -1,0 +1,19 @@
+// Writing files so that a failure is never reported as success: every step (open, write,
+// flush, sync, close, rename) is checked, and the error says which file and why.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace sky {
+
+// Writes `bytes` to `path` (a device such as /dev/null works too). False, with `error` set,
+// when any step failed.
+bool writeFile(const std::string& path, std::string_view bytes, std::string& error);
+
+// Replaces `path` with `bytes` all at once: written to a temporary file of its own beside
+// the target, synced, then renamed over it, so a failure (a full disk) keeps the old file
+// whole. A symbolic link is written through: its target is replaced, the link stays.
+bool replaceFile(const std::string& path, std::string_view bytes, std::string& error);
+
+}  // namespace sky

@@ -1,0 +1,36 @@
+#include "core/report/frame_report.h"
+
+namespace sky {
+
+std::string toJson(const FrameReport& r) {
+  JsonObject o;
+  o.add("frames", r.frames)
+      .add("meanFrameMs", r.meanFrameMs)
+      .add("worstFrameMs", r.worstFrameMs)
+      .add("renderer", r.renderer)
+      .add("width", r.width)
+      .add("height", r.height)
+      .add("seed", static_cast<long long>(r.seed))
+      .add("timeOfDay", r.timeOfDay)
+      .add("simTime", r.simTime)
+      .addArray("position", {r.position.x, r.position.y, r.position.z})
+      .add("speed", r.speed)
+      .add("headingDeg", r.headingDeg)
+      .add("pitchDeg", r.pitchDeg)
+      .add("rollDeg", r.rollDeg)
+      .add("verticalSpeed", r.verticalSpeed)
+      .add("groundHeight", r.groundHeight)
+      .add("crashed", r.crashed)
+      .add("paused", r.paused)
+      .add("workers", r.workers)
+      .add("tiles", r.tiles)
+      .add("pendingTiles", r.pendingTiles)
+      .add("worstTerrainMs", r.worstTerrainMs)
+      .add("holeFrames", r.holeFrames)
+      .add("drawCalls", r.drawCalls)
+      .add("triangles", r.triangles)
+      .addArray("cameraPosition", {r.cameraPosition.x, r.cameraPosition.y, r.cameraPosition.z});
+  return o.str();
+}
+
+}  // namespace sky

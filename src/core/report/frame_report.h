@@ -1,0 +1,50 @@
+// What one frame shows about the world and the program: the HUD draws it, the --stats file
+// and the page's Module.skyscapeStats() are its JSON. One struct, so the two never disagree.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "core/report/stats.h"
+
+namespace sky {
+
+struct FrameReport {
+  // Frames and timing (real time, for people; tests judge the simulated fields).
+  long long frames = 0;
+  double meanFrameMs = 0, worstFrameMs = 0, lastFrameMs = 0;
+  std::array<float, FrameTimer::kHistory> frameHistoryMs{};
+  std::string renderer;  // the GL driver's name
+  int width = 0, height = 0;  // framebuffer pixels
+
+  // The world.
+  std::uint32_t seed = 0;
+  double timeOfDay = 0, simTime = 0;  // hours; seconds simulated
+  glm::dvec3 position{0.0};           // the plane, metres
+  double speed = 0, headingDeg = 0, pitchDeg = 0, rollDeg = 0, verticalSpeed = 0, throttle = 0;
+  double groundHeight = 0;            // the surface under the plane (terrain or sea)
+  long long tileX = 0, tileZ = 0;
+  bool boost = false, crashed = false, paused = false, mouseCaptured = false;
+  glm::dvec3 cameraPosition{0.0};
+
+  // Terrain and drawing.
+  int workers = 0;
+  std::size_t tiles = 0, pendingTiles = 0;
+  double worstTerrainMs = 0;  // main-thread terrain time in the worst frame since the first view
+  long long holeFrames = 0;   // frames with a tile missing on the ground track ahead
+  int drawCalls = 0;
+  long long triangles = 0;
+
+  std::string message;  // for the person, e.g. where the last screenshot went
+
+  double fps() const { return lastFrameMs > 0 ? 1000.0 / lastFrameMs : 0.0; }
+  double heightAboveGround() const { return position.y - groundHeight; }
+};
+
+// The fields tests and tools read, as one JSON object.
+std::string toJson(const FrameReport& r);
+
+}  // namespace sky

@@ -1,0 +1,92 @@
+#include "core/sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sky {
+
+Simulation::Simulation(GroundQuery ground)
+    : ground_(std::move(ground)) {}
+
+void Simulation::start(const glm::dvec3& position, double headingRadians, bool clearOfTerrain) {
+  flight_.reset(position, headingRadians);
+  if (clearOfTerrain) flight_.respawn(ground_);
+  snapToPlane();
+}
+
+void Simulation::respawn() {
+  flight_.respawn(ground_);
+  snapToPlane();
+}
+
+// No interpolation from, and no camera swoop from, where the plane was before a jump.
+void Simulation::snapToPlane() {
+  previous_ = flight_.state();
+  chase_.snapTo(flight_.state().position, flight_.front(), flight_.up(), ground_);
+}
+
+Action Simulation::act(Action action) {
+  switch (action) {
+    case Action::Respawn: respawn(); return Action::None;
+    case Action::ToggleView:
+      chase_.setViewMode(chase_.viewMode() == ViewMode::Chase ? ViewMode::Cockpit : ViewMode::Chase);
+      return Action::None;
+    default: return isHeld(action) ? Action::None : action;
+  }
+}
+
+Action Simulation::press(Key key, InputSource source) {
+  controls_.setKey(key, true, source);
+  return act(actionFor(key));
+}
+
+void Simulation::playScript(std::vector<ScriptEvent> events) {
+  for (ScriptEvent& e : events) e.time += time_;
+  script_.emplace(std::move(events));
+  scriptedAxes_ = FlightInput{};
+}
+
+std::string Simulation::playScript(std::string_view text) {
+  ScriptParseResult parsed = parseInputScript(text);
+  if (!parsed.ok()) return parsed.error;
+  playScript(std::move(parsed.events));
+  return {};
+}
+
+std::vector<Action> Simulation::advance(double seconds, bool realTime, const GamepadState& pad) {
+  if (!(seconds > 0.0)) seconds = 0.0;
+  if (realTime) seconds = std::min(seconds, kMaxRealFrameSeconds);
+  std::vector<Action> actions;
+  const auto deliver = [&](const ScriptEvent& e) {
+    switch (e.kind) {
+      case ScriptEvent::Axis: {
+        double* target[] = {&scriptedAxes_.pitch, &scriptedAxes_.roll, &scriptedAxes_.yaw, &scriptedAxes_.throttle};
+        *target[static_cast<int>(e.axis)] = e.value;
+        break;
+      }
+      case ScriptEvent::Press:
+        if (const Action a = press(e.key, InputSource::Script); a != Action::None) actions.push_back(a);
+        break;
+      case ScriptEvent::Release: release(e.key, InputSource::Script); break;
+    }
+  };
+  const int steps = stepper_.advance(seconds);
+  for (int i = 0; i < steps; ++i) {
+    // A script acts at its own times, whatever the frame length.
+    if (script_) script_->advanceTo(time_, deliver);
+    const FlightInput input = controls_.combine(pad, scriptedAxes_);
+    previous_ = flight_.state();
+    flight_.step(controls_.forStep(input, stepper_.step(), flight_.params()), stepper_.step(), ground_);
+    if (previous_.crashed && !flight_.crashed()) snapToPlane();  // respawned after the delay
+    ++steps_;
+    time_ = static_cast<double>(steps_) * stepper_.step();  // no drift from summing steps
+  }
+  const FlightState shown = shownState();
+  chase_.update(shown.position, shown.front(), shown.up(), seconds, ground_);
+  return actions;
+}
+
+FlightState Simulation::shownState() const { return interpolate(previous_, flight_.state(), stepper_.alpha()); }
+
+}  // namespace sky

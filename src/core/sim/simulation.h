@@ -1,0 +1,76 @@
+// Everything that moves, with no GL and no window in it: the controls (keys from a person or
+// a script, mouse, gamepad), script playback, the fixed-rate stepper, the flight model and
+// the chase camera. The app feeds it input and frame time and reads back what to draw; the
+// unit tests drive it the same way.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "core/flight/chase_camera.h"
+#include "core/flight/fixed_step.h"
+#include "core/flight/flight_model.h"
+#include "core/input/controls.h"
+#include "core/input/input_script.h"
+
+namespace sky {
+
+// The longest real frame that is simulated in full (seconds): after a pause, a breakpoint or
+// a hidden browser tab the world must not teleport. Fixed steps (--dt) are always simulated.
+inline constexpr double kMaxRealFrameSeconds = 0.25;
+
+class Simulation {
+ public:
+  explicit Simulation(GroundQuery ground = {});
+
+  // A new world (or the first): the ground the plane and the camera stay above.
+  void setGround(GroundQuery ground) { ground_ = std::move(ground); }
+  // Level flight from `position`; with `clearOfTerrain`, lifted clear of the terrain there
+  // and ahead. The camera jumps to the plane.
+  void start(const glm::dvec3& position, double headingRadians, bool clearOfTerrain);
+  void respawn();
+
+  // A key going down or up, from a person or a script. Returns the action the app must take
+  // (pause, help, screenshot, mouse release); Action::None when the simulation handled it.
+  Action press(Key key, InputSource source);
+  void release(Key key, InputSource source) { controls_.setKey(key, false, source); }
+  void releasePerson() { controls_.releasePerson(); }  // focus lost, page hidden
+  void addMouse(const glm::dvec2& pixels, double radiansPerPixel, bool invertPitch) {
+    controls_.addMouse(pixels, radiansPerPixel, invertPitch, flight_.params());
+  }
+  // Plays a script from now on (its times count from the current simulated time).
+  void playScript(std::vector<ScriptEvent> events);
+  std::string playScript(std::string_view text);  // "" or the parse error
+
+  // Advances by a frame of `seconds` (a real frame time is clamped to kMaxRealFrameSeconds,
+  // a fixed one is simulated in full), then eases the camera. Returns the app's actions that
+  // the script pressed on the way, in order. `seconds` = 0: nothing moves (paused).
+  std::vector<Action> advance(double seconds, bool realTime, const GamepadState& pad);
+
+  const FlightModel& flight() const { return flight_; }
+  const ChaseCamera& chase() const { return chase_; }
+  FlightState shownState() const;  // interpolated between the last two fixed steps
+  double time() const { return time_; }  // seconds simulated, counted in whole steps
+  const GroundQuery& ground() const { return ground_; }
+
+ private:
+  void snapToPlane();
+  Action act(Action action);  // the simulation's own actions; the others are returned
+
+  GroundQuery ground_;
+  Controls controls_;
+  FlightModel flight_;
+  FlightState previous_;
+  FixedStepper stepper_;
+  ChaseCamera chase_;
+  std::optional<ScriptPlayer> script_;
+  FlightInput scriptedAxes_;
+  long long steps_ = 0;
+  double time_ = 0.0;
+};
+
+}  // namespace sky

@@ -1,0 +1,77 @@
+#include "core/terrain/terrain_pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "core/math/frustum.h"
+
+namespace sky {
+
+TerrainPipeline::TerrainPipeline(std::uint32_t seed, const ViewRange& range, int workers, const TerrainParams& params)
+    : terrain_(std::make_shared<Terrain>(seed, params)),
+      range_(range),
+      streamer_(terrain_->params(), range),
+      builder_(terrain_, workers) {}
+
+TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget) {
+  const auto start = std::chrono::steady_clock::now();
+  TerrainChanges changes;
+  changes.dropAll = std::exchange(first_, false);
+  streamer_.update(focus, viewDir);
+  changes.evictions = streamer_.takeEvictions();
+
+  // Keep the build queue short so priorities follow the flight.
+  const std::size_t target = static_cast<std::size_t>(std::max(builder_.workers(), 1)) * 2 + 2;
+  const std::size_t queued = builder_.queued();
+  if (queued < target) {
+    for (const TileKey& key : streamer_.takeRequests(target - queued)) builder_.submit(key);
+  }
+  if (builder_.workers() == 0) builder_.buildOnCaller(budget.buildSecondsPerFrame);
+  for (auto& mesh : builder_.collect()) built_.push_back(std::move(mesh));
+
+  // Hand over the nearest few; a tile no longer wanted is dropped here.
+  const auto distance2 = [&](const std::unique_ptr<TileMesh>& m) {
+    const double dx = m->origin.x - focus.x, dz = m->origin.z - focus.z;
+    return dx * dx + dz * dz;
+  };
+  std::sort(built_.begin(), built_.end(), [&](const auto& a, const auto& b) { return distance2(a) < distance2(b); });
+  std::size_t taken = 0;
+  for (; taken < built_.size() && static_cast<int>(changes.uploads.size()) < budget.uploadsPerFrame; ++taken) {
+    std::unique_ptr<TileMesh>& mesh = built_[taken];
+    if (streamer_.accept(mesh->key, mesh->minHeight, mesh->maxHeight)) changes.uploads.push_back(std::move(mesh));
+  }
+  built_.erase(built_.begin(), built_.begin() + static_cast<std::ptrdiff_t>(taken));
+  lastUpdateMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return changes;
+}
+
+std::vector<TileKey> TerrainPipeline::drawList(const Camera& camera) const {
+  const Frustum frustum(camera.projectionMatrix() * camera.rotationViewMatrix());
+  const float size = static_cast<float>(tileSize(terrain_->params(), 0));
+  std::vector<TileKey> out;
+  streamer_.forEachReady([&](const TileKey& key, float minHeight, float maxHeight) {
+    const glm::vec3 offset = camera.relative(tileOrigin(terrain_->params(), key));  // double, then float
+    // Water is drawn flat at sea level, so a tile's box reaches at least y = 0.
+    const glm::vec3 lo = offset + glm::vec3(0.0f, std::min(minHeight, 0.0f), 0.0f);
+    const glm::vec3 hi = offset + glm::vec3(size, std::max(maxHeight, 0.0f), size);
+    if (frustum.intersects(lo, hi)) out.push_back(key);
+  });
+  return out;
+}
+
+int TerrainPipeline::missingAhead(const glm::dvec3& focus, const glm::dvec3& dir, double metres) const {
+  const double len = std::sqrt(dir.x * dir.x + dir.z * dir.z);
+  if (len < 1e-9 || !(metres > 0.0)) return 0;
+  const double step = tileSize(terrain_->params(), 0) * 0.5;
+  const int steps = static_cast<int>(std::min(metres, range_.unloadMetres) / step);
+  int missing = 0;
+  for (int i = 0; i <= steps; ++i) {
+    const double d = i * step;
+    missing += !streamer_.isReady(tileAt(terrain_->params(), focus.x + dir.x / len * d, focus.z + dir.z / len * d));
+  }
+  return missing;
+}
+
+}  // namespace sky

@@ -1,0 +1,63 @@
+// The terrain around the viewer, with no GL in it: the streamer decides which tiles should
+// exist, the builder makes their meshes off the main thread (or time-sliced on it), and each
+// frame the pipeline hands the render layer what to upload and what to evict, nearest first
+// within a budget, and the list of tiles to draw. The render layer is a cache keyed by tile.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/math/camera.h"
+#include "core/terrain/terrain.h"
+#include "core/terrain/tile_builder.h"
+#include "core/terrain/tile_streamer.h"
+#include "core/terrain/view_range.h"
+
+namespace sky {
+
+struct TerrainBudget {
+  double buildSecondsPerFrame = 0.004;  // time-sliced building (no worker threads); 0 = one tile
+  int uploadsPerFrame = 6;
+};
+
+// What the render layer must do this frame, in this order.
+struct TerrainChanges {
+  bool dropAll = false;               // a new pipeline: forget every tile held before
+  std::vector<TileKey> evictions;     // free these
+  std::vector<std::unique_ptr<TileMesh>> uploads;  // then upload these (nearest first)
+};
+
+class TerrainPipeline {
+ public:
+  // `workers` = 0: tiles are built on the caller within TerrainBudget::buildSecondsPerFrame.
+  TerrainPipeline(std::uint32_t seed, const ViewRange& range, int workers, const TerrainParams& params = {});
+
+  TerrainChanges update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget);
+
+  // The ready tiles whose bounds (with the sea surface) the camera's frustum can see.
+  std::vector<TileKey> drawList(const Camera& camera) const;
+
+  const Terrain& terrain() const { return *terrain_; }
+  std::size_t liveTiles() const { return streamer_.liveCount(); }  // handed to the render layer
+  // Wanted but not drawable yet: not requested, being built, or waiting to be uploaded.
+  std::size_t pendingTiles() const { return streamer_.inFlightCount() + streamer_.wantedMissingCount(); }
+  bool isReady(const TileKey& key) const { return streamer_.isReady(key); }
+  double lastUpdateMs() const { return lastUpdateMs_; }  // main-thread time spent in update()
+  // Tiles not ready along the ground track from `focus` up to `metres` ahead (at most the
+  // unload distance): holes a person flying that way would see.
+  int missingAhead(const glm::dvec3& focus, const glm::dvec3& dir, double metres) const;
+
+ private:
+  std::shared_ptr<const Terrain> terrain_;
+  ViewRange range_;
+  TileStreamer streamer_;
+  TileBuilder builder_;
+  std::vector<std::unique_ptr<TileMesh>> built_;  // waiting for the upload budget
+  bool first_ = true;
+  double lastUpdateMs_ = 0.0;
+};
+
+}  // namespace sky

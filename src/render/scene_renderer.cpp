@@ -1,0 +1,60 @@
+#include "render/scene_renderer.h"
+
+#include "render/frame.h"
+#include "render/imgui_renderer.h"
+
+namespace sky {
+
+bool SceneRenderer::init(const TerrainParams& terrain, const std::string& shaderDir, std::string& error) {
+  release();
+  if (!terrain_.init(terrain, shaderDir, error)) return false;
+  if (!sky_.init(shaderDir, error)) return false;  // re-uploads the last baked sky
+  lighting_.skyTexture = sky_.texture();           // the fog takes the sky's colour
+  if (!aircraft_.init(shaderDir, error)) return false;
+  driver_ = glRendererName();
+  hud_ = imguiRendererInit();
+  if (!hud_) {
+    error = "cannot initialise the HUD renderer";
+    return false;
+  }
+  return true;
+}
+
+void SceneRenderer::release() {
+  if (hud_) imguiRendererShutdown();
+  hud_ = false;
+  terrain_.release();
+  sky_.release();
+  aircraft_.release();
+}
+
+void SceneRenderer::setSky(const SkyState& sky) {
+  lighting_.sunDirection = sky.sunDirection;
+  lighting_.sunColour = sky.sunColour;
+  lighting_.ambient = sky.ambient;
+  lighting_.fogColour = sky.horizonColour;
+  sky_.setSky(sky);  // bakes the cube map: its horizon is this fog colour
+}
+
+void SceneRenderer::setFog(const ViewRange& range) {
+  lighting_.fogStart = static_cast<float>(range.fogStart);
+  lighting_.fogEnd = static_cast<float>(range.fogEnd);
+}
+
+DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& view) {
+  if (framebuffer.x <= 0 || framebuffer.y <= 0) return {};  // minimised: nothing to draw into
+  beginFrame(framebuffer, lighting_.fogColour);
+  DrawStats stats = terrain_.draw(view.tiles, view.camera, lighting_, view.seconds, view.wireframe);
+  if (view.aircraft) {
+    aircraft_.draw(view.camera, lighting_, *view.aircraft);
+    stats.drawCalls += 1;
+    stats.triangles += aircraft_.triangleCount();
+  }
+  sky_.draw(view.camera);  // last: fills only what the terrain and the plane left empty
+  return stats;
+}
+
+void SceneRenderer::beginHud() { imguiRendererNewFrame(); }
+void SceneRenderer::drawHud() { imguiRendererDraw(); }
+
+}  // namespace sky

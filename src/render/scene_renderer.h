@@ -1,0 +1,62 @@
+// Everything the app draws with GL, and the GL context's life: the terrain, the plane, the
+// sky, the lighting they share and the HUD's GL side. Made at start, released when the
+// context is lost (the calls are then ignored), made again when it comes back.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/flight/flight_model.h"
+#include "core/math/camera.h"
+#include "core/sky/sky_model.h"
+#include "core/terrain/terrain_pipeline.h"
+#include "core/terrain/view_range.h"
+#include "render/aircraft_renderer.h"
+#include "render/lighting.h"
+#include "render/sky_renderer.h"
+#include "render/terrain_renderer.h"
+
+namespace sky {
+
+// What one frame shows.
+struct SceneView {
+  const Camera& camera;
+  const std::vector<TileKey>& tiles;  // the terrain pipeline's draw list
+  const FlightState* aircraft;        // nullptr: not drawn (cockpit view)
+  double seconds;                     // simulated time (the waves)
+  bool wireframe;
+};
+
+class SceneRenderer {
+ public:
+  SceneRenderer() = default;
+  ~SceneRenderer() { release(); }
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  bool init(const TerrainParams& terrain, const std::string& shaderDir, std::string& error);
+  void release();
+
+  void setSky(const SkyState& sky);  // sun, ambient, fog colour and the sky cube map
+  void setFog(const ViewRange& range);
+  void applyTerrain(TerrainChanges& changes) { terrain_.apply(changes); }
+
+  // Clears the framebuffer and draws the scene (the sky last). Nothing for a 0 x 0 one.
+  DrawStats draw(const glm::ivec2& framebuffer, const SceneView& view);
+  // The HUD's GL side, around ImGui's frame.
+  void beginHud();
+  void drawHud();
+
+  const std::string& driverName() const { return driver_; }  // "renderer / version"
+  static bool wireframeSupported() { return TerrainRenderer::wireframeSupported(); }
+
+ private:
+  TerrainRenderer terrain_;
+  SkyRenderer sky_;
+  AircraftRenderer aircraft_;
+  Lighting lighting_;
+  std::string driver_;
+  bool hud_ = false;
+};
+
+}  // namespace sky

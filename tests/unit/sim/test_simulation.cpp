@@ -1,0 +1,121 @@
+// The simulation as the app drives it: keys from a person and a script, frame lengths, the
+// frame clamp, script actions handed back to the app, repeatability.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/sim/simulation.h"
+
+namespace sky {
+namespace {
+
+const GroundQuery kFlat = [](double, double) { return 10.0; };
+
+Simulation flyingAt(double height) {
+  Simulation sim(kFlat);
+  sim.start({0.0, height, 0.0}, 0.0, false);
+  return sim;
+}
+
+bool sameState(const FlightState& a, const FlightState& b) {
+  return std::memcmp(&a.position, &b.position, sizeof a.position) == 0 &&
+         std::memcmp(&a.orientation, &b.orientation, sizeof a.orientation) == 0 && a.speed == b.speed;
+}
+
+TEST(Simulation, ARealFrameIsClampedAFixedOneIsSimulatedInFull) {
+  Simulation real = flyingAt(500.0), fixed = flyingAt(500.0);
+  real.advance(30.0, true, {});    // a pause in the debugger: 0.25 s, not 30 s
+  fixed.advance(1.0, false, {});   // --dt 1: the whole second
+  EXPECT_DOUBLE_EQ(real.time(), kMaxRealFrameSeconds);
+  EXPECT_DOUBLE_EQ(fixed.time(), 1.0);
+  const double cruise = FlightParams{}.cruiseSpeed;
+  EXPECT_LE(real.flight().state().position.x, cruise * kMaxRealFrameSeconds + 1e-9);
+  EXPECT_GT(fixed.flight().state().position.x, cruise * 0.9);
+}
+
+TEST(Simulation, NothingMovesWhilePaused) {
+  Simulation sim = flyingAt(500.0);
+  const FlightState before = sim.flight().state();
+  sim.press(Key::W, InputSource::Person);
+  sim.advance(0.0, true, {});
+  EXPECT_TRUE(sameState(before, sim.flight().state()));
+  EXPECT_EQ(sim.time(), 0.0);
+}
+
+TEST(Simulation, HeldThrottleSpeedsUpAndReleaseLetsDragWork) {
+  Simulation sim = flyingAt(500.0);
+  sim.press(Key::W, InputSource::Person);
+  for (int i = 0; i < 120; ++i) sim.advance(1.0 / 60.0, true, {});
+  const double fast = sim.flight().state().speed;
+  EXPECT_GT(fast, FlightParams{}.cruiseSpeed + 10.0);
+  sim.release(Key::W, InputSource::Person);
+  for (int i = 0; i < 120; ++i) sim.advance(1.0 / 60.0, true, {});
+  EXPECT_LT(sim.flight().state().speed, fast);
+}
+
+TEST(Simulation, FocusLossReleasesThePersonsKeysNotTheScripts) {
+  // The same scripted boost, once with a person's key held and focus lost half-way: the
+  // script's keys stay down, so both runs end bit for bit alike.
+  const char* script = "0 press W\n0 press SHIFT\n5 release SHIFT\n";
+  Simulation quiet = flyingAt(800.0), disturbed = flyingAt(800.0);
+  ASSERT_EQ(quiet.playScript(script), "");
+  ASSERT_EQ(disturbed.playScript(script), "");
+  for (int frame = 0; frame < 120; ++frame) {
+    quiet.advance(0.05, false, {});
+    if (frame == 30) {
+      disturbed.press(Key::A, InputSource::Person);
+      disturbed.release(Key::A, InputSource::Person);
+      disturbed.releasePerson();  // another window took focus
+    }
+    disturbed.advance(0.05, false, {});
+  }
+  EXPECT_TRUE(sameState(quiet.flight().state(), disturbed.flight().state()));
+  EXPECT_GT(quiet.flight().state().speed, 100.0);
+}
+
+TEST(Simulation, ScriptsActAtTheirOwnTimesWhateverTheFrameLength) {
+  const char* script = "0 press W\n0.5 axis roll 0.4\n1.3 axis roll 0\n2 release W\n";
+  FlightState end[2];
+  const double frames[2] = {1.0 / 120.0, 0.25};
+  for (int r = 0; r < 2; ++r) {
+    Simulation sim = flyingAt(800.0);
+    ASSERT_EQ(sim.playScript(script), "");
+    while (sim.time() < 3.0 - 1e-9) sim.advance(frames[r], false, {});
+    end[r] = sim.flight().state();
+  }
+  EXPECT_TRUE(sameState(end[0], end[1]));
+  EXPECT_NE(end[0].headingDegrees(), 0.0);  // the roll turned it
+}
+
+TEST(Simulation, ScriptedAppKeysComeBackAsActionsAndSimulationKeysAct) {
+  Simulation sim = flyingAt(800.0);
+  ASSERT_EQ(sim.playScript("0.1 press P\n0.2 press F12\n0.3 press C\n0.4 press F1\n"), "");
+  std::vector<Action> actions;
+  for (int i = 0; i < 10; ++i) {
+    for (Action a : sim.advance(0.05, false, {})) actions.push_back(a);
+  }
+  EXPECT_EQ(actions, (std::vector<Action>{Action::Pause, Action::Screenshot, Action::Help}));
+  EXPECT_EQ(sim.chase().viewMode(), ViewMode::Cockpit);
+  EXPECT_EQ(sim.press(Key::C, InputSource::Person), Action::None);
+  EXPECT_EQ(sim.chase().viewMode(), ViewMode::Chase);
+  EXPECT_EQ(sim.press(Key::Escape, InputSource::Person), Action::ReleaseMouse);
+}
+
+TEST(Simulation, RespawnLiftsThePlaneClearAndTheCameraFollowsAtOnce) {
+  Simulation sim(kFlat);
+  sim.start({0.0, 11.0, 0.0}, 0.0, false);  // just above the ground
+  EXPECT_EQ(sim.press(Key::R, InputSource::Person), Action::None);
+  const glm::dvec3 p = sim.flight().state().position;
+  EXPECT_GE(p.y, 10.0 + FlightParams{}.respawnClearance - 1e-9);
+  EXPECT_LT(glm::length(sim.chase().position() - p), 30.0);  // no swoop from the old spot
+}
+
+TEST(Simulation, AScriptThatFailsToParseChangesNothing) {
+  Simulation sim = flyingAt(500.0);
+  EXPECT_NE(sim.playScript("0 press W\nbogus\n").find("line 2"), std::string::npos);
+  sim.advance(1.0, false, {});
+  EXPECT_NEAR(sim.flight().state().speed, FlightParams{}.cruiseSpeed, 6.0);  // no throttle: only drag
+}
+
+}  // namespace
+}  // namespace sky
