@@ -108,6 +108,7 @@ cmd_test() {
   suite unit-sanitizers ctest --preset native-debug
   suite unit-wasm ctest --preset web
   suite desktop-e2e node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape --out build/native/e2e
+  suite server-e2e node tests/e2e/server_test.mjs
   suite page-e2e node tests/e2e/page_test.mjs --dist build/web/dist --out build/web/e2e
   suite image-e2e node tests/e2e/image_test.mjs --binary build/native/src/skyscape --dist build/web/dist --out build/image-e2e
   if [ ${#suites_failed[@]} -gt 0 ]; then

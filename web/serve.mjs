@@ -10,10 +10,16 @@ import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import finalhandler from 'finalhandler';
+import serveStatic from 'serve-static';
 
 const HOST = '127.0.0.1';
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const DEFAULT_DIR = path.join(REPO_ROOT, 'build', 'web', 'dist');
+
+// serve-static (with send) maps request paths to files, answers ranges, HEAD, ETag and
+// If-Modified-Since, and refuses malformed or escaping paths (400, 403); finalhandler writes
+// the error pages. What is ours: the headers below, the request-target checks and symlinks.
 
 const MIME_TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -30,86 +36,148 @@ const MIME_TYPES = {
   '.data': 'application/octet-stream',
 };
 
-function headersFor(isolation, extra) {
-  const headers = { 'Cache-Control': 'no-cache', 'X-Content-Type-Options': 'nosniff', ...extra };
+// The same policy as the <meta> in web/index.html; as a header it also covers worker scripts.
+// Error pages get finalhandler's stricter "default-src 'none'".
+export const CONTENT_SECURITY_POLICY = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; " +
+  "style-src 'self'; img-src 'self'; connect-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'";
+
+function setCommonHeaders(res, isolation) {
+  res.setHeader('Cache-Control', 'no-cache');
+  res.setHeader('X-Content-Type-Options', 'nosniff');
+  res.setHeader('Content-Security-Policy', CONTENT_SECURITY_POLICY);
   if (isolation) {
-    headers['Cross-Origin-Opener-Policy'] = 'same-origin';
-    headers['Cross-Origin-Embedder-Policy'] = 'require-corp';
-    headers['Cross-Origin-Resource-Policy'] = 'same-origin';
+    res.setHeader('Cross-Origin-Opener-Policy', 'same-origin');
+    res.setHeader('Cross-Origin-Embedder-Policy', 'require-corp');
+    res.setHeader('Cross-Origin-Resource-Policy', 'same-origin');
   }
-  return headers;
 }
 
-/* The file a URL path names inside root, or null if the path would leave root. */
-function resolveInside(root, urlPath) {
+const httpError = (status) => Object.assign(new Error(http.STATUS_CODES[status]), { status, expose: true });
+
+/*
+ * The request target as an origin-form path ("/a/b?q"), or null (400) for one we do not take:
+ * absolute-form ("http://host/a") keeps only its path and query, other forms are refused, and
+ * so is a raw backslash (browsers send "/" or "%5C"; some parsers read "\" as "/"). Leading
+ * slashes collapse to one, so that "//host/" can never come back as a protocol-relative Location.
+ */
+function originForm(target) {
+  let pathAndQuery = target;
+  if (!target.startsWith('/')) {
+    let url;
+    try {
+      url = new URL(target);
+    } catch {
+      return null;
+    }
+    if (url.protocol !== 'http:' && url.protocol !== 'https:') return null;
+    pathAndQuery = `${url.pathname}${url.search}`;
+  }
+  if (pathAndQuery.includes('\\')) return null;
+  return pathAndQuery.replace(/^\/+/, '/');
+}
+
+const UP_PATH = /(?:^|[\\/])\.\.(?:[\\/]|$)/;
+
+/* The file send() will look at for pathname (as it maps it), or null where send refuses the path. */
+function fileFor(root, pathname) {
   let decoded;
   try {
-    decoded = decodeURIComponent(urlPath);
+    decoded = decodeURIComponent(pathname);
   } catch {
     return null;
   }
   if (decoded.includes('\0')) return null;
-  const file = path.resolve(root, '.' + path.posix.normalize('/' + decoded));
-  // Encoded separators ("..%2F") are decoded only after URL normalization, so check again here.
-  if (file !== root && !file.startsWith(root + path.sep)) return null;
-  if (decoded.split(/[\\/]/).includes('..')) return null;
-  return file;
+  const relative = decoded ? path.normalize(`.${path.sep}${decoded}`) : decoded;
+  if (UP_PATH.test(relative)) return null;
+  return path.normalize(path.join(root, relative));
+}
+
+const isInside = (realRoot, real) => real === realRoot || real.startsWith(realRoot + path.sep);
+
+/* Whether file (or, for a folder, its index.html) is a symlink, or inside one, that leads out of realRoot. */
+async function leavesRoot(realRoot, file) {
+  for (const candidate of [file, path.join(file, 'index.html')]) {
+    let real;
+    try {
+      real = await fs.promises.realpath(candidate);
+    } catch {
+      return false;  // not there (or not readable): serve-static answers that
+    }
+    if (!isInside(realRoot, real)) return true;
+    if (!(await fs.promises.stat(real)).isDirectory()) return false;
+  }
+  return false;
 }
 
 function handler(root, isolation, log) {
-  return (req, res) => {
-    const send = (status, text, extra = {}) => {
-      res.writeHead(status, headersFor(isolation, { 'Content-Type': 'text/plain; charset=utf-8', ...extra }));
-      res.end(req.method === 'HEAD' ? undefined : `${text}\n`);
-      log(`${status} ${req.method} ${req.url}`);  // only unusual answers are logged
-    };
-
-    if (req.method !== 'GET' && req.method !== 'HEAD') {
-      send(405, 'Method not allowed', { Allow: 'GET, HEAD' });
-      return;
-    }
-    const { pathname } = new URL(req.url, `http://${HOST}`);
-    let file = resolveInside(root, pathname);
-    if (file === null) {
-      send(403, 'Forbidden');
-      return;
-    }
-
-    fs.stat(file, (statError, stat) => {
-      if (!statError && stat.isDirectory()) {
-        if (!pathname.endsWith('/')) {
-          // Relative URLs in index.html must resolve inside the folder.
-          send(301, 'Moved', { Location: `${pathname}/` });
-          return;
-        }
-        file = path.join(file, 'index.html');
+  let realRoot = root;
+  try {
+    realRoot = fs.realpathSync(root);
+  } catch {
+    // A folder that is not there (yet): every answer is 404.
+  }
+  const serve = serveStatic(root, {
+    fallthrough: false,  // every failure goes to finalhandler below (405 is answered in serve-static)
+    cacheControl: false,  // ours: no-cache, so a rebuilt page is fetched again (ETag, Last-Modified)
+    index: ['index.html'],
+    setHeaders: (res, file) => {
+      const type = MIME_TYPES[path.extname(file).toLowerCase()];
+      if (type) res.setHeader('Content-Type', type);
+      // Checked before serving already; this catches a symlink made since, or a path mapped
+      // differently: the connection is dropped rather than a file from outside being sent.
+      let real = null;
+      try {
+        real = fs.realpathSync(file);
+      } catch {
+        real = null;
       }
-      fs.stat(file, (error, fileStat) => {
-        if (error || !fileStat.isFile()) {
-          send(404, 'Not found');
-          return;
-        }
-        const type = MIME_TYPES[path.extname(file).toLowerCase()] || 'application/octet-stream';
-        res.writeHead(200, headersFor(isolation, { 'Content-Type': type, 'Content-Length': fileStat.size }));
-        if (req.method === 'HEAD') {
-          res.end();
-          return;
-        }
-        const stream = fs.createReadStream(file);
-        stream.on('error', () => res.destroy());
-        stream.pipe(res);
-      });
+      if (real === null || !isInside(realRoot, real)) {
+        log(`refused ${JSON.stringify(file)}: it leads out of the served folder`);
+        res.destroy();
+      }
+    },
+  });
+
+  return (req, res) => {
+    const asSent = req.url;
+    res.on('finish', () => {
+      // Only unusual answers are logged (not files, ranges of them, or "not modified").
+      if (![200, 206, 304].includes(res.statusCode)) log(`${res.statusCode} ${req.method} ${asSent.slice(0, 200)}`);
     });
+    const done = finalhandler(req, res, { env: 'production' });  // no stack traces in answers
+    setCommonHeaders(res, isolation);
+    try {
+      const target = originForm(req.url);
+      if (target === null) {
+        done(httpError(400));
+        return;
+      }
+      req.url = target;
+      const file = fileFor(root, target.split('?')[0]);
+      const checked = file === null ? Promise.resolve(false) : leavesRoot(realRoot, file);
+      checked.then((leaves) => {
+        if (leaves) done(httpError(404));  // a symlink to elsewhere: as if it were not there
+        else serve(req, res, done);
+      }).catch(done);
+    } catch (e) {
+      done(e);
+    }
   };
 }
 
 /**
- * Serves dir on 127.0.0.1:port (0 = any free port); log(line) hears every non-200 answer.
+ * Serves dir on 127.0.0.1:port (0 = any free port); log(line) hears every answer other than a
+ * file (200, 206 or 304) and every symlink refused.
  * Resolves to { url, port, close }, where close() stops the server and drops open connections.
  */
 export function startServer({ dir = DEFAULT_DIR, port = 8080, isolation = true, log = () => {} } = {}) {
   const root = path.resolve(dir);
   const server = http.createServer(handler(root, isolation, log));
+  // CONNECT (a proxy's method) does not reach the handler; without this the connection just closes.
+  server.on('connect', (req, socket) => {
+    log(`405 ${req.method} ${req.url.slice(0, 200)}`);
+    socket.end('HTTP/1.1 405 Method Not Allowed\r\nAllow: GET, HEAD\r\nContent-Length: 0\r\nConnection: close\r\n\r\n');
+  });
   return new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(port, HOST, () => {
