@@ -12,6 +12,7 @@
 // The program pauses itself while the WebGL context is lost and rebuilds its GL objects when
 // the browser restores it; this page only says what is going on meanwhile.
 // URL parameters become program arguments: ?seed=42&demo -> ['--seed', '42', '--demo'].
+// A browser that refuses fullscreen, pointer lock or the clipboard gets a notice, not an error.
 // Performance marks (for tests and benchmarks): skyscape:wasm-downloaded,
 // skyscape:runtime-initialized, skyscape:first-frame.
 'use strict';
@@ -212,7 +213,11 @@
     const encoded = (response.headers.get('Content-Encoding') || 'identity') !== 'identity';
     const total = encoded ? 0 : Number(response.headers.get('Content-Length')) || 0;
     if (!response.body) {
-      return new Uint8Array(await response.arrayBuffer());
+      try {
+        return new Uint8Array(await response.arrayBuffer());
+      } catch (e) {
+        throw new LoadError(title, `The download broke off (${describe(e)}).`, hint);
+      }
     }
 
     const chunks = [];
@@ -276,6 +281,7 @@
     // afterwards it means the program stopped itself (abort(), a failed assertion).
     onAbort: (what) => (phase === 'compiling' ? showCrash(what) : showAbort(what)),
     onRuntimeInitialized: () => {
+      keepFullscreenToThePage();
       phase = 'starting';
       performance.mark('skyscape:runtime-initialized');
       showProgress('Starting…', 1);
@@ -320,8 +326,71 @@
     if (!isNormalExit(reason)) showCrash(reason);
   });
   window.addEventListener('unhandledrejection', (event) => {
-    if (!isNormalExit(event.reason)) showCrash(event.reason);
+    if (isNormalExit(event.reason)) return;
+    // A refusal whose promise nobody handled (e.g. a request the glue makes): a notice only.
+    if (isRefusal(event.reason)) {
+      event.preventDefault();
+      refused('request', event.reason);
+      return;
+    }
+    showCrash(event.reason);
   });
+
+  // ---- Refused permissions -----------------------------------------------------------------
+  // The browser may refuse fullscreen, pointer lock or the clipboard: no user gesture, a
+  // permissions policy, a setting, a headless browser. Their promises reject ("TypeError:
+  // Permissions check failed", "NotAllowedError: A user gesture is required..."). That is a
+  // notice to the person, never a fatal error, so every such request is handled where it is
+  // made, the glue's included (it ignores the promises it gets back).
+
+  const REFUSAL_NOTICES = {
+    fullscreen: 'The browser did not allow fullscreen here.',
+    'pointer lock': 'The browser did not let the page capture the mouse; the keyboard still steers.',
+    request: 'The browser refused a request of this page (fullscreen, mouse capture or the clipboard).',
+  };
+
+  /* Whether a rejection reason is the browser refusing a permission rather than a failure. */
+  function isRefusal(reason) {
+    if (!reason || typeof reason !== 'object') return false;
+    const name = String(reason.name || '');
+    if (name === 'NotAllowedError') return true;
+    return ['TypeError', 'SecurityError', 'WrongDocumentError', 'InvalidStateError'].includes(name) &&
+      /permission|user (gesture|activation)|not allowed|denied|full ?screen|pointer ?lock|clipboard|document (is )?not (active|focused)/i
+        .test(String(reason.message || ''));
+  }
+
+  function refused(what, reason) {
+    console.warn(`Skyscape: ${what} refused (${describe(reason)})`);
+    if (what !== 'clipboard') showToast(REFUSAL_NOTICES[what] || REFUSAL_NOTICES.request);
+  }
+
+  /* Makes object[name]() (a request that returns a promise) turn a refusal into a notice. */
+  function noticeRefusals(object, name, what) {
+    const request = object[name];
+    if (typeof request !== 'function') return;
+    object[name] = function requestWithNotice(...args) {
+      const result = request.apply(this, args);
+      if (result && typeof result.then === 'function') result.then(undefined, (e) => refused(what, e));
+      return result;
+    };
+  }
+
+  // Emscripten's GLFW asks for fullscreen by itself whenever the program sets a window size
+  // equal to the screen's, and the program passes the canvas size on every resize: once the
+  // page is fullscreen or the window fills the screen. Its Browser.requestFullscreen then wraps
+  // the canvas in an element of its own and asks for that to be fullscreen without a user
+  // gesture (refused, or granted without the page's toolbar), then locks the pointer, and its
+  // fullscreenchange handler later takes the canvas's parent out of the page. The page has its
+  // own fullscreen (button, F11, double-click), so that request is switched off.
+  function keepFullscreenToThePage() {
+    const glue = self.Browser;
+    if (!glue || typeof glue !== 'object' || typeof glue.requestFullscreen !== 'function') return;
+    let told = false;
+    glue.requestFullscreen = () => {
+      if (!told) console.info('Skyscape: a fullscreen request of the GLFW layer was ignored (the page has its own)');
+      told = true;
+    };
+  }
 
   // ---- A lost WebGL context --------------------------------------------------------------
   // The browser may take WebGL away (a GPU reset, a driver update, too many tabs using WebGL).
@@ -361,18 +430,18 @@
 
   function toggleFullscreen() {
     if (!fullscreenEnabled) return;
-    // Refusals (no user gesture, a permissions policy) leave the page as it is.
-    const refused = (e) => console.warn(`Skyscape: fullscreen refused (${describe(e)})`);
+    // A refusal (no user gesture, a permissions policy) leaves the page as it is, with a notice.
+    const refusedFullscreen = (e) => refused('fullscreen', e);
     try {
       if (fullscreenElement()) {
         const result = document.exitFullscreen ? document.exitFullscreen() : document.webkitExitFullscreen();
-        if (result) result.catch(refused);
+        if (result) result.catch(refusedFullscreen);
       } else {
         const result = root.requestFullscreen ? root.requestFullscreen() : root.webkitRequestFullscreen();
-        if (result) result.catch(refused);
+        if (result) result.catch(refusedFullscreen);
       }
     } catch (e) {
-      refused(e);
+      refusedFullscreen(e);
     }
   }
 
@@ -382,6 +451,10 @@
     ui.fullscreen.setAttribute('aria-pressed', String(on));
     ui.fullscreen.title = on ? 'Leave fullscreen (F11, Esc or double-click)' : 'Fullscreen (F11 or double-click)';
   }
+
+  // The program captures the mouse through the canvas's requestPointerLock (the glue calls it
+  // from a later input event, and ignores its promise).
+  noticeRefusals(ui.canvas, 'requestPointerLock', 'pointer lock');
 
   ui.fullscreen.hidden = !fullscreenEnabled;  // e.g. Safari on the iPhone
   onClick(ui.fullscreen, toggleFullscreen);
@@ -430,6 +503,8 @@
       ui.share.hidden = true;
       showToast('Link copied');
     } catch (e) {
+      // Refused, or no clipboard (an insecure origin): the link box is the notice.
+      refused('clipboard', e);
       showLinkBox(link);
     }
   }
@@ -567,5 +642,5 @@
     loadGlue();
   }
 
-  start();
+  start().catch(showCrash);
 })();

@@ -423,6 +423,105 @@ function defineTests(env) {
     assertNoErrors(errors);
   });
 
+  test('l2. refused fullscreen, pointer lock and clipboard are notices, and the scene flies on', async (t) => {
+    // The browser refuses as headless Chromium does without a user gesture, set up before the
+    // page loads. The window fills the screen (as when fullscreen), so that the program's
+    // resize makes Emscripten's GLFW ask for fullscreen by itself.
+    const { page, log, errors } = t.open(await openPage(browser, {
+      options: { ...SMALL, screen: SMALL.viewport },
+      initScript: () => {
+        window.refusals = [];
+        window.notices = [];
+        const refuse = (what) => function refusedRequest() {
+          window.refusals.push(what);
+          return Promise.reject(new TypeError('Permissions check failed'));
+        };
+        Element.prototype.requestFullscreen = refuse('fullscreen');
+        Element.prototype.requestPointerLock = refuse('pointer lock');
+        if (self.Clipboard) Clipboard.prototype.writeText = refuse('clipboard');
+        // Every text the toast shows, in order.
+        document.addEventListener('DOMContentLoaded', () => {
+          const toast = document.getElementById('toast');
+          new MutationObserver(() => { if (!toast.hidden) window.notices.push(toast.textContent); })
+            .observe(toast, { attributes: true, childList: true, characterData: true, subtree: true });
+        });
+      },
+    }));
+    await page.goto(`${url}?${NEAR}`);
+    await expectRunning(page, timeoutMs);
+    await waitForFrames(page, 2, timeoutMs);
+
+    const stillRunning = async (after) => {
+      const state = await page.evaluate(() => document.body.dataset.state);
+      assert.equal(state, 'running', `after ${after} the page stopped: ${await overlayText(page)}`);
+    };
+    const count = (what) => page.evaluate((w) => window.refusals.filter((r) => r === w).length, what);
+    /* Does action, then waits for one more refusal of `what` and a notice matching `notice`. */
+    const refusedWithNotice = async (after, what, notice, action) => {
+      const refusalsBefore = await count(what);
+      const noticesBefore = await page.evaluate(() => window.notices.length);
+      await action();
+      try {
+        await page.waitForFunction(([w, n]) => window.refusals.filter((r) => r === w).length > n, [what, refusalsBefore],
+          { timeout: 5000, polling: 50 });
+      } catch (e) {
+        throw new Error(`${after} did not ask for ${what}`);
+      }
+      try {
+        await page.waitForFunction(([n, source]) => window.notices.slice(n).some((text) => new RegExp(source, 'i').test(text)),
+          [noticesBefore, notice.source], { timeout: 5000, polling: 50 });
+      } catch (e) {
+        await stillRunning(after);
+        throw new Error(`after ${after} no notice matching ${notice} was shown (notices: ${JSON.stringify(await page.evaluate(() => window.notices))})`);
+      }
+      await stillRunning(after);
+    };
+
+    await refusedWithNotice('the fullscreen button', 'fullscreen', /fullscreen/, () => page.click('#fullscreen'));
+    await refusedWithNotice('F11', 'fullscreen', /fullscreen/, () => page.keyboard.press('F11'));
+    await refusedWithNotice('a double-click on the view', 'fullscreen', /fullscreen/, () => page.dblclick('#canvas'));
+    // The glue asks for pointer lock from a script, and ignores the promise it gets back.
+    await refusedWithNotice('a pointer lock request', 'pointer lock', /mouse/, () => page.evaluate(() => {
+      document.getElementById('canvas').requestPointerLock();
+    }));
+    // A refusal from anywhere else that nobody handles is a notice too, not "Skyscape stopped".
+    await page.evaluate(() => {
+      Promise.reject(new DOMException('Write permission denied.', 'NotAllowedError'));
+    });
+
+    // Without the clipboard the link box is the notice.
+    const clipboardRefusals = await count('clipboard');
+    await page.click('#copy-link');
+    await page.locator('#share').waitFor({ state: 'visible', timeout: 5000 });
+    assert.equal(await count('clipboard'), clipboardRefusals + 1, 'the clipboard was not asked');
+    assert.match(await page.inputValue('#share-url'), /\?seed=/, 'the link box holds no link');
+    await page.click('#share-close');
+    await stillRunning('"Copy link"');
+
+    // The window keeps the screen's size across a resize: the program passes that size to GLFW,
+    // whose own fullscreen request must neither stop the page nor take the canvas out of it.
+    await page.setViewportSize({ width: SMALL.viewport.width + 1, height: SMALL.viewport.height });
+    await page.waitForFunction((w) => Module.skyscapeStats().width === w, SMALL.viewport.width + 1, { timeout: timeoutMs, polling: 50 });
+    await page.setViewportSize(SMALL.viewport);
+    await page.waitForFunction((w) => Module.skyscapeStats().width === w, SMALL.viewport.width, { timeout: timeoutMs, polling: 50 });
+    const s1 = await stats(page);
+    const s2 = await waitForFrames(page, s1.frames + 5, timeoutMs);
+    await stillRunning('resizing to the screen\'s size');
+    assert.equal(await page.evaluate(() => document.getElementById('canvas').parentElement === document.body), true,
+      'the canvas was moved out of the page');
+    assert.equal(await page.evaluate(() => document.fullscreenElement), null, 'something went fullscreen');
+
+    // The scene still runs: frames and simulated time advance, no error overlay.
+    const s3 = await waitForSimTime(page, 0.5, timeoutMs);
+    t.note(`refusals: ${JSON.stringify(await page.evaluate(() => window.refusals))}`);
+    t.note(`notices: ${JSON.stringify([...new Set(await page.evaluate(() => window.notices))])}`);
+    t.note(`frames ${s1.frames} -> ${s2.frames} -> ${s3.frames} after the resize, simTime ${s3.simTime.toFixed(1)} s`);
+    assert.ok(s3.frames > s2.frames, 'frames stopped advancing');
+    assert.ok(await page.locator('#error').isHidden(), 'the error overlay is shown');
+    assert.ok(log.some((line) => /refused \(TypeError: Permissions check failed\)/.test(line)), 'the refusals were not logged');
+    assertNoErrors(errors);  // handled refusals are warnings, not uncaught errors
+  });
+
   test('m. on a touch screen a stick steers pitch and roll and a slider sets the throttle', async (t) => {
     const { page, errors } = t.open(await openPage(browser, {
       options: { viewport: { width: 640, height: 400 }, hasTouch: true, isMobile: true },
