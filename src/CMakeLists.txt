@@ -133,8 +133,17 @@ if(EMSCRIPTEN)
   add_custom_command(TARGET skyscape POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SKYSCAPE_DIST}
     COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE_DIR:skyscape>/skyscape.js $<TARGET_FILE_DIR:skyscape>/skyscape.wasm ${SKYSCAPE_DIST}
-    COMMAND ${CMAKE_COMMAND} -E copy ${SKYSCAPE_WEB_FILES} ${SKYSCAPE_DIST}
     COMMENT "Assembling the page in ${SKYSCAPE_DIST}")
+  # The shell files are copied whenever one of them changes, with or without a relink.
+  set(SKYSCAPE_WEB_STAMP ${CMAKE_CURRENT_BINARY_DIR}/web-files.stamp)
+  add_custom_command(
+    OUTPUT ${SKYSCAPE_WEB_STAMP}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SKYSCAPE_DIST}
+    COMMAND ${CMAKE_COMMAND} -E copy ${SKYSCAPE_WEB_FILES} ${SKYSCAPE_DIST}
+    COMMAND ${CMAKE_COMMAND} -E touch ${SKYSCAPE_WEB_STAMP}
+    DEPENDS ${SKYSCAPE_WEB_FILES}
+    COMMENT "Copying the page's shell to ${SKYSCAPE_DIST}")
+  add_custom_target(skyscape_shell ALL DEPENDS ${SKYSCAPE_WEB_STAMP})
   if(SKYSCAPE_WEB_THREADED_VARIANT)
     include(ExternalProject)
     cmake_host_system_information(RESULT SKYSCAPE_CORES QUERY NUMBER_OF_LOGICAL_CORES)

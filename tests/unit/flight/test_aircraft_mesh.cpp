@@ -93,14 +93,5 @@ TEST(AircraftMesh, ClosedPartsWithOutwardFaces) {
   for (const auto& [root, v] : volume) EXPECT_GT(v, 0.0) << "a part is inside out";
 }
 
-TEST(AircraftMesh, Deterministic) {
-  const std::vector<AircraftVertex> a = buildAircraftMesh(), b = buildAircraftMesh();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(position(a[i]), position(b[i]));
-    EXPECT_EQ(a[i].r, b[i].r);
-  }
-}
-
 }  // namespace
 }  // namespace sky

@@ -123,12 +123,13 @@ TEST(FlightSpeed, BoostDoublesTopSpeed) {
   FlightModel boosted = levelAt(500);
   fly(normal, {1.0, 0, 0, 0, false}, 150.0, 1.0 / 60);
   fly(boosted, {1.0, 0, 0, 0, true}, 150.0, 1.0 / 60);
-  EXPECT_NEAR(normal.state().speed, 120.0, 0.1);
-  EXPECT_NEAR(boosted.state().speed, 240.0, 0.2);
+  const FlightParams& p = normal.params();
+  EXPECT_NEAR(normal.state().speed, p.topSpeed, 0.1);
+  EXPECT_NEAR(boosted.state().speed, p.topSpeed * p.boostMultiplier, 0.2);
   EXPECT_TRUE(boosted.state().boost);
   // Letting go of boost at full throttle settles back at the normal top speed.
   fly(boosted, {1.0, 0, 0, 0, false}, 150.0, 1.0 / 60);
-  EXPECT_NEAR(boosted.state().speed, 120.0, 0.2);
+  EXPECT_NEAR(boosted.state().speed, p.topSpeed, 0.2);
 }
 
 TEST(FlightSpeed, StraightFlightDistanceIndependentOfStepSize) {

@@ -1,5 +1,5 @@
 // The baked sky cube map: GL's face layout, the horizon equal to the fog colour all round,
-// the zenith colour overhead, the sun where the SkyState puts it, and the same bytes every time.
+// the zenith colour overhead, the sun where the SkyState puts it, and one bake per sky state.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -97,14 +97,20 @@ TEST(SkyCubemap, SunSideIsBrighter) {
   }
 }
 
-TEST(SkyCubemap, Deterministic) {
-  const SkyState sky = skyAt(16.0);
-  const SkyCubemap a = bakeSkyCubemap(sky, 64), b = bakeSkyCubemap(sky, 64);
-  ASSERT_EQ(a.size, 64);
+TEST(SkyCubemap, DependsOnlyOnTheSkyNotOnEarlierBakes) {
+  // The renderer bakes again whenever the time of day changes and re-uploads the last bake
+  // after a lost context: a bake must be a function of its SkyState alone.
+  const SkyCubemap first = bakeSkyCubemap(skyAt(16.0), 64);
+  const SkyCubemap dusk = bakeSkyCubemap(skyAt(19.5), 64);
+  const SkyCubemap again = bakeSkyCubemap(skyAt(16.0), 64);
+  ASSERT_EQ(first.size, 64);
+  int differing = 0;
   for (int face = 0; face < kCubeFaces; ++face) {
-    ASSERT_EQ(a.faces[face].size(), 64u * 64u * 4u);
-    EXPECT_EQ(a.faces[face], b.faces[face]);
+    ASSERT_EQ(first.faces[face].size(), 64u * 64u * 4u);
+    EXPECT_EQ(first.faces[face], again.faces[face]) << "face " << face;
+    differing += first.faces[face] != dusk.faces[face];
   }
+  EXPECT_EQ(differing, kCubeFaces) << "the time of day did not change every face";
 }
 
 }  // namespace
