@@ -19,7 +19,7 @@ import { running, runProcess, startXvfb, stopXvfb } from './processes.mjs';
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
 // Software GL is slow: small windows and a short view distance keep each run to seconds.
-const SMALL = ['--width', '320', '--height', '180', '--view', '4'];
+const SMALL = ['--width', '320', '--height', '180', '--view', '1024'];
 
 // ---- Command line -------------------------------------------------------------------------
 
@@ -83,7 +83,7 @@ function defineTests() {
     const png = path.join(t.out, 'desktop.png');
     const statsFile = path.join(t.out, 'desktop.json');
     for (const file of [png, statsFile]) fs.rmSync(file, { force: true });
-    expectExit(await t.run(['--width', '480', '--height', '270', '--view', '5', '--frames', '40', '--dt', '0.02',
+    expectExit(await t.run(['--width', '480', '--height', '270', '--view', '1280', '--frames', '40', '--dt', '0.02',
       '--screenshot', png, '--stats', statsFile]), 0, 'skyscape');
 
     const s = readJson(statsFile);
@@ -157,7 +157,7 @@ function defineTests() {
     fs.rmSync(dir, { recursive: true, force: true });
     fs.mkdirSync(dir);
     const shaders = path.join(REPO_ROOT, 'shaders');
-    for (const name of fs.readdirSync(shaders).filter((n) => /\.(vert|frag)$/.test(n))) {
+    for (const name of fs.readdirSync(shaders).filter((n) => /\.(vert|frag|glsl)$/.test(n))) {
       fs.copyFileSync(path.join(shaders, name), path.join(dir, name));
     }
     const frag = path.join(dir, 'terrain.frag');
@@ -191,7 +191,7 @@ function defineTests() {
     const png = path.join(t.out, 'small.png');
     const statsFile = path.join(t.out, 'small.json');
     for (const file of [png, statsFile]) fs.rmSync(file, { force: true });
-    expectExit(await t.run(['--width', '64', '--height', '64', '--view', '4', '--frames', '5', '--dt', '0.05',
+    expectExit(await t.run(['--width', '64', '--height', '64', '--view', '1024', '--frames', '5', '--dt', '0.05',
       '--screenshot', png, '--stats', statsFile]), 0, 'skyscape');
     const s = readJson(statsFile);
     assert.deepEqual([s.frames, s.width, s.height], [5, 64, 64], 'stats frames, width, height');
@@ -204,7 +204,7 @@ function defineTests() {
   // and sits where it sits near the origin.
   test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a pixel', async (t) => {
     const far = '100000000,400,100000000';
-    const view = ['--width', '480', '--height', '270', '--view', '4', '--hud', 'off', '--msaa', 'off'];
+    const view = ['--width', '480', '--height', '270', '--view', '1024', '--hud', 'off', '--msaa', 'off'];
     const shot = async (name, args) => {
       const png = path.join(t.out, `${name}.png`);
       fs.rmSync(png, { force: true });
@@ -252,7 +252,7 @@ function defineTests() {
     fs.writeFileSync(script, '0.0 press SHIFT\n');
     const statsFile = path.join(t.out, 'boost.json');
     fs.rmSync(statsFile, { force: true });
-    expectExit(await t.run(['--width', '160', '--height', '90', '--view', '4', '--hud', 'off', '--pos', '0,400,0',
+    expectExit(await t.run(['--width', '160', '--height', '90', '--view', '1024', '--hud', 'off', '--pos', '0,400,0',
       '--heading', '20', '--dt', String(1 / 30), '--frames', '600', '--script', script, '--stats', statsFile]), 0, 'skyscape');
     const s = readJson(statsFile);
     const travelled = Math.hypot(s.position[0], s.position[2]);

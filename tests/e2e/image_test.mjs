@@ -18,7 +18,7 @@ import { running, runProcess, startXvfb, stopXvfb } from './processes.mjs';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const WIDTH = 640, HEIGHT = 360;
-const COMMON = { hud: 'off', msaa: 'off', paused: 'on', view: 6 };
+const COMMON = { hud: 'off', msaa: 'off', paused: 'on', view: 1536 };
 // The two targets run different GL stacks (llvmpipe vs SwiftShader through ANGLE): the same
 // scene, camera and colours, but not the same rasteriser. Mean absolute difference per channel
 // (0-255) must stay under this, and few pixels may differ a lot.

@@ -26,7 +26,7 @@ const MIN_FRAMES = 30;
 // then draws several frames a second instead of two or three, and input events (which wait
 // for a frame to end) arrive sooner.
 const SMALL = { viewport: { width: 640, height: 360 } };
-const NEAR = 'view=2';
+const NEAR = 'view=512';
 
 // ---- Command line -------------------------------------------------------------------------
 
