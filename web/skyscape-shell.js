@@ -309,11 +309,13 @@
     // Plays an input script (the desktop's --script format: "0.0 press W", "2.0 release W",
     // "1.0 axis pitch 0.3") from now on. Returns "" or what is wrong with it (line number).
     skyscapeRunScript: (text) => {
+      text = String(text);
       const size = Module.lengthBytesUTF8(text) + 1;
       const ptr = Module._malloc(size);
       try {
         Module.stringToUTF8(text, ptr, size);
-        return Module.UTF8ToString(Module._skyscape_run_script(ptr));
+        // The length goes along: a NUL inside the text is part of it, not its end.
+        return Module.UTF8ToString(Module._skyscape_run_script(ptr, size - 1));
       } finally {
         Module._free(ptr);
       }

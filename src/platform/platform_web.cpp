@@ -260,8 +260,10 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stic
 }
 
 // Starts an input script (the desktop's --script format) from now on; returns "" or the error.
-extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_run_script(const char* text) {
-  return sky::gHost ? sky::gHost->runScript(text ? text : "").c_str() : "the app is not running yet";
+// `length` bytes: a NUL inside the text is part of it (and makes its line an error).
+extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_run_script(const char* text, int length) {
+  if (!sky::gHost) return "the app is not running yet";
+  return sky::gHost->runScript(text && length > 0 ? std::string(text, static_cast<std::size_t>(length)) : "").c_str();
 }
 
 extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_stats_json() {
