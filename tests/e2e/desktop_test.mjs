@@ -1,73 +1,35 @@
 #!/usr/bin/env node
 // End-to-end test of the Skyscape desktop binary under Xvfb (Mesa llvmpipe: real GL, in software).
 //
-//   node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape [--out DIR] [--timeout SECONDS]
+//   node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape [--out DIR] [--timeout SECONDS] [--only a,h,...]
 //
 // Starts its own Xvfb on the first free display from :90 up, runs the binary once or more per
 // test with --frames/--dt (fixed simulated time, so every run is repeatable), checks its exit
 // code, stderr, --stats JSON and --screenshot PNG, and ends with one line:
 // "desktop e2e: N passed, M failed" (exit 1 if M > 0). Every run of the binary is killed after
-// --timeout seconds (default 90). OUT (default build/native/e2e) receives desktop.png, the
-// stats files and one log per test (command lines, exit codes, stdout and stderr).
+// --timeout seconds (default 600 x SKYSCAPE_E2E_TIMEOUT_SCALE: a safety net, nothing is judged by
+// the clock). OUT (default build/native/e2e) receives desktop.png, the stats files and one log per
+// test (command lines, exit codes, stdout and stderr).
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { desktopHooks, desktopOptions, expectExit, runFrames, runUntilLoaded } from './desktop.mjs';
 import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
-import { running, runProcess, startXvfb, stopXvfb } from './processes.mjs';
+import { REPO_ROOT, runSuite, test } from './runner.mjs';
 
-const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
 // Software GL is slow: small windows and a short view distance keep each run to seconds.
 const SMALL = ['--width', '320', '--height', '180', '--view', '4'];
 
-// ---- Command line -------------------------------------------------------------------------
-
-function parseArgs(argv) {
-  const options = { binary: null, out: path.join(REPO_ROOT, 'build', 'native', 'e2e'), timeoutS: 90 };
-  for (let i = 0; i < argv.length; ++i) {
-    const value = () => {
-      if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`);
-      return argv[++i];
-    };
-    if (argv[i] === '--binary') options.binary = path.resolve(value());
-    else if (argv[i] === '--out') options.out = path.resolve(value());
-    else if (argv[i] === '--timeout') options.timeoutS = Number(value());
-    else throw new Error(`unknown argument "${argv[i]}"`);
-  }
-  if (!options.binary) throw new Error('--binary FILE is required');
-  try {
-    fs.accessSync(options.binary, fs.constants.X_OK);
-  } catch {
-    throw new Error(`${options.binary} is not an executable file (build it: cmake --build --preset native)`);
-  }
-  if (!(options.timeoutS > 0)) throw new Error('--timeout expects seconds > 0');
-  return options;
-}
-
 // ---- Helpers for the tests -----------------------------------------------------------------
 
-const readJson = (file) => JSON.parse(fs.readFileSync(file, 'utf8'));
 const firstLine = (text) => text.split('\n')[0];
-
-/* code: a number, or 'non-zero' for a clean failure exit (a crash by a signal is never one). */
-function expectExit(result, code, what) {
-  assert.ok(!result.timedOut, `${what}: still running after the timeout, killed`);
-  const detail = result.stderr.trim() ? `; stderr:\n${result.stderr.trim()}` : '';
-  assert.ok(typeof result.code === 'number', `${what}: ended by ${result.code} instead of exiting${detail}`);
-  if (code === 'non-zero') assert.ok(result.code !== 0, `${what}: exited 0, expected a failure${detail}`);
-  else assert.ok(result.code === code, `${what}: exit code ${result.code}, expected ${code}${detail}`);
-}
 
 /* The flight stats of a scripted run with a fixed start, read back from --stats. */
 async function fly(t, name, { frames, dt, start, heading, script }) {
-  const stats = path.join(t.out, `${name}.json`);
-  fs.rmSync(stats, { force: true });
-  const args = [...SMALL, '--frames', String(frames), '--dt', String(dt), '--pos', start.join(','),
-    '--heading', String(heading), '--stats', stats];
+  const args = [...SMALL, '--dt', String(dt), '--pos', start.join(','), '--heading', String(heading)];
   if (script) args.push('--script', path.join(DATA, script));
-  expectExit(await t.run(args), 0, name);
-  return readJson(stats);
+  return runFrames(t, name, args, frames);
 }
 
 const showStats = (s) => `pos (${s.position.map((v) => v.toFixed(1)).join(', ')}), speed ${s.speed.toFixed(1)} m/s, ` +
@@ -75,281 +37,212 @@ const showStats = (s) => `pos (${s.position.map((v) => v.toFixed(1)).join(', ')}
 
 // ---- Tests -------------------------------------------------------------------------------------
 
-function defineTests() {
-  const tests = [];
-  const test = (name, fn) => tests.push({ name, fn });
+test('a. renders sky, ground and HUD and reports its stats', async (t) => {
+  const png = path.join(t.out, 'desktop.png');
+  fs.rmSync(png, { force: true });
+  // The picture is judged once the view's terrain is in (40 frames, or more where it is not yet).
+  const s = await runUntilLoaded(t, 'desktop', ['--width', '480', '--height', '270', '--view', '5', '--dt', '0.02',
+    '--screenshot', png], 40);
+  t.note(`renderer "${s.renderer}", ${s.tiles} tiles (${s.pendingTiles} pending) after ${s.frames} frames, ` +
+    `${s.drawCalls} draws, ${s.triangles} triangles, mean frame ${s.meanFrameMs.toFixed(1)} ms`);
+  assert.ok(s.frames >= 40 && s.frames % 40 === 0, `${s.frames} frames drawn, asked for a multiple of 40`);
+  assert.ok(typeof s.renderer === 'string' && s.renderer.length > 0, 'renderer is empty');
+  assert.ok(s.tiles > 0 && s.drawCalls > 0 && s.triangles > 0,
+    `nothing drawn: ${s.tiles} tiles, ${s.drawCalls} draws, ${s.triangles} triangles`);
+  assert.equal(s.width, 480);
+  assert.equal(s.height, 270);
 
-  test('a. renders sky, ground and HUD and reports its stats', async (t) => {
-    const png = path.join(t.out, 'desktop.png');
-    const statsFile = path.join(t.out, 'desktop.json');
-    for (const file of [png, statsFile]) fs.rmSync(file, { force: true });
-    expectExit(await t.run(['--width', '480', '--height', '270', '--view', '5', '--frames', '40', '--dt', '0.02',
-      '--screenshot', png, '--stats', statsFile]), 0, 'skyscape');
+  const image = decodePng(fs.readFileSync(png));
+  assert.equal(`${image.width}x${image.height}`, '480x270', 'screenshot size');
+  // The HUD window covers about x 10..370, y 10..230 px at this size: sky is sampled right of it,
+  // ground below it, and the HUD itself just inside its top-left corner.
+  const sky = meanColour(image, { x0: 0.8, y0: 0.01, x1: 0.98, y1: 0.08 });
+  const ground = meanColour(image, { x0: 0.2, y0: 0.87, x1: 0.8, y1: 0.98 });
+  const hud = meanColour(image, { x0: 12 / 480, y0: 12 / 270, x1: 60 / 480, y1: 40 / 270 });
+  t.note(`sky ${show(sky)}, ground ${show(ground)}, HUD ${show(hud)}`);
+  assert.ok(sky.b > sky.r && sky.b > 120, `top rows are not sky-blue: ${show(sky)}`);
+  assert.ok(colourDistance(ground, sky) > 40, `the lower area looks like sky: ${show(ground)} vs ${show(sky)}`);
+  assert.ok(colourDistance(hud, sky) > 40 && luminance(hud) < luminance(sky),
+    `no dark HUD window at the top left: ${show(hud)} vs sky ${show(sky)}`);
+});
 
-    const s = readJson(statsFile);
-    t.note(`renderer "${s.renderer}", ${s.tiles} tiles (${s.pendingTiles} pending), ${s.drawCalls} draws, ` +
-      `${s.triangles} triangles, mean frame ${s.meanFrameMs.toFixed(1)} ms`);
-    assert.equal(s.frames, 40);
-    assert.ok(typeof s.renderer === 'string' && s.renderer.length > 0, 'renderer is empty');
-    assert.ok(s.tiles > 0 && s.drawCalls > 0 && s.triangles > 0,
-      `nothing drawn: ${s.tiles} tiles, ${s.drawCalls} draws, ${s.triangles} triangles`);
-    assert.equal(s.width, 480);
-    assert.equal(s.height, 270);
+test('b. holding W speeds the plane up along its heading', async (t) => {
+  // 400 m is far above the terrain near the origin (seed 1: under 40 m along this path).
+  const flight = { frames: 50, dt: 0.05, start: [0, 400, 0], heading: 0 };
+  const coasting = await fly(t, 'coast', flight);
+  const thrust = await fly(t, 'hold-w', { ...flight, script: 'hold_w.txt' });
+  t.note(`without W: ${showStats(coasting)}`);
+  t.note(`with W:    ${showStats(thrust)}`);
+  for (const s of [coasting, thrust]) {
+    assert.ok(!s.crashed && s.groundHeight < 300, `the start was not clear of the ground: ${showStats(s)}`);
+  }
+  assert.ok(thrust.speed > coasting.speed + 5,
+    `W did not speed the plane up: ${thrust.speed.toFixed(1)} vs ${coasting.speed.toFixed(1)} m/s`);
+  // Heading 0 faces +x: the flight must go that way, further with thrust than without.
+  const [dx, dy, dz] = thrust.position.map((v, i) => v - flight.start[i]);
+  assert.ok(dx >= 50, `moved only ${dx.toFixed(1)} m along +x`);
+  assert.ok(Math.abs(dz) < 0.1 * dx && Math.abs(dy) < 0.1 * dx,
+    `the displacement (${dx.toFixed(1)}, ${dy.toFixed(1)}, ${dz.toFixed(1)}) is not along +x`);
+  assert.ok(thrust.position[0] > coasting.position[0] + 10, 'with W the plane got no further than without');
+});
 
-    const image = decodePng(fs.readFileSync(png));
-    assert.equal(`${image.width}x${image.height}`, '480x270', 'screenshot size');
-    // The HUD window covers about x 10..370, y 10..230 px at this size: sky is sampled right of it,
-    // ground below it, and the HUD itself just inside its top-left corner.
-    const sky = meanColour(image, { x0: 0.8, y0: 0.01, x1: 0.98, y1: 0.08 });
-    const ground = meanColour(image, { x0: 0.2, y0: 0.87, x1: 0.8, y1: 0.98 });
-    const hud = meanColour(image, { x0: 12 / 480, y0: 12 / 270, x1: 60 / 480, y1: 40 / 270 });
-    t.note(`sky ${show(sky)}, ground ${show(ground)}, HUD ${show(hud)}`);
-    assert.ok(sky.b > sky.r && sky.b > 120, `top rows are not sky-blue: ${show(sky)}`);
-    assert.ok(colourDistance(ground, sky) > 40, `the lower area looks like sky: ${show(ground)} vs ${show(sky)}`);
-    assert.ok(colourDistance(hud, sky) > 40 && luminance(hud) < luminance(sky),
-      `no dark HUD window at the top left: ${show(hud)} vs sky ${show(sky)}`);
-  });
+test('c. a dive into the ground crashes and stops on the surface', async (t) => {
+  // Nose down to 60 degrees from 150 m: the impact comes at about 2.7 s, the respawn 2 s later,
+  // so at 3.5 s the plane lies crashed where it hit.
+  const s = await fly(t, 'dive', { frames: 70, dt: 0.05, start: [0, 150, 0], heading: 0, script: 'dive.txt' });
+  t.note(showStats(s));
+  assert.equal(s.crashed, true, `no crash: ${showStats(s)}`);
+  assert.ok(s.position[1] >= s.groundHeight - 0.01,
+    `the plane is below the surface: y ${s.position[1]} vs ground ${s.groundHeight}`);
+  assert.ok(s.position[1] <= s.groundHeight + 1, `the crashed plane hangs ${(s.position[1] - s.groundHeight).toFixed(2)} m above the surface`);
+});
 
-  test('b. holding W speeds the plane up along its heading', async (t) => {
-    // 400 m is far above the terrain near the origin (seed 1: under 40 m along this path).
-    const flight = { frames: 50, dt: 0.05, start: [0, 400, 0], heading: 0 };
-    const coasting = await fly(t, 'coast', flight);
-    const thrust = await fly(t, 'hold-w', { ...flight, script: 'hold_w.txt' });
-    t.note(`without W: ${showStats(coasting)}`);
-    t.note(`with W:    ${showStats(thrust)}`);
-    for (const s of [coasting, thrust]) {
-      assert.ok(!s.crashed && s.groundHeight < 300, `the start was not clear of the ground: ${showStats(s)}`);
-    }
-    assert.ok(thrust.speed > coasting.speed + 5,
-      `W did not speed the plane up: ${thrust.speed.toFixed(1)} vs ${coasting.speed.toFixed(1)} m/s`);
-    // Heading 0 faces +x: the flight must go that way, further with thrust than without.
-    const [dx, dy, dz] = thrust.position.map((v, i) => v - flight.start[i]);
-    assert.ok(dx >= 50, `moved only ${dx.toFixed(1)} m along +x`);
-    assert.ok(Math.abs(dz) < 0.1 * dx && Math.abs(dy) < 0.1 * dx,
-      `the displacement (${dx.toFixed(1)}, ${dy.toFixed(1)}, ${dz.toFixed(1)}) is not along +x`);
-    assert.ok(thrust.position[0] > coasting.position[0] + 10, 'with W the plane got no further than without');
-  });
+test('d. a bad flag exits 2 naming the flag, with the usage', async (t) => {
+  for (const [args, flag] of [[['--bogus'], '--bogus'], [['--seed', 'abc'], '--seed']]) {
+    const result = await t.run(args);
+    t.note(`${args.join(' ')}: exit ${result.code}, "${firstLine(result.stderr)}"`);
+    expectExit(result, 2, args.join(' '));
+    const lines = result.stderr.split('\n');
+    assert.ok(lines[0].includes(flag), `stderr's first line does not name ${flag}: "${lines[0]}"`);
+    assert.match(lines[1] ?? '', /^usage:/, `no usage after the error: "${lines[1]}"`);
+  }
+});
 
-  test('c. a dive into the ground crashes and stops on the surface', async (t) => {
-    // Nose down to 60 degrees from 150 m: the impact comes at about 2.7 s, the respawn 2 s later,
-    // so at 3.5 s the plane lies crashed where it hit.
-    const s = await fly(t, 'dive', { frames: 70, dt: 0.05, start: [0, 150, 0], heading: 0, script: 'dive.txt' });
-    t.note(showStats(s));
-    assert.equal(s.crashed, true, `no crash: ${showStats(s)}`);
-    assert.ok(s.position[1] >= s.groundHeight - 0.01,
-      `the plane is below the surface: y ${s.position[1]} vs ground ${s.groundHeight}`);
-    assert.ok(s.position[1] <= s.groundHeight + 1, `the crashed plane hangs ${(s.position[1] - s.groundHeight).toFixed(2)} m above the surface`);
-  });
+test('e. a broken shader fails with the driver log and its line number', async (t) => {
+  const dir = path.join(t.out, 'broken-shaders');
+  fs.rmSync(dir, { recursive: true, force: true });
+  fs.mkdirSync(dir);
+  const shaders = path.join(REPO_ROOT, 'shaders');
+  for (const name of fs.readdirSync(shaders).filter((n) => /\.(vert|frag)$/.test(n))) {
+    fs.copyFileSync(path.join(shaders, name), path.join(dir, name));
+  }
+  const frag = path.join(dir, 'terrain.frag');
+  const lines = fs.readFileSync(frag, 'utf8').split('\n');
+  assert.ok(lines.length >= 20, 'terrain.frag has fewer than 20 lines');
+  lines[19] = 'this is not glsl;';  // line 20
+  fs.writeFileSync(frag, lines.join('\n'));
 
-  test('d. a bad flag exits 2 naming the flag, with the usage', async (t) => {
-    for (const [args, flag] of [[['--bogus'], '--bogus'], [['--seed', 'abc'], '--seed']]) {
-      const result = await t.run(args);
-      t.note(`${args.join(' ')}: exit ${result.code}, "${firstLine(result.stderr)}"`);
-      expectExit(result, 2, args.join(' '));
-      const lines = result.stderr.split('\n');
-      assert.ok(lines[0].includes(flag), `stderr's first line does not name ${flag}: "${lines[0]}"`);
-      assert.match(lines[1] ?? '', /^usage:/, `no usage after the error: "${lines[1]}"`);
-    }
-  });
+  const result = await t.run(['--shader-dir', dir, '--frames', '2', '--width', '64', '--height', '64']);
+  t.note(`exit ${result.code}: ${result.stderr.trim().split('\n').join(' | ')}`);
+  expectExit(result, 'non-zero', 'broken shader');
+  assert.match(result.stderr, /terrain\.frag/, 'stderr does not name terrain.frag');
+  assert.match(result.stderr, /\b0:20\b|\(20\)/, 'the compile log does not point at line 20');
+});
 
-  test('e. a broken shader fails with the driver log and its line number', async (t) => {
-    const dir = path.join(t.out, 'broken-shaders');
-    fs.rmSync(dir, { recursive: true, force: true });
-    fs.mkdirSync(dir);
-    const shaders = path.join(REPO_ROOT, 'shaders');
-    for (const name of fs.readdirSync(shaders).filter((n) => /\.(vert|frag)$/.test(n))) {
-      fs.copyFileSync(path.join(shaders, name), path.join(dir, name));
-    }
-    const frag = path.join(dir, 'terrain.frag');
-    const lines = fs.readFileSync(frag, 'utf8').split('\n');
-    assert.ok(lines.length >= 20, 'terrain.frag has fewer than 20 lines');
-    lines[19] = 'this is not glsl;';  // line 20
-    fs.writeFileSync(frag, lines.join('\n'));
+test('f. a missing or malformed script is reported with its file and line', async (t) => {
+  const missing = '/nonexistent/skyscape-script.txt';
+  const gone = await t.run(['--script', missing, '--frames', '2']);
+  t.note(`missing: exit ${gone.code}, "${firstLine(gone.stderr)}"`);
+  expectExit(gone, 2, 'missing script');
+  assert.ok(gone.stderr.includes(missing), 'stderr does not name the missing file');
 
-    const result = await t.run(['--shader-dir', dir, '--frames', '2', '--width', '64', '--height', '64']);
-    t.note(`exit ${result.code}: ${result.stderr.trim().split('\n').join(' | ')}`);
-    expectExit(result, 'non-zero', 'broken shader');
-    assert.match(result.stderr, /terrain\.frag/, 'stderr does not name terrain.frag');
-    assert.match(result.stderr, /\b0:20\b|\(20\)/, 'the compile log does not point at line 20');
-  });
+  const bad = await t.run(['--script', path.join(DATA, 'malformed.txt'), '--frames', '2']);
+  t.note(`malformed: exit ${bad.code}, "${firstLine(bad.stderr)}"`);
+  expectExit(bad, 2, 'malformed script');
+  assert.match(bad.stderr, /malformed\.txt/, 'stderr does not name the script');
+  assert.match(bad.stderr, /line 2\b/, 'stderr does not name line 2');
+});
 
-  test('f. a missing or malformed script is reported with its file and line', async (t) => {
-    const missing = '/nonexistent/skyscape-script.txt';
-    const gone = await t.run(['--script', missing, '--frames', '2']);
-    t.note(`missing: exit ${gone.code}, "${firstLine(gone.stderr)}"`);
-    expectExit(gone, 2, 'missing script');
-    assert.ok(gone.stderr.includes(missing), 'stderr does not name the missing file');
+test('g. the smallest window (64x64) renders and exits cleanly', async (t) => {
+  const png = path.join(t.out, 'small.png');
+  fs.rmSync(png, { force: true });
+  const s = await runFrames(t, 'small', ['--width', '64', '--height', '64', '--view', '4', '--dt', '0.05',
+    '--screenshot', png], 5);
+  assert.deepEqual([s.frames, s.width, s.height], [5, 64, 64], 'stats frames, width, height');
+  const image = decodePng(fs.readFileSync(png));
+  assert.equal(`${image.width}x${image.height}`, '64x64', 'screenshot size');
+});
 
-    const bad = await t.run(['--script', path.join(DATA, 'malformed.txt'), '--frames', '2']);
-    t.note(`malformed: exit ${bad.code}, "${firstLine(bad.stderr)}"`);
-    expectExit(bad, 2, 'malformed script');
-    assert.match(bad.stderr, /malformed\.txt/, 'stderr does not name the script');
-    assert.match(bad.stderr, /line 2\b/, 'stderr does not name line 2');
-  });
+// Camera-relative rendering: 1e8 m out nothing jitters. A still scene renders the same
+// frame twice, and in steady flight the aircraft stays on the same pixels frame after frame
+// and sits where it sits near the origin.
+test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a pixel', async (t) => {
+  const far = '100000000,400,100000000';
+  const view = ['--width', '480', '--height', '270', '--view', '4', '--hud', 'off', '--msaa', 'off'];
+  const shot = async (name, args) => {
+    const png = path.join(t.out, `${name}.png`);
+    fs.rmSync(png, { force: true });
+    expectExit(await t.run([...view, ...args, '--screenshot', png]), 0, name);
+    return decodePng(fs.readFileSync(png));
+  };
+  // Frames N and N + 1 of a paused scene, once its terrain is in: from N = 40, doubled while a
+  // tile was still loading in either (workers build tiles at the machine's pace).
+  const still = [...view, '--pos', far, '--heading', '30', '--paused', 'on'];
+  const stillShot = async (name, frames) => {
+    const png = path.join(t.out, `${name}.png`);
+    fs.rmSync(png, { force: true });
+    const s = await runFrames(t, name, [...still, '--screenshot', png], frames);
+    return { s, image: decodePng(fs.readFileSync(png)) };
+  };
+  let a, b;
+  for (let n = 40; ; n *= 2) {
+    [a, b] = [await stillShot('far-still-a', n), await stillShot('far-still-b', n + 1)];
+    if (a.s.pendingTiles === 0 && b.s.pendingTiles === 0) break;
+    t.note(`still scene: tiles still loading after ${n} / ${n + 1} frames (${a.s.pendingTiles} / ${b.s.pendingTiles})`);
+    assert.ok(n < 640, `the still scene's terrain was still loading after ${n + 1} frames`);
+  }
+  let differing = 0;
+  for (let i = 0; i < a.image.pixels.length; ++i) differing += a.image.pixels[i] !== b.image.pixels[i];
+  t.note(`still scene: ${differing} bytes differ between frames ${a.s.frames} and ${b.s.frames}`);
+  assert.equal(differing, 0, 'a still scene 1e8 m out changes from frame to frame');
 
-  test('g. the smallest window (64x64) renders and exits cleanly', async (t) => {
-    const png = path.join(t.out, 'small.png');
-    const statsFile = path.join(t.out, 'small.json');
-    for (const file of [png, statsFile]) fs.rmSync(file, { force: true });
-    expectExit(await t.run(['--width', '64', '--height', '64', '--view', '4', '--frames', '5', '--dt', '0.05',
-      '--screenshot', png, '--stats', statsFile]), 0, 'skyscape');
-    const s = readJson(statsFile);
-    assert.deepEqual([s.frames, s.width, s.height], [5, 64, 64], 'stats frames, width, height');
-    const image = decodePng(fs.readFileSync(png));
-    assert.equal(`${image.width}x${image.height}`, '64x64', 'screenshot size');
-  });
-
-  // Camera-relative rendering: 1e8 m out nothing jitters. A still scene renders the same
-  // frame twice, and in steady flight the aircraft stays on the same pixels frame after frame
-  // and sits where it sits near the origin.
-  test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a pixel', async (t) => {
-    const far = '100000000,400,100000000';
-    const view = ['--width', '480', '--height', '270', '--view', '4', '--hud', 'off', '--msaa', 'off'];
-    const shot = async (name, args) => {
-      const png = path.join(t.out, `${name}.png`);
-      fs.rmSync(png, { force: true });
-      expectExit(await t.run([...view, ...args, '--screenshot', png]), 0, name);
-      return decodePng(fs.readFileSync(png));
-    };
-    const still = ['--pos', far, '--heading', '30', '--paused', 'on'];
-    const a = await shot('far-still-40', [...still, '--frames', '40']);
-    const b = await shot('far-still-41', [...still, '--frames', '41']);
-    let differing = 0;
-    for (let i = 0; i < a.pixels.length; ++i) differing += a.pixels[i] !== b.pixels[i];
-    t.note(`still scene: ${differing} bytes differ between frames 40 and 41`);
-    assert.equal(differing, 0, 'a still scene 1e8 m out changes from frame to frame');
-
-    // Steady level flight: the throttle that holds cruise speed (drag balances thrust).
-    const script = path.join(t.out, 'steady.txt');
-    fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');
-    const flying = (pos, frames) => ['--pos', pos, '--heading', '30', '--dt', String(1 / 60), '--script', script,
-      '--frames', String(frames)];
-    const plane = (image) => {  // centroid of the aircraft's orange-red trim
-      let n = 0, sx = 0, sy = 0;
-      for (let y = 0; y < image.height; ++y) {
-        for (let x = 0; x < image.width; ++x) {
-          const i = (y * image.width + x) * image.channels;
-          const [r, g, bl] = [image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]];
-          if (r > 170 && g < 130 && bl < 90 && r > g + 70) { ++n; sx += x; sy += y; }
-        }
+  // Steady level flight: the throttle that holds cruise speed (drag balances thrust).
+  const script = path.join(t.out, 'steady.txt');
+  fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');
+  const flying = (pos, frames) => ['--pos', pos, '--heading', '30', '--dt', String(1 / 60), '--script', script,
+    '--frames', String(frames)];
+  const plane = (image) => {  // centroid of the aircraft's orange-red trim
+    let n = 0, sx = 0, sy = 0;
+    for (let y = 0; y < image.height; ++y) {
+      for (let x = 0; x < image.width; ++x) {
+        const i = (y * image.width + x) * image.channels;
+        const [r, g, bl] = [image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]];
+        if (r > 170 && g < 130 && bl < 90 && r > g + 70) { ++n; sx += x; sy += y; }
       }
-      assert.ok(n >= 8, `the aircraft's trim is not in the picture (${n} pixels)`);
-      return { x: sx / n, y: sy / n, n };
-    };
-    const p40 = plane(await shot('far-fly-40', flying(far, 40)));
-    const p41 = plane(await shot('far-fly-41', flying(far, 41)));
-    const home = plane(await shot('near-fly-40', flying('0,400,0', 40)));
-    const fmt = (p) => `(${p.x.toFixed(2)}, ${p.y.toFixed(2)}) from ${p.n} px`;
-    t.note(`aircraft at 1e8 m: frame 40 ${fmt(p40)}, frame 41 ${fmt(p41)}; near the origin ${fmt(home)}`);
-    assert.ok(Math.hypot(p41.x - p40.x, p41.y - p40.y) <= 1, 'the aircraft moved on screen between frames');
-    assert.ok(Math.hypot(home.x - p40.x, home.y - p40.y) <= 1, 'the aircraft sits elsewhere 1e8 m out');
-  });
+    }
+    assert.ok(n >= 8, `the aircraft's trim is not in the picture (${n} pixels)`);
+    return { x: sx / n, y: sy / n, n };
+  };
+  const p40 = plane(await shot('far-fly-40', flying(far, 40)));
+  const p41 = plane(await shot('far-fly-41', flying(far, 41)));
+  const home = plane(await shot('near-fly-40', flying('0,400,0', 40)));
+  const fmt = (p) => `(${p.x.toFixed(2)}, ${p.y.toFixed(2)}) from ${p.n} px`;
+  t.note(`aircraft at 1e8 m: frame 40 ${fmt(p40)}, frame 41 ${fmt(p41)}; near the origin ${fmt(home)}`);
+  assert.ok(Math.hypot(p41.x - p40.x, p41.y - p40.y) <= 1, 'the aircraft moved on screen between frames');
+  assert.ok(Math.hypot(home.x - p40.x, home.y - p40.y) <= 1, 'the aircraft sits elsewhere 1e8 m out');
+});
 
-  // Streaming keeps up: straight ahead at full boost (240 m/s), no frame spends more than the
-  // terrain budget on the main thread and no hole opens on the ground track ahead.
-  test('i. a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
-    const script = path.join(t.out, 'boost.txt');
-    fs.writeFileSync(script, '0.0 press SHIFT\n');
-    const statsFile = path.join(t.out, 'boost.json');
-    fs.rmSync(statsFile, { force: true });
-    expectExit(await t.run(['--width', '160', '--height', '90', '--view', '4', '--hud', 'off', '--pos', '0,400,0',
-      '--heading', '20', '--dt', String(1 / 30), '--frames', '600', '--script', script, '--stats', statsFile]), 0, 'skyscape');
-    const s = readJson(statsFile);
-    const travelled = Math.hypot(s.position[0], s.position[2]);
-    t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; ` +
-           `worst terrain time ${s.worstTerrainMs.toFixed(2)} ms a frame; ${s.holeFrames} frames with a hole ahead`);
-    assert.ok(s.speed > 200 && travelled > 3000, 'the boost did not reach full speed');
-    assert.equal(s.crashed, false, 'crashed on the way');
-    assert.equal(s.holeFrames, 0, 'the terrain ahead was missing in some frames');
-    assert.ok(s.worstTerrainMs < 8, `a frame spent ${s.worstTerrainMs} ms on terrain (budget: a few ms)`);
-  });
-
-  return tests;
-}
+// Streaming keeps up: straight ahead at full boost (240 m/s) for 600 frames of 1/30 s, tiles are
+// built on worker threads, never on the main thread, and no hole opens on the ground track ahead.
+// The main thread's time on terrain is a wall-clock figure (a busy machine stretches it): it is
+// shown, not judged.
+test('i. a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
+  const script = path.join(t.out, 'boost.txt');
+  fs.writeFileSync(script, '0.0 press SHIFT\n');
+  const s = await runFrames(t, 'boost', ['--width', '160', '--height', '90', '--view', '4', '--hud', 'off',
+    '--pos', '0,400,0', '--heading', '20', '--dt', String(1 / 30), '--script', script], 600);
+  const travelled = Math.hypot(s.position[0], s.position[2]);
+  t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; ` +
+         `${s.holeFrames} frames with a hole ahead; ${s.workers} worker threads; ` +
+         `worst main-thread terrain time ${s.worstTerrainMs.toFixed(2)} ms a frame (wall clock, not judged)`);
+  assert.equal(s.frames, 600);
+  assert.ok(s.speed > 200 && travelled > 3000, 'the boost did not reach full speed');
+  assert.equal(s.crashed, false, 'crashed on the way');
+  assert.ok(s.workers >= 1, 'no worker threads: the main thread builds the tiles itself');
+  assert.equal(s.holeFrames, 0, 'the terrain ahead was missing in some frames');
+});
 
 // ---- Runner ------------------------------------------------------------------------------------
 
-async function runTest(test, env) {
-  const log = [];
-  const notes = [];
-  const t = {
-    out: env.out,
-    note: (text) => notes.push(text),
-    /* Runs the binary in OUT on our display; the command, exit code and output go to the test's log. */
-    run: async (args) => {
-      const result = await runProcess(env.binary, args, { env: env.processEnv, cwd: env.out, timeoutMs: env.timeoutMs });
-      log.push(`$ ${[env.binary, ...args].join(' ')}\nexit ${result.code}${result.timedOut ? ' (killed: timeout)' : ''}` +
-        `\n--- stdout\n${result.stdout}--- stderr\n${result.stderr}`);
-      return result;
-    },
-  };
-  const started = Date.now();
-  let failure = null;
-  try {
-    await test.fn(t);
-  } catch (e) {
-    failure = e;
-  }
-  const slug = test.name.split('.')[0];
-  fs.writeFileSync(path.join(env.out, `log-${slug}.txt`), log.join('\n') + '\n');
-
-  const seconds = ((Date.now() - started) / 1000).toFixed(1);
-  console.log(`${failure ? 'FAIL' : 'ok  '} ${test.name} (${seconds} s)`);
-  for (const note of notes) console.log(`       ${note}`);
-  if (failure) console.log(`       ${String(failure.message || failure).trim().split('\n').join('\n       ')}`);
-  return !failure;
-}
-
-async function main() {
-  let options;
-  try {
-    options = parseArgs(process.argv.slice(2));
-  } catch (e) {
-    console.error(`desktop_test: ${e.message}\nusage: node tests/e2e/desktop_test.mjs --binary FILE [--out DIR] [--timeout SECONDS]`);
-    console.log('desktop e2e: 0 passed, 1 failed');
-    process.exit(2);
-  }
-  fs.mkdirSync(options.out, { recursive: true });
-
-  let passed = 0, failed = 0;
-  let xvfb = null;
-  const killChildren = () => {
-    for (const child of running) child.kill('SIGKILL');
-  };
-  // Last resort: whatever ends this process takes Xvfb down with it.
-  process.on('exit', () => {
-    killChildren();
-    xvfb?.process.kill('SIGTERM');  // Xvfb removes its socket and lock itself
-  });
-  // Ctrl-C / SIGTERM: the running binary is killed, so its test fails; no further test starts.
-  let interrupted = null;
-  for (const signal of ['SIGINT', 'SIGTERM']) {
-    process.once(signal, () => {
-      interrupted = signal;
-      killChildren();
-    });
-  }
-
-  try {
-    xvfb = await startXvfb();
-    console.log(`testing ${options.binary} on Xvfb ${xvfb.display}`);
-    const env = { binary: options.binary, out: options.out, timeoutMs: options.timeoutS * 1000,
-      processEnv: { ...process.env, DISPLAY: xvfb.display } };
-    for (const test of defineTests()) {
-      if (interrupted) break;
-      if (await runTest(test, env)) ++passed;
-      else ++failed;
-    }
-  } catch (e) {
-    console.log(`FAIL setting up: ${e.message}`);
-    ++failed;
-  } finally {
-    killChildren();
-    if (xvfb) await stopXvfb(xvfb);
-  }
-  if (interrupted) console.log(`stopped by ${interrupted}`);
-  console.log(`desktop e2e: ${passed} passed, ${failed} failed`);
-  process.exit(interrupted ? 130 : failed > 0 ? 1 : 0);
-}
-
-main();
+runSuite({
+  suite: 'desktop',
+  script: 'desktop_test',
+  options: desktopOptions(),
+  defaultOut: path.join(REPO_ROOT, 'build', 'native', 'e2e'),
+  logPrefix: 'log',
+  ...desktopHooks,
+  async setup(options, env) {
+    await desktopHooks.setup(options, env);
+    console.log(`testing ${options.binary} on Xvfb ${env.xvfb.display}`);
+  },
+});

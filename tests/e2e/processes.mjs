@@ -7,6 +7,11 @@ const XVFB_START_MS = 10000;
 
 export const running = new Set();  // children to kill if we are interrupted
 
+/* Kills every child still running (on Ctrl-C, or as the process ends). */
+export function killChildren() {
+  for (const child of running) child.kill('SIGKILL');
+}
+
 /* Runs a command to its end, or kills it after timeoutMs; resolves to { code, stdout, stderr, timedOut }. */
 export function runProcess(command, args, { env, cwd, timeoutMs }) {
   return new Promise((resolve) => {
@@ -63,4 +68,17 @@ export async function startXvfb() {
     if (!/already active|lock/i.test(log)) throw new Error(`Xvfb :${n} did not start: ${log.trim()}`);
   }
   throw new Error(`no free X display in :${FIRST_DISPLAY}..:${FIRST_DISPLAY + 19}`);
+}
+
+/*
+ * Xvfb for this process's tests: started now, stopped by stopXvfb() or, at the latest, when the
+ * process exits (with every child still running).
+ */
+export async function privateXvfb() {
+  const xvfb = await startXvfb();
+  process.on('exit', () => {
+    killChildren();
+    xvfb.process.kill('SIGTERM');  // Xvfb removes its socket and lock itself
+  });
+  return xvfb;
 }
