@@ -24,3 +24,22 @@ export function launchChromium() {
   return chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS,
     handleSIGINT: false, handleSIGTERM: false });
 }
+
+/*
+ * Serves dist on free 127.0.0.1 ports, cross-origin isolated (COOP/COEP) at rig.isolated.url
+ * and, with plain, also without those headers at rig.plain.url, and launches Chromium
+ * (rig.browser). Fills `rig` as it goes, so that closePageRig(rig) also ends a partial start.
+ */
+export async function startPageRig(dist, { plain = false } = {}, rig = {}) {
+  const { startServer } = await import('../../web/serve.mjs');
+  rig.isolated = await startServer({ dir: dist, port: 0, isolation: true });
+  if (plain) rig.plain = await startServer({ dir: dist, port: 0, isolation: false });
+  rig.browser = await launchChromium();
+  return rig;
+}
+
+export async function closePageRig(rig) {
+  await rig.browser?.close().catch(() => {});
+  await rig.isolated?.close();
+  await rig.plain?.close();
+}

@@ -8,73 +8,31 @@
 // A test that cannot run against this build (e.g. a hook it needs is not exported) says
 // "skip" with the reason; skips are counted on a line of their own, before the closing one.
 // OUT (default build/web/e2e) receives page.png, restored.png (after a lost context) and one
-// console log per test.
+// console log per test. Tests judge the program's frames and simulated time (those that judge
+// motion fix the time a frame simulates with ?dt=), never the wall clock; --timeout (default 300 s
+// x SKYSCAPE_E2E_TIMEOUT_SCALE) bounds each wait, twice that a whole test, as a safety net.
 // CHROMIUM=/path/to/chrome overrides the browser (default /usr/bin/chromium); none is downloaded.
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { startServer } from '../../web/serve.mjs';
-import { launchChromium } from './browser.mjs';
+import { closePageRig, startPageRig } from './browser.mjs';
 import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
+import { animationFrames, assertNoErrors, expectRunning, openPage, overlayText, stats, VIEWPORT, waitForFrames,
+  waitForSimTime, waitForStart, waitForStats, waitForTerrain } from './page.mjs';
 import { fitsBudget, kB, PAGE_BUDGET, pageSize } from './page_bench.mjs';
+import { folderWith, REPO_ROOT, runSuite, test, timeoutOption } from './runner.mjs';
 
-const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const VIEWPORT = { width: 1280, height: 720 };
 const MIN_FRAMES = 30;
 // Tests of the page's controls, not of the picture, run small and near-sighted: software WebGL
 // then draws several frames a second instead of two or three, and input events (which wait
 // for a frame to end) arrive sooner.
 const SMALL = { viewport: { width: 640, height: 360 } };
 const NEAR = 'view=2';
+// Tests that judge motion fix the simulated time per frame, so that a slow frame (a busy
+// machine) simulates no more than a quick one: the same flight, only slower to watch.
+const FIXED_DT = 'dt=0.04';
 
-// ---- Command line -------------------------------------------------------------------------
-
-function parseArgs(argv) {
-  const options = { dist: null, out: path.join(REPO_ROOT, 'build', 'web', 'e2e'), timeoutS: 60, only: null };
-  for (let i = 0; i < argv.length; ++i) {
-    const value = () => {
-      if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`);
-      return argv[++i];
-    };
-    if (argv[i] === '--dist') options.dist = path.resolve(value());
-    else if (argv[i] === '--out') options.out = path.resolve(value());
-    else if (argv[i] === '--timeout') options.timeoutS = Number(value());
-    else if (argv[i] === '--only') options.only = value().split(',').map((letter) => letter.trim());
-    else throw new Error(`unknown argument "${argv[i]}"`);
-  }
-  if (!options.dist) throw new Error('--dist DIR is required');
-  for (const file of ['index.html', 'skyscape.js', 'skyscape.wasm']) {
-    if (!fs.existsSync(path.join(options.dist, file))) throw new Error(`${options.dist} has no ${file}`);
-  }
-  if (!(options.timeoutS > 0)) throw new Error('--timeout expects seconds > 0');
-  return options;
-}
-
-// ---- Page helpers -----------------------------------------------------------------------------
-
-/* A fresh context (options: playwright's newContext options) and page, with everything the console says collected. */
-async function openPage(browser, { initScript, options } = {}) {
-  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1, ...options });
-  if (initScript) await context.addInitScript(initScript);
-  const page = await context.newPage();
-  const log = [];
-  const errors = [];
-  page.on('console', (message) => {
-    log.push(`[${message.type()}] ${message.text()}`);
-    if (message.type() === 'error') {
-      const where = message.location().url ? ` (${message.location().url})` : '';
-      errors.push(`console error: ${message.text()}${where}`);
-    }
-  });
-  page.on('pageerror', (error) => {
-    log.push(`[pageerror] ${error.stack || error.message}`);
-    errors.push(`uncaught exception: ${error.message}`);
-  });
-  const requests = [];
-  page.on('request', (request) => requests.push(new URL(request.url()).pathname));
-  return { context, page, log, errors, requests };
-}
+// Set up once for all tests (setup, below): the page's addresses and the timeout of each wait.
+let url, plainUrl, timeoutMs;
 
 /* Init script: keeps every text (and bar value) the loading screen shows, in window.loadingStatuses. */
 function recordLoadingStatus() {
@@ -86,64 +44,6 @@ function recordLoadingStatus() {
     const entry = `${status.textContent} (progress ${bar.hasAttribute('value') ? bar.value : 'indeterminate'})`;
     if (window.loadingStatuses.at(-1) !== entry) window.loadingStatuses.push(entry);
   }).observe(document, { subtree: true, childList: true, characterData: true, attributes: true });
-}
-
-/* Waits until <body data-state> leaves "loading"; returns "running" or "error". */
-async function waitForStart(page, timeoutMs) {
-  try {
-    await page.waitForFunction(() => document.body && document.body.dataset.state !== 'loading',
-      null, { timeout: timeoutMs, polling: 200 });
-  } catch (e) {
-    const status = await page.evaluate(() => document.getElementById('loading-status')?.textContent)
-      .catch(() => '?');
-    throw new Error(`still on the loading screen after ${timeoutMs / 1000} s (it says "${status}")`);
-  }
-  return page.evaluate(() => document.body.dataset.state);
-}
-
-async function overlayText(page) {
-  return page.evaluate(() => {
-    const error = document.getElementById('error');
-    return error && !error.hidden ? error.innerText : '';
-  });
-}
-
-/* Waits for the page to run, with the error overlay's text in the failure if it did not. */
-async function expectRunning(page, timeoutMs) {
-  const state = await waitForStart(page, timeoutMs);
-  assert.equal(state, 'running', `the page did not start; error overlay says: ${await overlayText(page)}`);
-  assert.ok(await page.locator('#loading').isHidden(), 'the loading screen is still visible');
-}
-
-async function stats(page) {
-  return page.evaluate(() => Module.skyscapeStats());
-}
-
-async function waitForFrames(page, frames, timeoutMs) {
-  try {
-    await page.waitForFunction((n) => Module.skyscapeStats().frames > n, frames,
-      { timeout: timeoutMs, polling: 250 });
-  } catch (e) {
-    const now = await stats(page).then((s) => s.frames, (error) => error.message);
-    throw new Error(`frames did not pass ${frames} within ${timeoutMs / 1000} s (frames: ${now})`);
-  }
-  return stats(page);
-}
-
-/* Waits until the program has simulated `seconds` more than it had (it may be paused: then it fails). */
-async function waitForSimTime(page, seconds, timeoutMs) {
-  const start = (await stats(page)).simTime;
-  try {
-    await page.waitForFunction((t) => Module.skyscapeStats().simTime >= t, start + seconds,
-      { timeout: timeoutMs, polling: 100 });
-  } catch (e) {
-    throw new Error(`simulated time did not pass ${start + seconds} s within ${timeoutMs / 1000} s`);
-  }
-  return stats(page);
-}
-
-function assertNoErrors(errors) {
-  assert.ok(errors.length === 0, `the page reported errors:\n  ${errors.join('\n  ')}`);
 }
 
 /* Sky in the top rows (right of the HUD), something else in the lower middle of the view. */
@@ -160,582 +60,497 @@ const isVisible = (page, selector) => page.locator(selector).isVisible();
 
 // ---- Tests -------------------------------------------------------------------------------------
 
-function defineTests(env) {
-  const { browser, url, plainUrl, out, timeoutMs } = env;
-  const tests = [];
-  const test = (name, fn) => tests.push({ name, fn });
+test('a. loads, hides the loading screen, renders sky, ground and HUD', async (t) => {
+  const { page, errors } = await t.open({ initScript: recordLoadingStatus });
+  await page.goto(url);
+  await expectRunning(page, timeoutMs);
+  const statuses = await page.evaluate(() => window.loadingStatuses);
+  t.note(`loading screen said: ${statuses.join(' | ')}`);
+  assert.ok(statuses.some((s) => /^Downloading skyscape-mt\.wasm: [\d.]+ [kM]B of [\d.]+ [kM]B \(progress 1\)$/.test(s)),
+    'the loading screen never showed the finished download as bytes received of Content-Length');
+  assert.ok(statuses.some((s) => s.startsWith('Compiling skyscape-mt.wasm')),
+    'no "Compiling" step was shown for the worker-thread build');
+  assert.equal(await page.evaluate(() => self.crossOriginIsolated), true,
+    'the page is not cross-origin isolated although the server sent COOP/COEP');
 
-  test('a. loads, hides the loading screen, renders sky, ground and HUD', async (t) => {
-    const { page, errors } = t.open(await openPage(browser, { initScript: recordLoadingStatus }));
-    await page.goto(url);
-    await expectRunning(page, timeoutMs);
-    const statuses = await page.evaluate(() => window.loadingStatuses);
-    t.note(`loading screen said: ${statuses.join(' | ')}`);
-    assert.ok(statuses.some((s) => /^Downloading skyscape-mt\.wasm: [\d.]+ [kM]B of [\d.]+ [kM]B \(progress 1\)$/.test(s)),
-      'the loading screen never showed the finished download as bytes received of Content-Length');
-    assert.ok(statuses.some((s) => s.startsWith('Compiling skyscape-mt.wasm')),
-      'no "Compiling" step was shown for the worker-thread build');
-    assert.equal(await page.evaluate(() => self.crossOriginIsolated), true,
-      'the page is not cross-origin isolated although the server sent COOP/COEP');
+  const s = await waitForFrames(page, MIN_FRAMES, timeoutMs);
+  t.note(`stats: ${JSON.stringify(s)}`);
+  assert.equal(typeof s.frames, 'number');
+  assert.equal(typeof s.meanFrameMs, 'number');
+  assert.equal(typeof s.worstFrameMs, 'number');
+  assert.match(String(s.renderer), /WebGL|OpenGL ES/i, 'renderer should name WebGL / OpenGL ES');
+  assert.ok(s.width > 0 && s.height > 0, `drawing buffer is ${s.width}x${s.height}`);
+  assert.equal(s.workers, 2, 'the cross-origin isolated page should build terrain on 2 worker threads');
 
-    const s = await waitForFrames(page, MIN_FRAMES, timeoutMs);
-    t.note(`stats: ${JSON.stringify(s)}`);
-    assert.equal(typeof s.frames, 'number');
-    assert.equal(typeof s.meanFrameMs, 'number');
-    assert.equal(typeof s.worstFrameMs, 'number');
-    assert.match(String(s.renderer), /WebGL|OpenGL ES/i, 'renderer should name WebGL / OpenGL ES');
-    assert.ok(s.width > 0 && s.height > 0, `drawing buffer is ${s.width}x${s.height}`);
-    assert.equal(s.workers, 2, 'the cross-origin isolated page should build terrain on 2 worker threads');
+  // The picture once the view's terrain is in (the workers build it at the machine's pace).
+  const loaded = await waitForTerrain(page, timeoutMs);
+  t.note(`terrain loaded by frame ${loaded.frames}: ${loaded.tiles} tiles`);
+  const png = await page.screenshot({ path: path.join(t.out, 'page.png') });
+  const image = decodePng(png);
+  // Sky: top rows, right of where the HUD window sits.
+  const sky = meanColour(image, { x0: 0.55, y0: 0.01, x1: 0.98, y1: 0.08 });
+  // Ground: the middle-lower part of the view.
+  const ground = meanColour(image, { x0: 0.2, y0: 0.75, x1: 0.8, y1: 0.95 });
+  // HUD: ImGui's dark, semi-transparent window in the top-left corner (CSS pixels 16..112 x 16..56).
+  const hud = meanColour(image, { x0: 16 / VIEWPORT.width, y0: 16 / VIEWPORT.height,
+    x1: 112 / VIEWPORT.width, y1: 56 / VIEWPORT.height });
+  t.note(`sky ${show(sky)}, ground ${show(ground)}, HUD ${show(hud)}`);
+  assert.ok(sky.b > sky.r && sky.b > 100, `top rows are not sky-blue: ${show(sky)}`);
+  assert.ok(colourDistance(ground, sky) > 40, `the lower area looks like sky: ${show(ground)} vs ${show(sky)}`);
+  assert.ok(colourDistance(hud, sky) > 40 && luminance(hud) < luminance(sky),
+    `no dark HUD window at the top left: ${show(hud)} vs sky ${show(sky)}`);
+  assert.ok(await isVisible(page, '#copy-link') && await isVisible(page, '#fullscreen'), 'the toolbar is not shown');
+  assert.ok(!(await isVisible(page, '#touch-controls')), 'touch controls are shown on a screen without touch');
+  assertNoErrors(errors);
+});
 
-    const png = await page.screenshot({ path: path.join(out, 'page.png') });
-    const image = decodePng(png);
-    // Sky: top rows, right of where the HUD window sits.
-    const sky = meanColour(image, { x0: 0.55, y0: 0.01, x1: 0.98, y1: 0.08 });
-    // Ground: the middle-lower part of the view.
-    const ground = meanColour(image, { x0: 0.2, y0: 0.75, x1: 0.8, y1: 0.95 });
-    // HUD: ImGui's dark, semi-transparent window in the top-left corner (CSS pixels 16..112 x 16..56).
-    const hud = meanColour(image, { x0: 16 / VIEWPORT.width, y0: 16 / VIEWPORT.height,
-      x1: 112 / VIEWPORT.width, y1: 56 / VIEWPORT.height });
-    t.note(`sky ${show(sky)}, ground ${show(ground)}, HUD ${show(hud)}`);
-    assert.ok(sky.b > sky.r && sky.b > 100, `top rows are not sky-blue: ${show(sky)}`);
-    assert.ok(colourDistance(ground, sky) > 40, `the lower area looks like sky: ${show(ground)} vs ${show(sky)}`);
-    assert.ok(colourDistance(hud, sky) > 40 && luminance(hud) < luminance(sky),
-      `no dark HUD window at the top left: ${show(hud)} vs sky ${show(sky)}`);
-    assert.ok(await isVisible(page, '#copy-link') && await isVisible(page, '#fullscreen'), 'the toolbar is not shown');
-    assert.ok(!(await isVisible(page, '#touch-controls')), 'touch controls are shown on a screen without touch');
-    assertNoErrors(errors);
-  });
+test('b. ?seed=notanumber shows a warning banner and the scene still runs', async (t) => {
+  const { page, errors } = await t.open();
+  await page.goto(`${url}?seed=notanumber`);
+  await expectRunning(page, timeoutMs);
+  const banner = page.locator('#warning');
+  await banner.waitFor({ state: 'visible', timeout: timeoutMs });
+  const text = await banner.innerText();
+  t.note(`banner: ${JSON.stringify(text)}`);
+  assert.match(text, /seed/i, 'the warning does not mention the seed');
 
-  test('b. ?seed=notanumber shows a warning banner and the scene still runs', async (t) => {
-    const { page, errors } = t.open(await openPage(browser));
-    await page.goto(`${url}?seed=notanumber`);
-    await expectRunning(page, timeoutMs);
-    const banner = page.locator('#warning');
-    await banner.waitFor({ state: 'visible', timeout: timeoutMs });
-    const text = await banner.innerText();
-    t.note(`banner: ${JSON.stringify(text)}`);
-    assert.match(text, /seed/i, 'the warning does not mention the seed');
+  const before = (await stats(page)).frames;
+  const after = await waitForFrames(page, before + 10, timeoutMs);
+  t.note(`frames ${before} -> ${after.frames}`);
 
-    const before = (await stats(page)).frames;
-    const after = await waitForFrames(page, before + 10, timeoutMs);
-    t.note(`frames ${before} -> ${after.frames}`);
+  await page.click('#warning-dismiss');
+  assert.ok(await banner.isHidden(), 'the dismiss button does not hide the banner');
+  assertNoErrors(errors);
+});
 
-    await page.click('#warning-dismiss');
-    assert.ok(await banner.isHidden(), 'the dismiss button does not hide the banner');
-    assertNoErrors(errors);
-  });
-
-  test('c. without WebGL2 the page says so instead of loading', async (t) => {
-    const { page, requests } = t.open(await openPage(browser, {
-      initScript: () => {
-        const getContext = HTMLCanvasElement.prototype.getContext;
-        HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
-          return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
-        };
-      },
-    }));
-    await page.goto(url);
-    assert.equal(await waitForStart(page, timeoutMs), 'error');
-    const text = await overlayText(page);
-    t.note(`overlay: ${JSON.stringify(text)}`);
-    assert.match(text, /no WebGL2/i);
-    assert.match(text, /hardware (\(graphics\) )?acceleration/i);
-    assert.ok(!requests.includes('/skyscape.wasm'), 'skyscape.wasm was downloaded although WebGL2 is missing');
-  });
-
-  test('d. a failed wasm download (network error or HTTP 404) is explained', async (t) => {
-    for (const [how, route] of [
-      ['blocked', (r) => r.abort()],
-      ['404', (r) => r.fulfill({ status: 404, contentType: 'text/plain', body: 'Not found' })],
-    ]) {
-      const { page } = t.open(await openPage(browser));
-      await page.route(/\/skyscape(-mt)?\.wasm$/, route);
-      await page.goto(url);
-      assert.equal(await waitForStart(page, timeoutMs), 'error', `${how}: no error shown`);
-      const text = await overlayText(page);
-      t.note(`${how}: ${JSON.stringify(text)}`);
-      assert.match(text, /could not download skyscape(-mt)?\.wasm/i, `${how}: message does not name the download`);
-      if (how === '404') assert.match(text, /404/, 'the HTTP status is not shown');
-    }
-  });
-
-  test('e. served without cross-origin isolation headers the page also runs', async (t) => {
-    const { page, errors } = t.open(await openPage(browser));
-    await page.goto(plainUrl);
-    await expectRunning(page, timeoutMs);
-    assert.equal(await page.evaluate(() => self.crossOriginIsolated), false);
-    const s = await waitForFrames(page, MIN_FRAMES, timeoutMs);
-    t.note(`frames ${s.frames}, mean ${s.meanFrameMs} ms, ${s.workers} worker threads (time-sliced terrain)`);
-    assert.equal(s.workers, 0, 'without isolation the single-thread build should run');
-    assertNoErrors(errors);
-  });
-
-  test('f. URL parameters become program arguments', async (t) => {
-    const { page } = t.open(await openPage(browser));
-    // Only the mapping is checked; skyscape.wasm is held back so the program never starts.
-    await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
-    await page.goto(`${url}?seed=7&demo&speed=&name=a%20b`);
-    const args = await page.evaluate(() => Module.arguments);
-    assert.deepEqual(args, ['--seed', '7', '--demo', '--speed', '--name', 'a b']);
-  });
-
-  test('g. arrow keys and Space do not scroll the page but still reach the program', async (t) => {
-    const { page } = t.open(await openPage(browser));
-    await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
-    await page.goto(url);
-    await page.evaluate(() => {
-      window.seenKeys = [];
-      const record = (e) => window.seenKeys.push(`${e.type} ${e.key} ${e.defaultPrevented ? 'prevented' : 'default'}`);
-      window.addEventListener('keydown', record);
-      window.addEventListener('keypress', record);
-    });
-    for (const key of ['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Space', 'KeyW']) await page.keyboard.press(key);
-    const seen = await page.evaluate(() => window.seenKeys);
-    assert.deepEqual(seen, [
-      'keydown ArrowUp prevented', 'keydown ArrowDown prevented',
-      'keydown ArrowLeft prevented', 'keydown ArrowRight prevented',
-      // Space: keydown is left alone so that the keypress (GLFW's character input) still happens.
-      'keydown   default', 'keypress   prevented',
-      'keydown w default', 'keypress w default',
-    ]);
-  });
-
-  test('h. a damaged skyscape.wasm is reported as a compile error', async (t) => {
-    const { page } = t.open(await openPage(browser));
-    await page.route(/\/skyscape(-mt)?\.wasm$/, (r) => r.fulfill({
-      status: 200, contentType: 'application/wasm', body: Buffer.from('this is not WebAssembly'),
-    }));
-    await page.goto(url);
-    assert.equal(await waitForStart(page, timeoutMs), 'error');
-    const text = await overlayText(page);
-    t.note(`overlay: ${JSON.stringify(text)}`);
-    assert.match(text, /could not compile skyscape(-mt)?\.wasm/i);
-  });
-
-  test('i. Module.skyscapeFatal shows the error overlay with its message', async (t) => {
-    const { page } = t.open(await openPage(browser));
-    await page.goto(url);
-    await expectRunning(page, timeoutMs);
-    await page.evaluate(() => Module.skyscapeFatal('Terrain shader failed to compile:\nERROR: 0:1: oops'));
-    assert.equal(await page.evaluate(() => document.body.dataset.state), 'error');
-    const text = await overlayText(page);
-    assert.match(text, /Terrain shader failed to compile:\nERROR: 0:1: oops/);
-  });
-
-  test('j. the whole page fits in 1 MB, 400 kB gzipped', async (t) => {
-    // One download: the shared files and one build (skyscape, or skyscape-mt where it is built).
-    const size = pageSize(env.dist);
-    t.note(size.files.map((f) => `${f.name} ${kB(f.raw)} (${kB(f.gzip)} gz)`).join(', '));
-    assert.ok(size.downloads.length > 0, 'no .wasm in the page');
-    for (const d of size.downloads) {
-      t.note(`with ${d.build}: ${kB(d.raw)}, ${kB(d.gzip)} gzipped`);
-      assert.ok(fitsBudget(d), `the page with ${d.build} is ${kB(d.raw)} uncompressed, ${kB(d.gzip)} gzipped ` +
-        `(limits ${kB(PAGE_BUDGET.raw)}, ${kB(PAGE_BUDGET.gzip)})`);
-    }
-  });
-
-  test('k. the fullscreen button, F11 and a double-click on the view toggle fullscreen', async (t) => {
-    const { page, errors } = t.open(await openPage(browser, { options: SMALL }));
-    await page.goto(`${url}?${NEAR}`);
-    await expectRunning(page, timeoutMs);
-    const waitFullscreen = async (on, how) => {
-      try {
-        await page.waitForFunction((want) => (document.fullscreenElement === document.documentElement) === want,
-          on, { timeout: 5000, polling: 50 });
-      } catch (e) {
-        throw new Error(`${how} did not ${on ? 'enter' : 'leave'} fullscreen`);
-      }
-    };
-    await page.click('#fullscreen');
-    await waitFullscreen(true, 'the button');
-    assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'true');
-    await page.click('#fullscreen');
-    await waitFullscreen(false, 'the button');
-    assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'false');
-
-    await page.evaluate(() => {
-      window.f11 = [];
-      window.addEventListener('keydown', (e) => { if (e.key === 'F11') window.f11.push(e.defaultPrevented); });
-    });
-    await page.keyboard.press('F11');
-    await waitFullscreen(true, 'F11');
-    await page.keyboard.press('F11');
-    await waitFullscreen(false, 'F11');
-    assert.deepEqual(await page.evaluate(() => window.f11), [true, true], 'F11 was left to the browser');
-
-    await page.dblclick('#canvas');
-    await waitFullscreen(true, 'a double-click on the view');
-    await page.dblclick('#canvas');
-    await waitFullscreen(false, 'a double-click on the view');
-    assertNoErrors(errors);
-  });
-
-  test('l. "Copy link" copies a link to this place, and opening it starts there', async (t) => {
-    const { page, context, errors } = t.open(await openPage(browser, { options: SMALL }));
-    await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
-    await page.goto(`${url}?seed=42&pos=100,300,-50&heading=90&time=18.5&${NEAR}`);
-    await expectRunning(page, timeoutMs);
-    // Paused (P), the program stays where the link says, so the two can be compared exactly.
-    await page.keyboard.press('KeyP');
-    await page.waitForFunction(() => Module.skyscapeStats().paused, null, { timeout: timeoutMs, polling: 100 });
-    const s = await stats(page);
-    await page.click('#copy-link');
-    await page.locator('#toast').waitFor({ state: 'visible', timeout: 5000 });
-    const link = await page.evaluate(() => navigator.clipboard.readText());
-    t.note(`copied ${link} at ${JSON.stringify({ position: s.position, headingDeg: s.headingDeg, timeOfDay: s.timeOfDay })}`);
-
-    const copied = new URL(link);
-    assert.equal(`${copied.origin}${copied.pathname}`, url, 'the link is not to this page');
-    const keys = ['seed', 'pos', 'heading', ...(typeof s.timeOfDay === 'number' ? ['time'] : [])];
-    assert.deepEqual([...copied.searchParams.keys()], keys);
-    assert.equal(copied.searchParams.get('seed'), '42');
-    assert.deepEqual(copied.searchParams.get('pos').split(',').map(Number), s.position.map((v) => Number(v.toFixed(1))));
-    assert.equal(Number(copied.searchParams.get('heading')), Number(s.headingDeg.toFixed(1)));
-    if (typeof s.timeOfDay === 'number') assert.equal(Number(copied.searchParams.get('time')), Number(s.timeOfDay.toFixed(2)));
-    else t.note('stats have no timeOfDay: the link has no time');
-
-    // Without the clipboard (refused, or an insecure origin) the link is shown, selected.
-    await page.evaluate(() => {
-      navigator.clipboard.writeText = () => Promise.reject(new DOMException('refused', 'NotAllowedError'));
-    });
-    await page.click('#copy-link');
-    await page.locator('#share').waitFor({ state: 'visible', timeout: 5000 });
-    const box = await page.evaluate(() => {
-      const input = document.getElementById('share-url');
-      return { value: input.value, focused: document.activeElement === input,
-        selected: input.selectionStart === 0 && input.selectionEnd === input.value.length };
-    });
-    assert.deepEqual(box, { value: link, focused: true, selected: true });
-    await page.click('#share-close');
-    assert.ok(!(await isVisible(page, '#share')), 'the close button does not hide the link box');
-
-    await page.goto(link);
-    await expectRunning(page, timeoutMs);
-    const there = await stats(page);
-    const linkPos = copied.searchParams.get('pos').split(',').map(Number);
-    const distance = Math.hypot(...there.position.map((v, i) => v - linkPos[i]));
-    t.note(`opened: ${JSON.stringify({ position: there.position, headingDeg: there.headingDeg, simTime: there.simTime })}`);
-    assert.equal(there.seed, 42);
-    // It flies on from there: at most cruise speed (50 m/s) times the time it has flown.
-    assert.ok(distance <= 60 * there.simTime + 0.2, `started ${distance.toFixed(1)} m from the link's position after ${there.simTime} s`);
-    assert.ok(Math.abs(there.headingDeg - Number(copied.searchParams.get('heading'))) < 0.5, 'the heading differs');
-    if (typeof s.timeOfDay === 'number') assert.equal(there.timeOfDay, s.timeOfDay);
-    assertNoErrors(errors);
-  });
-
-  test('m. on a touch screen a stick steers pitch and roll and a slider sets the throttle', async (t) => {
-    const { page, errors } = t.open(await openPage(browser, {
-      options: { viewport: { width: 640, height: 400 }, hasTouch: true, isMobile: true },
-    }));
-    await page.goto(`${url}?${NEAR}`);
-    await expectRunning(page, timeoutMs);
-    await page.locator('#stick').waitFor({ state: 'visible', timeout: 5000 });
-    assert.ok(await isVisible(page, '#throttle'), 'no throttle slider');
-    await page.evaluate(() => {
-      window.touchCalls = [];
-      // The glue's export binds itself on its first call, replacing Module._skyscape_set_touch;
-      // call it once (a release, as if untouched) so that the recorder below stays in place.
-      Module._skyscape_set_touch(0, 0, 0, 0);
-      const setTouch = Module._skyscape_set_touch;
-      Module._skyscape_set_touch = (...args) => {
-        window.touchCalls.push(args);
-        return setTouch(...args);
+test('c. without WebGL2 the page says so instead of loading', async (t) => {
+  const { page, requests } = await t.open({
+    initScript: () => {
+      const getContext = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+        return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
       };
-    });
-    const lastCall = () => page.evaluate(() => window.touchCalls.at(-1));
-    const angles = (s) => `roll ${s.rollDeg.toFixed(1)}, pitch ${s.pitchDeg.toFixed(1)} deg`;
-
-    // Untouched, the plane flies level.
-    const s0 = await waitForSimTime(page, 0, timeoutMs);
-    const s1 = await waitForSimTime(page, 0.8, timeoutMs);
-    t.note(`untouched: ${angles(s0)} -> ${angles(s1)} over ${(s1.simTime - s0.simTime).toFixed(1)} s`);
-    assert.ok(Math.abs(s1.rollDeg - s0.rollDeg) < 1 && Math.abs(s1.pitchDeg - s0.pitchDeg) < 1, 'the plane turns untouched');
-
-    // A finger on the stick, pushed up and right: nose up, right wing down.
-    const cdp = await page.context().newCDPSession(page);
-    const stick = await page.locator('#stick').boundingBox();
-    const centre = { x: stick.x + stick.width / 2, y: stick.y + stick.height / 2 };
-    const reach = stick.width / 2;
-    const finger = (type, x, y) => cdp.send('Input.dispatchTouchEvent',
-      { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
-    await finger('touchStart', centre.x, centre.y);
-    await finger('touchMove', centre.x + 0.2 * reach, centre.y - 0.2 * reach);
-    await finger('touchMove', centre.x + 0.4 * reach, centre.y - 0.4 * reach);
-    // Moves are delivered with the next animation frame.
-    await page.waitForFunction(() => window.touchCalls.at(-1)[0] > 0.3, null, { timeout: 5000, polling: 50 })
-      .catch(() => {});
-    const held = await lastCall();
-    t.note(`stick held: set_touch(${held.map((v) => v.toFixed(2)).join(', ')})`);
-    assert.ok(Math.abs(held[0] - 0.4) < 0.05 && Math.abs(held[1] - 0.4) < 0.05 && held[3] === 1,
-      `the stick sent ${held} for (0.4, 0.4)`);
-    const before = await stats(page);
-    const s2 = await waitForSimTime(page, 0.8, timeoutMs);
-    t.note(`stick held: ${angles(before)} -> ${angles(s2)} over ${(s2.simTime - before.simTime).toFixed(1)} s`);
-    assert.ok(s2.rollDeg - before.rollDeg > 5, `the plane did not roll right: ${angles(before)} -> ${angles(s2)}`);
-    assert.ok(s2.pitchDeg - before.pitchDeg > 2, `the nose did not rise: ${angles(before)} -> ${angles(s2)}`);
-
-    // Let go: the knob springs back and the plane stops rolling.
-    await finger('touchEnd');
-    assert.deepEqual(await lastCall(), [0, 0, 0, 0], 'letting go did not release the touch controls');
-    assert.deepEqual(await page.evaluate(() => {
-      const style = getComputedStyle(document.getElementById('stick'));
-      return [style.getPropertyValue('--stick-x').trim(), style.getPropertyValue('--stick-y').trim()];
-    }), ['0', '0'], 'the stick did not recentre');
-    const s3 = await waitForSimTime(page, 0.1, timeoutMs);
-    const s4 = await waitForSimTime(page, 0.8, timeoutMs);
-    assert.ok(Math.abs(s4.rollDeg - s3.rollDeg) < 1, `still rolling after letting go: ${angles(s3)} -> ${angles(s4)}`);
-
-    // A tap near the top of the slider: full throttle, which stays after the finger lifts.
-    const slider = await page.locator('#throttle').boundingBox();
-    await page.touchscreen.tap(slider.x + slider.width / 2, slider.y + 4);
-    const throttle = await lastCall();
-    assert.ok(throttle[2] > 0.95 && throttle[3] === 1, `the slider sent ${throttle} for its top`);
-    const s5 = await stats(page);
-    const s6 = await waitForSimTime(page, 0.8, timeoutMs);
-    t.note(`full throttle: ${s5.speed.toFixed(1)} -> ${s6.speed.toFixed(1)} m/s`);
-    assert.ok(s6.speed > s5.speed + 2, `full throttle did not speed the plane up: ${s5.speed} -> ${s6.speed} m/s`);
-    assertNoErrors(errors);
+    },
   });
+  await page.goto(url);
+  assert.equal(await waitForStart(page, timeoutMs), 'error');
+  const text = await overlayText(page);
+  t.note(`overlay: ${JSON.stringify(text)}`);
+  assert.match(text, /no WebGL2/i);
+  assert.match(text, /hardware (\(graphics\) )?acceleration/i);
+  assert.ok(!requests.includes('/skyscape.wasm'), 'skyscape.wasm was downloaded although WebGL2 is missing');
+});
 
-  test('n. the drawing buffer is CSS size x devicePixelRatio and follows window resizes', async (t) => {
-    const { page, errors } = t.open(await openPage(browser, {
-      options: { viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 },
-    }));
+test('d. a failed wasm download (network error or HTTP 404) is explained', async (t) => {
+  for (const [how, route] of [
+    ['blocked', (r) => r.abort()],
+    ['404', (r) => r.fulfill({ status: 404, contentType: 'text/plain', body: 'Not found' })],
+  ]) {
+    const { page } = await t.open();
+    await page.route(/\/skyscape(-mt)?\.wasm$/, route);
     await page.goto(url);
-    await expectRunning(page, timeoutMs);
-    const size = async () => {
-      const s = await stats(page);
-      const canvas = await page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
-      return `${s.width}x${s.height} (canvas ${canvas[0]}x${canvas[1]})`;
-    };
-    const first = await size();
-    t.note(`800x600 CSS px at devicePixelRatio 2: ${first}`);
-    assert.equal(first, '1600x1200 (canvas 1600x1200)');
-    await page.setViewportSize({ width: 1000, height: 500 });
-    try {
-      await page.waitForFunction(() => Module.skyscapeStats().width === 2000, null, { timeout: timeoutMs, polling: 100 });
-    } catch (e) {
-      throw new Error(`after resizing to 1000x500 the drawing buffer is ${await size()}`);
-    }
-    const resized = await size();
-    t.note(`resized to 1000x500: ${resized}`);
-    assert.equal(resized, '2000x1000 (canvas 2000x1000)');
-    assertNoErrors(errors);
-  });
-
-  test('o. a lost WebGL context pauses the scene with a notice, and it carries on once restored', async (t) => {
-    const { page, errors, log } = t.open(await openPage(browser, { options: { viewport: { width: 800, height: 450 } } }));
-    await page.goto(url);
-    await expectRunning(page, timeoutMs);
-    const before = await waitForFrames(page, 5, timeoutMs);
-    // The canvas hands back the context the program draws with.
-    await page.evaluate(() => {
-      window.loseContext = document.getElementById('canvas').getContext('webgl2').getExtension('WEBGL_lose_context');
-      window.loseContext.loseContext();
-    });
-    await page.locator('#context-lost').waitFor({ state: 'visible', timeout: 5000 });
-    const notice = await page.locator('#context-lost').innerText();
-    t.note(`notice: ${JSON.stringify(notice)}`);
-    assert.match(notice, /Graphics context lost/);
-    const lost1 = (await stats(page)).frames;
-    await page.waitForTimeout(1500);
-    const lost2 = (await stats(page)).frames;
-    t.note(`frames: ${before.frames} before (tiles ${before.tiles}, ${before.drawCalls} draw calls), ${lost1} -> ${lost2} while lost`);
-    assert.ok(lost2 - lost1 <= 1, `the scene kept drawing without a context (${lost1} -> ${lost2} frames)`);
-    assert.equal(await page.evaluate(() => document.body.dataset.state), 'running', 'a lost context was treated as fatal');
-
-    const restoredAt = log.length;
-    await page.evaluate(() => window.loseContext.restoreContext());
-    await page.locator('#context-lost').waitFor({ state: 'hidden', timeout: timeoutMs });
-    const after = await waitForFrames(page, lost2 + 15, timeoutMs);
-    t.note(`restored: frames ${after.frames}, tiles ${after.tiles} (${after.pendingTiles} pending), ${after.drawCalls} draw calls`);
-    // Objects left from the lost context make WebGL warn (warnings, not errors, in the console).
-    // Deleting one is harmless; binding or drawing with one means something was not rebuilt.
-    const glWarnings = log.slice(restoredAt).filter((line) => /INVALID_|GL_INVALID/.test(line));
-    const staleDeletes = glWarnings.filter((line) => /delete\w*: object does not belong to this context/.test(line));
-    const glComplaints = glWarnings.filter((line) => !staleDeletes.includes(line));
-    if (staleDeletes.length > 0) t.note(`${staleDeletes.length} glDelete* calls on objects of the lost context (harmless, but noisy)`);
-    checkSkyAndGround(t, await page.screenshot({ path: path.join(out, 'restored.png') }));
-    assert.ok(glComplaints.length === 0, `WebGL complained ${glComplaints.length} times after the restore, first: ${glComplaints[0]}`);
-    assertNoErrors(errors);
-  });
-
-  test('p. a runtime abort shows the error overlay with the message', async (t) => {
-    const { page } = t.open(await openPage(browser, { options: SMALL }));
-    await page.goto(`${url}?${NEAR}`);
-    await expectRunning(page, timeoutMs);
-    const abort = await page.evaluate(() => ['abort', '_abort'].find((name) => typeof Module[name] === 'function'));
-    // As a failed assert() does it: the message to stderr, then abort() from the main loop. Where
-    // the build does not export abort, the same happens through the hook the glue's abort() calls
-    // first (Module.onAbort), and the test says it was skipped.
-    await page.evaluate((name) => setTimeout(() => {
-      Module.printErr('Assertion failed: tile < kMaxTiles, at src/core/tile_streamer.cpp:42');
-      if (name) {
-        Module[name]('test abort');
-      } else {
-        Module.onAbort('test abort');
-        throw new WebAssembly.RuntimeError('Aborted(test abort)');
-      }
-    }), abort || null);
-    await page.waitForFunction(() => document.body.dataset.state === 'error', null, { timeout: 5000, polling: 50 });
+    assert.equal(await waitForStart(page, timeoutMs), 'error', `${how}: no error shown`);
     const text = await overlayText(page);
-    t.note(`overlay: ${JSON.stringify(text)}`);
-    assert.match(text, /Skyscape stopped/);
-    // abort() from C++ (Module._abort) has no message of its own; the stderr lines follow any.
-    assert.match(text, abort === '_abort' ? /Assertion failed: tile < kMaxTiles/ : /test abort\nAssertion failed: tile < kMaxTiles/);
-    if (!abort) t.skip('the build exports neither Module.abort nor Module._abort: only the page\'s Module.onAbort hook was checked');
+    t.note(`${how}: ${JSON.stringify(text)}`);
+    assert.match(text, /could not download skyscape(-mt)?\.wasm/i, `${how}: message does not name the download`);
+    if (how === '404') assert.match(text, /404/, 'the HTTP status is not shown');
+  }
+});
+
+test('e. served without cross-origin isolation headers the page also runs', async (t) => {
+  const { page, errors } = await t.open();
+  await page.goto(plainUrl);
+  await expectRunning(page, timeoutMs);
+  assert.equal(await page.evaluate(() => self.crossOriginIsolated), false);
+  const s = await waitForFrames(page, MIN_FRAMES, timeoutMs);
+  t.note(`frames ${s.frames}, mean ${s.meanFrameMs} ms, ${s.workers} worker threads (time-sliced terrain)`);
+  assert.equal(s.workers, 0, 'without isolation the single-thread build should run');
+  assertNoErrors(errors);
+});
+
+test('f. URL parameters become program arguments', async (t) => {
+  const { page } = await t.open();
+  // Only the mapping is checked; skyscape.wasm is held back so the program never starts.
+  await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
+  await page.goto(`${url}?seed=7&demo&speed=&name=a%20b`);
+  const args = await page.evaluate(() => Module.arguments);
+  assert.deepEqual(args, ['--seed', '7', '--demo', '--speed', '--name', 'a b']);
+});
+
+test('g. arrow keys and Space do not scroll the page but still reach the program', async (t) => {
+  const { page } = await t.open();
+  await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
+  await page.goto(url);
+  await page.evaluate(() => {
+    window.seenKeys = [];
+    const record = (e) => window.seenKeys.push(`${e.type} ${e.key} ${e.defaultPrevented ? 'prevented' : 'default'}`);
+    window.addEventListener('keydown', record);
+    window.addEventListener('keypress', record);
   });
+  for (const key of ['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Space', 'KeyW']) await page.keyboard.press(key);
+  const seen = await page.evaluate(() => window.seenKeys);
+  assert.deepEqual(seen, [
+    'keydown ArrowUp prevented', 'keydown ArrowDown prevented',
+    'keydown ArrowLeft prevented', 'keydown ArrowRight prevented',
+    // Space: keydown is left alone so that the keypress (GLFW's character input) still happens.
+    'keydown   default', 'keypress   prevented',
+    'keydown w default', 'keypress w default',
+  ]);
+});
 
-  test('q. a real key press (W) speeds the plane up along its heading; Module.skyscapeRunScript plays a script', async (t) => {
-    const { page, errors } = t.open(await openPage(browser, { options: SMALL }));
-    await page.goto(`${url}?${NEAR}&pos=0,400,0&heading=0`);
-    await expectRunning(page, timeoutMs);
-    const s0 = await waitForSimTime(page, 0.3, timeoutMs);
-    await page.keyboard.down('KeyW');
-    const s1 = await waitForSimTime(page, 2.0, timeoutMs);
-    await page.keyboard.up('KeyW');
-    t.note(`W held ${(s1.simTime - s0.simTime).toFixed(1)} s: ${s0.speed.toFixed(1)} -> ${s1.speed.toFixed(1)} m/s, ` +
-           `x ${s0.position[0].toFixed(0)} -> ${s1.position[0].toFixed(0)} m, z ${s1.position[2].toFixed(1)} m`);
-    assert.ok(s1.speed > s0.speed + 5, 'holding W did not speed the plane up');
-    assert.ok(s1.position[0] - s0.position[0] > 50 && Math.abs(s1.position[2]) < 5, 'the plane did not fly along +x (heading 0)');
+test('h. a damaged skyscape.wasm is reported as a compile error', async (t) => {
+  const { page } = await t.open();
+  await page.route(/\/skyscape(-mt)?\.wasm$/, (r) => r.fulfill({
+    status: 200, contentType: 'application/wasm', body: Buffer.from('this is not WebAssembly'),
+  }));
+  await page.goto(url);
+  assert.equal(await waitForStart(page, timeoutMs), 'error');
+  const text = await overlayText(page);
+  t.note(`overlay: ${JSON.stringify(text)}`);
+  assert.match(text, /could not compile skyscape(-mt)?\.wasm/i);
+});
 
-    const bad = await page.evaluate(() => Module.skyscapeRunScript('0.0 press W\n0.5 jump\n'));
-    t.note(`malformed script: ${JSON.stringify(bad)}`);
-    assert.match(bad, /line 2/, 'a malformed script is not reported with its line');
-    const ok = await page.evaluate(() => Module.skyscapeRunScript('0.0 axis pitch 1\n0.4 axis pitch 0\n'));
-    assert.equal(ok, '', 'a valid script was refused');
-    const s2 = await waitForSimTime(page, 1.0, timeoutMs);
-    t.note(`after a scripted pull-up: pitch ${s2.pitchDeg.toFixed(1)} deg`);
-    assert.ok(s2.pitchDeg > 10, 'the script did not raise the nose');
-    assertNoErrors(errors);
+test('i. Module.skyscapeFatal shows the error overlay with its message', async (t) => {
+  const { page } = await t.open();
+  await page.goto(url);
+  await expectRunning(page, timeoutMs);
+  await page.evaluate(() => Module.skyscapeFatal('Terrain shader failed to compile:\nERROR: 0:1: oops'));
+  assert.equal(await page.evaluate(() => document.body.dataset.state), 'error');
+  const text = await overlayText(page);
+  assert.match(text, /Terrain shader failed to compile:\nERROR: 0:1: oops/);
+});
+
+test('j. the whole page fits in 1 MB, 400 kB gzipped', async (t) => {
+  // One download: the shared files and one build (skyscape, or skyscape-mt where it is built).
+  const size = pageSize(t.options.dist);
+  t.note(size.files.map((f) => `${f.name} ${kB(f.raw)} (${kB(f.gzip)} gz)`).join(', '));
+  assert.ok(size.downloads.length > 0, 'no .wasm in the page');
+  for (const d of size.downloads) {
+    t.note(`with ${d.build}: ${kB(d.raw)}, ${kB(d.gzip)} gzipped`);
+    assert.ok(fitsBudget(d), `the page with ${d.build} is ${kB(d.raw)} uncompressed, ${kB(d.gzip)} gzipped ` +
+      `(limits ${kB(PAGE_BUDGET.raw)}, ${kB(PAGE_BUDGET.gzip)})`);
+  }
+});
+
+test('k. the fullscreen button, F11 and a double-click on the view toggle fullscreen', async (t) => {
+  const { page, errors } = await t.open({ options: SMALL });
+  await page.goto(`${url}?${NEAR}`);
+  await expectRunning(page, timeoutMs);
+  const waitFullscreen = async (on, how) => {
+    try {
+      await page.waitForFunction((want) => (document.fullscreenElement === document.documentElement) === want,
+        on, { timeout: timeoutMs, polling: 50 });
+    } catch (e) {
+      throw new Error(`${how} did not ${on ? 'enter' : 'leave'} fullscreen`);
+    }
+  };
+  await page.click('#fullscreen');
+  await waitFullscreen(true, 'the button');
+  assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'true');
+  await page.click('#fullscreen');
+  await waitFullscreen(false, 'the button');
+  assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'false');
+
+  await page.evaluate(() => {
+    window.f11 = [];
+    window.addEventListener('keydown', (e) => { if (e.key === 'F11') window.f11.push(e.defaultPrevented); });
   });
+  await page.keyboard.press('F11');
+  await waitFullscreen(true, 'F11');
+  await page.keyboard.press('F11');
+  await waitFullscreen(false, 'F11');
+  assert.deepEqual(await page.evaluate(() => window.f11), [true, true], 'F11 was left to the browser');
 
-  test('r. a scripted dive into the ground crashes the plane, which stops on the surface', async (t) => {
-    const { page, errors } = t.open(await openPage(browser, { options: SMALL }));
-    await page.goto(`${url}?${NEAR}&pos=0,150,0&heading=0`);
-    await expectRunning(page, timeoutMs);
-    await waitForSimTime(page, 0.2, timeoutMs);
-    // Nose down for a second (a 60 degree dive), then hold it, with thrust.
-    const error = await page.evaluate(() => Module.skyscapeRunScript('0.0 press W\n0.0 axis pitch -1\n1.0 axis pitch 0\n'));
-    assert.equal(error, '', 'the dive script was refused');
-    await page.waitForFunction(() => Module.skyscapeStats().crashed === true, null, { timeout: timeoutMs, polling: 50 });
+  await page.dblclick('#canvas');
+  await waitFullscreen(true, 'a double-click on the view');
+  await page.dblclick('#canvas');
+  await waitFullscreen(false, 'a double-click on the view');
+  assertNoErrors(errors);
+});
+
+test('l. "Copy link" copies a link to this place, and opening it starts there', async (t) => {
+  const { page, context, errors } = await t.open({ options: SMALL });
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
+  await page.goto(`${url}?seed=42&pos=100,300,-50&heading=90&time=18.5&${NEAR}`);
+  await expectRunning(page, timeoutMs);
+  // Paused (P), the program stays where the link says, so the two can be compared exactly.
+  await page.keyboard.press('KeyP');
+  await page.waitForFunction(() => Module.skyscapeStats().paused, null, { timeout: timeoutMs, polling: 100 });
+  const s = await stats(page);
+  await page.click('#copy-link');
+  await page.locator('#toast').waitFor({ state: 'visible', timeout: timeoutMs });
+  const link = await page.evaluate(() => navigator.clipboard.readText());
+  t.note(`copied ${link} at ${JSON.stringify({ position: s.position, headingDeg: s.headingDeg, timeOfDay: s.timeOfDay })}`);
+
+  const copied = new URL(link);
+  assert.equal(`${copied.origin}${copied.pathname}`, url, 'the link is not to this page');
+  const keys = ['seed', 'pos', 'heading', ...(typeof s.timeOfDay === 'number' ? ['time'] : [])];
+  assert.deepEqual([...copied.searchParams.keys()], keys);
+  assert.equal(copied.searchParams.get('seed'), '42');
+  assert.deepEqual(copied.searchParams.get('pos').split(',').map(Number), s.position.map((v) => Number(v.toFixed(1))));
+  assert.equal(Number(copied.searchParams.get('heading')), Number(s.headingDeg.toFixed(1)));
+  if (typeof s.timeOfDay === 'number') assert.equal(Number(copied.searchParams.get('time')), Number(s.timeOfDay.toFixed(2)));
+  else t.note('stats have no timeOfDay: the link has no time');
+
+  // Without the clipboard (refused, or an insecure origin) the link is shown, selected.
+  await page.evaluate(() => {
+    navigator.clipboard.writeText = () => Promise.reject(new DOMException('refused', 'NotAllowedError'));
+  });
+  await page.click('#copy-link');
+  await page.locator('#share').waitFor({ state: 'visible', timeout: timeoutMs });
+  const box = await page.evaluate(() => {
+    const input = document.getElementById('share-url');
+    return { value: input.value, focused: document.activeElement === input,
+      selected: input.selectionStart === 0 && input.selectionEnd === input.value.length };
+  });
+  assert.deepEqual(box, { value: link, focused: true, selected: true });
+  await page.click('#share-close');
+  assert.ok(!(await isVisible(page, '#share')), 'the close button does not hide the link box');
+
+  await page.goto(link);
+  await expectRunning(page, timeoutMs);
+  const there = await stats(page);
+  const linkPos = copied.searchParams.get('pos').split(',').map(Number);
+  const distance = Math.hypot(...there.position.map((v, i) => v - linkPos[i]));
+  t.note(`opened: ${JSON.stringify({ position: there.position, headingDeg: there.headingDeg, simTime: there.simTime })}`);
+  assert.equal(there.seed, 42);
+  // It flies on from there: at most cruise speed (50 m/s) times the time it has flown.
+  assert.ok(distance <= 60 * there.simTime + 0.2, `started ${distance.toFixed(1)} m from the link's position after ${there.simTime} s`);
+  assert.ok(Math.abs(there.headingDeg - Number(copied.searchParams.get('heading'))) < 0.5, 'the heading differs');
+  if (typeof s.timeOfDay === 'number') assert.equal(there.timeOfDay, s.timeOfDay);
+  assertNoErrors(errors);
+});
+
+test('m. on a touch screen a stick steers pitch and roll and a slider sets the throttle', async (t) => {
+  const { page, errors } = await t.open({
+    options: { viewport: { width: 640, height: 400 }, hasTouch: true, isMobile: true },
+  });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await expectRunning(page, timeoutMs);
+  await page.locator('#stick').waitFor({ state: 'visible', timeout: timeoutMs });
+  assert.ok(await isVisible(page, '#throttle'), 'no throttle slider');
+  await page.evaluate(() => {
+    window.touchCalls = [];
+    // The glue's export binds itself on its first call, replacing Module._skyscape_set_touch;
+    // call it once (a release, as if untouched) so that the recorder below stays in place.
+    Module._skyscape_set_touch(0, 0, 0, 0);
+    const setTouch = Module._skyscape_set_touch;
+    Module._skyscape_set_touch = (...args) => {
+      // With the stats of the last frame drawn: the next frame is the first one steered so.
+      window.touchCalls.push({ args, stats: Module.skyscapeStats() });
+      return setTouch(...args);
+    };
+  });
+  const lastCall = () => page.evaluate(() => window.touchCalls.at(-1));
+  const angles = (s) => `roll ${s.rollDeg.toFixed(1)}, pitch ${s.pitchDeg.toFixed(1)} deg`;
+  // Each effect is judged over a window of simulated time that starts where the input did.
+  const WINDOW_S = 0.8;
+
+  // Untouched, the plane flies level.
+  const s0 = await waitForSimTime(page, 0, timeoutMs);
+  const s1 = await waitForSimTime(page, WINDOW_S, timeoutMs, s0);
+  t.note(`untouched: ${angles(s0)} -> ${angles(s1)} over ${(s1.simTime - s0.simTime).toFixed(1)} s`);
+  assert.ok(Math.abs(s1.rollDeg - s0.rollDeg) < 1 && Math.abs(s1.pitchDeg - s0.pitchDeg) < 1, 'the plane turns untouched');
+
+  // A finger on the stick, pushed up and right: nose up, right wing down.
+  const cdp = await page.context().newCDPSession(page);
+  const stick = await page.locator('#stick').boundingBox();
+  const centre = { x: stick.x + stick.width / 2, y: stick.y + stick.height / 2 };
+  const reach = stick.width / 2;
+  const finger = (type, x, y) => cdp.send('Input.dispatchTouchEvent',
+    { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
+  await finger('touchStart', centre.x, centre.y);
+  await finger('touchMove', centre.x + 0.2 * reach, centre.y - 0.2 * reach);
+  await finger('touchMove', centre.x + 0.4 * reach, centre.y - 0.4 * reach);
+  // Moves are delivered with the next animation frame.
+  await page.waitForFunction(() => window.touchCalls.at(-1).args[0] > 0.3, null, { timeout: timeoutMs, polling: 50 })
+    .catch(() => {});
+  const { args: held, stats: before } = await lastCall();
+  t.note(`stick held: set_touch(${held.map((v) => v.toFixed(2)).join(', ')})`);
+  assert.ok(Math.abs(held[0] - 0.4) < 0.05 && Math.abs(held[1] - 0.4) < 0.05 && held[3] === 1,
+    `the stick sent ${held} for (0.4, 0.4)`);
+  const s2 = await waitForSimTime(page, WINDOW_S, timeoutMs, before);
+  t.note(`stick held: ${angles(before)} -> ${angles(s2)} over ${(s2.simTime - before.simTime).toFixed(2)} s, ` +
+    `frames ${before.frames} -> ${s2.frames}`);
+  assert.ok(s2.rollDeg - before.rollDeg > 5, `the plane did not roll right: ${angles(before)} -> ${angles(s2)}`);
+  assert.ok(s2.pitchDeg - before.pitchDeg > 2, `the nose did not rise: ${angles(before)} -> ${angles(s2)}`);
+
+  // Let go: the knob springs back and the plane stops rolling.
+  await finger('touchEnd');
+  const released = await lastCall();
+  assert.deepEqual(released.args, [0, 0, 0, 0], 'letting go did not release the touch controls');
+  assert.deepEqual(await page.evaluate(() => {
+    const style = getComputedStyle(document.getElementById('stick'));
+    return [style.getPropertyValue('--stick-x').trim(), style.getPropertyValue('--stick-y').trim()];
+  }), ['0', '0'], 'the stick did not recentre');
+  const s3 = await waitForSimTime(page, 0.1, timeoutMs, released.stats);
+  const s4 = await waitForSimTime(page, WINDOW_S, timeoutMs, s3);
+  assert.ok(Math.abs(s4.rollDeg - s3.rollDeg) < 1, `still rolling after letting go: ${angles(s3)} -> ${angles(s4)}`);
+
+  // A tap near the top of the slider: full throttle, which stays after the finger lifts.
+  const slider = await page.locator('#throttle').boundingBox();
+  await page.touchscreen.tap(slider.x + slider.width / 2, slider.y + 4);
+  const { args: throttle, stats: s5 } = await lastCall();
+  assert.ok(throttle[2] > 0.95 && throttle[3] === 1, `the slider sent ${throttle} for its top`);
+  const s6 = await waitForSimTime(page, WINDOW_S, timeoutMs, s5);
+  t.note(`full throttle: ${s5.speed.toFixed(1)} -> ${s6.speed.toFixed(1)} m/s`);
+  assert.ok(s6.speed > s5.speed + 2, `full throttle did not speed the plane up: ${s5.speed} -> ${s6.speed} m/s`);
+  assertNoErrors(errors);
+});
+
+test('n. the drawing buffer is CSS size x devicePixelRatio and follows window resizes', async (t) => {
+  const { page, errors } = await t.open({
+    options: { viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 },
+  });
+  await page.goto(url);
+  await expectRunning(page, timeoutMs);
+  const size = async () => {
     const s = await stats(page);
-    t.note(`crashed at (${s.position.map((v) => v.toFixed(1)).join(', ')}), ground ${s.groundHeight.toFixed(2)} m, speed ${s.speed}`);
-    assert.ok(s.position[1] >= s.groundHeight - 0.01, 'the plane is below the surface');
-    assert.equal(s.speed, 0, 'the crashed plane still moves');
-    assertNoErrors(errors);
-  });
+    const canvas = await page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
+    return `${s.width}x${s.height} (canvas ${canvas[0]}x${canvas[1]})`;
+  };
+  const first = await size();
+  t.note(`800x600 CSS px at devicePixelRatio 2: ${first}`);
+  assert.equal(first, '1600x1200 (canvas 1600x1200)');
+  await page.setViewportSize({ width: 1000, height: 500 });
+  try {
+    await page.waitForFunction(() => Module.skyscapeStats().width === 2000, null, { timeout: timeoutMs, polling: 100 });
+  } catch (e) {
+    throw new Error(`after resizing to 1000x500 the drawing buffer is ${await size()}`);
+  }
+  const resized = await size();
+  t.note(`resized to 1000x500: ${resized}`);
+  assert.equal(resized, '2000x1000 (canvas 2000x1000)');
+  assertNoErrors(errors);
+});
 
-  return tests;
-}
+test('o. a lost WebGL context pauses the scene with a notice, and it carries on once restored', async (t) => {
+  const { page, errors, log } = await t.open({ options: { viewport: { width: 800, height: 450 } } });
+  await page.goto(url);
+  await expectRunning(page, timeoutMs);
+  const before = await waitForFrames(page, 5, timeoutMs);
+  // The canvas hands back the context the program draws with.
+  await page.evaluate(() => {
+    window.loseContext = document.getElementById('canvas').getContext('webgl2').getExtension('WEBGL_lose_context');
+    window.loseContext.loseContext();
+  });
+  await page.locator('#context-lost').waitFor({ state: 'visible', timeout: timeoutMs });
+  const notice = await page.locator('#context-lost').innerText();
+  t.note(`notice: ${JSON.stringify(notice)}`);
+  assert.match(notice, /Graphics context lost/);
+  // While the browser runs 30 animation frames (each one a chance to draw), the program draws none.
+  const lost1 = (await stats(page)).frames;
+  const ticks = await animationFrames(page, 30);
+  const lost2 = (await stats(page)).frames;
+  t.note(`frames: ${before.frames} before (tiles ${before.tiles}, ${before.drawCalls} draw calls), ` +
+    `${lost1} -> ${lost2} while lost, over ${ticks} animation frames of the browser`);
+  assert.ok(lost2 - lost1 <= 1, `the scene kept drawing without a context (${lost1} -> ${lost2} frames)`);
+  assert.equal(await page.evaluate(() => document.body.dataset.state), 'running', 'a lost context was treated as fatal');
+
+  const restoredAt = log.length;
+  await page.evaluate(() => window.loseContext.restoreContext());
+  await page.locator('#context-lost').waitFor({ state: 'hidden', timeout: timeoutMs });
+  await waitForFrames(page, lost2 + 15, timeoutMs);
+  // The terrain is streamed again from scratch: judged once it is all in.
+  const after = await waitForTerrain(page, timeoutMs);
+  t.note(`restored: frames ${after.frames}, tiles ${after.tiles} (${after.pendingTiles} pending), ${after.drawCalls} draw calls`);
+  // Objects left from the lost context make WebGL warn (warnings, not errors, in the console).
+  // Deleting one is harmless; binding or drawing with one means something was not rebuilt.
+  const glWarnings = log.slice(restoredAt).filter((line) => /INVALID_|GL_INVALID/.test(line));
+  const staleDeletes = glWarnings.filter((line) => /delete\w*: object does not belong to this context/.test(line));
+  const glComplaints = glWarnings.filter((line) => !staleDeletes.includes(line));
+  if (staleDeletes.length > 0) t.note(`${staleDeletes.length} glDelete* calls on objects of the lost context (harmless, but noisy)`);
+  checkSkyAndGround(t, await page.screenshot({ path: path.join(t.out, 'restored.png') }));
+  assert.ok(glComplaints.length === 0, `WebGL complained ${glComplaints.length} times after the restore, first: ${glComplaints[0]}`);
+  assertNoErrors(errors);
+});
+
+test('p. a runtime abort shows the error overlay with the message', async (t) => {
+  const { page } = await t.open({ options: SMALL });
+  await page.goto(`${url}?${NEAR}`);
+  await expectRunning(page, timeoutMs);
+  const abort = await page.evaluate(() => ['abort', '_abort'].find((name) => typeof Module[name] === 'function'));
+  // As a failed assert() does it: the message to stderr, then abort() from the main loop. Where
+  // the build does not export abort, the same happens through the hook the glue's abort() calls
+  // first (Module.onAbort), and the test says it was skipped.
+  await page.evaluate((name) => setTimeout(() => {
+    Module.printErr('Assertion failed: tile < kMaxTiles, at src/core/tile_streamer.cpp:42');
+    if (name) {
+      Module[name]('test abort');
+    } else {
+      Module.onAbort('test abort');
+      throw new WebAssembly.RuntimeError('Aborted(test abort)');
+    }
+  }), abort || null);
+  await page.waitForFunction(() => document.body.dataset.state === 'error', null, { timeout: timeoutMs, polling: 50 });
+  const text = await overlayText(page);
+  t.note(`overlay: ${JSON.stringify(text)}`);
+  assert.match(text, /Skyscape stopped/);
+  // abort() from C++ (Module._abort) has no message of its own; the stderr lines follow any.
+  assert.match(text, abort === '_abort' ? /Assertion failed: tile < kMaxTiles/ : /test abort\nAssertion failed: tile < kMaxTiles/);
+  if (!abort) t.skip('the build exports neither Module.abort nor Module._abort: only the page\'s Module.onAbort hook was checked');
+});
+
+test('q. a real key press (W) speeds the plane up along its heading; Module.skyscapeRunScript plays a script', async (t) => {
+  const { page, errors } = await t.open({ options: SMALL });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=0,400,0&heading=0`);
+  await expectRunning(page, timeoutMs);
+  const s0 = await waitForSimTime(page, 0.3, timeoutMs);
+  await page.keyboard.down('KeyW');
+  const s1 = await waitForSimTime(page, 2.0, timeoutMs);
+  await page.keyboard.up('KeyW');
+  t.note(`W held ${(s1.simTime - s0.simTime).toFixed(1)} s: ${s0.speed.toFixed(1)} -> ${s1.speed.toFixed(1)} m/s, ` +
+         `x ${s0.position[0].toFixed(0)} -> ${s1.position[0].toFixed(0)} m, z ${s1.position[2].toFixed(1)} m`);
+  assert.ok(s1.speed > s0.speed + 5, 'holding W did not speed the plane up');
+  assert.ok(s1.position[0] - s0.position[0] > 50 && Math.abs(s1.position[2]) < 5, 'the plane did not fly along +x (heading 0)');
+
+  const bad = await page.evaluate(() => Module.skyscapeRunScript('0.0 press W\n0.5 jump\n'));
+  t.note(`malformed script: ${JSON.stringify(bad)}`);
+  assert.match(bad, /line 2/, 'a malformed script is not reported with its line');
+  const ok = await page.evaluate(() => Module.skyscapeRunScript('0.0 axis pitch 1\n0.4 axis pitch 0\n'));
+  assert.equal(ok, '', 'a valid script was refused');
+  const s2 = await waitForSimTime(page, 1.0, timeoutMs);
+  t.note(`after a scripted pull-up: pitch ${s2.pitchDeg.toFixed(1)} deg`);
+  assert.ok(s2.pitchDeg > 10, 'the script did not raise the nose');
+  assertNoErrors(errors);
+});
+
+test('r. a scripted dive into the ground crashes the plane, which stops on the surface', async (t) => {
+  const { page, errors } = await t.open({ options: SMALL });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=0,150,0&heading=0`);
+  await expectRunning(page, timeoutMs);
+  await waitForSimTime(page, 0.2, timeoutMs);
+  // Nose down for a second (a 60 degree dive), then hold it, with thrust.
+  const error = await page.evaluate(() => Module.skyscapeRunScript('0.0 press W\n0.0 axis pitch -1\n1.0 axis pitch 0\n'));
+  assert.equal(error, '', 'the dive script was refused');
+  // The frame of the crash itself (the plane respawns 2 simulated seconds later).
+  const s = await waitForStats(page, () => {
+    const now = Module.skyscapeStats();
+    return now.crashed ? now : null;
+  }, null, timeoutMs, 'no crash');
+  t.note(`crashed at (${s.position.map((v) => v.toFixed(1)).join(', ')}), ground ${s.groundHeight.toFixed(2)} m, speed ${s.speed}`);
+  assert.ok(s.position[1] >= s.groundHeight - 0.01, 'the plane is below the surface');
+  assert.equal(s.speed, 0, 'the crashed plane still moves');
+  assertNoErrors(errors);
+});
 
 // ---- Runner ------------------------------------------------------------------------------------
 
-function withTimeout(promise, ms, what) {
-  let timer;
-  const timeout = new Promise((_, reject) => {
-    timer = setTimeout(() => reject(new Error(`${what} timed out after ${ms / 1000} s`)), ms);
-  });
-  return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
-}
-
-class Skip extends Error {}
-
-/* Runs one test; resolves to 'passed', 'failed' or 'skipped'. */
-async function runTest(test, out, timeoutMs) {
-  const contexts = [];
-  const logs = [];
-  const notes = [];
-  const t = {
-    open: (opened) => {
-      contexts.push(opened.context);
-      logs.push(opened.log);
-      return opened;
-    },
-    note: (text) => notes.push(text),
-    skip: (reason) => { throw new Skip(reason); },
-  };
-  const started = Date.now();
-  let failure = null;
-  try {
-    // The whole test, all its page loads included, gets twice the per-wait timeout.
-    await withTimeout(test.fn(t), 2 * timeoutMs, test.name);
-  } catch (e) {
-    failure = e;
-  }
-  await Promise.all(contexts.map((c) => c.close().catch(() => {})));
-  const slug = test.name.split('.')[0];
-  fs.writeFileSync(path.join(out, `console-${slug}.txt`), logs.map((l) => l.join('\n')).join('\n----\n') + '\n');
-
-  const seconds = ((Date.now() - started) / 1000).toFixed(1);
-  if (failure instanceof Skip) {
-    console.log(`skip ${test.name} (${seconds} s): ${failure.message}`);
-    for (const note of notes) console.log(`       ${note}`);
-    return 'skipped';
-  }
-  console.log(`${failure ? 'FAIL' : 'ok  '} ${test.name} (${seconds} s)`);
-  for (const note of notes) console.log(`       ${note}`);
-  if (failure) {
-    // Playwright's messages carry a coloured call log; the first part says what went wrong.
-    const text = String(failure.message || failure).split('Call log:')[0].replace(/\x1b\[[0-9;]*m/g, '').trim();
-    console.log(`       ${text.split('\n').join('\n       ')}`);
-  }
-  return failure ? 'failed' : 'passed';
-}
-
-async function main() {
-  let options;
-  try {
-    options = parseArgs(process.argv.slice(2));
-  } catch (e) {
-    console.error(`page_test: ${e.message}\nusage: node tests/e2e/page_test.mjs --dist DIR [--out DIR] [--timeout SECONDS] [--only a,k,...]`);
-    console.log('page e2e: 0 passed, 1 failed');
-    process.exit(2);
-  }
-  fs.mkdirSync(options.out, { recursive: true });
-  const timeoutMs = options.timeoutS * 1000;
-
-  let passed = 0, failed = 0;
-  const skipped = [];
-  let isolated = null, plain = null, browser = null;
-  const cleanUp = async () => {
-    await browser?.close().catch(() => {});
-    await isolated?.close();
-    await plain?.close();
-  };
+runSuite({
+  suite: 'page',
+  script: 'page_test',
+  options: [folderWith('dist', ['index.html', 'skyscape.js', 'skyscape.wasm']), timeoutOption(300)],
+  defaultOut: path.join(REPO_ROOT, 'build', 'web', 'e2e'),
+  logPrefix: 'console',
+  testTimeoutMs: (options) => 2 * options.timeout * 1000,  // the whole test, all its page loads included
+  async setup(options, env) {
+    await startPageRig(options.dist, { plain: true }, env);
+    [url, plainUrl, timeoutMs] = [env.isolated.url, env.plain.url, options.timeout * 1000];
+    console.log(`serving ${options.dist} at ${url} (isolated) and ${plainUrl} (plain); Chromium ${env.browser.version()}`);
+  },
+  /* t.open(options): a fresh page (openPage in page.mjs), its console in the test's log, closed at the end. */
+  extend: (t, env) => ({ open: (options) => openPage(t, env.browser, options) }),
   // Ctrl-C / SIGTERM: closing the browser ends the running test; no further test starts.
-  let interrupted = null;
-  for (const signal of ['SIGINT', 'SIGTERM']) {
-    process.once(signal, () => {
-      interrupted = signal;
-      browser?.close().catch(() => {});
-    });
-  }
-
-  try {
-    isolated = await startServer({ dir: options.dist, port: 0, isolation: true });
-    plain = await startServer({ dir: options.dist, port: 0, isolation: false });
-    browser = await launchChromium();
-    console.log(`serving ${options.dist} at ${isolated.url} (isolated) and ${plain.url} (plain); Chromium ${browser.version()}`);
-    const tests = defineTests({ browser, url: isolated.url, plainUrl: plain.url, dist: options.dist, out: options.out, timeoutMs });
-    for (const test of tests) {
-      if (interrupted) break;
-      if (options.only && !options.only.includes(test.name.split('.')[0])) continue;
-      const result = await runTest(test, options.out, timeoutMs);
-      if (result === 'passed') ++passed;
-      else if (result === 'failed') ++failed;
-      else skipped.push(test.name.split('.')[0]);
-    }
-  } catch (e) {
-    console.log(`FAIL setting up: ${e.message}`);
-    ++failed;
-  } finally {
-    await cleanUp();
-  }
-  if (interrupted) console.log(`stopped by ${interrupted}`);
-  if (skipped.length > 0) console.log(`page e2e: skipped ${skipped.join(', ')}`);
-  console.log(`page e2e: ${passed} passed, ${failed} failed`);
-  process.exit(interrupted ? 130 : failed > 0 ? 1 : 0);
-}
-
-main();
+  interrupt: (env) => env.browser?.close().catch(() => {}),
+  teardown: closePageRig,
+});
