@@ -5,18 +5,20 @@
 // for what a person sees, and the two targets' pictures are compared with each other.
 //
 //   node tests/e2e/image_test.mjs --binary build/native/src/skyscape --dist build/web/dist [--out DIR]
+//     [--timeout SECONDS] [--only overview,glint,...]
 //
-// Last line: "image e2e: N passed, M failed".
+// A picture is taken once the scene's terrain is all in, however long the machine takes to build
+// it (--timeout, default 600 s x SKYSCAPE_E2E_TIMEOUT_SCALE, is only a safety net). Last line:
+// "image e2e: N passed, M failed".
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { startServer } from '../../web/serve.mjs';
-import { launchChromium } from './browser.mjs';
+import { closePageRig, startPageRig } from './browser.mjs';
+import { desktopHooks, desktopOptions, runUntilLoaded } from './desktop.mjs';
 import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
-import { running, runProcess, startXvfb, stopXvfb } from './processes.mjs';
+import { assertNoErrors, openPage, waitForTerrain } from './page.mjs';
+import { folderWith, REPO_ROOT, runSuite, test } from './runner.mjs';
 
-const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const WIDTH = 640, HEIGHT = 360;
 const COMMON = { hud: 'off', msaa: 'off', paused: 'on', view: 6 };
 // The two targets run different GL stacks (llvmpipe vs SwiftShader through ANGLE): the same
@@ -33,22 +35,6 @@ const SCENES = [
   // Low over water looking west into a low sun: the sun's glint on the water.
   { name: 'glint', flags: { seed: 1, pos: '1400,25,0', heading: 180, time: 17 }, check: checkGlint },
 ];
-
-function parseArgs(argv) {
-  const options = { binary: null, dist: null, out: path.join(REPO_ROOT, 'build', 'image-e2e') };
-  for (let i = 0; i < argv.length; ++i) {
-    const value = () => {
-      if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`);
-      return argv[++i];
-    };
-    if (argv[i] === '--binary') options.binary = path.resolve(value());
-    else if (argv[i] === '--dist') options.dist = path.resolve(value());
-    else if (argv[i] === '--out') options.out = path.resolve(value());
-    else throw new Error(`unknown argument "${argv[i]}"`);
-  }
-  if (!options.binary || !options.dist) throw new Error('--binary FILE and --dist DIR are required');
-  return options;
-}
 
 // ---- What a person sees -----------------------------------------------------------------------
 
@@ -135,110 +121,75 @@ function compareImages(a, b) {
 
 const flagList = (flags) => Object.entries({ ...COMMON, ...flags }).flatMap(([k, v]) => [`--${k}`, String(v)]);
 
-async function renderDesktop(options, display, scene) {
-  const png = path.join(options.out, `desktop-${scene.name}.png`);
-  const stats = path.join(options.out, `desktop-${scene.name}.json`);
+/* The desktop binary's picture, once the terrain is in (60 frames, or more where it is not yet). */
+async function renderDesktop(t, scene) {
+  const png = path.join(t.out, `desktop-${scene.name}.png`);
   fs.rmSync(png, { force: true });
-  const args = [...flagList(scene.flags), '--width', String(WIDTH), '--height', String(HEIGHT),
-    '--frames', '60', '--screenshot', png, '--stats', stats];
-  const result = await runProcess(options.binary, args, { env: { ...process.env, DISPLAY: display }, timeoutMs: 120000 });
-  assert.equal(result.code, 0, `the desktop binary exited ${result.code}: ${result.stderr.trim()}`);
-  const s = JSON.parse(fs.readFileSync(stats, 'utf8'));
-  assert.equal(s.pendingTiles, 0, `${s.pendingTiles} tiles were still loading in the last frame`);
+  const args = [...flagList(scene.flags), '--width', String(WIDTH), '--height', String(HEIGHT), '--screenshot', png];
+  const s = await runUntilLoaded(t, `desktop-${scene.name}`, args, 60);
+  t.note(`desktop: ${s.tiles} tiles, all in by frame ${s.frames}`);
   return decodePng(fs.readFileSync(png));
 }
 
-async function renderPage(browser, url, options, scene) {
-  const context = await browser.newContext({ viewport: { width: WIDTH, height: HEIGHT }, deviceScaleFactor: 1 });
-  try {
-    const page = await context.newPage();
-    const errors = [];
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
-    const query = new URLSearchParams(Object.entries({ ...COMMON, ...scene.flags }).map(([k, v]) => [k, String(v)]));
-    await page.goto(`${url}?${query}`);
-    await page.waitForFunction(() => {
-      if (document.body.dataset.state !== 'running') return false;
-      const s = window.Module.skyscapeStats();
-      return s && s.frames > 5 && s.tiles > 0 && s.pendingTiles === 0;
-    }, null, { timeout: 120000, polling: 250 });
-    // Two more frames, so the last tiles uploaded are drawn.
-    const frames = await page.evaluate(() => window.Module.skyscapeStats().frames);
-    await page.waitForFunction((f) => window.Module.skyscapeStats().frames >= f + 2, frames, { timeout: 60000 });
-    const png = await page.screenshot();
-    fs.writeFileSync(path.join(options.out, `page-${scene.name}.png`), png);
-    assert.deepEqual(errors, [], 'the page logged errors');
-    return decodePng(png);
-  } finally {
-    await context.close();
-  }
+/* The page's picture, once the terrain is in and drawn. */
+async function renderPage(t, scene) {
+  const { page, errors } = await t.open({ options: { viewport: { width: WIDTH, height: HEIGHT } } });
+  const query = new URLSearchParams(Object.entries({ ...COMMON, ...scene.flags }).map(([k, v]) => [k, String(v)]));
+  await page.goto(`${t.url}?${query}`);
+  const s = await waitForTerrain(page, t.options.timeout * 1000);
+  t.note(`page: ${s.tiles} tiles, all in by frame ${s.frames - 2}`);
+  const png = await page.screenshot();
+  fs.writeFileSync(path.join(t.out, `page-${scene.name}.png`), png);
+  assertNoErrors(errors);
+  return decodePng(png);
+}
+
+// ---- Tests ----------------------------------------------------------------------------------------
+
+for (const scene of SCENES) {
+  let desktop = null, page = null;
+  test(`${scene.name}: desktop`, async (t) => {
+    desktop = await renderDesktop(t, scene);
+    scene.check(desktop, t);
+  });
+  test(`${scene.name}: page`, async (t) => {
+    page = await renderPage(t, scene);
+    scene.check(page, t);
+  });
+  test(`${scene.name}: desktop and page match`, async (t) => {
+    assert.ok(desktop && page, 'a target did not render');
+    const d = compareImages(desktop, page);
+    t.note(`mean difference ${d.mean.toFixed(2)} per channel (bound ${MAX_MEAN_DIFFERENCE}), ` +
+           `${(100 * d.farFraction).toFixed(2)} % of pixels far apart (bound ${100 * MAX_FAR_OFF_PIXELS} %)`);
+    assert.ok(d.mean <= MAX_MEAN_DIFFERENCE, 'the two targets differ too much on average');
+    assert.ok(d.farFraction <= MAX_FAR_OFF_PIXELS, 'too many pixels differ a lot between the targets');
+  });
 }
 
 // ---- Runner ---------------------------------------------------------------------------------------
 
-async function main() {
-  let options;
-  try {
-    options = parseArgs(process.argv.slice(2));
-  } catch (e) {
-    console.error(`image_test: ${e.message}`);
-    console.log('image e2e: 0 passed, 1 failed');
-    process.exit(2);
-  }
-  fs.mkdirSync(options.out, { recursive: true });
-  let passed = 0, failed = 0, xvfb = null, server = null, browser = null;
-  const record = async (name, fn) => {
-    const notes = [];
-    const started = Date.now();
-    try {
-      await fn({ note: (text) => notes.push(text) });
-      ++passed;
-      console.log(`ok   ${name} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
-    } catch (e) {
-      ++failed;
-      console.log(`FAIL ${name}\n       ${String(e.message || e).split('\n').join('\n       ')}`);
-    }
-    for (const n of notes) console.log(`       ${n}`);
-  };
-  for (const signal of ['SIGINT', 'SIGTERM']) {
-    process.once(signal, () => {
-      for (const child of running) child.kill('SIGKILL');
-      browser?.close().catch(() => {});
-    });
-  }
-  try {
-    xvfb = await startXvfb();
-    server = await startServer({ dir: options.dist, port: 0, isolation: true });
-    browser = await launchChromium();
-    for (const scene of SCENES) {
-      let desktop = null, page = null;
-      await record(`${scene.name}: desktop`, async (t) => {
-        desktop = await renderDesktop(options, xvfb.display, scene);
-        scene.check(desktop, t);
-      });
-      await record(`${scene.name}: page`, async (t) => {
-        page = await renderPage(browser, server.url, options, scene);
-        scene.check(page, t);
-      });
-      await record(`${scene.name}: desktop and page match`, async (t) => {
-        assert.ok(desktop && page, 'a target did not render');
-        const d = compareImages(desktop, page);
-        t.note(`mean difference ${d.mean.toFixed(2)} per channel (bound ${MAX_MEAN_DIFFERENCE}), ` +
-               `${(100 * d.farFraction).toFixed(2)} % of pixels far apart (bound ${100 * MAX_FAR_OFF_PIXELS} %)`);
-        assert.ok(d.mean <= MAX_MEAN_DIFFERENCE, 'the two targets differ too much on average');
-        assert.ok(d.farFraction <= MAX_FAR_OFF_PIXELS, 'too many pixels differ a lot between the targets');
-      });
-    }
-  } catch (e) {
-    ++failed;
-    console.log(`FAIL setting up: ${e.message}`);
-  } finally {
-    await browser?.close().catch(() => {});
-    await server?.close();
-    if (xvfb) await stopXvfb(xvfb);
-  }
-  console.log(`image e2e: ${passed} passed, ${failed} failed`);
-  process.exit(failed > 0 ? 1 : 0);
-}
-
-main();
+runSuite({
+  suite: 'image',
+  script: 'image_test',
+  options: [...desktopOptions(), folderWith('dist', ['index.html', 'skyscape.js', 'skyscape.wasm'])],
+  defaultOut: path.join(REPO_ROOT, 'build', 'image-e2e'),
+  logPrefix: 'log',
+  async setup(options, env) {
+    await desktopHooks.setup(options, env);
+    await startPageRig(options.dist, {}, env);
+  },
+  extend: (t, env) => ({
+    ...desktopHooks.extend(t, env),
+    url: env.isolated.url,
+    /* A fresh page (openPage in page.mjs), closed when the test ends. */
+    open: (options) => openPage(t, env.browser, options),
+  }),
+  interrupt: (env) => {
+    desktopHooks.interrupt(env);
+    env.browser?.close().catch(() => {});
+  },
+  async teardown(env) {
+    await closePageRig(env);
+    await desktopHooks.teardown(env);
+  },
+});
