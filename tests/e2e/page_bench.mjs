@@ -2,7 +2,7 @@
 // What the Skyscape page costs a visitor: its download size against the budget, and the time
 // from navigation to the first drawn frame in headless Chromium (SwiftShader) on 127.0.0.1.
 //
-//   node tests/e2e/page_bench.mjs --dist build/web/dist [--loads 3]
+//   node tests/e2e/page_bench.mjs --dist build/web/dist [--loads 3] [--timeout SECONDS]
 //
 // Sizes: every file in DIST, as stored and gzip-compressed (level 9). A DIST may hold more than
 // one build of the program (skyscape.js + .wasm, and skyscape-mt.js + .wasm + .worker.js for
@@ -11,12 +11,14 @@
 // (skyscape:wasm-downloaded, skyscape:runtime-initialized, skyscape:first-frame), each measured
 // from navigation start in a fresh browser context (nothing cached), median of the loads.
 // Figures only: the times are not checked (software WebGL on a shared machine), and the size
-// line says OVER BUDGET rather than failing. Exit 1 only if a load did not reach a first frame.
+// line says OVER BUDGET rather than failing. Exit 1 only if a load did not reach a first frame
+// (within --timeout, default 300 s x SKYSCAPE_E2E_TIMEOUT_SCALE: a safety net).
 // As a module: pageSize(dist) and PAGE_BUDGET, also used by the page test.
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import zlib from 'node:zlib';
+import { folderWith, runProgram, timeoutOption } from './runner.mjs';
 
 export const PAGE_BUDGET = { raw: 1024 * 1024, gzip: 400 * 1024 };
 
@@ -55,24 +57,12 @@ export const kB = (bytes) => `${(bytes / 1024).toFixed(1)} kB`;
 const VIEWPORT = { width: 1280, height: 720 };
 const MARKS = ['skyscape:wasm-downloaded', 'skyscape:runtime-initialized', 'skyscape:first-frame'];
 
-function parseArgs(argv) {
-  const options = { dist: null, loads: 3, timeoutS: 90 };
-  for (let i = 0; i < argv.length; ++i) {
-    const value = () => {
-      if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`);
-      return argv[++i];
-    };
-    if (argv[i] === '--dist') options.dist = path.resolve(value());
-    else if (argv[i] === '--loads') options.loads = Number(value());
-    else if (argv[i] === '--timeout') options.timeoutS = Number(value());
-    else throw new Error(`unknown argument "${argv[i]}"`);
-  }
-  if (!options.dist) throw new Error('--dist DIR is required');
-  if (!fs.existsSync(path.join(options.dist, 'index.html'))) throw new Error(`${options.dist} has no index.html`);
-  if (!(Number.isInteger(options.loads) && options.loads > 0)) throw new Error('--loads expects a whole number > 0');
-  if (!(options.timeoutS > 0)) throw new Error('--timeout expects seconds > 0');
-  return options;
-}
+const OPTIONS = [
+  folderWith('dist', ['index.html']),
+  { name: 'loads', kind: 'number', value: 'N', default: 3, check: (n) => Number.isInteger(n) && n > 0,
+    message: '--loads expects a whole number > 0' },
+  timeoutOption(300, 'each load'),
+];
 
 const median = (values) => {
   const sorted = [...values].sort((a, b) => a - b);
@@ -102,15 +92,7 @@ async function timeLoad(browser, url, timeoutMs) {
   }
 }
 
-async function main() {
-  let options;
-  try {
-    options = parseArgs(process.argv.slice(2));
-  } catch (e) {
-    console.error(`page_bench: ${e.message}\nusage: node tests/e2e/page_bench.mjs --dist DIR [--loads N] [--timeout SECONDS]`);
-    process.exit(2);
-  }
-
+async function main(options, signal, rig) {
   const size = pageSize(options.dist);
   console.log(`page files: ${size.files.map((f) => `${f.name} ${kB(f.raw)} (${kB(f.gzip)} gz)`).join(', ')}`);
   console.log(`all files in ${path.relative(process.cwd(), options.dist) || '.'}: ${kB(size.raw)} uncompressed, ${kB(size.gzip)} gzipped`);
@@ -122,15 +104,13 @@ async function main() {
   }
 
   // Imported here, so that pageSize() works without playwright-core installed.
-  const { launchChromium } = await import('./browser.mjs');
-  const { startServer } = await import('../../web/serve.mjs');
-  const server = await startServer({ dir: options.dist, port: 0, isolation: true });
-  const browser = await launchChromium();
+  const { closePageRig, startPageRig } = await import('./browser.mjs');
   let rc = 0;
   try {
+    await startPageRig(options.dist, {}, rig);
     const loads = [];
-    for (let i = 0; i < options.loads; ++i) {
-      const marks = await timeLoad(browser, server.url, options.timeoutS * 1000);
+    for (let i = 0; i < options.loads && !signal.interrupted; ++i) {
+      const marks = await timeLoad(rig.browser, rig.isolated.url, options.timeout * 1000);
       loads.push(marks);
       console.log(`load ${i + 1}: first frame at ${marks['skyscape:first-frame'].toFixed(0)} ms ` +
         `(wasm downloaded at ${marks['skyscape:wasm-downloaded'].toFixed(0)} ms, ` +
@@ -139,17 +119,22 @@ async function main() {
     const med = (mark) => median(loads.map((l) => l[mark])).toFixed(0);
     console.log(`time to first frame: median ${med('skyscape:first-frame')} ms of ${loads.length} loads ` +
       `(wasm downloaded at ${med('skyscape:wasm-downloaded')} ms, runtime initialised at ${med('skyscape:runtime-initialized')} ms) ` +
-      `in headless Chromium ${browser.version()}, software WebGL (SwiftShader), ${VIEWPORT.width}x${VIEWPORT.height}, 127.0.0.1`);
+      `in headless Chromium ${rig.browser.version()}, software WebGL (SwiftShader), ${VIEWPORT.width}x${VIEWPORT.height}, 127.0.0.1`);
   } catch (e) {
     console.error(`page_bench: ${String(e.message || e).split('Call log:')[0].trim()}`);
     rc = 1;
   } finally {
-    await browser.close().catch(() => {});
-    await server.close();
+    await closePageRig(rig);
   }
-  process.exit(rc);
+  return rc;
 }
 
 if (process.argv[1] && fs.realpathSync(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  main();
+  const rig = {};
+  runProgram({
+    script: 'page_bench',
+    options: OPTIONS,
+    main: (options, signal) => main(options, signal, rig),
+    onInterrupt: () => rig.browser?.close().catch(() => {}),  // ends the load under way
+  });
 }
