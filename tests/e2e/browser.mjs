@@ -3,6 +3,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
+import { scaled } from './runner.mjs';
 
 // The first of these on PATH (CHROMIUM=... overrides).
 function findChromium() {
@@ -22,7 +23,7 @@ export const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--
 
 export function launchChromium() {
   return chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS,
-    handleSIGINT: false, handleSIGTERM: false });
+    handleSIGINT: false, handleSIGTERM: false, timeout: scaled(180000) });
 }
 
 /*

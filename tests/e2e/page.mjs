@@ -8,11 +8,13 @@ export const VIEWPORT = { width: 1280, height: 720 };
 /*
  * A fresh context (options: playwright's newContext options) and page, with everything the
  * console says collected in `log` (also the test's log) and errors in `errors`; the context is
- * closed when the test ends.
+ * closed when the test ends. Playwright's own waits (navigation, clicks, screenshots) get the
+ * suite's --timeout instead of its 30 s.
  */
 export async function openPage(t, browser, { initScript, options } = {}) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1, ...options });
   t.cleanup(() => context.close());
+  context.setDefaultTimeout(t.options.timeout * 1000);
   if (initScript) await context.addInitScript(initScript);
   const page = await context.newPage();
   const log = [];

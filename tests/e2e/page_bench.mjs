@@ -73,6 +73,7 @@ const median = (values) => {
 /* One cold load: the performance marks' times in ms from navigation start. */
 async function timeLoad(browser, url, timeoutMs) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  context.setDefaultTimeout(timeoutMs);  // navigation included, instead of Playwright's 30 s
   try {
     const page = await context.newPage();
     await page.goto(url);

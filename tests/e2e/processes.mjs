@@ -1,9 +1,10 @@
 // Child processes for the end-to-end tests: run with a time limit, and a private Xvfb display.
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
+import { scaled } from './runner.mjs';
 
 const FIRST_DISPLAY = 90;
-const XVFB_START_MS = 10000;
+const XVFB_START_MS = scaled(60000);  // a safety net: a busy machine may take a while
 
 export const running = new Set();  // children to kill if we are interrupted
 
