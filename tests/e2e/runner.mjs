@@ -19,8 +19,9 @@ export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url
 export const TIMEOUT_SCALE = (() => {
   const text = process.env.SKYSCAPE_E2E_TIMEOUT_SCALE;
   const scale = text === undefined || text === '' ? 1 : Number(text);
-  if (!(scale > 0)) throw new Error(`SKYSCAPE_E2E_TIMEOUT_SCALE=${text}: expected a number > 0`);
-  return scale;
+  if (scale > 0 && Number.isFinite(scale)) return scale;
+  console.error(`SKYSCAPE_E2E_TIMEOUT_SCALE=${text} is not a number > 0: timeouts are not scaled`);
+  return 1;
 })();
 
 /* A safety-net timeout in ms, scaled for slow machines. */
