@@ -90,8 +90,12 @@ if [ "$node_major" -lt 18 ]; then
   exit 1
 fi
 
-# npm packages (playwright-core drives the system Chromium; no browser download).
-if [ ! -d "$root/node_modules/playwright-core" ]; then
+# npm packages from the lockfile (playwright-core drives the system Chromium, no browser is
+# downloaded; serve-static and finalhandler serve the page). Installed again whenever the
+# lockfile differs from the one they were installed from.
+stamp="$root/node_modules/.skyscape-installed-lock.json"
+if ! cmp -s "$root/package-lock.json" "$stamp"; then
   echo "install-deps: npm ci"
   (cd "$root" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+  cp "$root/package-lock.json" "$stamp"
 fi
