@@ -1,14 +1,18 @@
 #!/usr/bin/env node
 // End-to-end test of the local server web/serve.mjs (no browser).
 //
-//   node tests/e2e/server_test.mjs [--verbose]
+//   node tests/e2e/server_test.mjs [--out DIR] [--only malformed,traversal,...]
 //
 // Starts `node web/serve.mjs --dir TMP --port 0` over a temporary folder (with a file outside
 // it and symlinks pointing there), sends raw requests over TCP (node:net) so that malformed
 // request targets arrive as written, and checks each answer: a sane status, no
-// protocol-relative Location, nothing from outside the folder. After every request the server
-// must still answer a plain GET of index.html with its headers (COOP, COEP, CSP); a server that
-// died is started again, so that every case is judged on its own. Only 127.0.0.1 is contacted.
+// protocol-relative Location, nothing from outside the folder. Each test is a group of such
+// cases, and every case is judged on its own: after it the server must still answer a plain GET
+// of index.html with its headers (COOP, COEP, CSP), and a server that died is started again.
+// A test fails if one of its cases does; each case's answer is a note under the test. Only
+// 127.0.0.1 is contacted. OUT (default build/server-e2e) receives one log per test: each request,
+// the status line and headers of its answer, and what the server printed meanwhile. Requests
+// and the server's start have safety-net timeouts (5 s and 10 s, x SKYSCAPE_E2E_TIMEOUT_SCALE).
 // Ends with one line: "server e2e: N passed, M failed" (exit 1 if M > 0).
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -17,14 +21,15 @@ import fs from 'node:fs';
 import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { sleep } from './processes.mjs';
+import { REPO_ROOT, runSuite, scaled, test } from './runner.mjs';
 
-const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const SERVE = path.join(REPO_ROOT, 'web', 'serve.mjs');
 const HOST = '127.0.0.1';
-const REQUEST_TIMEOUT_MS = 5000;
-const START_TIMEOUT_MS = 10000;
-const VERBOSE = process.argv.includes('--verbose');
+const REQUEST_TIMEOUT_MS = scaled(5000);
+const START_TIMEOUT_MS = scaled(10000);
+const EXIT_WAIT_MS = scaled(2000);  // how long a server that answered wrongly may take to die
+const STOP_WAIT_MS = scaled(3000);  // SIGTERM, then SIGKILL after this
 
 // ---- The served folder, and what lies outside it ------------------------------------------------
 
@@ -64,8 +69,11 @@ function makeFolders() {
 
 // ---- The server process -----------------------------------------------------------------------
 
-/* Starts serve.mjs on a free port; resolves to { child, port, output } once it says where it serves. */
-function startServer(dir) {
+/*
+ * Starts serve.mjs on a free port; resolves to { child, port, output, exited } once it says
+ * where it serves. Everything it prints also goes to hear(text).
+ */
+function startServer(dir, hear = () => {}) {
   return new Promise((resolve, reject) => {
     const child = spawn(process.execPath, [SERVE, '--dir', dir, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
     const output = [];
@@ -82,14 +90,15 @@ function startServer(dir) {
         resolve({ child, port, output, exited: new Promise((done) => child.once('exit', done)) });
       }
     }
-    const hear = (chunk) => {
+    const listen = (chunk) => {
+      hear(chunk.toString());
       output.push(chunk.toString());
       if (output.length > 400) output.splice(0, output.length - 400);  // keep the last lines only
       const match = /Serving .* at http:\/\/127\.0\.0\.1:(\d+)\//.exec(output.join(''));
       if (match) finish(null, Number(match[1]));
     };
-    child.stdout.on('data', hear);
-    child.stderr.on('data', hear);
+    child.stdout.on('data', listen);
+    child.stderr.on('data', listen);
     child.on('exit', (code, signal) => finish(new Error(`serve.mjs exited (${signal || code}) before it served`)));
     child.on('error', (error) => finish(error));
   });
@@ -102,20 +111,23 @@ function alive(server) {
 async function stopServer(server) {
   if (!server || !alive(server)) return;
   server.child.kill('SIGTERM');
-  const timer = setTimeout(() => server.child.kill('SIGKILL'), 3000);
+  const timer = setTimeout(() => server.child.kill('SIGKILL'), STOP_WAIT_MS);
   await server.exited;
   clearTimeout(timer);
 }
 
 // ---- Raw HTTP over TCP ------------------------------------------------------------------------
 
+/* The bytes of a request: `METHOD TARGET HTTP/1.1` with a Host header (and extra header lines), or raw as given. */
+const requestText = (port, { method = 'GET', target, headers = [], raw = null }) => (raw !== null ? raw
+  : `${method} ${target} HTTP/1.1\r\nHost: ${HOST}:${port}\r\nConnection: close\r\n${headers.map((h) => `${h}\r\n`).join('')}\r\n`);
+
 /*
- * Sends `METHOD TARGET HTTP/1.1` with a Host header (and extra header lines) as bytes, or raw
- * bytes as given, and reads the answer until the server closes the connection.
- * Resolves to { status, headers (lower-case names), body (Buffer), raw } or { closed: true }
- * when the connection closed without an answer.
+ * Sends a request (see requestText) and reads the answer until the server closes the connection.
+ * Resolves to { status, statusLine, headers (lower-case names), body (Buffer), raw } or
+ * { closed: true } when the connection closed without an answer.
  */
-function rawRequest(port, { method = 'GET', target, headers = [], raw = null }) {
+function rawRequest(port, request) {
   return new Promise((resolve, reject) => {
     const socket = net.connect({ host: HOST, port });
     const chunks = [];
@@ -124,10 +136,8 @@ function rawRequest(port, { method = 'GET', target, headers = [], raw = null }) 
       reject(new Error(`no complete answer within ${REQUEST_TIMEOUT_MS / 1000} s`));
     }, REQUEST_TIMEOUT_MS);
     socket.on('connect', () => {
-      const request = raw !== null ? raw
-        : `${method} ${target} HTTP/1.1\r\nHost: ${HOST}:${port}\r\nConnection: close\r\n${headers.map((h) => `${h}\r\n`).join('')}\r\n`;
       // Not end(): Node's server drops a request whose client half-closes before the answer.
-      socket.write(Buffer.from(request, 'latin1'));
+      socket.write(Buffer.from(requestText(port, request), 'latin1'));
     });
     socket.on('data', (chunk) => chunks.push(chunk));
     socket.on('error', (error) => {
@@ -155,7 +165,30 @@ function parseResponse(data) {
     const colon = line.indexOf(':');
     if (colon > 0) headers[line.slice(0, colon).trim().toLowerCase()] = line.slice(colon + 1).trim();
   }
-  return { status: match ? Number(match[1]) : null, statusLine, headers, body, raw: data };
+  return { status: match ? Number(match[1]) : null, statusLine, headers, headLines: lines, body, raw: data };
+}
+
+/* An answer in a few words, for the notes: "301 Location: /assets/". */
+const showAnswer = (res) => (res.closed ? 'connection closed'
+  : `${res.status ?? JSON.stringify(res.statusLine)}${res.headers.location ? ` Location: ${res.headers.location}` : ''}`);
+
+/* A line for a test's log: control and non-ASCII bytes escaped, a long one shortened. */
+const logLine = (prefix, line) => {
+  const shown = `${prefix}${line.replace(/[^\x20-\x7e]/g, (c) => `\\x${c.charCodeAt(0).toString(16).padStart(2, '0')}`)}`;
+  return shown.length > 300 ? `${shown.slice(0, 300)}... (${line.length} characters)` : shown;
+};
+
+/* A request as lines for a test's log. */
+function logRequest(lines, port, request) {
+  const sent = requestText(port, request).split('\r\n');
+  while (sent.length > 1 && sent.at(-1) === '') sent.pop();
+  lines.push(...sent.map((line) => logLine('> ', line)));
+}
+
+/* An answer as lines for a test's log: its status line and headers. */
+function logAnswer(lines, res) {
+  if (res.closed) lines.push('< (closed without an answer)');
+  else lines.push(...[res.statusLine, ...res.headLines].map((line) => logLine('< ', line)), `< (${res.body.length} bytes of body)`);
 }
 
 // ---- Checks -----------------------------------------------------------------------------------
@@ -181,9 +214,9 @@ function checkSane(res, { allow = [300, 499] } = {}) {
   if ([301, 302, 303, 307, 308].includes(res.status)) assert.ok(location !== undefined, `a ${res.status} without Location`);
 }
 
-/* The page is still served, with the headers it needs. */
-async function checkHealthy(port) {
-  const res = await rawRequest(port, { target: '/index.html' });
+/* The page is still served, with the headers it needs; send(request) resolves to the answer. */
+async function checkHealthy(send) {
+  const res = await send({ target: '/index.html' });
   assert.equal(res.status, 200, `GET /index.html answered ${res.status ?? (res.closed ? 'nothing' : res.statusLine)}`);
   assert.equal(res.body.toString(), INDEX, 'GET /index.html did not return index.html');
   assert.equal(res.headers['content-type'], 'text/html; charset=utf-8');
@@ -194,227 +227,246 @@ async function checkHealthy(port) {
   return res;
 }
 
-// ---- Cases ------------------------------------------------------------------------------------
-
-const cases = [];
-const test = (name, request, check) => cases.push({ name, request, check });
+// What an answer must be, beyond checkSane.
+/* One of these statuses. */
 const status = (...expected) => (res) => {
   checkSane(res, { allow: [100, 599] });
   assert.ok(expected.includes(res.status), `status ${res.status}, expected ${expected.join(' or ')}`);
 };
+/* A client error (4xx). */
 const client = (res) => checkSane(res, { allow: [400, 499] });
-const redirectTo = (where) => (res) => {
-  checkSane(res);
-  assert.equal(res.status, 301);
-  assert.equal(res.headers.location, where);
+/* Exactly this status, and whatever more(res) checks. */
+const answers = (code, more = () => {}) => (res) => {
+  checkSane(res, { allow: [code, code] });
+  more(res);
 };
-
-// Targets that threw in `new URL(...)`, uncaught, and took the server down.
-test('GET //[', { target: '//[' }, client);
-test('GET //a:99999/', { target: '//a:99999/' }, client);
-test('GET http://[::1', { target: 'http://[::1' }, client);
-test('GET /\\[', { target: '/\\[' }, client);
-test('GET //%', { target: '//%' }, client);
-test('GET http://a:99999/', { target: 'http://a:99999/' }, client);
-test('GET http://[::1]:99999/index.html', { target: 'http://[::1]:99999/index.html' }, client);
-test('GET //[::1]/', { target: '//[::1]/' }, client);
-test('GET /%', { target: '/%' }, status(400));
-test('GET /%zz/index.html', { target: '/%zz/index.html' }, status(400));
-test('GET /\\\\evil.example/', { target: '/\\\\evil.example/' }, client);
-test('GET ?only-a-query', { target: '?only-a-query' }, client);
-test('GET mailto:x@y (not http)', { target: 'mailto:x@y' }, client);
-test('OPTIONS *', { method: 'OPTIONS', target: '*' }, client);
-test('CONNECT 127.0.0.1:1', { method: 'CONNECT', target: '127.0.0.1:1' }, client);
-test('a request line that is not HTTP', { raw: 'HELLO\r\n\r\n' }, client);
-test('a header line without a colon', { raw: `GET / HTTP/1.1\r\nHost: ${HOST}\r\nno colon here\r\n\r\n` }, client);
-
-// Absolute-form keeps only its path: no redirect to the host it names.
-test('GET http://[::1]/index.html (absolute form)', { target: 'http://[::1]/index.html' }, (res) => {
-  checkSane(res, { allow: [200, 200] });
+/* A 301 to this path on this server. */
+const redirectTo = (where) => answers(301, (res) => assert.equal(res.headers.location, where));
+/* 200 with the served folder's index.html. */
+const servesIndex = (more = () => {}) => answers(200, (res) => {
   assert.equal(res.body.toString(), INDEX);
-});
-test('GET http://evil.example/assets (absolute form)', { target: 'http://evil.example/assets' }, redirectTo('/assets/'));
-
-// Leaving the folder: ".." in every spelling, NUL bytes, symlinks.
-test('GET /../secret.txt', { target: '/../secret.txt' }, client);
-test('GET /../../../../../../etc/passwd', { target: '/../../../../../../etc/passwd' }, client);
-test('GET /assets/../../secret.txt', { target: '/assets/../../secret.txt' }, client);
-test('GET /%2e%2e/secret.txt', { target: '/%2e%2e/secret.txt' }, client);
-test('GET /%2E%2E%2Fsecret.txt', { target: '/%2E%2E%2Fsecret.txt' }, client);
-test('GET /..%2f..%2fsecret.txt', { target: '/..%2f..%2fsecret.txt' }, client);
-test('GET /..%5csecret.txt', { target: '/..%5csecret.txt' }, client);
-test('GET /%252e%252e/secret.txt (double-encoded)', { target: '/%252e%252e/secret.txt' }, client);
-test('GET /outside/secret.txt via //', { target: '//../outside/secret.txt' }, client);
-test('GET http://x/../secret.txt', { target: 'http://x/../secret.txt' }, client);
-test('GET /index.html%00.txt', { target: '/index.html%00.txt' }, status(400));
-test('GET /%00', { target: '/%00' }, status(400));
-test('GET /link-out.txt (symlink out of the folder)', { target: '/link-out.txt' }, status(403, 404));
-test('GET /link-up.txt (symlink to the parent folder)', { target: '/link-up.txt' }, status(403, 404));
-test('GET /linkdir/secret.txt (through a symlinked folder)', { target: '/linkdir/secret.txt' }, status(403, 404));
-test('GET /linkdir/ (a symlinked folder)', { target: '/linkdir/' }, status(403, 404));
-test('GET /linkdir (a symlinked folder, no slash)', { target: '/linkdir' }, status(403, 404));
-test('GET /trap/ (its index.html links out)', { target: '/trap/' }, status(403, 404));
-test('HEAD /link-out.txt', { method: 'HEAD', target: '/link-out.txt' }, status(403, 404));
-test('GET /link-out.txt with a Range', { target: '/link-out.txt', headers: ['Range: bytes=0-5'] }, status(403, 404));
-test('GET /inside-link.html (symlink inside the folder is served)', { target: '/inside-link.html' }, (res) => {
-  checkSane(res, { allow: [200, 200] });
-  assert.equal(res.body.toString(), INDEX);
+  more(res);
 });
 
-test('GET /.env (a dotfile)', { target: '/.env' }, status(403, 404));
-test('GET /%2eenv (a dotfile, encoded)', { target: '/%2eenv' }, status(403, 404));
+// ---- Running the cases --------------------------------------------------------------------------
 
-// Long paths.
-test('GET a 4000-character path', { target: `/${'a'.repeat(4000)}` }, status(404));
-test('GET a path of 2000 folders', { target: `/${'a/'.repeat(2000)}index.html` }, status(404));
-test('GET a 20000-character path (over the header limit)', { target: `/${'a'.repeat(20000)}` }, client);
-test('GET 300 ".." segments', { target: `/${'../'.repeat(300)}etc/passwd` }, client);
-
-// "//" paths: never a protocol-relative redirect.
-test('GET //assets', { target: '//assets' }, redirectTo('/assets/'));
-test('GET ///assets', { target: '///assets' }, redirectTo('/assets/'));
-test('GET //evil.example', { target: '//evil.example' }, redirectTo('/evil.example/'));
-test('GET //evil.example/', { target: '//evil.example/' }, status(200));
-test('GET /%2F%2Fevil.example', { target: '/%2F%2Fevil.example' }, (res) => {
-  checkSane(res);
-  assert.equal(res.status, 301);
-});
-test('GET /%2f/evil.example', { target: '/%2f/evil.example' }, (res) => checkSane(res));
-test('GET //index.html', { target: '//index.html' }, status(200));
-test('GET /assets', { target: '/assets' }, redirectTo('/assets/'));
-test('GET /assets?x=1', { target: '/assets?x=1' }, redirectTo('/assets/?x=1'));
-
-// Ordinary requests still do what they should.
-test('GET / serves index.html', { target: '/' }, (res) => {
-  checkSane(res, { allow: [200, 200] });
-  assert.equal(res.body.toString(), INDEX);
-  assert.equal(res.headers['cache-control'], 'no-cache');
-});
-test('GET /assets/ serves its index.html', { target: '/assets/' }, (res) => {
-  checkSane(res, { allow: [200, 200] });
-  assert.equal(res.body.toString(), '<p>assets</p>\n');
-});
-test('GET /skyscape.wasm is application/wasm', { target: '/skyscape.wasm' }, (res) => {
-  checkSane(res, { allow: [200, 200] });
-  assert.equal(res.headers['content-type'], 'application/wasm');
-  assert.equal(res.body.length, 8);
-});
-test('GET /assets/app.js is JavaScript', { target: '/assets/app.js' }, (res) => {
-  checkSane(res, { allow: [200, 200] });
-  assert.equal(res.headers['content-type'], 'text/javascript; charset=utf-8');
-});
-test('GET /index.html?x=% (a bad query is not our business)', { target: '/index.html?x=%' }, status(200));
-test('GET /missing.html', { target: '/missing.html' }, status(404));
-test('GET /index.html/ (a file is not a folder)', { target: '/index.html/' }, status(404));
-test('HEAD /index.html', { method: 'HEAD', target: '/index.html' }, (res) => {
-  checkSane(res, { allow: [200, 200] });
-  assert.equal(res.body.length, 0, 'HEAD answered with a body');
-  assert.equal(Number(res.headers['content-length']), Buffer.byteLength(INDEX));
-  assert.equal(res.headers['cross-origin-opener-policy'], 'same-origin');
-});
-test('GET /big.bin with Range: bytes=10-19', { target: '/big.bin', headers: ['Range: bytes=10-19'] }, (res) => {
-  checkSane(res, { allow: [206, 206] });
-  assert.equal(res.headers['content-range'], `bytes 10-19/${BIG.length}`);
-  assert.deepEqual(res.body, BIG.subarray(10, 20));
-});
-test('GET /big.bin with Range: bytes=-5', { target: '/big.bin', headers: ['Range: bytes=-5'] }, (res) => {
-  checkSane(res, { allow: [206, 206] });
-  assert.deepEqual(res.body, BIG.subarray(BIG.length - 5));
-});
-test('GET /big.bin with a Range past its end', { target: '/big.bin', headers: ['Range: bytes=999999999-'] }, status(416));
-test('GET /big.bin with a malformed Range', { target: '/big.bin', headers: ['Range: bytes=a-b'] }, (res) => {
-  checkSane(res, { allow: [200, 200] });  // an unparseable Range is ignored (RFC 9110)
-  assert.equal(res.body.length, BIG.length);
-});
-test('GET /big.bin with 100 Ranges', { target: '/big.bin', headers: [`Range: bytes=${Array.from({ length: 100 }, (_, i) => `${i}-${i}`).join(',')}`] },
-  status(200, 206, 416));
-test('POST /index.html is refused', { method: 'POST', target: '/index.html', headers: ['Content-Length: 0'] }, (res) => {
-  checkSane(res);
-  assert.equal(res.status, 405);
-  assert.match(res.headers.allow || '', /GET/);
-});
-test('DELETE /index.html is refused', { method: 'DELETE', target: '/index.html' }, status(405));
-test('GET /index.html with If-None-Match of its ETag', null, async (port) => {
-  const first = await rawRequest(port, { target: '/index.html' });
-  assert.ok(first.headers.etag, 'no ETag');
-  const res = await rawRequest(port, { target: '/index.html', headers: [`If-None-Match: ${first.headers.etag}`] });
-  checkSane(res, { allow: [304, 304] });
-  assert.equal(res.body.length, 0);
-});
-test('the CSP header is the one in web/index.html', null, async (port) => {
-  const res = await checkHealthy(port);
-  assert.ok(PAGE_CSP, 'web/index.html has no CSP <meta>');
-  assert.equal(res.headers['content-security-policy'], PAGE_CSP);
-});
-test('an error page has the isolation headers too', { target: '/missing.html' }, (res) => {
-  checkSane(res, { allow: [404, 404] });
-  assert.equal(res.headers['cross-origin-embedder-policy'], 'require-corp');
-  assert.equal(res.headers['x-content-type-options'], 'nosniff');
-  assert.ok(!/\bat \S+:\d+:\d+|node_modules|\/tmp\//.test(res.body.toString()), 'the error page shows a stack trace or paths');
+/*
+ * The cases of one request each, all judged by check. A request is a GET target, or
+ * { method, target, headers, raw } with a name (default: method and target) or a note after it.
+ */
+const each = (check, ...requests) => requests.map((r) => {
+  const request = typeof r === 'string' ? { target: r } : r;
+  const name = request.name ?? `${request.method ?? 'GET'} ${request.target}${request.note ? ` (${request.note})` : ''}`;
+  return { name, request, check };
 });
 
-// ---- Runner -----------------------------------------------------------------------------------
-
-async function main() {
-  const { base, served } = makeFolders();
-  let server = null;
-  let passed = 0, failed = 0;
-  let interrupted = false;
-  const onSignal = () => { interrupted = true; };
-  process.once('SIGINT', onSignal);
-  process.once('SIGTERM', onSignal);
+/*
+ * Runs one case against env.server: { name, request, check(res) } or { name, run(send) }, where
+ * send(request) resolves to an answer. Then the server must still serve the page; one that died
+ * is started again. Resolves to { failure, answer }.
+ */
+async function judge(env, lines, c) {
+  const port = env.server.port;
+  const send = async (request) => {
+    logRequest(lines, port, request);
+    const res = await rawRequest(port, request);
+    logAnswer(lines, res);
+    return res;
+  };
+  let failure = null;
+  let answer = '';
   try {
-    server = await startServer(served);
-    console.log(`serving a temporary folder at http://${HOST}:${server.port}/ (${process.version})`);
-    for (const c of cases) {
-      if (interrupted) break;
-      let failure = null;
-      let answer = '';
-      try {
-        if (c.request) {
-          const res = await rawRequest(server.port, c.request);
-          answer = res.closed ? 'connection closed' : `${res.status}${res.headers.location ? ` Location: ${res.headers.location}` : ''}`;
-          c.check(res);
-        } else {
-          await c.check(server.port);
-        }
-      } catch (e) {
-        failure = e;
-      }
-      // Whatever the case did, the server must still be there and serve the page.
-      if (!failure) {
-        try {
-          await checkHealthy(server.port);
-        } catch (e) {
-          failure = new Error(`afterwards: ${e.message}`);
-        }
-      }
-      // A server that crashes may take a moment to exit: wait for it (boundedly) before judging.
-      if (failure) await Promise.race([server.exited, new Promise((resolve) => setTimeout(resolve, 2000))]);
-      if (!alive(server)) {
-        const said = server.output.join('').trim().split('\n').slice(-6).join('\n         ');
-        failure = new Error(`the server died (exit ${server.child.exitCode ?? server.child.signalCode}):\n         ${said}`);
-        server = await startServer(served);
-      }
-      if (failure) {
-        ++failed;
-        console.log(`FAIL ${c.name}${answer ? ` -> ${answer}` : ''}\n       ${String(failure.message).split('\n').join('\n       ')}`);
-      } else {
-        ++passed;
-        console.log(`ok   ${c.name}${answer ? ` -> ${answer}` : ''}`);
-      }
+    if (c.request) {
+      const res = await send(c.request);
+      answer = showAnswer(res);
+      c.check(res);
+    } else {
+      await c.run(send);
     }
-    if (VERBOSE) console.log(`server said:\n${server.output.join('')}`);
   } catch (e) {
-    console.log(`FAIL setting up: ${e.message}`);
-    ++failed;
-  } finally {
-    await stopServer(server);
-    fs.rmSync(base, { recursive: true, force: true });
+    failure = e;
   }
-  if (interrupted) console.log('interrupted');
-  console.log(`server e2e: ${passed} passed, ${failed} failed`);
-  process.exit(failed > 0 || interrupted ? 1 : 0);
+  // Whatever the case did, the server must still be there and serve the page.
+  if (!failure) {
+    try {
+      await checkHealthy((request) => rawRequest(port, request));
+    } catch (e) {
+      failure = new Error(`afterwards: ${e.message}`);
+    }
+  }
+  // A server that crashes may take a moment to exit: wait for it (boundedly) before judging.
+  if (failure) await Promise.race([env.server.exited, sleep(EXIT_WAIT_MS)]);
+  if (!alive(env.server)) {
+    const { child, output } = env.server;
+    const said = output.join('').trim().split('\n').slice(-6).join('\n  ');
+    failure = new Error(`the server died (exit ${child.exitCode ?? child.signalCode}):\n  ${said}`);
+    lines.push('(the server died: starting it again)');
+    env.server = await startServer(env.served, env.hear);
+  }
+  return { failure, answer };
 }
 
-main();
+/* Registers a test of these cases: it fails if any of them fails, and notes every answer. */
+function cases(name, list) {
+  test(name, async (t) => {
+    const failed = [];
+    for (const c of list) {
+      if (t.interrupted()) throw new Error(`interrupted after ${list.indexOf(c)} of ${list.length} cases`);
+      t.lines.push(`== ${c.name}`);
+      const { failure, answer } = await judge(t.env, t.lines, c);
+      const head = `${failure ? 'FAIL' : 'ok  '} ${c.name}${answer ? ` -> ${answer}` : ''}`;
+      t.note(failure ? `${head}\n            ${String(failure.message).split('\n').join('\n            ')}` : head);
+      t.lines.push(failure ? `FAIL: ${failure.message}` : 'ok');
+      if (failure) failed.push(c.name);
+    }
+    assert.ok(failed.length === 0, `${failed.length} of ${list.length} cases failed: ${failed.join('; ')}`);
+  });
+}
+
+// ---- Tests ------------------------------------------------------------------------------------
+
+cases('malformed: request targets and lines that once took the server down', [
+  // Targets that threw in `new URL(...)`, uncaught.
+  ...each(client, '//[', '//a:99999/', 'http://[::1', '/\\[', '//%', 'http://a:99999/', 'http://[::1]:99999/index.html',
+    '//[::1]/'),
+  ...each(status(400), '/%', '/%zz/index.html'),
+  ...each(client, '/\\\\evil.example/', '?only-a-query', { target: 'mailto:x@y', note: 'not http' },
+    { method: 'OPTIONS', target: '*' }, { method: 'CONNECT', target: '127.0.0.1:1' },
+    { name: 'a request line that is not HTTP', raw: 'HELLO\r\n\r\n' },
+    { name: 'a header line without a colon', raw: `GET / HTTP/1.1\r\nHost: ${HOST}\r\nno colon here\r\n\r\n` }),
+]);
+
+cases('absolute: the absolute form keeps only its path, no redirect to the host it names', [
+  ...each(servesIndex(), { target: 'http://[::1]/index.html', note: 'absolute form' }),
+  ...each(redirectTo('/assets/'), { target: 'http://evil.example/assets', note: 'absolute form' }),
+]);
+
+cases('traversal: ".." in every spelling and NUL bytes do not leave the folder', [
+  ...each(client, '/../secret.txt', '/../../../../../../etc/passwd', '/assets/../../secret.txt', '/%2e%2e/secret.txt',
+    '/%2E%2E%2Fsecret.txt', '/..%2f..%2fsecret.txt', '/..%5csecret.txt', { target: '/%252e%252e/secret.txt', note: 'double-encoded' },
+    { name: 'GET /outside/secret.txt via //', target: '//../outside/secret.txt' }, 'http://x/../secret.txt'),
+  ...each(status(400), '/index.html%00.txt', '/%00'),
+]);
+
+cases('symlinks: a link out of the folder is refused, one inside it is served', [
+  ...each(status(403, 404), { target: '/link-out.txt', note: 'symlink out of the folder' },
+    { target: '/link-up.txt', note: 'symlink to the parent folder' },
+    { target: '/linkdir/secret.txt', note: 'through a symlinked folder' }, { target: '/linkdir/', note: 'a symlinked folder' },
+    { target: '/linkdir', note: 'a symlinked folder, no slash' }, { target: '/trap/', note: 'its index.html links out' },
+    { method: 'HEAD', target: '/link-out.txt' },
+    { name: 'GET /link-out.txt with a Range', target: '/link-out.txt', headers: ['Range: bytes=0-5'] }),
+  ...each(servesIndex(), { target: '/inside-link.html', note: 'symlink inside the folder is served' }),
+]);
+
+cases('dotfiles: are not served', each(status(403, 404), { target: '/.env', note: 'a dotfile' },
+  { target: '/%2eenv', note: 'a dotfile, encoded' }));
+
+cases('long: long paths', [
+  ...each(status(404), { name: 'GET a 4000-character path', target: `/${'a'.repeat(4000)}` },
+    { name: 'GET a path of 2000 folders', target: `/${'a/'.repeat(2000)}index.html` }),
+  ...each(client, { name: 'GET a 20000-character path (over the header limit)', target: `/${'a'.repeat(20000)}` },
+    { name: 'GET 300 ".." segments', target: `/${'../'.repeat(300)}etc/passwd` }),
+]);
+
+cases('slashes: "//" paths never redirect protocol-relative', [
+  ...each(redirectTo('/assets/'), '//assets', '///assets'),
+  ...each(redirectTo('/evil.example/'), '//evil.example'),
+  ...each(status(200), '//evil.example/'),
+  ...each(answers(301), '/%2F%2Fevil.example'),
+  ...each((res) => checkSane(res), '/%2f/evil.example'),
+  ...each(status(200), '//index.html'),
+  ...each(redirectTo('/assets/'), '/assets'),
+  ...each(redirectTo('/assets/?x=1'), '/assets?x=1'),
+]);
+
+cases('files: ordinary requests still do what they should', [
+  ...each(servesIndex((res) => assert.equal(res.headers['cache-control'], 'no-cache')), { name: 'GET / serves index.html', target: '/' }),
+  ...each(answers(200, (res) => assert.equal(res.body.toString(), '<p>assets</p>\n')),
+    { name: 'GET /assets/ serves its index.html', target: '/assets/' }),
+  ...each(answers(200, (res) => {
+    assert.equal(res.headers['content-type'], 'application/wasm');
+    assert.equal(res.body.length, 8);
+  }), { name: 'GET /skyscape.wasm is application/wasm', target: '/skyscape.wasm' }),
+  ...each(answers(200, (res) => assert.equal(res.headers['content-type'], 'text/javascript; charset=utf-8')),
+    { name: 'GET /assets/app.js is JavaScript', target: '/assets/app.js' }),
+  ...each(status(200), { target: '/index.html?x=%', note: 'a bad query is not our business' }),
+  ...each(status(404), '/missing.html', { target: '/index.html/', note: 'a file is not a folder' }),
+]);
+
+cases('methods: HEAD answers without a body, POST and DELETE are refused', [
+  ...each(answers(200, (res) => {
+    assert.equal(res.body.length, 0, 'HEAD answered with a body');
+    assert.equal(Number(res.headers['content-length']), Buffer.byteLength(INDEX));
+    assert.equal(res.headers['cross-origin-opener-policy'], 'same-origin');
+  }), { method: 'HEAD', target: '/index.html' }),
+  ...each(answers(405, (res) => assert.match(res.headers.allow || '', /GET/)),
+    { name: 'POST /index.html is refused', method: 'POST', target: '/index.html', headers: ['Content-Length: 0'] }),
+  ...each(status(405), { name: 'DELETE /index.html is refused', method: 'DELETE', target: '/index.html' }),
+]);
+
+const range = (spec, name = `with Range: ${spec}`) => ({ name: `GET /big.bin ${name}`, target: '/big.bin', headers: [`Range: ${spec}`] });
+cases('range: byte ranges of a file', [
+  ...each(answers(206, (res) => {
+    assert.equal(res.headers['content-range'], `bytes 10-19/${BIG.length}`);
+    assert.deepEqual(res.body, BIG.subarray(10, 20));
+  }), range('bytes=10-19')),
+  ...each(answers(206, (res) => assert.deepEqual(res.body, BIG.subarray(BIG.length - 5))), range('bytes=-5')),
+  ...each(status(416), range('bytes=999999999-', 'with a Range past its end')),
+  // An unparseable Range is ignored (RFC 9110).
+  ...each(answers(200, (res) => assert.equal(res.body.length, BIG.length)), range('bytes=a-b', 'with a malformed Range')),
+  ...each(status(200, 206, 416), range(`bytes=${Array.from({ length: 100 }, (_, i) => `${i}-${i}`).join(',')}`, 'with 100 Ranges')),
+]);
+
+cases('headers: ETag, the page\'s CSP, and an error page\'s headers', [
+  {
+    name: 'GET /index.html with If-None-Match of its ETag',
+    run: async (send) => {
+      const first = await send({ target: '/index.html' });
+      assert.ok(first.headers.etag, 'no ETag');
+      const res = await send({ target: '/index.html', headers: [`If-None-Match: ${first.headers.etag}`] });
+      answers(304)(res);
+      assert.equal(res.body.length, 0);
+    },
+  },
+  {
+    name: 'the CSP header is the one in web/index.html',
+    run: async (send) => {
+      const res = await checkHealthy(send);
+      assert.ok(PAGE_CSP, 'web/index.html has no CSP <meta>');
+      assert.equal(res.headers['content-security-policy'], PAGE_CSP);
+    },
+  },
+  ...each(answers(404, (res) => {
+    assert.equal(res.headers['cross-origin-embedder-policy'], 'require-corp');
+    assert.equal(res.headers['x-content-type-options'], 'nosniff');
+    assert.ok(!/\bat \S+:\d+:\d+|node_modules|\/tmp\//.test(res.body.toString()), 'the error page shows a stack trace or paths');
+  }), { name: 'an error page has the isolation headers too', target: '/missing.html' }),
+]);
+
+runSuite({
+  suite: 'server',
+  script: 'server_test',
+  options: [],
+  defaultOut: path.join(REPO_ROOT, 'build', 'server-e2e'),
+  logPrefix: 'log',
+  async setup(options, env) {
+    Object.assign(env, makeFolders());
+    env.lines = null;  // the running test's log
+    env.hear = (text) => env.lines?.push(...text.trimEnd().split('\n').map((line) => `server: ${line}`));
+    process.on('exit', () => env.server?.child.kill('SIGKILL'));  // whatever ends this process
+    env.server = await startServer(env.served, env.hear);
+    console.log(`serving a temporary folder at http://${HOST}:${env.server.port}/ (${process.version})`);
+  },
+  extend: (t, env) => {
+    const lines = [];
+    t.log(lines);
+    env.lines = lines;
+    return { env, lines, interrupted: () => env.interrupted };
+  },
+  // Ctrl-C / SIGTERM: the running test stops after its case; no further test starts.
+  interrupt: (env) => { env.interrupted = true; },
+  async teardown(env) {
+    await stopServer(env.server);
+    if (env.base) fs.rmSync(env.base, { recursive: true, force: true });
+  },
+});
