@@ -11,12 +11,12 @@ add_library(skyscape_core STATIC
   core/input/keys.cpp
   core/math/camera.cpp
   core/math/frustum.cpp
+  core/math/noise.cpp
   core/report/frame_report.cpp
   core/report/stats.cpp
   core/sim/simulation.cpp
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp
-  core/terrain/noise.cpp
   core/terrain/terrain.cpp
   core/terrain/terrain_colour.cpp
   core/terrain/terrain_pipeline.cpp

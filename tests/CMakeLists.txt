@@ -16,10 +16,10 @@ add_executable(skyscape_unit_tests
   unit/input/test_input_script.cpp
   unit/math/test_camera.cpp
   unit/math/test_depth.cpp
+  unit/math/test_noise.cpp
   unit/sim/test_simulation.cpp
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp
-  unit/terrain/test_noise.cpp
   unit/terrain/test_streaming_flight.cpp
   unit/terrain/test_terrain.cpp
   unit/terrain/test_tiles.cpp

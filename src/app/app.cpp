@@ -18,8 +18,8 @@ constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 }  // namespace
 
 App::App(Window& window, Host& host, const Settings& settings, const Settings& stored, std::vector<ScriptEvent> script)
-    : window_(window), host_(host), settings_(settings), stored_(stored), panelBase_(settings),
-      paused_(settings.startPaused) {
+    : window_(window), host_(host), settings_(settings), stored_(stored), panelBase_(settings) {
+  sim_.setPaused(settings.startPaused);
   if (!script.empty()) sim_.playScript(std::move(script));
 }
 
@@ -48,7 +48,7 @@ bool App::init(std::string& error) {
 
   newWorld();
   if (!scene_.init(terrainParams_, settings_.shaderDir, error)) return false;
-  applyViewRange();
+  applyViewRange();  // the fog, now that the scene exists
   applyTimeOfDay();
   if (host_.capabilities().runtimeScripts) {
     host_.setScriptHandler([this](const std::string& text) { return sim_.playScript(text); });
@@ -73,22 +73,21 @@ void App::onContextRestored() {
     host_.fatal("after the graphics context came back: " + error);
     return;
   }
-  applyViewRange();
   streamTerrain();
   contextLost_ = false;
   lastTime_ = window_.seconds();
 }
 
 void App::streamTerrain() {
-  range_ = viewRangeFor(terrainParams_, settings_.viewDistance, settings_.fogStart, settings_.fogEnd);
+  applyViewRange();
   terrain_.reset();  // joins the old workers before the new terrain starts
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
-  sim_.setGround([t = terrain_.get()](double x, double z) { return t->terrain().heightAt(x, z); });
+  sim_.setGround([t = terrain_->sharedTerrain()](double x, double z) { return t->heightAt(x, z); });
+  terrainWarm_ = false;
 }
 
 void App::newWorld() {
   streamTerrain();
-  terrainWarm_ = false;
   // Without --pos: above the origin, lifted clear of the terrain there and ahead.
   sim_.start(settings_.startPosition.value_or(glm::dvec3(0.0)), settings_.headingDegrees / kDegrees,
              !settings_.startPosition);
@@ -109,9 +108,11 @@ void App::saveSettings() {
   stored_ = withChangedSettings(panelBase_, settings_, stored_);
   panelBase_ = settings_;
   std::string error;
-  if (!host_.storeSettings(settings_.settingsPath, serializeSettings(stored_), error)) {
+  if (host_.storeSettings(settings_.settingsPath, serializeSettings(stored_), error)) {
+    if (message_.rfind("Settings not saved", 0) == 0) message_.clear();
+  } else {
     host_.warn("settings not saved: " + error);
-    message_ = "Settings not saved (see the log)";
+    message_ = "Settings not saved: " + error;
   }
 }
 
@@ -120,10 +121,8 @@ void App::applyHud(const HudActions& actions) {
   if (actions.settingsChanged) saveSettings();
   if (actions.regenerate) {
     newWorld();
-    applyViewRange();
   } else if (actions.viewChanged) {
     streamTerrain();
-    applyViewRange();
   } else if (actions.fogChanged) {
     applyViewRange();
   }
@@ -145,7 +144,6 @@ void App::watchTerrain() {
 
 void App::act(Action action) {
   switch (action) {
-    case Action::Pause: paused_ = !paused_; break;
     case Action::Help: hud_.showHelp = !hud_.showHelp; break;
     case Action::ReleaseMouse: window_.setMouseCaptured(false); break;
     case Action::Screenshot: screenshotPending_ = true; break;  // taken after this frame is drawn
@@ -181,6 +179,10 @@ void App::handleEvents() {
   }
 }
 
+void App::close() {
+  if (std::exchange(pendingHud_, HudActions{}).settingsChanged) saveSettings();  // an edit in the last frame
+}
+
 FrameReport App::report() const {
   FrameReport r;
   const FlightState& s = sim_.flight().state();
@@ -209,7 +211,7 @@ FrameReport App::report() const {
   r.tileZ = tile.z;
   r.boost = s.boost;
   r.crashed = s.crashed;
-  r.paused = paused_ || hidden_;
+  r.paused = sim_.paused() || hidden_;
   r.mouseCaptured = window_.mouseCaptured();
   r.cameraPosition = camera_.position;
   r.workers = host_.workerThreads();
@@ -224,15 +226,16 @@ FrameReport App::report() const {
 }
 
 bool App::frame() {
+  applyHud(std::exchange(pendingHud_, HudActions{}));  // between frames, never while drawing
+  handleEvents();
+  // After the events: coming back from a hidden tab or a lost context restarts the clock.
   const double now = window_.seconds();
   const double realDt = std::max(0.0, now - lastTime_);
   lastTime_ = now;
-  applyHud(std::exchange(pendingHud_, HudActions{}));  // between frames, never while drawing
-  handleEvents();
 
-  const bool running = !(paused_ || hidden_ || contextLost_);
+  const bool running = !(hidden_ || contextLost_);
   const glm::dvec2 moved = window_.mouseDelta();  // always read, so motion never piles up
-  if (running && window_.mouseCaptured()) sim_.addMouse(moved, settings_.mouseSensitivity / 1000.0, settings_.invertPitch);
+  if (running && !sim_.paused() && window_.mouseCaptured()) sim_.addMouse(moved, settings_.mouseSensitivity / 1000.0, settings_.invertPitch);
   const bool realTime = settings_.fixedDt <= 0.0;
   for (const Action a : sim_.advance(running ? (realTime ? realDt : settings_.fixedDt) : 0.0, realTime, window_.gamepad())) {
     act(a);
@@ -272,6 +275,7 @@ bool App::frame() {
   const bool last = settings_.frames > 0 && timer_.frames() >= settings_.frames;
   if (last) {  // reads the back buffer before it is presented
     exitCode_ = writeRunOutputs(host_, fb, settings_.screenshotPath, settings_.statsPath, toJson(r));
+    close();
   }
   window_.present();
   if (!firstFrameShown_) {

@@ -31,6 +31,7 @@ class App {
 
   bool init(std::string& error);
   bool frame();  // false: stop
+  void close();  // after the last frame: saves what the HUD changed in it
   int exitCode() const { return exitCode_; }
 
  private:
@@ -64,7 +65,7 @@ class App {
   DrawStats drawStats_;
 
   double lastTime_ = -1.0;
-  bool paused_ = false, hidden_ = false, contextLost_ = false;
+  bool hidden_ = false, contextLost_ = false;
   bool imgui_ = false;  // ImGui's context and window side exist
   bool screenshotPending_ = false;
   bool firstFrameShown_ = false;

@@ -74,5 +74,6 @@ int main(int argc, char** argv) {
     return 1;
   }
   platform.window->run([] { return app.frame(); });
+  app.close();  // the desktop's window was closed (the browser's loop never returns)
   return app.exitCode();
 }

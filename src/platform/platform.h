@@ -2,8 +2,8 @@
 // loop, time: used every frame) and the Host (what only the host can do: messages a person
 // sees, saved settings, images, and the page's hooks). One file per target makes both:
 // platform_desktop.cpp (GLFW + GL 3.3 core) and platform_web.cpp (Emscripten's GLFW +
-// WebGL2), over the GLFW window they share (glfw_window.h). Nothing else in the code base
-// knows which target it runs on.
+// WebGL2), over the GLFW window they share (glfw_window.h). Above this layer only
+// render/gl.h knows the target (GL or GLES, as feature macros).
 #pragma once
 
 #include <functional>

@@ -6,7 +6,6 @@
 #include <glm/mat3x3.hpp>
 
 #include "core/flight/aircraft_mesh.h"
-#include "core/math/depth.h"
 #include "render/lit_vertex.h"
 
 namespace sky {
@@ -46,8 +45,7 @@ void AircraftRenderer::draw(const Camera& camera, const Lighting& light, const F
   program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
   program_.set("uModel", model);
   program_.set("uNormalMatrix", normalMatrix);
-  setLightingUniforms(program_, light);
-  program_.set("uLogDepth", static_cast<float>(logDepthScale(camera.farPlane)));
+  setLightingUniforms(program_, light, camera.farPlane);
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLES, 0, vertexCount_);
   glBindVertexArray(0);

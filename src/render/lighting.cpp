@@ -1,8 +1,11 @@
 #include "render/lighting.h"
 
+#include "core/math/depth.h"
+
 namespace sky {
 
-void setLightingUniforms(const ShaderProgram& program, const Lighting& light) {
+void setLightingUniforms(const ShaderProgram& program, const Lighting& light, float farPlane) {
+  program.set("uLogDepth", static_cast<float>(logDepthScale(farPlane)));
   program.set("uSunDirection", light.sunDirection);
   program.set("uSunColour", light.sunColour);
   program.set("uAmbient", light.ambient);

@@ -20,8 +20,8 @@ struct Lighting {
   GLuint skyTexture = 0;
 };
 
-// Sets the uniforms of shaders/lit_surface.glsl (uSun*, uAmbient, uFog*, uSky on unit 0)
-// on the program in use.
-void setLightingUniforms(const ShaderProgram& program, const Lighting& light);
+// Sets the uniforms of shaders/lit_surface.glsl (uSun*, uAmbient, uFog*, uSky on unit 0,
+// uLogDepth for `farPlane` metres) on the program in use.
+void setLightingUniforms(const ShaderProgram& program, const Lighting& light, float farPlane);
 
 }  // namespace sky

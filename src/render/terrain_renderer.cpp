@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/math/depth.h"
 #include "core/terrain/terrain_colour.h"
 #include "render/lit_vertex.h"
 
@@ -79,12 +78,11 @@ DrawStats TerrainRenderer::draw(const std::vector<TileKey>& list, const Camera& 
   const glm::mat4 viewProjection = camera.projectionMatrix() * camera.rotationViewMatrix();
   program_.use();
   program_.set("uViewProjection", viewProjection);
-  setLightingUniforms(program_, light);
+  setLightingUniforms(program_, light, camera.farPlane);
   program_.set("uTime", static_cast<float>(std::fmod(seconds, 60.0)));  // wrapped in double
   program_.set("uWavePeriod", static_cast<float>(wavePeriod_));
   program_.set("uShallowWater", colours::kShallowWater);
   program_.set("uDeepWater", colours::kDeepWater);
-  program_.set("uLogDepth", static_cast<float>(logDepthScale(camera.farPlane)));
 #if SKY_GL_HAS_POLYGON_MODE
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
 #else

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/terrain/noise.h"
+#include "core/math/noise.h"
 #include "core/terrain/terrain.h"
 
 namespace sky::reference {

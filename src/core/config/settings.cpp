@@ -31,7 +31,13 @@ struct Option {
   Field field;
   double lo = 0.0, hi = 0.0;  // numbers: the accepted range; positions: the largest |coordinate|
   unsigned flags = 0;
+  // Numbers: what an older version's value means now (applied before the range check).
+  double (*fromOlder)(double) = nullptr;
 };
+
+// The view distance was counted in tiles of 256 m (2..24) before it was metres: settings
+// files and links of that time keep their meaning.
+double viewFromTiles(double v) { return v >= 2 && v <= 24 && v == std::floor(v) ? v * 256.0 : v; }
 
 // 1e10 m: lattice cells are hashed from 32 bits, which the finest octave reaches near 8.6e10 m.
 constexpr double kMaxCoordinate = 1e10;
@@ -50,7 +56,8 @@ const std::vector<Option>& options() {
       {"pos", "X,Y,Z", "start position in metres", &Settings::startPosition, 0, kMaxCoordinate},
       {"heading", "DEG", "start heading in degrees (0 = east, 90 = south)", &Settings::headingDegrees, -360, 360},
       {"time", "HOURS", "time of day", &Settings::timeOfDay, 0, 24, kPersisted},
-      {"view", "METRES", "view distance", &Settings::viewDistance, kMinViewMetres, kMaxViewMetres, kPersisted},
+      {"view", "METRES", "view distance", &Settings::viewDistance, kMinViewMetres, kMaxViewMetres, kPersisted,
+       viewFromTiles},
       {"fog-start", "METRES", "fog start distance; 0 = follow the view distance", &Settings::fogStart, 0, 100000, kPersisted},
       {"fog-end", "METRES", "fog end distance; 0 = follow the view distance", &Settings::fogEnd, 0, 100000, kPersisted},
       {"mouse", "MRAD", "mouse sensitivity in milliradians per pixel", &Settings::mouseSensitivity, 0.5, 10, kPersisted},
@@ -132,7 +139,9 @@ std::string applyValue(const Option& o, const std::string& value, Settings& s) {
           return {};
         } else if constexpr (std::is_same_v<T, double>) {
           double x;
-          if (!parseDouble(value, x) || x < o.lo || x > o.hi) return "a number " + rangeText(o);
+          if (!parseDouble(value, x)) return "a number " + rangeText(o);
+          if (o.fromOlder) x = o.fromOlder(x);
+          if (x < o.lo || x > o.hi) return "a number " + rangeText(o);
           s.*member = x;
           return {};
         } else if constexpr (std::is_same_v<T, std::string>) {
@@ -243,7 +252,7 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       out.settings = candidate;
     } else {
       problem("invalid value " + quoteValue(value) + " for --" + name + " (expected " + expected + ")" +
-              (mode == ParseMode::Lenient ? "; using the default" : ""));
+              (mode == ParseMode::Lenient ? "; ignored, the setting keeps its value" : ""));
     }
   }
   return out;

@@ -21,6 +21,12 @@ enum class InputSource { Person, Script };
 class Controls {
  public:
   void setKey(Key key, bool down, InputSource source) { held(source)[static_cast<int>(key)] = down; }
+  // A person letting go of a key releases it whoever pressed it: nothing stays stuck.
+  void releaseByPerson(Key key) {
+    person_[static_cast<int>(key)] = false;
+    script_[static_cast<int>(key)] = false;
+  }
+  void releaseScript() { script_.fill(false); }  // a new script starts with nothing held
   // Focus lost or page hidden: the person's keys and pending mouse motion go; a script's stay.
   void releasePerson() {
     held(InputSource::Person).fill(false);

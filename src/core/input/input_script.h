@@ -4,8 +4,8 @@
 //     TIME release KEY              3   release w
 //     TIME axis NAME VALUE          1.2 axis roll -0.5
 // TIME is in seconds, >= 0, never smaller than the line before. Words are case-insensitive;
-// KEY is one the app reacts to (core/input/keys.h: W A S D Q E R C P SHIFT SPACE UP DOWN
-// LEFT RIGHT ESCAPE F1 F11 F12); NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1].
+// KEY is a key name of core/input/keys.h (W A S D Q E R C P SHIFT SPACE UP DOWN LEFT RIGHT
+// ESCAPE F1 F11 F12; what each does is core/input/bindings.cpp); NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1].
 // '#' starts a comment.
 #pragma once
 

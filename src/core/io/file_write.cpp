@@ -1,6 +1,7 @@
 #include "core/io/file_write.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -28,8 +29,9 @@ bool writeAll(int fd, std::string_view bytes) {
 }
 
 // Open, write, sync (when `sync`), close: the first failing step is the error.
-bool writeTo(const std::string& path, int flags, std::string_view bytes, bool sync, std::string& error) {
-  const int fd = ::open(path.c_str(), flags | O_WRONLY | O_CLOEXEC, 0644);
+bool writeTo(const std::string& path, int flags, std::string_view bytes, bool sync, std::string& error,
+             mode_t mode = 0644) {
+  const int fd = ::open(path.c_str(), flags | O_WRONLY | O_CLOEXEC, mode);
   if (fd < 0) return error = why(path, "open"), false;
   bool ok = writeAll(fd, bytes);
   if (!ok) error = why(path, "write");
@@ -48,15 +50,17 @@ bool replaceFile(const std::string& path, std::string_view bytes, std::string& e
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::path target = path;
-  if (fs::is_symlink(target, ec)) {  // write through the link
-    const fs::path link = fs::read_symlink(target, ec);
-    if (!ec) target = link.is_absolute() ? link : target.parent_path() / link;
+  if (fs::is_symlink(target, ec)) {  // write through the links, to the file they end at
+    const fs::path real = fs::weakly_canonical(target, ec);
+    if (!ec) target = real;
   }
+  struct stat old {};
+  const mode_t mode = ::stat(target.c_str(), &old) == 0 ? (old.st_mode & 07777) : 0644;  // keep 0600 a 0600
   // One temporary name per process and save: two instances never share one.
   static std::atomic<unsigned> counter{0};
   const std::string partial = target.string() + ".partial-" + std::to_string(::getpid()) + "-" +
                               std::to_string(counter.fetch_add(1));
-  if (!writeTo(partial, O_CREAT | O_EXCL, bytes, true, error)) {
+  if (!writeTo(partial, O_CREAT | O_EXCL, bytes, true, error, mode)) {
     ::unlink(partial.c_str());
     return false;
   }

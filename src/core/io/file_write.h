@@ -1,5 +1,6 @@
 // Writing files so that a failure is never reported as success: every step (open, write,
-// flush, sync, close, rename) is checked, and the error says which file and why.
+// flush, sync, close, rename) is checked, and the error says which file and why. POSIX
+// (Linux, macOS, and Emscripten's file system).
 #pragma once
 
 #include <string>
@@ -13,7 +14,8 @@ bool writeFile(const std::string& path, std::string_view bytes, std::string& err
 
 // Replaces `path` with `bytes` all at once: written to a temporary file of its own beside
 // the target, synced, then renamed over it, so a failure (a full disk) keeps the old file
-// whole. A symbolic link is written through: its target is replaced, the link stays.
+// whole. Symbolic links are written through: the file they end at is replaced (keeping its
+// permissions), the links stay.
 bool replaceFile(const std::string& path, std::string_view bytes, std::string& error);
 
 }  // namespace sky

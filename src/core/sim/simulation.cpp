@@ -32,6 +32,7 @@ Action Simulation::act(Action action) {
     case Action::ToggleView:
       chase_.setViewMode(chase_.viewMode() == ViewMode::Chase ? ViewMode::Cockpit : ViewMode::Chase);
       return Action::None;
+    case Action::Pause: paused_ = !paused_; return Action::None;
     default: return isHeld(action) ? Action::None : action;
   }
 }
@@ -45,6 +46,7 @@ void Simulation::playScript(std::vector<ScriptEvent> events) {
   for (ScriptEvent& e : events) e.time += time_;
   script_.emplace(std::move(events));
   scriptedAxes_ = FlightInput{};
+  controls_.releaseScript();
 }
 
 std::string Simulation::playScript(std::string_view text) {
@@ -71,10 +73,12 @@ std::vector<Action> Simulation::advance(double seconds, bool realTime, const Gam
       case ScriptEvent::Release: release(e.key, InputSource::Script); break;
     }
   };
-  const int steps = stepper_.advance(seconds);
+  if (script_) script_->advanceTo(time_, deliver);  // what is due now, even with no step to run
+  const int steps = stepper_.advance(paused_ ? 0.0 : seconds);
   for (int i = 0; i < steps; ++i) {
     // A script acts at its own times, whatever the frame length.
     if (script_) script_->advanceTo(time_, deliver);
+    if (paused_) break;  // a scripted P: not one step more
     const FlightInput input = controls_.combine(pad, scriptedAxes_);
     previous_ = flight_.state();
     flight_.step(controls_.forStep(input, stepper_.step(), flight_.params()), stepper_.step(), ground_);
@@ -83,7 +87,8 @@ std::vector<Action> Simulation::advance(double seconds, bool realTime, const Gam
     time_ = static_cast<double>(steps_) * stepper_.step();  // no drift from summing steps
   }
   const FlightState shown = shownState();
-  chase_.update(shown.position, shown.front(), shown.up(), seconds, ground_);
+  chase_.update(shown.position, shown.front(), shown.up(), paused_ ? 0.0 : std::min(seconds, kMaxRealFrameSeconds),
+                ground_);
   return actions;
 }
 

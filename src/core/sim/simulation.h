@@ -35,20 +35,31 @@ class Simulation {
   void respawn();
 
   // A key going down or up, from a person or a script. Returns the action the app must take
-  // (pause, help, screenshot, mouse release); Action::None when the simulation handled it.
+  // (help, screenshot, mouse release); Action::None when the simulation handled it (steering,
+  // respawn, view, pause).
   Action press(Key key, InputSource source);
-  void release(Key key, InputSource source) { controls_.setKey(key, false, source); }
+  void release(Key key, InputSource source) {
+    if (source == InputSource::Person) {
+      controls_.releaseByPerson(key);
+    } else {
+      controls_.setKey(key, false, source);
+    }
+  }
   void releasePerson() { controls_.releasePerson(); }  // focus lost, page hidden
   void addMouse(const glm::dvec2& pixels, double radiansPerPixel, bool invertPitch) {
     controls_.addMouse(pixels, radiansPerPixel, invertPitch, flight_.params());
   }
-  // Plays a script from now on (its times count from the current simulated time).
+  bool paused() const { return paused_; }  // P: nothing moves until P again
+  void setPaused(bool paused) { paused_ = paused; }
+  // Plays a script from now on (its times count from the current simulated time), in place of
+  // the one before: its keys and axes are let go.
   void playScript(std::vector<ScriptEvent> events);
   std::string playScript(std::string_view text);  // "" or the parse error
 
   // Advances by a frame of `seconds` (a real frame time is clamped to kMaxRealFrameSeconds,
-  // a fixed one is simulated in full), then eases the camera. Returns the app's actions that
-  // the script pressed on the way, in order. `seconds` = 0: nothing moves (paused).
+  // a fixed one is simulated in full), then eases the camera. Script events act at their own
+  // fixed step (a scripted P stops the steps there). Returns the app's actions that the script
+  // pressed on the way, in order. `seconds` = 0 or paused: nothing moves.
   std::vector<Action> advance(double seconds, bool realTime, const GamepadState& pad);
 
   const FlightModel& flight() const { return flight_; }
@@ -71,6 +82,7 @@ class Simulation {
   FlightInput scriptedAxes_;
   long long steps_ = 0;
   double time_ = 0.0;
+  bool paused_ = false;
 };
 
 }  // namespace sky

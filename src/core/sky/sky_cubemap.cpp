@@ -5,7 +5,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "core/terrain/noise.h"
+#include "core/math/noise.h"
 
 namespace sky {
 

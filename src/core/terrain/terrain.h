@@ -12,7 +12,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "core/terrain/noise.h"
+#include "core/math/noise.h"
 
 namespace sky {
 

@@ -11,7 +11,6 @@ namespace sky {
 
 TerrainPipeline::TerrainPipeline(std::uint32_t seed, const ViewRange& range, int workers, const TerrainParams& params)
     : terrain_(std::make_shared<Terrain>(seed, params)),
-      range_(range),
       streamer_(terrain_->params(), range),
       builder_(terrain_, workers) {}
 
@@ -21,6 +20,9 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   changes.dropAll = std::exchange(first_, false);
   streamer_.update(focus, viewDir);
   changes.evictions = streamer_.takeEvictions();
+  // Built tiles that left the wanted set while waiting for the upload budget go now.
+  built_.erase(std::remove_if(built_.begin(), built_.end(), [&](const auto& m) { return !streamer_.isInFlight(m->key); }),
+               built_.end());
 
   // Keep the build queue short so priorities follow the flight.
   const std::size_t target = static_cast<std::size_t>(std::max(builder_.workers(), 1)) * 2 + 2;
@@ -49,9 +51,9 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
 
 std::vector<TileKey> TerrainPipeline::drawList(const Camera& camera) const {
   const Frustum frustum(camera.projectionMatrix() * camera.rotationViewMatrix());
-  const float size = static_cast<float>(tileSize(terrain_->params(), 0));
   std::vector<TileKey> out;
   streamer_.forEachReady([&](const TileKey& key, float minHeight, float maxHeight) {
+    const float size = static_cast<float>(tileSize(terrain_->params(), key.level));
     const glm::vec3 offset = camera.relative(tileOrigin(terrain_->params(), key));  // double, then float
     // Water is drawn flat at sea level, so a tile's box reaches at least y = 0.
     const glm::vec3 lo = offset + glm::vec3(0.0f, std::min(minHeight, 0.0f), 0.0f);
@@ -65,7 +67,7 @@ int TerrainPipeline::missingAhead(const glm::dvec3& focus, const glm::dvec3& dir
   const double len = std::sqrt(dir.x * dir.x + dir.z * dir.z);
   if (len < 1e-9 || !(metres > 0.0)) return 0;
   const double step = tileSize(terrain_->params(), 0) * 0.5;
-  const int steps = static_cast<int>(std::min(metres, range_.unloadMetres) / step);
+  const int steps = static_cast<int>(std::min(metres, streamer_.range().unloadMetres) / step);
   int missing = 0;
   for (int i = 0; i <= steps; ++i) {
     const double d = i * step;

@@ -35,12 +35,16 @@ class TerrainPipeline {
   // `workers` = 0: tiles are built on the caller within TerrainBudget::buildSecondsPerFrame.
   TerrainPipeline(std::uint32_t seed, const ViewRange& range, int workers, const TerrainParams& params = {});
 
-  TerrainChanges update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget);
+  // One frame's work. The render layer must apply the changes, exactly once: from here on the
+  // uploaded tiles count as live.
+  [[nodiscard]] TerrainChanges update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget);
 
   // The ready tiles whose bounds (with the sea surface) the camera's frustum can see.
   std::vector<TileKey> drawList(const Camera& camera) const;
 
   const Terrain& terrain() const { return *terrain_; }
+  // For what must outlive this pipeline (the height query of a flight).
+  std::shared_ptr<const Terrain> sharedTerrain() const { return terrain_; }
   std::size_t liveTiles() const { return streamer_.liveCount(); }  // handed to the render layer
   // Wanted but not drawable yet: not requested, being built, or waiting to be uploaded.
   std::size_t pendingTiles() const { return streamer_.inFlightCount() + streamer_.wantedMissingCount(); }
@@ -52,7 +56,6 @@ class TerrainPipeline {
 
  private:
   std::shared_ptr<const Terrain> terrain_;
-  ViewRange range_;
   TileStreamer streamer_;
   TileBuilder builder_;
   std::vector<std::unique_ptr<TileMesh>> built_;  // waiting for the upload budget

@@ -9,8 +9,9 @@ TileStreamer::TileStreamer(const TerrainParams& terrain, const ViewRange& range)
     : terrain_(terrain), range_(range) {
   // Whatever the caller asks, a bounded circle and an unload margin of at least one tile.
   const double size = tileSize(terrain_, 0);
-  range_.loadMetres = std::clamp(range_.loadMetres, size, kMaxViewMetres);
-  range_.unloadMetres = std::max(range_.unloadMetres, range_.loadMetres + size);
+  const auto finite = [](double v, double otherwise) { return std::isfinite(v) ? v : otherwise; };
+  range_.loadMetres = std::clamp(finite(range_.loadMetres, kMinViewMetres), kMinViewMetres, kMaxViewMetres);
+  range_.unloadMetres = std::clamp(finite(range_.unloadMetres, 0.0), range_.loadMetres + size, kMaxViewMetres + 4 * size);
 }
 
 void TileStreamer::update(const glm::dvec3& focus, const glm::dvec3& viewDir) {

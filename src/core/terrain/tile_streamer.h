@@ -32,6 +32,10 @@ class TileStreamer {
   // Ready tiles that left the unload distance since the last call: free their GPU data.
   std::vector<TileKey> takeEvictions();
 
+  bool isInFlight(const TileKey& key) const {
+    const auto it = tiles_.find(key);
+    return it != tiles_.end() && it->second.state == State::InFlight;
+  }
   bool isReady(const TileKey& key) const {
     const auto it = tiles_.find(key);
     return it != tiles_.end() && it->second.state == State::Ready;
@@ -41,6 +45,7 @@ class TileStreamer {
   std::size_t liveCount() const { return ready_; }
   std::size_t inFlightCount() const { return inFlight_; }
   std::size_t wantedMissingCount() const { return missing_.size(); }
+  const ViewRange& range() const { return range_; }  // as served: bounded, finite
 
  private:
   enum class State { InFlight, Ready };

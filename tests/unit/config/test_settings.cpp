@@ -46,7 +46,7 @@ TEST(Settings, LenientModeWarnsAndKeepsDefaults) {
   EXPECT_EQ(p.settings.width, 900);
   ASSERT_GE(p.warnings.size(), 2u);
   EXPECT_NE(p.warnings[0].find("--seed"), std::string::npos);
-  EXPECT_NE(p.warnings[0].find("default"), std::string::npos);
+  EXPECT_NE(p.warnings[0].find("keeps its value"), std::string::npos);
 }
 
 TEST(Settings, AFlagIsNeverTakenAsTheValueOfTheOneBefore) {
@@ -121,6 +121,15 @@ TEST(SettingsPersistence, RoundTripsWhatThePanelChanges) {
   EXPECT_TRUE(back.settings.wireframe);
   EXPECT_EQ(back.settings.fogStart, 300.0);
   EXPECT_EQ(back.settings.fogEnd, 1800.0);
+}
+
+TEST(SettingsPersistence, AViewSavedInTilesKeepsItsMeaning) {
+  // Before the view distance was in metres it was in tiles of 256 m: view=8 is 2048 m.
+  const ParsedSettings p = parseSettingsText("view=8\n");
+  EXPECT_TRUE(p.warnings.empty());
+  EXPECT_EQ(p.settings.viewDistance, 2048.0);
+  EXPECT_EQ(parseSettings({"--view", "24"}, ParseMode::Lenient).settings.viewDistance, 6144.0);
+  EXPECT_EQ(parseSettings({"--view", "1000"}, ParseMode::Strict).settings.viewDistance, 1000.0);
 }
 
 TEST(SettingsPersistence, ByteOrderMarkDoesNotCostTheFirstLine) {

@@ -1,19 +1,43 @@
 // The key bindings: one table for the controls, the app and the help overlay.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "core/input/bindings.h"
 #include "core/input/controls.h"
 
 namespace sky {
 namespace {
 
+// The key labels of a help row's keys column ("Mouse X, Q / E, Left / Right": Q, E, Left, Right).
+std::set<std::string> keyTokens(const std::string& keys) {
+  std::set<std::string> out;
+  std::string token;
+  for (std::size_t i = 0; i <= keys.size(); ++i) {
+    const bool separator = i == keys.size() || keys[i] == ',' || keys[i] == '/';
+    if (!separator) {
+      token += keys[i];
+      continue;
+    }
+    const std::size_t a = token.find_first_not_of(' '), b = token.find_last_not_of(' ');
+    if (a != std::string::npos) out.insert(token.substr(a, b - a + 1));
+    token.clear();
+  }
+  return out;
+}
+
 TEST(Bindings, EveryBoundKeyIsInTheHelp) {
   std::string help;
-  for (const HelpRow& row : controlsHelp()) help += row.keys + " | " + row.does + "\n";
+  std::set<std::string> listed;
+  for (const HelpRow& row : controlsHelp()) {
+    help += row.keys + " | " + row.does + "\n";
+    for (const std::string& k : keyTokens(row.keys)) listed.insert(k);
+  }
   for (int k = 1; k < kKeyCount; ++k) {
     const Key key = static_cast<Key>(k);
     if (actionFor(key) == Action::None) continue;
-    EXPECT_NE(help.find(std::string(keyLabel(key))), std::string::npos) << keyLabel(key) << " missing from\n" << help;
+    EXPECT_EQ(listed.count(std::string(keyLabel(key))), 1u) << keyLabel(key) << " missing from\n" << help;
   }
   EXPECT_NE(help.find("Q / E, Left / Right | roll"), std::string::npos) << help;
   EXPECT_NE(help.find("W / S | thrust"), std::string::npos) << help;

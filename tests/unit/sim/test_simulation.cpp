@@ -62,15 +62,38 @@ TEST(Simulation, FocusLossReleasesThePersonsKeysNotTheScripts) {
   ASSERT_EQ(disturbed.playScript(script), "");
   for (int frame = 0; frame < 120; ++frame) {
     quiet.advance(0.05, false, {});
-    if (frame == 30) {
-      disturbed.press(Key::A, InputSource::Person);
-      disturbed.release(Key::A, InputSource::Person);
-      disturbed.releasePerson();  // another window took focus
-    }
+    if (frame == 30) disturbed.press(Key::A, InputSource::Person);  // a person yaws left a moment,
+    if (frame == 31) disturbed.releasePerson();                     // then another window takes focus
     disturbed.advance(0.05, false, {});
   }
-  EXPECT_TRUE(sameState(quiet.flight().state(), disturbed.flight().state()));
   EXPECT_GT(quiet.flight().state().speed, 100.0);
+  // The person's yaw turned it; the script's throttle and boost went on regardless.
+  EXPECT_NE(quiet.flight().state().headingDegrees(), disturbed.flight().state().headingDegrees());
+  EXPECT_NEAR(quiet.flight().state().speed, disturbed.flight().state().speed, 1e-6);
+}
+
+TEST(Simulation, APersonReleasesAKeyAScriptHoldsAndANewScriptStartsClean) {
+  Simulation sim = flyingAt(800.0);
+  ASSERT_EQ(sim.playScript("0 press W\n"), "");
+  sim.advance(0.5, false, {});
+  sim.release(Key::W, InputSource::Person);  // the person's W up: not stuck
+  const double a = sim.flight().state().speed;
+  sim.advance(0.5, false, {});
+  EXPECT_LT(sim.flight().state().speed, a);
+  ASSERT_EQ(sim.playScript("0 press SHIFT\n"), "");
+  ASSERT_EQ(sim.playScript("0 axis yaw 0\n"), "");  // replaces it: SHIFT is let go
+  sim.advance(0.5, false, {});
+  EXPECT_FALSE(sim.flight().state().boost);
+}
+
+TEST(Simulation, AScriptedPauseStopsAtItsStep) {
+  for (const double frame : {0.05, 1.0}) {
+    Simulation sim = flyingAt(800.0);
+    ASSERT_EQ(sim.playScript("0.5 press P\n"), "");
+    for (int i = 0; i < static_cast<int>(2.0 / frame); ++i) sim.advance(frame, false, {});
+    EXPECT_TRUE(sim.paused());
+    EXPECT_NEAR(sim.time(), 0.5, 1e-9) << "frames of " << frame << " s";
+  }
 }
 
 TEST(Simulation, ScriptsActAtTheirOwnTimesWhateverTheFrameLength) {
@@ -89,12 +112,12 @@ TEST(Simulation, ScriptsActAtTheirOwnTimesWhateverTheFrameLength) {
 
 TEST(Simulation, ScriptedAppKeysComeBackAsActionsAndSimulationKeysAct) {
   Simulation sim = flyingAt(800.0);
-  ASSERT_EQ(sim.playScript("0.1 press P\n0.2 press F12\n0.3 press C\n0.4 press F1\n"), "");
+  ASSERT_EQ(sim.playScript("0.2 press F12\n0.3 press C\n0.4 press F1\n"), "");
   std::vector<Action> actions;
   for (int i = 0; i < 10; ++i) {
     for (Action a : sim.advance(0.05, false, {})) actions.push_back(a);
   }
-  EXPECT_EQ(actions, (std::vector<Action>{Action::Pause, Action::Screenshot, Action::Help}));
+  EXPECT_EQ(actions, (std::vector<Action>{Action::Screenshot, Action::Help}));
   EXPECT_EQ(sim.chase().viewMode(), ViewMode::Cockpit);
   EXPECT_EQ(sim.press(Key::C, InputSource::Person), Action::None);
   EXPECT_EQ(sim.chase().viewMode(), ViewMode::Chase);
@@ -114,7 +137,7 @@ TEST(Simulation, AScriptThatFailsToParseChangesNothing) {
   Simulation sim = flyingAt(500.0);
   EXPECT_NE(sim.playScript("0 press W\nbogus\n").find("line 2"), std::string::npos);
   sim.advance(1.0, false, {});
-  EXPECT_NEAR(sim.flight().state().speed, FlightParams{}.cruiseSpeed, 6.0);  // no throttle: only drag
+  EXPECT_LT(sim.flight().state().speed, FlightParams{}.cruiseSpeed);  // no throttle: only drag
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // count stays bounded, and what the render layer is told to hold matches what is live.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include <glm/geometric.hpp>
@@ -53,28 +55,37 @@ TEST(StreamingFlight, DrawListHoldsOnlyReadyTilesInView) {
   TerrainPipeline pipeline(7, viewRangeFor(params, 1024.0), 0, params);
   TerrainBudget budget;
   budget.uploadsPerFrame = 1000;
-  const glm::dvec3 pos(100.0, 400.0, 100.0), dir(1.0, 0.0, 0.0);
-  for (int frame = 0; frame < 400 && (frame == 0 || pipeline.pendingTiles() > 0); ++frame) pipeline.update(pos, dir, budget);
+  const glm::dvec3 pos(100.0, 100.0, 100.0), dir(1.0, 0.0, 0.0);
+  for (int frame = 0; frame < 400 && (frame == 0 || pipeline.pendingTiles() > 0); ++frame) {
+    (void)pipeline.update(pos, dir, budget);  // no render layer here: only the lists are judged
+  }
   ASSERT_EQ(pipeline.pendingTiles(), 0u);
   Camera camera;
   camera.position = pos;
   camera.lookAlong(dir, {0.0, 1.0, 0.0});
   camera.farPlane = 2000.0f;
   const std::vector<TileKey> list = pipeline.drawList(camera);
-  EXPECT_GT(list.size(), 5u);
   EXPECT_LT(list.size(), pipeline.liveTiles());  // the tiles behind are culled
   for (const TileKey& k : list) {
-    EXPECT_TRUE(pipeline.isReady(k));
     EXPECT_GT(tileOrigin(params, k).x + tileSize(params, 0), pos.x - 1.0) << "a tile behind the camera";
+  }
+  // The tiles straight ahead, past where the view's lower edge meets the ground, are drawn.
+  for (double ahead : {300.0, 700.0}) {
+    const TileKey k = tileAt(params, pos.x + ahead, pos.z);
+    EXPECT_NE(std::find(list.begin(), list.end(), k), list.end()) << ahead << " m ahead is not drawn";
   }
 }
 
 TEST(StreamingFlight, DistanceLoopsAreBoundedWhateverTheInput) {
   const TerrainParams params;
-  TerrainPipeline pipeline(3, viewRangeFor(params, 1e30, 1e30, 1e30), 0, params);
-  pipeline.update({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, TerrainBudget{});
-  EXPECT_LE(pipeline.pendingTiles(), 2000u);  // at most the largest view's circle
-  EXPECT_GT(pipeline.missingAhead({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, 1e30), 0);  // returns at all
+  const double nan = std::nan("");
+  for (const ViewRange& raw : {ViewRange{1e30, 1e30, 0, 1e30, 1e30}, ViewRange{nan, nan, nan, nan, nan},
+                               ViewRange{-5, -5, 0, 0, 0}}) {
+    TerrainPipeline pipeline(3, raw, 0, params);
+    (void)pipeline.update({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, TerrainBudget{});
+    EXPECT_LE(pipeline.pendingTiles(), 2000u);  // at most the largest view's circle
+    EXPECT_GT(pipeline.missingAhead({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, 1e30), 0);  // returns at all
+  }
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "core/terrain/noise.h"
+#include "core/math/noise.h"
 #include "support/reference_terrain.h"
 
 namespace sky {

@@ -1,4 +1,4 @@
-#include "core/terrain/noise.h"
+#include "core/math/noise.h"
 
 #include <algorithm>
 #include <cmath>  // std::floor: exact on every IEEE target
