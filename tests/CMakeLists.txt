@@ -2,7 +2,7 @@
 # .js through CMAKE_CROSSCOMPILING_EMULATOR, set by the web preset).
 include(GoogleTest)
 
-add_library(skyscape_reference STATIC support/reference_terrain.cpp)
+add_library(skyscape_reference STATIC support/reference_terrain.cpp support/design_terrain.cpp)
 target_include_directories(skyscape_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skyscape_reference PUBLIC skyscape_core)
 
@@ -20,6 +20,7 @@ add_executable(skyscape_unit_tests
   unit/sim/test_simulation.cpp
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp
+  unit/terrain/test_design_terrain.cpp
   unit/terrain/test_streaming_flight.cpp
   unit/terrain/test_terrain.cpp
   unit/terrain/test_tiles.cpp

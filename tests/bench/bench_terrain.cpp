@@ -1,9 +1,12 @@
 // skyscape-bench: terrain generation speed. Prints figures; asserts nothing about time.
-//   (a) the original design literally: scalar Perlin, FBM per point, 4 extra height queries
-//       per vertex for central-difference normals;
+//   (a) the original design's algorithm (tests/support/design_terrain.h): classic Perlin in
+//       float over a seeded permutation table, FBM per point, 4 extra height queries per
+//       vertex for central-difference normals, height-band colour. The headline ratio.
+//   (r) the same per-point structure over the project's own noise in double
+//       (tests/support/reference_terrain.h): the generator (b) must agree with it.
 //   (b) the project's generator: per-row/column lattice axes, hashes per lattice cell,
 //       analytic gradients.
-// Both single-threaded in one run; their ratio is what matters on a noisy machine.
+// All single-threaded in one run; their ratios are what matters on a noisy machine.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "core/terrain/tile_builder.h"
+#include "support/design_terrain.h"
 #include "support/reference_terrain.h"
 
 namespace {
@@ -46,29 +50,34 @@ int main(int argc, char** argv) {
                               static_cast<double>(std::fabs(va.ny - vb.ny)), static_cast<double>(std::fabs(va.nz - vb.nz))});
     }
   }
-  std::printf("agreement: max |height a-b| = %.2e m (limit 1e-3), max |normal a-b| = %.2e (limit 1e-2)\n",
+  std::printf("agreement of (b) with (r): max |height| = %.2e m (limit 1e-3), max |normal| = %.2e (limit 1e-2)\n",
               worstHeight, worstNormal);
   if (worstHeight > 1e-3 || worstNormal > 1e-2) {
     std::printf("FAIL: the generators disagree\n");
     return 1;
   }
 
-  // Interleave rounds of (a) and (b) so drift in machine speed hits both alike; keep the best.
-  double bestA = 1e30, bestB = 1e30;
+  // Interleave rounds so drift in machine speed hits all alike; keep the best of each.
+  const design::DesignTerrain original(42, terrain.params());
+  double bestA = 1e30, bestR = 1e30, bestB = 1e30;
   TileMesh mesh;
   for (int round = 0; round < 3; ++round) {
     auto t = Clock::now();
-    for (const TileKey& k : keys) reference::buildTile(terrain, k, mesh);
+    for (const TileKey& k : keys) original.buildChunk(k, mesh);
     bestA = std::min(bestA, secondsSince(t));
+    t = Clock::now();
+    for (const TileKey& k : keys) reference::buildTile(terrain, k, mesh);
+    bestR = std::min(bestR, secondsSince(t));
     t = Clock::now();
     for (const TileKey& k : keys) terrain.buildTile(k, mesh, scratch);
     bestB = std::min(bestB, secondsSince(t));
   }
-  const double nsA = bestA * 1e9 / (tiles * verticesPerTile);
-  const double nsB = bestB * 1e9 / (tiles * verticesPerTile);
-  std::printf("(a) original design : %8.1f ns/vertex (height + normal + colour)\n", nsA);
-  std::printf("(b) skyscape        : %8.1f ns/vertex\n", nsB);
-  std::printf("speed-up a/b        : %8.1fx\n", nsA / nsB);
+  const auto ns = [&](double seconds) { return seconds * 1e9 / (tiles * verticesPerTile); };
+  std::printf("(a) original design : %8.1f ns/vertex (float Perlin + table, 4 normal queries, colour)\n", ns(bestA));
+  std::printf("(r) per-point double: %8.1f ns/vertex (our noise, the design's structure)\n", ns(bestR));
+  std::printf("(b) skyscape        : %8.1f ns/vertex (height + analytic normal + colour)\n", ns(bestB));
+  std::printf("speed-up a/b        : %8.1fx (against the design's algorithm)\n", bestA / bestB);
+  std::printf("speed-up r/b        : %8.1fx\n", bestR / bestB);
 
   // Throughput with every worker thread (where this runtime has threads).
   const int workers = SKYSCAPE_HAS_THREADS ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 0;
