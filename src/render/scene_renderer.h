@@ -9,7 +9,7 @@
 #include "core/flight/flight_model.h"
 #include "core/math/camera.h"
 #include "core/sky/sky_model.h"
-#include "core/terrain/terrain_pipeline.h"
+#include "core/terrain/terrain_changes.h"
 #include "core/terrain/view_range.h"
 #include "render/aircraft_renderer.h"
 #include "render/lighting.h"

@@ -10,7 +10,7 @@
 #include <unordered_map>
 
 #include "core/math/camera.h"
-#include "core/terrain/terrain_pipeline.h"
+#include "core/terrain/terrain_changes.h"
 #include "render/gl.h"
 #include "render/lighting.h"
 #include "render/shader_program.h"

@@ -12,6 +12,7 @@
 
 #include "core/math/camera.h"
 #include "core/terrain/terrain.h"
+#include "core/terrain/terrain_changes.h"
 #include "core/terrain/tile_builder.h"
 #include "core/terrain/tile_streamer.h"
 #include "core/terrain/view_range.h"
@@ -21,13 +22,6 @@ namespace sky {
 struct TerrainBudget {
   double buildSecondsPerFrame = 0.004;  // time-sliced building (no worker threads); 0 = one tile
   int uploadsPerFrame = 6;
-};
-
-// What the render layer must do this frame, in this order.
-struct TerrainChanges {
-  bool dropAll = false;               // a new pipeline: forget every tile held before
-  std::vector<TileKey> evictions;     // free these
-  std::vector<std::unique_ptr<TileMesh>> uploads;  // then upload these (nearest first)
 };
 
 class TerrainPipeline {
