@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Skyscape's entry script.
-#   ./skyscape.sh play [--native] [-- ARGS]   build and serve the page (or run the desktop binary)
+#   ./skyscape.sh play [--native] [--port N] [-- ARGS]   build and serve the page (or run the desktop binary)
 #   ./skyscape.sh test                        install what is missing, build both targets, run every test
 #   ./skyscape.sh bench                       terrain generator (native and WebAssembly) and page size/start-up
 #   ./skyscape.sh build [native|web|native-debug]
@@ -17,10 +17,12 @@ die() { echo "skyscape.sh: $*" >&2; exit 1; }
 
 deps() { "$root/scripts/install-deps.sh" || die "installing dependencies failed"; }
 
-build() {  # build PRESET
-  local preset=$1
+build() {  # build PRESET [TARGET...]: everything, or only the targets named
+  local preset=$1; shift
   [ -f "build/$preset/CMakeCache.txt" ] || cmake --preset "$preset" || die "configuring $preset failed"
-  cmake --build --preset "$preset" || die "building $preset failed"
+  local targets=()
+  [ $# -gt 0 ] && targets=(--target "$@")
+  cmake --build --preset "$preset" "${targets[@]}" || die "building $preset failed"
 }
 
 # Runs a command with a virtual X display when there is no display (CI, ssh).
@@ -38,18 +40,22 @@ with_display() {
 }
 
 cmd_play() {
-  local native=0 args=()
+  local native=0 args=() port=${SKYSCAPE_PORT:-8080}
   while [ $# -gt 0 ]; do
     case "$1" in
       --native) native=1 ;;
+      --port) [ $# -ge 2 ] || die "--port needs a number"; port=$2; shift ;;
+      --port=*) port=${1#--port=} ;;
       --) shift; args+=("$@"); break ;;
       *) args+=("$1") ;;
     esac
     shift
   done
+  [[ "$port" =~ ^[0-9]+$ ]] && [ "$port" -ge 1 ] && [ "$port" -le 65535 ] || die "--port expects a port number 1..65535, not '$port'"
   deps
+  # Only what is played is built (the tests and the benchmark are built by 'test').
   if [ $native -eq 1 ]; then
-    build native
+    build native skyscape
     echo "Starting the desktop build (F1 for help)"
     if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
       exec build/native/src/skyscape "${args[@]}"
@@ -58,8 +64,7 @@ cmd_play() {
     with_display build/native/src/skyscape "${args[@]}"
     exit $?
   fi
-  build web
-  local port=${SKYSCAPE_PORT:-8080}
+  build web skyscape skyscape_mt skyscape_shell
   echo "Open http://127.0.0.1:$port/ in a browser (Ctrl-C stops the server)"
   exec node web/serve.mjs --dir build/web/dist --port "$port"
 }

@@ -17,6 +17,7 @@ add_executable(skyscape_unit_tests
   unit/math/test_camera.cpp
   unit/math/test_depth.cpp
   unit/math/test_noise.cpp
+  unit/report/test_stats.cpp
   unit/sim/test_simulation.cpp
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp

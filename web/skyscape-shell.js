@@ -9,6 +9,7 @@
 //   Module.skyscapeFatal(text)    show the error overlay (e.g. a shader that failed to compile)
 //   _skyscape_stats_json()        exported; returns a pointer to a UTF-8 JSON string
 //   _skyscape_set_touch(x, y, throttle, active)   exported; the touch controls act as a gamepad
+//   _skyscape_set_keyboard(toTheApp)  exported; 0 while a text field of the page has focus
 // The program pauses itself while the WebGL context is lost and rebuilds its GL objects when
 // the browser restores it; this page only says what is going on meanwhile.
 // URL parameters become program arguments: ?seed=42&demo -> ['--seed', '42', '--demo'].
@@ -612,6 +613,14 @@
   window.addEventListener('keypress', (event) => {
     if (event.key === ' ' && !isFormControl(event.target)) event.preventDefault();
   });
+  // Keys typed into a text field (the link box) are typing, not flying: the program is told
+  // while one has focus (Ctrl+C there must not switch the view).
+  const isTextField = (target) => target instanceof Element && target.matches('input, textarea, [contenteditable]');
+  const keyboardToTheApp = (toTheApp) => {
+    if (state === 'running' && typeof Module._skyscape_set_keyboard === 'function') Module._skyscape_set_keyboard(toTheApp ? 1 : 0);
+  };
+  document.addEventListener('focusin', (event) => { if (isTextField(event.target)) keyboardToTheApp(false); });
+  document.addEventListener('focusout', (event) => { if (isTextField(event.target)) keyboardToTheApp(true); });
 
   // ---- Start -----------------------------------------------------------------------------
 

@@ -191,6 +191,7 @@ FrameReport App::report() const {
   r.meanFrameMs = timer_.meanMs();
   r.worstFrameMs = timer_.worstMs();
   r.lastFrameMs = timer_.lastMs();
+  r.recent = timer_.recent();
   r.frameHistoryMs = timer_.historyMs();
   r.renderer = scene_.driverName();
   r.width = fb.x;
@@ -213,6 +214,7 @@ FrameReport App::report() const {
   r.crashed = s.crashed;
   r.paused = sim_.paused() || hidden_;
   r.mouseCaptured = window_.mouseCaptured();
+  r.cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
   r.cameraPosition = camera_.position;
   r.workers = host_.workerThreads();
   r.tiles = terrain_->liveTiles();

@@ -55,7 +55,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   ImGui::Text("Vertical %+6.1f m/s   Throttle %+4.0f%%%s", r.verticalSpeed, r.throttle * 100.0, r.boost ? "  BOOST" : "");
   ImGui::Text("Position %.0f, %.0f, %.0f  tile %lld, %lld", r.position.x, r.position.y, r.position.z, r.tileX, r.tileZ);
   ImGui::Separator();
-  ImGui::Text("%.0f FPS  %.2f ms", r.fps(), r.lastFrameMs);
+  ImGui::Text("%.0f FPS  worst %.1f ms (last second)", r.recent.fps, r.recent.worstMs);
   ImGui::PlotLines("frame ms", r.frameHistoryMs.data(), static_cast<int>(r.frameHistoryMs.size()), 0, nullptr, 0.0f,
                    50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
   ImGui::Text("Tiles %zu (+%zu pending)  Draws %d  Tris %lld", r.tiles, r.pendingTiles, r.drawCalls, r.triangles);

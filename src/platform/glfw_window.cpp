@@ -46,6 +46,7 @@ GLFWwindow* GlfwWindow::create(int width, int height, const std::string& title) 
   glfwSetWindowUserPointer(window_, this);
   glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
     if (action == GLFW_REPEAT) return;
+    if (action == GLFW_PRESS && !self(w)->keysToTheApp_) return;  // typed into a text field
     self(w)->push({action == GLFW_PRESS ? InputEvent::Type::KeyDown : InputEvent::Type::KeyUp, keyFromGlfw(key)});
   });
   glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {

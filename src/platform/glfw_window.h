@@ -28,6 +28,7 @@ class GlfwWindow : public Window {
   static GlfwWindow* self(GLFWwindow* w) { return static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w)); }
 
   GLFWwindow* window_ = nullptr;
+  bool keysToTheApp_ = true;  // false while the host's text field has the keyboard (the page)
 
  private:
   std::vector<InputEvent> events_;

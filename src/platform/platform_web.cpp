@@ -164,6 +164,11 @@ class WebWindow final : public GlfwWindow {
     return pad.connected ? pad : touch_;
   }
   void setTouch(const GamepadState& touch) { touch_ = touch; }
+  // While a text field of the page has focus its keys are no flight input; held keys let go.
+  void setKeyboard(bool toTheApp) {
+    if (keysToTheApp_ && !toTheApp) push({InputEvent::Type::FocusLost});
+    keysToTheApp_ = toTheApp;
+  }
   void present() override {}  // the browser presents when the frame callback returns
 
  private:
@@ -257,6 +262,11 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stic
     t.rightTrigger = std::clamp(throttle, 0.0f, 1.0f);
   }
   sky::gWindow->setTouch(t);
+}
+
+// The page's text fields: 0 while one has focus (its keys are typing, not flying), 1 after.
+extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_keyboard(int toTheApp) {
+  if (sky::gWindow) sky::gWindow->setKeyboard(toTheApp != 0);
 }
 
 // Starts an input script (the desktop's --script format) from now on; returns "" or the error.

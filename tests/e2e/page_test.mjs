@@ -657,6 +657,41 @@ test('s. a value dragged in the settings panel is saved and back after a reload'
   assertNoErrors(errors);
 });
 
+// Keys typed into the page's text fields are typing, not flying: Ctrl+C in the link box must
+// not switch the view; once the box is closed, C does.
+test('t. keys typed into the link box stay out of the game', async (t) => {
+  const { page, errors } = await t.open({
+    options: SMALL,
+    initScript: () => {
+      if (self.Clipboard) Clipboard.prototype.writeText = () => Promise.reject(new DOMException('refused', 'NotAllowedError'));
+    },
+  });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await expectRunning(page, timeoutMs);
+  await waitForFrames(page, 2, timeoutMs);
+  await page.click('#copy-link');  // refused clipboard: the link box opens, its text selected
+  await page.locator('#share').waitFor({ state: 'visible', timeout: timeoutMs });
+  assert.equal(await page.evaluate(() => document.activeElement?.id), 'share-url', 'the link box has no focus');
+  await page.keyboard.press('Control+KeyC');
+  await page.keyboard.press('KeyC');
+  await page.keyboard.press('KeyP');
+  const typed = await waitForFrames(page, (await stats(page)).frames + 3, timeoutMs);
+  t.note(`after Ctrl+C, C and P in the link box: view ${typed.view}, paused ${typed.paused}`);
+  assert.equal(typed.view, 'chase', 'a key typed into the link box switched the view');
+  assert.equal(typed.paused, false, 'a key typed into the link box paused the game');
+
+  await page.keyboard.press('Escape');  // closes the box; the focus leaves it
+  await page.locator('#share').waitFor({ state: 'hidden', timeout: timeoutMs });
+  await page.evaluate(() => document.activeElement?.blur());
+  await page.keyboard.press('KeyC');
+  const flown = await waitForStats(page, () => {
+    const s = Module.skyscapeStats();
+    return s.view === 'cockpit' ? s : null;
+  }, null, timeoutMs, 'no cockpit view after C outside the box');
+  assert.equal(flown.view, 'cockpit');
+  assertNoErrors(errors);
+});
+
 test('r. a scripted dive into the ground crashes the plane, which stops on the surface', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=0,150,0&heading=0`);

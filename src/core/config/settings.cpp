@@ -200,6 +200,9 @@ std::string quoteValue(const std::string& value) {
 ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mode, const Settings& base) {
   ParsedSettings out;
   out.settings = base;
+  // Messages name the setting as the person wrote it: a flag on the desktop, a URL parameter
+  // or settings-file name in the page.
+  const auto called = [&](const std::string& name) { return mode == ParseMode::Strict ? "--" + name : "'" + name + "'"; };
   const auto problem = [&](const std::string& text) {
     if (mode == ParseMode::Lenient) {
       out.warnings.push_back(text);
@@ -211,7 +214,7 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
     const std::string& arg = args[i];
     if (arg == "--help" || arg == "-h") {
       if (mode == ParseMode::Lenient) {
-        problem("--help is for the desktop build; ignored");
+        problem(called("help") + " is for the desktop build; ignored");
       } else {
         out.helpRequested = true;
       }
@@ -230,18 +233,19 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
     }
     const Option* opt = findOption(name);
     if (!opt) {
-      problem("unknown flag '--" + quoteValue(name).substr(1));
+      problem(mode == ParseMode::Strict ? "unknown flag '--" + quoteValue(name).substr(1)
+                                        : "unknown setting " + quoteValue(name));
       continue;
     }
     if (mode == ParseMode::Lenient && (opt->flags & kDesktopOnly)) {
-      problem("--" + name + " is for the desktop build; ignored");
+      problem(called(name) + " is for the desktop build; ignored");
       if (!hasValue && i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) ++i;  // skip its value
       continue;
     }
     if (!hasValue) {
       // The next word is the value, unless it is the next flag (write --name=--x for that).
       if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
-        problem("--" + name + " needs a value (" + opt->valueHint + ")");
+        problem(called(name) + " needs a value (" + opt->valueHint + ")");
         continue;
       }
       value = args[++i];
@@ -251,7 +255,7 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
     if (expected.empty()) {
       out.settings = candidate;
     } else {
-      problem("invalid value " + quoteValue(value) + " for --" + name + " (expected " + expected + ")" +
+      problem("invalid value " + quoteValue(value) + " for " + called(name) + " (expected " + expected + ")" +
               (mode == ParseMode::Lenient ? "; ignored, the setting keeps its value" : ""));
     }
   }

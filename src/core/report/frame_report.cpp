@@ -22,6 +22,7 @@ std::string toJson(const FrameReport& r) {
       .add("groundHeight", r.groundHeight)
       .add("crashed", r.crashed)
       .add("paused", r.paused)
+      .add("view", r.cockpit ? "cockpit" : "chase")
       .add("workers", r.workers)
       .add("tiles", r.tiles)
       .add("pendingTiles", r.pendingTiles)

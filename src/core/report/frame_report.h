@@ -16,6 +16,7 @@ struct FrameReport {
   // Frames and timing (real time, for people; tests judge the simulated fields).
   long long frames = 0;
   double meanFrameMs = 0, worstFrameMs = 0, lastFrameMs = 0;
+  FrameTimer::Recent recent;  // the last second: mean frames per second, worst frame
   std::array<float, FrameTimer::kHistory> frameHistoryMs{};
   std::string renderer;  // the GL driver's name
   int width = 0, height = 0;  // framebuffer pixels
@@ -27,7 +28,7 @@ struct FrameReport {
   double speed = 0, headingDeg = 0, pitchDeg = 0, rollDeg = 0, verticalSpeed = 0, throttle = 0;
   double groundHeight = 0;            // the surface under the plane (terrain or sea)
   long long tileX = 0, tileZ = 0;
-  bool boost = false, crashed = false, paused = false, mouseCaptured = false;
+  bool boost = false, crashed = false, paused = false, mouseCaptured = false, cockpit = false;
   glm::dvec3 cameraPosition{0.0};
 
   // Terrain and drawing.
@@ -40,7 +41,6 @@ struct FrameReport {
 
   std::string message;  // for the person, e.g. where the last screenshot went
 
-  double fps() const { return lastFrameMs > 0 ? 1000.0 / lastFrameMs : 0.0; }
   double heightAboveGround() const { return position.y - groundHeight; }
 };
 

@@ -15,6 +15,21 @@ void FrameTimer::record(double seconds) {
   head_ = (head_ + 1) % kHistory;
 }
 
+FrameTimer::Recent FrameTimer::recent() const {
+  Recent r;
+  double seconds = 0.0;
+  int counted = 0;
+  const int available = static_cast<int>(std::min<long long>(frames_, static_cast<long long>(kHistory)));
+  for (int i = 1; i <= available && seconds < 1.0; ++i) {
+    const double ms = ring_[(head_ + kHistory - static_cast<std::size_t>(i)) % kHistory];
+    seconds += ms / 1000.0;
+    r.worstMs = std::max(r.worstMs, ms);
+    ++counted;
+  }
+  r.fps = seconds > 0.0 ? counted / seconds : 0.0;
+  return r;
+}
+
 std::array<float, FrameTimer::kHistory> FrameTimer::historyMs() const {
   std::array<float, kHistory> out{};
   for (std::size_t i = 0; i < kHistory; ++i) out[i] = ring_[(head_ + i) % kHistory];

@@ -16,6 +16,12 @@ class FrameTimer {
   double meanMs() const { return frames_ ? 1000.0 * total_ / frames_ : 0.0; }
   double worstMs() const { return 1000.0 * worst_; }
   double lastMs() const { return 1000.0 * last_; }
+  // Over the most recent frames that make up about a second (at least one, at most kHistory):
+  // the mean frame rate and the worst frame time, steadier to read than one frame's.
+  struct Recent {
+    double fps = 0.0, worstMs = 0.0;
+  };
+  Recent recent() const;
   // The last kHistory frame times in milliseconds, oldest first (for the HUD's graph).
   static constexpr std::size_t kHistory = 120;
   std::array<float, kHistory> historyMs() const;

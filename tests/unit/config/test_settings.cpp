@@ -45,7 +45,10 @@ TEST(Settings, LenientModeWarnsAndKeepsDefaults) {
   EXPECT_EQ(p.settings.seed, Settings{}.seed);
   EXPECT_EQ(p.settings.width, 900);
   ASSERT_GE(p.warnings.size(), 2u);
-  EXPECT_NE(p.warnings[0].find("--seed"), std::string::npos);
+  // The page names its URL parameter, not a command-line flag.
+  EXPECT_NE(p.warnings[0].find("'seed'"), std::string::npos) << p.warnings[0];
+  EXPECT_EQ(p.warnings[0].find("--"), std::string::npos) << p.warnings[0];
+  EXPECT_NE(p.warnings[1].find("unknown setting 'nope'"), std::string::npos) << p.warnings[1];
   EXPECT_NE(p.warnings[0].find("keeps its value"), std::string::npos);
 }
 
@@ -189,7 +192,7 @@ TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {
   EXPECT_EQ(p.settings.timeOfDay, 9.0);
   ASSERT_EQ(p.warnings.size(), 4u);
   EXPECT_NE(p.warnings[0].find("line 2"), std::string::npos);
-  EXPECT_NE(p.warnings[0].find("--view"), std::string::npos);
+  EXPECT_NE(p.warnings[0].find("'view'"), std::string::npos);
   EXPECT_NE(p.warnings[1].find("line 3"), std::string::npos);
 }
 
