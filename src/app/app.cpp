@@ -112,7 +112,7 @@ void App::saveSettings() {
     if (message_.rfind("Settings not saved", 0) == 0) message_.clear();
   } else {
     host_.warn("settings not saved: " + error);
-    message_ = "Settings not saved: " + error;
+    say("Settings not saved: " + error);
   }
 }
 
@@ -179,6 +179,11 @@ void App::handleEvents() {
   }
 }
 
+void App::say(std::string message) {
+  message_ = std::move(message);
+  messageUntil_ = window_.seconds() + 6.0;  // long enough to read a path; a person's clock, not the simulation's
+}
+
 void App::close() {
   if (std::exchange(pendingHud_, HudActions{}).settingsChanged) saveSettings();  // an edit in the last frame
 }
@@ -223,7 +228,7 @@ FrameReport App::report() const {
   r.holeFrames = holeFrames_;
   r.drawCalls = drawStats_.drawCalls;
   r.triangles = drawStats_.triangles;
-  r.message = message_;
+  r.message = window_.seconds() < messageUntil_ ? message_ : std::string();
   return r;
 }
 
@@ -272,7 +277,7 @@ bool App::frame() {
     screenshotPending_ = false;
     std::string error;
     const std::string where = saveScreenshot(host_, fb, "", error);
-    message_ = where.empty() ? "Screenshot failed: " + error : "Screenshot: " + where;
+    say(where.empty() ? "Screenshot failed: " + error : "Screenshot: " + where);
   }
   const bool last = settings_.frames > 0 && timer_.frames() >= settings_.frames;
   if (last) {  // reads the back buffer before it is presented

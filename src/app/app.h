@@ -72,7 +72,9 @@ class App {
   bool terrainWarm_ = false;  // the first view has loaded
   double worstTerrainMs_ = 0.0;
   long long holeFrames_ = 0;
+  void say(std::string message);  // a line in the HUD for a few seconds
   std::string message_;
+  double messageUntil_ = 0.0;  // window_.seconds() when the message goes
   int exitCode_ = 0;
 };
 

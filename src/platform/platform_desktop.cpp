@@ -118,11 +118,11 @@ class DesktopHost final : public Host {
   std::string saveImage(const std::string& suggestedName, int width, int height,
                         const std::vector<unsigned char>& rgba, std::string& error) override {
     std::string path = suggestedName;
-    if (path.empty()) {
+    if (path.empty()) {  // F12: a dated file in the user's pictures folder
       char name[64];
       const std::time_t t = std::time(nullptr);
       std::strftime(name, sizeof name, "skyscape-%Y%m%d-%H%M%S.png", std::localtime(&t));
-      path = name;
+      path = (picturesFolder() / name).string();
     }
     stbi_flip_vertically_on_write(1);  // GL rows are bottom-up
     int size = 0;
@@ -140,6 +140,18 @@ class DesktopHost final : public Host {
   void setScriptHandler(ScriptHandler) override {}
 
  private:
+  // $XDG_PICTURES_DIR, else ~/Pictures when it exists, else the current folder (as an
+  // absolute path, so the HUD says where the file went).
+  static std::filesystem::path picturesFolder() {
+    std::error_code ec;
+    if (const char* xdg = std::getenv("XDG_PICTURES_DIR"); xdg && *xdg && std::filesystem::is_directory(xdg, ec)) return xdg;
+    if (const char* home = std::getenv("HOME"); home && *home) {
+      const std::filesystem::path pictures = std::filesystem::path(home) / "Pictures";
+      if (std::filesystem::is_directory(pictures, ec)) return pictures;
+    }
+    return std::filesystem::current_path(ec);
+  }
+
   // $XDG_CONFIG_HOME/skyscape/settings.ini, else ~/.config/skyscape/settings.ini.
   static std::filesystem::path settingsFile(const std::string& path) {
     if (!path.empty()) return path;

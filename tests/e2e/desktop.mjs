@@ -18,10 +18,11 @@ export const desktopHooks = {
     env.processEnv = { ...process.env, DISPLAY: env.xvfb.display };
   },
   extend: (t, env) => ({
-    /* Runs the binary in OUT on the suite's display; the command, exit code and output go to the test's log. */
-    run: async (args) => {
+    /* Runs the binary in OUT on the suite's display (with `extraEnv` added to its environment); the command, exit code and output go to the test's log. */
+    run: async (args, extraEnv = {}) => {
       const { binary, out, timeout } = t.options;
-      const result = await runProcess(binary, args, { env: env.processEnv, cwd: out, timeoutMs: timeout * 1000 });
+      const result = await runProcess(binary, args, { env: { ...env.processEnv, ...extraEnv }, cwd: out,
+        timeoutMs: timeout * 1000 });
       t.log(`$ ${[binary, ...args].join(' ')}\nexit ${result.code}${result.timedOut ? ' (killed: timeout)' : ''}` +
         `\n--- stdout\n${result.stdout}--- stderr\n${result.stderr}`);
       return result;

@@ -270,6 +270,24 @@ test('l. --dt 1 simulates a second a frame, and a scripted run repeats exactly',
   assert.ok(a.speed > 70 && Math.abs(a.headingDeg - 30) > 10, 'the script did not take effect');
 });
 
+// F12 saves a dated PNG in the user's pictures folder (here a private HOME), pressed by a script.
+test('m. F12 saves the frame as a dated PNG in the pictures folder', async (t) => {
+  const home = path.join(t.out, 'home');
+  fs.rmSync(home, { recursive: true, force: true });
+  fs.mkdirSync(path.join(home, 'Pictures'), { recursive: true });
+  const script = path.join(t.out, 'f12.txt');
+  fs.writeFileSync(script, '0.2 press F12\n0.25 release F12\n');
+  const result = await t.run([...SMALL, '--frames', '12', '--dt', '0.05', '--script', script],
+    { HOME: home, XDG_PICTURES_DIR: '' });
+  expectExit(result, 0, 'F12 run');
+  const saved = fs.readdirSync(path.join(home, 'Pictures'));
+  t.note(`saved: ${saved.join(', ')}`);
+  assert.equal(saved.length, 1, 'not exactly one screenshot in ~/Pictures');
+  assert.match(saved[0], /^skyscape-\d{8}-\d{6}\.png$/);
+  const image = decodePng(fs.readFileSync(path.join(home, 'Pictures', saved[0])));
+  assert.equal(`${image.width}x${image.height}`, '320x180', 'the screenshot is not the window\'s size');
+});
+
 // ---- Runner ------------------------------------------------------------------------------------
 
 runSuite({
