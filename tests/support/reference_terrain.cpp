@@ -30,7 +30,7 @@ void buildTile(const Terrain& terrain, const TileKey& key, TileMesh& out) {
       const auto byte = [](float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
       out.vertices[static_cast<std::size_t>(r) * n + c] = {
           static_cast<float>(c * step), static_cast<float>(y), static_cast<float>(r * step),
-          nrm.x, nrm.y, nrm.z, byte(col.r), byte(col.g), byte(col.b), 255};
+          nrm.x, nrm.y, nrm.z, byte(col.r), byte(col.g), byte(col.b), 255, static_cast<float>(y)};
     }
   }
 }

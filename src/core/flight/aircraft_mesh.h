@@ -12,8 +12,8 @@
 
 namespace sky {
 
-// One vertex as uploaded to the GPU (the layout of TerrainVertex): position, unit normal,
-// display-RGB colour. 28 bytes.
+// One vertex as uploaded to the GPU (TerrainVertex's layout without its coarse height):
+// position, unit normal, display-RGB colour. 28 bytes.
 struct AircraftVertex {
   float px, py, pz;
   float nx, ny, nz;

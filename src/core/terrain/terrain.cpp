@@ -41,6 +41,16 @@ std::vector<std::uint16_t> buildTileIndices(int cells) {
   return indices;
 }
 
+float coarseHeightAt(const std::vector<TerrainVertex>& v, int cells, int c, int r) {
+  const int n = cells + 1;
+  const auto h = [&](int cc, int rr) { return v[static_cast<std::size_t>(rr) * n + cc].py; };
+  const bool oddC = c % 2 != 0, oddR = r % 2 != 0;
+  if (oddC && oddR) return 0.5f * (h(c + 1, r - 1) + h(c - 1, r + 1));
+  if (oddC) return 0.5f * (h(c - 1, r) + h(c + 1, r));
+  if (oddR) return 0.5f * (h(c, r - 1) + h(c, r + 1));
+  return h(c, r);
+}
+
 Terrain::Terrain(std::uint32_t seed, const TerrainParams& params)
     : params_(params), fbm_(seed, params.fbm) {}
 
@@ -122,10 +132,13 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const
       const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
       const glm::vec3 col = terrainColour(h, 1.0f - nrm.y);
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),
-                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), 255};
+                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), 255, h};
       minH = std::min(minH, h);
       maxH = std::max(maxH, h);
     }
+  }
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) out.vertices[static_cast<std::size_t>(r) * n + c].coarseHeight = coarseHeightAt(out.vertices, cells, c, r);
   }
   out.minHeight = minH;
   out.maxHeight = maxH;

@@ -47,13 +47,22 @@ TileKey tileAt(const TerrainParams& p, double x, double z, int level = 0);
 glm::dvec3 tileOrigin(const TerrainParams& p, const TileKey& key);
 
 // One vertex as uploaded to the GPU: position relative to the tile origin, unit normal, sRGB
-// colour. 28 bytes.
+// colour, and the coarse height: the height the next coarser level's mesh has at this point
+// (the level-of-detail morph blends py towards it). 32 bytes.
 struct TerrainVertex {
   float px, py, pz;
   float nx, ny, nz;
   std::uint8_t r, g, b, a;
+  float coarseHeight;
 };
-static_assert(sizeof(TerrainVertex) == 28, "TerrainVertex is uploaded as is");
+static_assert(sizeof(TerrainVertex) == 32, "TerrainVertex is uploaded as is");
+
+// The coarse height of vertex (column c, row r) of a tile of `cells` cells, from the tile's
+// heights (row-major, (cells + 1)^2): the next coarser grid (every other vertex) as
+// buildTileIndices triangulates it. Even/even: its own height; odd along one axis: the mean of
+// its two neighbours along it; odd/odd: the mean of the ends of the coarse cell's diagonal,
+// which runs from (c + 1, r - 1) to (c - 1, r + 1).
+float coarseHeightAt(const std::vector<TerrainVertex>& vertices, int cells, int c, int r);
 
 struct TileMesh {
   TileKey key;

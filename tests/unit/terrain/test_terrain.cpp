@@ -2,6 +2,7 @@
 // agreement with the original design's generator, colour bands.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -39,6 +40,41 @@ TEST(TileMesh, VertexHeightsAreHeightAtBitForBit) {
   }
 }
 
+// The height of a tile's mesh at world (x, z) as buildTileIndices triangulates it: each cell
+// split along the diagonal from (c + 1, r) to (c, r + 1).
+double meshSurface(const TileMesh& m, const TerrainParams& p, double x, double z) {
+  const int n = p.cellsPerTile + 1;
+  const double step = tileSize(p, m.key.level) / p.cellsPerTile;
+  const double fx = (x - m.origin.x) / step, fz = (z - m.origin.z) / step;
+  const int c = std::min(static_cast<int>(std::floor(fx)), n - 2), r = std::min(static_cast<int>(std::floor(fz)), n - 2);
+  const double u = fx - c, v = fz - r;
+  const auto h = [&](int cc, int rr) { return static_cast<double>(m.vertices[static_cast<std::size_t>(rr * n + cc)].py); };
+  if (u + v <= 1.0) return h(c, r) + u * (h(c + 1, r) - h(c, r)) + v * (h(c, r + 1) - h(c, r));
+  return h(c + 1, r + 1) + (1.0 - u) * (h(c, r + 1) - h(c + 1, r + 1)) + (1.0 - v) * (h(c + 1, r) - h(c + 1, r + 1));
+}
+
+TEST(TileMesh, CoarseHeightIsTheParentMeshAtEachVertex) {
+  const Terrain terrain(11);
+  const TerrainParams& p = terrain.params();
+  const int n = p.cellsPerTile + 1;
+  for (const TileKey& child : {TileKey{0, -3, 5}, TileKey{0, 4, -7}, TileKey{2, 1, 1}}) {
+    const TileMesh m = build(terrain, child);
+    const TileKey parentKey = tileAt(p, m.origin.x + 1.0, m.origin.z + 1.0, child.level + 1);
+    const TileMesh parent = build(terrain, parentKey);
+    const double step = tileSize(p, child.level) / p.cellsPerTile;
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c) {
+        const TerrainVertex& v = m.vertices[static_cast<std::size_t>(r * n + c)];
+        if (r % 2 == 0 && c % 2 == 0) {
+          EXPECT_EQ(v.coarseHeight, v.py) << "a vertex the coarser grid shares";
+        }
+        const double x = m.origin.x + c * step, z = m.origin.z + r * step;
+        ASSERT_NEAR(v.coarseHeight, meshSurface(parent, p, x, z), 1e-3) << child.level << " " << c << "," << r;
+      }
+    }
+  }
+}
+
 TEST(TileMesh, NeighbouringTilesShareEdgePositionsAndNormals) {
   const Terrain terrain(7);
   const int n = terrain.params().cellsPerTile + 1;
@@ -52,6 +88,7 @@ TEST(TileMesh, NeighbouringTilesShareEdgePositionsAndNormals) {
     EXPECT_NEAR(a.origin.x + va.px, east.origin.x + vb.px, 1e-6);
     EXPECT_NEAR(a.origin.z + va.pz, east.origin.z + vb.pz, 1e-6);
     EXPECT_NEAR(va.py, vb.py, 1e-6);
+    EXPECT_EQ(va.coarseHeight, vb.coarseHeight) << "the morph meets on the edge";
     EXPECT_NEAR(va.nx, vb.nx, 1e-6);
     EXPECT_NEAR(va.ny, vb.ny, 1e-6);
     EXPECT_NEAR(va.nz, vb.nz, 1e-6);
@@ -60,6 +97,7 @@ TEST(TileMesh, NeighbouringTilesShareEdgePositionsAndNormals) {
     const TerrainVertex& vn = south.vertices[static_cast<std::size_t>(i)];
     EXPECT_NEAR(a.origin.z + vs.pz, south.origin.z + vn.pz, 1e-6);
     EXPECT_NEAR(vs.py, vn.py, 1e-6);
+    EXPECT_EQ(vs.coarseHeight, vn.coarseHeight);
     EXPECT_NEAR(vs.nx, vn.nx, 1e-6);
     EXPECT_NEAR(vs.nz, vn.nz, 1e-6);
   }
