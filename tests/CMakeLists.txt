@@ -21,6 +21,7 @@ add_executable(skyscape_unit_tests
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp
   unit/terrain/test_design_terrain.cpp
+  unit/terrain/test_lod_selection.cpp
   unit/terrain/test_streaming_flight.cpp
   unit/terrain/test_terrain.cpp
   unit/terrain/test_tiles.cpp
