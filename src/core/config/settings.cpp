@@ -56,8 +56,9 @@ const std::vector<Option>& options() {
       {"pos", "X,Y,Z", "start position in metres", &Settings::startPosition, 0, kMaxCoordinate},
       {"heading", "DEG", "start heading in degrees (0 = east, 90 = south)", &Settings::headingDegrees, -360, 360},
       {"time", "HOURS", "time of day", &Settings::timeOfDay, 0, 24, kPersisted},
-      {"view", "METRES", "view distance", &Settings::viewDistance, kMinViewMetres, kMaxViewMetres, kPersisted,
-       viewFromTiles},
+      {"view", "METRES", "view distance; at most 6144 with --lod off", &Settings::viewDistance, kMinViewMetres,
+       kMaxLodViewMetres, kPersisted, viewFromTiles},
+      {"lod", "on|off", "quadtree level of detail, for views beyond 6144 m", &Settings::lod, 0, 0, kPersisted},
       {"fog-start", "METRES", "fog start distance; 0 = follow the view distance", &Settings::fogStart, 0, 100000, kPersisted},
       {"fog-end", "METRES", "fog end distance; 0 = follow the view distance", &Settings::fogEnd, 0, 100000, kPersisted},
       {"mouse", "MRAD", "mouse sensitivity in milliradians per pixel", &Settings::mouseSensitivity, 0.5, 10, kPersisted},
@@ -314,6 +315,7 @@ Settings clampSettings(Settings s) {
         },
         o.field);
   }
+  s.viewDistance = std::fmin(s.viewDistance, maxViewMetres(s.lod));
   return s;
 }
 
@@ -322,6 +324,12 @@ SettingRange settingRange(double Settings::*field) {
     if (const auto* member = std::get_if<double Settings::*>(&o.field); member && *member == field) return {o.lo, o.hi};
   }
   return {0.0, 0.0};
+}
+
+SettingRange settingRange(double Settings::*field, const Settings& current) {
+  SettingRange r = settingRange(field);
+  if (field == &Settings::viewDistance) r.hi = std::fmin(r.hi, maxViewMetres(current.lod));
+  return r;
 }
 
 bool usesSavedSettings(const Settings& s) { return s.frames == 0 || !s.settingsPath.empty(); }

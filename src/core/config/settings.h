@@ -29,6 +29,7 @@ struct Settings {
   double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)
   double timeOfDay = 15.5;           // hours, 0-24
   double viewDistance = 2048.0;      // metres of terrain around the viewer (core/terrain/view_range.h)
+  bool lod = false;                  // quadtree level of detail: views up to 100 km
   double fogStart = 0.0, fogEnd = 0.0;  // metres; 0 = follow the view distance
   double mouseSensitivity = 2.5;     // milliradians of pitch/roll per pixel of mouse motion
   bool invertPitch = false;
@@ -65,8 +66,9 @@ ParsedSettings parseSettingsText(const std::string& text, const Settings& base =
 // `after` onto `into`: what a person changed in the panel, over what was stored.
 Settings withChangedSettings(const Settings& before, const Settings& after, Settings into);
 
-// Every number brought back into its option's range (a non-finite one to its default): for
-// values typed into the HUD, which must obey the same limits as the flags.
+// Every number brought back into its option's range (a non-finite one to its default), and the
+// view distance into its mode's (maxViewMetres: 6144 m with --lod off): for values typed into
+// the HUD, which must obey the same limits as the flags.
 Settings clampSettings(Settings s);
 
 // The accepted range of a numeric option, for the HUD's sliders.
@@ -74,6 +76,8 @@ struct SettingRange {
   double lo, hi;
 };
 SettingRange settingRange(double Settings::*field);
+// The same, as `current`'s modes allow (the view distance: maxViewMetres of its --lod).
+SettingRange settingRange(double Settings::*field, const Settings& current);
 
 // Runs that read and write saved settings: interactive ones, and automation runs (--frames)
 // only when --settings names a file, so automation behaves the same on every machine.

@@ -5,9 +5,12 @@
 
 namespace sky {
 
-ViewRange viewRangeFor(const TerrainParams& terrain, double viewMetres, double fogStartSetting, double fogEndSetting) {
-  const double view = std::isfinite(viewMetres) ? std::clamp(viewMetres, kMinViewMetres, kMaxViewMetres) : kMinViewMetres;
+ViewRange viewRangeFor(const TerrainParams& terrain, double viewMetres, double fogStartSetting, double fogEndSetting,
+                        bool lod) {
+  const double view =
+      std::isfinite(viewMetres) ? std::clamp(viewMetres, kMinViewMetres, maxViewMetres(lod)) : kMinViewMetres;
   ViewRange r;
+  r.lod = lod;
   r.loadMetres = view;
   r.unloadMetres = view + 2.0 * tileSize(terrain, 0);
   r.fogEnd = fogEndSetting > 0.0 ? fogEndSetting : view * 0.92;

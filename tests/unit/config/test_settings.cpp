@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "core/config/settings.h"
+#include "core/terrain/view_range.h"
 
 namespace sky {
 namespace {
@@ -67,7 +68,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 
 // The command line the README documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "width", "height", "frames", "dt", "screenshot", "stats", "script",
-                                  "shader-dir", "pos", "heading", "time", "view", "fog-start", "fog-end", "mouse",
+                                  "shader-dir", "pos", "heading", "time", "view", "lod", "fog-start", "fog-end", "mouse",
                                   "invert-pitch", "wireframe", "msaa", "hud", "paused", "settings"};
 
 TEST(Settings, UsageListsEveryFlagAndNothingElse) {
@@ -82,7 +83,8 @@ TEST(Settings, UsageListsEveryFlagAndNothingElse) {
               std::string::npos) << flag;
   }
   EXPECT_NE(u.find("--help"), std::string::npos);
-  EXPECT_NE(u.find("512..6144"), std::string::npos) << "ranges come from the table";
+  EXPECT_NE(u.find("512..100000"), std::string::npos) << "ranges come from the table";
+  EXPECT_NE(u.find("at most 6144 with --lod off"), std::string::npos) << "the mode's limit is told";
 }
 
 TEST(Settings, MessagesQuoteAHugeValueShortened) {
@@ -180,8 +182,26 @@ TEST(SettingsPersistence, OnlyInteractiveRunsOrANamedFileUseSavedSettings) {
   EXPECT_TRUE(usesSavedSettings(s));
 }
 
+TEST(Settings, TheViewReachesFurtherWithTheLevelOfDetail) {
+  const ParsedSettings on = parseSettings({"--view", "30000", "--lod", "on"}, ParseMode::Strict);
+  ASSERT_TRUE(on.ok()) << on.error;
+  EXPECT_TRUE(on.settings.lod);
+  EXPECT_EQ(clampSettings(on.settings).viewDistance, 30000.0);
+  EXPECT_EQ(settingRange(&Settings::viewDistance, on.settings).hi, kMaxLodViewMetres);
+  Settings off = on.settings;
+  off.lod = false;
+  EXPECT_EQ(clampSettings(off).viewDistance, kMaxViewMetres) << "6144 m is the limit without it";
+  EXPECT_EQ(settingRange(&Settings::viewDistance, off).hi, kMaxViewMetres);
+  EXPECT_EQ(viewRangeFor(TerrainParams{}, 30000.0, 0.0, 0.0, false).loadMetres, kMaxViewMetres);
+  EXPECT_EQ(viewRangeFor(TerrainParams{}, 30000.0, 0.0, 0.0, true).loadMetres, 30000.0);
+  EXPECT_FALSE(parseSettings({"--view", "100001"}, ParseMode::Strict).ok());
+  // Persisted like the others.
+  EXPECT_TRUE(parseSettingsText(serializeSettings(on.settings)).settings.lod);
+  EXPECT_TRUE(parseSettings({"--lod", "on"}, ParseMode::Lenient).settings.lod) << "a URL parameter too";
+}
+
 TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {
-  const ParsedSettings p = parseSettingsText("seed=12\nview=99999\ngarbage\nmouse=abc\nscreenshot=/tmp/x.png\n\r\n# comment\ntime=9\n");
+  const ParsedSettings p = parseSettingsText("seed=12\nview=999999\ngarbage\nmouse=abc\nscreenshot=/tmp/x.png\n\r\n# comment\ntime=9\n");
   EXPECT_EQ(p.settings.seed, 12u);
   EXPECT_EQ(p.settings.viewDistance, Settings{}.viewDistance);
   EXPECT_EQ(p.settings.mouseSensitivity, Settings{}.mouseSensitivity);
