@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <utility>
 
 #include <imgui.h>
@@ -94,7 +95,7 @@ void App::newWorld() {
 }
 
 void App::applyViewRange() {
-  range_ = viewRangeFor(terrainParams_, settings_.viewDistance, settings_.fogStart, settings_.fogEnd);
+  range_ = viewRangeFor(terrainParams_, settings_.viewDistance, settings_.fogStart, settings_.fogEnd, settings_.lod);
   scene_.setFog(range_);
   camera_.farPlane = static_cast<float>(range_.farPlane);
 }
@@ -221,6 +222,9 @@ FrameReport App::report() const {
   r.holeFrames = holeFrames_;
   r.drawCalls = drawStats_.drawCalls;
   r.triangles = drawStats_.triangles;
+  r.patchesPerLevel.assign(std::begin(drawStats_.patchesPerLevel), std::end(drawStats_.patchesPerLevel));
+  while (!r.patchesPerLevel.empty() && r.patchesPerLevel.back() == 0) r.patchesPerLevel.pop_back();
+  r.lod = settings_.lod;
   r.message = message_;
   return r;
 }
@@ -252,7 +256,7 @@ bool App::frame() {
 
   const FlightState shown = sim_.shownState();
   const bool cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
-  const std::vector<TileKey> tiles = terrain_->drawList(camera_);
+  const TerrainDrawList tiles = terrain_->drawList(camera_);
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(), settings_.wireframe});
   timer_.record(realDt);
   const FrameReport r = report();

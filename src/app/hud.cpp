@@ -1,5 +1,7 @@
 #include "app/hud.h"
 
+#include <string>
+
 #include <imgui.h>
 
 #include "core/input/bindings.h"
@@ -29,10 +31,11 @@ void helpOverlay() {
 
 // A slider over a double setting within the range its option allows (typed values too).
 bool sliderSetting(const char* label, Settings& settings, double Settings::*field, const char* format) {
-  const SettingRange range = settingRange(field);
+  const SettingRange range = settingRange(field, settings);
   float value = static_cast<float>(settings.*field);
+  const bool wide = range.lo > 0.0 && range.hi > 20.0 * range.lo;  // a logarithmic slider for ranges over decades
   if (!ImGui::SliderFloat(label, &value, static_cast<float>(range.lo), static_cast<float>(range.hi), format,
-                          ImGuiSliderFlags_AlwaysClamp)) {
+                          ImGuiSliderFlags_AlwaysClamp | (wide ? ImGuiSliderFlags_Logarithmic : 0))) {
     return false;
   }
   settings.*field = value;
@@ -59,6 +62,11 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   ImGui::PlotLines("frame ms", r.frameHistoryMs.data(), static_cast<int>(r.frameHistoryMs.size()), 0, nullptr, 0.0f,
                    50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
   ImGui::Text("Tiles %zu (+%zu pending)  Draws %d  Tris %lld", r.tiles, r.pendingTiles, r.drawCalls, r.triangles);
+  if (r.lod) {
+    std::string levels;  // patches per level, finest first
+    for (const int n : r.patchesPerLevel) levels += (levels.empty() ? "" : " ") + std::to_string(n);
+    ImGui::Text("LOD patches %d by level: %s", r.patches(), levels.c_str());
+  }
   if (!r.message.empty()) ImGui::TextUnformatted(r.message.c_str());
   if (!r.mouseCaptured) ImGui::TextDisabled("Click the view to steer with the mouse; F1 for help");
 
@@ -75,6 +83,10 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     sliderSetting("View (m)", settings, &Settings::viewDistance, "%.0f m");
     actions.viewChanged |= ImGui::IsItemDeactivatedAfterEdit();  // streaming restarts: on release
     released();
+    if (ImGui::Checkbox("Quadtree LOD (views to 100 km)", &settings.lod)) {
+      actions.viewChanged = true;
+      actions.settingsChanged = true;
+    }
     actions.timeChanged |= sliderSetting("Time of day", settings, &Settings::timeOfDay, "%.1f h");
     released();
     sliderSetting("Mouse sensitivity", settings, &Settings::mouseSensitivity, "%.1f mrad/px");

@@ -21,7 +21,7 @@ namespace sky {
 // What one frame shows.
 struct SceneView {
   const Camera& camera;
-  const std::vector<TileKey>& tiles;  // the terrain pipeline's draw list
+  const TerrainDrawList& terrain;     // the terrain pipeline's draw list
   const FlightState* aircraft;        // nullptr: not drawn (cockpit view)
   double seconds;                     // simulated time (the waves)
   bool wireframe;

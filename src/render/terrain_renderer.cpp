@@ -1,6 +1,8 @@
 #include "render/terrain_renderer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -44,6 +46,9 @@ void TerrainRenderer::upload(const TileMesh& mesh) {
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(TerrainVertex)),
                mesh.vertices.data(), GL_STATIC_DRAW);
   setLitVertexAttributes<TerrainVertex>();
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(TerrainVertex),
+                        reinterpret_cast<void*>(offsetof(TerrainVertex, coarseHeight)));
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);  // recorded in the VAO
   glBindVertexArray(0);
   tiles_.emplace(mesh.key, t);
@@ -72,7 +77,7 @@ void TerrainRenderer::apply(TerrainChanges& changes) {
   for (const auto& mesh : changes.uploads) upload(*mesh);
 }
 
-DrawStats TerrainRenderer::draw(const std::vector<TileKey>& list, const Camera& camera, const Lighting& light,
+DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light,
                                 double seconds, bool wireframe) {
   DrawStats stats;
   const glm::mat4 viewProjection = camera.projectionMatrix() * camera.rotationViewMatrix();
@@ -88,17 +93,21 @@ DrawStats TerrainRenderer::draw(const std::vector<TileKey>& list, const Camera& 
 #else
   (void)wireframe;
 #endif
+  program_.set("uEyeHeight", list.eyeHeight);
   const GLint offsetLocation = program_.uniform("uTileOffset");
-  for (const TileKey& key : list) {
-    const auto it = tiles_.find(key);
+  const GLint morphLocation = program_.uniform("uMorph");
+  for (const DrawPatch& patch : list.patches) {
+    const auto it = tiles_.find(patch.key);
     if (it == tiles_.end()) continue;
     const GpuTile& t = it->second;
     const glm::vec3 offset = camera.relative(t.origin);  // double subtraction, then float
     glUniform3f(offsetLocation, offset.x, offset.y, offset.z);
+    glUniform2f(morphLocation, patch.morphStart, patch.morphEnd);
     glBindVertexArray(t.vao);
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_SHORT, nullptr);
     ++stats.drawCalls;
     stats.triangles += indexCount_ / 3;
+    ++stats.patchesPerLevel[std::min(std::max(patch.key.level, 0), DrawStats::kLevels - 1)];
   }
   glBindVertexArray(0);
 #if SKY_GL_HAS_POLYGON_MODE

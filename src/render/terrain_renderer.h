@@ -20,6 +20,8 @@ namespace sky {
 struct DrawStats {
   int drawCalls = 0;
   long long triangles = 0;
+  static constexpr int kLevels = 12;
+  int patchesPerLevel[kLevels] = {};  // the last counts that level and coarser ones
 };
 
 class TerrainRenderer {
@@ -36,8 +38,8 @@ class TerrainRenderer {
   bool init(const TerrainParams& params, const std::string& shaderDir, std::string& error);
   // Evicts, then uploads, as the pipeline said this frame.
   void apply(TerrainChanges& changes);
-  // Draws the tiles of `list` that it holds.
-  DrawStats draw(const std::vector<TileKey>& list, const Camera& camera, const Lighting& light, double seconds,
+  // Draws the patches of `list` that it holds, each with its morph range.
+  DrawStats draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light, double seconds,
                  bool wireframe);
   static bool wireframeSupported() { return SKY_GL_HAS_POLYGON_MODE != 0; }
 

@@ -29,6 +29,9 @@ std::string toJson(const FrameReport& r) {
       .add("holeFrames", r.holeFrames)
       .add("drawCalls", r.drawCalls)
       .add("triangles", r.triangles)
+      .add("lod", r.lod)
+      .add("patches", r.patches())
+      .addArray("patchesPerLevel", std::vector<double>(r.patchesPerLevel.begin(), r.patchesPerLevel.end()))
       .addArray("cameraPosition", {r.cameraPosition.x, r.cameraPosition.y, r.cameraPosition.z});
   return o.str();
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -37,6 +38,13 @@ struct FrameReport {
   long long holeFrames = 0;   // frames with a tile missing on the ground track ahead
   int drawCalls = 0;
   long long triangles = 0;
+  bool lod = false;                  // the quadtree level of detail is on
+  std::vector<int> patchesPerLevel;  // terrain patches drawn, by level (finest first)
+  int patches() const {
+    int n = 0;
+    for (const int p : patchesPerLevel) n += p;
+    return n;
+  }
 
   std::string message;  // for the person, e.g. where the last screenshot went
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <unordered_set>
 #include <utility>
 
 #include "core/math/frustum.h"
@@ -11,6 +12,7 @@ namespace sky {
 
 TerrainPipeline::TerrainPipeline(std::uint32_t seed, const ViewRange& range, int workers, const TerrainParams& params)
     : terrain_(std::make_shared<Terrain>(seed, params)),
+      range_(range),
       streamer_(terrain_->params(), range),
       builder_(terrain_, workers) {}
 
@@ -18,7 +20,13 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   const auto start = std::chrono::steady_clock::now();
   TerrainChanges changes;
   changes.dropAll = std::exchange(first_, false);
-  streamer_.update(focus, viewDir);
+  if (range_.lod) {
+    const LodSelection selection = select(focus, nullptr);  // every direction: turning shows no holes
+    auto keep = std::make_shared<std::unordered_set<TileKey, TileKeyHash>>(selection.wanted.begin(), selection.wanted.end());
+    streamer_.update(WantedTiles{selection.wanted, [keep](const TileKey& k) { return keep->count(k) > 0; }});
+  } else {
+    streamer_.update(focus, viewDir);
+  }
   changes.evictions = streamer_.takeEvictions();
   // Built tiles that left the wanted set while waiting for the upload budget go now.
   built_.erase(std::remove_if(built_.begin(), built_.end(), [&](const auto& m) { return !streamer_.isInFlight(m->key); }),
@@ -33,12 +41,15 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   if (builder_.workers() == 0) builder_.buildOnCaller(budget.buildSecondsPerFrame);
   for (auto& mesh : builder_.collect()) built_.push_back(std::move(mesh));
 
-  // Hand over the nearest few; a tile no longer wanted is dropped here.
+  // Hand over the coarsest, then nearest few; a tile no longer wanted is dropped here.
   const auto distance2 = [&](const std::unique_ptr<TileMesh>& m) {
     const double dx = m->origin.x - focus.x, dz = m->origin.z - focus.z;
     return dx * dx + dz * dz;
   };
-  std::sort(built_.begin(), built_.end(), [&](const auto& a, const auto& b) { return distance2(a) < distance2(b); });
+  std::sort(built_.begin(), built_.end(), [&](const auto& a, const auto& b) {
+    if (a->key.level != b->key.level) return a->key.level > b->key.level;
+    return distance2(a) < distance2(b);
+  });
   std::size_t taken = 0;
   for (; taken < built_.size() && static_cast<int>(changes.uploads.size()) < budget.uploadsPerFrame; ++taken) {
     std::unique_ptr<TileMesh>& mesh = built_[taken];
@@ -49,16 +60,35 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   return changes;
 }
 
-std::vector<TileKey> TerrainPipeline::drawList(const Camera& camera) const {
+double TerrainPipeline::eyeHeight(const glm::dvec3& eye) const {
+  return std::max(0.0, eye.y - std::max(terrain_->heightAt(eye.x, eye.z), 0.0));
+}
+
+LodSelection TerrainPipeline::select(const glm::dvec3& eye, const Frustum* frustum) const {
+  LodQuery q;
+  q.eye = eye;
+  q.eyeHeight = eyeHeight(eye);
+  q.viewMetres = streamer_.range().loadMetres;
+  q.frustum = frustum;
+  q.ready = [this](const TileKey& k, float& lo, float& hi) { return streamer_.readyHeights(k, lo, hi); };
+  return selectLod(terrain_->params(), lod_, q);
+}
+
+TerrainDrawList TerrainPipeline::drawList(const Camera& camera) const {
   const Frustum frustum(camera.projectionMatrix() * camera.rotationViewMatrix());
-  std::vector<TileKey> out;
+  TerrainDrawList out;
+  if (range_.lod) {
+    out.patches = select(camera.position, &frustum).draw;
+    out.eyeHeight = static_cast<float>(eyeHeight(camera.position));
+    return out;
+  }
   streamer_.forEachReady([&](const TileKey& key, float minHeight, float maxHeight) {
     const float size = static_cast<float>(tileSize(terrain_->params(), key.level));
     const glm::vec3 offset = camera.relative(tileOrigin(terrain_->params(), key));  // double, then float
     // Water is drawn flat at sea level, so a tile's box reaches at least y = 0.
     const glm::vec3 lo = offset + glm::vec3(0.0f, std::min(minHeight, 0.0f), 0.0f);
     const glm::vec3 hi = offset + glm::vec3(size, std::max(maxHeight, 0.0f), size);
-    if (frustum.intersects(lo, hi)) out.push_back(key);
+    if (frustum.intersects(lo, hi)) out.patches.push_back({key, kNoMorphStart, kNoMorphEnd});
   });
   return out;
 }
@@ -68,10 +98,15 @@ int TerrainPipeline::missingAhead(const glm::dvec3& focus, const glm::dvec3& dir
   if (len < 1e-9 || !(metres > 0.0)) return 0;
   const double step = tileSize(terrain_->params(), 0) * 0.5;
   const int steps = static_cast<int>(std::min(metres, streamer_.range().unloadMetres) / step);
+  const int top = range_.lod ? lodTopLevel(lod_, streamer_.range().loadMetres) : 0;
+  const double h = eyeHeight(focus);  // the level of detail's view is measured with it
   int missing = 0;
   for (int i = 0; i <= steps; ++i) {
-    const double d = i * step;
-    missing += !streamer_.isReady(tileAt(terrain_->params(), focus.x + dir.x / len * d, focus.z + dir.z / len * d));
+    const double d = i * step, x = focus.x + dir.x / len * d, z = focus.z + dir.z / len * d;
+    if (range_.lod && d * d + h * h > streamer_.range().loadMetres * streamer_.range().loadMetres) break;  // beyond the view
+    bool covered = false;
+    for (int level = 0; level <= top && !covered; ++level) covered = streamer_.isReady(tileAt(terrain_->params(), x, z, level));
+    missing += !covered;
   }
   return missing;
 }

@@ -2,6 +2,8 @@
 // exist, the builder makes their meshes off the main thread (or time-sliced on it), and each
 // frame the pipeline hands the render layer what to upload and what to evict, nearest first
 // within a budget, and the list of tiles to draw. The render layer is a cache keyed by tile.
+// The view range chooses the streamer's policy: a circle of finest tiles, or (range.lod) the
+// quadtree level of detail (lod_selection.h), coarse levels first.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +14,7 @@
 
 #include "core/math/camera.h"
 #include "core/terrain/terrain.h"
+#include "core/terrain/lod_selection.h"
 #include "core/terrain/terrain_changes.h"
 #include "core/terrain/tile_builder.h"
 #include "core/terrain/tile_streamer.h"
@@ -33,8 +36,9 @@ class TerrainPipeline {
   // uploaded tiles count as live.
   [[nodiscard]] TerrainChanges update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget);
 
-  // The ready tiles whose bounds (with the sea surface) the camera's frustum can see.
-  std::vector<TileKey> drawList(const Camera& camera) const;
+  // The ready tiles whose bounds (with the sea surface) the camera's frustum can see; with the
+  // level of detail, the selection's patches (never morphing without it).
+  TerrainDrawList drawList(const Camera& camera) const;
 
   const Terrain& terrain() const { return *terrain_; }
   // For what must outlive this pipeline (the height query of a flight).
@@ -44,12 +48,18 @@ class TerrainPipeline {
   std::size_t pendingTiles() const { return streamer_.inFlightCount() + streamer_.wantedMissingCount(); }
   bool isReady(const TileKey& key) const { return streamer_.isReady(key); }
   double lastUpdateMs() const { return lastUpdateMs_; }  // main-thread time spent in update()
-  // Tiles not ready along the ground track from `focus` up to `metres` ahead (at most the
-  // unload distance): holes a person flying that way would see.
+  // Points not covered by a ready tile along the ground track from `focus` up to `metres`
+  // ahead (at most the unload distance, or the view with the level of detail): holes a
+  // person flying that way would see.
   int missingAhead(const glm::dvec3& focus, const glm::dvec3& dir, double metres) const;
 
  private:
+  double eyeHeight(const glm::dvec3& eye) const;  // above the ground (or sea) under it, >= 0
+  LodSelection select(const glm::dvec3& eye, const Frustum* frustum) const;
+
   std::shared_ptr<const Terrain> terrain_;
+  ViewRange range_;  // as asked; the streamer serves its bounded copy
+  LodParams lod_;
   TileStreamer streamer_;
   TileBuilder builder_;
   std::vector<std::unique_ptr<TileMesh>> built_;  // waiting for the upload budget

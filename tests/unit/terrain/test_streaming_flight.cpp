@@ -64,7 +64,11 @@ TEST(StreamingFlight, DrawListHoldsOnlyReadyTilesInView) {
   camera.position = pos;
   camera.lookAlong(dir, {0.0, 1.0, 0.0});
   camera.farPlane = 2000.0f;
-  const std::vector<TileKey> list = pipeline.drawList(camera);
+  std::vector<TileKey> list;
+  for (const DrawPatch& p : pipeline.drawList(camera).patches) {
+    list.push_back(p.key);
+    EXPECT_GT(p.morphStart, 1e20f) << "without the level of detail nothing morphs";
+  }
   EXPECT_LT(list.size(), pipeline.liveTiles());  // the tiles behind are culled
   for (const TileKey& k : list) {
     EXPECT_GT(tileOrigin(params, k).x + tileSize(params, 0), pos.x - 1.0) << "a tile behind the camera";
@@ -86,6 +90,51 @@ TEST(StreamingFlight, DistanceLoopsAreBoundedWhateverTheInput) {
     EXPECT_LE(pipeline.pendingTiles(), 2000u);  // at most the largest view's circle
     EXPECT_GT(pipeline.missingAhead({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, 1e30), 0);  // returns at all
   }
+}
+
+}  // namespace
+}  // namespace sky
+
+namespace sky {
+namespace {
+
+// With the level of detail: the quadtree's nodes load coarse first, the draw list then holds
+// the selection's patches with their morph ranges, and a long hop frees what is left behind.
+TEST(StreamingFlight, TheLevelOfDetailLoadsCoarseFirstAndFreesWhatItLeaves) {
+  const TerrainParams params;
+  TerrainPipeline pipeline(7, viewRangeFor(params, 10000.0, 0.0, 0.0, true), 0, params);
+  TerrainBudget budget;
+  budget.buildSecondsPerFrame = 0.0;  // one tile per frame
+  budget.uploadsPerFrame = 1000;
+  const glm::dvec3 dir(1.0, 0.0, 0.0);
+  glm::dvec3 pos(100.0, 600.0, 100.0);
+  Camera camera;
+  camera.lookAlong(dir, {0.0, 1.0, 0.0});
+  camera.farPlane = 11000.0f;
+  int firstLevel = -1;
+  std::size_t frames = 0;
+  for (; frames < 3000 && (frames == 0 || pipeline.pendingTiles() > 0); ++frames) {
+    const TerrainChanges c = pipeline.update(pos, dir, budget);
+    if (firstLevel < 0 && !c.uploads.empty()) firstLevel = c.uploads.front()->key.level;
+  }
+  ASSERT_EQ(pipeline.pendingTiles(), 0u);
+  EXPECT_EQ(firstLevel, lodTopLevel(LodParams{}, 10000.0)) << "the far view comes first";
+  camera.position = pos;
+  const TerrainDrawList list = pipeline.drawList(camera);
+  ASSERT_FALSE(list.patches.empty());
+  int finer = 0;
+  for (const DrawPatch& p : list.patches) {
+    EXPECT_TRUE(pipeline.isReady(p.key));
+    EXPECT_LE(p.morphEnd, lodRange(LodParams{}, p.key.level));
+    finer += p.key.level == 0;
+  }
+  EXPECT_GT(finer, 0) << "level 0 is drawn near the eye";
+  EXPECT_EQ(pipeline.missingAhead(pos, dir, 8000.0), 0);
+  const std::size_t live = pipeline.liveTiles();
+  pos.x += 200000.0;
+  std::size_t evicted = 0;
+  for (int f = 0; f < 3; ++f) evicted += pipeline.update(pos, dir, budget).evictions.size();
+  EXPECT_EQ(evicted, live) << "nothing near the old place is wanted any more";
 }
 
 }  // namespace
