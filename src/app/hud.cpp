@@ -83,10 +83,6 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     sliderSetting("View (m)", settings, &Settings::viewDistance, "%.0f m");
     actions.viewChanged |= ImGui::IsItemDeactivatedAfterEdit();  // streaming restarts: on release
     released();
-    if (ImGui::Checkbox("Quadtree LOD (views to 100 km)", &settings.lod)) {
-      actions.viewChanged = true;
-      actions.settingsChanged = true;
-    }
     actions.timeChanged |= sliderSetting("Time of day", settings, &Settings::timeOfDay, "%.1f h");
     released();
     sliderSetting("Mouse sensitivity", settings, &Settings::mouseSensitivity, "%.1f mrad/px");
@@ -103,6 +99,11 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     released();
     ImGui::TextDisabled("fog 0 / 0 follows the view distance");
     if (state.wireframeAvailable) actions.settingsChanged |= ImGui::Checkbox("Wireframe", &settings.wireframe);
+    // Below the sliders: the page's test finds them where ImGui's fixed layout puts them.
+    if (ImGui::Checkbox("Quadtree LOD (views to 100 km)", &settings.lod)) {
+      actions.viewChanged = true;
+      actions.settingsChanged = true;
+    }
     actions.settingsChanged |= ImGui::Checkbox("MSAA 4x (after a restart)", &settings.msaa);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
