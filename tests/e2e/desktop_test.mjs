@@ -288,6 +288,33 @@ test('m. F12 saves the frame as a dated PNG in the pictures folder', async (t) =
   assert.equal(`${image.width}x${image.height}`, '320x180', 'the screenshot is not the window\'s size');
 });
 
+// The far view (--lod on): from 2000 m with a 50 km view the terrain reaches the haze, and
+// below the skyline no pixel shows the sky through a hole (a hole shows the haze colour of the
+// sky just above the horizon; the terrain a few km below the camera is not fogged).
+test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
+  const png = path.join(t.out, 'far-view.png');
+  fs.rmSync(png, { force: true });
+  const s = await runUntilLoaded(t, 'far-view', ['--width', '480', '--height', '270', '--lod', 'on', '--view', '50000',
+    '--pos', '0,2000,0', '--heading', '30', '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--screenshot', png], 20, 6);
+  t.note(`${s.drawCalls} draws, ${s.triangles} triangles, patches by level ${JSON.stringify(s.patchesPerLevel)} ` +
+    `after ${s.frames} frames`);
+  assert.equal(s.lod, true);
+  const image = decodePng(fs.readFileSync(png));
+  const haze = meanColour(image, { x0: 0.05, y0: 0.36, x1: 0.95, y1: 0.42 });
+  let near = 0, counted = 0;
+  for (let y = Math.floor(image.height * 0.6); y < image.height; ++y) {
+    for (let x = 0; x < image.width; ++x) {
+      if (x > image.width * 0.33 && x < image.width * 0.67) continue;  // the aircraft
+      const i = (y * image.width + x) * image.channels;
+      const p = { r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] };
+      near += colourDistance(p, haze) < 30;
+      ++counted;
+    }
+  }
+  t.note(`haze ${show(haze)}; ${near} of ${counted} pixels below the skyline look like it`);
+  assert.ok(near < counted * 0.005, `${near} of ${counted} pixels below the skyline show the sky`);
+});
+
 // ---- Runner ------------------------------------------------------------------------------------
 
 runSuite({
