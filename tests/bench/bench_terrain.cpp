@@ -1,4 +1,5 @@
-// skyscape-bench: terrain generation speed. Prints figures; asserts nothing about time.
+// skyscape-bench: terrain generation speed, and the far view's selection. Prints figures;
+// asserts nothing about time.
 //   (a) the original design's algorithm (tests/support/design_terrain.h): classic Perlin in
 //       float over a seeded permutation table, FBM per point, 4 extra height queries per
 //       vertex for central-difference normals, height-band colour. The headline ratio.
@@ -12,9 +13,13 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "core/math/camera.h"
+#include "core/math/frustum.h"
+#include "core/terrain/lod_selection.h"
 #include "core/terrain/tile_builder.h"
 #include "support/design_terrain.h"
 #include "support/reference_terrain.h"
@@ -24,6 +29,57 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The far view's selection (--lod on) without GL: for a fixed camera 300 m up looking east
+// with every node ready, the patches by level, their triangles and vertex memory as drawn
+// (one 64 x 64-cell patch: 8192 triangles, 65 x 65 vertices of 32 bytes), and the selection's
+// CPU time, for view distances from 2 to 100 km, with the growth per doubling.
+void benchLevelOfDetail(const sky::TerrainParams& params) {
+  using namespace sky;
+  const LodParams lod;
+  Camera camera;
+  camera.position = {0.0, 300.0, 0.0};
+  camera.lookAlong({1.0, -0.05, 0.0}, {0.0, 1.0, 0.0});
+  camera.aspect = 16.0f / 9.0f;
+  const std::size_t cells = static_cast<std::size_t>(params.cellsPerTile);
+  const double trianglesPerPatch = 2.0 * cells * cells;
+  const double bytesPerPatch = static_cast<double>((cells + 1) * (cells + 1) * sizeof(TerrainVertex));
+  std::printf("== level of detail (--lod on), selection only, camera 300 m up, all nodes ready\n");
+  std::printf("%8s %8s %10s %10s %9s  %s\n", "view km", "patches", "triangles", "memory MB", "select ms", "patches by level");
+  double lastPatches = 0.0, lastKm = 0.0;
+  for (const double km : {2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
+    camera.farPlane = static_cast<float>(km * 1000.0 * 1.1);
+    const Frustum frustum(camera.projectionMatrix() * camera.rotationViewMatrix());
+    LodQuery q;
+    q.eye = camera.position;
+    q.eyeHeight = 300.0;
+    q.viewMetres = km * 1000.0;
+    q.frustum = &frustum;
+    q.ready = [](const TileKey&, float& lo, float& hi) {
+      lo = -200.0f;
+      hi = 2000.0f;
+      return true;
+    };
+    LodSelection selection;
+    double best = 1e30;
+    for (int round = 0; round < 5; ++round) {
+      const auto t = Clock::now();
+      selection = selectLod(params, lod, q);
+      best = std::min(best, secondsSince(t));
+    }
+    int perLevel[16] = {};
+    for (const DrawPatch& p : selection.draw) ++perLevel[std::min(p.key.level, 15)];
+    std::string levels;
+    for (int l = 0; l <= lodTopLevel(lod, q.viewMetres) && l < 16; ++l) levels += std::to_string(perLevel[l]) + " ";
+    const double patches = static_cast<double>(selection.draw.size());
+    std::printf("%8.0f %8.0f %10.0f %10.1f %9.3f  %s", km, patches, patches * trianglesPerPatch,
+                patches * bytesPerPatch / (1024.0 * 1024.0), best * 1000.0, levels.c_str());
+    if (lastPatches > 0.0) std::printf(" (x%.2f per doubling)", std::pow(patches / lastPatches, 1.0 / std::log2(km / lastKm)));
+    std::printf("\n");
+    lastPatches = patches;
+    lastKm = km;
+  }
+}
 
 }  // namespace
 
@@ -97,5 +153,6 @@ int main(int argc, char** argv) {
   } else {
     std::printf("throughput          : %8.0f tiles/s on the main thread (no threads in this runtime)\n", tiles / bestB);
   }
+  benchLevelOfDetail(terrain.params());
   return 0;
 }
