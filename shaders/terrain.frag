@@ -4,11 +4,11 @@ in vec3 vRelative;
 in vec3 vNormal;
 in vec3 vColour;
 in float vHeight;
+in vec2 vWave;
 in float vLogZ;
 
-uniform vec3 uTileOffset;
 uniform float uTime;         // seconds, wrapped to the waves' 60 s period
-uniform float uWavePeriod;   // metres: the edge of a level-0 tile
+uniform float uWavePeriod;   // metres: a whole number of them fits into every tile but the finest pairs
 uniform vec3 uShallowWater;  // core/terrain/terrain_colour.h
 uniform vec3 uDeepWater;
 
@@ -21,10 +21,11 @@ void main() {
   float specularStrength = 0.02;
   // Per fragment, from the interpolated height: the coast runs smoothly across triangles.
   if (vHeight < 0.0) {
-    // Gentle ripples: travelling waves perturb the flat normal. Positions are tile-local (small
-    // numbers at any distance), so every wave fits a whole number of times into a tile and
-    // into 60 s: the pattern runs on across tile edges and the clock wraps without a jump.
-    vec2 k = (vRelative.xz - uTileOffset.xz) * (6.2831853 / uWavePeriod);
+    // Gentle ripples: travelling waves perturb the flat normal. Positions are within the wave
+    // period (small numbers at any distance; terrain.vert), every wave fits a whole number of
+    // times into it and into 60 s: the pattern runs on across patches and the clock wraps
+    // without a jump.
+    vec2 k = vWave * (6.2831853 / uWavePeriod);
     float t = uTime * (6.2831853 / 60.0);
     vec2 ripple = vec2(sin(19.0 * k.x + 16.0 * t) + sin(10.0 * k.x + 16.0 * k.y + 11.0 * t),
                        sin(21.0 * k.y + 12.0 * t) + sin(9.0 * k.y - 13.0 * k.x + 9.0 * t));

@@ -1,34 +1,76 @@
-// Terrain tiles, drawn relative to the camera. The model transform of a tile is a pure
-// translation (uTileOffset), so its normal matrix is the identity and normals pass through.
-layout(location = 0) in vec3 aPosition;  // metres from the tile origin
-layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec4 aColour;
-layout(location = 3) in float aCoarseHeight;  // the next coarser level's height here
+// Terrain patches, instanced: every patch is the same grid of (cells + 1)^2 vertices, its
+// heights, normals and colours fetched from its layer of a texture-array page
+// (core/terrain/tile_texels.h), drawn relative to the camera. The model transform of a patch
+// is a translation and a scale in x and z only, so normals pass through.
+layout(location = 0) in vec2 aGrid;   // vertex column and row in the patch
+layout(location = 1) in vec4 aPatch;  // origin minus camera x, z (computed in double); cell metres; layer
+// Level-of-detail morph (core/terrain/lod_selection.h): towards the next coarser level from
+// aMorph.x to aMorph.y metres, distance measured as sqrt(dx^2 + dz^2 + uEyeHeight^2); then
+// the origin's place in the waves' period (metres).
+layout(location = 2) in vec4 aMorph;
 
+uniform highp usampler2DArray uTiles;
 uniform mat4 uViewProjection;  // projection * rotation-only view (camera at the origin)
-uniform vec3 uTileOffset;      // tile origin minus camera position, computed in double
-// Level-of-detail morph (core/terrain/lod_selection.h): towards the coarse height from
-// uMorph.x to uMorph.y metres, distance measured as sqrt(dx^2 + dz^2 + uEyeHeight^2).
-uniform vec2 uMorph;
-uniform float uEyeHeight;  // the camera's height above the ground under it, metres
+uniform float uEyeHeight;      // the camera's height above the ground under it, metres
+uniform float uCameraY;        // the camera's height above sea level, metres
 
 out vec3 vRelative;  // fragment position relative to the camera (lighting, fog)
 out vec3 vNormal;
 out vec3 vColour;
 out float vHeight;  // metres above sea level, negative under water (before flattening)
-out float vLogZ;        // 1 + clip w, for the logarithmic depth (lit_surface.glsl)
+out vec2 vWave;     // metres within the waves' period, running on across patches
+out float vLogZ;    // 1 + clip w, for the logarithmic depth (lit_surface.glsl)
+
+struct Texel {
+  float height;
+  vec3 normal;
+  vec3 colour;
+  float coarseHeight;
+};
+
+float fromSnorm16(uint bits) {
+  int s = int(bits << 16) >> 16;  // sign-extend the low 16 bits
+  return max(float(s) / 32767.0, -1.0);
+}
+
+Texel fetchTexel(ivec2 at, int layer) {
+  uvec4 t = texelFetch(uTiles, ivec3(at, layer), 0);
+  Texel o;
+  o.height = uintBitsToFloat(t.x);
+  float nx = fromSnorm16(t.y), nz = fromSnorm16(t.y >> 16);
+  o.normal = vec3(nx, sqrt(max(1.0 - nx * nx - nz * nz, 0.0)), nz);
+  o.colour = vec3(float(t.z & 255u), float((t.z >> 8) & 255u), float((t.z >> 16) & 255u)) / 255.0;
+  o.coarseHeight = uintBitsToFloat(t.w);
+  return o;
+}
 
 void main() {
-  vec3 p = aPosition;
-  vec2 across = p.xz + uTileOffset.xz;  // camera-relative, horizontal
+  ivec2 at = ivec2(aGrid);
+  int layer = int(aPatch.w);
+  Texel t = fetchTexel(at, layer);
+  vec2 local = aGrid * aPatch.z;
+  vec2 across = local + aPatch.xy;  // camera-relative, horizontal
   float d = sqrt(dot(across, across) + uEyeHeight * uEyeHeight);
-  float k = clamp((d - uMorph.x) / (uMorph.y - uMorph.x), 0.0, 1.0);
-  p.y = mix(p.y, aCoarseHeight, k);
-  vHeight = p.y;
-  p.y = max(p.y, 0.0);  // the sea is a flat surface at y = 0 over the drowned terrain
-  vRelative = p + uTileOffset;
-  vNormal = aNormal;
-  vColour = aColour.rgb;
+  float k = clamp((d - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0);
+
+  // The coarse height was built on the CPU (the tests check it); normal and colour morph too,
+  // towards the mean of the two vertices the coarse grid's edge through this one joins
+  // (terrain.h, coarseHeightAt), so lighting does not jump when a patch changes level.
+  vec3 normal = t.normal, colour = t.colour;
+  ivec2 odd = at & 1;
+  if (k > 0.0 && (odd.x | odd.y) != 0) {
+    ivec2 step = odd.x != 0 && odd.y != 0 ? ivec2(1, -1) : odd;
+    Texel a = fetchTexel(at - step, layer), b = fetchTexel(at + step, layer);
+    normal = normalize(mix(normal, 0.5 * (a.normal + b.normal), k));
+    colour = mix(colour, 0.5 * (a.colour + b.colour), k);
+  }
+  float height = mix(t.height, t.coarseHeight, k);
+
+  vHeight = height;
+  vRelative = vec3(across.x, max(height, 0.0) - uCameraY, across.y);  // the sea: flat at y = 0 over drowned land
+  vNormal = normal;
+  vColour = colour;
+  vWave = aMorph.zw + local;
   gl_Position = uViewProjection * vec4(vRelative, 1.0);
   vLogZ = 1.0 + gl_Position.w;
 }

@@ -23,6 +23,7 @@ add_library(skyscape_core STATIC
   core/terrain/terrain_pipeline.cpp
   core/terrain/tile_builder.cpp
   core/terrain/tile_streamer.cpp
+  core/terrain/tile_texels.cpp
   core/terrain/view_range.cpp)
 target_include_directories(skyscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(skyscape_core PUBLIC skyscape_glm)

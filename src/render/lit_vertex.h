@@ -1,6 +1,6 @@
-// The vertex layout every lit mesh shares (core's TerrainVertex and AircraftVertex):
-// location 0 position, 1 normal (floats), 2 colour (RGBA8, normalised). The terrain adds
-// location 3, its coarse height (terrain_renderer.cpp).
+// The vertex layout of a lit mesh (core's AircraftVertex): location 0 position, 1 normal
+// (floats), 2 colour (RGBA8, normalised). The terrain keeps its vertices in textures instead
+// (terrain_renderer.h).
 #pragma once
 
 #include <cstddef>

@@ -7,67 +7,130 @@
 #include <vector>
 
 #include "core/terrain/terrain_colour.h"
-#include "render/lit_vertex.h"
 
 namespace sky {
+
+namespace {
+
+constexpr GLuint kTileUnit = 1;  // texture unit of the tile pages (0 is the sky: lighting.h)
+constexpr int kMaxLayersPerPage = 512;
+
+double positiveModulo(double v, double period) {
+  const double m = std::fmod(v, period);
+  return m < 0.0 ? m + period : m;
+}
+
+}  // namespace
 
 TerrainRenderer::~TerrainRenderer() { release(); }
 
 void TerrainRenderer::release() {
   clear();
+  pages_.clear();
+  if (instanceBuffer_) glDeleteBuffers(1, &instanceBuffer_);
+  if (gridBuffer_) glDeleteBuffers(1, &gridBuffer_);
   if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);
-  indexBuffer_ = 0;
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  vao_ = gridBuffer_ = indexBuffer_ = instanceBuffer_ = 0;
+  instanceCapacity_ = 0;
   program_.release();
 }
 
 bool TerrainRenderer::init(const TerrainParams& params, const std::string& shaderDir, std::string& error) {
   release();
-  const int cellsPerTile = params.cellsPerTile;
-  wavePeriod_ = tileSize(params, 0);
+  params_ = params;
+  wavePeriod_ = 256.0;
   if (!program_.build("terrain.vert", "terrain.frag", "lit_surface.glsl", shaderDir, error)) return false;
-  const std::vector<std::uint16_t> indices = buildTileIndices(cellsPerTile);
+  GLint maxLayers = 0;
+  glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+  layersPerPage_ = std::clamp(static_cast<int>(maxLayers), 1, kMaxLayersPerPage);
+
+  // The one grid every patch is drawn from: vertex (column, row), and its triangles.
+  const int cells = params.cellsPerTile, n = cells + 1;
+  std::vector<float> grid;
+  grid.reserve(static_cast<std::size_t>(n) * n * 2);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) grid.insert(grid.end(), {static_cast<float>(c), static_cast<float>(r)});
+  }
+  const std::vector<std::uint16_t> indices = buildTileIndices(cells);
   indexCount_ = static_cast<GLsizei>(indices.size());
+
+  glGenVertexArrays(1, &vao_);
+  glBindVertexArray(vao_);
+  glGenBuffers(1, &gridBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, gridBuffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(float)), grid.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
   glGenBuffers(1, &indexBuffer_);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);  // recorded in the vertex array
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint16_t)),
                indices.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  glGenBuffers(1, &instanceBuffer_);
+  glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+  for (GLuint a = 1; a <= 2; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribDivisor(a, 1);
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   return true;
+}
+
+TerrainRenderer::Slot TerrainRenderer::allocate() {
+  auto page = std::find_if(pages_.begin(), pages_.end(), [](const Page& p) { return !p.freeLayers.empty(); });
+  if (page == pages_.end()) {
+    Page fresh;
+    const int n = params_.cellsPerTile + 1;
+    glGenTextures(1, &fresh.texture);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, fresh.texture);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // integer texels: fetched, never filtered
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA32UI, n, n, layersPerPage_, 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, nullptr);
+    for (int layer = layersPerPage_ - 1; layer >= 0; --layer) fresh.freeLayers.push_back(layer);
+    // Reuse the first page a cleared texture left, so page numbers stay small.
+    page = std::find_if(pages_.begin(), pages_.end(), [](const Page& p) { return p.texture == 0; });
+    if (page == pages_.end()) page = pages_.insert(pages_.end(), std::move(fresh));
+    else *page = std::move(fresh);
+  }
+  Slot slot;
+  slot.page = static_cast<int>(page - pages_.begin());
+  slot.layer = page->freeLayers.back();
+  page->freeLayers.pop_back();
+  return slot;
 }
 
 void TerrainRenderer::upload(const TileMesh& mesh) {
   remove(mesh.key);
-  GpuTile t;
-  t.origin = mesh.origin;
-  glGenVertexArrays(1, &t.vao);
-  glGenBuffers(1, &t.vbo);
-  glBindVertexArray(t.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, t.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(TerrainVertex)),
-               mesh.vertices.data(), GL_STATIC_DRAW);
-  setLitVertexAttributes<TerrainVertex>();
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(TerrainVertex),
-                        reinterpret_cast<void*>(offsetof(TerrainVertex, coarseHeight)));
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);  // recorded in the VAO
-  glBindVertexArray(0);
-  tiles_.emplace(mesh.key, t);
-}
-
-void TerrainRenderer::releaseTile(GpuTile& t) {
-  glDeleteBuffers(1, &t.vbo);
-  glDeleteVertexArrays(1, &t.vao);
+  Slot slot = allocate();
+  slot.origin = mesh.origin;
+  slot.level = mesh.key.level;
+  packTileTexels(mesh, texels_);
+  const int n = params_.cellsPerTile + 1;
+  glBindTexture(GL_TEXTURE_2D_ARRAY, pages_[static_cast<std::size_t>(slot.page)].texture);
+  glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, slot.layer, n, n, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT, texels_.data());
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  tiles_.emplace(mesh.key, slot);
 }
 
 void TerrainRenderer::remove(const TileKey& key) {
   const auto it = tiles_.find(key);
   if (it == tiles_.end()) return;
-  releaseTile(it->second);
+  Page& page = pages_[static_cast<std::size_t>(it->second.page)];
+  page.freeLayers.push_back(it->second.layer);
   tiles_.erase(it);
+  if (static_cast<int>(page.freeLayers.size()) == layersPerPage_) {  // empty: give its memory back
+    glDeleteTextures(1, &page.texture);
+    page = Page{};
+  }
 }
 
 void TerrainRenderer::clear() {
-  for (auto& [key, t] : tiles_) releaseTile(t);
+  for (Page& page : pages_) {
+    if (page.texture) glDeleteTextures(1, &page.texture);
+    page = Page{};
+  }
   tiles_.clear();
 }
 
@@ -77,42 +140,84 @@ void TerrainRenderer::apply(TerrainChanges& changes) {
   for (const auto& mesh : changes.uploads) upload(*mesh);
 }
 
+double TerrainRenderer::bytesHeld() const {
+  const double n = params_.cellsPerTile + 1.0;
+  const double pages = static_cast<double>(std::count_if(pages_.begin(), pages_.end(), [](const Page& p) { return p.texture != 0; }));
+  return pages * n * n * layersPerPage_ * sizeof(TileTexel) + n * n * 2 * sizeof(float) +
+         static_cast<double>(indexCount_) * sizeof(std::uint16_t) + static_cast<double>(instanceCapacity_) * sizeof(Instance);
+}
+
 DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light,
                                 double seconds, bool wireframe) {
   DrawStats stats;
-  const glm::mat4 viewProjection = camera.projectionMatrix() * camera.rotationViewMatrix();
+  // Group the patches it holds by page, each page's instances one run in the buffer.
+  byPage_.resize(pages_.size());
+  for (auto& instances : byPage_) instances.clear();
+  for (const DrawPatch& patch : list.patches) {
+    const auto it = tiles_.find(patch.key);
+    if (it == tiles_.end()) continue;
+    const Slot& s = it->second;
+    const glm::vec3 offset = camera.relative(s.origin);  // double subtraction, then float
+    byPage_[static_cast<std::size_t>(s.page)].push_back(
+        {offset.x, offset.z, static_cast<float>(params_.cellSize * std::ldexp(1.0, s.level)), static_cast<float>(s.layer),
+         patch.morphStart, patch.morphEnd, static_cast<float>(positiveModulo(s.origin.x, wavePeriod_)),
+         static_cast<float>(positiveModulo(s.origin.z, wavePeriod_))});
+    ++stats.patchesPerLevel[std::min(std::max(patch.key.level, 0), DrawStats::kLevels - 1)];
+  }
+  std::size_t total = 0;
+  for (const auto& instances : byPage_) total += instances.size();
+  glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
+  if (total > instanceCapacity_) {
+    instanceCapacity_ = std::max(total, instanceCapacity_ * 2);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instanceCapacity_ * sizeof(Instance)), nullptr, GL_DYNAMIC_DRAW);
+  }
+  std::size_t first = 0;
+  for (const auto& instances : byPage_) {
+    if (instances.empty()) continue;
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first * sizeof(Instance)),
+                    static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data());
+    first += instances.size();
+  }
+
   program_.use();
-  program_.set("uViewProjection", viewProjection);
+  program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
   setLightingUniforms(program_, light, camera.farPlane);
   program_.set("uTime", static_cast<float>(std::fmod(seconds, 60.0)));  // wrapped in double
   program_.set("uWavePeriod", static_cast<float>(wavePeriod_));
   program_.set("uShallowWater", colours::kShallowWater);
   program_.set("uDeepWater", colours::kDeepWater);
+  program_.set("uEyeHeight", list.eyeHeight);
+  program_.set("uCameraY", static_cast<float>(camera.position.y));  // tiles' origins lie at y = 0
+  program_.set("uTiles", static_cast<int>(kTileUnit));
 #if SKY_GL_HAS_POLYGON_MODE
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
 #else
   (void)wireframe;
 #endif
-  program_.set("uEyeHeight", list.eyeHeight);
-  const GLint offsetLocation = program_.uniform("uTileOffset");
-  const GLint morphLocation = program_.uniform("uMorph");
-  for (const DrawPatch& patch : list.patches) {
-    const auto it = tiles_.find(patch.key);
-    if (it == tiles_.end()) continue;
-    const GpuTile& t = it->second;
-    const glm::vec3 offset = camera.relative(t.origin);  // double subtraction, then float
-    glUniform3f(offsetLocation, offset.x, offset.y, offset.z);
-    glUniform2f(morphLocation, patch.morphStart, patch.morphEnd);
-    glBindVertexArray(t.vao);
-    glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_SHORT, nullptr);
+  glBindVertexArray(vao_);
+  glActiveTexture(GL_TEXTURE0 + kTileUnit);
+  first = 0;
+  for (std::size_t page = 0; page < byPage_.size(); ++page) {
+    const auto& instances = byPage_[page];
+    if (instances.empty()) continue;
+    // GLES 3 has no base instance: the run's offset goes into the attribute pointers.
+    const auto at = [&](std::size_t member) { return reinterpret_cast<void*>(first * sizeof(Instance) + member); };
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), at(offsetof(Instance, offsetX)));
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), at(offsetof(Instance, morphStart)));
+    glBindTexture(GL_TEXTURE_2D_ARRAY, pages_[page].texture);
+    glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_SHORT, nullptr, static_cast<GLsizei>(instances.size()));
     ++stats.drawCalls;
-    stats.triangles += indexCount_ / 3;
-    ++stats.patchesPerLevel[std::min(std::max(patch.key.level, 0), DrawStats::kLevels - 1)];
+    stats.triangles += static_cast<long long>(indexCount_ / 3) * static_cast<long long>(instances.size());
+    first += instances.size();
   }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 #if SKY_GL_HAS_POLYGON_MODE
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 #endif
+  stats.terrainBytes = bytesHeld();
   return stats;
 }
 

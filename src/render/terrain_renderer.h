@@ -1,16 +1,21 @@
-// Draws terrain tiles: a cache of GPU tiles keyed by tile, filled and emptied by the changes
-// the terrain pipeline (core/terrain/terrain_pipeline.h) hands over, drawing the tiles its
-// draw list names. One vertex buffer per tile, one index buffer shared by all, each tile
-// drawn relative to the camera (its origin minus the camera position, computed in double), so
-// nothing jitters however far from the world origin the flight goes.
+// Draws the terrain: a cache of GPU tiles keyed by tile, filled and emptied by the changes the
+// terrain pipeline (core/terrain/terrain_pipeline.h) hands over, drawing the patches its draw
+// list names. Every tile lives as one layer of RGBA32UI texels (core/terrain/tile_texels.h)
+// in a texture-array page; all patches share one grid mesh, and each page's patches in view
+// are one instanced draw call, the instance carrying the patch's offset from the camera
+// (computed in double, so nothing jitters however far from the world origin the flight goes),
+// its cell size, its layer and its morph range. Draw calls are the pages in use, not the
+// patches: a handful at any view distance.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "core/math/camera.h"
 #include "core/terrain/terrain_changes.h"
+#include "core/terrain/tile_texels.h"
 #include "render/gl.h"
 #include "render/lighting.h"
 #include "render/shader_program.h"
@@ -22,6 +27,7 @@ struct DrawStats {
   long long triangles = 0;
   static constexpr int kLevels = 12;
   int patchesPerLevel[kLevels] = {};  // the last counts that level and coarser ones
+  double terrainBytes = 0.0;          // GPU memory the terrain holds: pages, grid, instances
 };
 
 class TerrainRenderer {
@@ -44,20 +50,38 @@ class TerrainRenderer {
   static bool wireframeSupported() { return SKY_GL_HAS_POLYGON_MODE != 0; }
 
  private:
-  struct GpuTile {
-    GLuint vao = 0, vbo = 0;
+  struct Slot {
+    int page = 0, layer = 0;
     glm::dvec3 origin{0.0};
+    int level = 0;
   };
+  struct Page {
+    GLuint texture = 0;
+    std::vector<int> freeLayers;  // a stack: the lowest layer on top
+  };
+  // Per patch, per draw (shaders/terrain.vert): aPatch, aMorph.
+  struct Instance {
+    float offsetX, offsetZ, cellSize, layer;  // origin minus camera (metres), metres, layer
+    float morphStart, morphEnd, waveX, waveZ; // metres; the origin's place in the wave period
+  };
+
   void upload(const TileMesh& mesh);
   void remove(const TileKey& key);
   void clear();
-  void releaseTile(GpuTile& t);
+  Slot allocate();
+  double bytesHeld() const;
 
   ShaderProgram program_;
-  GLuint indexBuffer_ = 0;
+  TerrainParams params_;
+  GLuint vao_ = 0, gridBuffer_ = 0, indexBuffer_ = 0, instanceBuffer_ = 0;
   GLsizei indexCount_ = 0;
+  std::size_t instanceCapacity_ = 0;  // instances the instance buffer holds
+  int layersPerPage_ = 256;
   double wavePeriod_ = 256.0;  // metres
-  std::unordered_map<TileKey, GpuTile, TileKeyHash> tiles_;
+  std::vector<Page> pages_;    // a page with no texture is unused
+  std::unordered_map<TileKey, Slot, TileKeyHash> tiles_;
+  std::vector<TileTexel> texels_;  // scratch for uploads
+  std::vector<std::vector<Instance>> byPage_;
 };
 
 }  // namespace sky

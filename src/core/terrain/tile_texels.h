@@ -1,0 +1,38 @@
+// A tile's vertices as the GPU keeps them: one RGBA32UI texel per vertex in a layer of a
+// texture array (render/terrain_renderer.h), which shaders/terrain.vert reads with texelFetch,
+// so every patch is drawn from one shared grid mesh, many patches to a draw call.
+//   x  the height's float bits (exact: the same number as TerrainVertex::py)
+//   y  the normal's x (low 16 bits) and z (high 16 bits) as signed 16-bit fractions; its y is
+//      sqrt(1 - x^2 - z^2), terrain normals pointing up
+//   z  the colour, RGBA8 (r in the low byte)
+//   w  the coarse height's float bits (TerrainVertex::coarseHeight: the level-of-detail morph)
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/terrain/terrain.h"
+
+namespace sky {
+
+struct TileTexel {
+  std::uint32_t height, normalXZ, colour, coarseHeight;
+};
+static_assert(sizeof(TileTexel) == 16, "TileTexel is uploaded as is");
+
+// Row-major like the vertices: (cells + 1)^2 texels.
+void packTileTexels(const TileMesh& mesh, std::vector<TileTexel>& out);
+
+// What the vertex shader reads back from a texel (the same arithmetic), for the tests.
+struct TileSample {
+  float height;
+  glm::vec3 normal;
+  glm::vec4 colour;  // 0..1
+  float coarseHeight;
+};
+TileSample unpackTileTexel(const TileTexel& t);
+
+}  // namespace sky
