@@ -131,6 +131,8 @@ cmd_bench() {
   build/native/tests/skyscape-bench || die "native benchmark failed"
   echo "== terrain generator, WebAssembly (Node)"
   node --no-experimental-fetch build/web/tests/skyscape-bench.js || die "wasm benchmark failed"
+  echo "== far view frames, desktop (--lod on; the software renderer where there is no GPU)"
+  with_display node tests/bench/lod_frames.mjs --binary build/native/src/skyscape || die "far view benchmark failed"
   echo "== page"
   node tests/e2e/page_bench.mjs --dist build/web/dist || die "page benchmark failed"
 }

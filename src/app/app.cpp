@@ -229,6 +229,7 @@ FrameReport App::report() const {
   r.holeFrames = holeFrames_;
   r.drawCalls = drawStats_.drawCalls;
   r.triangles = drawStats_.triangles;
+  r.terrainMB = drawStats_.terrainBytes / (1024.0 * 1024.0);
   r.patchesPerLevel.assign(std::begin(drawStats_.patchesPerLevel), std::end(drawStats_.patchesPerLevel));
   while (!r.patchesPerLevel.empty() && r.patchesPerLevel.back() == 0) r.patchesPerLevel.pop_back();
   r.lod = settings_.lod;

@@ -61,7 +61,8 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   ImGui::Text("%.0f FPS  worst %.1f ms (last second)", r.recent.fps, r.recent.worstMs);
   ImGui::PlotLines("frame ms", r.frameHistoryMs.data(), static_cast<int>(r.frameHistoryMs.size()), 0, nullptr, 0.0f,
                    50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
-  ImGui::Text("Tiles %zu (+%zu pending)  Draws %d  Tris %lld", r.tiles, r.pendingTiles, r.drawCalls, r.triangles);
+  ImGui::Text("Tiles %zu (+%zu) %.0f MB  Draws %d  Tris %lld", r.tiles, r.pendingTiles, r.terrainMB, r.drawCalls,
+              r.triangles);
   if (r.lod) {
     std::string levels;  // patches per level, finest first
     for (const int n : r.patchesPerLevel) levels += (levels.empty() ? "" : " ") + std::to_string(n);

@@ -21,6 +21,7 @@
 #include "core/math/frustum.h"
 #include "core/terrain/lod_selection.h"
 #include "core/terrain/tile_builder.h"
+#include "core/terrain/tile_texels.h"
 #include "support/design_terrain.h"
 #include "support/reference_terrain.h"
 
@@ -31,9 +32,11 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // The far view's selection (--lod on) without GL: for a fixed camera 300 m up looking east
-// with every node ready, the patches by level, their triangles and vertex memory as drawn
-// (one 64 x 64-cell patch: 8192 triangles, 65 x 65 vertices of 32 bytes), and the selection's
-// CPU time, for view distances from 2 to 100 km, with the growth per doubling.
+// with every node ready, the patches by level and their triangles (a patch of c x c cells:
+// 2c^2), the tiles streamed (every direction, so turning shows no holes) and the GPU memory
+// they take (pages of 512 layers of (c + 1)^2 texels of 16 bytes: render/terrain_renderer.h),
+// whose count bounds the draw calls, and the selection's CPU time, for view distances from 2
+// to 100 km, with the growth per doubling. The frames themselves: tests/bench/lod_frames.mjs.
 void benchLevelOfDetail(const sky::TerrainParams& params) {
   using namespace sky;
   const LodParams lod;
@@ -43,9 +46,11 @@ void benchLevelOfDetail(const sky::TerrainParams& params) {
   camera.aspect = 16.0f / 9.0f;
   const std::size_t cells = static_cast<std::size_t>(params.cellsPerTile);
   const double trianglesPerPatch = 2.0 * cells * cells;
-  const double bytesPerPatch = static_cast<double>((cells + 1) * (cells + 1) * sizeof(TerrainVertex));
+  const double layersPerPage = 512.0;
+  const double bytesPerPage = static_cast<double>((cells + 1) * (cells + 1) * sizeof(TileTexel)) * layersPerPage;
   std::printf("== level of detail (--lod on), selection only, camera 300 m up, all nodes ready\n");
-  std::printf("%8s %8s %10s %10s %9s  %s\n", "view km", "patches", "triangles", "memory MB", "select ms", "patches by level");
+  std::printf("%8s %8s %10s %8s %6s %10s %9s  %s\n", "view km", "patches", "triangles", "streamed", "pages",
+              "memory MB", "select ms", "patches by level");
   double lastPatches = 0.0, lastKm = 0.0;
   for (const double km : {2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
     camera.farPlane = static_cast<float>(km * 1000.0 * 1.1);
@@ -72,8 +77,12 @@ void benchLevelOfDetail(const sky::TerrainParams& params) {
     std::string levels;
     for (int l = 0; l <= lodTopLevel(lod, q.viewMetres) && l < 16; ++l) levels += std::to_string(perLevel[l]) + " ";
     const double patches = static_cast<double>(selection.draw.size());
-    std::printf("%8.0f %8.0f %10.0f %10.1f %9.3f  %s", km, patches, patches * trianglesPerPatch,
-                patches * bytesPerPatch / (1024.0 * 1024.0), best * 1000.0, levels.c_str());
+    LodQuery everyWay = q;
+    everyWay.frustum = nullptr;
+    const double streamed = static_cast<double>(selectLod(params, lod, everyWay).wanted.size());
+    const double pages = std::ceil(streamed / layersPerPage);
+    std::printf("%8.0f %8.0f %10.0f %8.0f %6.0f %10.1f %9.3f  %s", km, patches, patches * trianglesPerPatch, streamed,
+                pages, pages * bytesPerPage / (1024.0 * 1024.0), best * 1000.0, levels.c_str());
     if (lastPatches > 0.0) std::printf(" (x%.2f per doubling)", std::pow(patches / lastPatches, 1.0 / std::log2(km / lastKm)));
     std::printf("\n");
     lastPatches = patches;

@@ -7,6 +7,7 @@ std::string toJson(const FrameReport& r) {
   o.add("frames", r.frames)
       .add("meanFrameMs", r.meanFrameMs)
       .add("worstFrameMs", r.worstFrameMs)
+      .add("recentFrameMs", r.recent.fps > 0.0 ? 1000.0 / r.recent.fps : 0.0)  // about the last second
       .add("renderer", r.renderer)
       .add("width", r.width)
       .add("height", r.height)
@@ -30,6 +31,7 @@ std::string toJson(const FrameReport& r) {
       .add("holeFrames", r.holeFrames)
       .add("drawCalls", r.drawCalls)
       .add("triangles", r.triangles)
+      .add("terrainMB", r.terrainMB)
       .add("lod", r.lod)
       .add("patches", r.patches())
       .addArray("patchesPerLevel", std::vector<double>(r.patchesPerLevel.begin(), r.patchesPerLevel.end()))

@@ -39,6 +39,7 @@ struct FrameReport {
   long long holeFrames = 0;   // frames with a tile missing on the ground track ahead
   int drawCalls = 0;
   long long triangles = 0;
+  double terrainMB = 0;              // GPU memory the terrain holds (MiB)
   bool lod = false;                  // the quadtree level of detail is on
   std::vector<int> patchesPerLevel;  // terrain patches drawn, by level (finest first)
   int patches() const {

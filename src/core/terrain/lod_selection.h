@@ -1,5 +1,5 @@
 // Which terrain patches to draw for a continuous level of detail (CDLOD): a quadtree of tiles
-// (level L: 256 m * 2^L, 64 cells each) where level L serves distances up to
+// (level L: 128 m * 2^L, 32 cells each) where level L serves distances up to
 // range_L = baseRange * 2^L. A node subdivides into its four children while its box comes
 // nearer than the children's range; each drawn patch morphs its vertices towards the next
 // coarser grid over the last `morphFraction` of its range, so neighbouring levels (never more
@@ -20,7 +20,9 @@
 namespace sky {
 
 struct LodParams {
-  double baseRange = 1280.0;   // metres of level 0 (5 tiles): >= 2.83 tiles / (1 - morphFraction)
+  // Metres of level 0 (8 tiles): >= 2.83 tiles / (1 - morphFraction) for neighbours one level
+  // apart, 4 m cells to 1 km; the triangles at 100 km scale with its square (README).
+  double baseRange = 1024.0;
   double morphFraction = 0.3;  // of the span between a level's range and the finer one's
 };
 

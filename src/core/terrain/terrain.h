@@ -18,7 +18,9 @@ namespace sky {
 
 struct TerrainParams {
   FbmParams fbm;
-  int cellsPerTile = 64;  // cells along each side of a tile (vertices: cellsPerTile + 1)
+  // Cells along each side of a tile (vertices: cellsPerTile + 1): 128 m tiles at level 0, small
+  // enough that the level of detail's patches hug the view (lod_selection.h).
+  int cellsPerTile = 32;
   double cellSize = 4.0;  // metres per cell at level 0
 };
 

@@ -38,7 +38,7 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   if (queued < target) {
     for (const TileKey& key : streamer_.takeRequests(target - queued)) builder_.submit(key);
   }
-  if (builder_.workers() == 0) builder_.buildOnCaller(budget.buildSecondsPerFrame);
+  if (builder_.workers() == 0) builder_.buildOnCaller(budget.buildSecondsPerFrame, budget.buildTilesPerFrame);
   for (auto& mesh : builder_.collect()) built_.push_back(std::move(mesh));
 
   // Hand over the coarsest, then nearest few; a tile no longer wanted is dropped here.

@@ -23,8 +23,11 @@
 namespace sky {
 
 struct TerrainBudget {
-  double buildSecondsPerFrame = 0.004;  // time-sliced building (no worker threads); 0 = one tile
-  int uploadsPerFrame = 6;
+  // Time-sliced building (no worker threads): this long a frame, and at least buildTilesPerFrame
+  // tiles (0 seconds: exactly that many).
+  double buildSecondsPerFrame = 0.004;
+  int buildTilesPerFrame = 1;
+  int uploadsPerFrame = 24;  // tiles of 33 x 33 vertices: about 26 000 vertices a frame
 };
 
 class TerrainPipeline {

@@ -42,13 +42,13 @@ bool TileBuilder::buildOne(TileScratch& scratch) {
   return true;
 }
 
-int TileBuilder::buildOnCaller(double budgetSeconds) {
+int TileBuilder::buildOnCaller(double budgetSeconds, int minTiles) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   int built = 0;
   while (buildOne(callerScratch_)) {
     ++built;
-    if (std::chrono::duration<double>(Clock::now() - start).count() >= budgetSeconds) break;
+    if (built >= minTiles && std::chrono::duration<double>(Clock::now() - start).count() >= budgetSeconds) break;
   }
   return built;
 }

@@ -23,9 +23,9 @@ class TileBuilder {
   TileBuilder& operator=(const TileBuilder&) = delete;
 
   void submit(const TileKey& key);
-  // Builds queued tiles on this thread until `budgetSeconds` have passed (at least one tile).
-  // Returns the number built.
-  int buildOnCaller(double budgetSeconds);
+  // Builds queued tiles on this thread until `budgetSeconds` have passed and at least `minTiles`
+  // are built. Returns the number built.
+  int buildOnCaller(double budgetSeconds, int minTiles = 1);
   // Finished meshes, in completion order.
   std::vector<std::unique_ptr<TileMesh>> collect();
 

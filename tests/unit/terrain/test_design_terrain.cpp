@@ -40,8 +40,9 @@ TEST(DesignTerrain, ChunkNormalsAreTheCentralDifferences) {
   const DesignTerrain t(3);
   TileMesh mesh;
   t.buildChunk({0, 1, -2}, mesh);
-  ASSERT_EQ(mesh.vertices.size(), 65u * 65u);
-  const TerrainVertex& v = mesh.vertices[65 * 10 + 20];
+  const std::size_t n = static_cast<std::size_t>(TerrainParams{}.cellsPerTile) + 1;
+  ASSERT_EQ(mesh.vertices.size(), n * n);
+  const TerrainVertex& v = mesh.vertices[n * 10 + 20];
   const float x = static_cast<float>(mesh.origin.x) + v.px, z = static_cast<float>(mesh.origin.z) + v.pz;
   EXPECT_EQ(v.py, t.height(x, z));
   // N = normalize(V2 x V1) = normalize(-(hR - hL), 2, -(hU - hD)) (up to scale).

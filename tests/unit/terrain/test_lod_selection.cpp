@@ -90,13 +90,13 @@ const Eye kEyes[] = {{{10.0, 300.0, 20.0}, 250.0}, {{-5000.5, 80.0, 3000.25}, 20
 
 TEST(LodSelection, RangesAndMorphRanges) {
   EXPECT_EQ(lodRange(kLod, -1), 0.0);
-  EXPECT_EQ(lodRange(kLod, 0), 1280.0);
-  EXPECT_EQ(lodRange(kLod, 3), 10240.0);
+  EXPECT_EQ(lodRange(kLod, 0), 1024.0);
+  EXPECT_EQ(lodRange(kLod, 3), 8192.0);
   EXPECT_EQ(lodTopLevel(kLod, 1000.0), 0);
   EXPECT_EQ(lodTopLevel(kLod, 30000.0), 5);
   EXPECT_EQ(lodTopLevel(kLod, 100000.0), 7);
   // Neighbours stay within one level, and a finer patch is fully morphed where a coarser one
-  // begins: the level-0 range spans a 256 m tile's diagonal twice, with room for the morph.
+  // begins: the level-0 range spans a level-0 tile's diagonal twice, with room for the morph.
   EXPECT_GE(kLod.baseRange * (1.0 - kLod.morphFraction), 2.83 * tileSize(kParams, 0));
 }
 

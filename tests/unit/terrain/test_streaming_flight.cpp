@@ -1,6 +1,6 @@
 // A long flight at full boost through the real terrain pipeline (streamer, builder, upload
-// budget), as the app drives it: with the page's slowest setting (one tile built per frame, no
-// worker threads) the ground under and ahead of the plane is always there, the live tile
+// budget), as the app drives it: with the page's slowest setting (no worker threads, 4 ms of
+// building a frame, here a fixed four tiles: about the vertices a slow phone builds in it) the ground under and ahead of the plane is always there, the live tile
 // count stays bounded, and what the render layer is told to hold matches what is live.
 #include <gtest/gtest.h>
 
@@ -26,7 +26,8 @@ TEST(StreamingFlight, NoHoleAheadAtFullBoostWithOneTilePerFrame) {
   const ViewRange range = viewRangeFor(params, 2048.0);
   TerrainPipeline pipeline(42, range, 0, params);
   TerrainBudget budget;
-  budget.buildSecondsPerFrame = 0.0;  // exactly one tile per frame, however fast the machine
+  budget.buildSecondsPerFrame = 0.0;  // exactly buildTilesPerFrame, however fast the machine
+  budget.buildTilesPerFrame = 4;
   const double speed = 240.0, dt = 1.0 / 60.0;  // boost top speed, 60 fps
   const glm::dvec3 dir = glm::normalize(glm::dvec3(0.8, 0.0, -0.6));
   glm::dvec3 pos(-5000.0, 300.0, 7000.0);
@@ -47,7 +48,8 @@ TEST(StreamingFlight, NoHoleAheadAtFullBoostWithOneTilePerFrame) {
     holes += pipeline.missingAhead(pos, dir, 1500.0);
   }
   EXPECT_EQ(holes, 0);
-  EXPECT_LT(maxLive, 350u);  // the unload circle: pi * 10.5^2 tiles
+  const double unloadTiles = range.unloadMetres / tileSize(params, 0) + 0.5;
+  EXPECT_LT(maxLive, static_cast<std::size_t>(3.1416 * unloadTiles * unloadTiles));  // the unload circle
 }
 
 TEST(StreamingFlight, DrawListHoldsOnlyReadyTilesInView) {
@@ -87,7 +89,8 @@ TEST(StreamingFlight, DistanceLoopsAreBoundedWhateverTheInput) {
                                ViewRange{-5, -5, 0, 0, 0}}) {
     TerrainPipeline pipeline(3, raw, 0, params);
     (void)pipeline.update({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, TerrainBudget{});
-    EXPECT_LE(pipeline.pendingTiles(), 2000u);  // at most the largest view's circle
+    const double tiles = viewRangeFor(params, kMaxViewMetres).unloadMetres / tileSize(params, 0) + 0.5;
+    EXPECT_LE(pipeline.pendingTiles(), static_cast<std::size_t>(3.1416 * tiles * tiles));  // the largest view's circle
     EXPECT_GT(pipeline.missingAhead({0.0, 100.0, 0.0}, {1.0, 0.0, 0.0}, 1e30), 0);  // returns at all
   }
 }
