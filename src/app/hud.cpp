@@ -63,10 +63,12 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
                    50.0f, ImVec2(220.0f * uiScale, 40.0f * uiScale));
   ImGui::Text("Tiles %zu (+%zu) %.0f MB  Draws %d  Tris %lld", r.tiles, r.pendingTiles, r.terrainMB, r.drawCalls,
               r.triangles);
-  if (r.lod) {
+  if (r.lod) {  // one line either way, so the panel below stays where it is
     std::string levels;  // patches per level, finest first
     for (const int n : r.patchesPerLevel) levels += (levels.empty() ? "" : " ") + std::to_string(n);
     ImGui::Text("LOD patches %d by level: %s", r.patches(), levels.c_str());
+  } else {
+    ImGui::TextUnformatted("LOD off: one level of tiles (at most 6 km)");
   }
   if (!r.message.empty()) ImGui::TextUnformatted(r.message.c_str());
   if (!r.mouseCaptured) ImGui::TextDisabled("Click the view to steer with the mouse; F1 for help");

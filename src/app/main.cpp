@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
       settings = sky::parseSettings(args, host.argumentMode(), stored).settings;
     }
   }
+  if (const std::string w = sky::viewLimitWarning(settings, host.argumentMode()); !w.empty()) warnings.push_back(w);
   for (const std::string& w : warnings) host.warn(w);
   static sky::App app(*platform.window, host, settings, stored, std::move(script));
   if (!app.init(error)) {

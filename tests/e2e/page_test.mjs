@@ -628,17 +628,17 @@ test('s. a value dragged in the settings panel is saved and back after a reload'
   const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
   await frame(2);
   const before = (await stats(page)).timeOfDay;
-  await page.mouse.click(60, 214);  // the "Settings" header opens the panel
+  await page.mouse.click(60, 231);  // the "Settings" header opens the panel
   await frame(3);
   await page.screenshot({ path: path.join(t.out, 'settings-panel.png') });
   // The slider's knob sits at 15.5 h of 0..24 along x 18..225.
   const knob = 18 + (225 - 18) * (before / 24);
-  await page.mouse.move(knob, 283);
+  await page.mouse.move(knob, 300);
   await frame();
   await page.mouse.down();
   await frame();
   for (const x of [knob - 30, knob - 60, knob - 90, 40]) {
-    await page.mouse.move(x, 283);
+    await page.mouse.move(x, 300);
     await frame();
   }
   await page.mouse.up();

@@ -323,6 +323,14 @@ Settings clampSettings(Settings s) {
   return s;
 }
 
+std::string viewLimitWarning(const Settings& s, ParseMode mode) {
+  const double most = maxViewMetres(s.lod);
+  if (!(s.viewDistance > most)) return {};
+  const auto called = [&](const char* name) { return mode == ParseMode::Strict ? "--" + std::string(name) : "'" + std::string(name) + "'"; };
+  return "a view of " + formatNumber(s.viewDistance) + " m needs " + called("lod") + " on; with it off the view is " +
+         formatNumber(most) + " m";
+}
+
 SettingRange settingRange(double Settings::*field) {
   for (const Option& o : options()) {
     if (const auto* member = std::get_if<double Settings::*>(&o.field); member && *member == field) return {o.lo, o.hi};

@@ -28,8 +28,8 @@ struct Settings {
   std::optional<glm::dvec3> startPosition;  // metres; default: above the terrain at the origin
   double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)
   double timeOfDay = 15.5;           // hours, 0-24
-  double viewDistance = 2048.0;      // metres of terrain around the viewer (core/terrain/view_range.h)
-  bool lod = false;                  // quadtree level of detail: views up to 100 km
+  double viewDistance = 30000.0;     // metres of terrain around the viewer (core/terrain/view_range.h)
+  bool lod = true;                   // quadtree level of detail: views up to 100 km (off: the design's circle of tiles, 6 km)
   double fogStart = 0.0, fogEnd = 0.0;  // metres; 0 = follow the view distance
   double mouseSensitivity = 2.5;     // milliradians of pitch/roll per pixel of mouse motion
   bool invertPitch = false;
@@ -70,6 +70,9 @@ Settings withChangedSettings(const Settings& before, const Settings& after, Sett
 // view distance into its mode's (maxViewMetres: 6144 m with --lod off): for values typed into
 // the HUD, which must obey the same limits as the flags.
 Settings clampSettings(Settings s);
+// What to tell the person when the view asked for is more than its mode draws (--lod off:
+// 6144 m, where clampSettings brings it), naming the settings as `mode` does; empty if not.
+std::string viewLimitWarning(const Settings& s, ParseMode mode);
 
 // The accepted range of a numeric option, for the HUD's sliders.
 struct SettingRange {

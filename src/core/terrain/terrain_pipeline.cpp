@@ -32,8 +32,9 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   built_.erase(std::remove_if(built_.begin(), built_.end(), [&](const auto& m) { return !streamer_.isInFlight(m->key); }),
                built_.end());
 
-  // Keep the build queue short so priorities follow the flight.
-  const std::size_t target = static_cast<std::size_t>(std::max(builder_.workers(), 1)) * 2 + 2;
+  // Keep the build queue short so priorities follow the flight, yet long enough that no
+  // builder waits within a frame (a worker builds a tile of 33 x 33 vertices in about 0.1 ms).
+  const std::size_t target = static_cast<std::size_t>(std::max(builder_.workers(), 1)) * 32 + 16;
   const std::size_t queued = builder_.queued();
   if (queued < target) {
     for (const TileKey& key : streamer_.takeRequests(target - queued)) builder_.submit(key);

@@ -165,6 +165,7 @@ TEST(SettingsPersistence, TypedValuesAreClampedToTheFlagsLimits) {
   Settings s;
   s.fogEnd = 1e30;
   s.viewDistance = 60 * 256.0;
+  s.lod = false;  // the original design's circle of tiles: at most 6 km
   s.timeOfDay = std::nan("");
   s.mouseSensitivity = -3.0;
   const Settings c = clampSettings(s);
@@ -200,7 +201,14 @@ TEST(Settings, TheViewReachesFurtherWithTheLevelOfDetail) {
   EXPECT_FALSE(parseSettings({"--view", "100001"}, ParseMode::Strict).ok());
   // Persisted like the others.
   EXPECT_TRUE(parseSettingsText(serializeSettings(on.settings)).settings.lod);
-  EXPECT_TRUE(parseSettings({"--lod", "on"}, ParseMode::Lenient).settings.lod) << "a URL parameter too";
+  EXPECT_FALSE(parseSettings({"--lod", "off"}, ParseMode::Lenient).settings.lod) << "a URL parameter too";
+  // The far view is the default; asking more than the design's circle draws is said, not hidden.
+  EXPECT_TRUE(Settings{}.lod);
+  EXPECT_GE(Settings{}.viewDistance, 30000.0);
+  EXPECT_EQ(viewLimitWarning(on.settings, ParseMode::Strict), "");
+  EXPECT_EQ(viewLimitWarning(off, ParseMode::Strict), "a view of 30000 m needs --lod on; with it off the view is 6144 m");
+  EXPECT_NE(viewLimitWarning(off, ParseMode::Lenient).find("'lod' on"), std::string::npos);
+  EXPECT_EQ(viewLimitWarning(clampSettings(off), ParseMode::Strict), "");
 }
 
 TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {
