@@ -27,7 +27,7 @@ struct TerrainBudget {
   // tiles (0 seconds: exactly that many).
   double buildSecondsPerFrame = 0.004;
   int buildTilesPerFrame = 1;
-  int uploadsPerFrame = 24;  // tiles of 33 x 33 vertices: about 26 000 vertices a frame
+  int uploadsPerFrame = 64;  // tiles of 33 x 33 vertices (17 KB of texels each): about 1 MB a frame
 };
 
 class TerrainPipeline {
