@@ -277,6 +277,16 @@ bool App::frame() {
   }
   if (host_.capabilities().statsExport) host_.publishStats(toJson(r));
 
+  if (!settings_.screenshotDir.empty()) {  // every frame as drawn, before it is presented
+    std::string error;
+    const std::string path = frameShotPath(settings_.screenshotDir, timer_.frames());
+    if (saveScreenshot(host_, fb, path, error).empty()) {
+      host_.fatal("cannot write screenshot '" + path + "': " + error);
+      exitCode_ = 1;
+      close();
+      return false;
+    }
+  }
   if (screenshotPending_) {  // the frame just drawn, before it is presented
     screenshotPending_ = false;
     std::string error;

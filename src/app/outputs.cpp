@@ -15,6 +15,12 @@ std::string saveScreenshot(Host& host, const glm::ivec2& fb, const std::string& 
   return host.saveImage(path, fb.x, fb.y, readFrame(fb), error);
 }
 
+std::string frameShotPath(const std::string& dir, long long frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame-%06lld.png", frame);
+  return dir + "/" + name;
+}
+
 int writeRunOutputs(Host& host, const glm::ivec2& fb, const std::string& screenshotPath, const std::string& statsPath,
                     const std::string& statsJson) {
   int code = 0;

@@ -233,10 +233,10 @@ test('i. a straight flight at full boost never waits for terrain or shows a hole
 });
 
 // Outputs that cannot be written are errors, never "written": a full device, a missing folder.
-test('j. a screenshot or stats file that cannot be written exits 1 and says which', async (t) => {
+test('j. a screenshot, stats file or frame folder that cannot be written exits 1 and says which', async (t) => {
   const base = ['--width', '64', '--height', '64', '--view', '1024', '--dt', '0.05', '--frames', '2'];
   for (const [flag, target] of [['--stats', '/dev/full'], ['--screenshot', '/dev/full'],
-    ['--stats', path.join(t.out, 'no-such-folder', 's.json')]]) {
+    ['--stats', path.join(t.out, 'no-such-folder', 's.json')], ['--screenshot-dir', path.join(t.out, 'no-such-folder')]]) {
     const result = await t.run([...base, flag, target]);
     t.note(`${flag} ${target}: exit ${result.code}, "${result.stderr.trim().split('\n').join(' | ')}"`);
     expectExit(result, 1, `${flag} ${target}`);

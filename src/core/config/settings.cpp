@@ -50,6 +50,8 @@ const std::vector<Option>& options() {
       {"frames", "N", "render N frames, then exit; 0 = until closed", &Settings::frames, 0, 100000000, kDesktopOnly},
       {"dt", "SECONDS", "fixed simulated time per frame, simulated in full; 0 = real time", &Settings::fixedDt, 0, 1},
       {"screenshot", "FILE.png", "write the last frame as PNG", &Settings::screenshotPath, 0, 0, kDesktopOnly},
+      {"screenshot-dir", "DIR", "write every frame as DIR/frame-NNNNNN.png (N from 1)", &Settings::screenshotDir, 0, 0,
+       kDesktopOnly},
       {"stats", "FILE.json", "write frame statistics as JSON at exit", &Settings::statsPath, 0, 0, kDesktopOnly},
       {"script", "FILE", "play a timed input script", &Settings::scriptPath, 0, 0, kDesktopOnly},
       {"shader-dir", "DIR", "load shaders from DIR instead of the built-in copies", &Settings::shaderDir, 0, 0, kDesktopOnly},

@@ -22,6 +22,7 @@ struct Settings {
   int frames = 0;                    // render this many frames then exit; 0 = until closed
   double fixedDt = 0.0;              // seconds simulated per frame, in full; 0 = real time
   std::string screenshotPath;        // PNG of the last frame (desktop)
+  std::string screenshotDir;         // every frame as DIR/frame-NNNNNN.png (desktop)
   std::string statsPath;             // JSON stats at exit (desktop)
   std::string scriptPath;            // timed input script
   std::string shaderDir;             // read shaders from here instead of the embedded copies

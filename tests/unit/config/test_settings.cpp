@@ -60,19 +60,21 @@ TEST(Settings, AFlagIsNeverTakenAsTheValueOfTheOneBefore) {
 }
 
 TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
-  const ParsedSettings p = parseSettings({"--script", "x.txt", "--shader-dir=dir", "--help", "--seed", "3"}, ParseMode::Lenient);
+  const ParsedSettings p = parseSettings({"--script", "x.txt", "--shader-dir=dir", "--screenshot-dir=shots", "--help",
+                                          "--seed", "3"}, ParseMode::Lenient);
   EXPECT_TRUE(p.settings.scriptPath.empty());
   EXPECT_TRUE(p.settings.shaderDir.empty());
+  EXPECT_TRUE(p.settings.screenshotDir.empty());
   EXPECT_FALSE(p.helpRequested);
   EXPECT_EQ(p.settings.seed, 3u);
-  ASSERT_EQ(p.warnings.size(), 3u);
+  ASSERT_EQ(p.warnings.size(), 4u);
   EXPECT_NE(p.warnings[0].find("desktop"), std::string::npos);
 }
 
 // The command line the README documents, flag by flag.
-const char* const kEveryFlag[] = {"seed", "width", "height", "frames", "dt", "screenshot", "stats", "script",
-                                  "shader-dir", "pos", "heading", "time", "view", "lod", "fog-start", "fog-end", "mouse",
-                                  "invert-pitch", "wireframe", "msaa", "hud", "paused", "settings"};
+const char* const kEveryFlag[] = {"seed", "width", "height", "frames", "dt", "screenshot", "screenshot-dir", "stats",
+                                  "script", "shader-dir", "pos", "heading", "time", "view", "lod", "fog-start", "fog-end",
+                                  "mouse", "invert-pitch", "wireframe", "msaa", "hud", "paused", "settings"};
 
 TEST(Settings, UsageListsEveryFlagAndNothingElse) {
   const std::string u = settingsUsage();
