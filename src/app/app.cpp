@@ -85,6 +85,7 @@ void App::streamTerrain() {
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
   sim_.setGround([t = terrain_->sharedTerrain()](double x, double z) { return t->heightAt(x, z); });
   terrainWarm_ = false;
+  loadedFrame_ = 0;
 }
 
 void App::newWorld() {
@@ -136,6 +137,7 @@ void App::applyHud(const HudActions& actions) {
 void App::watchTerrain() {
   if (!terrainWarm_) {
     terrainWarm_ = terrain_->pendingTiles() == 0;
+    if (terrainWarm_) loadedFrame_ = timer_.frames() + 1;  // this frame, drawn with every wanted tile
     return;
   }
   worstTerrainMs_ = std::max(worstTerrainMs_, terrain_->lastUpdateMs());
@@ -227,6 +229,7 @@ FrameReport App::report() const {
   r.pendingTiles = terrain_->pendingTiles();
   r.worstTerrainMs = worstTerrainMs_;
   r.holeFrames = holeFrames_;
+  r.loadedFrame = loadedFrame_;
   r.drawCalls = drawStats_.drawCalls;
   r.triangles = drawStats_.triangles;
   r.patchesPerLevel.assign(std::begin(drawStats_.patchesPerLevel), std::end(drawStats_.patchesPerLevel));

@@ -72,6 +72,7 @@ class App {
   bool terrainWarm_ = false;  // the first view has loaded
   double worstTerrainMs_ = 0.0;
   long long holeFrames_ = 0;
+  long long loadedFrame_ = 0;  // the frame at which the terrain became warm
   void say(std::string message);  // a line in the HUD for a few seconds
   std::string message_;
   double messageUntil_ = 0.0;  // window_.seconds() when the message goes

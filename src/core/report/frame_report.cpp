@@ -28,6 +28,7 @@ std::string toJson(const FrameReport& r) {
       .add("pendingTiles", r.pendingTiles)
       .add("worstTerrainMs", r.worstTerrainMs)
       .add("holeFrames", r.holeFrames)
+      .add("loadedFrame", r.loadedFrame)
       .add("drawCalls", r.drawCalls)
       .add("triangles", r.triangles)
       .add("lod", r.lod)

@@ -37,6 +37,7 @@ struct FrameReport {
   std::size_t tiles = 0, pendingTiles = 0;
   double worstTerrainMs = 0;  // main-thread terrain time in the worst frame since the first view
   long long holeFrames = 0;   // frames with a tile missing on the ground track ahead
+  long long loadedFrame = 0;  // the frame whose view first had every wanted tile drawn (0: not yet)
   int drawCalls = 0;
   long long triangles = 0;
   bool lod = false;                  // the quadtree level of detail is on

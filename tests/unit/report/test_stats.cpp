@@ -45,7 +45,7 @@ TEST(Stats, FrameReportJsonHasTheFieldsTestsRead) {
   r.crashed = true;
   const std::string json = toJson(r);
   for (const char* field : {"\"frames\":7", "\"simTime\":1.5", "\"position\":[1,2,3]", "\"crashed\":true",
-                            "\"pendingTiles\":", "\"holeFrames\":", "\"cameraPosition\":"}) {
+                            "\"pendingTiles\":", "\"holeFrames\":", "\"loadedFrame\":", "\"cameraPosition\":"}) {
     EXPECT_NE(json.find(field), std::string::npos) << field << " in " << json;
   }
 }
