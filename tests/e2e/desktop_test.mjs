@@ -14,7 +14,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { desktopHooks, desktopOptions, expectExit, runFrames, runUntilLoaded } from './desktop.mjs';
-import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
+import { colourDistance, decodePng, luminance, meanColour, show, skyBelowSkyline } from './image.mjs';
 import { REPO_ROOT, runSuite, test } from './runner.mjs';
 
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
@@ -289,8 +289,8 @@ test('m. F12 saves the frame as a dated PNG in the pictures folder', async (t) =
 });
 
 // The far view (--lod on): from 2000 m with a 50 km view the terrain reaches the haze, and
-// below the skyline no pixel shows the sky through a hole (a hole shows the haze colour of the
-// sky just above the horizon; the terrain a few km below the camera is not fogged).
+// below the skyline no pixel shows the sky through a hole (skyBelowSkyline in image.mjs; the
+// page's test u makes the same check).
 test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
   const png = path.join(t.out, 'far-view.png');
   fs.rmSync(png, { force: true });
@@ -299,20 +299,9 @@ test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline',
   t.note(`${s.drawCalls} draws, ${s.triangles} triangles, patches by level ${JSON.stringify(s.patchesPerLevel)} ` +
     `after ${s.frames} frames`);
   assert.equal(s.lod, true);
-  const image = decodePng(fs.readFileSync(png));
-  const haze = meanColour(image, { x0: 0.05, y0: 0.36, x1: 0.95, y1: 0.42 });
-  let near = 0, counted = 0;
-  for (let y = Math.floor(image.height * 0.6); y < image.height; ++y) {
-    for (let x = 0; x < image.width; ++x) {
-      if (x > image.width * 0.33 && x < image.width * 0.67) continue;  // the aircraft
-      const i = (y * image.width + x) * image.channels;
-      const p = { r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] };
-      near += colourDistance(p, haze) < 30;
-      ++counted;
-    }
-  }
+  const { haze, near, counted, allowed } = skyBelowSkyline(decodePng(fs.readFileSync(png)));
   t.note(`haze ${show(haze)}; ${near} of ${counted} pixels below the skyline look like it`);
-  assert.ok(near < counted * 0.005, `${near} of ${counted} pixels below the skyline show the sky`);
+  assert.ok(near < allowed, `${near} of ${counted} pixels below the skyline show the sky`);
 });
 
 // ---- Runner ------------------------------------------------------------------------------------

@@ -71,3 +71,27 @@ export function meanColour(image, { x0, y0, x1, y1 }) {
 export const colourDistance = (p, q) => Math.abs(p.r - q.r) + Math.abs(p.g - q.g) + Math.abs(p.b - q.b);
 export const luminance = (p) => 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
 export const show = (p) => `rgb(${p.r}, ${p.g}, ${p.b})`;
+
+/*
+ * The far view's hole check (desktop test n, page test u), for a view from high up looking at
+ * the horizon: `haze` is the sky just above the skyline (rows 36..42 %), the colour a hole in
+ * the terrain shows; `near` counts the pixels below the skyline (rows 60 % down, the middle
+ * third left out: the aircraft) within a colour distance of 30 of it, out of `counted`. The
+ * terrain a few km below the camera is not fogged, so no more than `allowed` (0.5 %: stray
+ * pixels of pale water or snow) should.
+ */
+export function skyBelowSkyline(image) {
+  const haze = meanColour(image, { x0: 0.05, y0: 0.36, x1: 0.95, y1: 0.42 });
+  let near = 0, counted = 0;
+  for (let y = Math.floor(image.height * 0.6); y < image.height; ++y) {
+    for (let x = 0; x < image.width; ++x) {
+      if (x > image.width * 0.33 && x < image.width * 0.67) continue;  // the aircraft
+      const i = (y * image.width + x) * image.channels;
+      const p = { r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] };
+      near += colourDistance(p, haze) < 30;
+      ++counted;
+    }
+  }
+  return { haze, near, counted, allowed: counted * 0.005 };
+}
+
