@@ -14,7 +14,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { desktopHooks, desktopOptions, expectExit, runFrames, runUntilLoaded } from './desktop.mjs';
-import { colourDistance, decodePng, luminance, meanColour, show, skyBelowSkyline } from './image.mjs';
+import { bandDifferences, colourDistance, decodePng, luminance, meanColour, show, skyBelowSkyline } from './image.mjs';
 import { REPO_ROOT, runSuite, test } from './runner.mjs';
 
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
@@ -302,6 +302,115 @@ test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline',
   const { haze, near, counted, allowed } = skyBelowSkyline(decodePng(fs.readFileSync(png)));
   t.note(`haze ${show(haze)}; ${near} of ${counted} pixels below the skyline look like it`);
   assert.ok(near < allowed, `${near} of ${counted} pixels below the skyline show the sky`);
+});
+
+// Popping (--lod on): while patches change level, the morph keeps the terrain's geometry
+// continuous, so no frame of a slow, steady flight changes much more than its neighbours.
+//
+// The flight: level at 450 m, heading east along z = 0 at cruise speed, 1 m a frame (--dt 0.02),
+// seen by the chase camera 5 m higher and about 22 m behind the plane; where the levels change
+// below, the camera is over a low coast and the sea, its eye 455 m above them (to 2 m).
+// Level L serves distances up to 1280 m * 2^L (LodParams::baseRange), measured as
+// sqrt(dx^2 + dz^2 + eye^2): level-1 nodes (512 m) split into level 0 once their near edge is
+// sqrt(1280^2 - 455^2) = 1196 m ahead, level-2 nodes (1024 m) into level 1 at
+// sqrt(2560^2 - 455^2) = 2519 m. So the nodes straight ahead at x = 1536..2048 change level when
+// the camera passes x = 340 (frame ~115) and those at x = 3072..4096 at x = 553 (frame ~329),
+// both in the frames judged (101..350; the view has loaded by frame 100). The same flight with
+// the morph switched off must pop there, which proves it.
+//
+// What is compared: each frame with the one before, as the mean absolute difference in each of
+// 24 horizontal bands (30 px each) of a tall 320 x 720 window. A pop is local, and over a whole
+// frame the motion of the near terrain buries it (with the morph off the whole frame's
+// difference rises only 1.25x at a pop); the tall window gives pixels four times finer than
+// 320 x 180 at about the same cost (its narrow view holds fewer patches), so a level-0 cell
+// (4 m) at its range (1280 m) spans 2 px instead of half a pixel. MSAA is off: llvmpipe's
+// multisampling triples the cost, and the measure sees pops as well without. A frame pops where
+// a band's difference exceeds POP_RATIO times that band's median over the flight (taken as at
+// least 0.1, so that bands of still sky stay quiet). Measured here: 1.31x at most with the
+// morph; with it off (morph factor 0) 2.7x and 8.4x at the two level changes, with it stuck
+// at 1 4.9x and 14x.
+//
+// The terrain is drawn with a shading of its geometry alone (data/terrain_geometry.frag):
+// terrain.frag's vertex normals and colours are not morphed, so they change at once when a
+// patch changes level. With them the same flight shows 2.8x and 12x at the two level changes
+// with the morph (2.9x and 14x without it): that popping is left to fix (morph the normals and
+// colours too), and then this test can judge terrain.frag itself.
+const POP_RATIO = 2;
+test('o. with --lod on a slow flight across level changes does not pop', async (t) => {
+  const frames = 350, judgedFrom = 100, height = 720, bands = 24;
+  const rows = (band) => `rows ${(band * height) / bands}..${((band + 1) * height) / bands - 1}`;
+  const script = path.join(t.out, 'popping-flight.txt');
+  fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');  // holds cruise speed (50 m/s), as in test h
+  const source = path.join(REPO_ROOT, 'shaders');
+  const shaderDir = (name, patchVertex) => {
+    const dir = path.join(t.out, `popping-shaders-${name}`);
+    fs.rmSync(dir, { recursive: true, force: true });
+    fs.mkdirSync(dir);
+    for (const file of fs.readdirSync(source).filter((n) => /\.(vert|frag|glsl)$/.test(n))) {
+      fs.copyFileSync(path.join(source, file), path.join(dir, file));
+    }
+    fs.copyFileSync(path.join(DATA, 'terrain_geometry.frag'), path.join(dir, 'terrain.frag'));
+    const vert = path.join(dir, 'terrain.vert');
+    fs.writeFileSync(vert, patchVertex(fs.readFileSync(vert, 'utf8')));
+    return dir;
+  };
+  const morphOff = (text) => {
+    const patched = text.replace(/float k = [^;]*;/, 'float k = 0.0;');
+    assert.notEqual(patched, text, 'terrain.vert has no "float k = ...;" morph factor to switch off: update test o');
+    return patched;
+  };
+
+  // Flies once; resolves to the flight's stats and, per judged frame, its band differences.
+  const fly = async (name, shaders) => {
+    const dir = path.join(t.out, `popping-${name}`);
+    fs.rmSync(dir, { recursive: true, force: true });
+    fs.mkdirSync(dir);
+    const s = await runFrames(t, `popping-${name}`, ['--width', '320', '--height', String(height), '--lod', 'on', '--view', '4000',
+      '--pos', '250,450,0', '--heading', '0', '--hud', 'off', '--msaa', 'off', '--dt', '0.02', '--script', script,
+      '--shader-dir', shaders, '--screenshot-dir', dir], frames);
+    assert.ok(s.loadedFrame > 0 && s.loadedFrame <= judgedFrom,
+      `${name}: the view was loaded at frame ${s.loadedFrame}, not by frame ${judgedFrom}`);
+    assert.equal(s.crashed, false, `${name}: crashed`);
+    assert.ok(Math.abs(s.position[0] - 600) < 5 && Math.abs(s.position[1] - 450) < 1 && Math.abs(s.position[2]) < 1,
+      `${name}: not the level flight east the test expects: ${showStats(s)}`);
+    const shot = (n) => decodePng(fs.readFileSync(path.join(dir, `frame-${String(n).padStart(6, '0')}.png`)));
+    const diffs = [];  // diffs[i]: frame judgedFrom + 1 + i against the one before
+    let previous = shot(judgedFrom);
+    for (let n = judgedFrom + 1; n <= frames; ++n) {
+      const image = shot(n);
+      diffs.push(bandDifferences(previous, image, bands));
+      previous = image;
+    }
+    fs.rmSync(dir, { recursive: true, force: true });  // 350 frames: judged, then gone
+    return { s, diffs };
+  };
+  const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+  const measure = (diffs) => {
+    const whole = diffs.map((d) => d.reduce((a, b) => a + b, 0) / bands);  // bands of equal size
+    const medians = Array.from({ length: bands }, (_, b) => Math.max(median(diffs.map((d) => d[b])), 0.1));
+    const pops = diffs.map((d, i) => {
+      const ratios = d.map((v, b) => v / medians[b]);
+      const ratio = Math.max(...ratios);
+      return { frame: judgedFrom + 1 + i, ratio, band: ratios.indexOf(ratio) };
+    });
+    const worst = pops.reduce((a, b) => (b.ratio > a.ratio ? b : a));
+    return { wholeMedian: median(whole), wholeMax: Math.max(...whole), pops, worst };
+  };
+  const figures = (m) => `whole frame: median ${m.wholeMedian.toFixed(3)}, max ${m.wholeMax.toFixed(3)} ` +
+    `(${(m.wholeMax / m.wholeMedian).toFixed(2)}x); worst band ${m.worst.ratio.toFixed(2)}x its median at frame ` +
+    `${m.worst.frame}, ${rows(m.worst.band)}`;
+
+  const morph = measure((await fly('morph', shaderDir('morph', (text) => text))).diffs);
+  const off = measure((await fly('no-morph', shaderDir('no-morph', morphOff))).diffs);
+  const popped = off.pops.filter((p) => p.ratio >= POP_RATIO);
+  // Level changes: popped frames more than 10 frames apart (the nodes of one row may split a frame apart).
+  const changes = popped.filter((p, i) => i === 0 || p.frame - popped[i - 1].frame > 10).length;
+  t.note(`morph on:  ${figures(morph)}`);
+  t.note(`morph off: ${figures(off)}; pops at ${popped.map((p) => `frame ${p.frame} (${p.ratio.toFixed(2)}x)`).join(', ')}`);
+  assert.ok(morph.worst.ratio < POP_RATIO,
+    `a pop: frame ${morph.worst.frame} changed ${morph.worst.ratio.toFixed(2)}x the usual in ${rows(morph.worst.band)}`);
+  assert.ok(changes >= 2, `with the morph off the flight popped at ${changes} level change(s), not 2: it no longer ` +
+    'crosses them in view, or the measure no longer sees a pop');
 });
 
 // ---- Runner ------------------------------------------------------------------------------------

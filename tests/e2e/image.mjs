@@ -95,3 +95,23 @@ export function skyBelowSkyline(image) {
   return { haze, near, counted, allowed: counted * 0.005 };
 }
 
+/*
+ * Mean absolute difference of two images of one size per horizontal band: `bands` values (top
+ * first), each the mean over the band's pixels and the R, G, B channels (0..255).
+ */
+export function bandDifferences(a, b, bands) {
+  assert.ok(a.width === b.width && a.height === b.height, `images of ${a.width}x${a.height} and ${b.width}x${b.height}`);
+  const sums = new Array(bands).fill(0), counts = new Array(bands).fill(0);
+  for (let y = 0; y < a.height; ++y) {
+    const band = Math.floor((y * bands) / a.height);
+    let sum = 0;
+    for (let x = 0; x < a.width; ++x) {
+      const i = (y * a.width + x) * a.channels, j = (y * b.width + x) * b.channels;
+      sum += Math.abs(a.pixels[i] - b.pixels[j]) + Math.abs(a.pixels[i + 1] - b.pixels[j + 1]) +
+        Math.abs(a.pixels[i + 2] - b.pixels[j + 2]);
+    }
+    sums[band] += sum;
+    counts[band] += 3 * a.width;
+  }
+  return sums.map((sum, band) => sum / counts[band]);
+}
