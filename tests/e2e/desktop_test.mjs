@@ -413,6 +413,39 @@ test('o. with --lod on a slow flight across level changes does not pop', async (
     'crosses them in view, or the measure no longer sees a pop');
 });
 
+// Streaming keeps up with the far view too (--lod on, 50 km): at full boost the ground track
+// ahead (up to where the fog has nearly hidden it, 37 km) is always covered by a ready patch of
+// some level, coarse levels standing in while finer ones are built. Holes are counted from the
+// frame the whole view has first loaded (loadedFrame), which takes a couple of hundred frames at
+// 50 km (six uploads a frame), so the plane cruises until then and only boosts after it: every
+// boosted frame is judged. As in test i, 20 s at full boost.
+test('p. with --lod on and a 50 km view a flight at full boost never shows a hole', async (t) => {
+  const dt = 0.05, boostSeconds = 20;
+  for (let cruiseFrames = 300; ; cruiseFrames *= 2) {
+    const cruise = cruiseFrames * dt;
+    const script = path.join(t.out, 'far-boost.txt');
+    fs.writeFileSync(script, `0.0 axis throttle 0.4166667\n${cruise} press SHIFT\n`);
+    const s = await runFrames(t, 'far-boost', ['--width', '160', '--height', '90', '--lod', 'on', '--view', '50000',
+      '--hud', 'off', '--msaa', 'off', '--pos', '0,400,0', '--heading', '20', '--dt', String(dt), '--script', script],
+      cruiseFrames + boostSeconds / dt);
+    if (s.loadedFrame === 0 || s.loadedFrame > cruiseFrames) {
+      t.note(`the view had not loaded by frame ${cruiseFrames} (loadedFrame ${s.loadedFrame}): cruising longer`);
+      assert.ok(cruiseFrames < 1200, `the 50 km view had not loaded after ${cruiseFrames} frames of cruise`);
+      continue;
+    }
+    const travelled = Math.hypot(s.position[0], s.position[2]) - 50 * cruise;  // at boost
+    t.note(`loaded at frame ${s.loadedFrame}, boost from frame ${cruiseFrames}: ${travelled.toFixed(0)} m in ` +
+      `${boostSeconds} s at up to ${s.speed.toFixed(0)} m/s; ${s.holeFrames} frames with a hole ahead; ` +
+      `patches by level ${JSON.stringify(s.patchesPerLevel)}, ${s.tiles} tiles; ${s.workers} worker threads`);
+    assert.equal(s.lod, true);
+    assert.ok(s.speed > 200 && travelled > 3000, 'the boost did not reach full speed');
+    assert.equal(s.crashed, false, 'crashed on the way');
+    assert.ok(s.workers >= 1, 'no worker threads: the main thread builds the tiles itself');
+    assert.equal(s.holeFrames, 0, 'the terrain ahead was missing in some frames');
+    return;
+  }
+});
+
 // ---- Runner ------------------------------------------------------------------------------------
 
 runSuite({
