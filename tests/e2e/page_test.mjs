@@ -15,7 +15,7 @@
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { closePageRig, startPageRig } from './browser.mjs';
-import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
+import { colourDistance, decodePng, luminance, meanColour, show, skyBelowSkyline } from './image.mjs';
 import { animationFrames, assertNoErrors, expectRunning, openPage, overlayText, stats, VIEWPORT, waitForFrames,
   waitForSimTime, waitForStart, waitForStats, waitForTerrain } from './page.mjs';
 import { fitsBudget, kB, PAGE_BUDGET, pageSize } from './page_bench.mjs';
@@ -708,6 +708,26 @@ test('r. a scripted dive into the ground crashes the plane, which stops on the s
   t.note(`crashed at (${s.position.map((v) => v.toFixed(1)).join(', ')}), ground ${s.groundHeight.toFixed(2)} m, speed ${s.speed}`);
   assert.ok(s.position[1] >= s.groundHeight - 0.01, 'the plane is below the surface');
   assert.equal(s.speed, 0, 'the crashed plane still moves');
+  assertNoErrors(errors);
+});
+
+// The far view in the page (?lod=on): from 2000 m with a 50 km view the terrain reaches the
+// haze, and below the skyline no pixel shows the sky through a hole: the desktop's test n, with
+// the same check (skyBelowSkyline in image.mjs) on the page's WebGL2 picture of a still scene.
+test('u. with lod=on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
+  const { page, errors } = await t.open({ options: { viewport: { width: 480, height: 270 } } });
+  await page.goto(`${url}?lod=on&view=50000&pos=0,2000,0&heading=30&hud=off&msaa=off&paused=on`);
+  await expectRunning(page, timeoutMs);
+  const s = await waitForTerrain(page, timeoutMs);
+  t.note(`${s.drawCalls} draws, ${s.triangles} triangles, patches by level ${JSON.stringify(s.patchesPerLevel)} ` +
+    `after ${s.frames} frames`);
+  assert.equal(s.lod, true, 'lod=on did not turn the level of detail on');
+  assert.ok(s.patchesPerLevel.length >= 6, `no level-5 patches drawn: the view does not reach 50 km (${JSON.stringify(s.patchesPerLevel)})`);
+  const image = decodePng(await page.screenshot({ path: path.join(t.out, 'far-view.png') }));
+  const { haze, near, counted, allowed } = skyBelowSkyline(image);
+  t.note(`haze ${show(haze)}; ${near} of ${counted} pixels below the skyline look like it`);
+  assert.ok(near < allowed, `${near} of ${counted} pixels below the skyline show the sky`);
+  assert.ok(!(await isVisible(page, '#warning')), 'a URL parameter was refused');
   assertNoErrors(errors);
 });
 
