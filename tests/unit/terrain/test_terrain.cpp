@@ -1,9 +1,13 @@
 // Terrain meshes: the one height function, seamless tiles, precision far from the origin,
-// agreement with the original design's generator, colour bands.
+// agreement with the original design's generator, coarse levels' golden hash, colour bands.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+#include <unordered_map>
 
 #include <glm/geometric.hpp>
 
@@ -127,6 +131,68 @@ TEST(TileMesh, IndicesMakeTwoCounterClockwiseTrianglesPerCell) {
   const glm::vec3 a = pos(idx[0]), b = pos(idx[1]), c = pos(idx[2]);
   EXPECT_GT(glm::cross(b - a, c - a).y, 0.0f);
   for (std::uint16_t i : idx) EXPECT_LT(i, 25);
+}
+
+// FNV-1a over the bytes of `bits`, lowest first (the same on any byte order).
+void mixBits(std::uint64_t& h, std::uint64_t bits, int bytes) {
+  for (int i = 0; i < bytes; ++i) {
+    h ^= (bits >> (8 * i)) & 0xffu;
+    h *= 1099511628211ull;
+  }
+}
+
+template <typename T>
+std::uint64_t bitsOf(T v) {
+  static_assert(sizeof(T) == 4 || sizeof(T) == 8, "float or double");
+  std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t> bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+
+// The golden hash of heights at coarse levels (test_noise.cpp holds FBM's at scattered points):
+// heightAt on a 65 x 65 grid of level-L vertex positions (spacing cellSize * 2^L: every multiple
+// of it is a vertex of a level-L tile whatever cellsPerTile is, so the hash does not depend on the
+// tile size), and the level-L tiles that hold those points, of 64 or of 32 cells, have exactly
+// those heights there (as float) and normalAt's normals. Natively and in WebAssembly alike.
+TEST(Determinism, CoarseLevelHeightsMatchTheGoldenHashOnEveryTarget) {
+  struct Level {
+    int level;
+    std::uint64_t golden;  // computed once and committed; update it if the generator changes on purpose
+  };
+  for (const int cells : {64, 32}) {
+    TerrainParams p;
+    p.cellsPerTile = cells;
+    const Terrain terrain(42, p);
+    const int n = cells + 1;
+    for (const Level& l : {Level{3, 0x4659e66e59587830ull}, Level{6, 0x67df88ac7a44f666ull}}) {
+      const double step = p.cellSize * std::ldexp(1.0, l.level);
+      std::unordered_map<TileKey, TileMesh, TileKeyHash> tiles;
+      std::uint64_t h = 1469598103934665603ull;
+      for (std::int64_t j = -17; j <= 47; ++j) {
+        for (std::int64_t i = -40; i <= 24; ++i) {
+          const double x = static_cast<double>(i) * step, z = static_cast<double>(j) * step;
+          const double height = terrain.heightAt(x, z);
+          mixBits(h, bitsOf(height), 8);
+          // The level-L tile that holds the point has a vertex on it.
+          const TileKey key = tileAt(p, x, z, l.level);
+          auto tile = tiles.find(key);
+          if (tile == tiles.end()) tile = tiles.emplace(key, build(terrain, key)).first;
+          const TileMesh& m = tile->second;
+          const double c = (x - m.origin.x) / step, r = (z - m.origin.z) / step;
+          ASSERT_TRUE(c == std::floor(c) && r == std::floor(r) && c >= 0 && r >= 0 && c < n && r < n) << c << ", " << r;
+          const TerrainVertex& v = m.vertices[static_cast<std::size_t>(r) * n + static_cast<std::size_t>(c)];
+          ASSERT_EQ(bitsOf(v.py), bitsOf(static_cast<float>(height)))
+              << cells << " cells, level " << l.level << " at " << x << ", " << z;
+          const glm::vec3 nrm = terrain.normalAt(x, z);
+          ASSERT_EQ(v.nx, nrm.x);
+          ASSERT_EQ(v.ny, nrm.y);
+          ASSERT_EQ(v.nz, nrm.z);
+        }
+      }
+      EXPECT_GE(tiles.size(), 4u) << "the grid crosses tile edges both ways";
+      EXPECT_EQ(h, l.golden) << cells << " cells, level " << l.level << std::hex << ": got 0x" << h;
+    }
+  }
 }
 
 TEST(FarOrigin, HeightsStaySmoothAndExact1e8MetresOut) {
