@@ -213,22 +213,24 @@ test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a
 });
 
 // Streaming keeps up: straight ahead at full boost (240 m/s) for 600 frames of 1/30 s, tiles are
-// built on worker threads, never on the main thread, and no hole opens on the ground track ahead.
-// The main thread's time on terrain is a wall-clock figure (a busy machine stretches it): it is
-// shown, not judged.
+// built on worker threads, never on the main thread, and no hole opens on the ground track ahead
+// (counted from the frame the first view had loaded, which must come early: else few frames are
+// judged). The main thread's time on terrain is a wall-clock figure (a busy machine stretches
+// it): it is shown, not judged.
 test('i. a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
   const script = path.join(t.out, 'boost.txt');
   fs.writeFileSync(script, '0.0 press SHIFT\n');
   const s = await runFrames(t, 'boost', ['--width', '160', '--height', '90', '--view', '1024', '--hud', 'off',
     '--pos', '0,400,0', '--heading', '20', '--dt', String(1 / 30), '--script', script], 600);
   const travelled = Math.hypot(s.position[0], s.position[2]);
-  t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; ` +
-         `${s.holeFrames} frames with a hole ahead; ${s.workers} worker threads; ` +
+  t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; loaded at frame ` +
+         `${s.loadedFrame}; ${s.holeFrames} frames with a hole ahead; ${s.workers} worker threads; ` +
          `worst main-thread terrain time ${s.worstTerrainMs.toFixed(2)} ms a frame (wall clock, not judged)`);
   assert.equal(s.frames, 600);
   assert.ok(s.speed > 200 && travelled > 3000, 'the boost did not reach full speed');
   assert.equal(s.crashed, false, 'crashed on the way');
   assert.ok(s.workers >= 1, 'no worker threads: the main thread builds the tiles itself');
+  assert.ok(s.loadedFrame > 0 && s.loadedFrame <= 100, `the first view loaded at frame ${s.loadedFrame}, not by 100`);
   assert.equal(s.holeFrames, 0, 'the terrain ahead was missing in some frames');
 });
 
