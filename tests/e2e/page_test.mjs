@@ -7,8 +7,8 @@
 // playwright-core, and ends with one line: "page e2e: N passed, M failed" (exit 1 if M > 0).
 // A test that cannot run against this build (e.g. a hook it needs is not exported) says
 // "skip" with the reason; skips are counted on a line of their own, before the closing one.
-// OUT (default build/web/e2e) receives page.png, restored.png (after a lost context) and one
-// console log per test. Tests judge the program's frames and simulated time (those that judge
+// OUT (default build/web/e2e) receives page.png, restored.png (after a lost context),
+// far-view.png and one console log per test. Tests judge the program's frames and simulated time (those that judge
 // motion fix the time a frame simulates with ?dt=), never the wall clock; --timeout (default 300 s
 // x SKYSCAPE_E2E_TIMEOUT_SCALE) bounds each wait, twice that a whole test, as a safety net.
 // CHROMIUM=/path/to/chrome overrides the browser (default /usr/bin/chromium); none is downloaded.
