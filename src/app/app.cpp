@@ -85,6 +85,9 @@ void App::streamTerrain() {
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
   sim_.setGround([t = terrain_->sharedTerrain()](double x, double z) { return t->heightAt(x, z); });
   terrainWarm_ = false;
+  loadedFrame_ = 0;
+  coveredFrame_ = 0;
+  startSeconds_ = window_.seconds();
 }
 
 void App::newWorld() {
@@ -136,6 +139,7 @@ void App::applyHud(const HudActions& actions) {
 void App::watchTerrain() {
   if (!terrainWarm_) {
     terrainWarm_ = terrain_->pendingTiles() == 0;
+    if (terrainWarm_) loadedFrame_ = timer_.frames() + 1;  // this frame, drawn with every wanted tile
     return;
   }
   worstTerrainMs_ = std::max(worstTerrainMs_, terrain_->lastUpdateMs());
@@ -227,6 +231,9 @@ FrameReport App::report() const {
   r.pendingTiles = terrain_->pendingTiles();
   r.worstTerrainMs = worstTerrainMs_;
   r.holeFrames = holeFrames_;
+  r.loadedFrame = loadedFrame_;
+  r.coveredFrame = coveredFrame_;
+  r.coveredSeconds = coveredSeconds_;
   r.drawCalls = drawStats_.drawCalls;
   r.triangles = drawStats_.triangles;
   r.terrainMB = drawStats_.terrainBytes / (1024.0 * 1024.0);
@@ -265,6 +272,10 @@ bool App::frame() {
   const FlightState shown = sim_.shownState();
   const bool cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
   const TerrainDrawList tiles = terrain_->drawList(camera_);
+  if (coveredFrame_ == 0 && tiles.complete) {
+    coveredFrame_ = timer_.frames() + 1;  // this frame
+    coveredSeconds_ = window_.seconds() - startSeconds_;
+  }
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(), settings_.wireframe});
   timer_.record(realDt);
   const FrameReport r = report();
@@ -278,6 +289,16 @@ bool App::frame() {
   }
   if (host_.capabilities().statsExport) host_.publishStats(toJson(r));
 
+  if (!settings_.screenshotDir.empty()) {  // every frame as drawn, before it is presented
+    std::string error;
+    const std::string path = frameShotPath(settings_.screenshotDir, timer_.frames());
+    if (saveScreenshot(host_, fb, path, error).empty()) {
+      host_.fatal("cannot write screenshot '" + path + "': " + error);
+      exitCode_ = 1;
+      close();
+      return false;
+    }
+  }
   if (screenshotPending_) {  // the frame just drawn, before it is presented
     screenshotPending_ = false;
     std::string error;

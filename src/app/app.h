@@ -72,6 +72,9 @@ class App {
   bool terrainWarm_ = false;  // the first view has loaded
   double worstTerrainMs_ = 0.0;
   long long holeFrames_ = 0;
+  long long loadedFrame_ = 0;  // the frame at which the terrain became warm
+  long long coveredFrame_ = 0;  // the first frame drawn with no hole in view, at any level
+  double coveredSeconds_ = 0.0, startSeconds_ = 0.0;  // a person's clock: since the world began
   void say(std::string message);  // a line in the HUD for a few seconds
   std::string message_;
   double messageUntil_ = 0.0;  // window_.seconds() when the message goes

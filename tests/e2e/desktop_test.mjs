@@ -14,7 +14,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { desktopHooks, desktopOptions, expectExit, runFrames, runUntilLoaded } from './desktop.mjs';
-import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
+import { bandDifferences, colourDistance, decodePng, luminance, meanColour, show, skyBelowSkyline } from './image.mjs';
 import { REPO_ROOT, runSuite, test } from './runner.mjs';
 
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
@@ -213,30 +213,32 @@ test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a
 });
 
 // Streaming keeps up: straight ahead at full boost (240 m/s) for 600 frames of 1/30 s, tiles are
-// built on worker threads, never on the main thread, and no hole opens on the ground track ahead.
-// The main thread's time on terrain is a wall-clock figure (a busy machine stretches it): it is
-// shown, not judged.
+// built on worker threads, never on the main thread, and no hole opens on the ground track ahead
+// (counted from the frame the first view had loaded, which must come early: else few frames are
+// judged). The main thread's time on terrain is a wall-clock figure (a busy machine stretches
+// it): it is shown, not judged.
 test('i. a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
   const script = path.join(t.out, 'boost.txt');
   fs.writeFileSync(script, '0.0 press SHIFT\n');
   const s = await runFrames(t, 'boost', ['--width', '160', '--height', '90', '--view', '1024', '--hud', 'off',
     '--pos', '0,400,0', '--heading', '20', '--dt', String(1 / 30), '--script', script], 600);
   const travelled = Math.hypot(s.position[0], s.position[2]);
-  t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; ` +
-         `${s.holeFrames} frames with a hole ahead; ${s.workers} worker threads; ` +
+  t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; loaded at frame ` +
+         `${s.loadedFrame}; ${s.holeFrames} frames with a hole ahead; ${s.workers} worker threads; ` +
          `worst main-thread terrain time ${s.worstTerrainMs.toFixed(2)} ms a frame (wall clock, not judged)`);
   assert.equal(s.frames, 600);
   assert.ok(s.speed > 200 && travelled > 3000, 'the boost did not reach full speed');
   assert.equal(s.crashed, false, 'crashed on the way');
   assert.ok(s.workers >= 1, 'no worker threads: the main thread builds the tiles itself');
+  assert.ok(s.loadedFrame > 0 && s.loadedFrame <= 100, `the first view loaded at frame ${s.loadedFrame}, not by 100`);
   assert.equal(s.holeFrames, 0, 'the terrain ahead was missing in some frames');
 });
 
 // Outputs that cannot be written are errors, never "written": a full device, a missing folder.
-test('j. a screenshot or stats file that cannot be written exits 1 and says which', async (t) => {
+test('j. a screenshot, stats file or frame folder that cannot be written exits 1 and says which', async (t) => {
   const base = ['--width', '64', '--height', '64', '--view', '1024', '--dt', '0.05', '--frames', '2'];
   for (const [flag, target] of [['--stats', '/dev/full'], ['--screenshot', '/dev/full'],
-    ['--stats', path.join(t.out, 'no-such-folder', 's.json')]]) {
+    ['--stats', path.join(t.out, 'no-such-folder', 's.json')], ['--screenshot-dir', path.join(t.out, 'no-such-folder')]]) {
     const result = await t.run([...base, flag, target]);
     t.note(`${flag} ${target}: exit ${result.code}, "${result.stderr.trim().split('\n').join(' | ')}"`);
     expectExit(result, 1, `${flag} ${target}`);
@@ -289,8 +291,8 @@ test('m. F12 saves the frame as a dated PNG in the pictures folder', async (t) =
 });
 
 // The far view (--lod on): from 2000 m with a 50 km view the terrain reaches the haze, and
-// below the skyline no pixel shows the sky through a hole (a hole shows the haze colour of the
-// sky just above the horizon; the terrain a few km below the camera is not fogged).
+// below the skyline no pixel shows the sky through a hole (skyBelowSkyline in image.mjs; the
+// page's test u makes the same check).
 test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
   const png = path.join(t.out, 'far-view.png');
   fs.rmSync(png, { force: true });
@@ -299,20 +301,146 @@ test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline',
   t.note(`${s.drawCalls} draws, ${s.triangles} triangles, patches by level ${JSON.stringify(s.patchesPerLevel)} ` +
     `after ${s.frames} frames`);
   assert.equal(s.lod, true);
-  const image = decodePng(fs.readFileSync(png));
-  const haze = meanColour(image, { x0: 0.05, y0: 0.36, x1: 0.95, y1: 0.42 });
-  let near = 0, counted = 0;
-  for (let y = Math.floor(image.height * 0.6); y < image.height; ++y) {
-    for (let x = 0; x < image.width; ++x) {
-      if (x > image.width * 0.33 && x < image.width * 0.67) continue;  // the aircraft
-      const i = (y * image.width + x) * image.channels;
-      const p = { r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] };
-      near += colourDistance(p, haze) < 30;
-      ++counted;
-    }
-  }
+  const { haze, near, counted, allowed } = skyBelowSkyline(decodePng(fs.readFileSync(png)));
   t.note(`haze ${show(haze)}; ${near} of ${counted} pixels below the skyline look like it`);
-  assert.ok(near < counted * 0.005, `${near} of ${counted} pixels below the skyline show the sky`);
+  assert.ok(near < allowed, `${near} of ${counted} pixels below the skyline show the sky`);
+});
+
+// Popping (--lod on): while patches change level, the morph keeps the terrain's geometry
+// continuous, so no frame of a slow, steady flight changes much more than its neighbours.
+//
+// The flight: level at 450 m, heading east along z = 0 at cruise speed, 1 m a frame (--dt 0.02),
+// seen by the chase camera 5 m higher and about 22 m behind the plane; where the levels change
+// below, the camera is over a low coast and the sea, its eye 455 m above them (to 2 m).
+// Level L serves distances up to 1024 m * 2^L (LodParams::baseRange), measured as
+// sqrt(dx^2 + dz^2 + eye^2): level-1 nodes (256 m) split into level 0 once their near edge is
+// sqrt(1024^2 - 455^2) = 917 m ahead, level-2 nodes (512 m) into level 1 at
+// sqrt(2048^2 - 455^2) = 1997 m. So the nodes straight ahead at x = 1280..1536 change level when
+// the camera passes x = 363 (frame ~138) and those at x = 2560..3072 at x = 563 (frame ~339),
+// both in the frames judged (101..350; the view has loaded by frame 100). The same flight with
+// the morph switched off must pop there, which proves it.
+//
+// What is compared: each frame with the one before, as the mean absolute difference in each of
+// 24 horizontal bands (30 px each) of a tall 320 x 720 window. A pop is local, and over a whole
+// frame the motion of the near terrain buries it (with the morph off the whole frame's
+// difference rises only 1.25x at a pop); the tall window gives pixels four times finer than
+// 320 x 180 at about the same cost (its narrow view holds fewer patches), so a level-0 cell
+// (4 m) at its range (1280 m) spans 2 px instead of half a pixel. MSAA is off: llvmpipe's
+// multisampling triples the cost, and the measure sees pops as well without. A frame pops where
+// a band's difference exceeds POP_RATIO times that band's median over the flight (taken as at
+// least 0.1, so that bands of still sky stay quiet). The terrain is drawn as a person sees it
+// (terrain.frag): heights, normals and colours all morph. Measured here: 1.73x at most with
+// the morph (1.30x with a shading of the geometry alone); with it off (morph factor 0) 3.1x and
+// 2.9x at the two level changes. Before the normals and colours morphed too, the same flight
+// popped 2.8x and 12x with the height morph alone.
+const POP_RATIO = 2;
+test('o. with --lod on a slow flight across level changes does not pop', async (t) => {
+  const frames = 350, judgedFrom = 100, height = 720, bands = 24;
+  const rows = (band) => `rows ${(band * height) / bands}..${((band + 1) * height) / bands - 1}`;
+  const script = path.join(t.out, 'popping-flight.txt');
+  fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');  // holds cruise speed (50 m/s), as in test h
+  const source = path.join(REPO_ROOT, 'shaders');
+  const shaderDir = (name, patchVertex) => {
+    const dir = path.join(t.out, `popping-shaders-${name}`);
+    fs.rmSync(dir, { recursive: true, force: true });
+    fs.mkdirSync(dir);
+    for (const file of fs.readdirSync(source).filter((n) => /\.(vert|frag|glsl)$/.test(n))) {
+      fs.copyFileSync(path.join(source, file), path.join(dir, file));
+    }
+    const vert = path.join(dir, 'terrain.vert');
+    fs.writeFileSync(vert, patchVertex(fs.readFileSync(vert, 'utf8')));
+    return dir;
+  };
+  const morphOff = (text) => {
+    const patched = text.replace(/float k = [^;]*;/, 'float k = 0.0;');
+    assert.notEqual(patched, text, 'terrain.vert has no "float k = ...;" morph factor to switch off: update test o');
+    return patched;
+  };
+
+  // Flies once; resolves to the flight's stats and, per judged frame, its band differences.
+  const fly = async (name, shaders) => {
+    const dir = path.join(t.out, `popping-${name}`);
+    fs.rmSync(dir, { recursive: true, force: true });
+    fs.mkdirSync(dir);
+    const s = await runFrames(t, `popping-${name}`, ['--width', '320', '--height', String(height), '--lod', 'on', '--view', '4000',
+      '--pos', '250,450,0', '--heading', '0', '--hud', 'off', '--msaa', 'off', '--dt', '0.02', '--script', script,
+      '--shader-dir', shaders, '--screenshot-dir', dir], frames);
+    assert.ok(s.loadedFrame > 0 && s.loadedFrame <= judgedFrom,
+      `${name}: the view was loaded at frame ${s.loadedFrame}, not by frame ${judgedFrom}`);
+    assert.equal(s.crashed, false, `${name}: crashed`);
+    assert.ok(Math.abs(s.position[0] - 600) < 5 && Math.abs(s.position[1] - 450) < 1 && Math.abs(s.position[2]) < 1,
+      `${name}: not the level flight east the test expects: ${showStats(s)}`);
+    const shot = (n) => decodePng(fs.readFileSync(path.join(dir, `frame-${String(n).padStart(6, '0')}.png`)));
+    const diffs = [];  // diffs[i]: frame judgedFrom + 1 + i against the one before
+    let previous = shot(judgedFrom);
+    for (let n = judgedFrom + 1; n <= frames; ++n) {
+      const image = shot(n);
+      diffs.push(bandDifferences(previous, image, bands));
+      previous = image;
+    }
+    fs.rmSync(dir, { recursive: true, force: true });  // 350 frames: judged, then gone
+    return { s, diffs };
+  };
+  const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+  const measure = (diffs) => {
+    const whole = diffs.map((d) => d.reduce((a, b) => a + b, 0) / bands);  // bands of equal size
+    const medians = Array.from({ length: bands }, (_, b) => Math.max(median(diffs.map((d) => d[b])), 0.1));
+    const pops = diffs.map((d, i) => {
+      const ratios = d.map((v, b) => v / medians[b]);
+      const ratio = Math.max(...ratios);
+      return { frame: judgedFrom + 1 + i, ratio, band: ratios.indexOf(ratio) };
+    });
+    const worst = pops.reduce((a, b) => (b.ratio > a.ratio ? b : a));
+    return { wholeMedian: median(whole), wholeMax: Math.max(...whole), pops, worst };
+  };
+  const figures = (m) => `whole frame: median ${m.wholeMedian.toFixed(3)}, max ${m.wholeMax.toFixed(3)} ` +
+    `(${(m.wholeMax / m.wholeMedian).toFixed(2)}x); worst band ${m.worst.ratio.toFixed(2)}x its median at frame ` +
+    `${m.worst.frame}, ${rows(m.worst.band)}`;
+
+  const morph = measure((await fly('morph', shaderDir('morph', (text) => text))).diffs);
+  const off = measure((await fly('no-morph', shaderDir('no-morph', morphOff))).diffs);
+  const popped = off.pops.filter((p) => p.ratio >= POP_RATIO);
+  // Level changes: popped frames more than 10 frames apart (the nodes of one row may split a frame apart).
+  const changes = popped.filter((p, i) => i === 0 || p.frame - popped[i - 1].frame > 10).length;
+  t.note(`morph on:  ${figures(morph)}`);
+  t.note(`morph off: ${figures(off)}; pops at ${popped.map((p) => `frame ${p.frame} (${p.ratio.toFixed(2)}x)`).join(', ')}`);
+  assert.ok(morph.worst.ratio < POP_RATIO,
+    `a pop: frame ${morph.worst.frame} changed ${morph.worst.ratio.toFixed(2)}x the usual in ${rows(morph.worst.band)}`);
+  assert.ok(changes >= 2, `with the morph off the flight popped at ${changes} level change(s), not 2: it no longer ` +
+    'crosses them in view, or the measure no longer sees a pop');
+});
+
+// Streaming keeps up with the far view too (--lod on, 50 km): at full boost the ground track
+// ahead (up to where the fog has nearly hidden it, 37 km) is always covered by a ready patch of
+// some level, coarse levels standing in while finer ones are built. Holes are counted from the
+// frame the whole view has first loaded (loadedFrame), which takes a couple of hundred frames at
+// 50 km (six uploads a frame), so the plane cruises until then and only boosts after it: every
+// boosted frame is judged. As in test i, 20 s at full boost.
+test('p. with --lod on and a 50 km view a flight at full boost never shows a hole', async (t) => {
+  const dt = 0.05, boostSeconds = 20;
+  for (let cruiseFrames = 300; ; cruiseFrames *= 2) {
+    const cruise = cruiseFrames * dt;
+    const script = path.join(t.out, 'far-boost.txt');
+    fs.writeFileSync(script, `0.0 axis throttle 0.4166667\n${cruise} press SHIFT\n`);
+    const s = await runFrames(t, 'far-boost', ['--width', '160', '--height', '90', '--lod', 'on', '--view', '50000',
+      '--hud', 'off', '--msaa', 'off', '--pos', '0,400,0', '--heading', '20', '--dt', String(dt), '--script', script],
+      cruiseFrames + boostSeconds / dt);
+    if (s.loadedFrame === 0 || s.loadedFrame > cruiseFrames) {
+      t.note(`the view had not loaded by frame ${cruiseFrames} (loadedFrame ${s.loadedFrame}): cruising longer`);
+      assert.ok(cruiseFrames < 1200, `the 50 km view had not loaded after ${cruiseFrames} frames of cruise`);
+      continue;
+    }
+    const travelled = Math.hypot(s.position[0], s.position[2]) - 50 * cruise;  // at boost
+    t.note(`loaded at frame ${s.loadedFrame}, boost from frame ${cruiseFrames}: ${travelled.toFixed(0)} m in ` +
+      `${boostSeconds} s at up to ${s.speed.toFixed(0)} m/s; ${s.holeFrames} frames with a hole ahead; ` +
+      `patches by level ${JSON.stringify(s.patchesPerLevel)}, ${s.tiles} tiles; ${s.workers} worker threads`);
+    assert.equal(s.lod, true);
+    assert.ok(s.speed > 200 && travelled > 3000, 'the boost did not reach full speed');
+    assert.equal(s.crashed, false, 'crashed on the way');
+    assert.ok(s.workers >= 1, 'no worker threads: the main thread builds the tiles itself');
+    assert.equal(s.holeFrames, 0, 'the terrain ahead was missing in some frames');
+    return;
+  }
 });
 
 // ---- Runner ------------------------------------------------------------------------------------

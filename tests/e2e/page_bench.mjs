@@ -79,15 +79,19 @@ async function timeLoad(browser, url, timeoutMs) {
     await page.goto(url);
     await page.waitForFunction(() => performance.getEntriesByName('skyscape:first-frame').length > 0 ||
       document.body.dataset.state === 'error', null, { timeout: timeoutMs, polling: 50 });
-    return await page.evaluate((marks) => {
+    const marks = await page.evaluate((names) => {
       if (document.body.dataset.state === 'error') {
         throw new Error(`the page stopped: ${document.getElementById('error').innerText}`);
       }
-      const times = Object.fromEntries(marks.map((m) => [m, performance.getEntriesByName(m)[0]?.startTime ?? NaN]));
+      const times = Object.fromEntries(names.map((m) => [m, performance.getEntriesByName(m)[0]?.startTime ?? NaN]));
       const wasm = performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname.split('/').pop())
         .filter((name) => name.endsWith('.wasm'));
       return { ...times, wasm: wasm.join(', ') };
     }, MARKS);
+    // Then the default view whole, coarse patches standing in where finer ones are not built yet.
+    await page.waitForFunction(() => Module.skyscapeStats().coveredFrame > 0, null, { timeout: timeoutMs, polling: 50 });
+    const s = await page.evaluate(() => Module.skyscapeStats());
+    return { ...marks, coveredSeconds: s.coveredSeconds, coveredFrame: s.coveredFrame };
   } finally {
     await context.close();
   }
@@ -115,11 +119,13 @@ async function main(options, signal, rig) {
       loads.push(marks);
       console.log(`load ${i + 1}: first frame at ${marks['skyscape:first-frame'].toFixed(0)} ms ` +
         `(wasm downloaded at ${marks['skyscape:wasm-downloaded'].toFixed(0)} ms, ` +
-        `runtime initialised at ${marks['skyscape:runtime-initialized'].toFixed(0)} ms; loaded ${marks.wasm})`);
+        `runtime initialised at ${marks['skyscape:runtime-initialized'].toFixed(0)} ms; loaded ${marks.wasm}); ` +
+        `the whole view, at some level, ${(marks.coveredSeconds * 1000).toFixed(0)} ms after the world began (frame ${marks.coveredFrame})`);
     }
     const med = (mark) => median(loads.map((l) => l[mark])).toFixed(0);
     console.log(`time to first frame: median ${med('skyscape:first-frame')} ms of ${loads.length} loads ` +
-      `(wasm downloaded at ${med('skyscape:wasm-downloaded')} ms, runtime initialised at ${med('skyscape:runtime-initialized')} ms) ` +
+      `(wasm downloaded at ${med('skyscape:wasm-downloaded')} ms, runtime initialised at ${med('skyscape:runtime-initialized')} ms; ` +
+      `the default view whole ${(median(loads.map((l) => l.coveredSeconds)) * 1000).toFixed(0)} ms after the world began) ` +
       `in headless Chromium ${rig.browser.version()}, software WebGL (SwiftShader), ${VIEWPORT.width}x${VIEWPORT.height}, 127.0.0.1`);
   } catch (e) {
     console.error(`page_bench: ${String(e.message || e).split('Call log:')[0].trim()}`);

@@ -37,6 +37,11 @@ struct FrameReport {
   std::size_t tiles = 0, pendingTiles = 0;
   double worstTerrainMs = 0;  // main-thread terrain time in the worst frame since the first view
   long long holeFrames = 0;   // frames with a tile missing on the ground track ahead
+  long long loadedFrame = 0;  // the frame whose view first had every wanted tile drawn (0: not yet)
+  // The first frame whose view had no hole, coarse patches standing in (0: not yet), and the
+  // seconds from the world's start (or seed change) to it: a person's clock, for figures only.
+  long long coveredFrame = 0;
+  double coveredSeconds = 0;
   int drawCalls = 0;
   long long triangles = 0;
   double terrainMB = 0;              // GPU memory the terrain holds (MiB)

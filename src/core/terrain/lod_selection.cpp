@@ -58,6 +58,7 @@ class Selector {
     const bool split = k.level > 0 && lodDistance(terrain_, k, q_.eye, q_.eyeHeight) < lodRange(lod_, k.level - 1);
     if (!split) {
       if (choosing && ready(k)) out.draw.push_back(lodPatch(lod_, k));
+      if (choosing && !ready(k)) out.complete = false;
       return;
     }
     TileKey children[4];
@@ -66,7 +67,10 @@ class Selector {
       children[i] = {k.level - 1, k.x * 2 + (i & 1), k.z * 2 + (i >> 1)};
       if (inView(children[i]) && !ready(children[i])) childrenReady = false;
     }
-    if (choosing && !childrenReady && ready(k)) out.draw.push_back(lodPatch(lod_, k));
+    if (choosing && !childrenReady) {
+      if (ready(k)) out.draw.push_back(lodPatch(lod_, k));
+      else out.complete = false;
+    }
     for (const TileKey& c : children) visit(c, choosing && childrenReady);
   }
 

@@ -53,6 +53,9 @@ struct LodSelection {
   // ready, and their ancestors, which stand in while the finer ones are built), coarse
   // levels first, then nearest first.
   std::vector<TileKey> wanted;
+  // The drawn patches cover every node in view: no hole, at whatever level (false while a
+  // node is missing whose ancestors are not drawn either, as at the start).
+  bool complete = true;
 };
 
 LodSelection selectLod(const TerrainParams& terrain, const LodParams& lod, const LodQuery& query);

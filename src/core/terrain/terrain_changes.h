@@ -30,6 +30,7 @@ inline constexpr float kNoMorphStart = 1e30f, kNoMorphEnd = 2e30f;
 struct TerrainDrawList {
   std::vector<DrawPatch> patches;
   float eyeHeight = 0.0f;  // metres
+  bool complete = false;   // the patches cover the whole view, at some level: no hole
 };
 
 }  // namespace sky

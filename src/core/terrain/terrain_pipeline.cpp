@@ -79,10 +79,13 @@ TerrainDrawList TerrainPipeline::drawList(const Camera& camera) const {
   const Frustum frustum(camera.projectionMatrix() * camera.rotationViewMatrix());
   TerrainDrawList out;
   if (range_.lod) {
-    out.patches = select(camera.position, &frustum).draw;
+    LodSelection selection = select(camera.position, &frustum);
+    out.patches = std::move(selection.draw);
+    out.complete = selection.complete;
     out.eyeHeight = static_cast<float>(eyeHeight(camera.position));
     return out;
   }
+  out.complete = pendingTiles() == 0;  // one level: whole once every wanted tile is in
   streamer_.forEachReady([&](const TileKey& key, float minHeight, float maxHeight) {
     const float size = static_cast<float>(tileSize(terrain_->params(), key.level));
     const glm::vec3 offset = camera.relative(tileOrigin(terrain_->params(), key));  // double, then float

@@ -191,6 +191,7 @@ TEST(LodSelection, CoarseLevelsStandInUntilTheFinerAreReady) {
       const LodSelection s = selectLod(kParams, kLod, query(e.position, e.height, view, finestReady));
       for (const DrawPatch& p : s.draw) EXPECT_GE(p.key.level, finestReady) << "only ready patches are drawn";
       expectCoversOnce(byKey(s), e.position, e.height, view, 211.0);
+      EXPECT_TRUE(s.complete) << "coarse patches cover the view";
       // The finer levels are still wanted (near enough the ground), so they get built.
       if (e.height < lodRange(kLod, 0)) {
         EXPECT_TRUE(std::any_of(s.wanted.begin(), s.wanted.end(), [](const TileKey& k) { return k.level == 0; }));
@@ -204,6 +205,32 @@ TEST(LodSelection, NothingReadyDrawsNothingAndWantsTheRootsFirst) {
   q.ready = [](const TileKey&, float&, float&) { return false; };
   const LodSelection s = selectLod(kParams, kLod, q);
   EXPECT_TRUE(s.draw.empty());
+  EXPECT_FALSE(s.complete);
+  // A root missing with all its descendants is a hole, even with all else ready; the root alone
+  // missing is not (its children cover it); all ready is whole.
+  const TileKey root = s.wanted.front();
+  const auto under = [&](const TileKey& k) {
+    const int up = root.level - k.level;
+    return up >= 0 && (k.x >> up) == root.x && (k.z >> up) == root.z;
+  };
+  q.ready = [&](const TileKey& k, float& lo, float& hi) {
+    lo = -50.0f;
+    hi = 900.0f;
+    return !under(k);
+  };
+  EXPECT_FALSE(selectLod(kParams, kLod, q).complete);
+  q.ready = [&](const TileKey& k, float& lo, float& hi) {
+    lo = -50.0f;
+    hi = 900.0f;
+    return k != root;
+  };
+  EXPECT_TRUE(selectLod(kParams, kLod, q).complete);
+  q.ready = [&](const TileKey&, float& lo, float& hi) {
+    lo = -50.0f;
+    hi = 900.0f;
+    return true;
+  };
+  EXPECT_TRUE(selectLod(kParams, kLod, q).complete);
   ASSERT_FALSE(s.wanted.empty());
   EXPECT_EQ(s.wanted.front().level, lodTopLevel(kLod, 10000.0));
 }
