@@ -16,6 +16,7 @@ add_executable(skyscape_unit_tests
   unit/input/test_input_script.cpp
   unit/math/test_camera.cpp
   unit/math/test_depth.cpp
+  unit/math/test_jet.cpp
   unit/math/test_noise.cpp
   unit/report/test_stats.cpp
   unit/sim/test_simulation.cpp

@@ -9,11 +9,15 @@
 
 #include <cstdint>
 
+#include "core/math/jet.h"
+
 namespace sky {
 
-// Quintic fade 6t^5 - 15t^4 + 10t^3 and its derivative 30t^4 - 60t^3 + 30t^2.
+// Quintic fade 6t^5 - 15t^4 + 10t^3 and its derivatives 30t^4 - 60t^3 + 30t^2 and
+// 120t^3 - 180t^2 + 60t (zero at both ends too: the fade is C2 where it meets 0 and 1).
 constexpr double fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
 constexpr double fadeDerivative(double t) { return 30.0 * t * t * (t * (t - 2.0) + 1.0); }
+constexpr double fadeSecondDerivative(double t) { return 60.0 * t * (t * (2.0 * t - 3.0) + 1.0); }
 
 // A noise value with its partial derivatives d/dx and d/dz.
 struct NoiseSample {
@@ -78,6 +82,11 @@ inline NoiseSample perlinNoise(std::uint32_t seed, double x, double z) {
   return gradientNoise(ax, az, latticeHash(seed, ax.cell, az.cell), latticeHash(seed, ax.cell + 1, az.cell),
                        latticeHash(seed, ax.cell, az.cell + 1), latticeHash(seed, ax.cell + 1, az.cell + 1));
 }
+
+// The same octave with its second derivatives, in lattice units: value and gradient equal
+// perlinNoise's bit for bit. For height functions whose later layers depend on the slope of
+// earlier ones (core/terrain/continents.h).
+Jet perlinNoiseJet(std::uint32_t seed, double x, double z);
 
 // height(x, z) = offset + sum_{i<octaves} amplitude * persistence^i * noise_i(frequency * lacunarity^i * (x, z))
 // Each octave hashes with its own seed so octaves are uncorrelated.
