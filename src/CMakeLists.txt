@@ -17,6 +17,7 @@ add_library(skyscape_core STATIC
   core/sim/simulation.cpp
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp
+  core/terrain/continents.cpp
   core/terrain/lod_selection.cpp
   core/terrain/terrain.cpp
   core/terrain/terrain_colour.cpp

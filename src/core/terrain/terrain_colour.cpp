@@ -17,4 +17,29 @@ glm::vec3 terrainColour(float h, float steepness) {
   return glm::mix(c, kRock, cliff);
 }
 
+float continentsSnow(float h, float steepness, float moisture) {
+  const float snowLine = 2200.0f - 400.0f * (moisture - 0.5f);
+  return glm::smoothstep(snowLine, snowLine + 150.0f, h) * (1.0f - glm::smoothstep(0.22f, 0.32f, steepness));
+}
+
+glm::vec3 continentsColour(float h, float steepness, float moisture) {
+  using namespace colours;
+  using namespace continentsColours;
+  // Vegetation by moisture: dry grass, grass, then forest, which thins out towards the tree line.
+  glm::vec3 c = glm::mix(kDryGrass, kGrass, glm::smoothstep(0.2f, 0.5f, moisture));
+  const float treeLine = 1500.0f + 300.0f * moisture;
+  c = glm::mix(c, kForest, glm::smoothstep(0.5f, 0.8f, moisture) * (1.0f - glm::smoothstep(treeLine - 400.0f, treeLine, h)));
+  c = glm::mix(c, kAlpine, glm::smoothstep(treeLine, treeLine + 300.0f, h));
+  // Bare rock high up, and on slopes steeper than about 35 degrees (less steep the higher).
+  c = glm::mix(c, kRock, glm::smoothstep(1900.0f, 2400.0f, h));
+  const float rockSlope = 0.17f - 0.06f * glm::smoothstep(1000.0f, 2500.0f, h);
+  c = glm::mix(c, glm::mix(kRock, kDarkRock, glm::smoothstep(0.3f, 0.5f, steepness)),
+               glm::smoothstep(rockSlope, rockSlope + 0.1f, steepness));
+  // Beaches: sand up to 2-5 m (wider where dry), on gentle ground; wet sand below the water line.
+  const float beachTop = 2.0f + 3.0f * (1.0f - moisture);
+  const float beach = (1.0f - glm::smoothstep(beachTop - 1.0f, beachTop + 1.0f, h)) * (1.0f - glm::smoothstep(0.1f, 0.25f, steepness));
+  c = glm::mix(c, glm::mix(kWetSand, kSand, glm::smoothstep(-1.0f, 0.5f, h)), beach);
+  return glm::mix(c, kSnow, continentsSnow(h, steepness, moisture));
+}
+
 }  // namespace sky

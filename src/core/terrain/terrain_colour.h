@@ -1,5 +1,8 @@
-// Height-banded terrain colours with smooth blends between bands (the original design's table):
-// water below 0 m, sand 0-2 m, grass 2-30 m, rock 30-50 m, snow above 50 m. Steep slopes show rock.
+// Terrain colours per vertex (sRGB, 0..1), one function per preset (terrain_preset.h).
+// classic: height bands with smooth blends (the original design's table): water below 0 m, sand
+// 0-2 m, grass 2-30 m, rock 30-50 m, snow above 50 m. Steep slopes show rock.
+// continents: beaches, then grassland from dry to lush and forest by moisture, alpine meadow above
+// the tree line, rock on steep slopes and high up, snow on the high peaks only.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -15,7 +18,22 @@ inline constexpr glm::vec3 kRock{0.45f, 0.40f, 0.36f};
 inline constexpr glm::vec3 kSnow{0.94f, 0.95f, 0.97f};
 }  // namespace colours
 
+namespace continentsColours {
+inline constexpr glm::vec3 kWetSand{0.62f, 0.57f, 0.42f};    // below sea level: the coast's fragments stay sand
+inline constexpr glm::vec3 kDryGrass{0.55f, 0.54f, 0.29f};
+inline constexpr glm::vec3 kForest{0.11f, 0.25f, 0.10f};
+inline constexpr glm::vec3 kAlpine{0.42f, 0.44f, 0.30f};     // sparse meadow above the tree line
+inline constexpr glm::vec3 kDarkRock{0.34f, 0.32f, 0.30f};
+}  // namespace continentsColours
+
 // `steepness` is 1 - normal.y (0 flat, 1 vertical).
 glm::vec3 terrainColour(float height, float steepness);
+
+// The continents preset. `moisture` in [0, 1] (Continents::moistureAt): drier ground is
+// yellower, has wider beaches and a higher snow line.
+glm::vec3 continentsColour(float height, float steepness, float moisture);
+// How much of that colour is snow, 0..1: above a snow line near 2200 m (2000-2400 m with the
+// moisture), never on faces steeper than about 40 degrees.
+float continentsSnow(float height, float steepness, float moisture);
 
 }  // namespace sky

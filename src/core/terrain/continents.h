@@ -1,0 +1,65 @@
+// The `continents` world (the default terrain preset): one height function of (seed, x, z) in
+// metres, in layers of the project's gradient noise (core/math/noise.h):
+//   continents  octaves at 100, 31 and 9.7 km decide land and sea (about half of each); a smooth
+//               profile maps their sum to a sea floor towards -1450 m and lowlands towards 550 m;
+//   ranges      a mask (70 and 23 km, inland only) says where mountains stand;
+//   ridges      a ridged multifractal ((1 - |n|)^2, 16 to 2 km, each octave weighted by the
+//               coarser ones, on ground warped by 4 km so crests wander instead of closing into
+//               rings) on a 400 m uplift: ranges of 2000-3000 m, the highest peaks near 4000 m;
+//   detail      derivative-damped FBM from 4 km down to 7.8 m, as in Inigo Quilez's "Elevated":
+//               each octave is divided by 1 + k^2 |gradient of the height above it|^2, so steep
+//               flanks stay smooth and detail gathers on flats, crests and valley floors; a
+//               roughness mask (37 km) makes hills in some places, plains in others.
+// continents.cpp holds the octave table. Every layer is a Jet (core/math/jet.h), so the gradient
+// is exact: the damping's own gradient needs the Hessian of the height above it, which the jets
+// carry. Each octave's lattice is turned against the last, so no axis shows. The contract is
+// noise.h's: plain IEEE double in one fixed order (sqrt is the only function, and correctly
+// rounded on every target), lattice cells as int64 plus a fraction: bit-identical natively and in
+// WebAssembly, and as smooth 1e8 m out as at the origin.
+#pragma once
+
+#include <cstdint>
+
+#include "core/math/noise.h"
+
+namespace sky {
+
+class Continents {
+ public:
+  explicit Continents(std::uint32_t seed);
+
+  // Height in metres above sea level and its gradient.
+  NoiseSample sample(double x, double z) const;
+  double height(double x, double z) const { return sample(x, z).value; }
+  // A moisture-like field in [0, 1] (0 dry, 1 wet) for the colours: two octaves at 45 and 13 km,
+  // unrelated to the height.
+  double moistureAt(double x, double z) const;
+
+  // Octaves per layer (continents.cpp holds their wavelengths and amplitudes).
+  static constexpr int kContinentOctaves = 3, kRangeOctaves = 2, kRidgeOctaves = 4, kDetailOctaves = 10,
+                       kMoistureOctaves = 2;
+
+ private:
+  // One octave on a turned, scaled, shifted lattice: u = fc x - fs z + shiftU, v = fs x + fc z +
+  // shiftV (fc, fs: the frequency times the cosine and sine of the octave's angle; shifts in
+  // [0, 1) cells); octave() is its noise (about [-1, 1]) with derivatives in world metres,
+  // before the amplitude.
+  struct Octave {
+    std::uint32_t seed = 0;
+    double fc = 0.0, fs = 0.0;
+    double shiftU = 0.0, shiftV = 0.0;
+    double amplitude = 0.0;
+  };
+  Jet octave(const Octave& o, double x, double z) const;
+  Jet octave(const Octave& o, const Jet& x, const Jet& z) const;  // on warped ground
+
+  Octave continent_[kContinentOctaves];
+  Octave ranges_[kRangeOctaves];
+  Octave ridges_[kRidgeOctaves];
+  Octave warp_[2];
+  Octave roughness_;
+  Octave detail_[kDetailOctaves];
+  Octave moisture_[kMoistureOctaves];
+};
+
+}  // namespace sky
