@@ -7,6 +7,7 @@
 // (start positions are limited to 1e10 m).
 #pragma once
 
+#include <cmath>  // std::floor: exact on every IEEE target
 #include <cstdint>
 
 #include "core/math/jet.h"
@@ -35,10 +36,25 @@ struct LatticeAxis {
   double dw;     // fadeDerivative(t)
 };
 
-LatticeAxis latticeAxis(double u);
+inline LatticeAxis latticeAxis(double u) {
+  const double cell = std::floor(u);
+  const double t = u - cell;
+  return {static_cast<std::int64_t>(cell), t, fade(t), fadeDerivative(t)};
+}
 
 // Hash of a lattice corner; the gradient is one of 8 directions chosen by its low bits.
-std::uint32_t latticeHash(std::uint32_t seed, std::int64_t ix, std::int64_t iz);
+inline std::uint32_t latticeHash(std::uint32_t seed, std::int64_t ix, std::int64_t iz) {
+  // Integer mixing (in the style of lowbias32): wraps at 2^32 cells, far beyond any flight.
+  std::uint32_t h = static_cast<std::uint32_t>(ix) * 0x8da6b343u;
+  h ^= static_cast<std::uint32_t>(iz) * 0xd8163841u;
+  h ^= seed * 0xcb1ab31fu;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return h;
+}
 
 // The 8 gradient directions: axes and diagonals (unnormalised, as in improved Perlin noise).
 inline constexpr double kGradX[8] = {1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 0.0, 0.0};
@@ -84,9 +100,40 @@ inline NoiseSample perlinNoise(std::uint32_t seed, double x, double z) {
 }
 
 // The same octave with its second derivatives, in lattice units: value and gradient equal
-// perlinNoise's bit for bit. For height functions whose later layers depend on the slope of
-// earlier ones (core/terrain/continents.h).
-Jet perlinNoiseJet(std::uint32_t seed, double x, double z);
+// perlinNoise's bit for bit (the same operations in the same order). For height functions whose
+// later layers depend on the slope of earlier ones (core/terrain/continents.h).
+inline Jet perlinNoiseJet(std::uint32_t seed, double x, double z) {
+  const LatticeAxis ax = latticeAxis(x);
+  const LatticeAxis az = latticeAxis(z);
+  const std::uint32_t g00 = latticeHash(seed, ax.cell, az.cell) & 7u, g10 = latticeHash(seed, ax.cell + 1, az.cell) & 7u;
+  const std::uint32_t g01 = latticeHash(seed, ax.cell, az.cell + 1) & 7u, g11 = latticeHash(seed, ax.cell + 1, az.cell + 1) & 7u;
+  const double tx0 = ax.t, tx1 = ax.t - 1.0;
+  const double tz0 = az.t, tz1 = az.t - 1.0;
+  const double n00 = kGradX[g00] * tx0 + kGradZ[g00] * tz0;
+  const double n10 = kGradX[g10] * tx1 + kGradZ[g10] * tz0;
+  const double n01 = kGradX[g01] * tx0 + kGradZ[g01] * tz1;
+  const double n11 = kGradX[g11] * tx1 + kGradZ[g11] * tz1;
+  const double b = n10 - n00;
+  const double c = n01 - n00;
+  const double d = n00 - n10 - n01 + n11;
+  // b, c and d are linear in the offsets, with gradients (bx, bz), (cx, cz), (dx, dz): only the
+  // fade weights curve.
+  const double bx = kGradX[g10] - kGradX[g00], bz = kGradZ[g10] - kGradZ[g00];
+  const double cx = kGradX[g01] - kGradX[g00], cz = kGradZ[g01] - kGradZ[g00];
+  const double dx = kGradX[g00] - kGradX[g10] - kGradX[g01] + kGradX[g11];
+  const double dz = kGradZ[g00] - kGradZ[g10] - kGradZ[g01] + kGradZ[g11];
+  const double gx = kGradX[g00] + bx * ax.w + cx * az.w + dx * ax.w * az.w;
+  const double gz = kGradZ[g00] + bz * ax.w + cz * az.w + dz * ax.w * az.w;
+  const double ddwx = fadeSecondDerivative(ax.t), ddwz = fadeSecondDerivative(az.t);
+  Jet j;
+  j.value = n00 + b * ax.w + c * az.w + d * ax.w * az.w;
+  j.ddx = gx + (b + d * az.w) * ax.dw;
+  j.ddz = gz + (c + d * ax.w) * az.dw;
+  j.dxx = 2.0 * (bx + dx * az.w) * ax.dw + (b + d * az.w) * ddwx;
+  j.dzz = 2.0 * (cz + dz * ax.w) * az.dw + (c + d * ax.w) * ddwz;
+  j.dxz = (bz + dz * az.w) * ax.dw + (cx + dx * ax.w) * az.dw + d * ax.dw * az.dw;
+  return j;
+}
 
 // height(x, z) = offset + sum_{i<octaves} amplitude * persistence^i * noise_i(frequency * lacunarity^i * (x, z))
 // Each octave hashes with its own seed so octaves are uncorrelated.
