@@ -22,6 +22,7 @@ add_executable(skyscape_unit_tests
   unit/sim/test_simulation.cpp
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp
+  unit/terrain/test_continents.cpp
   unit/terrain/test_design_terrain.cpp
   unit/terrain/test_lod_selection.cpp
   unit/terrain/test_streaming_flight.cpp

@@ -82,6 +82,7 @@ void App::onContextRestored() {
 void App::streamTerrain() {
   applyViewRange();
   terrain_.reset();  // joins the old workers before the new terrain starts
+  terrainParams_.preset = settings_.terrain;
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
   sim_.setGround([t = terrain_->sharedTerrain()](double x, double z) { return t->heightAt(x, z); });
   terrainWarm_ = false;
@@ -120,7 +121,7 @@ void App::saveSettings() {
 void App::applyHud(const HudActions& actions) {
   settings_ = clampSettings(settings_);  // typed values obey the flags' limits
   if (actions.settingsChanged) saveSettings();
-  if (actions.regenerate) {
+  if (actions.regenerate || settings_.terrain != terrainParams_.preset) {
     newWorld();
   } else if (actions.viewChanged) {
     streamTerrain();
@@ -203,6 +204,7 @@ FrameReport App::report() const {
   r.width = fb.x;
   r.height = fb.y;
   r.seed = settings_.seed;
+  r.terrain = terrainPresetName(terrainParams_.preset);
   r.timeOfDay = settings_.timeOfDay;
   r.simTime = sim_.time();
   r.position = s.position;

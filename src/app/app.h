@@ -38,8 +38,8 @@ class App {
   void handleEvents();
   void act(Action action);  // the app's actions, from a person or a script
   void applyHud(const HudActions& actions);
-  void newWorld();        // new seed: terrain and the plane's start
-  void streamTerrain();   // stream the terrain again (seed, view distance, lost context)
+  void newWorld();        // new seed or terrain preset: terrain and the plane's start
+  void streamTerrain();   // stream the terrain again (seed, preset, view distance, lost context)
   void applyViewRange();
   void applyTimeOfDay();
   void saveSettings();
@@ -50,7 +50,7 @@ class App {
 
   Window& window_;
   Host& host_;
-  const TerrainParams terrainParams_;  // the world's tiles and noise (the same for every seed)
+  TerrainParams terrainParams_;  // the world's tiles and height function (preset: settings_.terrain, set by streamTerrain)
   Settings settings_;
   Settings stored_;      // what the settings file holds
   Settings panelBase_;   // settings_ as of the last save: the panel's edits since differ from it

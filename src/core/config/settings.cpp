@@ -17,7 +17,7 @@ namespace {
 // ---- The table ------------------------------------------------------------------------------
 
 using Field = std::variant<std::uint32_t Settings::*, int Settings::*, double Settings::*, bool Settings::*,
-                           std::string Settings::*, std::optional<glm::dvec3> Settings::*>;
+                           std::string Settings::*, std::optional<glm::dvec3> Settings::*, TerrainPreset Settings::*>;
 
 enum Flags : unsigned {
   kPersisted = 1u << 0,    // saved by the panel, read back from the settings file
@@ -45,6 +45,8 @@ constexpr double kMaxCoordinate = 1e10;
 const std::vector<Option>& options() {
   static const std::vector<Option> table = {
       {"seed", "N", "world seed", &Settings::seed, 0, 4294967295.0, kPersisted},
+      {"terrain", "PRESET", "the world: classic (the original design's hills) or continents (coasts, ranges, plains)",
+       &Settings::terrain, 0, 0, kPersisted},
       {"width", "W", "window width", &Settings::width, 64, 16384},
       {"height", "H", "window height", &Settings::height, 64, 16384},
       {"frames", "N", "render N frames, then exit; 0 = until closed", &Settings::frames, 0, 100000000, kDesktopOnly},
@@ -126,6 +128,12 @@ bool parseBool(const std::string& s, bool& out) {
 
 std::string rangeText(const Option& o) { return formatNumber(o.lo) + ".." + formatNumber(o.hi); }
 
+std::string presetNames() {  // "classic or continents"
+  std::string names;
+  for (const TerrainPreset p : kTerrainPresets) names += (names.empty() ? "" : " or ") + std::string(terrainPresetName(p));
+  return names;
+}
+
 // Applies `value` to the option's field; returns what is expected when the value is bad.
 std::string applyValue(const Option& o, const std::string& value, Settings& s) {
   return std::visit(
@@ -133,6 +141,8 @@ std::string applyValue(const Option& o, const std::string& value, Settings& s) {
         using T = FieldType<decltype(member)>;
         if constexpr (std::is_same_v<T, bool>) {
           return parseBool(value, s.*member) ? std::string() : "on or off";
+        } else if constexpr (std::is_same_v<T, TerrainPreset>) {
+          return parseTerrainPreset(value, s.*member) ? std::string() : presetNames();
         } else if constexpr (std::is_integral_v<T>) {
           long long x;
           if (!parseInteger(value, x) || x < o.lo || x > o.hi) return "an integer " + rangeText(o);
@@ -175,6 +185,8 @@ std::string formatValue(const Option& o, const Settings& s) {
         using T = FieldType<decltype(member)>;
         if constexpr (std::is_same_v<T, bool>) {
           return s.*member ? "on" : "off";
+        } else if constexpr (std::is_same_v<T, TerrainPreset>) {
+          return terrainPresetName(s.*member);
         } else if constexpr (std::is_integral_v<T>) {
           return std::to_string(s.*member);
         } else if constexpr (std::is_same_v<T, double>) {
@@ -356,7 +368,7 @@ std::string settingsUsage() {
     std::string help = o.help;
     if (o.hi > o.lo && !std::holds_alternative<std::optional<glm::dvec3> Settings::*>(o.field)) {
       help += " (" + rangeText(o) + ", default " + formatValue(o, defaults) + ")";
-    } else if (std::holds_alternative<bool Settings::*>(o.field)) {
+    } else if (std::holds_alternative<bool Settings::*>(o.field) || std::holds_alternative<TerrainPreset Settings::*>(o.field)) {
       help += " (default " + formatValue(o, defaults) + ")";
     }
     s << lhs << " " << help << "\n";

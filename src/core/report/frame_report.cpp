@@ -12,6 +12,7 @@ std::string toJson(const FrameReport& r) {
       .add("width", r.width)
       .add("height", r.height)
       .add("seed", static_cast<long long>(r.seed))
+      .add("terrain", r.terrain)
       .add("timeOfDay", r.timeOfDay)
       .add("simTime", r.simTime)
       .addArray("position", {r.position.x, r.position.y, r.position.z})

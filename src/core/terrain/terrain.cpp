@@ -52,7 +52,7 @@ float coarseHeightAt(const std::vector<TerrainVertex>& v, int cells, int c, int 
 }
 
 Terrain::Terrain(std::uint32_t seed, const TerrainParams& params)
-    : params_(params), fbm_(seed, params.fbm) {}
+    : params_(params), fbm_(seed, params.fbm), continents_(seed) {}
 
 namespace {
 
@@ -67,17 +67,17 @@ std::uint8_t toByte(float v) {
 }  // namespace
 
 glm::vec3 Terrain::normalAt(double x, double z) const {
-  const NoiseSample s = fbm_.sample(x, z);
+  const NoiseSample s = sample(x, z);
   return normalFromGradient(s.ddx, s.ddz);
 }
 
-void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const {
-  const int cells = params_.cellsPerTile;
-  const int n = cells + 1;
-  const std::size_t count = static_cast<std::size_t>(n) * n;
-  const double step = params_.cellSize * std::ldexp(1.0, key.level);
-  const glm::dvec3 origin = tileOrigin(params_, key);
+double Terrain::moistureAt(double x, double z) const {
+  return params_.preset == TerrainPreset::Classic ? 0.5 : continents_.moistureAt(x, z);
+}
 
+void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, TileScratch& s) const {
+  const int n = params_.cellsPerTile + 1;
+  const std::size_t count = static_cast<std::size_t>(n) * n;
   s.columns.resize(n);
   s.rows.resize(n);
   s.value.assign(count, fbm_.params().offset);
@@ -120,6 +120,41 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const
       }
     }
   }
+}
+
+void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, TileScratch& s) const {
+  const int n = params_.cellsPerTile + 1;
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  s.value.resize(count);
+  s.ddx.resize(count);
+  s.ddz.resize(count);
+  s.moisture.resize(count);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      // World coordinates exactly as heightAt() is asked for them: origin + index * step.
+      const double x = origin.x + c * step, z = origin.z + r * step;
+      const std::size_t i = static_cast<std::size_t>(r) * n + c;
+      const NoiseSample ns = continents_.sample(x, z);
+      s.value[i] = ns.value;
+      s.ddx[i] = ns.ddx;
+      s.ddz[i] = ns.ddz;
+      s.moisture[i] = static_cast<float>(continents_.moistureAt(x, z));
+    }
+  }
+}
+
+void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const {
+  const int cells = params_.cellsPerTile;
+  const int n = cells + 1;
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  const double step = params_.cellSize * std::ldexp(1.0, key.level);
+  const glm::dvec3 origin = tileOrigin(params_, key);
+  const bool classic = params_.preset == TerrainPreset::Classic;
+  if (classic) {
+    sampleClassicTile(origin, step, s);
+  } else {
+    sampleContinentsTile(origin, step, s);
+  }
 
   out.key = key;
   out.origin = origin;
@@ -130,7 +165,7 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       const float h = static_cast<float>(s.value[i]);
       const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
-      const glm::vec3 col = terrainColour(h, 1.0f - nrm.y);
+      const glm::vec3 col = classic ? terrainColour(h, 1.0f - nrm.y) : continentsColour(h, 1.0f - nrm.y, s.moisture[i]);
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),
                          nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), 255, h};
       minH = std::min(minH, h);

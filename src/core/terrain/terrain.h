@@ -1,5 +1,6 @@
-// The terrain: one height function (FBM of seeded Perlin noise) used by the mesh builder, the
-// collision query and the tests, and the square tiles the endless world is cut into.
+// The terrain: one height function, the preset's (terrain_preset.h: the original design's FBM of
+// seeded Perlin noise, or continents.h), used by the mesh builder, the collision query and the
+// tests, and the square tiles the endless world is cut into.
 //
 // World axes: x east, y up, z south; metres; double precision for world positions.
 // Tiles carry a level (size doubles per level) so a quadtree LOD can reuse the same store.
@@ -13,11 +14,16 @@
 #include <glm/vec3.hpp>
 
 #include "core/math/noise.h"
+#include "core/terrain/continents.h"
+#include "core/terrain/terrain_preset.h"
 
 namespace sky {
 
 struct TerrainParams {
-  FbmParams fbm;
+  // The world's height function and colours. This struct's default is the original design's
+  // (what the reference generators in tests/support describe); the app's is Settings::terrain.
+  TerrainPreset preset = TerrainPreset::Classic;
+  FbmParams fbm;  // classic's octaves
   // Cells along each side of a tile (vertices: cellsPerTile + 1): 128 m tiles at level 0, small
   // enough that the level of detail's patches hug the view (lod_selection.h).
   int cellsPerTile = 32;
@@ -81,6 +87,7 @@ struct TileScratch {
   std::vector<LatticeAxis> columns, rows;
   std::vector<std::uint32_t> hashRow0, hashRow1;
   std::vector<double> value, ddx, ddz;
+  std::vector<float> moisture;  // continents: the colours' moisture per vertex
 };
 
 class Terrain {
@@ -91,16 +98,26 @@ class Terrain {
   const TerrainParams& params() const { return params_; }
 
   // Height in metres and its gradient at a world point: the function the mesh is built from.
-  double heightAt(double x, double z) const { return fbm_.sample(x, z).value; }
+  NoiseSample sample(double x, double z) const {
+    return params_.preset == TerrainPreset::Classic ? fbm_.sample(x, z) : continents_.sample(x, z);
+  }
+  double heightAt(double x, double z) const { return sample(x, z).value; }
   glm::vec3 normalAt(double x, double z) const;
+  // The continents' moisture in [0, 1] (terrain_colour.h); classic has none (0.5).
+  double moistureAt(double x, double z) const;
 
-  // Builds the mesh of one tile. Heights equal heightAt() bit for bit at every vertex; the
-  // octave lattice axes are computed once per row and column instead of per vertex.
+  // Builds the mesh of one tile. Heights equal heightAt() bit for bit at every vertex. Classic
+  // computes its octaves' lattice axes once per row and column instead of per vertex (its
+  // lattices are axis-aligned); continents, whose lattices are turned, evaluates each vertex.
   void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch) const;
 
  private:
+  void sampleClassicTile(const glm::dvec3& origin, double step, TileScratch& s) const;
+  void sampleContinentsTile(const glm::dvec3& origin, double step, TileScratch& s) const;
+
   TerrainParams params_;
   Fbm fbm_;
+  Continents continents_;
 };
 
 }  // namespace sky

@@ -70,7 +70,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 }
 
 // The command line the README documents, flag by flag.
-const char* const kEveryFlag[] = {"seed", "width", "height", "frames", "dt", "screenshot", "stats", "script",
+const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames", "dt", "screenshot", "stats", "script",
                                   "shader-dir", "pos", "heading", "time", "view", "lod", "fog-start", "fog-end", "mouse",
                                   "invert-pitch", "wireframe", "msaa", "hud", "paused", "settings"};
 
@@ -209,6 +209,36 @@ TEST(Settings, TheViewReachesFurtherWithTheLevelOfDetail) {
   EXPECT_EQ(viewLimitWarning(off, ParseMode::Strict), "a view of 30000 m needs --lod on; with it off the view is 6144 m");
   EXPECT_NE(viewLimitWarning(off, ParseMode::Lenient).find("'lod' on"), std::string::npos);
   EXPECT_EQ(viewLimitWarning(clampSettings(off), ParseMode::Strict), "");
+}
+
+TEST(Settings, TheTerrainPresetIsAFlagAURLParameterAndPersists) {
+  const ParsedSettings classic = parseSettings({"--terrain", "classic"}, ParseMode::Strict);
+  ASSERT_TRUE(classic.ok()) << classic.error;
+  EXPECT_EQ(classic.settings.terrain, TerrainPreset::Classic);
+  EXPECT_EQ(parseSettings({"--terrain=continents"}, ParseMode::Strict).settings.terrain, TerrainPreset::Continents);
+  EXPECT_EQ(parseSettings({"--terrain", "bogus"}, ParseMode::Strict).error,
+            "invalid value 'bogus' for --terrain (expected classic or continents)");
+  // In the page a bad value warns and the setting keeps its value.
+  Settings base;
+  base.terrain = TerrainPreset::Continents;
+  const ParsedSettings page = parseSettings({"--terrain", "Classic"}, ParseMode::Lenient, base);
+  ASSERT_EQ(page.warnings.size(), 1u);
+  EXPECT_NE(page.warnings[0].find("'terrain'"), std::string::npos) << page.warnings[0];
+  EXPECT_EQ(page.settings.terrain, TerrainPreset::Continents);
+  EXPECT_EQ(parseSettings({"--terrain", "classic"}, ParseMode::Lenient, base).settings.terrain, TerrainPreset::Classic);
+  // Saved and read back, and a panel change of it is saved like the seed's.
+  for (const TerrainPreset p : kTerrainPresets) {
+    Settings s;
+    s.terrain = p;
+    EXPECT_NE(serializeSettings(s).find(std::string("terrain=") + terrainPresetName(p) + "\n"), std::string::npos);
+    const ParsedSettings back = parseSettingsText(serializeSettings(s));
+    EXPECT_TRUE(back.warnings.empty());
+    EXPECT_EQ(back.settings.terrain, p);
+  }
+  Settings after;
+  after.terrain = TerrainPreset::Classic == Settings{}.terrain ? TerrainPreset::Continents : TerrainPreset::Classic;
+  EXPECT_EQ(withChangedSettings(Settings{}, after, Settings{}).terrain, after.terrain);
+  EXPECT_NE(settingsUsage().find(std::string("default ") + terrainPresetName(Settings{}.terrain) + ")"), std::string::npos);
 }
 
 TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {

@@ -43,8 +43,9 @@ TEST(Stats, FrameReportJsonHasTheFieldsTestsRead) {
   r.simTime = 1.5;
   r.position = {1.0, 2.0, 3.0};
   r.crashed = true;
+  r.terrain = "continents";
   const std::string json = toJson(r);
-  for (const char* field : {"\"frames\":7", "\"simTime\":1.5", "\"position\":[1,2,3]", "\"crashed\":true",
+  for (const char* field : {"\"frames\":7", "\"simTime\":1.5", "\"position\":[1,2,3]", "\"crashed\":true", "\"terrain\":\"continents\"",
                             "\"pendingTiles\":", "\"holeFrames\":", "\"cameraPosition\":"}) {
     EXPECT_NE(json.find(field), std::string::npos) << field << " in " << json;
   }

@@ -1,0 +1,312 @@
+// The continents preset: its own golden hash (the same natively and in WebAssembly), the exact
+// gradient, smoothness 1e8 m out, tiles built from the one height function, the colours, and
+// statistics of a 1000 km x 1000 km sample (land, heights, snow, steep ground).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "core/terrain/terrain.h"
+#include "core/terrain/terrain_colour.h"
+
+namespace sky {
+namespace {
+
+TerrainParams continentsParams() {
+  TerrainParams p;
+  p.preset = TerrainPreset::Continents;
+  return p;
+}
+
+TileMesh build(const Terrain& t, const TileKey& key) {
+  TileMesh m;
+  TileScratch s;
+  t.buildTile(key, m, s);
+  return m;
+}
+
+// 1 - normal.y, as the tiles compute it for the colours.
+float steepnessOf(const NoiseSample& s) {
+  return 1.0f - glm::normalize(glm::vec3(static_cast<float>(-s.ddx), 1.0f, static_cast<float>(-s.ddz))).y;
+}
+
+// FNV-1a over exact bits.
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= p[i];
+      h *= 1099511628211ull;
+    }
+  }
+  void number(double v) { bytes(&v, sizeof v); }
+};
+
+// Heights, gradients and moisture on a 64 x 64 grid 300 km across (coasts, plains and ranges),
+// a few points 1e8 m out, and two tiles' vertices (heights, normals, colours, coarse heights).
+std::uint64_t hashContinents(std::uint32_t seed) {
+  const Terrain terrain(seed, continentsParams());
+  Fnv f;
+  for (int j = -32; j < 32; ++j) {
+    for (int i = -32; i < 32; ++i) {
+      const double x = i * 4637.25 + 0.125, z = j * 4711.5 - 0.375;
+      const NoiseSample s = terrain.sample(x, z);
+      f.number(s.value);
+      f.number(s.ddx);
+      f.number(s.ddz);
+      f.number(terrain.moistureAt(x, z));
+    }
+  }
+  for (int i = 0; i < 16; ++i) {
+    const NoiseSample s = terrain.sample(1e8 + i * 13.7, 1e8 - i * 7.3);
+    f.number(s.value);
+    f.number(s.ddx);
+    f.number(s.ddz);
+  }
+  for (const TileKey key : {TileKey{0, -3, 5}, TileKey{6, 2, -1}}) {
+    const TileMesh m = build(terrain, key);
+    f.bytes(m.vertices.data(), m.vertices.size() * sizeof(TerrainVertex));
+  }
+  return f.h;
+}
+
+TEST(Continents, GoldenHashIsIdenticalOnEveryTarget) {
+  // Computed once and committed: the native run and the WebAssembly run under Node must both
+  // reproduce it bit for bit. If the continents change on purpose, update the value (classic
+  // has its own, in test_noise.cpp, which must never change).
+  EXPECT_EQ(hashContinents(42), 0xd4b778d0cace19a5ull) << std::hex << "got 0x" << hashContinents(42);
+}
+
+TEST(Continents, IsTheTerrainOfItsPresetAndDiffersFromClassic) {
+  const Terrain continents(42, continentsParams());
+  const Terrain classic(42);
+  const Continents direct(42);
+  int different = 0;
+  for (int i = 0; i < 100; ++i) {
+    const double x = i * 977.0, z = i * -531.0;
+    EXPECT_EQ(continents.heightAt(x, z), direct.height(x, z));
+    different += continents.heightAt(x, z) != classic.heightAt(x, z);
+  }
+  EXPECT_EQ(different, 100);
+  EXPECT_EQ(classic.moistureAt(10.0, 20.0), 0.5) << "classic has no moisture";
+}
+
+TEST(Continents, GradientMatchesCentralDifferences) {
+  // Up to the mountains' crests (a crease on purpose, which these points miss), the gradient is
+  // the exact derivative of the height, the damping's share included. The difference quotient
+  // with a 1 mm step is good to about 1e-6 here; measured worst 5e-6 over 200 000 points.
+  const Terrain terrain(42, continentsParams());
+  const double e = 1e-3;
+  double worst = 0.0;
+  int steep = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const double x = -300000.0 + i * 211.37, z = 200000.0 - i * 157.93;
+    const NoiseSample s = terrain.sample(x, z);
+    const double gx = (terrain.heightAt(x + e, z) - terrain.heightAt(x - e, z)) / (2 * e);
+    const double gz = (terrain.heightAt(x, z + e) - terrain.heightAt(x, z - e)) / (2 * e);
+    worst = std::max({worst, std::fabs(gx - s.ddx), std::fabs(gz - s.ddz)});
+    steep += std::hypot(s.ddx, s.ddz) > 0.5;
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(steep, 30) << "the sample reaches steep ground, where the damping acts";
+}
+
+TEST(Continents, HeightsAreSmoothAndTheGradientExact1e8MetresOut) {
+  // Lattice cells are int64 plus a fraction per octave, as classic's: 1e8 m out, the heights
+  // along a 20 m line 10 cm apart bend no more than the finest octave does (second differences
+  // under 5 cm: float quantisation there would be metres), they agree with the integral of their
+  // own analytic gradient to millimetres, and that gradient with central differences.
+  const Terrain terrain(42, continentsParams());
+  const double x0 = 1e8, z0 = 1e8, dx = 0.1, dz = 0.05;
+  std::vector<NoiseSample> line;
+  for (int i = 0; i <= 200; ++i) line.push_back(terrain.sample(x0 + i * dx, z0 + i * dz));
+  double worstBend = 0.0, integral = line[0].value;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    if (i + 1 < line.size()) worstBend = std::max(worstBend, std::fabs(line[i + 1].value - 2 * line[i].value + line[i - 1].value));
+    integral += 0.5 * ((line[i - 1].ddx + line[i].ddx) * dx + (line[i - 1].ddz + line[i].ddz) * dz);
+  }
+  EXPECT_LT(worstBend, 0.05);
+  EXPECT_NEAR(integral, line.back().value, 0.005);
+  const double e = 2e-3;
+  for (int i = 0; i < 50; ++i) {
+    const double x = x0 + i * 37.1, z = z0 - i * 53.9;
+    const NoiseSample s = terrain.sample(x, z);
+    EXPECT_NEAR(s.ddx, (terrain.heightAt(x + e, z) - terrain.heightAt(x - e, z)) / (2 * e), 1e-4);
+    EXPECT_NEAR(s.ddz, (terrain.heightAt(x, z + e) - terrain.heightAt(x, z - e)) / (2 * e), 1e-4);
+  }
+  // The mesh there is as regular as near the origin (its vertices are local floats).
+  const TileMesh m = build(terrain, tileAt(terrain.params(), x0, z0));
+  for (int c = 0; c < terrain.params().cellsPerTile; ++c) {
+    EXPECT_NEAR(m.vertices[static_cast<std::size_t>(c + 1)].px - m.vertices[static_cast<std::size_t>(c)].px,
+                terrain.params().cellSize, 1e-4);
+  }
+}
+
+TEST(Continents, TileVerticesAreHeightAtAndNormalAtBitForBit) {
+  const Terrain terrain(7, continentsParams());
+  const int n = terrain.params().cellsPerTile + 1;
+  for (const TileKey key : {TileKey{0, -3, 5}, TileKey{4, 11, -2}}) {
+    const TileMesh m = build(terrain, key);
+    ASSERT_EQ(m.vertices.size(), static_cast<std::size_t>(n * n));
+    const double step = tileSize(terrain.params(), key.level) / terrain.params().cellsPerTile;
+    for (int r = 0; r < n; r += 4) {
+      for (int c = 0; c < n; c += 3) {
+        const TerrainVertex& v = m.vertices[static_cast<std::size_t>(r * n + c)];
+        const double x = m.origin.x + c * step, z = m.origin.z + r * step;
+        EXPECT_EQ(v.py, static_cast<float>(terrain.heightAt(x, z)));
+        const glm::vec3 nrm = terrain.normalAt(x, z);
+        EXPECT_EQ(v.nx, nrm.x);
+        EXPECT_EQ(v.nz, nrm.z);
+        const glm::vec3 colour = continentsColour(v.py, 1.0f - nrm.y, static_cast<float>(terrain.moistureAt(x, z)));
+        EXPECT_NEAR(v.r, colour.r * 255.0f, 0.51f);
+        EXPECT_NEAR(v.g, colour.g * 255.0f, 0.51f);
+      }
+    }
+  }
+}
+
+TEST(Continents, NeighbouringTilesShareTheirEdges) {
+  const Terrain terrain(3, continentsParams());
+  const int n = terrain.params().cellsPerTile + 1;
+  const TileMesh a = build(terrain, {0, 40, -7});
+  const TileMesh east = build(terrain, {0, 41, -7});
+  for (int i = 0; i < n; ++i) {
+    const TerrainVertex& va = a.vertices[static_cast<std::size_t>(i * n + n - 1)];
+    const TerrainVertex& vb = east.vertices[static_cast<std::size_t>(i * n)];
+    EXPECT_EQ(va.py, vb.py);
+    EXPECT_EQ(va.coarseHeight, vb.coarseHeight);
+    EXPECT_EQ(va.nx, vb.nx);
+    EXPECT_EQ(va.nz, vb.nz);
+  }
+}
+
+TEST(Continents, MoistureIsALargeScaleFieldInZeroToOne) {
+  const Terrain terrain(42, continentsParams());
+  double lo = 1.0, hi = 0.0, worstStep = 0.0;
+  double previous = terrain.moistureAt(0.0, 0.0);
+  for (int i = 1; i <= 2000; ++i) {
+    const double m = terrain.moistureAt(i * 250.0, i * 90.0);  // 530 km, 266 m apart
+    lo = std::min(lo, m);
+    hi = std::max(hi, m);
+    worstStep = std::max(worstStep, std::fabs(m - previous));
+    previous = m;
+  }
+  EXPECT_GE(lo, 0.0);
+  EXPECT_LE(hi, 1.0);
+  EXPECT_LT(lo, 0.2) << "dry places";
+  EXPECT_GT(hi, 0.8) << "wet places";
+  EXPECT_LT(worstStep, 0.05) << "no patchwork";
+}
+
+TEST(ContinentsColours, BeachesGrassForestRockAndSnowWhereTheyBelong) {
+  using namespace colours;
+  using namespace continentsColours;
+  const auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 0.03f; };
+  EXPECT_TRUE(near(continentsColour(1.0f, 0.0f, 0.5f), kSand)) << "a flat beach";
+  EXPECT_FALSE(near(continentsColour(1.0f, 0.3f, 0.5f), kSand)) << "no sand on a steep coast";
+  EXPECT_TRUE(near(continentsColour(-3.0f, 0.0f, 0.5f), kWetSand)) << "the coast's drowned vertices are wet sand";
+  EXPECT_TRUE(near(continentsColour(300.0f, 0.0f, 0.05f), kDryGrass));
+  EXPECT_TRUE(near(continentsColour(300.0f, 0.0f, 0.5f), kGrass));
+  EXPECT_TRUE(near(continentsColour(300.0f, 0.0f, 0.95f), kForest));
+  EXPECT_TRUE(near(continentsColour(2000.0f, 0.0f, 0.5f), kAlpine)) << "above the tree line";
+  EXPECT_TRUE(near(continentsColour(300.0f, 0.5f, 0.5f), kDarkRock)) << "a cliff";
+  EXPECT_TRUE(near(continentsColour(3000.0f, 0.0f, 0.5f), kSnow));
+  EXPECT_TRUE(near(continentsColour(3000.0f, 0.5f, 0.5f), kDarkRock)) << "no snow on a high cliff";
+  EXPECT_EQ(continentsSnow(1900.0f, 0.0f, 1.0f), 0.0f) << "no snow below the snow line";
+  EXPECT_GT(continentsSnow(2300.0f, 0.0f, 1.0f), continentsSnow(2300.0f, 0.0f, 0.0f)) << "wet: a lower snow line";
+  // No jumps: small steps in height, slope or moisture change the colour a little.
+  for (const float m : {0.1f, 0.5f, 0.9f}) {
+    for (float h = -10.0f; h < 3200.0f; h += 0.05f) {
+      EXPECT_LT(glm::length(continentsColour(h + 0.05f, 0.05f, m) - continentsColour(h, 0.05f, m)), 0.08f) << h;
+    }
+    for (float s = 0.0f; s < 0.6f; s += 0.002f) {
+      EXPECT_LT(glm::length(continentsColour(600.0f, s + 0.002f, m) - continentsColour(600.0f, s, m)), 0.05f) << s;
+    }
+  }
+}
+
+// ---- Statistics of the world -----------------------------------------------------------------
+
+struct WorldStats {
+  double land = 0, snowOfLand = 0, steepOfLand = 0, sandOfLand = 0;
+  double p10 = 0, p50 = 0, p90 = 0, p99 = 0, highest = 0, deepest = 0;
+};
+
+// 1000 km x 1000 km around the origin, one sample every 2 km (250 000), heights with their
+// analytic slope. Steep: slope over 0.7 (35 degrees); snow: continentsSnow above 0.5.
+WorldStats measure(std::uint32_t seed) {
+  const Terrain terrain(seed, continentsParams());
+  std::vector<double> land;
+  WorldStats w;
+  int count = 0, snow = 0, steep = 0, sand = 0;
+  for (int j = 0; j < 500; ++j) {
+    for (int i = 0; i < 500; ++i) {
+      const double x = -500000.0 + i * 2000.0 + 0.37, z = -500000.0 + j * 2000.0 + 0.61;
+      const NoiseSample s = terrain.sample(x, z);
+      ++count;
+      w.deepest = std::min(w.deepest, s.value);
+      if (s.value < 0.0) continue;
+      land.push_back(s.value);
+      const float moisture = static_cast<float>(terrain.moistureAt(x, z));
+      steep += std::hypot(s.ddx, s.ddz) > 0.7;
+      snow += continentsSnow(static_cast<float>(s.value), steepnessOf(s), moisture) > 0.5f;
+      sand += s.value < 2.0;
+    }
+  }
+  std::sort(land.begin(), land.end());
+  const auto percentile = [&](double p) { return land[static_cast<std::size_t>(p * static_cast<double>(land.size() - 1))]; };
+  const double n = static_cast<double>(land.size());
+  w.land = n / count;
+  w.snowOfLand = snow / n;
+  w.steepOfLand = steep / n;
+  w.sandOfLand = sand / n;
+  w.p10 = percentile(0.1);
+  w.p50 = percentile(0.5);
+  w.p90 = percentile(0.9);
+  w.p99 = percentile(0.99);
+  w.highest = land.back();
+  return w;
+}
+
+TEST(ContinentsStatistics, LandSeaRangesAndSnowInProportion) {
+  // Measured (natively and under Node, the same numbers), seeds 1 / 42 / 2024:
+  //   land 49.2 / 51.5 / 50.0 %, p10 117 / 119 / 125 m, p50 410 / 401 / 415 m,
+  //   p90 1193 / 1222 / 1282 m, p99 2643 / 2671 / 2684 m, highest 3989 / 3936 / 3993 m,
+  //   deepest -1533 / -1523 / -1504 m, snow 2.0 / 2.1 / 2.1 % of land, steep 2.7 / 3.0 / 3.1 %
+  //   of land, beach (0-2 m) 0.15 / 0.13 / 0.13 % of land.
+  // The ranges asserted: land 35-65 % (continents and sea in balance, not a water world or one
+  // continent); half the land below 250-600 m (lowlands and hills), p99 in the mountains
+  // (2000-3200 m), peaks 3000-4500 m; snow 1-8 % of land (the high peaks, not the ranges
+  // entire); steep ground 1-8 % (cliffs and range flanks, not everywhere); the sea reaching
+  // 1000 m deep.
+  for (const std::uint32_t seed : {1u, 42u, 2024u}) {
+    const WorldStats w = measure(seed);
+    std::printf("seed %u: land %.1f %%, heights p10 %.0f p50 %.0f p90 %.0f p99 %.0f max %.0f m, deepest %.0f m, "
+                "snow %.1f %% of land, steep %.1f %%, beach (< 2 m) %.2f %%\n",
+                seed, 100 * w.land, w.p10, w.p50, w.p90, w.p99, w.highest, w.deepest, 100 * w.snowOfLand,
+                100 * w.steepOfLand, 100 * w.sandOfLand);
+    EXPECT_GT(w.land, 0.35) << seed;
+    EXPECT_LT(w.land, 0.65) << seed;
+    EXPECT_GT(w.p50, 250.0) << seed;
+    EXPECT_LT(w.p50, 600.0) << seed;
+    EXPECT_GT(w.p99, 2000.0) << seed;
+    EXPECT_LT(w.p99, 3200.0) << seed;
+    EXPECT_GT(w.highest, 3000.0) << seed;
+    EXPECT_LT(w.highest, 4500.0) << seed;
+    EXPECT_LT(w.deepest, -1000.0) << seed;
+    EXPECT_GT(w.snowOfLand, 0.01) << seed;
+    EXPECT_LT(w.snowOfLand, 0.08) << seed;
+    EXPECT_GT(w.steepOfLand, 0.01) << seed;
+    EXPECT_LT(w.steepOfLand, 0.08) << seed;
+  }
+}
+
+}  // namespace
+}  // namespace sky
