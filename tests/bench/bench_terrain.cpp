@@ -5,8 +5,11 @@
 //       vertex for central-difference normals, height-band colour. The headline ratio.
 //   (r) the same per-point structure over the project's own noise in double
 //       (tests/support/reference_terrain.h): the generator (b) must agree with it.
-//   (b) the project's generator: per-row/column lattice axes, hashes per lattice cell,
-//       analytic gradients.
+//   (b) the project's generator, classic preset: per-row/column lattice axes, hashes per lattice
+//       cell, analytic gradients.
+//   (c) the continents preset (the default world, core/terrain/continents.h): 19-23 octaves with
+//       second derivatives per vertex on turned lattices, over tiles spread across 1000 km
+//       (sea, plains and ranges: the ranges evaluate their ridges too, so they cost more).
 // All single-threaded in one run; their ratios are what matters on a noisy machine.
 #include <algorithm>
 #include <chrono>
@@ -143,6 +146,30 @@ int main(int argc, char** argv) {
   std::printf("(b) skyscape        : %8.1f ns/vertex (height + analytic normal + colour)\n", ns(bestB));
   std::printf("speed-up a/b        : %8.1fx (against the design's algorithm)\n", bestA / bestB);
   std::printf("speed-up r/b        : %8.1fx\n", bestR / bestB);
+
+  TerrainParams continentsParams;
+  continentsParams.preset = TerrainPreset::Continents;
+  const Terrain continents(42, continentsParams);
+  std::vector<TileKey> spread;
+  for (int i = 0; i < tiles; ++i) spread.push_back({0, (i * 977) % 7800 - 3900, (i * 613) % 7800 - 3900});
+  double bestC = 1e30, slowestTile = 0.0;
+  for (int round = 0; round < 3; ++round) {
+    double total = 0.0, slowest = 0.0;
+    for (const TileKey& k : spread) {
+      const auto t = Clock::now();
+      continents.buildTile(k, mesh, scratch);
+      const double s = secondsSince(t);
+      total += s;
+      slowest = std::max(slowest, s);
+    }
+    if (total < bestC) {
+      bestC = total;
+      slowestTile = slowest;
+    }
+  }
+  std::printf("(c) continents      : %8.1f ns/vertex (the default world; slowest tile %.1f ns/vertex, in a range)\n",
+              ns(bestC), slowestTile * 1e9 / verticesPerTile);
+  std::printf("cost c/b            : %8.1fx (continents against classic)\n", bestC / bestB);
 
   // Throughput with every worker thread (where this runtime has threads).
   const int workers = SKYSCAPE_HAS_THREADS ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 0;
