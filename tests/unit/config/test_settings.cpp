@@ -239,6 +239,7 @@ TEST(Settings, TheTerrainPresetIsAFlagAURLParameterAndPersists) {
   after.terrain = TerrainPreset::Classic == Settings{}.terrain ? TerrainPreset::Continents : TerrainPreset::Classic;
   EXPECT_EQ(withChangedSettings(Settings{}, after, Settings{}).terrain, after.terrain);
   EXPECT_NE(settingsUsage().find(std::string("default ") + terrainPresetName(Settings{}.terrain) + ")"), std::string::npos);
+  EXPECT_EQ(Settings{}.terrain, TerrainPreset::Continents) << "the world built for the far view is the default";
 }
 
 TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {
