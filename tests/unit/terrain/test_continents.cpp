@@ -101,7 +101,7 @@ TEST(Continents, IsTheTerrainOfItsPresetAndDiffersFromClassic) {
 TEST(Continents, GradientMatchesCentralDifferences) {
   // Up to the mountains' crests (a crease on purpose, which these points miss), the gradient is
   // the exact derivative of the height, the damping's share included. The difference quotient
-  // with a 1 mm step is good to about 1e-6 here; measured worst 5e-6 over 200 000 points.
+  // with a 1 mm step is good to about 1e-6 here; measured worst 1e-6 over 200 000 points.
   const Terrain terrain(42, continentsParams());
   const double e = 1e-3;
   double worst = 0.0;
@@ -119,14 +119,16 @@ TEST(Continents, GradientMatchesCentralDifferences) {
 }
 
 TEST(Continents, HeightsAreSmoothAndTheGradientExact1e8MetresOut) {
-  // Lattice cells are int64 plus a fraction per octave, as classic's: 1e8 m out, the heights
-  // along a 20 m line 10 cm apart bend no more than the finest octave does (second differences
-  // under 5 cm: float quantisation there would be metres), they agree with the integral of their
-  // own analytic gradient to millimetres, and that gradient with central differences.
+  // Lattice cells are int64 plus a fraction per octave, as classic's: 1e8 m out, on a mountain
+  // flank (2584 m, slope 0.43), the heights along a 20 m line 10 cm apart bend no more than the
+  // finest octave does (second differences under 5 cm; measured 4.5 mm; float quantisation there
+  // would be metres), they agree with the integral of their own analytic gradient to millimetres
+  // (measured 0.05 mm), and that gradient with central differences (measured 4e-6).
   const Terrain terrain(42, continentsParams());
-  const double x0 = 1e8, z0 = 1e8, dx = 0.1, dz = 0.05;
+  const double x0 = 1e8 + 85000.0, z0 = 1e8, dx = 0.1, dz = 0.05;
   std::vector<NoiseSample> line;
   for (int i = 0; i <= 200; ++i) line.push_back(terrain.sample(x0 + i * dx, z0 + i * dz));
+  ASSERT_GT(line[0].value, 1500.0) << "a place in a range, where every layer counts";
   double worstBend = 0.0, integral = line[0].value;
   for (std::size_t i = 1; i < line.size(); ++i) {
     if (i + 1 < line.size()) worstBend = std::max(worstBend, std::fabs(line[i + 1].value - 2 * line[i].value + line[i - 1].value));
