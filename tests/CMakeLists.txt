@@ -16,11 +16,13 @@ add_executable(skyscape_unit_tests
   unit/input/test_input_script.cpp
   unit/math/test_camera.cpp
   unit/math/test_depth.cpp
+  unit/math/test_jet.cpp
   unit/math/test_noise.cpp
   unit/report/test_stats.cpp
   unit/sim/test_simulation.cpp
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp
+  unit/terrain/test_continents.cpp
   unit/terrain/test_design_terrain.cpp
   unit/terrain/test_lod_selection.cpp
   unit/terrain/test_streaming_flight.cpp
