@@ -93,9 +93,12 @@ void App::streamTerrain() {
 
 void App::newWorld() {
   streamTerrain();
-  // Without --pos: above the origin, lifted clear of the terrain there and ahead.
-  sim_.start(settings_.startPosition.value_or(glm::dvec3(0.0)), settings_.headingDegrees / kDegrees,
-             !settings_.startPosition);
+  // Without --pos: above the origin (in the continents, the nearest land to it, since the origin
+  // may be sea; classic keeps the original design's start), lifted clear of the terrain there
+  // and ahead.
+  glm::dvec3 start(0.0);
+  if (settings_.terrain == TerrainPreset::Continents) start = landNear(terrain_->terrain(), 0.0, 0.0) * glm::dvec3(1, 0, 1);
+  sim_.start(settings_.startPosition.value_or(start), settings_.headingDegrees / kDegrees, !settings_.startPosition);
 }
 
 void App::applyViewRange() {

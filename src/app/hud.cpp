@@ -108,6 +108,11 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
       actions.settingsChanged = true;
     }
     actions.settingsChanged |= ImGui::Checkbox("MSAA 4x (after a restart)", &settings.msaa);
+    bool continents = settings.terrain == TerrainPreset::Continents;
+    if (ImGui::Checkbox("Continents world (new; off: the original)", &continents)) {
+      settings.terrain = continents ? TerrainPreset::Continents : TerrainPreset::Classic;
+      actions.settingsChanged = true;  // the app starts a new world for it
+    }
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   ImGui::End();

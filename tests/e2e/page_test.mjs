@@ -271,7 +271,8 @@ test('k. the fullscreen button, F11 and a double-click on the view toggle fullsc
 test('l. "Copy link" copies a link to this place, and opening it starts there', async (t) => {
   const { page, context, errors } = await t.open({ options: SMALL });
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
-  await page.goto(`${url}?seed=42&pos=100,300,-50&heading=90&time=18.5&${NEAR}`);
+  // Not the default world, so the link must name it to open the same one.
+  await page.goto(`${url}?seed=42&terrain=continents&pos=100,300,-50&heading=90&time=18.5&${NEAR}`);
   await expectRunning(page, timeoutMs);
   // Paused (P), the program stays where the link says, so the two can be compared exactly.
   await page.keyboard.press('KeyP');
@@ -284,9 +285,10 @@ test('l. "Copy link" copies a link to this place, and opening it starts there', 
 
   const copied = new URL(link);
   assert.equal(`${copied.origin}${copied.pathname}`, url, 'the link is not to this page');
-  const keys = ['seed', 'pos', 'heading', ...(typeof s.timeOfDay === 'number' ? ['time'] : [])];
+  const keys = ['seed', 'pos', 'heading', ...(typeof s.timeOfDay === 'number' ? ['time'] : []), 'terrain'];
   assert.deepEqual([...copied.searchParams.keys()], keys);
   assert.equal(copied.searchParams.get('seed'), '42');
+  assert.equal(copied.searchParams.get('terrain'), 'continents');
   assert.deepEqual(copied.searchParams.get('pos').split(',').map(Number), s.position.map((v) => Number(v.toFixed(1))));
   assert.equal(Number(copied.searchParams.get('heading')), Number(s.headingDeg.toFixed(1)));
   if (typeof s.timeOfDay === 'number') assert.equal(Number(copied.searchParams.get('time')), Number(s.timeOfDay.toFixed(2)));
@@ -314,6 +316,7 @@ test('l. "Copy link" copies a link to this place, and opening it starts there', 
   const distance = Math.hypot(...there.position.map((v, i) => v - linkPos[i]));
   t.note(`opened: ${JSON.stringify({ position: there.position, headingDeg: there.headingDeg, simTime: there.simTime })}`);
   assert.equal(there.seed, 42);
+  assert.equal(there.terrain, 'continents', 'the link opened another world');
   // It flies on from there: at most cruise speed (50 m/s) times the time it has flown.
   assert.ok(distance <= 60 * there.simTime + 0.2, `started ${distance.toFixed(1)} m from the link's position after ${there.simTime} s`);
   assert.ok(Math.abs(there.headingDeg - Number(copied.searchParams.get('heading'))) < 0.5, 'the heading differs');

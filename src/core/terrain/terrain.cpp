@@ -51,6 +51,30 @@ float coarseHeightAt(const std::vector<TerrainVertex>& v, int cells, int c, int 
   return h(c, r);
 }
 
+glm::dvec3 landNear(const Terrain& terrain, double x, double z, double lowest, double highest, double step,
+                    double radius) {
+  const auto land = [&](double px, double pz, glm::dvec3& out) {
+    const double h = terrain.heightAt(px, pz);
+    if (!(h >= lowest && h <= highest)) return false;
+    out = {px, h, pz};
+    return true;
+  };
+  glm::dvec3 found;
+  if (land(x, z, found)) return found;
+  const int rings = static_cast<int>(radius / step);
+  for (int ring = 1; ring <= rings; ++ring) {
+    // The ring's square, side by side, each side from one corner up to the next.
+    for (int i = -ring; i < ring; ++i) {
+      const double a = i * step, r = ring * step;
+      if (land(x + a, z - r, found) || land(x + r, z + a, found) || land(x - a, z + r, found) ||
+          land(x - r, z - a, found)) {
+        return found;
+      }
+    }
+  }
+  return {x, terrain.heightAt(x, z), z};
+}
+
 Terrain::Terrain(std::uint32_t seed, const TerrainParams& params)
     : params_(params), fbm_(seed, params.fbm), continents_(seed) {}
 

@@ -90,6 +90,14 @@ struct TileScratch {
   std::vector<float> moisture;  // continents: the colours' moisture per vertex
 };
 
+class Terrain;
+
+// Where a flight starts in a world whose origin may be sea: the first point of a square spiral
+// of `step` metres around (x, z), out to `radius`, whose ground is land between `lowest` and
+// `highest` metres ((x, z) itself when it is). y is the ground there. None found: (x, z).
+glm::dvec3 landNear(const Terrain& terrain, double x, double z, double lowest = 30.0, double highest = 600.0,
+                    double step = 500.0, double radius = 100000.0);
+
 class Terrain {
  public:
   Terrain(std::uint32_t seed, const TerrainParams& params = {});

@@ -312,3 +312,30 @@ TEST(ContinentsStatistics, LandSeaRangesAndSnowInProportion) {
 
 }  // namespace
 }  // namespace sky
+
+namespace sky {
+namespace {
+
+// A flight in the continents starts over land, whatever the origin is: the nearest point of
+// a spiral that is, and a point on land is its own answer.
+TEST(Continents, TheStartIsTheNearestLand) {
+  TerrainParams params;
+  params.preset = TerrainPreset::Continents;
+  for (const std::uint32_t seed : {1u, 42u, 2024u}) {
+    const Terrain terrain(seed, params);
+    const glm::dvec3 start = landNear(terrain, 0.0, 0.0);
+    EXPECT_GE(start.y, 30.0) << "seed " << seed;
+    EXPECT_LE(start.y, 600.0) << "seed " << seed;
+    EXPECT_EQ(start.y, terrain.heightAt(start.x, start.z));
+    EXPECT_LT(std::hypot(start.x, start.z), 100000.0);
+    const glm::dvec3 again = landNear(terrain, start.x, start.z);
+    EXPECT_EQ(again, start);
+  }
+  const Terrain classic(1);
+  const glm::dvec3 none = landNear(classic, 0.0, 0.0, 1e6, 2e6, 500.0, 2000.0);  // no ground that high
+  EXPECT_EQ(none.x, 0.0);
+  EXPECT_EQ(none.z, 0.0);
+}
+
+}  // namespace
+}  // namespace sky
