@@ -51,14 +51,19 @@ class Selector {
     return q_.frustum->intersects(offset + glm::vec3(0.0f, lo, 0.0f), offset + glm::vec3(size, hi, size));
   }
 
+  // This node covers its square: drawn when ready, else a hole in the view.
+  void cover(const TileKey& k) {
+    if (ready(k)) out.draw.push_back(lodPatch(lod_, k));
+    else out.complete = false;
+  }
+
   // `choosing`: no ancestor has been drawn, so this node or its descendants cover it.
   void visit(const TileKey& k, bool choosing) {
     if (!inView(k)) return;
     out.wanted.push_back(k);
     const bool split = k.level > 0 && lodDistance(terrain_, k, q_.eye, q_.eyeHeight) < lodRange(lod_, k.level - 1);
     if (!split) {
-      if (choosing && ready(k)) out.draw.push_back(lodPatch(lod_, k));
-      if (choosing && !ready(k)) out.complete = false;
+      if (choosing) cover(k);
       return;
     }
     TileKey children[4];
@@ -67,10 +72,7 @@ class Selector {
       children[i] = {k.level - 1, k.x * 2 + (i & 1), k.z * 2 + (i >> 1)};
       if (inView(children[i]) && !ready(children[i])) childrenReady = false;
     }
-    if (choosing && !childrenReady) {
-      if (ready(k)) out.draw.push_back(lodPatch(lod_, k));
-      else out.complete = false;
-    }
+    if (choosing && !childrenReady) cover(k);  // it stands in for them
     for (const TileKey& c : children) visit(c, choosing && childrenReady);
   }
 

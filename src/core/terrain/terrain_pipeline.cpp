@@ -21,7 +21,7 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   TerrainChanges changes;
   changes.dropAll = std::exchange(first_, false);
   if (range_.lod) {
-    const LodSelection selection = select(focus, nullptr);  // every direction: turning shows no holes
+    const LodSelection selection = select(focus, eyeHeight(focus), nullptr);  // every direction: turning shows no holes
     auto keep = std::make_shared<std::unordered_set<TileKey, TileKeyHash>>(selection.wanted.begin(), selection.wanted.end());
     streamer_.update(WantedTiles{selection.wanted, [keep](const TileKey& k) { return keep->count(k) > 0; }});
   } else {
@@ -65,10 +65,10 @@ double TerrainPipeline::eyeHeight(const glm::dvec3& eye) const {
   return std::max(0.0, eye.y - std::max(terrain_->heightAt(eye.x, eye.z), 0.0));
 }
 
-LodSelection TerrainPipeline::select(const glm::dvec3& eye, const Frustum* frustum) const {
+LodSelection TerrainPipeline::select(const glm::dvec3& eye, double heightAboveGround, const Frustum* frustum) const {
   LodQuery q;
   q.eye = eye;
-  q.eyeHeight = eyeHeight(eye);
+  q.eyeHeight = heightAboveGround;
   q.viewMetres = streamer_.range().loadMetres;
   q.frustum = frustum;
   q.ready = [this](const TileKey& k, float& lo, float& hi) { return streamer_.readyHeights(k, lo, hi); };
@@ -79,10 +79,11 @@ TerrainDrawList TerrainPipeline::drawList(const Camera& camera) const {
   const Frustum frustum(camera.projectionMatrix() * camera.rotationViewMatrix());
   TerrainDrawList out;
   if (range_.lod) {
-    LodSelection selection = select(camera.position, &frustum);
+    const double h = eyeHeight(camera.position);
+    LodSelection selection = select(camera.position, h, &frustum);
     out.patches = std::move(selection.draw);
     out.complete = selection.complete;
-    out.eyeHeight = static_cast<float>(eyeHeight(camera.position));
+    out.eyeHeight = static_cast<float>(h);
     return out;
   }
   out.complete = pendingTiles() == 0;  // one level: whole once every wanted tile is in

@@ -58,7 +58,7 @@ class TerrainPipeline {
 
  private:
   double eyeHeight(const glm::dvec3& eye) const;  // above the ground (or sea) under it, >= 0
-  LodSelection select(const glm::dvec3& eye, const Frustum* frustum) const;
+  LodSelection select(const glm::dvec3& eye, double heightAboveGround, const Frustum* frustum) const;
 
   std::shared_ptr<const Terrain> terrain_;
   ViewRange range_;  // as asked; the streamer serves its bounded copy
