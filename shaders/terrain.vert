@@ -26,21 +26,33 @@ struct Texel {
   vec3 normal;
   vec3 colour;
   float coarseHeight;
+  vec3 coarseNormal;  // the next coarser level's normal here
 };
+
+const float kLowestHeight = -16384.0, kHeightStep = 1.0 / 512.0;  // tile_texels.h
 
 float fromSnorm16(uint bits) {
   int s = int(bits << 16) >> 16;  // sign-extend the low 16 bits
   return max(float(s) / 32767.0, -1.0);
 }
 
+float fromSnorm8(uint bits) {
+  int s = int(bits << 24) >> 24;  // sign-extend the low 8 bits
+  return max(float(s) / 127.0, -1.0);
+}
+
+float fromHeight24(uint bits) { return float(bits & 0xffffffu) * kHeightStep + kLowestHeight; }
+
+vec3 upNormal(float nx, float nz) { return vec3(nx, sqrt(max(1.0 - nx * nx - nz * nz, 0.0)), nz); }
+
 Texel fetchTexel(ivec2 at, int layer) {
   uvec4 t = texelFetch(uTiles, ivec3(at, layer), 0);
   Texel o;
-  o.height = uintBitsToFloat(t.x);
-  float nx = fromSnorm16(t.y), nz = fromSnorm16(t.y >> 16);
-  o.normal = vec3(nx, sqrt(max(1.0 - nx * nx - nz * nz, 0.0)), nz);
+  o.height = fromHeight24(t.x);
+  o.normal = upNormal(fromSnorm16(t.y), fromSnorm16(t.y >> 16));
   o.colour = vec3(float(t.z & 255u), float((t.z >> 8) & 255u), float((t.z >> 16) & 255u)) / 255.0;
-  o.coarseHeight = uintBitsToFloat(t.w);
+  o.coarseHeight = fromHeight24(t.w);
+  o.coarseNormal = upNormal(fromSnorm8(t.x >> 24), fromSnorm8(t.w >> 24));
   return o;
 }
 
@@ -54,15 +66,21 @@ void main() {
   float k = clamp((d - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0);
 
   // The coarse height was built on the CPU (the tests check it); normal and colour morph too,
-  // towards the mean of the two vertices the coarse grid's edge through this one joins
-  // (terrain.h, coarseHeightAt), so lighting does not jump when a patch changes level.
+  // towards what the coarser level draws here: its own normal where it has a vertex, else the
+  // mean of the two vertices the coarse grid's edge through this one joins (terrain.h,
+  // coarseHeightAt), so lighting does not jump when a patch changes level.
   vec3 normal = t.normal, colour = t.colour;
   ivec2 odd = at & 1;
-  if (k > 0.0 && (odd.x | odd.y) != 0) {
-    ivec2 step = odd.x != 0 && odd.y != 0 ? ivec2(1, -1) : odd;
-    Texel a = fetchTexel(at - step, layer), b = fetchTexel(at + step, layer);
-    normal = normalize(mix(normal, 0.5 * (a.normal + b.normal), k));
-    colour = mix(colour, 0.5 * (a.colour + b.colour), k);
+  if (k > 0.0) {
+    vec3 coarseNormal = t.coarseNormal, coarseColour = colour;
+    if ((odd.x | odd.y) != 0) {
+      ivec2 step = odd.x != 0 && odd.y != 0 ? ivec2(1, -1) : odd;
+      Texel a = fetchTexel(at - step, layer), b = fetchTexel(at + step, layer);
+      coarseNormal = 0.5 * (a.coarseNormal + b.coarseNormal);
+      coarseColour = 0.5 * (a.colour + b.colour);
+    }
+    normal = normalize(mix(normal, coarseNormal, k));
+    colour = mix(colour, coarseColour, k);
   }
   float height = mix(t.height, t.coarseHeight, k);
 

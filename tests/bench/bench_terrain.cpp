@@ -9,7 +9,8 @@
 //       cell, analytic gradients.
 //   (c) the continents preset (--terrain continents, core/terrain/continents.h): 19-23 octaves with
 //       second derivatives per vertex on turned lattices, over tiles spread across 1000 km
-//       (sea, plains and ranges: the ranges evaluate their ridges too, so they cost more).
+//       (sea, plains and ranges: the ranges evaluate their ridges too, so they cost more), and
+//       the tiles of coarser levels over the same places, which leave out the finest octaves.
 // All single-threaded in one run; their ratios are what matters on a noisy machine.
 #include <algorithm>
 #include <chrono>
@@ -170,6 +171,23 @@ int main(int argc, char** argv) {
   std::printf("(c) continents      : %8.1f ns/vertex (--terrain continents; slowest tile %.1f ns/vertex, in a range)\n",
               ns(bestC), slowestTile * 1e9 / verticesPerTile);
   std::printf("cost c/b            : %8.1fx (continents against classic)\n", bestC / bestB);
+  // Coarse levels evaluate fewer detail octaves (Continents::detailOctavesAt): the tiles of
+  // levels 3 and 6 that hold the same places.
+  for (const int level : {3, 6}) {
+    std::vector<TileKey> coarse;
+    for (const TileKey& k : spread) {
+      const glm::dvec3 o = tileOrigin(continents.params(), k);
+      coarse.push_back(tileAt(continents.params(), o.x, o.z, level));
+    }
+    double best = 1e30;
+    for (int round = 0; round < 3; ++round) {
+      const auto t = Clock::now();
+      for (const TileKey& k : coarse) continents.buildTile(k, mesh, scratch);
+      best = std::min(best, secondsSince(t));
+    }
+    std::printf("(c) level %d         : %8.1f ns/vertex (%d of %d detail octaves; %.2fx level 0's cost)\n", level, ns(best),
+                Continents::detailOctavesAt(level), Continents::kDetailOctaves, best / bestC);
+  }
 
   // Throughput with every worker thread (where this runtime has threads).
   const int workers = SKYSCAPE_HAS_THREADS ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 0;

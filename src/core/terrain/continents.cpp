@@ -1,6 +1,7 @@
 #include "core/terrain/continents.h"
 
-#include <cmath>  // std::sqrt: IEEE 754 requires it correctly rounded (SSE2 sqrtsd, wasm f64.sqrt)
+#include <algorithm>  // std::fill, std::min
+#include <cmath>      // std::sqrt: IEEE 754 requires it correctly rounded (SSE2 sqrtsd, wasm f64.sqrt)
 
 namespace sky {
 
@@ -57,7 +58,7 @@ constexpr double kRidgeOffset = 0.2;
 constexpr double kRidgeWeightFull = 0.5;
 // The detail's amplitude factor: plains 0.15 to hills 1, times 0.4 at the coast to 1 inland;
 // in the ranges it blends to kRangeRoughness.
-constexpr double kPlainsRoughness = 0.15, kCoastRoughness = 0.4, kRangeRoughness = 2.0;
+constexpr double kPlainsRoughness = 0.15, kCoastRoughness = 0.4, kRangeRoughness = Continents::kMaxRoughness;
 constexpr double kHillsFrom = -0.2, kHillsTo = 0.3;
 // k in the damping weight 1 / (1 + k^2 |gradient so far|^2): an octave above ground sloping 0.5 counts 64 %.
 constexpr double kDamping = 1.5;
@@ -161,7 +162,9 @@ Jet Continents::octave(const Octave& o, double x, double z) const {
   return w;
 }
 
-NoiseSample Continents::sample(double x, double z) const {
+double Continents::detailAmplitude(int i) { return std::ldexp(kDetailAmplitude, -i); }
+
+NoiseSample Continents::sample(double x, double z, int detailOctaves, NoiseSample* partials) const {
   // Land and sea.
   Jet continent;
   for (const Octave& o : continent_) continent = continent + o.amplitude * octave(o, x, z);
@@ -202,7 +205,10 @@ NoiseSample Continents::sample(double x, double z) const {
   double sx = kDamping * large.ddx, sz = kDamping * large.ddz;
   double cxx = kDamping * large.dxx, cxz = kDamping * large.dxz, czz = kDamping * large.dzz;
   NoiseSample out{large.value, large.ddx, large.ddz};
-  for (const Octave& o : detail_) {
+  detailOctaves = std::min(detailOctaves, kDetailOctaves);
+  for (int i = 0; i < detailOctaves; ++i) {
+    if (partials != nullptr) partials[i] = out;
+    const Octave& o = detail_[i];
     const Jet t = roughness * (o.amplitude * octave(o, x, z));
     sx += kDamping * t.ddx;
     sz += kDamping * t.ddz;
@@ -216,6 +222,7 @@ NoiseSample Continents::sample(double x, double z) const {
     out.ddx += t.ddx * w + t.value * wx;
     out.ddz += t.ddz * w + t.value * wz;
   }
+  if (partials != nullptr) std::fill(partials + detailOctaves, partials + kDetailOctaves + 1, out);
   return out;
 }
 

@@ -28,9 +28,26 @@ class Continents {
  public:
   explicit Continents(std::uint32_t seed);
 
-  // Height in metres above sea level and its gradient.
-  NoiseSample sample(double x, double z) const;
+  // Height in metres above sea level and its gradient, every octave.
+  NoiseSample sample(double x, double z) const { return sample(x, z, kDetailOctaves); }
   double height(double x, double z) const { return sample(x, z).value; }
+  // The same with only the first `detailOctaves` detail octaves (the level of detail's coarse
+  // tiles, detailOctavesAt). `partials`, when given, gets kDetailOctaves + 1 samples: [k] is the
+  // height with the first k detail octaves, computed on the way, so it equals sample(x, z, k) bit
+  // for bit (the next level's height, for the morph; the colours' height). Leaving the finest
+  // octaves out changes the height by no more than their amplitudes times kMaxRoughness (times
+  // the noise's range, about 1): the coarse levels are the fine world, seen from afar.
+  NoiseSample sample(double x, double z, int detailOctaves, NoiseSample* partials = nullptr) const;
+  // Detail octaves a tile of `level` evaluates: all at level 0, one fewer per level up, so the
+  // finest has about two of the level's cells per wavelength (7.8 m at 4 m cells, 15.6 m at 8 m).
+  static int detailOctavesAt(int level) { return level >= kDetailOctaves ? 0 : kDetailOctaves - (level < 0 ? 0 : level); }
+  // Detail octaves the colours see (down to 125 m): the rock on steep ground and the snow line
+  // follow the large shapes the same way at every level up to 3 (a 65 km view), so a patch's
+  // colours do not change when it hands over to its parent, and small bumps do not flicker
+  // between grass and rock; finer variation is the fragment shader's.
+  static constexpr int kColourOctaves = 6;
+  // The detail's amplitude in metres of octave `i` (0: 4 km wavelength), before the roughness.
+  static double detailAmplitude(int i);
   // A moisture-like field in [0, 1] (0 dry, 1 wet) for the colours: two octaves at 45 and 13 km,
   // unrelated to the height.
   double moistureAt(double x, double z) const;
@@ -38,6 +55,7 @@ class Continents {
   // Octaves per layer (continents.cpp holds their wavelengths and amplitudes).
   static constexpr int kContinentOctaves = 3, kRangeOctaves = 2, kRidgeOctaves = 4, kDetailOctaves = 10,
                        kMoistureOctaves = 2;
+  static constexpr double kMaxRoughness = 2.0;  // the detail's amplitude factor is at most this (in the ranges)
 
  private:
   // One octave on a turned, scaled, shifted lattice: u = fc x - fs z + shiftU, v = fs x + fc z +

@@ -41,9 +41,9 @@ std::vector<std::uint16_t> buildTileIndices(int cells) {
   return indices;
 }
 
-float coarseHeightAt(const std::vector<TerrainVertex>& v, int cells, int c, int r) {
+float coarseHeightAt(const std::vector<float>& heights, int cells, int c, int r) {
   const int n = cells + 1;
-  const auto h = [&](int cc, int rr) { return v[static_cast<std::size_t>(rr) * n + cc].py; };
+  const auto h = [&](int cc, int rr) { return heights[static_cast<std::size_t>(rr) * n + cc]; };
   const bool oddC = c % 2 != 0, oddR = r % 2 != 0;
   if (oddC && oddR) return 0.5f * (h(c + 1, r - 1) + h(c - 1, r + 1));
   if (oddC) return 0.5f * (h(c - 1, r) + h(c + 1, r));
@@ -88,11 +88,22 @@ std::uint8_t toByte(float v) {
   return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
 }
 
+// The continents' colour of vertex i from the colours' octaves (sampleContinentsTile).
+glm::vec3 continentsTint(const TileScratch& s, std::size_t i) {
+  const glm::vec3 n = normalFromGradient(s.tintDdx[i], s.tintDdz[i]);
+  return continentsColour(static_cast<float>(s.tintValue[i]), 1.0f - n.y, s.moisture[i]);
+}
+
 }  // namespace
 
 glm::vec3 Terrain::normalAt(double x, double z) const {
   const NoiseSample s = sample(x, z);
   return normalFromGradient(s.ddx, s.ddz);
+}
+
+NoiseSample Terrain::sampleAtLevel(double x, double z, int level) const {
+  if (params_.preset == TerrainPreset::Classic) return fbm_.sample(x, z);
+  return continents_.sample(x, z, Continents::detailOctavesAt(level));
 }
 
 double Terrain::moistureAt(double x, double z) const {
@@ -146,22 +157,33 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, TileScrat
   }
 }
 
-void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, TileScratch& s) const {
+void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int level, TileScratch& s) const {
   const int n = params_.cellsPerTile + 1;
   const std::size_t count = static_cast<std::size_t>(n) * n;
-  s.value.resize(count);
-  s.ddx.resize(count);
-  s.ddz.resize(count);
+  const int octaves = Continents::detailOctavesAt(level);
+  const int coarser = Continents::detailOctavesAt(level + 1);
+  const int tint = std::min(octaves, Continents::kColourOctaves);
+  for (std::vector<double>* v : {&s.value, &s.ddx, &s.ddz, &s.coarseDdx, &s.coarseDdz, &s.tintValue, &s.tintDdx, &s.tintDdz}) {
+    v->resize(count);
+  }
+  s.coarseHeights.resize(count);
   s.moisture.resize(count);
+  NoiseSample partials[Continents::kDetailOctaves + 1];
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
       // World coordinates exactly as heightAt() is asked for them: origin + index * step.
       const double x = origin.x + c * step, z = origin.z + r * step;
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
-      const NoiseSample ns = continents_.sample(x, z);
+      const NoiseSample ns = continents_.sample(x, z, octaves, partials);
       s.value[i] = ns.value;
       s.ddx[i] = ns.ddx;
       s.ddz[i] = ns.ddz;
+      s.coarseHeights[i] = static_cast<float>(partials[coarser].value);
+      s.coarseDdx[i] = partials[coarser].ddx;
+      s.coarseDdz[i] = partials[coarser].ddz;
+      s.tintValue[i] = partials[tint].value;
+      s.tintDdx[i] = partials[tint].ddx;
+      s.tintDdz[i] = partials[tint].ddz;
       s.moisture[i] = static_cast<float>(continents_.moistureAt(x, z));
     }
   }
@@ -177,7 +199,7 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const
   if (classic) {
     sampleClassicTile(origin, step, s);
   } else {
-    sampleContinentsTile(origin, step, s);
+    sampleContinentsTile(origin, step, key.level, s);
   }
 
   out.key = key;
@@ -189,15 +211,23 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       const float h = static_cast<float>(s.value[i]);
       const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
-      const glm::vec3 col = classic ? terrainColour(h, 1.0f - nrm.y) : continentsColour(h, 1.0f - nrm.y, s.moisture[i]);
+      const glm::vec3 col = classic ? terrainColour(h, 1.0f - nrm.y) : continentsTint(s, i);
+      // The next level's normal: classic's own (all its octaves at every level), the continents'
+      // from one octave fewer.
+      const glm::vec3 coarseNrm = classic ? nrm : normalFromGradient(s.coarseDdx[i], s.coarseDdz[i]);
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),
-                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), 255, h};
+                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), 255, h,
+                         coarseNrm.x, coarseNrm.z};
       minH = std::min(minH, h);
       maxH = std::max(maxH, h);
     }
   }
+  if (classic) {  // all its octaves at every level: the next level's heights are this one's
+    s.coarseHeights.resize(count);
+    for (std::size_t i = 0; i < count; ++i) s.coarseHeights[i] = out.vertices[i].py;
+  }
   for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) out.vertices[static_cast<std::size_t>(r) * n + c].coarseHeight = coarseHeightAt(out.vertices, cells, c, r);
+    for (int c = 0; c < n; ++c) out.vertices[static_cast<std::size_t>(r) * n + c].coarseHeight = coarseHeightAt(s.coarseHeights, cells, c, r);
   }
   out.minHeight = minH;
   out.maxHeight = maxH;

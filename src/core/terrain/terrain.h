@@ -54,23 +54,23 @@ TileKey tileAt(const TerrainParams& p, double x, double z, int level = 0);
 // World position of a tile's corner with the smallest x and z (y = 0).
 glm::dvec3 tileOrigin(const TerrainParams& p, const TileKey& key);
 
-// One vertex as uploaded to the GPU: position relative to the tile origin, unit normal, sRGB
-// colour, and the coarse height: the height the next coarser level's mesh has at this point
-// (the level-of-detail morph blends py towards it). 32 bytes.
+// One vertex of a tile (the GPU keeps it as a texel, tile_texels.h): position relative to the
+// tile origin, unit normal, sRGB colour, and what the next coarser level's mesh has at this point:
+// its height and its normal's x and z (the level-of-detail morph blends towards them).
 struct TerrainVertex {
   float px, py, pz;
   float nx, ny, nz;
   std::uint8_t r, g, b, a;
   float coarseHeight;
+  float coarseNx = 0.0f, coarseNz = 0.0f;
 };
-static_assert(sizeof(TerrainVertex) == 32, "TerrainVertex is uploaded as is");
 
-// The coarse height of vertex (column c, row r) of a tile of `cells` cells, from the tile's
-// heights (row-major, (cells + 1)^2): the next coarser grid (every other vertex) as
-// buildTileIndices triangulates it. Even/even: its own height; odd along one axis: the mean of
-// its two neighbours along it; odd/odd: the mean of the ends of the coarse cell's diagonal,
-// which runs from (c + 1, r - 1) to (c - 1, r + 1).
-float coarseHeightAt(const std::vector<TerrainVertex>& vertices, int cells, int c, int r);
+// The coarse height of vertex (column c, row r) of a tile of `cells` cells: the next coarser
+// grid (every other vertex) as buildTileIndices triangulates it, from the next level's heights
+// at this tile's vertices (row-major, (cells + 1)^2; for classic the tile's own). Even/even: its
+// own; odd along one axis: the mean of its two neighbours along it; odd/odd: the mean of the
+// ends of the coarse cell's diagonal, which runs from (c + 1, r - 1) to (c - 1, r + 1).
+float coarseHeightAt(const std::vector<float>& nextLevelHeights, int cells, int c, int r);
 
 struct TileMesh {
   TileKey key;
@@ -87,7 +87,11 @@ struct TileScratch {
   std::vector<LatticeAxis> columns, rows;
   std::vector<std::uint32_t> hashRow0, hashRow1;
   std::vector<double> value, ddx, ddz;
-  std::vector<float> moisture;  // continents: the colours' moisture per vertex
+  std::vector<float> coarseHeights;  // the next level's height at each vertex
+  std::vector<double> coarseDdx, coarseDdz;  // continents: the next level's gradient
+  // Continents: the colours' height, gradient and moisture per vertex.
+  std::vector<double> tintValue, tintDdx, tintDdz;
+  std::vector<float> moisture;
 };
 
 class Terrain;
@@ -105,23 +109,30 @@ class Terrain {
   std::uint32_t seed() const { return fbm_.seed(); }
   const TerrainParams& params() const { return params_; }
 
-  // Height in metres and its gradient at a world point: the function the mesh is built from.
+  // Height in metres and its gradient at a world point: the function the finest tiles are built
+  // from, and what the flight collides with.
   NoiseSample sample(double x, double z) const {
     return params_.preset == TerrainPreset::Classic ? fbm_.sample(x, z) : continents_.sample(x, z);
   }
   double heightAt(double x, double z) const { return sample(x, z).value; }
   glm::vec3 normalAt(double x, double z) const;
+  // The height function as a tile of level-of-detail `level` evaluates it: the continents leave
+  // out the detail octaves finer than the level's grid can show (Continents::detailOctavesAt), so
+  // a coarse tile costs less; classic evaluates all its octaves at every level. Level 0 is sample().
+  NoiseSample sampleAtLevel(double x, double z, int level) const;
   // The continents' moisture in [0, 1] (terrain_colour.h); classic has none (0.5).
   double moistureAt(double x, double z) const;
 
-  // Builds the mesh of one tile. Heights equal heightAt() bit for bit at every vertex. Classic
-  // computes its octaves' lattice axes once per row and column instead of per vertex (its
-  // lattices are axis-aligned); continents, whose lattices are turned, evaluates each vertex.
+  // Builds the mesh of one tile. Heights equal sampleAtLevel(key.level) bit for bit at every
+  // vertex, the coarse heights the next level's (terrain.h's coarseHeightAt). Classic computes
+  // its octaves' lattice axes once per row and column instead of per vertex (its lattices are
+  // axis-aligned); continents, whose lattices are turned, evaluates each vertex, and takes its
+  // colours from Continents::kColourOctaves octaves.
   void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch) const;
 
  private:
   void sampleClassicTile(const glm::dvec3& origin, double step, TileScratch& s) const;
-  void sampleContinentsTile(const glm::dvec3& origin, double step, TileScratch& s) const;
+  void sampleContinentsTile(const glm::dvec3& origin, double step, int level, TileScratch& s) const;
 
   TerrainParams params_;
   Fbm fbm_;

@@ -81,7 +81,7 @@ TEST(Continents, GoldenHashIsIdenticalOnEveryTarget) {
   // Computed once and committed: the native run and the WebAssembly run under Node must both
   // reproduce it bit for bit. If the continents change on purpose, update the value (classic
   // has its own, in test_noise.cpp, which must never change).
-  EXPECT_EQ(hashContinents(42), 0xd4b778d0cace19a5ull) << std::hex << "got 0x" << hashContinents(42);
+  EXPECT_EQ(hashContinents(42), 0xf5b0d7247bc44d66ull) << std::hex << "got 0x" << hashContinents(42);
 }
 
 TEST(Continents, IsTheTerrainOfItsPresetAndDiffersFromClassic) {
@@ -151,27 +151,131 @@ TEST(Continents, HeightsAreSmoothAndTheGradientExact1e8MetresOut) {
   }
 }
 
-TEST(Continents, TileVerticesAreHeightAtAndNormalAtBitForBit) {
+TEST(Continents, TileVerticesAreTheirLevelsHeightsBitForBit) {
+  // A tile of level L evaluates Continents::detailOctavesAt(L) detail octaves (level 0: all, so
+  // heightAt); its colours see at most kColourOctaves of them.
   const Terrain terrain(7, continentsParams());
+  const Continents direct(7);
   const int n = terrain.params().cellsPerTile + 1;
-  for (const TileKey key : {TileKey{0, -3, 5}, TileKey{4, 11, -2}}) {
+  for (const TileKey key : {TileKey{0, -3, 5}, TileKey{4, 11, -2}, TileKey{8, 0, 1}}) {
     const TileMesh m = build(terrain, key);
     ASSERT_EQ(m.vertices.size(), static_cast<std::size_t>(n * n));
     const double step = tileSize(terrain.params(), key.level) / terrain.params().cellsPerTile;
+    const int octaves = Continents::detailOctavesAt(key.level);
     for (int r = 0; r < n; r += 4) {
       for (int c = 0; c < n; c += 3) {
         const TerrainVertex& v = m.vertices[static_cast<std::size_t>(r * n + c)];
         const double x = m.origin.x + c * step, z = m.origin.z + r * step;
-        EXPECT_EQ(v.py, static_cast<float>(terrain.heightAt(x, z)));
-        const glm::vec3 nrm = terrain.normalAt(x, z);
+        const NoiseSample s = terrain.sampleAtLevel(x, z, key.level);
+        EXPECT_EQ(s.value, direct.sample(x, z, octaves).value);
+        EXPECT_EQ(v.py, static_cast<float>(s.value));
+        if (key.level == 0) {
+          EXPECT_EQ(v.py, static_cast<float>(terrain.heightAt(x, z)));
+        }
+        const glm::vec3 nrm = glm::normalize(glm::vec3(static_cast<float>(-s.ddx), 1.0f, static_cast<float>(-s.ddz)));
         EXPECT_EQ(v.nx, nrm.x);
         EXPECT_EQ(v.nz, nrm.z);
-        const glm::vec3 colour = continentsColour(v.py, 1.0f - nrm.y, static_cast<float>(terrain.moistureAt(x, z)));
+        const NoiseSample tint = direct.sample(x, z, std::min(octaves, Continents::kColourOctaves));
+        const glm::vec3 colour =
+            continentsColour(static_cast<float>(tint.value), steepnessOf(tint), static_cast<float>(terrain.moistureAt(x, z)));
         EXPECT_NEAR(v.r, colour.r * 255.0f, 0.51f);
         EXPECT_NEAR(v.g, colour.g * 255.0f, 0.51f);
       }
     }
   }
+}
+
+// The height of a tile's mesh at world (x, z) as buildTileIndices triangulates it: each cell
+// split along the diagonal from (c + 1, r) to (c, r + 1).
+double meshSurface(const TileMesh& m, const TerrainParams& p, double x, double z) {
+  const int n = p.cellsPerTile + 1;
+  const double step = tileSize(p, m.key.level) / p.cellsPerTile;
+  const double fx = (x - m.origin.x) / step, fz = (z - m.origin.z) / step;
+  const int c = std::min(static_cast<int>(std::floor(fx)), n - 2), r = std::min(static_cast<int>(std::floor(fz)), n - 2);
+  const double u = fx - c, v = fz - r;
+  const auto h = [&](int cc, int rr) { return static_cast<double>(m.vertices[static_cast<std::size_t>(rr * n + cc)].py); };
+  if (u + v <= 1.0) return h(c, r) + u * (h(c + 1, r) - h(c, r)) + v * (h(c, r + 1) - h(c, r));
+  return h(c + 1, r + 1) + (1.0 - u) * (h(c, r + 1) - h(c + 1, r + 1)) + (1.0 - v) * (h(c + 1, r) - h(c + 1, r + 1));
+}
+
+TEST(Continents, CoarseHeightIsTheParentsMeshThoughItHasFewerOctaves) {
+  // The morph's target is the parent tile's surface, which evaluates one octave fewer: at the
+  // vertices the parent shares, its heights bit for bit (no crack where the levels meet), between
+  // them its triangles. Up to level 10, where no detail octave is left.
+  const Terrain terrain(11, continentsParams());
+  const TerrainParams& p = terrain.params();
+  const int n = p.cellsPerTile + 1;
+  for (const TileKey& child : {TileKey{0, -3, 5}, TileKey{0, 900, -70}, TileKey{2, 1, 1}, TileKey{5, -2, 3},
+                               TileKey{9, 0, 0}, TileKey{10, -1, 0}}) {
+    const TileMesh m = build(terrain, child);
+    const TileMesh parent = build(terrain, tileAt(p, m.origin.x + 1.0, m.origin.z + 1.0, child.level + 1));
+    const double step = tileSize(p, child.level) / p.cellsPerTile;
+    int differs = 0;
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c) {
+        const TerrainVertex& v = m.vertices[static_cast<std::size_t>(r * n + c)];
+        const double x = m.origin.x + c * step, z = m.origin.z + r * step;
+        if (r % 2 == 0 && c % 2 == 0) {
+          const int pc = static_cast<int>(std::lround((x - parent.origin.x) / (2 * step)));
+          const int pr = static_cast<int>(std::lround((z - parent.origin.z) / (2 * step)));
+          ASSERT_EQ(v.coarseHeight, parent.vertices[static_cast<std::size_t>(pr * n + pc)].py)
+              << "level " << child.level << " vertex " << c << "," << r;
+          differs += v.coarseHeight != v.py;
+        }
+        ASSERT_NEAR(v.coarseHeight, meshSurface(parent, p, x, z), 1e-3) << child.level << " " << c << "," << r;
+      }
+    }
+    if (child.level < Continents::kDetailOctaves) {
+      EXPECT_GT(differs, 0) << "level " << child.level << ": the parent leaves an octave out";
+    } else {
+      EXPECT_EQ(differs, 0) << "no octave left to leave out";
+    }
+  }
+}
+
+TEST(Continents, CoarseLevelsAreTheFineWorldUpToTheOmittedOctaves) {
+  // Level L leaves out the finest L detail octaves: its height is the full one give or take their
+  // amplitudes times the roughness's maximum (the noise stays within about [-1, 1], the damping
+  // weight within [0, 1]). The bound is met, and approached: the octaves really are left out.
+  const Terrain terrain(2024, continentsParams());
+  for (int level = 1; level <= Continents::kDetailOctaves; ++level) {
+    double bound = 0.0;
+    for (int i = Continents::detailOctavesAt(level); i < Continents::kDetailOctaves; ++i) bound += Continents::detailAmplitude(i);
+    bound *= Continents::kMaxRoughness;
+    double worst = 0.0;
+    for (int i = 0; i < 4000; ++i) {
+      const double x = -400000.0 + i * 197.31, z = 350000.0 - i * 171.77;
+      worst = std::max(worst, std::fabs(terrain.sampleAtLevel(x, z, level).value - terrain.heightAt(x, z)));
+    }
+    std::printf("level %d: %d detail octaves, height within %.2f m of the finest (bound %.2f m)\n", level,
+                Continents::detailOctavesAt(level), worst, bound);
+    EXPECT_LE(worst, bound) << "level " << level;
+    EXPECT_GT(worst, 0.1 * bound) << "level " << level;
+  }
+  EXPECT_EQ(Continents::detailOctavesAt(0), Continents::kDetailOctaves);
+  EXPECT_EQ(Continents::detailOctavesAt(3), Continents::kDetailOctaves - 3);
+  EXPECT_EQ(Continents::detailOctavesAt(12), 0);
+}
+
+TEST(Continents, ColoursAreTheSameAtEveryLevelUpToThree) {
+  // A point that tiles of levels 0 to 3 share (a corner of the level-3 tile) has one colour in
+  // all of them: a patch's colours do not change as it hands over to its parent.
+  const Terrain terrain(5, continentsParams());
+  const TerrainParams& p = terrain.params();
+  int compared = 0;
+  for (std::int64_t tx = -20; tx < 20; tx += 3) {
+    const TileKey top{3, tx, 7 - tx};
+    const glm::dvec3 corner = tileOrigin(p, top);
+    const TerrainVertex first = build(terrain, top).vertices[0];
+    for (int level = 0; level < 3; ++level) {
+      const TerrainVertex v = build(terrain, tileAt(p, corner.x, corner.z, level)).vertices[0];
+      EXPECT_EQ(v.r, first.r);
+      EXPECT_EQ(v.g, first.g);
+      EXPECT_EQ(v.b, first.b);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 42);
 }
 
 TEST(Continents, NeighbouringTilesShareTheirEdges) {
