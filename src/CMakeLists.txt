@@ -5,6 +5,7 @@ add_library(skyscape_core STATIC
   core/io/file_write.cpp
   core/input/controls.cpp
   core/flight/aircraft_mesh.cpp
+  core/flight/aerodynamics.cpp
   core/flight/chase_camera.cpp
   core/flight/flight_model.cpp
   core/input/input_script.cpp

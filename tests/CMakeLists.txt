@@ -8,6 +8,7 @@ target_link_libraries(skyscape_reference PUBLIC skyscape_core)
 
 add_executable(skyscape_unit_tests
   unit/config/test_settings.cpp
+  unit/flight/test_aero.cpp
   unit/flight/test_aircraft_mesh.cpp
   unit/flight/test_chase_camera.cpp
   unit/flight/test_flight.cpp

@@ -61,10 +61,27 @@ void FlightModel::reset(glm::dvec3 position, double headingRadians) {
   state_ = FlightState{};
   state_.position = position;
   state_.orientation = orientationFromAngles(headingRadians, 0.0, 0.0);
-  state_.speed = params_.cruiseSpeed;
+  cruise();
 }
 
-double FlightModel::verticalSpeed() const { return state_.speed * front().y; }
+// Level at cruise speed; the aero model trimmed: flying along the nose's trimmed angle of
+// attack, the lever where it holds the speed.
+void FlightModel::cruise() {
+  state_.speed = params_.cruiseSpeed;
+  if (params_.model != FlightPreset::Aero) return;
+  const LevelTrim trim = levelFlightTrim(params_.aero, params_.cruiseSpeed, state_.position.y);
+  const double yaw = state_.yaw();
+  state_.orientation = orientationFromAngles(yaw, trim.alpha, 0.0);  // the nose up by the angle of attack
+  state_.velocity = params_.cruiseSpeed * glm::dvec3(std::cos(yaw), 0.0, std::sin(yaw));
+  state_.bodyRate = glm::dvec3(0.0);
+  state_.lever = trim.lever;
+  state_.throttle = trim.lever;
+  state_.angleOfAttack = trim.alpha;
+}
+
+double FlightModel::verticalSpeed() const {
+  return params_.model == FlightPreset::Aero ? state_.velocity.y : state_.speed * front().y;
+}
 
 void FlightModel::step(const FlightInput& input, double dt, const GroundQuery& ground) {
   if (!std::isfinite(dt) || dt <= 0.0) return;
@@ -83,6 +100,12 @@ void FlightModel::step(const FlightInput& input, double dt, const GroundQuery& g
 }
 
 void FlightModel::flySubstep(const FlightInput& input, double dt, const GroundQuery& ground) {
+  if (params_.model == FlightPreset::Aero) {
+    const glm::dvec3 moved = aeroSubstep(state_, input, dt, params_.aero, params_.pitchRate, params_.rollRate,
+                                         params_.yawRate, params_.levelAssist);
+    moveTo(state_.position + moved, ground);
+    return;
+  }
   const glm::dvec3 frontBefore = front();
 
   // Body rates: roll about the nose, pitch about the right wing, yaw about -top.
@@ -112,10 +135,13 @@ void FlightModel::flySubstep(const FlightInput& input, double dt, const GroundQu
       std::max(settled * dt + (v0 - settled) * (1.0 - decay) / drag, params_.minSpeed * dt);
 
   // Midpoint front: second-order accurate along the arc the nose swept.
-  const glm::dvec3 from = state_.position;
-  const glm::dvec3 to = from + glm::normalize(frontBefore + front()) * distance;
+  moveTo(state_.position + glm::normalize(frontBefore + front()) * distance, ground);
+}
 
+void FlightModel::moveTo(const glm::dvec3& to, const GroundQuery& ground) {
   // Sweep the path so a fast plane cannot step over a ridge between two checks.
+  const glm::dvec3 from = state_.position;
+  const double distance = glm::length(to - from);
   const int checks = std::max(1, static_cast<int>(std::ceil(distance / params_.sweepSpacing)));
   for (int i = 1; i <= checks; ++i) {
     const glm::dvec3 p = glm::mix(from, to, static_cast<double>(i) / checks);
@@ -131,6 +157,8 @@ void FlightModel::flySubstep(const FlightInput& input, double dt, const GroundQu
 void FlightModel::crashAt(glm::dvec3 contact, double surface) {
   state_.position = glm::dvec3(contact.x, surface, contact.z);
   state_.speed = 0.0;
+  state_.velocity = glm::dvec3(0.0);
+  state_.bodyRate = glm::dvec3(0.0);
   state_.throttle = 0.0;
   state_.boost = false;
   state_.crashed = true;
@@ -152,7 +180,7 @@ void FlightModel::respawn(const GroundQuery& ground) {
   state_ = FlightState{};
   state_.position = glm::dvec3(here.x, highest + params_.respawnClearance, here.z);
   state_.orientation = orientationFromAngles(yaw, 0.0, 0.0);
-  state_.speed = params_.cruiseSpeed;
+  cruise();
 }
 
 }  // namespace sky

@@ -1,5 +1,6 @@
-// FlightModel: an arcade flight model over a height field (thrust, per-second drag,
-// body-rate steering, bank-to-turn, crash and respawn).
+// FlightModel: a plane over a height field, crash and respawn, flown by one of two models: the
+// original design's arcade model (thrust, per-second drag, body-rate steering, bank-to-turn) or
+// the aero model (aerodynamics.h: gravity, lift, drag, stalls).
 //
 // Conventions used by all of core/:
 //   - Y is up; lengths in metres, time in seconds, angles in radians (degrees only for the HUD).
@@ -17,6 +18,9 @@
 
 #include <glm/glm.hpp>             // dvec3
 #include <glm/gtc/quaternion.hpp>  // dquat
+
+#include "core/flight/aerodynamics.h"   // the aero model's parameters
+#include "core/flight/flight_preset.h"
 
 namespace sky {
 
@@ -67,6 +71,12 @@ struct FlightParams {
   double respawnLookAhead = 200.0;  // m along the heading that must be clear after respawn
 
   double dragPerSecond() const { return thrustAccel / topSpeed; }
+
+  // Which model flies: the arcade one above (classic) or aero (aerodynamics.h), whose stick
+  // rates are yawRate, pitchRate and rollRate too, and which respawns at cruiseSpeed.
+  FlightPreset model = FlightPreset::Classic;
+  AeroParams aero;
+  bool levelAssist = true;  // aero: a released roll input rolls the wings level
 };
 
 struct FlightState {
@@ -77,6 +87,14 @@ struct FlightState {
   bool boost = false;     // afterburner lit in the last step
   bool crashed = false;
   double timeSinceCrash = 0.0;  // s; meaningful while crashed
+  // The aero model's own (the classic one flies along front() at `speed`):
+  glm::dvec3 velocity{0.0};  // m/s, world axes
+  glm::dvec3 bodyRate{0.0};  // rad/s about the nose, the top and the right wing
+  double lever = 0.0;        // the throttle lever, 0..1, where W and S left it
+  double angleOfAttack = 0.0;  // radians
+  double heldPath = 0.0;       // radians: the climb angle the assist holds once the pitch input is released
+  bool stalled = false;        // past either stall angle
+  bool stallWarning = false;   // stalled, or close to the stall
 
   glm::dvec3 front() const;
   glm::dvec3 up() const;
@@ -115,11 +133,14 @@ class FlightModel {
   double pitch() const { return state_.pitch(); }
   double roll() const { return state_.roll(); }
   double verticalSpeed() const;  // m/s, climbing is positive
+  void setParams(const FlightParams& params) { params_ = params; }  // takes effect from the next step
   bool crashed() const { return state_.crashed; }
 
  private:
   void flySubstep(const FlightInput& input, double dt, const GroundQuery& ground);
+  void moveTo(const glm::dvec3& to, const GroundQuery& ground);  // straight there, unless the surface is in the way
   void crashAt(glm::dvec3 contact, double surface);
+  void cruise();
 
   FlightParams params_;
   FlightState state_;

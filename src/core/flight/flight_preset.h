@@ -1,0 +1,28 @@
+// The flight models: `classic` is the original design's arcade model (thrust against drag at a
+// minimum speed, no gravity: core/flight/flight_model.h); `aero` flies under gravity with lift,
+// drag and stalls (core/flight/aerodynamics.h).
+#pragma once
+
+#include <string>
+
+namespace sky {
+
+enum class FlightPreset { Classic, Aero };
+
+inline constexpr FlightPreset kFlightPresets[] = {FlightPreset::Classic, FlightPreset::Aero};
+
+// The preset's name in flags, URL parameters and the settings file.
+inline const char* flightPresetName(FlightPreset p) { return p == FlightPreset::Classic ? "classic" : "aero"; }
+
+// The preset a name means; false (and `out` unchanged) for a name that is none.
+inline bool parseFlightPreset(const std::string& name, FlightPreset& out) {
+  for (const FlightPreset p : kFlightPresets) {
+    if (name == flightPresetName(p)) {
+      out = p;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace sky

@@ -1,0 +1,250 @@
+// The aero flight model (--flight aero, core/flight/aerodynamics.h), judged in simulated time
+// at the simulation's fixed 120 Hz: it trims in level flight, a released stick levels the wings
+// with the assist, a slow nose-high climb stalls and drops the nose, a dive gains speed (and no
+// more than its height buys), banking turns, and the lever stays where it was left.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/flight/flight_model.h"
+
+namespace sky {
+namespace {
+
+constexpr double kStep = 1.0 / 120.0;
+const GroundQuery kSea;  // open sea: all the sky to fall through
+
+FlightParams aero(bool assist = true) {
+  FlightParams p;
+  p.model = FlightPreset::Aero;
+  p.levelAssist = assist;
+  return p;
+}
+
+// Flies `seconds` in fixed steps; `each` sees the model after every step.
+template <class Each>
+void fly(FlightModel& m, const FlightInput& in, double seconds, Each each) {
+  const int steps = static_cast<int>(std::lround(seconds / kStep));
+  for (int i = 0; i < steps; ++i) {
+    m.step(in, kStep, kSea);
+    each(m);
+  }
+}
+void fly(FlightModel& m, const FlightInput& in, double seconds) {
+  fly(m, in, seconds, [](const FlightModel&) {});
+}
+
+double degrees(double radians) { return radians * 57.29577951308232; }
+
+TEST(AeroModel, LiftGrowsWithTheAngleOfAttackUpToTheStallThenFalls) {
+  const AeroParams p;
+  EXPECT_DOUBLE_EQ(liftCoefficient(p, 0.0), p.liftAtZero);
+  EXPECT_GT(liftCoefficient(p, 0.1), liftCoefficient(p, 0.05));
+  const double peak = liftCoefficient(p, p.stallAngle);
+  EXPECT_LT(liftCoefficient(p, p.stallAngle + 0.05), peak);
+  EXPECT_NEAR(liftCoefficient(p, p.stallAngle + p.stallWidth), p.stallLift * peak, 1e-12);
+  EXPECT_NEAR(liftCoefficient(p, 1.0), p.stallLift * peak, 1e-12) << "a deep stall still has some lift";
+  EXPECT_LT(liftCoefficient(p, p.negativeStallAngle - 0.1), 0.0);
+  EXPECT_GT(airDensity(p, 0.0), airDensity(p, 3000.0));
+  EXPECT_NEAR(airDensity(p, p.densityScaleHeight), p.seaLevelDensity / std::exp(1.0), 1e-12);
+}
+
+TEST(AeroModel, HandsOffItTrimsInLevelFlightAtCruiseSpeed) {
+  // Spawned at cruise speed with the lever where it holds that speed, stick released: after a
+  // minute it is still level (within 10 m and 1 m/s) and on its heading.
+  FlightModel m(aero());
+  m.reset({0.0, 1000.0, 0.0}, 0.0);
+  const double lever = m.state().lever;
+  EXPECT_GT(lever, 0.1);
+  EXPECT_LT(lever, 0.5);
+  double lowest = 1e9, highest = -1e9;
+  fly(m, {}, 60.0, [&](const FlightModel& f) {
+    lowest = std::min(lowest, f.state().position.y);
+    highest = std::max(highest, f.state().position.y);
+  });
+  EXPECT_NEAR(m.state().speed, m.params().cruiseSpeed, 1.0);
+  EXPECT_GT(lowest, 990.0);
+  EXPECT_LT(highest, 1010.0);
+  EXPECT_NEAR(m.state().position.z, 0.0, 1.0);
+  EXPECT_NEAR(m.state().position.x, 60.0 * m.params().cruiseSpeed, 60.0);
+  EXPECT_FALSE(m.state().stallWarning);
+  EXPECT_EQ(m.state().lever, lever) << "no input, no lever travel";
+}
+
+TEST(AeroModel, GravityPullsWhatLiftDoesNotHold) {
+  // Upside down with the stick released and the assist off, the lift points at the ground: it
+  // falls, as the classic model never did.
+  FlightModel m(aero(false));
+  m.reset({0.0, 2000.0, 0.0}, 0.0);
+  FlightInput roll;
+  roll.roll = 1.0;
+  for (int i = 0; i < 400 && std::abs(degrees(m.roll())) < 170.0; ++i) m.step(roll, kStep, kSea);
+  ASSERT_GT(std::abs(degrees(m.roll())), 170.0);
+  const double before = m.state().position.y;
+  fly(m, {}, 5.0);
+  EXPECT_LT(m.state().position.y, before - 100.0);
+}
+
+TEST(AeroModel, AReleasedStickLevelsTheWingsWithTheAssist) {
+  FlightInput roll;
+  roll.roll = 1.0;
+  for (const bool assist : {true, false}) {
+    FlightModel m(aero(assist));
+    m.reset({0.0, 1500.0, 0.0}, 0.0);
+    fly(m, roll, 0.5);  // about 50 degrees of bank
+    ASSERT_GT(degrees(m.roll()), 35.0);
+    fly(m, {}, 3.0);
+    if (assist) {
+      EXPECT_LT(std::abs(degrees(m.roll())), 5.0) << "within 3 s";
+    } else {
+      EXPECT_GT(std::abs(degrees(m.roll())), 25.0) << "without the assist the bank stays";
+    }
+  }
+}
+
+TEST(AeroModel, BankingTurnsThePlane) {
+  FlightModel m(aero(false));
+  m.reset({0.0, 1500.0, 0.0}, 0.0);
+  FlightInput roll;
+  roll.roll = 1.0;
+  fly(m, roll, 0.3);  // about 30 degrees right
+  FlightInput pull;
+  pull.pitch = 0.15;  // a little back pressure, as a pilot holds in a turn
+  fly(m, pull, 10.0);
+  const double heading = m.state().headingDegrees();
+  EXPECT_GT(heading, 30.0) << "right turns towards +z: the heading grows";
+  EXPECT_LT(heading, 300.0);
+}
+
+TEST(AeroModel, ASlowNoseHighClimbStallsAndDropsTheNose) {
+  // Lever closed, the stick held back: the speed bleeds away, the angle of attack passes the
+  // stall, the lift goes and the nose drops below the horizon by itself, stick still held; let
+  // go, it flies again (recoverable).
+  FlightModel m(aero());
+  m.reset({0.0, 3000.0, 0.0}, 0.0);
+  FlightInput climb;
+  climb.throttle = -1.0;  // closes the lever (then the air brake)
+  climb.pitch = 0.6;
+  bool stalled = false, warned = false, noseDroppedAfterStall = false;
+  double highestPitch = -1.0, slowest = 1e9;
+  fly(m, climb, 25.0, [&](const FlightModel& f) {
+    warned = warned || f.state().stallWarning;
+    stalled = stalled || f.state().stalled;
+    highestPitch = std::max(highestPitch, degrees(f.pitch()));
+    slowest = std::min(slowest, f.state().speed);
+    if (stalled && degrees(f.pitch()) < -5.0) noseDroppedAfterStall = true;
+  });
+  EXPECT_GT(highestPitch, 20.0) << "a climb, nose high";
+  EXPECT_TRUE(warned);
+  EXPECT_TRUE(stalled);
+  EXPECT_LT(slowest, 35.0);
+  EXPECT_TRUE(noseDroppedAfterStall);
+  FlightInput release;
+  release.throttle = 1.0;
+  fly(m, release, 12.0);
+  EXPECT_FALSE(m.state().stalled) << "recovered";
+  EXPECT_GT(m.state().speed, 40.0);
+}
+
+TEST(AeroModel, DivingGainsSpeedButNoMoreThanTheHeightGives) {
+  // Lever closed, nose pushed 30 degrees down, then released: it gains speed from the height
+  // it loses (a trimmed plane then pulls out by itself). With no thrust, drag only takes energy
+  // away: the kinetic energy gained is less than the fall's, but most of it.
+  FlightModel m(aero());
+  m.reset({0.0, 3000.0, 0.0}, 0.0);
+  FlightInput push;
+  push.pitch = -0.5;
+  push.throttle = -1.0;
+  for (int i = 0; i < 600 && degrees(m.pitch()) > -30.0; ++i) m.step(push, kStep, kSea);
+  ASSERT_LT(degrees(m.pitch()), -30.0);
+  ASSERT_EQ(m.state().lever, 0.0);
+  const double v0 = m.state().speed, h0 = m.state().position.y;
+  fly(m, {}, 4.0);
+  const double v1 = m.state().speed, h1 = m.state().position.y;
+  EXPECT_GT(v1, v0 + 10.0);
+  EXPECT_LT(h1, h0 - 80.0);
+  const double g = m.params().aero.gravity, gained = 0.5 * (v1 * v1 - v0 * v0), fallen = g * (h0 - h1);
+  EXPECT_LT(gained, fallen) << "no energy from nowhere";
+  EXPECT_GT(gained, 0.5 * fallen) << "the fall becomes speed, drag takes a share";
+}
+
+TEST(AeroModel, TheLeverStaysWhereItWasLeftAndMoreThrustClimbsOrWithTheAssistSpeedsUp) {
+  FlightInput more;
+  more.throttle = 1.0;
+  FlightInput boost;
+  boost.boost = true;
+  {
+    // Trimmed for its cruise speed, with no assist, a plane given full throttle climbs (the
+    // nose rises with the lift of the extra speed) rather than speeding up.
+    FlightModel m(aero(false));
+    m.reset({0.0, 1000.0, 0.0}, 0.0);
+    fly(m, more, 4.0);  // 0.5 a second: all the way
+    EXPECT_EQ(m.state().lever, 1.0);
+    fly(m, {}, 16.0);
+    EXPECT_EQ(m.state().lever, 1.0) << "it stays where it was left";
+    EXPECT_EQ(m.state().throttle, 1.0);
+    EXPECT_GT(m.state().position.y, 1150.0);
+    EXPECT_LT(m.state().speed, 70.0);
+  }
+  {
+    // The assist holds the flight path the stick left (level here): the thrust goes into
+    // speed; boost (twice the thrust) goes faster still.
+    FlightModel m(aero(true));
+    m.reset({0.0, 1000.0, 0.0}, 0.0);
+    double lowest = 1e9, highest = -1e9;
+    const auto track = [&](const FlightModel& f) {
+      lowest = std::min(lowest, f.state().position.y);
+      highest = std::max(highest, f.state().position.y);
+    };
+    fly(m, more, 4.0, track);
+    fly(m, {}, 56.0, track);
+    const double top = m.state().speed;
+    EXPECT_GT(top, 100.0);
+    EXPECT_LT(highest - lowest, 40.0);
+    fly(m, boost, 60.0, track);
+    EXPECT_GT(m.state().speed, 1.2 * top);
+    EXPECT_LT(highest - lowest, 60.0);
+    EXPECT_TRUE(m.state().boost);
+    // S all the way closes the lever; held further, the air brake is out.
+    FlightInput less;
+    less.throttle = -1.0;
+    fly(m, less, 2.5);
+    EXPECT_EQ(m.state().lever, 0.0);
+    EXPECT_EQ(m.state().throttle, -1.0);
+  }
+}
+
+TEST(AeroModel, TheSameFlightAtAnyFrameRate) {
+  // The simulation steps at a fixed 120 Hz; FlightModel splits a longer step into sub-steps of
+  // at most 1/60 s, which fly the same path to centimetres.
+  FlightModel a(aero()), b(aero());
+  a.reset({0.0, 2000.0, 0.0}, 0.3);
+  b.reset({0.0, 2000.0, 0.0}, 0.3);
+  FlightInput in;
+  in.pitch = 0.3;
+  in.roll = 0.2;
+  for (int i = 0; i < 240; ++i) a.step(in, 1.0 / 120.0, kSea);
+  for (int i = 0; i < 120; ++i) b.step(in, 1.0 / 60.0, kSea);
+  EXPECT_LT(glm::length(a.state().position - b.state().position), 2.0);
+}
+
+TEST(AeroModel, RespawnIsLevelAtCruiseSpeedAndTrimmed) {
+  FlightModel m(aero());
+  m.reset({0.0, 1000.0, 0.0}, 0.0);
+  FlightInput dive;
+  dive.pitch = -1.0;
+  dive.throttle = 1.0;
+  fly(m, dive, 3.0);
+  m.respawn(kSea);
+  EXPECT_NEAR(m.state().speed, m.params().cruiseSpeed, 1e-9);
+  EXPECT_NEAR(m.pitch(), m.state().angleOfAttack, 1e-9) << "level: the nose up by the angle of attack";
+  EXPECT_GT(degrees(m.state().angleOfAttack), 0.5);
+  EXPECT_LT(degrees(m.state().angleOfAttack), 8.0);
+  EXPECT_NEAR(m.verticalSpeed(), 0.0, 1e-9);
+  EXPECT_LT(m.state().lever, 0.5);
+  EXPECT_EQ(m.state().bodyRate, glm::dvec3(0.0));
+}
+
+}  // namespace
+}  // namespace sky
