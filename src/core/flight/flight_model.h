@@ -64,7 +64,9 @@ struct FlightParams {
   double sweepSpacing = 1.0;        // m between ground checks along one step's path
   double respawnDelay = 2.0;        // s from crash to automatic respawn
   double respawnClearance = 60.0;   // m above the highest surface under and ahead of the plane
-  double respawnLookAhead = 200.0;  // m along the heading that must be clear after respawn
+  // m along the heading that must be clear after respawn: 12 s at cruise speed, so that a respawn
+  // in the continents' ranges (slopes to 45 degrees) does not face a wall a few seconds on.
+  double respawnLookAhead = 600.0;
 
   double dragPerSecond() const { return thrustAccel / topSpeed; }
 };

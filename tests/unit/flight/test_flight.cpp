@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/flight/fixed_step.h"
 #include "core/flight/flight_model.h"
+#include "core/terrain/terrain.h"  // the continents' ranges, for the respawn
 
 namespace sky {
 namespace {
@@ -352,6 +354,57 @@ TEST(FlightCrash, RespawnKeyWorksAtOnce) {
   EXPECT_DOUBLE_EQ(model.state().position.x, wreck.x);
   EXPECT_DOUBLE_EQ(model.state().position.z, wreck.z);
   EXPECT_GE(model.state().position.y, wreck.y + model.params().respawnClearance);
+}
+
+// The continents' ranges (slopes up to about 45 degrees, peaks 2 to 4 km): a respawn anywhere in
+// them, on a flank, a crest or a valley floor, facing any way, leaves the plane in clear air for
+// kClearSeconds of level cruise. The ranges are found by the height function itself (the highest
+// points of a 200 km square), so the test follows the terrain if its design changes.
+TEST(FlightCrash, RespawnInTheMountainsLeavesClearAirAhead) {
+  constexpr double kClearSeconds = 10.0;
+  TerrainParams params;
+  params.preset = TerrainPreset::Continents;
+  const Terrain terrain(1, params);
+  const GroundQuery ground = [&](double x, double z) { return terrain.heightAt(x, z); };
+
+  std::vector<glm::dvec3> peaks;  // the highest point of each 20 km square, where it is a mountain
+  for (double cz = -100000.0; cz < 100000.0; cz += 20000.0) {
+    for (double cx = -100000.0; cx < 100000.0; cx += 20000.0) {
+      glm::dvec3 top(cx, -1e9, cz);
+      for (double z = cz; z < cz + 20000.0; z += 2000.0) {
+        for (double x = cx; x < cx + 20000.0; x += 2000.0) {
+          const double h = terrain.heightAt(x, z);
+          if (h > top.y) top = {x, h, z};
+        }
+      }
+      if (top.y > 1500.0) peaks.push_back(top);
+    }
+  }
+  ASSERT_GE(peaks.size(), 4u) << "too few ranges in the 200 km square to test";
+  const FlightInput cruise{FlightParams{}.cruiseSpeed / FlightParams{}.topSpeed, 0, 0, 0, false};
+  int flights = 0, crashes = 0;
+  for (const glm::dvec3& peak : peaks) {
+    for (int j = -1; j <= 1; ++j) {  // 1.2 km squares around the peaks: flanks, crests and valleys
+      for (int i = -1; i <= 1; ++i) {
+        for (int h = 0; h < 4; ++h) {
+          const double x = peak.x + 600.0 * i, z = peak.z + 600.0 * j, heading = deg(45.0 + 90.0 * h);
+          FlightModel model;
+          model.reset({x, terrain.heightAt(x, z), z}, heading);
+          model.respawn(ground);
+          const glm::dvec3 from = model.state().position;
+          flyUntilCrash(model, cruise, ground, kClearSeconds, 1.0 / 60);
+          ++flights;
+          if (model.crashed()) {
+            ++crashes;
+            ADD_FAILURE() << "respawned at (" << from.x << ", " << from.y << ", " << from.z << ") heading "
+                          << 45 + 90 * h << " deg, crashed at x " << model.state().position.x << ", z "
+                          << model.state().position.z;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(crashes, 0) << crashes << " of " << flights << " respawns in " << peaks.size() << " ranges crashed";
 }
 
 TEST(FlightFarAway, StaysPreciseAHundredMillionMetresOut) {
