@@ -20,7 +20,7 @@ namespace sky {
 
 struct Settings {
   std::uint32_t seed = 1;
-  TerrainPreset terrain = TerrainPreset::Classic;  // the world's height function and colours (continents: #13, in progress)
+  TerrainPreset terrain = TerrainPreset::Continents;  // the world's height function and colours (classic: the original design's)
   int width = 1280, height = 720;    // window size in screen units (desktop)
   int frames = 0;                    // render this many frames then exit; 0 = until closed
   double fixedDt = 0.0;              // seconds simulated per frame, in full; 0 = real time

@@ -241,9 +241,21 @@ TEST(Settings, TheTerrainPresetIsAFlagAURLParameterAndPersists) {
   after.terrain = TerrainPreset::Classic == Settings{}.terrain ? TerrainPreset::Continents : TerrainPreset::Classic;
   EXPECT_EQ(withChangedSettings(Settings{}, after, Settings{}).terrain, after.terrain);
   EXPECT_NE(settingsUsage().find(std::string("default ") + terrainPresetName(Settings{}.terrain) + ")"), std::string::npos);
-  // The original design's world stays the default until the continents have their start over
-  // land, shading and share link (#13).
-  EXPECT_EQ(Settings{}.terrain, TerrainPreset::Classic);
+  // The world built for the far view is the default (#13); classic is one flag away.
+  EXPECT_EQ(Settings{}.terrain, TerrainPreset::Continents);
+}
+
+// Settings files saved before continents was the default: one that names classic keeps it, one
+// from before the terrain setting existed (no terrain line) opens the new default.
+TEST(SettingsPersistence, FilesFromBeforeTheDefaultChangeStillLoad) {
+  const ParsedSettings named = parseSettingsText("seed=12\nterrain=classic\nview=2000\n");
+  EXPECT_TRUE(named.warnings.empty());
+  EXPECT_EQ(named.settings.terrain, TerrainPreset::Classic);
+  EXPECT_EQ(named.settings.seed, 12u);
+  const ParsedSettings older = parseSettingsText("seed=12\nview=2000\n");
+  EXPECT_TRUE(older.warnings.empty());
+  EXPECT_EQ(older.settings.terrain, TerrainPreset::Continents);
+  EXPECT_EQ(older.settings.viewDistance, 2000.0);
 }
 
 TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {
