@@ -3,6 +3,7 @@
 #   ./skyscape.sh play [--native] [--port N] [-- ARGS]   build and serve the page (or run the desktop binary)
 #   ./skyscape.sh test                        install what is missing, build both targets, run every test
 #   ./skyscape.sh bench                       terrain generator (native and WebAssembly) and page size/start-up
+#   ./skyscape.sh shots [--only a,b]          render the README's pictures of the worlds into docs/worlds (both targets)
 #   ./skyscape.sh build [native|web|native-debug]
 set -uo pipefail
 root=$(cd "$(dirname "$0")" && pwd)
@@ -10,7 +11,7 @@ cd "$root"
 export NODE_PATH="/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}"  # Debian's em++ needs its node modules
 
 usage() {
-  sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 die() { echo "skyscape.sh: $*" >&2; exit 1; }
@@ -137,10 +138,21 @@ cmd_bench() {
   node tests/e2e/page_bench.mjs --dist build/web/dist || die "page benchmark failed"
 }
 
+# The README's pictures (scripts/docs_shots.mjs): the same places from the desktop binary, on a
+# virtual display where there is none, and from the page in headless Chromium. Not part of 'test'.
+cmd_shots() {
+  deps
+  build native skyscape
+  build web skyscape skyscape_mt skyscape_shell
+  with_display node scripts/docs_shots.mjs --binary build/native/src/skyscape --dist build/web/dist --out docs/worlds "$@" ||
+    die "rendering the pictures failed"
+}
+
 case "${1:-}" in
   play) shift; cmd_play "$@" ;;
   test) shift; cmd_test "$@" ;;
   bench) shift; cmd_bench "$@" ;;
+  shots) shift; cmd_shots "$@" ;;
   build) shift; deps; build "${1:-native}" ;;
   -h|--help|help) usage ;;
   *) usage >&2; exit 2 ;;
