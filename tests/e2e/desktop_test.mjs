@@ -20,6 +20,10 @@ import { REPO_ROOT, runSuite, test } from './runner.mjs';
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
 // Software GL is slow: small windows and a short view distance keep each run to seconds.
 const SMALL = ['--width', '320', '--height', '180', '--view', '1024'];
+// The default world (continents, seed 1) has sea around the origin; the flight starts over land
+// at LAND (landNear), on a plain that rises gently to 275 m over 9 km towards heading 200.
+const LAND = { x: -3000, ground: 41.1, z: 3000, heading: 200 };
+const overLand = (height) => [LAND.x, height, LAND.z];
 
 // ---- Helpers for the tests -----------------------------------------------------------------
 
@@ -67,7 +71,7 @@ test('a. renders sky, ground and HUD and reports its stats', async (t) => {
 });
 
 test('b. holding W speeds the plane up along its heading', async (t) => {
-  // 400 m is far above the terrain near the origin (seed 1: under 40 m along this path).
+  // Over the sea around the origin (the default world, seed 1): nothing to hit at 400 m.
   const flight = { frames: 50, dt: 0.05, start: [0, 400, 0], heading: 0 };
   const coasting = await fly(t, 'coast', flight);
   const thrust = await fly(t, 'hold-w', { ...flight, script: 'hold_w.txt' });
@@ -87,14 +91,16 @@ test('b. holding W speeds the plane up along its heading', async (t) => {
 });
 
 test('c. a dive into the ground crashes and stops on the surface', async (t) => {
-  // Nose down to 60 degrees from 150 m: the impact comes at about 2.7 s, the respawn 2 s later,
-  // so at 3.5 s the plane lies crashed where it hit.
-  const s = await fly(t, 'dive', { frames: 70, dt: 0.05, start: [0, 150, 0], heading: 0, script: 'dive.txt' });
+  // Nose down to 60 degrees from 150 m above the land: the impact comes at about 2.7 s, the
+  // respawn 2 s later, so at 3.5 s the plane lies crashed where it hit.
+  const s = await fly(t, 'dive', { frames: 70, dt: 0.05, start: overLand(LAND.ground + 150), heading: LAND.heading,
+    script: 'dive.txt' });
   t.note(showStats(s));
   assert.equal(s.crashed, true, `no crash: ${showStats(s)}`);
   assert.ok(s.position[1] >= s.groundHeight - 0.01,
     `the plane is below the surface: y ${s.position[1]} vs ground ${s.groundHeight}`);
   assert.ok(s.position[1] <= s.groundHeight + 1, `the crashed plane hangs ${(s.position[1] - s.groundHeight).toFixed(2)} m above the surface`);
+  assert.ok(s.groundHeight > 0, `the plane came down on the sea, not on the land: ${showStats(s)}`);
 });
 
 test('d. a bad flag exits 2 naming the flag, with the usage', async (t) => {
@@ -157,7 +163,9 @@ test('g. the smallest window (64x64) renders and exits cleanly', async (t) => {
 // frame twice, and in steady flight the aircraft stays on the same pixels frame after frame
 // and sits where it sits near the origin.
 test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a pixel', async (t) => {
-  const far = '100000000,400,100000000';
+  // 1000 m up: the default world's ground there is 478 m, the sea near the origin; the chase
+  // camera then sits the same above the plane in both places.
+  const far = '100000000,1000,100000000';
   const view = ['--width', '480', '--height', '270', '--view', '1024', '--hud', 'off', '--msaa', 'off'];
   const shot = async (name, args) => {
     const png = path.join(t.out, `${name}.png`);
@@ -205,7 +213,7 @@ test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a
   };
   const p40 = plane(await shot('far-fly-40', flying(far, 40)));
   const p41 = plane(await shot('far-fly-41', flying(far, 41)));
-  const home = plane(await shot('near-fly-40', flying('0,400,0', 40)));
+  const home = plane(await shot('near-fly-40', flying('0,1000,0', 40)));
   const fmt = (p) => `(${p.x.toFixed(2)}, ${p.y.toFixed(2)}) from ${p.n} px`;
   t.note(`aircraft at 1e8 m: frame 40 ${fmt(p40)}, frame 41 ${fmt(p41)}; near the origin ${fmt(home)}`);
   assert.ok(Math.hypot(p41.x - p40.x, p41.y - p40.y) <= 1, 'the aircraft moved on screen between frames');
@@ -220,8 +228,13 @@ test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a
 test('i. a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
   const script = path.join(t.out, 'boost.txt');
   fs.writeFileSync(script, '0.0 press SHIFT\n');
-  const s = await runFrames(t, 'boost', ['--width', '160', '--height', '90', '--view', '1024', '--hud', 'off',
-    '--pos', '0,400,0', '--heading', '20', '--dt', String(1 / 30), '--script', script], 600);
+  // In the classic world: at 1/30 s simulated a frame and about 1 ms drawn, this flight runs at
+  // some 30x real time, and the continents' level-0 tiles cost 12x classic's to build, so no
+  // worker keeps up with them at that pace (in real time it needs some 30 level-0 tiles a second,
+  // about 25 ms of a worker's second, by the bench's 760 ns a vertex). Classic's cheap tiles
+  // keep this a test of the streaming's logistics; test p flies the default world at full boost.
+  const s = await runFrames(t, 'boost', ['--terrain', 'classic', '--width', '160', '--height', '90', '--view', '1024',
+    '--hud', 'off', '--pos', '0,400,0', '--heading', '20', '--dt', String(1 / 30), '--script', script], 600);
   const travelled = Math.hypot(s.position[0], s.position[2]);
   t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; loaded at frame ` +
          `${s.loadedFrame}; ${s.holeFrames} frames with a hole ahead; ${s.workers} worker threads; ` +
@@ -296,8 +309,9 @@ test('m. F12 saves the frame as a dated PNG in the pictures folder', async (t) =
 test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
   const png = path.join(t.out, 'far-view.png');
   fs.rmSync(png, { force: true });
+  // Over the default world's land, looking inland across its plains and hills.
   const s = await runUntilLoaded(t, 'far-view', ['--width', '480', '--height', '270', '--lod', 'on', '--view', '50000',
-    '--pos', '0,2000,0', '--heading', '30', '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--screenshot', png], 20, 6);
+    '--pos', overLand(2000).join(','), '--heading', String(LAND.heading), '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--screenshot', png], 20, 6);
   t.note(`${s.drawCalls} draws, ${s.triangles} triangles, patches by level ${JSON.stringify(s.patchesPerLevel)} ` +
     `after ${s.frames} frames`);
   assert.equal(s.lod, true);
@@ -309,9 +323,11 @@ test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline',
 // Popping (--lod on): while patches change level, the morph keeps the terrain's geometry
 // continuous, so no frame of a slow, steady flight changes much more than its neighbours.
 //
-// The flight: level at 450 m, heading east along z = 0 at cruise speed, 1 m a frame (--dt 0.02),
-// seen by the chase camera 5 m higher and about 22 m behind the plane; where the levels change
-// below, the camera is over a low coast and the sea, its eye 455 m above them (to 2 m).
+// The flight: level 450 m above a plain of the default world (seed 1) whose ground under the
+// flight is 130 m to 2.5 m, heading east at cruise speed, 1 m a frame (--dt 0.02), seen by the
+// chase camera 5 m higher and about 22 m behind the plane, so its eye is 455 m above the ground
+// under it; 1.2 to 3 km ahead, where the nodes change level, lie hills of 35 to 180 m. x below
+// is relative to POP_ORIGIN (multiples of 4096 m: the node grid lies as at the world's origin).
 // Level L serves distances up to 1024 m * 2^L (LodParams::baseRange), measured as
 // sqrt(dx^2 + dz^2 + eye^2): level-1 nodes (256 m) split into level 0 once their near edge is
 // sqrt(1024^2 - 455^2) = 917 m ahead, level-2 nodes (512 m) into level 1 at
@@ -329,11 +345,13 @@ test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline',
 // multisampling triples the cost, and the measure sees pops as well without. A frame pops where
 // a band's difference exceeds POP_RATIO times that band's median over the flight (taken as at
 // least 0.1, so that bands of still sky stay quiet). The terrain is drawn as a person sees it
-// (terrain.frag): heights, normals and colours all morph. Measured here: 1.73x at most with
-// the morph (1.30x with a shading of the geometry alone); with it off (morph factor 0) 3.1x and
-// 2.9x at the two level changes. Before the normals and colours morphed too, the same flight
-// popped 2.8x and 12x with the height morph alone.
+// (terrain.frag): heights, normals and colours all morph. Measured here on the continents'
+// plain: 1.19x at most with the morph; with it off (morph factor 0) 2.53x and 2.63x at frames 138
+// and 339, the two level changes. (On classic's low coast, where this flight was first flown:
+// 1.73x with the morph, 3.1x and 2.9x without; before the normals and colours morphed too, 2.8x
+// and 12x with the height morph alone.)
 const POP_RATIO = 2;
+const POP_ORIGIN = { x: 0, z: -32768, ground: 130 };
 test('o. with --lod on a slow flight across level changes does not pop', async (t) => {
   const frames = 350, judgedFrom = 100, height = 720, bands = 24;
   const rows = (band) => `rows ${(band * height) / bands}..${((band + 1) * height) / bands - 1}`;
@@ -363,12 +381,13 @@ test('o. with --lod on a slow flight across level changes does not pop', async (
     fs.rmSync(dir, { recursive: true, force: true });
     fs.mkdirSync(dir);
     const s = await runFrames(t, `popping-${name}`, ['--width', '320', '--height', String(height), '--lod', 'on', '--view', '4000',
-      '--pos', '250,450,0', '--heading', '0', '--hud', 'off', '--msaa', 'off', '--dt', '0.02', '--script', script,
+      '--pos', `${POP_ORIGIN.x + 250},${POP_ORIGIN.ground + 450},${POP_ORIGIN.z}`, '--heading', '0', '--hud', 'off', '--msaa', 'off', '--dt', '0.02', '--script', script,
       '--shader-dir', shaders, '--screenshot-dir', dir], frames);
     assert.ok(s.loadedFrame > 0 && s.loadedFrame <= judgedFrom,
       `${name}: the view was loaded at frame ${s.loadedFrame}, not by frame ${judgedFrom}`);
     assert.equal(s.crashed, false, `${name}: crashed`);
-    assert.ok(Math.abs(s.position[0] - 600) < 5 && Math.abs(s.position[1] - 450) < 1 && Math.abs(s.position[2]) < 1,
+    assert.ok(Math.abs(s.position[0] - POP_ORIGIN.x - 600) < 5 && Math.abs(s.position[1] - POP_ORIGIN.ground - 450) < 1 &&
+      Math.abs(s.position[2] - POP_ORIGIN.z) < 1,
       `${name}: not the level flight east the test expects: ${showStats(s)}`);
     const shot = (n) => decodePng(fs.readFileSync(path.join(dir, `frame-${String(n).padStart(6, '0')}.png`)));
     const diffs = [];  // diffs[i]: frame judgedFrom + 1 + i against the one before
@@ -422,15 +441,16 @@ test('p. with --lod on and a 50 km view a flight at full boost never shows a hol
     const cruise = cruiseFrames * dt;
     const script = path.join(t.out, 'far-boost.txt');
     fs.writeFileSync(script, `0.0 axis throttle 0.4166667\n${cruise} press SHIFT\n`);
+    const start = overLand(450);  // over the default world's land all the way, as in test i
     const s = await runFrames(t, 'far-boost', ['--width', '160', '--height', '90', '--lod', 'on', '--view', '50000',
-      '--hud', 'off', '--msaa', 'off', '--pos', '0,400,0', '--heading', '20', '--dt', String(dt), '--script', script],
-      cruiseFrames + boostSeconds / dt);
+      '--hud', 'off', '--msaa', 'off', '--pos', start.join(','), '--heading', String(LAND.heading), '--dt', String(dt),
+      '--script', script], cruiseFrames + boostSeconds / dt);
     if (s.loadedFrame === 0 || s.loadedFrame > cruiseFrames) {
       t.note(`the view had not loaded by frame ${cruiseFrames} (loadedFrame ${s.loadedFrame}): cruising longer`);
       assert.ok(cruiseFrames < 1200, `the 50 km view had not loaded after ${cruiseFrames} frames of cruise`);
       continue;
     }
-    const travelled = Math.hypot(s.position[0], s.position[2]) - 50 * cruise;  // at boost
+    const travelled = Math.hypot(s.position[0] - start[0], s.position[2] - start[2]) - 50 * cruise;  // at boost
     t.note(`loaded at frame ${s.loadedFrame}, boost from frame ${cruiseFrames}: ${travelled.toFixed(0)} m in ` +
       `${boostSeconds} s at up to ${s.speed.toFixed(0)} m/s; ${s.holeFrames} frames with a hole ahead; ` +
       `patches by level ${JSON.stringify(s.patchesPerLevel)}, ${s.tiles} tiles; ${s.workers} worker threads`);

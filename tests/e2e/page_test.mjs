@@ -30,6 +30,10 @@ const NEAR = 'view=512';
 // Tests that judge motion fix the simulated time per frame, so that a slow frame (a busy
 // machine) simulates no more than a quick one: the same flight, only slower to watch.
 const FIXED_DT = 'dt=0.04';
+// The default world (continents, seed 1) has sea around the origin; the flight without pos starts
+// over land here (landNear), on a plain that rises gently towards heading 200 (as in the
+// desktop tests).
+const LAND = { x: -3000, ground: 41.1, z: 3000, heading: 200 };
 
 // Set up once for all tests (setup, below): the page's addresses and the timeout of each wait.
 let url, plainUrl, timeoutMs;
@@ -697,7 +701,7 @@ test('t. keys typed into the link box stay out of the game', async (t) => {
 
 test('r. a scripted dive into the ground crashes the plane, which stops on the surface', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=0,150,0&heading=0`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=${LAND.x},${LAND.ground + 150},${LAND.z}&heading=${LAND.heading}`);
   await expectRunning(page, timeoutMs);
   await waitForSimTime(page, 0.2, timeoutMs);
   // Nose down for a second (a 60 degree dive), then hold it, with thrust.
@@ -710,6 +714,7 @@ test('r. a scripted dive into the ground crashes the plane, which stops on the s
   }, null, timeoutMs, 'no crash');
   t.note(`crashed at (${s.position.map((v) => v.toFixed(1)).join(', ')}), ground ${s.groundHeight.toFixed(2)} m, speed ${s.speed}`);
   assert.ok(s.position[1] >= s.groundHeight - 0.01, 'the plane is below the surface');
+  assert.ok(s.groundHeight > 0, 'the plane came down on the sea, not on the land');
   assert.equal(s.speed, 0, 'the crashed plane still moves');
   assertNoErrors(errors);
 });
@@ -719,7 +724,8 @@ test('r. a scripted dive into the ground crashes the plane, which stops on the s
 // the same check (skyBelowSkyline in image.mjs) on the page's WebGL2 picture of a still scene.
 test('u. with lod=on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 480, height: 270 } } });
-  await page.goto(`${url}?lod=on&view=50000&pos=0,2000,0&heading=30&hud=off&msaa=off&paused=on`);
+  // Over the default world's land, looking inland (as the desktop's test n).
+  await page.goto(`${url}?lod=on&view=50000&pos=${LAND.x},2000,${LAND.z}&heading=${LAND.heading}&hud=off&msaa=off&paused=on`);
   await expectRunning(page, timeoutMs);
   const s = await waitForTerrain(page, timeoutMs);
   t.note(`${s.drawCalls} draws, ${s.triangles} triangles, patches by level ${JSON.stringify(s.patchesPerLevel)} ` +
