@@ -98,6 +98,7 @@ void App::newWorld() {
   // and ahead.
   glm::dvec3 start(0.0);
   if (settings_.terrain == TerrainPreset::Continents) start = landNear(terrain_->terrain(), 0.0, 0.0) * glm::dvec3(1, 0, 1);
+  sim_.setFlightModel(settings_.flight, settings_.assist);
   sim_.start(settings_.startPosition.value_or(start), settings_.headingDegrees / kDegrees, !settings_.startPosition);
 }
 
@@ -127,6 +128,7 @@ void App::saveSettings() {
 void App::applyHud(const HudActions& actions) {
   settings_ = clampSettings(settings_);  // typed values obey the flags' limits
   if (actions.settingsChanged) saveSettings();
+  sim_.setFlightModel(settings_.flight, settings_.assist);  // from the panel; nothing when unchanged
   if (actions.regenerate || settings_.terrain != terrainParams_.preset) {
     newWorld();
   } else if (actions.viewChanged) {
@@ -212,6 +214,12 @@ FrameReport App::report() const {
   r.height = fb.y;
   r.seed = settings_.seed;
   r.terrain = terrainPresetName(terrainParams_.preset);
+  r.flight = flightPresetName(sim_.flight().params().model);
+  if (sim_.flight().params().model == FlightPreset::Aero) {
+    r.angleOfAttackDeg = s.angleOfAttack * kDegrees;
+    r.stalled = s.stalled && !s.crashed;
+    r.stallWarning = s.stallWarning && !s.crashed;
+  }
   r.timeOfDay = settings_.timeOfDay;
   r.simTime = sim_.time();
   r.position = s.position;

@@ -53,6 +53,11 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
 
   if (r.crashed) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED - respawning (R)");
   if (r.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
+  if (r.stalled) {
+    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "STALL - lower the nose");
+  } else if (r.stallWarning) {
+    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "Stall warning: angle of attack %.0f deg", r.angleOfAttackDeg);
+  }
   ImGui::Text("Airspeed %6.1f m/s   Heading %5.1f deg", r.speed, r.headingDeg);
   ImGui::Text("Altitude %6.1f m ASL  %6.1f m AGL", r.position.y, r.heightAboveGround());
   ImGui::Text("Vertical %+6.1f m/s   Throttle %+4.0f%%%s", r.verticalSpeed, r.throttle * 100.0, r.boost ? "  BOOST" : "");
@@ -113,6 +118,12 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
       settings.terrain = continents ? TerrainPreset::Continents : TerrainPreset::Classic;
       actions.settingsChanged = true;  // the app starts a new world for it
     }
+    bool aero = settings.flight == FlightPreset::Aero;
+    if (ImGui::Checkbox("Aero flight (gravity, lift, stalls; off: arcade)", &aero)) {
+      settings.flight = aero ? FlightPreset::Aero : FlightPreset::Classic;
+      actions.settingsChanged = true;
+    }
+    if (aero) actions.settingsChanged |= ImGui::Checkbox("Flight assist (levels the wings, holds the path)", &settings.assist);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   ImGui::End();

@@ -465,6 +465,33 @@ test('p. with --lod on and a 50 km view a flight at full boost never shows a hol
 
 // ---- Runner ------------------------------------------------------------------------------------
 
+// The aero flight model (--flight aero; its physics are unit-tested in test_aero.cpp): in the
+// binary, hands off at 1500 m over the sea it holds its height and speed for 20 s (no hidden
+// gravity-free path); with the stick held back and the lever closed it stalls within 5 s, the
+// stats and the HUD say so, and by 8 s the nose has dropped, still flying.
+test('q. with --flight aero the plane trims hands off, and a hard pull stalls and drops the nose', async (t) => {
+  const common = ['--flight', 'aero', '--pos', '0,1500,0', '--heading', '0', '--width', '320', '--height', '180',
+    '--hud', 'off', '--msaa', 'off', '--dt', String(1 / 30)];
+  const level = await runFrames(t, 'aero-level', common, 600);
+  t.note(`hands off, 20 s: y ${level.position[1].toFixed(1)} m, ${level.speed.toFixed(1)} m/s, ` +
+    `angle of attack ${level.angleOfAttackDeg.toFixed(1)} deg`);
+  assert.equal(level.flight, 'aero');
+  assert.equal(level.crashed, false);
+  assert.ok(Math.abs(level.position[1] - 1500) < 10, `hands off it left its height: ${level.position[1]}`);
+  assert.ok(Math.abs(level.speed - 50) < 2, `hands off it left its speed: ${level.speed}`);
+  assert.equal(level.stallWarning, false);
+  const script = path.join(t.out, 'aero-pull.txt');
+  fs.writeFileSync(script, '0.0 axis pitch 1.0\n0.0 axis throttle -1\n');
+  const at5 = await runFrames(t, 'aero-pull-5s', [...common, '--script', script], 150);
+  const at8 = await runFrames(t, 'aero-pull-8s', [...common, '--script', script], 240);
+  t.note(`pulled: at 5 s ${at5.speed.toFixed(1)} m/s, pitch ${at5.pitchDeg.toFixed(1)}, alpha ` +
+    `${at5.angleOfAttackDeg.toFixed(1)} deg, stalled ${at5.stalled}; at 8 s pitch ${at8.pitchDeg.toFixed(1)} deg`);
+  assert.equal(at5.stalled, true, 'no stall with the stick held back and the lever closed');
+  assert.equal(at5.stallWarning, true);
+  assert.ok(at8.pitchDeg < at5.pitchDeg - 10, `the nose did not drop: pitch ${at5.pitchDeg} then ${at8.pitchDeg}`);
+  assert.equal(at8.crashed, false);
+});
+
 runSuite({
   suite: 'desktop',
   script: 'desktop_test',

@@ -17,7 +17,8 @@ namespace {
 // ---- The table ------------------------------------------------------------------------------
 
 using Field = std::variant<std::uint32_t Settings::*, int Settings::*, double Settings::*, bool Settings::*,
-                           std::string Settings::*, std::optional<glm::dvec3> Settings::*, TerrainPreset Settings::*>;
+                           std::string Settings::*, std::optional<glm::dvec3> Settings::*, TerrainPreset Settings::*,
+                           FlightPreset Settings::*>;
 
 enum Flags : unsigned {
   kPersisted = 1u << 0,    // saved by the panel, read back from the settings file
@@ -67,6 +68,10 @@ const std::vector<Option>& options() {
       {"fog-end", "METRES", "fog end distance; 0 = follow the view distance", &Settings::fogEnd, 0, 100000, kPersisted},
       {"mouse", "MRAD", "mouse sensitivity in milliradians per pixel", &Settings::mouseSensitivity, 0.5, 10, kPersisted},
       {"invert-pitch", "on|off", "mouse forward = nose up", &Settings::invertPitch, 0, 0, kPersisted},
+      {"flight", "MODEL", "how it flies: classic (the original design's arcade model) or aero (gravity, lift, stalls)",
+       &Settings::flight, 0, 0, kPersisted},
+      {"assist", "on|off", "aero: released controls level the wings and hold the flight path", &Settings::assist, 0, 0,
+       kPersisted},
       {"wireframe", "on|off", "draw the terrain as lines, where GL has it", &Settings::wireframe, 0, 0, kPersisted},
       {"msaa", "on|off", "4x multisample anti-aliasing", &Settings::msaa, 0, 0, kPersisted},
       {"hud", "on|off", "show the HUD", &Settings::hud},
@@ -130,9 +135,25 @@ bool parseBool(const std::string& s, bool& out) {
 
 std::string rangeText(const Option& o) { return formatNumber(o.lo) + ".." + formatNumber(o.hi); }
 
+// The named choices (presets): their names, parsing, and the list for messages.
+const char* presetName(TerrainPreset p) { return terrainPresetName(p); }
+const char* presetName(FlightPreset p) { return flightPresetName(p); }
+bool parsePreset(const std::string& name, TerrainPreset& out) { return parseTerrainPreset(name, out); }
+bool parsePreset(const std::string& name, FlightPreset& out) { return parseFlightPreset(name, out); }
+template <class T>
+constexpr bool kIsPreset = std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset>;
+
+template <class T>
 std::string presetNames() {  // "classic or continents"
   std::string names;
-  for (const TerrainPreset p : kTerrainPresets) names += (names.empty() ? "" : " or ") + std::string(terrainPresetName(p));
+  const auto add = [&](const auto& all) {
+    for (const auto p : all) names += (names.empty() ? "" : " or ") + std::string(presetName(p));
+  };
+  if constexpr (std::is_same_v<T, TerrainPreset>) {
+    add(kTerrainPresets);
+  } else {
+    add(kFlightPresets);
+  }
   return names;
 }
 
@@ -143,8 +164,8 @@ std::string applyValue(const Option& o, const std::string& value, Settings& s) {
         using T = FieldType<decltype(member)>;
         if constexpr (std::is_same_v<T, bool>) {
           return parseBool(value, s.*member) ? std::string() : "on or off";
-        } else if constexpr (std::is_same_v<T, TerrainPreset>) {
-          return parseTerrainPreset(value, s.*member) ? std::string() : presetNames();
+        } else if constexpr (kIsPreset<T>) {
+          return parsePreset(value, s.*member) ? std::string() : presetNames<T>();
         } else if constexpr (std::is_integral_v<T>) {
           long long x;
           if (!parseInteger(value, x) || x < o.lo || x > o.hi) return "an integer " + rangeText(o);
@@ -187,8 +208,8 @@ std::string formatValue(const Option& o, const Settings& s) {
         using T = FieldType<decltype(member)>;
         if constexpr (std::is_same_v<T, bool>) {
           return s.*member ? "on" : "off";
-        } else if constexpr (std::is_same_v<T, TerrainPreset>) {
-          return terrainPresetName(s.*member);
+        } else if constexpr (kIsPreset<T>) {
+          return presetName(s.*member);
         } else if constexpr (std::is_integral_v<T>) {
           return std::to_string(s.*member);
         } else if constexpr (std::is_same_v<T, double>) {
@@ -370,7 +391,8 @@ std::string settingsUsage() {
     std::string help = o.help;
     if (o.hi > o.lo && !std::holds_alternative<std::optional<glm::dvec3> Settings::*>(o.field)) {
       help += " (" + rangeText(o) + ", default " + formatValue(o, defaults) + ")";
-    } else if (std::holds_alternative<bool Settings::*>(o.field) || std::holds_alternative<TerrainPreset Settings::*>(o.field)) {
+    } else if (std::holds_alternative<bool Settings::*>(o.field) || std::holds_alternative<TerrainPreset Settings::*>(o.field) ||
+               std::holds_alternative<FlightPreset Settings::*>(o.field)) {
       help += " (default " + formatValue(o, defaults) + ")";
     }
     s << lhs << " " << help << "\n";

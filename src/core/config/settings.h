@@ -14,6 +14,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/flight/flight_preset.h"
 #include "core/terrain/terrain_preset.h"
 
 namespace sky {
@@ -37,6 +38,8 @@ struct Settings {
   double fogStart = 0.0, fogEnd = 0.0;  // metres; 0 = follow the view distance
   double mouseSensitivity = 2.5;     // milliradians of pitch/roll per pixel of mouse motion
   bool invertPitch = false;
+  FlightPreset flight = FlightPreset::Classic;  // classic: the original design's arcade model; aero: gravity, lift, stalls
+  bool assist = true;                // aero: released controls level the wings and hold the flight path
   bool msaa = true;
   bool wireframe = false;
   bool hud = true;

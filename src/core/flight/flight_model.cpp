@@ -64,6 +64,15 @@ void FlightModel::reset(glm::dvec3 position, double headingRadians) {
   cruise();
 }
 
+void FlightModel::setParams(const FlightParams& params) {
+  const bool otherModel = params.model != params_.model;
+  params_ = params;
+  if (otherModel && !state_.crashed) {
+    state_.orientation = orientationFromAngles(state_.yaw(), 0.0, 0.0);
+    cruise();
+  }
+}
+
 // Level at cruise speed; the aero model trimmed: flying along the nose's trimmed angle of
 // attack, the lever where it holds the speed.
 void FlightModel::cruise() {

@@ -135,7 +135,8 @@ class FlightModel {
   double pitch() const { return state_.pitch(); }
   double roll() const { return state_.roll(); }
   double verticalSpeed() const;  // m/s, climbing is positive
-  void setParams(const FlightParams& params) { params_ = params; }  // takes effect from the next step
+  // Takes effect from the next step; a change of model levels the plane at cruise speed where it is.
+  void setParams(const FlightParams& params);
   bool crashed() const { return state_.crashed; }
 
  private:

@@ -25,6 +25,9 @@ struct FrameReport {
   // The world.
   std::uint32_t seed = 0;
   std::string terrain;                // the preset's name (core/terrain/terrain_preset.h)
+  std::string flight;                 // the flight model's name (core/flight/flight_preset.h)
+  double angleOfAttackDeg = 0;        // aero
+  bool stalled = false, stallWarning = false;  // aero: past the stall, or close to it
   double timeOfDay = 0, simTime = 0;  // hours; seconds simulated
   glm::dvec3 position{0.0};           // the plane, metres
   double speed = 0, headingDeg = 0, pitchDeg = 0, rollDeg = 0, verticalSpeed = 0, throttle = 0;

@@ -49,6 +49,15 @@ class Simulation {
   void addMouse(const glm::dvec2& pixels, double radiansPerPixel, bool invertPitch) {
     controls_.addMouse(pixels, radiansPerPixel, invertPitch, flight_.params());
   }
+  // Which flight model flies (flight_preset.h) and, for aero, whether the assist is on.
+  void setFlightModel(FlightPreset model, bool assist) {
+    if (model == flight_.params().model && assist == flight_.params().levelAssist) return;
+    FlightParams p = flight_.params();
+    p.model = model;
+    p.levelAssist = assist;
+    flight_.setParams(p);
+    previous_ = flight_.state();
+  }
   bool paused() const { return paused_; }  // P: nothing moves until P again
   void setPaused(bool paused) { paused_ = paused; }
   // Plays a script from now on (its times count from the current simulated time), in place of

@@ -74,7 +74,25 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 // The command line the README documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
                                   "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "fog-start",
-                                  "fog-end", "mouse", "invert-pitch", "wireframe", "msaa", "hud", "paused", "settings"};
+                                  "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "hud", "paused",
+                                  "settings"};
+
+TEST(Settings, FlightModelIsAPresetByName) {
+  EXPECT_EQ(Settings{}.flight, FlightPreset::Classic);
+  EXPECT_TRUE(Settings{}.assist);
+  const ParsedSettings aero = parseSettings({"--flight", "aero", "--assist", "off"}, ParseMode::Strict);
+  ASSERT_TRUE(aero.ok()) << aero.error;
+  EXPECT_EQ(aero.settings.flight, FlightPreset::Aero);
+  EXPECT_FALSE(aero.settings.assist);
+  const ParsedSettings bad = parseSettings({"--flight", "jet"}, ParseMode::Strict);
+  EXPECT_NE(bad.error.find("--flight"), std::string::npos) << bad.error;
+  EXPECT_NE(bad.error.find("classic or aero"), std::string::npos) << bad.error;
+  const ParsedSettings page = parseSettings({"--flight=glider"}, ParseMode::Lenient);
+  EXPECT_TRUE(page.ok());
+  EXPECT_EQ(page.settings.flight, FlightPreset::Classic) << "a bad value keeps the default";
+  EXPECT_EQ(page.warnings.size(), 1u);
+  EXPECT_NE(serializeSettings(aero.settings).find("flight=aero"), std::string::npos);
+}
 
 TEST(Settings, UsageListsEveryFlagAndNothingElse) {
   const std::string u = settingsUsage();
