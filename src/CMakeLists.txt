@@ -7,6 +7,7 @@ add_library(skyscape_core STATIC
   core/flight/aircraft_mesh.cpp
   core/flight/aerodynamics.cpp
   core/flight/chase_camera.cpp
+  core/flight/flight_instruments.cpp
   core/flight/flight_model.cpp
   core/input/input_script.cpp
   core/input/keys.cpp

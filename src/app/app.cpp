@@ -297,6 +297,7 @@ bool App::frame() {
     window_.imguiNewFrame();
     ImGui::NewFrame();
     pendingHud_ = drawHud(r, settings_, hud_, window_.uiScale());
+    if (cockpit) drawCockpitInstruments(cockpitInstruments(camera_, sim_.flight().velocity()), r.stallWarning, window_.uiScale());
     ImGui::Render();
     scene_.drawHud();
   }

@@ -132,4 +132,38 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   return actions;
 }
 
+void drawCockpitInstruments(const CockpitInstruments& in, bool stallWarning, float uiScale) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const auto at = [&](const glm::dvec2& f) { return ImVec2(static_cast<float>(f.x) * size.x, static_cast<float>(f.y) * size.y); };
+  const ImU32 green = IM_COL32(120, 255, 140, 220), amber = IM_COL32(255, 200, 80, 230);
+  const ImU32 colour = stallWarning ? amber : green;
+  const float thick = 1.5f * uiScale;
+  for (const LadderRung& r : in.ladder) {
+    const ImVec2 a = at(r.from), b = at(r.to);
+    if (r.degrees == 0) {
+      draw->AddLine(a, b, colour, thick);
+      continue;
+    }
+    if (r.degrees < 0) {  // below the horizon: dashed, in three pieces
+      for (int i = 0; i < 3; ++i) {
+        const float t0 = i / 3.0f, t1 = t0 + 0.2f;
+        draw->AddLine(ImVec2(a.x + (b.x - a.x) * t0, a.y + (b.y - a.y) * t0), ImVec2(a.x + (b.x - a.x) * t1, a.y + (b.y - a.y) * t1),
+                      colour, thick);
+      }
+    } else {
+      draw->AddLine(a, b, colour, thick);
+    }
+    draw->AddText(ImVec2(b.x + 4.0f * uiScale, b.y - 7.0f * uiScale), colour, std::to_string(r.degrees).c_str());
+  }
+  if (in.flightPath) {  // a circle with wings and a fin: where the plane is going
+    const ImVec2 c = at(*in.flightPath);
+    const float r = 7.0f * uiScale;
+    draw->AddCircle(c, r, colour, 16, thick);
+    draw->AddLine(ImVec2(c.x - 3.0f * r, c.y), ImVec2(c.x - r, c.y), colour, thick);
+    draw->AddLine(ImVec2(c.x + r, c.y), ImVec2(c.x + 3.0f * r, c.y), colour, thick);
+    draw->AddLine(ImVec2(c.x, c.y - r), ImVec2(c.x, c.y - 2.0f * r), colour, thick);
+  }
+}
+
 }  // namespace sky

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/config/settings.h"
+#include "core/flight/flight_instruments.h"
 #include "core/report/frame_report.h"
 
 namespace sky {
@@ -23,5 +24,8 @@ struct HudActions {
 };
 
 HudActions drawHud(const FrameReport& report, Settings& settings, HudState& state, float uiScale);
+
+// The cockpit view's horizon, pitch ladder and flight-path marker, behind the HUD's windows.
+void drawCockpitInstruments(const CockpitInstruments& instruments, bool stallWarning, float uiScale);
 
 }  // namespace sky

@@ -469,7 +469,7 @@ test('p. with --lod on and a 50 km view a flight at full boost never shows a hol
 // binary, hands off at 1500 m over the sea it holds its height and speed for 20 s (no hidden
 // gravity-free path); with the stick held back and the lever closed it stalls within 5 s, the
 // stats and the HUD say so, and by 8 s the nose has dropped, still flying.
-test('q. with --flight aero the plane trims hands off, and a hard pull stalls and drops the nose', async (t) => {
+test('q. with --flight aero the plane trims hands off, a hard pull stalls and drops the nose, the cockpit shows its instruments', async (t) => {
   const common = ['--flight', 'aero', '--pos', '0,1500,0', '--heading', '0', '--width', '320', '--height', '180',
     '--hud', 'off', '--msaa', 'off', '--dt', String(1 / 30)];
   const level = await runFrames(t, 'aero-level', common, 600);
@@ -490,6 +490,29 @@ test('q. with --flight aero the plane trims hands off, and a hard pull stalls an
   assert.equal(at5.stallWarning, true);
   assert.ok(at8.pitchDeg < at5.pitchDeg - 10, `the nose did not drop: pitch ${at5.pitchDeg} then ${at8.pitchDeg}`);
   assert.equal(at8.crashed, false);
+
+  // The cockpit view (C) draws its horizon, pitch ladder and flight-path marker in the
+  // instruments' green; the chase view has none of it.
+  const instrumentPixels = async (name, scriptText) => {
+    const file = path.join(t.out, `${name}.txt`);
+    fs.writeFileSync(file, scriptText);
+    const png = path.join(t.out, `${name}.png`);
+    fs.rmSync(png, { force: true });
+    await runFrames(t, name, ['--flight', 'aero', '--pos', '0,1500,0', '--width', '960', '--height', '540', '--msaa', 'off',
+      '--dt', String(1 / 30), '--script', file, '--screenshot', png], 20);
+    const image = decodePng(fs.readFileSync(png));
+    let green = 0;
+    for (let i = 0; i < image.pixels.length; i += image.channels) {
+      const [r, g, b] = [image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]];
+      green += g > 200 && r > 90 && r < 170 && b > 100 && b < 180 && g - r > 70;
+    }
+    return green;
+  };
+  const cockpit = await instrumentPixels('aero-cockpit', '0.0 press C\n0.1 release C\n');
+  const chase = await instrumentPixels('aero-chase', '');
+  t.note(`instrument-green pixels: cockpit ${cockpit}, chase ${chase}`);
+  assert.ok(cockpit > 400, `the cockpit view shows no instruments (${cockpit} green pixels)`);
+  assert.ok(chase < cockpit / 10, `the chase view shows the instruments' green too (${chase})`);
 });
 
 runSuite({

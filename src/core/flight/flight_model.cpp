@@ -88,6 +88,10 @@ void FlightModel::cruise() {
   state_.angleOfAttack = trim.alpha;
 }
 
+glm::dvec3 FlightModel::velocity() const {
+  return params_.model == FlightPreset::Aero ? state_.velocity : state_.speed * front();
+}
+
 double FlightModel::verticalSpeed() const {
   return params_.model == FlightPreset::Aero ? state_.velocity.y : state_.speed * front().y;
 }

@@ -135,6 +135,7 @@ class FlightModel {
   double pitch() const { return state_.pitch(); }
   double roll() const { return state_.roll(); }
   double verticalSpeed() const;  // m/s, climbing is positive
+  glm::dvec3 velocity() const;   // m/s, world axes (the classic model flies along its nose)
   // Takes effect from the next step; a change of model levels the plane at cruise speed where it is.
   void setParams(const FlightParams& params);
   bool crashed() const { return state_.crashed; }

@@ -1,0 +1,46 @@
+#include "core/flight/flight_instruments.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace sky {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// A direction at `elevation` above the horizon and `azimuth` from +x towards +z (radians).
+glm::dvec3 directionAt(double elevation, double azimuth) {
+  return {std::cos(elevation) * std::cos(azimuth), std::sin(elevation), std::cos(elevation) * std::sin(azimuth)};
+}
+
+}  // namespace
+
+std::optional<glm::dvec2> projectDirection(const Camera& camera, const glm::dvec3& direction) {
+  const double z = glm::dot(direction, camera.front);
+  if (!(z > 1e-3 * glm::length(direction))) return std::nullopt;
+  const double tanHalf = std::tan(0.5 * static_cast<double>(camera.fovY));
+  const double x = glm::dot(direction, camera.right) / z / (tanHalf * camera.aspect);
+  const double y = glm::dot(direction, camera.up) / z / tanHalf;
+  return glm::dvec2(0.5 + 0.5 * x, 0.5 - 0.5 * y);
+}
+
+CockpitInstruments cockpitInstruments(const Camera& camera, const glm::dvec3& velocity) {
+  CockpitInstruments out;
+  const double heading = std::atan2(camera.front.z, camera.front.x);
+  for (int degrees = 0; degrees <= 80; degrees += 10) {
+    for (const int sign : {1, -1}) {
+      if (degrees == 0 && sign < 0) continue;
+      const double elevation = sign * degrees * kDegree;
+      const double half = (degrees == 0 ? 60.0 : 5.0) * kDegree;
+      const auto a = projectDirection(camera, directionAt(elevation, heading - half));
+      const auto b = projectDirection(camera, directionAt(elevation, heading + half));
+      if (a && b) out.ladder.push_back({*a, *b, sign * degrees});
+    }
+  }
+  if (glm::length(velocity) > 1e-6) out.flightPath = projectDirection(camera, velocity);
+  return out;
+}
+
+}  // namespace sky
