@@ -10,6 +10,7 @@
 //   _skyscape_stats_json()        exported; returns a pointer to a UTF-8 JSON string
 //   _skyscape_set_touch(x, y, throttle, active)   exported; the touch controls act as a gamepad
 //   _skyscape_set_keyboard(toTheApp)  exported; 0 while a text field of the page has focus
+//   _skyscape_cycle_hud()         exported; the HUD button: as the H key (full, compact, hidden)
 // The program pauses itself while the WebGL context is lost and rebuilds its GL objects when
 // the browser restores it; this page only says what is going on meanwhile.
 // URL parameters become program arguments: ?seed=42&demo -> ['--seed', '42', '--demo'].
@@ -43,6 +44,7 @@
     contextLostHint: byId('context-lost-hint'),
     copyLink: byId('copy-link'),
     fullscreen: byId('fullscreen'),
+    hudToggle: byId('hud-toggle'),
     share: byId('share'),
     shareUrl: byId('share-url'),
     shareClose: byId('share-close'),
@@ -514,6 +516,9 @@
   }
 
   onClick(ui.copyLink, copyLink);
+  onClick(ui.hudToggle, () => {
+    if (state === 'running' && typeof Module._skyscape_cycle_hud === 'function') Module._skyscape_cycle_hud();
+  });
   ui.shareClose.addEventListener('click', () => { ui.share.hidden = true; });
   ui.shareUrl.addEventListener('keydown', (event) => {
     if (event.key === 'Escape') ui.share.hidden = true;

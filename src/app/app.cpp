@@ -46,6 +46,7 @@ bool App::init(std::string& error) {
   window_.imguiInit();
   imgui_ = true;
   hud_.wireframeAvailable = SceneRenderer::wireframeSupported();
+  hud_.touchScreen = host_.capabilities().touchScreen;
 
   newWorld();
   if (!scene_.init(terrainParams_, settings_.shaderDir, error)) return false;
@@ -156,6 +157,10 @@ void App::watchTerrain() {
 void App::act(Action action) {
   switch (action) {
     case Action::Help: hud_.showHelp = !hud_.showHelp; break;
+    case Action::CycleHud:  // from what is shown (auto means one or the other), and kept
+      settings_.hudLayout = nextHudLayout(hud_.shown);
+      saveSettings();
+      break;
     case Action::ReleaseMouse: window_.setMouseCaptured(false); break;
     case Action::Screenshot: screenshotPending_ = true; break;  // taken after this frame is drawn
     default: break;
@@ -215,6 +220,9 @@ FrameReport App::report() const {
   r.seed = settings_.seed;
   r.terrain = terrainPresetName(terrainParams_.preset);
   r.flight = flightPresetName(sim_.flight().params().model);
+  r.hudLayout = settings_.hud ? hudLayoutName(hud_.shown) : "hidden";
+  r.hudRect.assign(std::begin(hud_.rect), std::end(hud_.rect));
+  r.touchScreen = hud_.touchScreen;
   if (sim_.flight().params().model == FlightPreset::Aero) {
     r.angleOfAttackDeg = s.angleOfAttack * kDegrees;
     r.stalled = s.stalled && !s.crashed;

@@ -1,5 +1,7 @@
 #include "app/hud.h"
 
+#include <algorithm>  // fill, max
+#include <iterator>   // begin, end
 #include <string>
 
 #include <imgui.h>
@@ -10,9 +12,15 @@ namespace sky {
 
 namespace {
 
+// Readable against the panel's dark background (ImGui's disabled grey is too dim for a hint).
+const ImVec4 kHintColour(0.82f, 0.86f, 0.92f, 1.0f);
+// Room the page keeps at the top right for its link and fullscreen buttons (interface units).
+constexpr float kButtonsWidth = 150.0f;
+
 void helpOverlay() {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x * 0.5f, vp->Size.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(vp->Size.x * 0.96f, vp->Size.y * 0.92f));  // scrolls when small
   ImGui::SetNextWindowBgAlpha(0.85f);
   ImGui::Begin("Controls", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
   static const std::vector<HelpRow> kRows = controlsHelp();
@@ -44,13 +52,24 @@ bool sliderSetting(const char* label, Settings& settings, double Settings::*fiel
 
 }  // namespace
 
-HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, float uiScale) {
-  HudActions actions;
-  ImGui::GetIO().FontGlobalScale = uiScale;
-  ImGui::SetNextWindowPos(ImVec2(10.0f * uiScale, 10.0f * uiScale), ImGuiCond_Once);
-  ImGui::SetNextWindowBgAlpha(0.6f);
-  ImGui::Begin("Skyscape", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+HudLayout effectiveHudLayout(HudLayout chosen, float width, float height, float uiScale) {
+  if (chosen != HudLayout::Auto) return chosen;
+  const float scale = uiScale > 0.0f ? uiScale : 1.0f;
+  return width / scale < 900.0f || height / scale < 500.0f ? HudLayout::Compact : HudLayout::Full;
+}
 
+HudLayout nextHudLayout(HudLayout shown) {
+  switch (shown) {
+    case HudLayout::Full: return HudLayout::Compact;
+    case HudLayout::Compact: return HudLayout::Hidden;
+    default: return HudLayout::Full;
+  }
+}
+
+namespace {
+
+// Crashed, paused, stalled: shown in every layout, hidden included.
+void warnings(const FrameReport& r) {
   if (r.crashed) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED - respawning (R)");
   if (r.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
   if (r.stalled) {
@@ -58,6 +77,10 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   } else if (r.stallWarning) {
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "Stall warning: angle of attack %.0f deg", r.angleOfAttackDeg);
   }
+}
+
+// The full layout's readout: flight, position, frame times, terrain and level of detail.
+void fullReadout(const FrameReport& r, float uiScale) {
   ImGui::Text("Airspeed %6.1f m/s   Heading %5.1f deg", r.speed, r.headingDeg);
   ImGui::Text("Altitude %6.1f m ASL  %6.1f m AGL", r.position.y, r.heightAboveGround());
   ImGui::Text("Vertical %+6.1f m/s   Throttle %+4.0f%%%s", r.verticalSpeed, r.throttle * 100.0, r.boost ? "  BOOST" : "");
@@ -75,8 +98,61 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   } else {
     ImGui::TextUnformatted("LOD off: one level of tiles (at most 6 km)");
   }
+}
+
+}  // namespace
+
+HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, float uiScale) {
+  HudActions actions;
+  ImGuiIO& io = ImGui::GetIO();
+  io.FontGlobalScale = uiScale;
+  const HudLayout layout = effectiveHudLayout(settings.hudLayout, io.DisplaySize.x, io.DisplaySize.y, uiScale);
+  state.shown = layout;
+  const float margin = 10.0f * uiScale;
+  if (layout == HudLayout::Hidden) {  // the warnings alone, without a panel
+    std::fill(std::begin(state.rect), std::end(state.rect), 0.0f);
+    if (r.crashed || r.paused || r.stallWarning) {
+      ImGui::SetNextWindowPos(ImVec2(margin, margin), ImGuiCond_Always);
+      ImGui::SetNextWindowBgAlpha(0.0f);
+      ImGui::Begin("Warnings", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs);
+      warnings(r);
+      ImGui::End();
+    }
+    if (state.showHelp) helpOverlay();
+    return actions;
+  }
+  const bool compact = layout == HudLayout::Compact;
+  ImGui::SetNextWindowPos(ImVec2(margin, margin), ImGuiCond_Once);
+  // Never wider than the view less the page's buttons, never taller than the view: it scrolls.
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(std::max(io.DisplaySize.x - 2.0f * margin - kButtonsWidth * uiScale, 160.0f * uiScale),
+                                                                 std::max(io.DisplaySize.y - 2.0f * margin, 60.0f * uiScale)));
+  ImGui::SetNextWindowBgAlpha(compact ? 0.45f : 0.6f);
+  ImGui::Begin("Skyscape", nullptr, ImGuiWindowFlags_AlwaysAutoResize | (compact ? ImGuiWindowFlags_NoTitleBar : 0));
+  warnings(r);
+  if (compact) {
+    ImGui::Text("%.0f m/s  %.0f m  hdg %.0f", r.speed, r.position.y, r.headingDeg);
+    ImGui::Text("vs %+.1f  thr %.0f%%%s  %.0f fps", r.verticalSpeed, r.throttle * 100.0, r.boost ? " BOOST" : "", r.recent.fps);
+  } else {
+    fullReadout(r, uiScale);
+  }
   if (!r.message.empty()) ImGui::TextUnformatted(r.message.c_str());
-  if (!r.mouseCaptured) ImGui::TextDisabled("Click the view to steer with the mouse; F1 for help");
+  // Hints wrap in the compact panel (a phone's is narrow).
+  const auto hint = [&](const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kHintColour);
+    if (compact) {
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 190.0f * uiScale);
+      ImGui::TextWrapped("%s", text);
+      ImGui::PopTextWrapPos();
+    } else {
+      ImGui::TextUnformatted(text);
+    }
+    ImGui::PopStyleColor();
+  };
+  if (state.touchScreen) {
+    hint(compact ? "Stick: steer. Slider: throttle" : "Steer with the stick (bottom left), the slider sets the throttle");
+  } else if (!r.mouseCaptured) {
+    hint(compact ? "Click: mouse steers. H: HUD. F1: help" : "Click the view to steer with the mouse; H for the HUD, F1 for help");
+  }
 
   if (ImGui::CollapsingHeader("Settings")) {
     // Sliders act while dragged where that is cheap, and are saved once let go.
@@ -126,6 +202,11 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     if (aero) actions.settingsChanged |= ImGui::Checkbox("Flight assist (levels the wings, holds the path)", &settings.assist);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
+  const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  state.rect[0] = at.x;
+  state.rect[1] = at.y;
+  state.rect[2] = size.x;
+  state.rect[3] = size.y;
   ImGui::End();
   if (state.showHelp) helpOverlay();
   actions.settingsChanged |= actions.regenerate || actions.viewChanged;

@@ -66,6 +66,7 @@ class Window {
 struct HostCapabilities {
   bool statsExport = false;     // publishStats() reaches someone (the page's Module.skyscapeStats())
   bool runtimeScripts = false;  // scripts can arrive while running (Module.skyscapeRunScript(text))
+  bool touchScreen = false;     // fingers, not a mouse, point (the page on a phone or tablet)
 };
 
 class Host {

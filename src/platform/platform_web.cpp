@@ -199,6 +199,7 @@ class WebHost final : public Host {
     HostCapabilities c;
     c.statsExport = true;
     c.runtimeScripts = true;
+    c.touchScreen = EM_ASM_INT({ return matchMedia('(pointer: coarse)').matches || navigator.maxTouchPoints > 0 ? 1 : 0; }) != 0;
     return c;
   }
   ParseMode argumentMode() const override { return ParseMode::Lenient; }
@@ -262,6 +263,13 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stic
     t.rightTrigger = std::clamp(throttle, 0.0f, 1.0f);
   }
   sky::gWindow->setTouch(t);
+}
+
+// The page's HUD button: the H key, pressed and let go.
+extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_cycle_hud() {
+  if (!sky::gWindow) return;
+  sky::gWindow->push({sky::InputEvent::Type::KeyDown, sky::Key::H});
+  sky::gWindow->push({sky::InputEvent::Type::KeyUp, sky::Key::H});
 }
 
 // The page's text fields: 0 while one has focus (its keys are typing, not flying), 1 after.

@@ -515,6 +515,43 @@ test('q. with --flight aero the plane trims hands off, a hard pull stalls and dr
   assert.ok(chase < cockpit / 10, `the chase view shows the instruments' green too (${chase})`);
 });
 
+// The HUD fits the view: on a small one (640 x 360) its compact layout covers a small corner,
+// on a large one (1280 x 720) the full panel shows; H cycles full, compact, hidden, and the
+// choice is saved: the next run opens with it.
+test('r. the HUD is compact on a small view, H cycles it and the choice is kept', async (t) => {
+  const settings = path.join(t.out, 'hud-settings.ini');
+  fs.rmSync(settings, { force: true });
+  const run = async (name, width, height, script) => {
+    const args = ['--width', String(width), '--height', String(height), '--msaa', 'off', '--settings', settings, '--dt', String(1 / 30)];
+    if (script) {
+      const file = path.join(t.out, `${name}.txt`);
+      fs.writeFileSync(file, script);
+      args.push('--script', file);
+    }
+    const s = await runFrames(t, name, args, 20);
+    const [x, y, w, h] = s.hudRect;
+    t.note(`${name} (${width}x${height}): ${s.hudLayout}, panel ${w}x${h} at ${x},${y} (${((100 * w * h) / (width * height)).toFixed(1)} % of the view)`);
+    return s;
+  };
+  const small = await run('hud-small', 640, 360);
+  assert.equal(small.hudLayout, 'compact');
+  const [x, y, w, h] = small.hudRect;
+  assert.ok(w * h < 0.15 * 640 * 360, `the compact HUD covers ${w}x${h} of 640x360`);
+  assert.ok(x >= 0 && y >= 0 && x + w <= 640 && y + h <= 360, 'the compact HUD leaves the view');
+  const large = await run('hud-large', 1280, 720);
+  assert.equal(large.hudLayout, 'full');
+  assert.ok(large.hudRect[3] > 2 * h, 'the full panel is no taller than the compact one');
+
+  const hidden = await run('hud-hide', 640, 360, '0.3 press H\n0.4 release H\n');
+  assert.equal(hidden.hudLayout, 'hidden', 'H on the compact HUD hides it');
+  assert.deepEqual(hidden.hudRect, [0, 0, 0, 0]);
+  assert.match(fs.readFileSync(settings, 'utf8'), /^hud-layout=hidden$/m, 'the choice was not saved');
+  const kept = await run('hud-kept', 1280, 720);
+  assert.equal(kept.hudLayout, 'hidden', 'the next run forgot the hidden HUD');
+  const back = await run('hud-back', 1280, 720, '0.3 press H\n0.4 release H\n');
+  assert.equal(back.hudLayout, 'full', 'H on the hidden HUD brings the full one');
+});
+
 runSuite({
   suite: 'desktop',
   script: 'desktop_test',

@@ -742,6 +742,38 @@ test('u. with lod=on a 50 km view from 2000 m has no holes below the skyline', a
 
 // ---- Runner ------------------------------------------------------------------------------------
 
+// On a phone-sized touch screen the HUD takes its compact layout, worded for fingers, in the
+// top-left corner clear of the page's buttons; the HUD button hides it, and a reload keeps it
+// hidden.
+test('v. on a phone the HUD is compact and clear of the buttons; its button hides it for good', async (t) => {
+  const { page, errors } = await t.open({
+    options: { viewport: { width: 360, height: 640 }, deviceScaleFactor: 2, hasTouch: true, isMobile: true },
+  });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await expectRunning(page, timeoutMs);
+  const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
+  const s = await frame(2);
+  await page.screenshot({ path: path.join(t.out, 'phone-hud.png') });
+  const ratio = 2;
+  const [x, y, w, h] = s.hudRect.map((v) => v / ratio);  // CSS pixels
+  const bar = await page.locator('#toolbar').boundingBox();
+  t.note(`${s.hudLayout} HUD ${w}x${h} at ${x},${y} (CSS px), touch ${s.touchScreen}; toolbar ${bar.width}x${bar.height} at ${bar.x},${bar.y}`);
+  assert.equal(s.touchScreen, true, 'the page did not see a touch screen');
+  assert.equal(s.hudLayout, 'compact');
+  assert.ok(w * h < 0.2 * 360 * 640, `the HUD covers ${w}x${h} of 360x640`);
+  const overlaps = x < bar.x + bar.width && bar.x < x + w && y < bar.y + bar.height && bar.y < y + h;
+  assert.ok(!overlaps, 'the HUD lies under the page\'s buttons');
+
+  await page.click('#hud-toggle');
+  await frame(3);
+  assert.equal((await stats(page)).hudLayout, 'hidden', 'the HUD button did not hide the compact HUD');
+  await page.reload();
+  await expectRunning(page, timeoutMs);
+  const again = await waitForFrames(page, 2, timeoutMs);
+  assert.equal(again.hudLayout, 'hidden', 'the reloaded page shows the HUD again');
+  assertNoErrors(errors);
+});
+
 runSuite({
   suite: 'page',
   script: 'page_test',

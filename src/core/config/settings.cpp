@@ -12,13 +12,32 @@
 
 namespace sky {
 
+const char* hudLayoutName(HudLayout layout) {
+  switch (layout) {
+    case HudLayout::Full: return "full";
+    case HudLayout::Compact: return "compact";
+    case HudLayout::Hidden: return "hidden";
+    default: return "auto";
+  }
+}
+
+bool parseHudLayout(const std::string& name, HudLayout& out) {
+  for (const HudLayout l : kHudLayouts) {
+    if (name == hudLayoutName(l)) {
+      out = l;
+      return true;
+    }
+  }
+  return false;
+}
+
 namespace {
 
 // ---- The table ------------------------------------------------------------------------------
 
 using Field = std::variant<std::uint32_t Settings::*, int Settings::*, double Settings::*, bool Settings::*,
                            std::string Settings::*, std::optional<glm::dvec3> Settings::*, TerrainPreset Settings::*,
-                           FlightPreset Settings::*>;
+                           FlightPreset Settings::*, HudLayout Settings::*>;
 
 enum Flags : unsigned {
   kPersisted = 1u << 0,    // saved by the panel, read back from the settings file
@@ -75,6 +94,8 @@ const std::vector<Option>& options() {
       {"wireframe", "on|off", "draw the terrain as lines, where GL has it", &Settings::wireframe, 0, 0, kPersisted},
       {"msaa", "on|off", "4x multisample anti-aliasing", &Settings::msaa, 0, 0, kPersisted},
       {"hud", "on|off", "show the HUD", &Settings::hud},
+      {"hud-layout", "LAYOUT", "auto (compact on small views), full, compact or hidden (H cycles)", &Settings::hudLayout, 0, 0,
+       kPersisted},
       {"paused", "on|off", "start paused (P resumes)", &Settings::startPaused},
       {"settings", "FILE", "read and save settings in FILE (default: the user's config folder)", &Settings::settingsPath,
        0, 0, kDesktopOnly},
@@ -138,10 +159,13 @@ std::string rangeText(const Option& o) { return formatNumber(o.lo) + ".." + form
 // The named choices (presets): their names, parsing, and the list for messages.
 const char* presetName(TerrainPreset p) { return terrainPresetName(p); }
 const char* presetName(FlightPreset p) { return flightPresetName(p); }
+const char* presetName(HudLayout p) { return hudLayoutName(p); }
 bool parsePreset(const std::string& name, TerrainPreset& out) { return parseTerrainPreset(name, out); }
 bool parsePreset(const std::string& name, FlightPreset& out) { return parseFlightPreset(name, out); }
+bool parsePreset(const std::string& name, HudLayout& out) { return parseHudLayout(name, out); }
 template <class T>
-constexpr bool kIsPreset = std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset>;
+constexpr bool kIsPreset =
+    std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset> || std::is_same_v<T, HudLayout>;
 
 template <class T>
 std::string presetNames() {  // "classic or continents"
@@ -151,8 +175,10 @@ std::string presetNames() {  // "classic or continents"
   };
   if constexpr (std::is_same_v<T, TerrainPreset>) {
     add(kTerrainPresets);
-  } else {
+  } else if constexpr (std::is_same_v<T, FlightPreset>) {
     add(kFlightPresets);
+  } else {
+    add(kHudLayouts);
   }
   return names;
 }
@@ -392,7 +418,7 @@ std::string settingsUsage() {
     if (o.hi > o.lo && !std::holds_alternative<std::optional<glm::dvec3> Settings::*>(o.field)) {
       help += " (" + rangeText(o) + ", default " + formatValue(o, defaults) + ")";
     } else if (std::holds_alternative<bool Settings::*>(o.field) || std::holds_alternative<TerrainPreset Settings::*>(o.field) ||
-               std::holds_alternative<FlightPreset Settings::*>(o.field)) {
+               std::holds_alternative<FlightPreset Settings::*>(o.field) || std::holds_alternative<HudLayout Settings::*>(o.field)) {
       help += " (default " + formatValue(o, defaults) + ")";
     }
     s << lhs << " " << help << "\n";

@@ -19,6 +19,13 @@
 
 namespace sky {
 
+// How much the HUD shows: auto is compact on small views (under 900 x 500 interface units),
+// full elsewhere; H cycles full, compact, hidden.
+enum class HudLayout { Auto, Full, Compact, Hidden };
+inline constexpr HudLayout kHudLayouts[] = {HudLayout::Auto, HudLayout::Full, HudLayout::Compact, HudLayout::Hidden};
+const char* hudLayoutName(HudLayout layout);
+bool parseHudLayout(const std::string& name, HudLayout& out);
+
 struct Settings {
   std::uint32_t seed = 1;
   TerrainPreset terrain = TerrainPreset::Continents;  // the world's height function and colours (classic: the original design's)
@@ -43,6 +50,7 @@ struct Settings {
   bool msaa = true;
   bool wireframe = false;
   bool hud = true;
+  HudLayout hudLayout = HudLayout::Auto;
   bool startPaused = false;          // a still scene until P (image tests, screenshots)
   std::string settingsPath;          // where settings persist (desktop); empty = the default place
 };

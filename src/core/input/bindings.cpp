@@ -19,7 +19,7 @@ constexpr Binding kBindings[] = {
     {Key::Left, Action::RollLeft},    {Key::Right, Action::RollRight}, {Key::Up, Action::PitchUp},
     {Key::Down, Action::PitchDown},   {Key::Shift, Action::Boost},    {Key::R, Action::Respawn},
     {Key::C, Action::ToggleView},     {Key::P, Action::Pause},        {Key::Escape, Action::ReleaseMouse},
-    {Key::F1, Action::Help},          {Key::F12, Action::Screenshot},
+    {Key::H, Action::CycleHud},       {Key::F1, Action::Help},        {Key::F12, Action::Screenshot},
 };
 
 // One help row: the keys of `first` (paired with those of `second`, "Q / E"), between
@@ -41,6 +41,7 @@ const HelpLine kHelp[] = {
     {"", Action::ToggleView, std::nullopt, "chase / cockpit view"},
     {"", Action::Pause, std::nullopt, "pause"},
     {"Click / ", Action::ReleaseMouse, std::nullopt, "capture / release the mouse"},
+    {"", Action::CycleHud, std::nullopt, "HUD: full, compact, hidden"},
     {"", Action::Help, std::nullopt, "this help"},
     {"", Action::Screenshot, std::nullopt, "screenshot"},
 };

@@ -26,6 +26,9 @@ struct FrameReport {
   std::uint32_t seed = 0;
   std::string terrain;                // the preset's name (core/terrain/terrain_preset.h)
   std::string flight;                 // the flight model's name (core/flight/flight_preset.h)
+  std::string hudLayout;              // what the HUD showed last frame: full, compact or hidden
+  std::vector<double> hudRect;        // its panel's left, top, width, height in pixels (zeros: hidden)
+  bool touchScreen = false;           // the HUD's hints are for fingers
   double angleOfAttackDeg = 0;        // aero
   bool stalled = false, stallWarning = false;  // aero: past the stall, or close to it
   double timeOfDay = 0, simTime = 0;  // hours; seconds simulated

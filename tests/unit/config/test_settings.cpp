@@ -74,7 +74,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 // The command line the README documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
                                   "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "fog-start",
-                                  "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "hud", "paused",
+                                  "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "hud", "hud-layout", "paused",
                                   "settings"};
 
 TEST(Settings, FlightModelIsAPresetByName) {
