@@ -774,6 +774,41 @@ test('v. on a phone the HUD is compact and clear of the buttons; its button hide
   assertNoErrors(errors);
 });
 
+// Fullscreen on an ordinary monitor and on a HiDPI one: a page exactly the screen's size (as in
+// fullscreen, or a browser already fullscreen) keeps running, draws the whole scene at CSS size
+// x devicePixelRatio into a canvas of that size, and the HUD is there; the fullscreen button then
+// changes nothing of that. (Headless Chromium does not reproduce the permission failure that a
+// windowed browser showed when the canvas reached the screen's size: that fix, the shell's
+// keepFullscreenToThePage, is not what this test proves.)
+test('w. a screen-sized page at devicePixelRatio 1 and 2 draws the whole scene and the HUD', async (t) => {
+  for (const ratio of [1, 2]) {
+    const { page, errors } = await t.open({
+      options: { viewport: { width: 800, height: 450 }, screen: { width: 800, height: 450 }, deviceScaleFactor: ratio },
+    });
+    await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+    await expectRunning(page, timeoutMs);
+    for (const how of ['screen-sized', 'fullscreen']) {
+      if (how === 'fullscreen') await page.click('#fullscreen');
+      const s = await waitForFrames(page, (await stats(page)).frames + 3, timeoutMs);
+      const png = path.join(t.out, `screen-sized-${ratio}x-${how}.png`);
+      const image = decodePng(await page.screenshot({ path: png }));
+      const [x, y, w, h] = s.hudRect;
+      const sky = meanColour(image, { x0: 0.6, y0: 0.2, x1: 0.9, y1: 0.3 });
+      const ground = meanColour(image, { x0: 0.1, y0: 0.85, x1: 0.9, y1: 0.95 });
+      t.note(`${ratio}x ${how}: drawing buffer ${s.width}x${s.height}, HUD ${s.hudLayout} ${w}x${h}; sky ${show(sky)}, ground ${show(ground)}`);
+      assert.equal(await page.evaluate(() => document.body.dataset.state), 'running', `${ratio}x ${how}: the page stopped`);
+      assert.equal(s.width, 800 * ratio, `${ratio}x ${how}: drawing buffer ${s.width} wide`);
+      assert.equal(s.height, 450 * ratio);
+      const canvas = await page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
+      assert.deepEqual(canvas, [s.width, s.height], `${ratio}x ${how}: the canvas is ${canvas.join('x')}, the program draws ${s.width}x${s.height}`);
+      assert.ok(w > 100 * ratio && h > 40 * ratio, `${ratio}x ${how}: no HUD`);
+      assert.ok(sky.b > sky.r + 40, `${ratio}x ${how}: no sky at the top right: ${show(sky)}`);
+      assert.ok(colourDistance(sky, ground) > 60, `${ratio}x ${how}: the bottom of the view is not the ground: ${show(ground)}`);
+    }
+    assertNoErrors(errors);
+  }
+});
+
 runSuite({
   suite: 'page',
   script: 'page_test',
