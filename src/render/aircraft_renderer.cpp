@@ -21,7 +21,7 @@ void AircraftRenderer::release() {
 
 bool AircraftRenderer::init(const std::string& shaderDir, std::string& error) {
   release();
-  if (!program_.build("aircraft.vert", "aircraft.frag", "lit_surface.glsl", shaderDir, error)) return false;
+  if (!program_.build("aircraft.vert", "aircraft.frag", {"lit_surface.glsl"}, shaderDir, error)) return false;
   const std::vector<AircraftVertex> mesh = buildAircraftMesh();
   vertexCount_ = static_cast<GLsizei>(mesh.size());
   glGenVertexArrays(1, &vao_);

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -31,11 +32,21 @@ std::string loadShaderSource(const std::string& name, const std::string& dir, st
 
 namespace {
 
-GLuint compile(GLenum stage, const std::string& name, const std::string& chunkName, const std::string& chunk,
-               const std::string& body, std::string& error) {
+GLuint compile(GLenum stage, const std::string& name, const std::vector<std::string>& chunkNames,
+               const std::vector<std::string>& chunks, const std::string& body, std::string& error) {
   const GLuint shader = glCreateShader(stage);
-  const char* parts[] = {SKY_GLSL_PREAMBLE, "#line 1 1\n", chunk.c_str(), "\n#line 1 0\n", body.c_str()};
-  glShaderSource(shader, 5, parts, nullptr);
+  // Chunk i is source string i + 1 (its own line numbers), the file itself source string 0.
+  std::vector<std::string> lines;
+  for (std::size_t i = 0; i < chunks.size(); ++i) lines.push_back("#line 1 " + std::to_string(i + 1) + "\n");
+  std::vector<const char*> parts = {SKY_GLSL_PREAMBLE};
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    parts.push_back(lines[i].c_str());
+    parts.push_back(chunks[i].c_str());
+    parts.push_back("\n");
+  }
+  parts.push_back("#line 1 0\n");
+  parts.push_back(body.c_str());
+  glShaderSource(shader, static_cast<GLsizei>(parts.size()), parts.data(), nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -45,8 +56,12 @@ GLuint compile(GLenum stage, const std::string& name, const std::string& chunkNa
   std::vector<char> log(static_cast<std::size_t>(length > 1 ? length : 1), '\0');
   glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
   glDeleteShader(shader);
-  error = "shader " + name + " failed to compile" + (chunkName.empty() ? "" : " (source 1 is " + chunkName + ")") +
-          ":\n" + std::string(log.data());
+  std::string sources;
+  for (std::size_t i = 0; i < chunkNames.size(); ++i) {
+    sources += (i ? ", source " : " (source ") + std::to_string(i + 1) + " is " + chunkNames[i];
+  }
+  if (!sources.empty()) sources += ")";
+  error = "shader " + name + " failed to compile" + sources + ":\n" + std::string(log.data());
   return 0;
 }
 
@@ -73,16 +88,19 @@ ShaderProgram& ShaderProgram::operator=(ShaderProgram&& o) noexcept {
 }
 
 bool ShaderProgram::build(const std::string& vertexName, const std::string& fragmentName,
-                          const std::string& fragmentChunk, const std::string& dir, std::string& error) {
+                          const std::vector<std::string>& fragmentChunks, const std::string& dir, std::string& error) {
   const std::string vs = loadShaderSource(vertexName, dir, error);
   if (!error.empty()) return false;
   const std::string fs = loadShaderSource(fragmentName, dir, error);
   if (!error.empty()) return false;
-  const std::string chunk = fragmentChunk.empty() ? std::string() : loadShaderSource(fragmentChunk, dir, error);
-  if (!error.empty()) return false;
-  const GLuint v = compile(GL_VERTEX_SHADER, vertexName, "", "", vs, error);
+  std::vector<std::string> chunks;
+  for (const std::string& chunkName : fragmentChunks) {
+    chunks.push_back(loadShaderSource(chunkName, dir, error));
+    if (!error.empty()) return false;
+  }
+  const GLuint v = compile(GL_VERTEX_SHADER, vertexName, {}, {}, vs, error);
   if (!v) return false;
-  const GLuint f = compile(GL_FRAGMENT_SHADER, fragmentName, fragmentChunk, chunk, fs, error);
+  const GLuint f = compile(GL_FRAGMENT_SHADER, fragmentName, fragmentChunks, chunks, fs, error);
   if (!f) {
     glDeleteShader(v);
     return false;

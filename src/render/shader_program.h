@@ -1,12 +1,13 @@
 // A linked GLSL program built from files in shaders/. The #version line and precision
 // qualifiers are prepended per target, then any shared chunks the stage uses (e.g.
-// lit_surface.glsl, as source string 1), then the file after `#line 1 0`, so the driver's
+// lit_surface.glsl as source string 1, the next as 2), then the file after `#line 1 0`, so the driver's
 // line numbers for source 0 are the file's. Sources come from the copies embedded at build time, or from a folder on disk
 // (--shader-dir) for editing without rebuilding.
 #pragma once
 
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -34,11 +35,11 @@ class ShaderProgram {
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;
 
-  // Compiles and links; `fragmentChunk`, when not empty, is a shared file prepended to the
+  // Compiles and links; `fragmentChunks` are shared files prepended, in order, to the
   // fragment stage. On failure returns false and `error` names the file and holds the
   // driver's log (with the file's line numbers).
-  bool build(const std::string& vertexName, const std::string& fragmentName, const std::string& fragmentChunk,
-             const std::string& dir, std::string& error);
+  bool build(const std::string& vertexName, const std::string& fragmentName,
+             const std::vector<std::string>& fragmentChunks, const std::string& dir, std::string& error);
   void use() const { glUseProgram(id_); }
   void release();  // deletes the program (a no-op on a lost context)
 

@@ -23,7 +23,7 @@ void SkyRenderer::release() {
 
 bool SkyRenderer::init(const std::string& shaderDir, std::string& error) {
   release();
-  if (!program_.build("sky.vert", "sky.frag", "", shaderDir, error)) return false;
+  if (!program_.build("sky.vert", "sky.frag", {}, shaderDir, error)) return false;
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
   glBindVertexArray(vao_);

@@ -40,7 +40,7 @@ bool TerrainRenderer::init(const TerrainParams& params, const std::string& shade
   release();
   params_ = params;
   wavePeriod_ = 256.0;
-  if (!program_.build("terrain.vert", "terrain.frag", "lit_surface.glsl", shaderDir, error)) return false;
+  if (!program_.build("terrain.vert", "terrain.frag", {"lit_surface.glsl"}, shaderDir, error)) return false;
   GLint maxLayers = 0;
   glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
   layersPerPage_ = std::clamp(static_cast<int>(maxLayers), 1, kMaxLayersPerPage);
