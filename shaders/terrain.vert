@@ -1,5 +1,5 @@
 // Terrain patches, instanced: every patch is the same grid of (cells + 1)^2 vertices, its
-// heights, normals and colours fetched from its layer of a texture-array page
+// heights, normals, colours and moisture fetched from its layer of a texture-array page
 // (core/terrain/tile_texels.h), drawn relative to the camera. The model transform of a patch
 // is a translation and a scale in x and z only, so normals pass through.
 layout(location = 0) in vec2 aGrid;   // vertex column and row in the patch
@@ -16,7 +16,8 @@ uniform float uCameraY;        // the camera's height above sea level, metres
 
 out vec3 vRelative;  // fragment position relative to the camera (lighting, fog)
 out vec3 vNormal;
-out vec3 vColour;
+out vec3 vColour;   // the land under the beach (terrain.frag draws the beach)
+out float vMoisture;  // 0..1 (continents)
 out float vHeight;  // metres above sea level, negative under water (before flattening)
 out vec2 vWave;     // metres within the waves' period, running on across patches
 out float vLogZ;    // 1 + clip w, for the logarithmic depth (lit_surface.glsl)
@@ -25,6 +26,7 @@ struct Texel {
   float height;
   vec3 normal;
   vec3 colour;
+  float moisture;
   float coarseHeight;
 };
 
@@ -40,6 +42,7 @@ Texel fetchTexel(ivec2 at, int layer) {
   float nx = fromSnorm16(t.y), nz = fromSnorm16(t.y >> 16);
   o.normal = vec3(nx, sqrt(max(1.0 - nx * nx - nz * nz, 0.0)), nz);
   o.colour = vec3(float(t.z & 255u), float((t.z >> 8) & 255u), float((t.z >> 16) & 255u)) / 255.0;
+  o.moisture = float(t.z >> 24) / 255.0;
   o.coarseHeight = uintBitsToFloat(t.w);
   return o;
 }
@@ -53,16 +56,18 @@ void main() {
   float d = sqrt(dot(across, across) + uEyeHeight * uEyeHeight);
   float k = clamp((d - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0);
 
-  // The coarse height was built on the CPU (the tests check it); normal and colour morph too,
+  // The coarse height was built on the CPU (the tests check it); normal, colour and moisture morph too,
   // towards the mean of the two vertices the coarse grid's edge through this one joins
   // (terrain.h, coarseHeightAt), so lighting does not jump when a patch changes level.
   vec3 normal = t.normal, colour = t.colour;
+  float moisture = t.moisture;
   ivec2 odd = at & 1;
   if (k > 0.0 && (odd.x | odd.y) != 0) {
     ivec2 step = odd.x != 0 && odd.y != 0 ? ivec2(1, -1) : odd;
     Texel a = fetchTexel(at - step, layer), b = fetchTexel(at + step, layer);
     normal = normalize(mix(normal, 0.5 * (a.normal + b.normal), k));
     colour = mix(colour, 0.5 * (a.colour + b.colour), k);
+    moisture = mix(moisture, 0.5 * (a.moisture + b.moisture), k);
   }
   float height = mix(t.height, t.coarseHeight, k);
 
@@ -70,6 +75,7 @@ void main() {
   vRelative = vec3(across.x, max(height, 0.0) - uCameraY, across.y);  // the sea: flat at y = 0 over drowned land
   vNormal = normal;
   vColour = colour;
+  vMoisture = moisture;
   vWave = aMorph.zw + local;
   gl_Position = uViewProjection * vec4(vRelative, 1.0);
   vLogZ = 1.0 + gl_Position.w;

@@ -281,7 +281,8 @@ bool App::frame() {
     coveredFrame_ = timer_.frames() + 1;  // this frame
     coveredSeconds_ = window_.seconds() - startSeconds_;
   }
-  drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(), settings_.wireframe});
+  drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
+                                               TerrainStyle{terrainParams_.preset, settings_.wireframe}});
   timer_.record(realDt);
   const FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {

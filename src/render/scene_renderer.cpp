@@ -44,7 +44,7 @@ void SceneRenderer::setFog(const ViewRange& range) {
 DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& view) {
   if (framebuffer.x <= 0 || framebuffer.y <= 0) return {};  // minimised: nothing to draw into
   beginFrame(framebuffer, lighting_.fogColour);
-  DrawStats stats = terrain_.draw(view.terrain, view.camera, lighting_, view.seconds, view.wireframe);
+  DrawStats stats = terrain_.draw(view.terrain, view.camera, lighting_, view.seconds, view.terrainStyle);
   if (view.aircraft) {
     aircraft_.draw(view.camera, lighting_, *view.aircraft);
     stats.drawCalls += 1;

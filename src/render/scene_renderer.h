@@ -24,7 +24,7 @@ struct SceneView {
   const TerrainDrawList& terrain;     // the terrain pipeline's draw list
   const FlightState* aircraft;        // nullptr: not drawn (cockpit view)
   double seconds;                     // simulated time (the waves)
-  bool wireframe;
+  TerrainStyle terrainStyle;
 };
 
 class SceneRenderer {

@@ -148,7 +148,7 @@ double TerrainRenderer::bytesHeld() const {
 }
 
 DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light,
-                                double seconds, bool wireframe) {
+                                double seconds, const TerrainStyle& style) {
   DrawStats stats;
   // Group the patches it holds by page, each page's instances one run in the buffer.
   byPage_.resize(pages_.size());
@@ -186,13 +186,16 @@ DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camer
   program_.set("uWavePeriod", static_cast<float>(wavePeriod_));
   program_.set("uShallowWater", colours::kShallowWater);
   program_.set("uDeepWater", colours::kDeepWater);
+  program_.set("uSand", colours::kSand);
+  program_.set("uWetSand", continentsColours::kWetSand);
+  program_.set("uContinents", style.preset == TerrainPreset::Continents ? 1 : 0);
   program_.set("uEyeHeight", list.eyeHeight);
   program_.set("uCameraY", static_cast<float>(camera.position.y));  // tiles' origins lie at y = 0
   program_.set("uTiles", static_cast<int>(kTileUnit));
 #if SKY_GL_HAS_POLYGON_MODE
-  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
 #else
-  (void)wireframe;
+  (void)style.wireframe;
 #endif
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0 + kTileUnit);
@@ -215,7 +218,7 @@ DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camer
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 #if SKY_GL_HAS_POLYGON_MODE
-  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 #endif
   stats.terrainBytes = bytesHeld();
   return stats;

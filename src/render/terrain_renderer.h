@@ -15,12 +15,19 @@
 
 #include "core/math/camera.h"
 #include "core/terrain/terrain_changes.h"
+#include "core/terrain/terrain_preset.h"
 #include "core/terrain/tile_texels.h"
 #include "render/gl.h"
 #include "render/lighting.h"
 #include "render/shader_program.h"
 
 namespace sky {
+
+// How the terrain is drawn this frame.
+struct TerrainStyle {
+  TerrainPreset preset = TerrainPreset::Classic;  // the world's: its beach
+  bool wireframe = false;
+};
 
 struct DrawStats {
   int drawCalls = 0;
@@ -46,7 +53,7 @@ class TerrainRenderer {
   void apply(TerrainChanges& changes);
   // Draws the patches of `list` that it holds, each with its morph range.
   DrawStats draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light, double seconds,
-                 bool wireframe);
+                 const TerrainStyle& style);
   static bool wireframeSupported() { return SKY_GL_HAS_POLYGON_MODE != 0; }
 
  private:

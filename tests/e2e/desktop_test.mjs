@@ -443,6 +443,78 @@ test('p. with --lod on and a 50 km view a flight at full boost never shows a hol
   }
 });
 
+// ---- The ground and the sea up close (#13) ------------------------------------------------------
+
+// Still pictures of the continents world from the cockpit (no aircraft in the way): paused, so
+// the waves' clock stands at 0 and every run with the same flags draws the same picture.
+async function continentsStill(t, name, flags, { width = 480, height = 270, view = 4000 } = {}) {
+  const script = path.join(t.out, 'cockpit.txt');
+  fs.writeFileSync(script, '0.0 press C\n0.0 release C\n');
+  const png = path.join(t.out, `${name}.png`);
+  fs.rmSync(png, { force: true });
+  const s = await runUntilLoaded(t, name, ['--terrain', 'continents', '--width', String(width), '--height', String(height),
+    '--view', String(view), '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--script', script, '--screenshot', png,
+    ...flags], 40);
+  assert.equal(s.view, 'cockpit', `${name}: not the cockpit view`);
+  return { s, image: decodePng(fs.readFileSync(png)) };
+}
+
+const pixelAt = (image, x, y) => {
+  const i = (y * image.width + x) * image.channels;
+  return { r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] };
+};
+
+/* Mean absolute luminance step to the right and downward neighbour over rows y0..y1-1: how busy the picture is. */
+function localVariation(image, y0, y1) {
+  let sum = 0, n = 0;
+  for (let y = y0; y < y1 - 1; ++y) {
+    for (let x = 0; x < image.width - 1; ++x) {
+      const l = luminance(pixelAt(image, x, y));
+      sum += Math.abs(luminance(pixelAt(image, x + 1, y)) - l) + Math.abs(luminance(pixelAt(image, x, y + 1)) - l);
+      n += 2;
+    }
+  }
+  return sum / n;
+}
+
+/* Mean absolute difference per channel (0-255) of two pictures over rows y0..y1-1. */
+function meanDifference(a, b, y0, y1) {
+  let sum = 0;
+  for (let y = y0; y < y1; ++y) {
+    for (let x = 0; x < a.width; ++x) sum += colourDistance(pixelAt(a, x, y), pixelAt(b, x, y));
+  }
+  return sum / ((y1 - y0) * a.width * 3);
+}
+
+// The coast seen from 3 km up, on coarse levels of detail (cells of 32 m and more): where the
+// sand was in the vertex colours it came and went along the coast in spikes at the vertices,
+// and water often met the grass; drawn per fragment it is an unbroken line. Every row of the
+// lower part of the picture is scanned both ways for the first land pixel after a run of water;
+// that pixel or its neighbour must be sand in nearly all of them (0.40 with the vertex colours).
+test('s. from high up the coast has an unbroken band of sand', async (t) => {
+  const { image } = await continentsStill(t, 'coast', ['--pos', '-3000,3000,-4000', '--heading', '90'],
+    { width: 640, height: 360, view: 30000 });
+  const water = (p) => p.b > p.r + 25 && p.b > 60 && p.g < p.b;
+  const sand = (p) => p.r > p.b + 30 && p.r >= p.g - 8 && p.r > 90;
+  let coasts = 0, sandy = 0;
+  for (let y = Math.floor(image.height * 0.72); y < image.height; ++y) {
+    for (const step of [1, -1]) {
+      let x = step > 0 ? 0 : image.width - 1, run = 0;
+      for (; x >= 0 && x < image.width; x += step) {
+        if (water(pixelAt(image, x, y))) ++run;
+        else if (run >= 4) break;
+        else run = 0;
+      }
+      if (x < 0 || x >= image.width || x + step < 0 || x + step >= image.width) continue;
+      ++coasts;
+      sandy += sand(pixelAt(image, x, y)) || sand(pixelAt(image, x + step, y));
+    }
+  }
+  t.note(`${sandy} of ${coasts} crossings from water to land are sand`);
+  assert.ok(coasts >= 50, `too few coast crossings in the picture (${coasts}): not the scene this test expects`);
+  assert.ok(sandy >= 0.9 * coasts, `the sand band breaks: ${sandy} of ${coasts} crossings from water to land are sand`);
+});
+
 // ---- Runner ------------------------------------------------------------------------------------
 
 runSuite({

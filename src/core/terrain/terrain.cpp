@@ -189,9 +189,11 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       const float h = static_cast<float>(s.value[i]);
       const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
-      const glm::vec3 col = classic ? terrainColour(h, 1.0f - nrm.y) : continentsColour(h, 1.0f - nrm.y, s.moisture[i]);
+      // The land under the beach, which terrain.frag draws per fragment; alpha: the moisture (continents).
+      const glm::vec3 col = classic ? terrainLandColour(h, 1.0f - nrm.y) : continentsLandColour(h, 1.0f - nrm.y, s.moisture[i]);
+      const std::uint8_t moisture = classic ? 255 : toByte(s.moisture[i]);
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),
-                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), 255, h};
+                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), moisture, h};
       minH = std::min(minH, h);
       maxH = std::max(maxH, h);
     }

@@ -60,7 +60,7 @@ glm::dvec3 tileOrigin(const TerrainParams& p, const TileKey& key);
 struct TerrainVertex {
   float px, py, pz;
   float nx, ny, nz;
-  std::uint8_t r, g, b, a;
+  std::uint8_t r, g, b, a;  // the land colour under the beach (terrain_colour.h); a: the moisture (continents)
   float coarseHeight;
 };
 static_assert(sizeof(TerrainVertex) == 32, "TerrainVertex is uploaded as is");

@@ -4,6 +4,15 @@
 
 namespace sky {
 
+namespace {
+
+// classic's bare rock on steep faces above the beach (snow does not hold on cliffs either).
+float classicCliff(float h, float steepness) {
+  return glm::smoothstep(0.25f, 0.45f, steepness) * glm::smoothstep(2.0f, 6.0f, h);
+}
+
+}  // namespace
+
 glm::vec3 terrainColour(float h, float steepness) {
   using namespace colours;
   // Water darkens with depth; each boundary blends over a few metres.
@@ -12,9 +21,22 @@ glm::vec3 terrainColour(float h, float steepness) {
   c = glm::mix(c, kGrass, glm::smoothstep(1.5f, 3.0f, h));
   c = glm::mix(c, kRock, glm::smoothstep(30.0f, 35.0f, h));
   c = glm::mix(c, kSnow, glm::smoothstep(50.0f, 55.0f, h));
-  // Steep faces above the beach show bare rock (snow does not hold on cliffs either).
-  const float cliff = glm::smoothstep(0.25f, 0.45f, steepness) * glm::smoothstep(2.0f, 6.0f, h);
-  return glm::mix(c, kRock, cliff);
+  return glm::mix(c, kRock, classicCliff(h, steepness));
+}
+
+glm::vec3 terrainLandColour(float h, float steepness) {
+  using namespace colours;
+  glm::vec3 c = glm::mix(kGrass, kRock, glm::smoothstep(30.0f, 35.0f, h));
+  c = glm::mix(c, kSnow, glm::smoothstep(50.0f, 55.0f, h));
+  return glm::mix(c, kRock, classicCliff(h, steepness));
+}
+
+float terrainBeach(float h, float steepness) {
+  return (1.0f - glm::smoothstep(1.5f, 3.0f, h)) * (1.0f - classicCliff(h, steepness));
+}
+
+glm::vec3 terrainSand(float h) {
+  return glm::mix(colours::kShallowWater, colours::kSand, glm::smoothstep(-0.5f, 0.5f, h));
 }
 
 float continentsSnow(float h, float steepness, float moisture) {
@@ -22,7 +44,7 @@ float continentsSnow(float h, float steepness, float moisture) {
   return glm::smoothstep(snowLine, snowLine + 150.0f, h) * (1.0f - glm::smoothstep(0.22f, 0.32f, steepness));
 }
 
-glm::vec3 continentsColour(float h, float steepness, float moisture) {
+glm::vec3 continentsLandColour(float h, float steepness, float moisture) {
   using namespace colours;
   using namespace continentsColours;
   // Vegetation by moisture: dry grass, grass, then forest, which thins out towards the tree line.
@@ -35,11 +57,21 @@ glm::vec3 continentsColour(float h, float steepness, float moisture) {
   const float rockSlope = 0.17f - 0.06f * glm::smoothstep(1000.0f, 2500.0f, h);
   c = glm::mix(c, glm::mix(kRock, kDarkRock, glm::smoothstep(0.3f, 0.5f, steepness)),
                glm::smoothstep(rockSlope, rockSlope + 0.1f, steepness));
-  // Beaches: sand up to 2-5 m (wider where dry), on gentle ground; wet sand below the water line.
-  const float beachTop = 2.0f + 3.0f * (1.0f - moisture);
-  const float beach = (1.0f - glm::smoothstep(beachTop - 1.0f, beachTop + 1.0f, h)) * (1.0f - glm::smoothstep(0.1f, 0.25f, steepness));
-  c = glm::mix(c, glm::mix(kWetSand, kSand, glm::smoothstep(-1.0f, 0.5f, h)), beach);
   return glm::mix(c, kSnow, continentsSnow(h, steepness, moisture));
+}
+
+float continentsBeach(float h, float steepness, float moisture) {
+  // Sand up to 2-5 m (wider where dry), on gentle ground.
+  const float beachTop = 2.0f + 3.0f * (1.0f - moisture);
+  return (1.0f - glm::smoothstep(beachTop - 1.0f, beachTop + 1.0f, h)) * (1.0f - glm::smoothstep(0.1f, 0.25f, steepness));
+}
+
+glm::vec3 continentsSand(float h) {
+  return glm::mix(continentsColours::kWetSand, colours::kSand, glm::smoothstep(-1.0f, 0.5f, h));
+}
+
+glm::vec3 continentsColour(float h, float steepness, float moisture) {
+  return glm::mix(continentsLandColour(h, steepness, moisture), continentsSand(h), continentsBeach(h, steepness, moisture));
 }
 
 }  // namespace sky

@@ -1,8 +1,12 @@
-// Terrain colours per vertex (sRGB, 0..1), one function per preset (terrain_preset.h).
+// Terrain colours (sRGB, 0..1), one set of functions per preset (terrain_preset.h).
 // classic: height bands with smooth blends (the original design's table): water below 0 m, sand
 // 0-2 m, grass 2-30 m, rock 30-50 m, snow above 50 m. Steep slopes show rock.
 // continents: beaches, then grassland from dry to lush and forest by moisture, alpine meadow above
 // the tree line, rock on steep slopes and high up, snow on the high peaks only.
+// The vertices carry the land colour (the ground under the sand); the beach is drawn over it per
+// fragment from the interpolated height, slope and moisture (shaders/terrain.frag has the same
+// formulas as the Beach and Sand functions here), so its band keeps its width at every level of
+// detail. The whole colour is mix(land, sand, beach), which these tests check.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -27,11 +31,21 @@ inline constexpr glm::vec3 kDarkRock{0.34f, 0.32f, 0.30f};
 }  // namespace continentsColours
 
 // `steepness` is 1 - normal.y (0 flat, 1 vertical).
+// The original design's table, whole (water included).
 glm::vec3 terrainColour(float height, float steepness);
+// Its land without the beach, for the vertices; how much of a fragment is beach (0..1), and the
+// sand's colour (wet towards the water line).
+glm::vec3 terrainLandColour(float height, float steepness);
+float terrainBeach(float height, float steepness);
+glm::vec3 terrainSand(float height);
 
 // The continents preset. `moisture` in [0, 1] (Continents::moistureAt): drier ground is
 // yellower, has wider beaches and a higher snow line.
 glm::vec3 continentsColour(float height, float steepness, float moisture);
+// The same split as classic's: land (with the snow) under a beach of up to 2-5 m on gentle ground.
+glm::vec3 continentsLandColour(float height, float steepness, float moisture);
+float continentsBeach(float height, float steepness, float moisture);
+glm::vec3 continentsSand(float height);
 // How much of that colour is snow, 0..1: above a snow line near 2200 m (2000-2400 m with the
 // moisture), never on faces steeper than about 40 degrees.
 float continentsSnow(float height, float steepness, float moisture);

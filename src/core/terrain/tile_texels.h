@@ -4,7 +4,8 @@
 //   x  the height's float bits (exact: the same number as TerrainVertex::py)
 //   y  the normal's x (low 16 bits) and z (high 16 bits) as signed 16-bit fractions; its y is
 //      sqrt(1 - x^2 - z^2), terrain normals pointing up
-//   z  the colour, RGBA8 (r in the low byte)
+//   z  the land colour, RGB8 (r in the low byte; the beach is drawn over it per fragment), and
+//      in the high byte the moisture 0..1 (continents; 255 for classic)
 //   w  the coarse height's float bits (TerrainVertex::coarseHeight: the level-of-detail morph)
 #pragma once
 

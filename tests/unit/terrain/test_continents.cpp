@@ -80,8 +80,9 @@ std::uint64_t hashContinents(std::uint32_t seed) {
 TEST(Continents, GoldenHashIsIdenticalOnEveryTarget) {
   // Computed once and committed: the native run and the WebAssembly run under Node must both
   // reproduce it bit for bit. If the continents change on purpose, update the value (classic
-  // has its own, in test_noise.cpp, which must never change).
-  EXPECT_EQ(hashContinents(42), 0xd4b778d0cace19a5ull) << std::hex << "got 0x" << hashContinents(42);
+  // has its own, in test_noise.cpp, which must never change). The tiles' vertices are in it: their
+  // colour is the land under the beach, their alpha the moisture.
+  EXPECT_EQ(hashContinents(42), 0x0416fcc1e83bed09ull) << std::hex << "got 0x" << hashContinents(42);
 }
 
 TEST(Continents, IsTheTerrainOfItsPresetAndDiffersFromClassic) {
@@ -166,9 +167,12 @@ TEST(Continents, TileVerticesAreHeightAtAndNormalAtBitForBit) {
         const glm::vec3 nrm = terrain.normalAt(x, z);
         EXPECT_EQ(v.nx, nrm.x);
         EXPECT_EQ(v.nz, nrm.z);
-        const glm::vec3 colour = continentsColour(v.py, 1.0f - nrm.y, static_cast<float>(terrain.moistureAt(x, z)));
+        // The land under the beach (terrain.frag draws the beach), and the moisture in alpha.
+        const float moisture = static_cast<float>(terrain.moistureAt(x, z));
+        const glm::vec3 colour = continentsLandColour(v.py, 1.0f - nrm.y, moisture);
         EXPECT_NEAR(v.r, colour.r * 255.0f, 0.51f);
         EXPECT_NEAR(v.g, colour.g * 255.0f, 0.51f);
+        EXPECT_NEAR(v.a, moisture * 255.0f, 0.51f);
       }
     }
   }
@@ -222,6 +226,19 @@ TEST(ContinentsColours, BeachesGrassForestRockAndSnowWhereTheyBelong) {
   EXPECT_TRUE(near(continentsColour(3000.0f, 0.0f, 0.5f), kSnow));
   EXPECT_TRUE(near(continentsColour(3000.0f, 0.5f, 0.5f), kDarkRock)) << "no snow on a high cliff";
   EXPECT_EQ(continentsSnow(1900.0f, 0.0f, 1.0f), 0.0f) << "no snow below the snow line";
+  // The beach is drawn per fragment over the land colour the vertices carry.
+  EXPECT_TRUE(near(continentsLandColour(1.0f, 0.0f, 0.5f), kGrass)) << "under the sand: the land";
+  EXPECT_TRUE(near(continentsLandColour(-3.0f, 0.0f, 0.95f), kForest)) << "drowned vertices carry the land too";
+  EXPECT_EQ(continentsBeach(1.0f, 0.0f, 0.5f), 1.0f);
+  EXPECT_GT(continentsBeach(4.0f, 0.0f, 0.0f), continentsBeach(4.0f, 0.0f, 1.0f)) << "dry: wider beaches";
+  EXPECT_EQ(continentsBeach(1.0f, 0.3f, 0.5f), 0.0f) << "none on a steep coast";
+  EXPECT_TRUE(near(continentsSand(-3.0f), kWetSand));
+  for (float h = -5.0f; h < 3000.0f; h += 0.25f) {
+    for (const float s : {0.0f, 0.15f, 0.4f}) {
+      const glm::vec3 whole = glm::mix(continentsLandColour(h, s, 0.3f), continentsSand(h), continentsBeach(h, s, 0.3f));
+      EXPECT_EQ(whole, continentsColour(h, s, 0.3f)) << h << " " << s;
+    }
+  }
   EXPECT_GT(continentsSnow(2300.0f, 0.0f, 1.0f), continentsSnow(2300.0f, 0.0f, 0.0f)) << "wet: a lower snow line";
   // No jumps: small steps in height, slope or moisture change the colour a little.
   for (const float m : {0.1f, 0.5f, 0.9f}) {

@@ -241,5 +241,25 @@ TEST(Colours, BandsByHeightWithSmoothBlends) {
   EXPECT_TRUE(near(terrainColour(15.0f, 0.6f), kRock));
 }
 
+// The vertices carry the land and terrain.frag draws the beach over it per fragment: together
+// they are the design's table above the water line (sand 0-2 m, into grass by 3 m).
+TEST(Colours, LandUnderABeachPerFragmentIsTheDesignsTable) {
+  using namespace colours;
+  const auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 0.02f; };
+  EXPECT_TRUE(near(terrainLandColour(1.0f, 0.0f), kGrass)) << "under the sand: grass";
+  EXPECT_TRUE(near(terrainLandColour(-5.0f, 0.0f), kGrass)) << "drowned vertices carry the land too";
+  EXPECT_EQ(terrainBeach(1.0f, 0.0f), 1.0f);
+  EXPECT_EQ(terrainBeach(3.5f, 0.0f), 0.0f);
+  EXPECT_TRUE(near(terrainSand(1.0f), kSand));
+  float worst = 0.0f;
+  for (float h = 0.0f; h < 80.0f; h += 0.05f) {
+    for (const float s : {0.0f, 0.2f, 0.35f, 0.6f}) {
+      const glm::vec3 whole = glm::mix(terrainLandColour(h, s), terrainSand(h), terrainBeach(h, s));
+      worst = std::max(worst, glm::length(whole - terrainColour(h, s)));
+    }
+  }
+  EXPECT_LT(worst, 0.03f);
+}
+
 }  // namespace
 }  // namespace sky

@@ -31,6 +31,7 @@ TEST(TileTexels, ReadBackAsTheShaderDoesGivesTheMesh) {
       ASSERT_EQ(s.colour.r * 255.0f, static_cast<float>(v.r));
       ASSERT_EQ(s.colour.g * 255.0f, static_cast<float>(v.g));
       ASSERT_EQ(s.colour.b * 255.0f, static_cast<float>(v.b));
+      ASSERT_EQ(s.colour.a * 255.0f, static_cast<float>(v.a));  // the moisture (continents)
       worstNormal = std::max({worstNormal, std::fabs(double(s.normal.x - v.nx)), std::fabs(double(s.normal.y - v.ny)),
                               std::fabs(double(s.normal.z - v.nz))});
     }
