@@ -1,5 +1,5 @@
 // The terrain: land in its vertices' colours under a beach drawn per fragment, and shiny rippled
-// water at sea level; lit and fogged by lit_surface.glsl.
+// water at sea level; lit and fogged by lit_surface.glsl, its noise from surface_noise.glsl.
 in vec3 vRelative;
 in vec3 vNormal;
 in vec3 vColour;
@@ -9,7 +9,7 @@ in vec2 vWave;
 in float vLogZ;
 
 uniform float uTime;         // seconds, wrapped to the waves' 60 s period
-uniform float uWavePeriod;   // metres: a whole number of them fits into every tile but the finest pairs
+uniform float uWavePeriod;   // metres: vWave's period, which every noise lattice wraps with
 uniform vec3 uShallowWater;  // core/terrain/terrain_colour.h
 uniform vec3 uDeepWater;
 uniform vec3 uSand;
@@ -33,25 +33,43 @@ vec3 sand(float h) {
   return uContinents ? mix(uWetSand, uSand, smoothstep(-1.0, 0.5, h)) : mix(uShallowWater, uSand, smoothstep(-0.5, 0.5, h));
 }
 
+// The sea's ripples: the slope of four octaves of noise, cells from 16 m down to 1.4 m, each
+// drifting round a loop of 1.5 cells once a minute (so the clock's wrap at 60 s does not jump),
+// in turn the other way, so the pattern keeps changing; faded out as cells near two pixels.
+// Also how much of the coarsest octave is left (0 far out, where the water turns smooth).
+vec3 ripples(vec2 wave, float footprint) {
+  const uint cells = 256u;
+  vec2 p = wave * (float(cells) / uWavePeriod), axis = vec2(1.0, 0.0), slope = vec2(0.0);
+  float cell = uWavePeriod / float(cells), turn = uTime * (6.2831853 / 60.0), first = octaveFade(cell, footprint);
+  for (int k = 0; k < 4; ++k) {
+    float w = octaveFade(cell, footprint);
+    if (w <= 0.0) break;
+    float a = (k % 2 == 0 ? turn : -turn) + 1.7 * float(k);
+    vec3 n = valueNoise(p + 1.5 * vec2(cos(a), sin(a)), cells, 101u + uint(k));
+    slope += w * fromOctave(n.yz, axis);
+    p = nextOctave(mod(p, float(cells)));
+    axis = nextOctave(axis) * 0.4472136;
+    cell *= 0.4472136;
+  }
+  return vec3(0.025 * slope, first);
+}
+
 void main() {
-  float heightFootprint = fwidth(vHeight);  // metres of height a pixel spans (derivatives: before any branch)
+  // Pixel footprints, here where every fragment of the quad takes part (derivatives).
+  float footprint = max(length(dFdx(vWave)), length(dFdy(vWave)));  // metres across, the longer way
+  float heightFootprint = fwidth(vHeight);                            // metres of height
   vec3 n = normalize(vNormal);
   vec3 albedo;
   float shininess = 2.0;  // matte land
   float specularStrength = 0.02;
   // Per fragment, from the interpolated height: the coast runs smoothly across triangles.
   if (vHeight < 0.0) {
-    // Gentle ripples: travelling waves perturb the flat normal. Positions are within the wave
-    // period (small numbers at any distance; terrain.vert), every wave fits a whole number of
-    // times into it and into 60 s: the pattern runs on across patches and the clock wraps
-    // without a jump.
-    vec2 k = vWave * (6.2831853 / uWavePeriod);
-    float t = uTime * (6.2831853 / 60.0);
-    vec2 ripple = vec2(sin(19.0 * k.x + 16.0 * t) + sin(10.0 * k.x + 16.0 * k.y + 11.0 * t),
-                       sin(21.0 * k.y + 12.0 * t) + sin(9.0 * k.y - 13.0 * k.x + 9.0 * t));
-    n = normalize(vec3(ripple.x * 0.03, 1.0, ripple.y * 0.03));
+    // Gentle ripples perturb the flat normal; as they fade out far away, a broader highlight
+    // stands in for their glitter.
+    vec3 r = ripples(vWave, footprint);
+    n = normalize(vec3(-r.x, 1.0, -r.y));
     albedo = mix(uShallowWater, uDeepWater, clamp(-vHeight / 40.0, 0.0, 1.0));
-    shininess = 64.0;
+    shininess = mix(16.0, 64.0, r.z);
     specularStrength = 0.9;
   } else {
     // The beach reaches at least a pixel's height further up, so far away, where it is narrower

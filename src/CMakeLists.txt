@@ -53,6 +53,7 @@ set(SKYSCAPE_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lit_surface.glsl
   ${PROJECT_SOURCE_DIR}/shaders/sky.vert
   ${PROJECT_SOURCE_DIR}/shaders/sky.frag
+  ${PROJECT_SOURCE_DIR}/shaders/surface_noise.glsl
   ${PROJECT_SOURCE_DIR}/shaders/terrain.vert
   ${PROJECT_SOURCE_DIR}/shaders/terrain.frag)
 set(SKYSCAPE_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)

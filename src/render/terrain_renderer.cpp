@@ -39,8 +39,8 @@ void TerrainRenderer::release() {
 bool TerrainRenderer::init(const TerrainParams& params, const std::string& shaderDir, std::string& error) {
   release();
   params_ = params;
-  wavePeriod_ = 256.0;
-  if (!program_.build("terrain.vert", "terrain.frag", {"lit_surface.glsl"}, shaderDir, error)) return false;
+  wavePeriod_ = 4096.0;  // the noise's period (shaders/surface_noise.glsl): too long to be seen repeating
+  if (!program_.build("terrain.vert", "terrain.frag", {"lit_surface.glsl", "surface_noise.glsl"}, shaderDir, error)) return false;
   GLint maxLayers = 0;
   glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
   layersPerPage_ = std::clamp(static_cast<int>(maxLayers), 1, kMaxLayersPerPage);

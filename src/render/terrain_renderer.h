@@ -84,7 +84,7 @@ class TerrainRenderer {
   GLsizei indexCount_ = 0;
   std::size_t instanceCapacity_ = 0;  // instances the instance buffer holds
   int layersPerPage_ = 256;
-  double wavePeriod_ = 256.0;  // metres
+  double wavePeriod_ = 4096.0;  // metres: the waves' and the noise's (shaders/surface_noise.glsl)
   std::vector<Page> pages_;    // a page with no texture is unused
   std::unordered_map<TileKey, Slot, TileKeyHash> tiles_;
   std::vector<TileTexel> texels_;  // scratch for uploads

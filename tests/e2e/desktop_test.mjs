@@ -486,6 +486,25 @@ function meanDifference(a, b, y0, y1) {
   return sum / ((y1 - y0) * a.width * 3);
 }
 
+// The sea's ripples repeat only every 4096 m (the noise's period: shaders/surface_noise.glsl),
+// once 256 m (the old sine waves' period, whose grid showed up close). The same low view of the
+// open sea from two places 256 m apart must differ; 4096 m apart it is the same picture, which
+// shows that the pattern runs on across patches from the double-precision origins. The view is
+// towards the sun, whose glints show the ripples.
+test('r. sea ripples do not repeat every 256 m, and repeat exactly every 4096 m', async (t) => {
+  const view = (x) => continentsStill(t, `sea-${x}`, ['--pos', `${x},12,3000`, '--heading', '200'], { view: 2000 });
+  const [a, b, c] = [await view(3000), await view(3256), await view(7096)];
+  for (const { s } of [a, b, c]) assert.ok(s.groundHeight <= 0, `not over the sea: ${showStats(s)}`);
+  const { height } = a.image, from = Math.floor(height * 0.6);
+  const shifted = meanDifference(a.image, b.image, from, height), period = meanDifference(a.image, c.image, from, height);
+  const busy = localVariation(a.image, from, height);
+  t.note(`near sea (rows ${from}..): ripple variation ${busy.toFixed(2)}; 256 m on: difference ${shifted.toFixed(2)}, ` +
+    `4096 m on: ${period.toFixed(3)} per channel`);
+  assert.ok(busy > 0.5, `no ripples on the near sea (variation ${busy.toFixed(2)})`);
+  assert.ok(shifted > 1.5, `the sea 256 m on looks the same: ${shifted.toFixed(2)} per channel`);
+  assert.ok(period < 0.25 * shifted, `the sea one period (4096 m) on is not the same picture: ${period.toFixed(3)}`);
+});
+
 // The coast seen from 3 km up, on coarse levels of detail (cells of 32 m and more): where the
 // sand was in the vertex colours it came and went along the coast in spikes at the vertices,
 // and water often met the grass; drawn per fragment it is an unbroken line. Every row of the
