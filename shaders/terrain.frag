@@ -1,5 +1,6 @@
-// The terrain: land in its vertices' colours under a beach drawn per fragment, and shiny rippled
-// water at sea level; lit and fogged by lit_surface.glsl, its noise from surface_noise.glsl.
+// The terrain: land in its vertices' colours under a beach drawn per fragment, with close-up
+// detail (continents), and shiny rippled water at sea level; lit and fogged by lit_surface.glsl,
+// its noise from surface_noise.glsl.
 in vec3 vRelative;
 in vec3 vNormal;
 in vec3 vColour;
@@ -15,8 +16,11 @@ uniform vec3 uDeepWater;
 uniform vec3 uSand;
 uniform vec3 uWetSand;
 uniform bool uContinents;    // the preset (core/terrain/terrain_preset.h): its beach
+uniform bool uDetail;        // close-up detail on the ground (continents, --detail on)
 
 out vec4 fragColour;
+
+const float kDetailFar = 1500.0;  // metres: the detail fades out from half of this to this
 
 // How much of a fragment is beach (core/terrain/terrain_colour.cpp, terrainBeach and
 // continentsBeach: the same formulas), and the sand's colour.
@@ -31,6 +35,34 @@ float beach(float h, float steepness, float moisture) {
 
 vec3 sand(float h) {
   return uContinents ? mix(uWetSand, uSand, smoothstep(-1.0, 0.5, h)) : mix(uShallowWater, uSand, smoothstep(-0.5, 0.5, h));
+}
+
+// Five octaves of noise over the ground, cells from 8 m down to 0.3 m, each faded out as its
+// cells near two pixels (`footprint`: metres a pixel covers) and all by `fade`: the first two
+// octaves' value (coarse), the other three's (fine), and the slope of a bump field whose height
+// is in proportion to each octave's cell size (per metre, world x and z).
+struct Detail {
+  float coarse, fine;
+  vec2 slope;
+};
+
+Detail groundDetail(vec2 wave, float footprint, float fade) {
+  const uint cells = 512u;
+  Detail d = Detail(0.0, 0.0, vec2(0.0));
+  vec2 p = wave * (float(cells) / uWavePeriod), axis = vec2(1.0, 0.0);
+  float cell = uWavePeriod / float(cells);
+  for (int k = 0; k < 5; ++k) {
+    float w = fade * octaveFade(cell, footprint);
+    if (w <= 0.0) break;  // finer octaves fade sooner
+    vec3 n = valueNoise(p, cells, uint(k) + 1u);
+    if (k < 2) d.coarse += w * n.x * (k == 0 ? 0.65 : 0.35);
+    else d.fine += w * n.x * 0.4;
+    d.slope += w * fromOctave(n.yz, axis);
+    p = nextOctave(mod(p, float(cells)));
+    axis = nextOctave(axis) * 0.4472136;
+    cell *= 0.4472136;  // 1 / sqrt(5)
+  }
+  return d;
 }
 
 // The sea's ripples: the slope of four octaves of noise, cells from 16 m down to 1.4 m, each
@@ -76,6 +108,23 @@ void main() {
     // than a pixel, the coast still shows an unbroken line of sand.
     float steepness = 1.0 - n.y, sandy = beach(vHeight - heightFootprint, steepness, vMoisture);
     albedo = mix(vColour, sand(vHeight), sandy);
+    if (uDetail) {
+      // What the ground is decides its detail: plants mottle, rock shows strata and is rough,
+      // sand has a fine grain, snow barely any.
+      float fade = 1.0 - smoothstep(0.5 * kDetailFar, kDetailFar, length(vRelative));
+      Detail d = groundDetail(vWave, footprint, fade);
+      float snow = smoothstep(0.7, 0.85, min(min(vColour.r, vColour.g), vColour.b)) * (1.0 - sandy);
+      float rock = max(smoothstep(0.15, 0.3, steepness), smoothstep(1900.0, 2400.0, vHeight)) * (1.0 - sandy) * (1.0 - snow);
+      float plants = (1.0 - rock) * (1.0 - sandy) * (1.0 - snow);
+      // Strata: layers 1.7 m thick along the height, bent by the coarse noise.
+      float strata = fade * octaveFade(1.7, heightFootprint) * sin(vHeight * (6.2831853 / 1.7) + 4.0 * d.coarse);
+      float variation = plants * (0.5 * d.coarse + 0.3 * d.fine) + rock * (0.15 * d.coarse + 0.2 * strata + 0.35 * d.fine) +
+                        sandy * 0.25 * d.fine + snow * 0.06 * d.fine;
+      albedo *= 1.0 + variation;
+      albedo.r *= 1.0 + 0.25 * plants * d.coarse;  // drier-looking patches among the plants
+      float bump = 0.12 * plants + 0.35 * rock + 0.06 * sandy + 0.05 * snow;
+      n = normalize(n - bump * vec3(d.slope.x, 0.0, d.slope.y));
+    }
   }
   fragColour = fogged(phong(albedo, n, vRelative, shininess, specularStrength), vRelative);
   gl_FragDepth = logDepth(vLogZ);

@@ -245,6 +245,7 @@ FrameReport App::report() const {
   r.patchesPerLevel.assign(std::begin(drawStats_.patchesPerLevel), std::end(drawStats_.patchesPerLevel));
   while (!r.patchesPerLevel.empty() && r.patchesPerLevel.back() == 0) r.patchesPerLevel.pop_back();
   r.lod = settings_.lod;
+  r.detail = settings_.detail;
   r.message = window_.seconds() < messageUntil_ ? message_ : std::string();
   return r;
 }
@@ -282,7 +283,7 @@ bool App::frame() {
     coveredSeconds_ = window_.seconds() - startSeconds_;
   }
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
-                                               TerrainStyle{terrainParams_.preset, settings_.wireframe}});
+                                               TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe}});
   timer_.record(realDt);
   const FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {

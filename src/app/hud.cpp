@@ -113,6 +113,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
       settings.terrain = continents ? TerrainPreset::Continents : TerrainPreset::Classic;
       actions.settingsChanged = true;  // the app starts a new world for it
     }
+    actions.settingsChanged |= ImGui::Checkbox("Ground detail (continents; off for slow GPUs)", &settings.detail);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   ImGui::End();

@@ -188,7 +188,9 @@ DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camer
   program_.set("uDeepWater", colours::kDeepWater);
   program_.set("uSand", colours::kSand);
   program_.set("uWetSand", continentsColours::kWetSand);
-  program_.set("uContinents", style.preset == TerrainPreset::Continents ? 1 : 0);
+  const bool continents = style.preset == TerrainPreset::Continents;
+  program_.set("uContinents", continents ? 1 : 0);
+  program_.set("uDetail", continents && style.detail ? 1 : 0);  // classic keeps the original design's look
   program_.set("uEyeHeight", list.eyeHeight);
   program_.set("uCameraY", static_cast<float>(camera.position.y));  // tiles' origins lie at y = 0
   program_.set("uTiles", static_cast<int>(kTileUnit));

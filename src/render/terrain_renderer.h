@@ -25,7 +25,8 @@ namespace sky {
 
 // How the terrain is drawn this frame.
 struct TerrainStyle {
-  TerrainPreset preset = TerrainPreset::Classic;  // the world's: its beach
+  TerrainPreset preset = TerrainPreset::Classic;  // the world's: its beach, and close-up detail (continents)
+  bool detail = true;                             // procedural close-up detail on the ground (--detail)
   bool wireframe = false;
 };
 

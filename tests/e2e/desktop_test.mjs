@@ -486,6 +486,33 @@ function meanDifference(a, b, y0, y1) {
   return sum / ((y1 - y0) * a.width * 3);
 }
 
+// Close-up detail (--detail, continents): a low pass over a forest. With it, the ground near the
+// camera is no flat colour (pixel-to-pixel variation several times that without), while the
+// ground beyond 1800 m, where the detail has faded out (terrain.frag: gone by 1500 m), is the same
+// picture. Level flight: the row of a flat ground point D metres ahead lies (eye height / D) *
+// focal length below the horizon (the middle row), with 60 degrees of vertical view.
+test('q. --detail on gives the near ground texture and leaves the far view as it was', async (t) => {
+  const at = ['--pos', '-3000,110,3000', '--heading', '180'];
+  const on = await continentsStill(t, 'detail-on', [...at, '--detail', 'on']);
+  const off = await continentsStill(t, 'detail-off', [...at, '--detail', 'off']);
+  assert.equal(on.s.detail, true);
+  assert.equal(off.s.detail, false);
+  const { height } = on.image;
+  const eye = on.s.cameraPosition[1] - on.s.groundHeight;
+  const focal = (height / 2) / Math.tan(Math.PI / 6);
+  const farRow = Math.floor(height / 2 + (focal * eye) / 1800);  // rows above it: ground beyond 1800 m (or sky)
+  const nearRow = Math.floor(height * 0.75);                      // rows below it: ground within ~3 eye heights
+  const variation = { on: localVariation(on.image, nearRow, height), off: localVariation(off.image, nearRow, height) };
+  const far = meanDifference(on.image, off.image, Math.floor(height / 2) - 20, farRow);
+  const near = meanDifference(on.image, off.image, nearRow, height);
+  t.note(`eye ${eye.toFixed(0)} m above the ground; near rows ${nearRow}..${height - 1}: variation ${variation.on.toFixed(2)} ` +
+    `with detail, ${variation.off.toFixed(2)} without, difference ${near.toFixed(2)}; far rows ..${farRow - 1}: ` +
+    `difference ${far.toFixed(3)} per channel; frame ${on.s.recentFrameMs.toFixed(0)} / ${off.s.recentFrameMs.toFixed(0)} ms`);
+  assert.ok(variation.on > 3 * variation.off && variation.on > 1.5,
+    `the near ground is not more varied with detail: ${variation.on.toFixed(2)} against ${variation.off.toFixed(2)}`);
+  assert.ok(far < 0.5, `the far view changed with the detail: ${far.toFixed(3)} per channel`);
+});
+
 // The sea's ripples repeat only every 4096 m (the noise's period: shaders/surface_noise.glsl),
 // once 256 m (the old sine waves' period, whose grid showed up close). The same low view of the
 // open sea from two places 256 m apart must differ; 4096 m apart it is the same picture, which

@@ -69,6 +69,8 @@ const std::vector<Option>& options() {
       {"invert-pitch", "on|off", "mouse forward = nose up", &Settings::invertPitch, 0, 0, kPersisted},
       {"wireframe", "on|off", "draw the terrain as lines, where GL has it", &Settings::wireframe, 0, 0, kPersisted},
       {"msaa", "on|off", "4x multisample anti-aliasing", &Settings::msaa, 0, 0, kPersisted},
+      {"detail", "on|off", "procedural close-up detail on the ground (continents); off for slow GPUs", &Settings::detail, 0,
+       0, kPersisted},
       {"hud", "on|off", "show the HUD", &Settings::hud},
       {"paused", "on|off", "start paused (P resumes)", &Settings::startPaused},
       {"settings", "FILE", "read and save settings in FILE (default: the user's config folder)", &Settings::settingsPath,

@@ -39,6 +39,7 @@ struct Settings {
   bool invertPitch = false;
   bool msaa = true;
   bool wireframe = false;
+  bool detail = true;                // procedural close-up detail on the ground (continents); off for slow GPUs
   bool hud = true;
   bool startPaused = false;          // a still scene until P (image tests, screenshots)
   std::string settingsPath;          // where settings persist (desktop); empty = the default place

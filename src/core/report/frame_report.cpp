@@ -37,6 +37,7 @@ std::string toJson(const FrameReport& r) {
       .add("triangles", r.triangles)
       .add("terrainMB", r.terrainMB)
       .add("lod", r.lod)
+      .add("detail", r.detail)
       .add("patches", r.patches())
       .addArray("patchesPerLevel", std::vector<double>(r.patchesPerLevel.begin(), r.patchesPerLevel.end()))
       .addArray("cameraPosition", {r.cameraPosition.x, r.cameraPosition.y, r.cameraPosition.z});

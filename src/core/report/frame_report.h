@@ -47,6 +47,7 @@ struct FrameReport {
   long long triangles = 0;
   double terrainMB = 0;              // GPU memory the terrain holds (MiB)
   bool lod = false;                  // the quadtree level of detail is on
+  bool detail = false;               // the ground's close-up detail is on (the setting)
   std::vector<int> patchesPerLevel;  // terrain patches drawn, by level (finest first)
   int patches() const {
     int n = 0;

@@ -74,7 +74,8 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 // The command line the README documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
                                   "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "fog-start",
-                                  "fog-end", "mouse", "invert-pitch", "wireframe", "msaa", "hud", "paused", "settings"};
+                                  "fog-end", "mouse", "invert-pitch", "wireframe", "msaa", "detail", "hud", "paused",
+                                  "settings"};
 
 TEST(Settings, UsageListsEveryFlagAndNothingElse) {
   const std::string u = settingsUsage();
@@ -186,6 +187,16 @@ TEST(SettingsPersistence, OnlyInteractiveRunsOrANamedFileUseSavedSettings) {
   EXPECT_FALSE(usesSavedSettings(s));
   s.settingsPath = "x.ini";
   EXPECT_TRUE(usesSavedSettings(s));
+}
+
+TEST(Settings, GroundDetailIsOnUnlessTurnedOffAndPersists) {
+  EXPECT_TRUE(Settings{}.detail);
+  const ParsedSettings off = parseSettings({"--detail", "off"}, ParseMode::Strict);
+  ASSERT_TRUE(off.ok()) << off.error;
+  EXPECT_FALSE(off.settings.detail);
+  EXPECT_FALSE(parseSettingsText(serializeSettings(off.settings)).settings.detail) << "saved and read back";
+  EXPECT_FALSE(parseSettings({"--detail", "off"}, ParseMode::Lenient).settings.detail) << "a URL parameter too";
+  EXPECT_FALSE(parseSettings({"--detail", "maybe"}, ParseMode::Strict).ok());
 }
 
 TEST(Settings, TheViewReachesFurtherWithTheLevelOfDetail) {
