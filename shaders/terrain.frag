@@ -54,7 +54,7 @@ Detail groundDetail(vec2 wave, float footprint, float fade) {
   for (int k = 0; k < 5; ++k) {
     float w = fade * octaveFade(cell, footprint);
     if (w <= 0.0) break;  // finer octaves fade sooner
-    vec3 n = valueNoise(p, cells, uint(k) + 1u);
+    vec3 n = gradientNoise(p, cells, uint(k) + 1u);
     if (k < 2) d.coarse += w * n.x * (k == 0 ? 0.65 : 0.35);
     else d.fine += w * n.x * 0.4;
     d.slope += w * fromOctave(n.yz, axis);
@@ -77,7 +77,7 @@ vec3 ripples(vec2 wave, float footprint) {
     float w = octaveFade(cell, footprint);
     if (w <= 0.0) break;
     float a = (k % 2 == 0 ? turn : -turn) + 1.7 * float(k);
-    vec3 n = valueNoise(p + 1.5 * vec2(cos(a), sin(a)), cells, 101u + uint(k));
+    vec3 n = gradientNoise(p + 1.5 * vec2(cos(a), sin(a)), cells, 101u + uint(k));
     slope += w * fromOctave(n.yz, axis);
     p = nextOctave(mod(p, float(cells)));
     axis = nextOctave(axis) * 0.4472136;
