@@ -3,7 +3,10 @@
 // camera 300 m up looking east, for view distances from 2 to 100 km with --lod on, and the
 // original design's way (--lod off, a 2 km circle of tiles) beside them. Prints draw calls,
 // triangles, patches by level, terrain GPU memory and frame ms once the view has loaded, with
-// the growth per doubling. Figures only: nothing here is a test.
+// the growth per doubling. Then the fragment cost of the ground's close-up detail (--detail, the
+// continents): frame ms with it on and off, from the same low camera over land (cockpit view, 50 m
+// up), the two interleaved three times in this one run, as medians and their ratio. Figures
+// only: nothing here is a test.
 //   node tests/bench/lod_frames.mjs --binary build/native/src/skyscape [--out DIR]
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -18,13 +21,13 @@ const binary = arg('binary', 'build/native/src/skyscape');
 const out = arg('out', fs.mkdtempSync(path.join(os.tmpdir(), 'skyscape-lod-frames-')));
 fs.mkdirSync(out, { recursive: true });
 
-// Frames until the view has loaded (pendingTiles 0), at most `limit` in steps of `step`.
-function run(name, extra) {
+// Frames until the view has loaded (pendingTiles 0), from 60 and doubling up to 960.
+function run(name, extra, camera = ['--pos', '0,300,0', '--heading', '0']) {
   const stats = path.join(out, `${name}.json`);
   for (let frames = 60; frames <= 960; frames *= 2) {
     fs.rmSync(stats, { force: true });
     const r = spawnSync(binary, ['--width', '640', '--height', '360', '--hud', 'off', '--paused', 'on',
-      '--pos', '0,300,0', '--heading', '0', '--settings', path.join(out, 'settings.ini'), '--frames', String(frames),
+      ...camera, '--settings', path.join(out, 'settings.ini'), '--frames', String(frames),
       '--stats', stats, ...extra], { encoding: 'utf8', timeout: 900000 });
     if (r.status !== 0) throw new Error(`${name}: exit ${r.status}\n${r.stderr}`);
     const s = JSON.parse(fs.readFileSync(stats, 'utf8'));
@@ -51,4 +54,41 @@ for (const km of [2, 5, 10, 20, 50, 100]) {
       `frame ms x${per(last.s.recentFrameMs, s.recentFrameMs).toFixed(2)}`);
   }
   last = { km, s };
+}
+
+// The ground's close-up detail: a low pass over a forest of the continents, 50 m up, seen from
+// the cockpit at 1280 x 720 (MSAA off, so each pixel runs the fragment shader once) with a 2 km
+// view, so that the frame's cost is mostly fragments. Wall-clock frame times swing with whatever
+// else the machine runs; the CPU time the process spends (software GL renders on the CPU) does
+// much less, so the steady frames' cost is taken from it: CPU seconds of a run of N + 200 frames
+// minus those of N frames (N: until the view has loaded), over 200.
+const cockpit = path.join(out, 'cockpit.txt');
+fs.writeFileSync(cockpit, '0.0 press C\n0.0 release C\n');
+const low = ['--terrain', 'continents', '--pos', '-3000,90,3000', '--heading', '180', '--view', '2048', '--lod', 'on',
+  '--msaa', 'off', '--width', '1280', '--height', '720', '--script', cockpit];
+// User + system CPU seconds of one run of the binary (threads included), from bash's `times`.
+function cpuSeconds(args) {
+  const r = spawnSync('bash', ['-c', '"$@" >/dev/null 2>&1 || exit 1; times', 'bash', binary, ...args],
+    { encoding: 'utf8', timeout: 900000 });
+  if (r.status !== 0) throw new Error(`cpu run: exit ${r.status}`);
+  const children = r.stdout.trim().split('\n').pop().split(/\s+/);  // "1m2.345s 0m0.678s"
+  return children.reduce((sum, t) => { const [, m, sec] = t.match(/(\d+)m([\d.]+)s/); return sum + 60 * m + Number(sec); }, 0);
+}
+const settings = ['--hud', 'off', '--paused', 'on', '--settings', path.join(out, 'settings.ini')];
+const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+const wall = { on: [], off: [] }, cpu = { on: [], off: [] };
+for (let round = 0; round < 3; ++round) {
+  for (const detail of ['on', 'off']) {
+    const loaded = run(`detail-${detail}-${round}`, ['--detail', detail, ...low.slice(4)], low.slice(0, 4));
+    wall[detail].push(loaded.recentFrameMs);
+    const args = [...settings, ...low, '--detail', detail];
+    const steady = cpuSeconds([...args, '--frames', String(loaded.frames + 200)]) - cpuSeconds([...args, '--frames', String(loaded.frames)]);
+    cpu[detail].push((steady / 200) * 1000);
+  }
+}
+const list = (v) => v.map((x) => x.toFixed(1)).join(' ');
+console.log('ground detail (continents, 1280x720, cockpit 50 m over a forest, 2 km view, MSAA off):');
+for (const [label, m] of [['CPU ms/frame', cpu], ['wall ms/frame', wall]]) {
+  const [on, off] = [median(m.on), median(m.off)];
+  console.log(`${label.padStart(14)}  on ${list(m.on)}, off ${list(m.off)}; medians ${on.toFixed(1)} / ${off.toFixed(1)} = x${(on / off).toFixed(2)}`);
 }
