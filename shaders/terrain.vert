@@ -1,5 +1,5 @@
 // Terrain patches, instanced: every patch is the same grid of (cells + 1)^2 vertices, its
-// heights, normals and colours fetched from its layer of a texture-array page
+// heights, normals, colours and moisture fetched from its layer of a texture-array page
 // (core/terrain/tile_texels.h), drawn relative to the camera. The model transform of a patch
 // is a translation and a scale in x and z only, so normals pass through.
 layout(location = 0) in vec2 aGrid;   // vertex column and row in the patch
@@ -16,7 +16,8 @@ uniform float uCameraY;        // the camera's height above sea level, metres
 
 out vec3 vRelative;  // fragment position relative to the camera (lighting, fog)
 out vec3 vNormal;
-out vec3 vColour;
+out vec3 vColour;   // the land under the beach (terrain.frag draws the beach)
+out float vMoisture;  // 0..1 (continents)
 out float vHeight;  // metres above sea level, negative under water (before flattening)
 out vec2 vWave;     // metres within the waves' period, running on across patches
 out float vLogZ;    // 1 + clip w, for the logarithmic depth (lit_surface.glsl)
@@ -25,6 +26,7 @@ struct Texel {
   float height;
   vec3 normal;
   vec3 colour;
+  float moisture;
   float coarseHeight;
   vec3 coarseNormal;  // the next coarser level's normal here
 };
@@ -51,6 +53,7 @@ Texel fetchTexel(ivec2 at, int layer) {
   o.height = fromHeight24(t.x);
   o.normal = upNormal(fromSnorm16(t.y), fromSnorm16(t.y >> 16));
   o.colour = vec3(float(t.z & 255u), float((t.z >> 8) & 255u), float((t.z >> 16) & 255u)) / 255.0;
+  o.moisture = float(t.z >> 24) / 255.0;
   o.coarseHeight = fromHeight24(t.w);
   o.coarseNormal = upNormal(fromSnorm8(t.x >> 24), fromSnorm8(t.w >> 24));
   return o;
@@ -65,22 +68,26 @@ void main() {
   float d = sqrt(dot(across, across) + uEyeHeight * uEyeHeight);
   float k = clamp((d - aMorph.x) / (aMorph.y - aMorph.x), 0.0, 1.0);
 
-  // The coarse height was built on the CPU (the tests check it); normal and colour morph too,
-  // towards what the coarser level draws here: its own normal where it has a vertex, else the
-  // mean of the two vertices the coarse grid's edge through this one joins (terrain.h,
+  // The coarse height was built on the CPU (the tests check it); normal, colour and moisture
+  // morph too, towards what the coarser level draws here: its own normal where it has a vertex,
+  // else the mean of the two vertices the coarse grid's edge through this one joins (terrain.h,
   // coarseHeightAt), so lighting does not jump when a patch changes level.
   vec3 normal = t.normal, colour = t.colour;
+  float moisture = t.moisture;
   ivec2 odd = at & 1;
   if (k > 0.0) {
     vec3 coarseNormal = t.coarseNormal, coarseColour = colour;
+    float coarseMoisture = moisture;
     if ((odd.x | odd.y) != 0) {
       ivec2 step = odd.x != 0 && odd.y != 0 ? ivec2(1, -1) : odd;
       Texel a = fetchTexel(at - step, layer), b = fetchTexel(at + step, layer);
       coarseNormal = 0.5 * (a.coarseNormal + b.coarseNormal);
       coarseColour = 0.5 * (a.colour + b.colour);
+      coarseMoisture = 0.5 * (a.moisture + b.moisture);
     }
     normal = normalize(mix(normal, coarseNormal, k));
     colour = mix(colour, coarseColour, k);
+    moisture = mix(moisture, coarseMoisture, k);
   }
   float height = mix(t.height, t.coarseHeight, k);
 
@@ -88,6 +95,7 @@ void main() {
   vRelative = vec3(across.x, max(height, 0.0) - uCameraY, across.y);  // the sea: flat at y = 0 over drowned land
   vNormal = normal;
   vColour = colour;
+  vMoisture = moisture;
   vWave = aMorph.zw + local;
   gl_Position = uViewProjection * vec4(vRelative, 1.0);
   vLogZ = 1.0 + gl_Position.w;

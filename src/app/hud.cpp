@@ -200,6 +200,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
       actions.settingsChanged = true;
     }
     if (aero) actions.settingsChanged |= ImGui::Checkbox("Flight assist (levels the wings, holds the path)", &settings.assist);
+    actions.settingsChanged |= ImGui::Checkbox("Ground detail (continents; off for slow GPUs)", &settings.detail);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

@@ -39,8 +39,8 @@ void TerrainRenderer::release() {
 bool TerrainRenderer::init(const TerrainParams& params, const std::string& shaderDir, std::string& error) {
   release();
   params_ = params;
-  wavePeriod_ = 256.0;
-  if (!program_.build("terrain.vert", "terrain.frag", "lit_surface.glsl", shaderDir, error)) return false;
+  wavePeriod_ = 4096.0;  // the noise's period (shaders/surface_noise.glsl): too long to be seen repeating
+  if (!program_.build("terrain.vert", "terrain.frag", {"lit_surface.glsl", "surface_noise.glsl"}, shaderDir, error)) return false;
   GLint maxLayers = 0;
   glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
   layersPerPage_ = std::clamp(static_cast<int>(maxLayers), 1, kMaxLayersPerPage);
@@ -148,7 +148,7 @@ double TerrainRenderer::bytesHeld() const {
 }
 
 DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light,
-                                double seconds, bool wireframe) {
+                                double seconds, const TerrainStyle& style) {
   DrawStats stats;
   // Group the patches it holds by page, each page's instances one run in the buffer.
   byPage_.resize(pages_.size());
@@ -186,13 +186,18 @@ DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camer
   program_.set("uWavePeriod", static_cast<float>(wavePeriod_));
   program_.set("uShallowWater", colours::kShallowWater);
   program_.set("uDeepWater", colours::kDeepWater);
+  program_.set("uSand", colours::kSand);
+  program_.set("uWetSand", continentsColours::kWetSand);
+  const bool continents = style.preset == TerrainPreset::Continents;
+  program_.set("uContinents", continents ? 1 : 0);
+  program_.set("uDetail", continents && style.detail ? 1 : 0);  // classic keeps the original design's look
   program_.set("uEyeHeight", list.eyeHeight);
   program_.set("uCameraY", static_cast<float>(camera.position.y));  // tiles' origins lie at y = 0
   program_.set("uTiles", static_cast<int>(kTileUnit));
 #if SKY_GL_HAS_POLYGON_MODE
-  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
 #else
-  (void)wireframe;
+  (void)style.wireframe;
 #endif
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0 + kTileUnit);
@@ -215,7 +220,7 @@ DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camer
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 #if SKY_GL_HAS_POLYGON_MODE
-  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 #endif
   stats.terrainBytes = bytesHeld();
   return stats;

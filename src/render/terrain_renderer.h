@@ -15,12 +15,20 @@
 
 #include "core/math/camera.h"
 #include "core/terrain/terrain_changes.h"
+#include "core/terrain/terrain_preset.h"
 #include "core/terrain/tile_texels.h"
 #include "render/gl.h"
 #include "render/lighting.h"
 #include "render/shader_program.h"
 
 namespace sky {
+
+// How the terrain is drawn this frame.
+struct TerrainStyle {
+  TerrainPreset preset = TerrainPreset::Classic;  // the world's: its beach, and close-up detail (continents)
+  bool detail = true;                             // procedural close-up detail on the ground (--detail)
+  bool wireframe = false;
+};
 
 struct DrawStats {
   int drawCalls = 0;
@@ -46,7 +54,7 @@ class TerrainRenderer {
   void apply(TerrainChanges& changes);
   // Draws the patches of `list` that it holds, each with its morph range.
   DrawStats draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light, double seconds,
-                 bool wireframe);
+                 const TerrainStyle& style);
   static bool wireframeSupported() { return SKY_GL_HAS_POLYGON_MODE != 0; }
 
  private:
@@ -77,7 +85,7 @@ class TerrainRenderer {
   GLsizei indexCount_ = 0;
   std::size_t instanceCapacity_ = 0;  // instances the instance buffer holds
   int layersPerPage_ = 256;
-  double wavePeriod_ = 256.0;  // metres
+  double wavePeriod_ = 4096.0;  // metres: the waves' and the noise's (shaders/surface_noise.glsl)
   std::vector<Page> pages_;    // a page with no texture is unused
   std::unordered_map<TileKey, Slot, TileKeyHash> tiles_;
   std::vector<TileTexel> texels_;  // scratch for uploads

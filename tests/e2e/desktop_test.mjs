@@ -463,13 +463,131 @@ test('p. with --lod on and a 50 km view a flight at full boost never shows a hol
   }
 });
 
+// ---- The ground and the sea up close (#13) ------------------------------------------------------
+
+// Still pictures of the continents world from the cockpit (no aircraft in the way): paused, so
+// the waves' clock stands at 0 and every run with the same flags draws the same picture.
+async function continentsStill(t, name, flags, { width = 480, height = 270, view = 4000 } = {}) {
+  const script = path.join(t.out, 'cockpit.txt');
+  fs.writeFileSync(script, '0.0 press C\n0.0 release C\n');
+  const png = path.join(t.out, `${name}.png`);
+  fs.rmSync(png, { force: true });
+  const s = await runUntilLoaded(t, name, ['--terrain', 'continents', '--width', String(width), '--height', String(height),
+    '--view', String(view), '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--script', script, '--screenshot', png,
+    ...flags], 40);
+  assert.equal(s.view, 'cockpit', `${name}: not the cockpit view`);
+  return { s, image: decodePng(fs.readFileSync(png)) };
+}
+
+const pixelAt = (image, x, y) => {
+  const i = (y * image.width + x) * image.channels;
+  return { r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] };
+};
+
+/* Mean absolute luminance step to the right and downward neighbour over rows y0..y1-1: how busy the picture is. */
+function localVariation(image, y0, y1) {
+  let sum = 0, n = 0;
+  for (let y = y0; y < y1 - 1; ++y) {
+    for (let x = 0; x < image.width - 1; ++x) {
+      const l = luminance(pixelAt(image, x, y));
+      sum += Math.abs(luminance(pixelAt(image, x + 1, y)) - l) + Math.abs(luminance(pixelAt(image, x, y + 1)) - l);
+      n += 2;
+    }
+  }
+  return sum / n;
+}
+
+/* Mean absolute difference per channel (0-255) of two pictures over rows y0..y1-1. */
+function meanDifference(a, b, y0, y1) {
+  let sum = 0;
+  for (let y = y0; y < y1; ++y) {
+    for (let x = 0; x < a.width; ++x) sum += colourDistance(pixelAt(a, x, y), pixelAt(b, x, y));
+  }
+  return sum / ((y1 - y0) * a.width * 3);
+}
+
+// Close-up detail (--detail, continents): a low pass over a forest. With it, the ground near the
+// camera is no flat colour (pixel-to-pixel variation several times that without), while the
+// ground beyond 1800 m, where the detail has faded out (terrain.frag: gone by 1500 m), is the same
+// picture. Level flight: the row of a flat ground point D metres ahead lies (eye height / D) *
+// focal length below the horizon (the middle row), with 60 degrees of vertical view.
+test('q. --detail on gives the near ground texture and leaves the far view as it was', async (t) => {
+  const at = ['--pos', '-3000,110,3000', '--heading', '180'];
+  const on = await continentsStill(t, 'detail-on', [...at, '--detail', 'on']);
+  const off = await continentsStill(t, 'detail-off', [...at, '--detail', 'off']);
+  assert.equal(on.s.detail, true);
+  assert.equal(off.s.detail, false);
+  const { height } = on.image;
+  const eye = on.s.cameraPosition[1] - on.s.groundHeight;
+  const focal = (height / 2) / Math.tan(Math.PI / 6);
+  const farRow = Math.floor(height / 2 + (focal * eye) / 1800);  // rows above it: ground beyond 1800 m (or sky)
+  const nearRow = Math.floor(height * 0.75);                      // rows below it: ground within ~3 eye heights
+  const variation = { on: localVariation(on.image, nearRow, height), off: localVariation(off.image, nearRow, height) };
+  const far = meanDifference(on.image, off.image, Math.floor(height / 2) - 20, farRow);
+  const near = meanDifference(on.image, off.image, nearRow, height);
+  t.note(`eye ${eye.toFixed(0)} m above the ground; near rows ${nearRow}..${height - 1}: variation ${variation.on.toFixed(2)} ` +
+    `with detail, ${variation.off.toFixed(2)} without, difference ${near.toFixed(2)}; far rows ..${farRow - 1}: ` +
+    `difference ${far.toFixed(3)} per channel; frame ${on.s.recentFrameMs.toFixed(0)} / ${off.s.recentFrameMs.toFixed(0)} ms`);
+  assert.ok(variation.on > 3 * variation.off && variation.on > 1.5,
+    `the near ground is not more varied with detail: ${variation.on.toFixed(2)} against ${variation.off.toFixed(2)}`);
+  assert.ok(far < 0.5, `the far view changed with the detail: ${far.toFixed(3)} per channel`);
+});
+
+// The sea's ripples repeat only every 4096 m (the noise's period: shaders/surface_noise.glsl),
+// once 256 m (the old sine waves' period, whose grid showed up close). The same low view of the
+// open sea from two places 256 m apart must differ; 4096 m apart it is the same picture, which
+// shows that the pattern runs on across patches from the double-precision origins. The view is
+// towards the sun, whose glints show the ripples.
+test('r. sea ripples do not repeat every 256 m, and repeat exactly every 4096 m', async (t) => {
+  const view = (x) => continentsStill(t, `sea-${x}`, ['--pos', `${x},12,3000`, '--heading', '200'], { view: 2000 });
+  const [a, b, c] = [await view(3000), await view(3256), await view(7096)];
+  for (const { s } of [a, b, c]) assert.ok(s.groundHeight <= 0, `not over the sea: ${showStats(s)}`);
+  const { height } = a.image, from = Math.floor(height * 0.6);
+  const shifted = meanDifference(a.image, b.image, from, height), period = meanDifference(a.image, c.image, from, height);
+  const busy = localVariation(a.image, from, height);
+  t.note(`near sea (rows ${from}..): ripple variation ${busy.toFixed(2)}; 256 m on: difference ${shifted.toFixed(2)}, ` +
+    `4096 m on: ${period.toFixed(3)} per channel`);
+  assert.ok(busy > 0.5, `no ripples on the near sea (variation ${busy.toFixed(2)})`);
+  assert.ok(shifted > 1.5, `the sea 256 m on looks the same: ${shifted.toFixed(2)} per channel`);
+  assert.ok(period < 0.25 * shifted, `the sea one period (4096 m) on is not the same picture: ${period.toFixed(3)}`);
+});
+
+// The coast seen from 3 km up, on coarse levels of detail (cells of 32 m and more): where the
+// sand was in the vertex colours it came and went along the coast in spikes at the vertices,
+// and water often met the grass; drawn per fragment it is an unbroken line. Every row of the
+// lower part of the picture is scanned both ways for the first land pixel after a run of water;
+// that pixel or its neighbour must be sand in nearly all of them (0.40 with the vertex colours).
+test('s. from high up the coast has an unbroken band of sand', async (t) => {
+  const { image } = await continentsStill(t, 'coast', ['--pos', '-3000,3000,-4000', '--heading', '90'],
+    { width: 640, height: 360, view: 30000 });
+  const water = (p) => p.b > p.r + 25 && p.b > 60 && p.g < p.b;
+  const sand = (p) => p.r > p.b + 30 && p.r >= p.g - 8 && p.r > 90;
+  let coasts = 0, sandy = 0;
+  for (let y = Math.floor(image.height * 0.72); y < image.height; ++y) {
+    for (const step of [1, -1]) {
+      let x = step > 0 ? 0 : image.width - 1, run = 0;
+      for (; x >= 0 && x < image.width; x += step) {
+        if (water(pixelAt(image, x, y))) ++run;
+        else if (run >= 4) break;
+        else run = 0;
+      }
+      if (x < 0 || x >= image.width || x + step < 0 || x + step >= image.width) continue;
+      ++coasts;
+      sandy += sand(pixelAt(image, x, y)) || sand(pixelAt(image, x + step, y));
+    }
+  }
+  t.note(`${sandy} of ${coasts} crossings from water to land are sand`);
+  assert.ok(coasts >= 50, `too few coast crossings in the picture (${coasts}): not the scene this test expects`);
+  assert.ok(sandy >= 0.9 * coasts, `the sand band breaks: ${sandy} of ${coasts} crossings from water to land are sand`);
+});
+
 // ---- Runner ------------------------------------------------------------------------------------
 
 // The aero flight model (--flight aero; its physics are unit-tested in test_aero.cpp): in the
 // binary, hands off at 1500 m over the sea it holds its height and speed for 20 s (no hidden
 // gravity-free path); with the stick held back and the lever closed it stalls within 5 s, the
 // stats and the HUD say so, and by 8 s the nose has dropped, still flying.
-test('q. with --flight aero the plane trims hands off, a hard pull stalls and drops the nose, the cockpit shows its instruments', async (t) => {
+test('t. with --flight aero the plane trims hands off, a hard pull stalls and drops the nose, the cockpit shows its instruments', async (t) => {
   const common = ['--flight', 'aero', '--pos', '0,1500,0', '--heading', '0', '--width', '320', '--height', '180',
     '--hud', 'off', '--msaa', 'off', '--dt', String(1 / 30)];
   const level = await runFrames(t, 'aero-level', common, 600);
@@ -518,7 +636,7 @@ test('q. with --flight aero the plane trims hands off, a hard pull stalls and dr
 // The HUD fits the view: on a small one (640 x 360) its compact layout covers a small corner,
 // on a large one (1280 x 720) the full panel shows; H cycles full, compact, hidden, and the
 // choice is saved: the next run opens with it.
-test('r. the HUD is compact on a small view, H cycles it and the choice is kept', async (t) => {
+test('u. the HUD is compact on a small view, H cycles it and the choice is kept', async (t) => {
   const settings = path.join(t.out, 'hud-settings.ini');
   fs.rmSync(settings, { force: true });
   const run = async (name, width, height, script) => {

@@ -93,6 +93,8 @@ const std::vector<Option>& options() {
        kPersisted},
       {"wireframe", "on|off", "draw the terrain as lines, where GL has it", &Settings::wireframe, 0, 0, kPersisted},
       {"msaa", "on|off", "4x multisample anti-aliasing", &Settings::msaa, 0, 0, kPersisted},
+      {"detail", "on|off", "procedural close-up detail on the ground (continents); off for slow GPUs", &Settings::detail, 0,
+       0, kPersisted},
       {"hud", "on|off", "show the HUD", &Settings::hud},
       {"hud-layout", "LAYOUT", "auto (compact on small views), full, compact or hidden (H cycles)", &Settings::hudLayout, 0, 0,
        kPersisted},

@@ -49,6 +49,7 @@ struct Settings {
   bool assist = true;                // aero: released controls level the wings and hold the flight path
   bool msaa = true;
   bool wireframe = false;
+  bool detail = true;                // procedural close-up detail on the ground (continents); off for slow GPUs
   bool hud = true;
   HudLayout hudLayout = HudLayout::Auto;
   bool startPaused = false;          // a still scene until P (image tests, screenshots)

@@ -91,7 +91,7 @@ std::uint8_t toByte(float v) {
 // The continents' colour of vertex i from the colours' octaves (sampleContinentsTile).
 glm::vec3 continentsTint(const TileScratch& s, std::size_t i) {
   const glm::vec3 n = normalFromGradient(s.tintDdx[i], s.tintDdz[i]);
-  return continentsColour(static_cast<float>(s.tintValue[i]), 1.0f - n.y, s.moisture[i]);
+  return continentsLandColour(static_cast<float>(s.tintValue[i]), 1.0f - n.y, s.moisture[i]);
 }
 
 }  // namespace
@@ -211,12 +211,14 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       const float h = static_cast<float>(s.value[i]);
       const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
-      const glm::vec3 col = classic ? terrainColour(h, 1.0f - nrm.y) : continentsTint(s, i);
+      // The land under the beach, which terrain.frag draws per fragment; alpha: the moisture (continents).
+      const glm::vec3 col = classic ? terrainLandColour(h, 1.0f - nrm.y) : continentsTint(s, i);
+      const std::uint8_t moisture = classic ? 255 : toByte(s.moisture[i]);
       // The next level's normal: classic's own (all its octaves at every level), the continents'
       // from one octave fewer.
       const glm::vec3 coarseNrm = classic ? nrm : normalFromGradient(s.coarseDdx[i], s.coarseDdz[i]);
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),
-                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), 255, h,
+                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), moisture, h,
                          coarseNrm.x, coarseNrm.z};
       minH = std::min(minH, h);
       maxH = std::max(maxH, h);

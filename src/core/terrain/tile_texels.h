@@ -6,7 +6,8 @@
 //      that share a vertex still meet exactly); its high byte is the coarse normal's x
 //   y  the normal's x (low 16 bits) and z (high 16 bits) as signed 16-bit fractions; its y is
 //      sqrt(1 - x^2 - z^2), terrain normals pointing up
-//   z  the colour, RGBA8 (r in the low byte)
+//   z  the land colour, RGB8 (r in the low byte; the beach is drawn over it per fragment), and
+//      in the high byte the moisture 0..1 (continents; 255 for classic)
 //   w  the coarse height (24 bits as in x) and, in its high byte, the coarse normal's z: what the
 //      next coarser level has at this point, towards which the level-of-detail morph blends
 //      (TerrainVertex::coarseHeight, coarseNx, coarseNz; the normal as signed 8-bit fractions)
