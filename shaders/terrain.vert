@@ -79,8 +79,8 @@ void main() {
     vec3 coarseNormal = t.coarseNormal, coarseColour = colour;
     float coarseMoisture = moisture;
     if ((odd.x | odd.y) != 0) {
-      ivec2 step = odd.x != 0 && odd.y != 0 ? ivec2(1, -1) : odd;
-      Texel a = fetchTexel(at - step, layer), b = fetchTexel(at + step, layer);
+      ivec2 along = odd.x != 0 && odd.y != 0 ? ivec2(1, -1) : odd;
+      Texel a = fetchTexel(at - along, layer), b = fetchTexel(at + along, layer);
       coarseNormal = 0.5 * (a.coarseNormal + b.coarseNormal);
       coarseColour = 0.5 * (a.colour + b.colour);
       coarseMoisture = 0.5 * (a.moisture + b.moisture);

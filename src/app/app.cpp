@@ -47,6 +47,7 @@ bool App::init(std::string& error) {
   imgui_ = true;
   hud_.wireframeAvailable = SceneRenderer::wireframeSupported();
   hud_.touchScreen = host_.capabilities().touchScreen;
+  hud_.topRightInset = host_.capabilities().topRightInset;
 
   newWorld();
   if (!scene_.init(terrainParams_, settings_.shaderDir, error)) return false;
@@ -158,6 +159,7 @@ void App::act(Action action) {
   switch (action) {
     case Action::Help: hud_.showHelp = !hud_.showHelp; break;
     case Action::CycleHud:  // from what is shown (auto means one or the other), and kept
+      if (!settings_.hud) break;  // --hud off: nothing is shown to cycle
       settings_.hudLayout = nextHudLayout(hud_.shown);
       saveSettings();
       break;

@@ -14,8 +14,6 @@ namespace {
 
 // Readable against the panel's dark background (ImGui's disabled grey is too dim for a hint).
 const ImVec4 kHintColour(0.82f, 0.86f, 0.92f, 1.0f);
-// Room the page keeps at the top right for its link and fullscreen buttons (interface units).
-constexpr float kButtonsWidth = 150.0f;
 
 void helpOverlay() {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -51,20 +49,6 @@ bool sliderSetting(const char* label, Settings& settings, double Settings::*fiel
 }
 
 }  // namespace
-
-HudLayout effectiveHudLayout(HudLayout chosen, float width, float height, float uiScale) {
-  if (chosen != HudLayout::Auto) return chosen;
-  const float scale = uiScale > 0.0f ? uiScale : 1.0f;
-  return width / scale < 900.0f || height / scale < 500.0f ? HudLayout::Compact : HudLayout::Full;
-}
-
-HudLayout nextHudLayout(HudLayout shown) {
-  switch (shown) {
-    case HudLayout::Full: return HudLayout::Compact;
-    case HudLayout::Compact: return HudLayout::Hidden;
-    default: return HudLayout::Full;
-  }
-}
 
 namespace {
 
@@ -124,7 +108,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   const bool compact = layout == HudLayout::Compact;
   ImGui::SetNextWindowPos(ImVec2(margin, margin), ImGuiCond_Once);
   // Never wider than the view less the page's buttons, never taller than the view: it scrolls.
-  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(std::max(io.DisplaySize.x - 2.0f * margin - kButtonsWidth * uiScale, 160.0f * uiScale),
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(std::max(io.DisplaySize.x - 2.0f * margin - state.topRightInset * uiScale, 160.0f * uiScale),
                                                                  std::max(io.DisplaySize.y - 2.0f * margin, 60.0f * uiScale)));
   ImGui::SetNextWindowBgAlpha(compact ? 0.45f : 0.6f);
   ImGui::Begin("Skyscape", nullptr, ImGuiWindowFlags_AlwaysAutoResize | (compact ? ImGuiWindowFlags_NoTitleBar : 0));

@@ -13,17 +13,13 @@ struct HudState {
   bool showHelp = false;
   bool wireframeAvailable = true;
   bool touchScreen = false;  // hints for fingers, not the mouse
+  float topRightInset = 0.0f;  // interface units kept clear at the top right (the page's buttons)
   // What the last frame drew (the stats report them): its layout, and the HUD window's corner
   // and size in pixels (zero when hidden).
   HudLayout shown = HudLayout::Full;
   float rect[4] = {0, 0, 0, 0};
 };
 
-// The layout `chosen` means in a view of `width` x `height` pixels at `uiScale`: auto is
-// compact below 900 x 500 interface units, full above.
-HudLayout effectiveHudLayout(HudLayout chosen, float width, float height, float uiScale);
-// The layout H switches to from `shown`: full, compact, hidden, full.
-HudLayout nextHudLayout(HudLayout shown);
 
 // What the person asked for this frame.
 struct HudActions {

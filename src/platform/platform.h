@@ -67,6 +67,7 @@ struct HostCapabilities {
   bool statsExport = false;     // publishStats() reaches someone (the page's Module.skyscapeStats())
   bool runtimeScripts = false;  // scripts can arrive while running (Module.skyscapeRunScript(text))
   bool touchScreen = false;     // fingers, not a mouse, point (the page on a phone or tablet)
+  float topRightInset = 0.0f;   // interface units the page's own buttons take at the top right
 };
 
 class Host {

@@ -581,7 +581,6 @@ test('s. from high up the coast has an unbroken band of sand', async (t) => {
   assert.ok(sandy >= 0.9 * coasts, `the sand band breaks: ${sandy} of ${coasts} crossings from water to land are sand`);
 });
 
-// ---- Runner ------------------------------------------------------------------------------------
 
 // The aero flight model (--flight aero; its physics are unit-tested in test_aero.cpp): in the
 // binary, hands off at 1500 m over the sea it holds its height and speed for 20 s (no hidden
@@ -669,6 +668,8 @@ test('u. the HUD is compact on a small view, H cycles it and the choice is kept'
   const back = await run('hud-back', 1280, 720, '0.3 press H\n0.4 release H\n');
   assert.equal(back.hudLayout, 'full', 'H on the hidden HUD brings the full one');
 });
+
+// ---- Runner ------------------------------------------------------------------------------------
 
 runSuite({
   suite: 'desktop',

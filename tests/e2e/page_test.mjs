@@ -788,7 +788,11 @@ test('w. a screen-sized page at devicePixelRatio 1 and 2 draws the whole scene a
     await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
     await expectRunning(page, timeoutMs);
     for (const how of ['screen-sized', 'fullscreen']) {
-      if (how === 'fullscreen') await page.click('#fullscreen');
+      if (how === 'fullscreen') {
+        await page.click('#fullscreen');
+        await page.waitForFunction(() => document.fullscreenElement === document.documentElement, null,
+          { timeout: timeoutMs, polling: 50 });
+      }
       const s = await waitForFrames(page, (await stats(page)).frames + 3, timeoutMs);
       const png = path.join(t.out, `screen-sized-${ratio}x-${how}.png`);
       const image = decodePng(await page.screenshot({ path: png }));

@@ -21,6 +21,20 @@ const char* hudLayoutName(HudLayout layout) {
   }
 }
 
+HudLayout effectiveHudLayout(HudLayout chosen, float width, float height, float uiScale) {
+  if (chosen != HudLayout::Auto) return chosen;
+  const float scale = uiScale > 0.0f ? uiScale : 1.0f;
+  return width / scale < 900.0f || height / scale < 500.0f ? HudLayout::Compact : HudLayout::Full;
+}
+
+HudLayout nextHudLayout(HudLayout shown) {
+  switch (shown) {
+    case HudLayout::Full: return HudLayout::Compact;
+    case HudLayout::Compact: return HudLayout::Hidden;
+    default: return HudLayout::Full;
+  }
+}
+
 bool parseHudLayout(const std::string& name, HudLayout& out) {
   for (const HudLayout l : kHudLayouts) {
     if (name == hudLayoutName(l)) {

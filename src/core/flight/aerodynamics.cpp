@@ -76,7 +76,7 @@ glm::dvec3 aeroSubstep(FlightState& s, const FlightInput& input, double dt, cons
                        double rollRate, double yawRate, bool levelAssist) {
   // The lever stays where W and S leave it; S with the lever closed is the air brake.
   s.lever = std::clamp(s.lever + input.throttle * p.throttleRate * dt, 0.0, 1.0);
-  const bool airBrake = input.throttle < 0.0 && s.lever == 0.0;
+  const bool airBrake = input.throttle < 0.0 && s.lever == 0.0 && !input.boost;
   s.boost = input.boost;
   s.throttle = input.boost ? 1.0 : airBrake ? -1.0 : s.lever;
   const double thrust = p.maxThrust * (input.boost ? 2.0 : s.lever);
@@ -106,12 +106,18 @@ glm::dvec3 aeroSubstep(FlightState& s, const FlightInput& input, double dt, cons
   const double authority = std::clamp(pressure, p.minAuthority, 1.0);
   const double stability = std::clamp(pressure, 0.5, 1.5);
   double roll = rollRate * input.roll * authority;
-  if (levelAssist && std::abs(input.roll) < kAssistDeadZone) roll = -p.levelAssistRate * s.roll();
+  // The leveller rests while the nose points nearly straight up or down (the bank means little
+  // there) and while a pull holds the plane over the top of a loop; never faster than the stick.
+  const bool overTheTop = s.up().y < 0.0 && std::abs(input.pitch) >= kAssistDeadZone;
+  if (levelAssist && std::abs(input.roll) < kAssistDeadZone && std::abs(front.y) < 0.9 && !overTheTop) {
+    roll = std::clamp(-p.levelAssistRate * s.roll(), -rollRate, rollRate);
+  }
   // The angle of attack the nose is pulled to: the trim's; with the assist and the pitch input
   // released, the one whose lift holds the flight path where it points (no phugoid: more thrust
-  // then means more speed, not a climb), short of the stall, and in a bank the lift's vertical
-  // share (up to 60 degrees of bank; beyond, or inverted, the trim again).
-  double pull = levelFlightTrim(p, p.referenceSpeed, s.position.y).alpha;
+  // then means more speed, not a climb), and in a bank the lift's vertical share (making up for
+  // up to 60 degrees of it; held up to about 78, beyond that, or inverted, the trim again).
+  // Either way short of the stall (the trim's angle grows with altitude as the air thins).
+  double pull = std::min(levelFlightTrim(p, p.referenceSpeed, s.position.y).alpha, p.stallAngle - p.stallWarningMargin);
   const double bankCosine = s.up().y / std::max(std::sqrt(1.0 - front.y * front.y), 1e-6);  // cos(roll)
   const double path = speed > 1e-6 ? std::asin(std::clamp(before.y / speed, -1.0, 1.0)) : 0.0;  // climb angle
   const bool holding = levelAssist && std::abs(input.pitch) < kAssistDeadZone && speed > 1.0 && bankCosine > 0.2;

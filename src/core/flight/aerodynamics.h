@@ -5,7 +5,7 @@
 //   drag    q S (CD0 + k CL^2) against the airflow (parasitic and induced), more in a stall
 //           and with the air brake out;
 //   thrust  along the nose, from a throttle lever that W / S move and that stays where it is
-//           left (Shift: the lever full forward and twice the thrust);
+//           left (Shift, boost: twice the full thrust, whatever the lever);
 //   weight  m g, down;
 //   side    q S CY beta against sideslip, so the flight path follows the nose.
 // q = rho v^2 / 2 with the air's density falling with altitude. The stick commands body rates

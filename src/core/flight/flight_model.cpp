@@ -86,6 +86,8 @@ void FlightModel::cruise() {
   state_.lever = trim.lever;
   state_.throttle = trim.lever;
   state_.angleOfAttack = trim.alpha;
+  state_.heldPath = 0.0;  // level
+  state_.stalled = state_.stallWarning = false;
 }
 
 glm::dvec3 FlightModel::velocity() const {

@@ -78,7 +78,7 @@ struct FlightParams {
   // rates are yawRate, pitchRate and rollRate too, and which respawns at cruiseSpeed.
   FlightPreset model = FlightPreset::Classic;
   AeroParams aero;
-  bool levelAssist = true;  // aero: a released roll input rolls the wings level
+  bool levelAssist = true;  // aero: released controls level the wings and hold the flight path
 };
 
 struct FlightState {

@@ -1,6 +1,6 @@
 #include "core/terrain/continents.h"
 
-#include <algorithm>  // std::fill, std::min
+#include <algorithm>  // std::clamp, std::fill
 #include <cmath>      // std::sqrt: IEEE 754 requires it correctly rounded (SSE2 sqrtsd, wasm f64.sqrt)
 
 namespace sky {
@@ -205,7 +205,7 @@ NoiseSample Continents::sample(double x, double z, int detailOctaves, NoiseSampl
   double sx = kDamping * large.ddx, sz = kDamping * large.ddz;
   double cxx = kDamping * large.dxx, cxz = kDamping * large.dxz, czz = kDamping * large.dzz;
   NoiseSample out{large.value, large.ddx, large.ddz};
-  detailOctaves = std::min(detailOctaves, kDetailOctaves);
+  detailOctaves = std::clamp(detailOctaves, 0, kDetailOctaves);
   for (int i = 0; i < detailOctaves; ++i) {
     if (partials != nullptr) partials[i] = out;
     const Octave& o = detail_[i];

@@ -95,6 +95,24 @@ TEST(Settings, FlightModelIsAPresetByName) {
   EXPECT_NE(serializeSettings(aero.settings).find("flight=aero"), std::string::npos);
 }
 
+TEST(Settings, HudLayoutIsChosenByNameOrByTheViewsSize) {
+  EXPECT_EQ(Settings{}.hudLayout, HudLayout::Auto);
+  const ParsedSettings hidden = parseSettings({"--hud-layout", "hidden"}, ParseMode::Strict);
+  ASSERT_TRUE(hidden.ok()) << hidden.error;
+  EXPECT_EQ(hidden.settings.hudLayout, HudLayout::Hidden);
+  const ParsedSettings bad = parseSettings({"--hud-layout", "tiny"}, ParseMode::Strict);
+  EXPECT_NE(bad.error.find("auto or full or compact or hidden"), std::string::npos) << bad.error;
+  // Auto: compact under 900 x 500 interface units, so a 1800 x 900 phone page at ratio 2 is compact.
+  EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 640, 360, 1.0f), HudLayout::Compact);
+  EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 1280, 720, 1.0f), HudLayout::Full);
+  EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 1280, 720, 2.0f), HudLayout::Compact);
+  EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 1280, 480, 1.0f), HudLayout::Compact);
+  EXPECT_EQ(effectiveHudLayout(HudLayout::Full, 320, 200, 1.0f), HudLayout::Full) << "a choice is a choice";
+  EXPECT_EQ(nextHudLayout(HudLayout::Full), HudLayout::Compact);
+  EXPECT_EQ(nextHudLayout(HudLayout::Compact), HudLayout::Hidden);
+  EXPECT_EQ(nextHudLayout(HudLayout::Hidden), HudLayout::Full);
+}
+
 TEST(Settings, UsageListsEveryFlagAndNothingElse) {
   const std::string u = settingsUsage();
   int listed = 0;

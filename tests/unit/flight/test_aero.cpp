@@ -72,6 +72,60 @@ TEST(AeroModel, HandsOffItTrimsInLevelFlightAtCruiseSpeed) {
   EXPECT_EQ(m.state().lever, lever) << "no input, no lever travel";
 }
 
+TEST(AeroModel, WithoutTheAssistItTrimsAtCruiseSpeedToo) {
+  // No flight-path hold to hide a trim error: the weathercock pulls the nose to the trimmed
+  // angle of attack, which flies level at cruise speed.
+  FlightModel m(aero(false));
+  m.reset({0.0, 1000.0, 0.0}, 0.0);
+  fly(m, {}, 60.0);
+  EXPECT_NEAR(m.state().position.y, 1000.0, 10.0);
+  EXPECT_NEAR(m.state().speed, m.params().cruiseSpeed, 1.0);
+}
+
+TEST(AeroModel, SwitchingModelsLevelsAndForgetsTheHeldPath) {
+  // Climbing steeply, released (the assist holds that climb), then classic and back to aero:
+  // level at cruise speed, and it stays level rather than returning to the old climb.
+  FlightModel m(aero());
+  m.reset({0.0, 1000.0, 0.0}, 0.0);
+  FlightInput pull;
+  pull.pitch = 0.6;
+  fly(m, pull, 1.0);
+  fly(m, {}, 1.0);
+  ASSERT_GT(m.state().heldPath, 0.1);
+  FlightParams classic = m.params();
+  classic.model = FlightPreset::Classic;
+  m.setParams(classic);
+  m.setParams(aero());
+  EXPECT_EQ(m.state().heldPath, 0.0);
+  const double y = m.state().position.y;
+  fly(m, {}, 10.0);
+  EXPECT_NEAR(m.state().position.y, y, 10.0);
+}
+
+TEST(AeroModel, TheAssistDoesNotRollAPulledLoopIntoAnImmelmann) {
+  // Full back stick from fast level flight: over the top (upside down) the leveller waits, so
+  // the loop comes round with the wings where they were (the heading stays).
+  FlightModel m(aero());
+  m.reset({0.0, 1500.0, 0.0}, 0.0);
+  FlightInput boost;
+  boost.boost = true;
+  fly(m, boost, 30.0);  // speed for a loop
+  FlightInput loop;
+  loop.pitch = 1.0;
+  loop.boost = true;
+  bool inverted = false;
+  double rolled = 0.0;  // the most the wings left the loop's plane (|sin(roll)|)
+  fly(m, loop, 7.5, [&](const FlightModel& f) {
+    inverted = inverted || f.up().y < -0.9;
+    if (std::abs(f.front().y) < 0.9) rolled = std::max(rolled, std::abs(std::sin(f.roll())));
+  });
+  ASSERT_TRUE(inverted) << "it went over the top";
+  EXPECT_LT(rolled, 0.05) << "the leveller rolled the wings in the loop";
+  const double heading = m.state().headingDegrees();
+  EXPECT_TRUE(heading < 10.0 || heading > 350.0) << "not the loop's own heading after it: " << heading;
+  EXPECT_LT(std::abs(degrees(m.pitch())), 20.0) << "a loop in about 7.5 s ends near level";
+}
+
 TEST(AeroModel, GravityPullsWhatLiftDoesNotHold) {
   // Upside down with the stick released and the assist off, the lift points at the ground: it
   // falls, as the classic model never did.
@@ -217,16 +271,20 @@ TEST(AeroModel, TheLeverStaysWhereItWasLeftAndMoreThrustClimbsOrWithTheAssistSpe
 
 TEST(AeroModel, TheSameFlightAtAnyFrameRate) {
   // The simulation steps at a fixed 120 Hz; FlightModel splits a longer step into sub-steps of
-  // at most 1/60 s, which fly the same path to centimetres.
+  // at most 1/60 s: steps of 1/120, 1/60 and 1/4 s fly the same path to within 2 m in 2 s.
   FlightModel a(aero()), b(aero());
   a.reset({0.0, 2000.0, 0.0}, 0.3);
   b.reset({0.0, 2000.0, 0.0}, 0.3);
   FlightInput in;
   in.pitch = 0.3;
   in.roll = 0.2;
+  FlightModel c(aero());
+  c.reset({0.0, 2000.0, 0.0}, 0.3);
   for (int i = 0; i < 240; ++i) a.step(in, 1.0 / 120.0, kSea);
   for (int i = 0; i < 120; ++i) b.step(in, 1.0 / 60.0, kSea);
+  for (int i = 0; i < 8; ++i) c.step(in, 0.25, kSea);  // split into sub-steps of 1/60 s
   EXPECT_LT(glm::length(a.state().position - b.state().position), 2.0);
+  EXPECT_LT(glm::length(a.state().position - c.state().position), 2.0);
 }
 
 TEST(AeroModel, RespawnIsLevelAtCruiseSpeedAndTrimmed) {

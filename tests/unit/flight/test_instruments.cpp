@@ -27,7 +27,8 @@ const LadderRung& rung(const CockpitInstruments& in, int degrees) {
     if (r.degrees == degrees) return r;
   }
   ADD_FAILURE() << "no rung at " << degrees;
-  return in.ladder.front();
+  static const LadderRung none{};
+  return none;
 }
 
 TEST(CockpitInstruments, LevelTheHorizonCrossesTheMiddleAndTheMarkerSitsOnTheNose) {

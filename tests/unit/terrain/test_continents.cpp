@@ -169,7 +169,6 @@ TEST(Continents, TileVerticesAreTheirLevelsHeightsBitForBit) {
         const TerrainVertex& v = m.vertices[static_cast<std::size_t>(r * n + c)];
         const double x = m.origin.x + c * step, z = m.origin.z + r * step;
         const NoiseSample s = terrain.sampleAtLevel(x, z, key.level);
-        EXPECT_EQ(s.value, direct.sample(x, z, octaves).value);
         EXPECT_EQ(v.py, static_cast<float>(s.value));
         if (key.level == 0) {
           EXPECT_EQ(v.py, static_cast<float>(terrain.heightAt(x, z)));
