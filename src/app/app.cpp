@@ -99,7 +99,11 @@ void App::newWorld() {
   // may be sea; classic keeps the original design's start), lifted clear of the terrain there
   // and ahead.
   glm::dvec3 start(0.0);
-  if (settings_.terrain == TerrainPreset::Continents) start = landNear(terrain_->terrain(), 0.0, 0.0) * glm::dvec3(1, 0, 1);
+  if (settings_.terrain == TerrainPreset::Continents) {
+    const double heading = settings_.headingDegrees / kDegrees;
+    const glm::dvec2 facing(std::cos(heading), std::sin(heading));
+    start = landNear(terrain_->terrain(), 0.0, 0.0, 30.0, 600.0, 500.0, 100000.0, facing) * glm::dvec3(1, 0, 1);
+  }
   sim_.setFlightModel(settings_.flight, settings_.assist);
   sim_.start(settings_.startPosition.value_or(start), settings_.headingDegrees / kDegrees, !settings_.startPosition);
 }

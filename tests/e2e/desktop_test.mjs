@@ -20,8 +20,9 @@ import { REPO_ROOT, runSuite, test } from './runner.mjs';
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
 // Software GL is slow: small windows and a short view distance keep each run to seconds.
 const SMALL = ['--width', '320', '--height', '180', '--view', '1024'];
-// The default world (continents, seed 1) has sea around the origin; the flight starts over land
-// at LAND (landNear), on a plain that rises gently to 275 m over 9 km towards heading 200.
+// The default world (continents, seed 1) has sea around the origin; the tests that need ground
+// fly from LAND (the land nearest the origin), on a plain that rises gently to 275 m over 9 km
+// towards heading 200. (A flight without --pos starts further west, where heading 0 looks at land.)
 const LAND = { x: -3000, ground: 41.1, z: 3000, heading: 200 };
 const overLand = (height) => [LAND.x, height, LAND.z];
 

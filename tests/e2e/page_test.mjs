@@ -30,9 +30,9 @@ const NEAR = 'view=512';
 // Tests that judge motion fix the simulated time per frame, so that a slow frame (a busy
 // machine) simulates no more than a quick one: the same flight, only slower to watch.
 const FIXED_DT = 'dt=0.04';
-// The default world (continents, seed 1) has sea around the origin; the flight without pos starts
-// over land here (landNear), on a plain that rises gently towards heading 200 (as in the
-// desktop tests).
+// The default world (continents, seed 1) has sea around the origin; the tests that need ground
+// fly from here (the land nearest the origin), on a plain that rises gently towards heading 200
+// (as in the desktop tests).
 const LAND = { x: -3000, ground: 41.1, z: 3000, heading: 200 };
 
 // Set up once for all tests (setup, below): the page's addresses and the timeout of each wait.

@@ -52,10 +52,13 @@ float coarseHeightAt(const std::vector<float>& heights, int cells, int c, int r)
 }
 
 glm::dvec3 landNear(const Terrain& terrain, double x, double z, double lowest, double highest, double step,
-                    double radius) {
+                    double radius, glm::dvec2 facing) {
   const auto land = [&](double px, double pz, glm::dvec3& out) {
     const double h = terrain.heightAt(px, pz);
     if (!(h >= lowest && h <= highest)) return false;
+    for (const double ahead : {1000.0, 2000.0, 4000.0, 6000.0, 8000.0}) {
+      if (terrain.heightAt(px + ahead * facing.x, pz + ahead * facing.y) <= 0.0) return false;
+    }
     out = {px, h, pz};
     return true;
   };

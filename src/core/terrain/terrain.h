@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/math/noise.h"
@@ -98,9 +99,11 @@ class Terrain;
 
 // Where a flight starts in a world whose origin may be sea: the first point of a square spiral
 // of `step` metres around (x, z), out to `radius`, whose ground is land between `lowest` and
-// `highest` metres ((x, z) itself when it is). y is the ground there. None found: (x, z).
+// `highest` metres ((x, z) itself when it is) and, given a unit `facing` (x, z), whose view
+// that way is land too (1 to 8 km ahead above sea level), so a flight does not start looking
+// out to sea. y is the ground there. None found: (x, z).
 glm::dvec3 landNear(const Terrain& terrain, double x, double z, double lowest = 30.0, double highest = 600.0,
-                    double step = 500.0, double radius = 100000.0);
+                    double step = 500.0, double radius = 100000.0, glm::dvec2 facing = glm::dvec2(0.0));
 
 class Terrain {
  public:

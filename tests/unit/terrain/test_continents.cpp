@@ -439,6 +439,17 @@ TEST(Continents, TheStartIsTheNearestLand) {
     const glm::dvec3 again = landNear(terrain, start.x, start.z);
     EXPECT_EQ(again, start);
   }
+  // Facing a way, the start looks at land: 1 to 8 km ahead is above the sea, for every heading.
+  const Terrain world(1, params);
+  for (int degrees = 0; degrees < 360; degrees += 45) {
+    const double a = degrees * 3.14159265358979323846 / 180.0;
+    const glm::dvec2 facing(std::cos(a), std::sin(a));
+    const glm::dvec3 start = landNear(world, 0.0, 0.0, 30.0, 600.0, 500.0, 100000.0, facing);
+    ASSERT_GE(start.y, 30.0) << degrees;
+    for (const double ahead : {1000.0, 2000.0, 4000.0, 6000.0, 8000.0}) {
+      EXPECT_GT(world.heightAt(start.x + ahead * facing.x, start.z + ahead * facing.y), 0.0) << degrees << " " << ahead;
+    }
+  }
   const Terrain classic(1);
   const glm::dvec3 none = landNear(classic, 0.0, 0.0, 1e6, 2e6, 500.0, 2000.0);  // no ground that high
   EXPECT_EQ(none.x, 0.0);
