@@ -35,16 +35,6 @@ HudLayout nextHudLayout(HudLayout shown) {
   }
 }
 
-bool parseHudLayout(const std::string& name, HudLayout& out) {
-  for (const HudLayout l : kHudLayouts) {
-    if (name == hudLayoutName(l)) {
-      out = l;
-      return true;
-    }
-  }
-  return false;
-}
-
 namespace {
 
 // ---- The table ------------------------------------------------------------------------------
@@ -172,30 +162,33 @@ bool parseBool(const std::string& s, bool& out) {
 
 std::string rangeText(const Option& o) { return formatNumber(o.lo) + ".." + formatNumber(o.hi); }
 
-// The named choices (presets): their names, parsing, and the list for messages.
+// The named choices (presets): each enum's list and names; parsing and the list for messages.
+constexpr const auto& choices(TerrainPreset) { return kTerrainPresets; }
+constexpr const auto& choices(FlightPreset) { return kFlightPresets; }
+constexpr const auto& choices(HudLayout) { return kHudLayouts; }
 const char* presetName(TerrainPreset p) { return terrainPresetName(p); }
 const char* presetName(FlightPreset p) { return flightPresetName(p); }
 const char* presetName(HudLayout p) { return hudLayoutName(p); }
-bool parsePreset(const std::string& name, TerrainPreset& out) { return parseTerrainPreset(name, out); }
-bool parsePreset(const std::string& name, FlightPreset& out) { return parseFlightPreset(name, out); }
-bool parsePreset(const std::string& name, HudLayout& out) { return parseHudLayout(name, out); }
 template <class T>
 constexpr bool kIsPreset =
     std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset> || std::is_same_v<T, HudLayout>;
 
+// The choice a name means; false (and `out` unchanged) for a name that is none.
+template <class T>
+bool parsePreset(const std::string& name, T& out) {
+  for (const T p : choices(T{})) {
+    if (name == presetName(p)) {
+      out = p;
+      return true;
+    }
+  }
+  return false;
+}
+
 template <class T>
 std::string presetNames() {  // "classic or continents"
   std::string names;
-  const auto add = [&](const auto& all) {
-    for (const auto p : all) names += (names.empty() ? "" : " or ") + std::string(presetName(p));
-  };
-  if constexpr (std::is_same_v<T, TerrainPreset>) {
-    add(kTerrainPresets);
-  } else if constexpr (std::is_same_v<T, FlightPreset>) {
-    add(kFlightPresets);
-  } else {
-    add(kHudLayouts);
-  }
+  for (const T p : choices(T{})) names += (names.empty() ? "" : " or ") + std::string(presetName(p));
   return names;
 }
 

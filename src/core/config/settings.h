@@ -24,7 +24,6 @@ namespace sky {
 enum class HudLayout { Auto, Full, Compact, Hidden };
 inline constexpr HudLayout kHudLayouts[] = {HudLayout::Auto, HudLayout::Full, HudLayout::Compact, HudLayout::Hidden};
 const char* hudLayoutName(HudLayout layout);
-bool parseHudLayout(const std::string& name, HudLayout& out);
 // The layout `chosen` means in a view of `width` x `height` pixels at `uiScale`: auto is
 // compact below 900 x 500 interface units, full above.
 HudLayout effectiveHudLayout(HudLayout chosen, float width, float height, float uiScale);

@@ -3,8 +3,6 @@
 // drag and stalls (core/flight/aerodynamics.h).
 #pragma once
 
-#include <string>
-
 namespace sky {
 
 enum class FlightPreset { Classic, Aero };
@@ -13,16 +11,5 @@ inline constexpr FlightPreset kFlightPresets[] = {FlightPreset::Classic, FlightP
 
 // The preset's name in flags, URL parameters and the settings file.
 inline const char* flightPresetName(FlightPreset p) { return p == FlightPreset::Classic ? "classic" : "aero"; }
-
-// The preset a name means; false (and `out` unchanged) for a name that is none.
-inline bool parseFlightPreset(const std::string& name, FlightPreset& out) {
-  for (const FlightPreset p : kFlightPresets) {
-    if (name == flightPresetName(p)) {
-      out = p;
-      return true;
-    }
-  }
-  return false;
-}
 
 }  // namespace sky

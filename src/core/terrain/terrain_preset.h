@@ -3,8 +3,6 @@
 // (core/terrain/continents.h) is the world for the far view: continents, ranges, plains.
 #pragma once
 
-#include <string>
-
 namespace sky {
 
 enum class TerrainPreset { Classic, Continents };
@@ -13,16 +11,5 @@ inline constexpr TerrainPreset kTerrainPresets[] = {TerrainPreset::Classic, Terr
 
 // The preset's name in flags, URL parameters and the settings file.
 inline const char* terrainPresetName(TerrainPreset p) { return p == TerrainPreset::Classic ? "classic" : "continents"; }
-
-// The preset a name means; false (and `out` unchanged) for a name that is none.
-inline bool parseTerrainPreset(const std::string& name, TerrainPreset& out) {
-  for (const TerrainPreset p : kTerrainPresets) {
-    if (name == terrainPresetName(p)) {
-      out = p;
-      return true;
-    }
-  }
-  return false;
-}
 
 }  // namespace sky
