@@ -284,7 +284,6 @@
     // afterwards it means the program stopped itself (abort(), a failed assertion).
     onAbort: (what) => (phase === 'compiling' ? showCrash(what) : showAbort(what)),
     onRuntimeInitialized: () => {
-      keepFullscreenToThePage();
       phase = 'starting';
       performance.mark('skyscape:runtime-initialized');
       showProgress('Starting…', 1);
@@ -377,23 +376,6 @@
       const result = request.apply(this, args);
       if (result && typeof result.then === 'function') result.then(undefined, (e) => refused(what, e));
       return result;
-    };
-  }
-
-  // Emscripten's GLFW asks for fullscreen by itself whenever the program sets a window size
-  // equal to the screen's, and the program passes the canvas size on every resize: once the
-  // page is fullscreen or the window fills the screen. Its Browser.requestFullscreen then wraps
-  // the canvas in an element of its own and asks for that to be fullscreen without a user
-  // gesture (refused, or granted without the page's toolbar), then locks the pointer, and its
-  // fullscreenchange handler later takes the canvas's parent out of the page. The page has its
-  // own fullscreen (button, F11, double-click), so that request is switched off.
-  function keepFullscreenToThePage() {
-    const glue = self.Browser;
-    if (!glue || typeof glue !== 'object' || typeof glue.requestFullscreen !== 'function') return;
-    let told = false;
-    glue.requestFullscreen = () => {
-      if (!told) console.info('Skyscape: a fullscreen request of the GLFW layer was ignored (the page has its own)');
-      told = true;
     };
   }
 

@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <imgui.h>
+
 #include "platform/glfw_window.h"
 
 // Page hooks: each is optional, so the module also runs in a bare page.
@@ -134,12 +136,23 @@ class WebWindow final : public GlfwWindow {
   float uiScale() const override { return ratio_; }
 
   std::vector<InputEvent> pollEvents() override {
+    // GLFW's window is never resized: this Emscripten's glfwSetWindowSize asks the browser for
+    // fullscreen when the size equals the screen's and leaves it otherwise, which a browser
+    // refuses outside a user gesture (and which undid the page's own fullscreen). The canvas is
+    // sized here, and ImGui is told its size in imguiNewFrame.
     if (resizePending_) {
       resizePending_ = false;
       fitCanvas();
-      glfwSetWindowSize(window_, size_.x, size_.y);
     }
     return GlfwWindow::pollEvents();
+  }
+
+  void imguiNewFrame() override {
+    GlfwWindow::imguiNewFrame();
+    // In drawing-buffer pixels, as the GLFW layer gives the mouse.
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(size_.x), static_cast<float>(size_.y));
+    io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   }
 
   glm::dvec2 mouseDelta() override {

@@ -777,12 +777,29 @@ test('v. on a phone the HUD is compact and clear of the buttons; its button hide
 // Fullscreen on an ordinary monitor and on a HiDPI one: a page exactly the screen's size (as in
 // fullscreen, or a browser already fullscreen) keeps running, draws the whole scene at CSS size
 // x devicePixelRatio into a canvas of that size, and the HUD is there; the fullscreen button then
-// changes nothing of that. (Headless Chromium does not reproduce the permission failure that a
-// windowed browser showed when the canvas reached the screen's size: that fix, the shell's
-// keepFullscreenToThePage, is not what this test proves.)
+// changes nothing of that. A windowed browser once stopped the page there ("Permissions check
+// failed"): the program resized its GLFW window to the canvas, and this Emscripten's GLFW asks
+// for fullscreen, without a user gesture, whenever that size is the screen's (and leaves
+// fullscreen otherwise). Headless Chromium grants such a request, so the test watches the calls
+// themselves: nothing but the button asks for fullscreen (and only within its click's gesture),
+// and nothing leaves it.
+const watchFullscreen = () => {
+  window.fullscreenCalls = [];
+  const request = Element.prototype.requestFullscreen;
+  Element.prototype.requestFullscreen = function (...args) {
+    window.fullscreenCalls.push({ call: 'request', gesture: navigator.userActivation.isActive, id: this.id || this.tagName });
+    return request.apply(this, args);
+  };
+  const exit = Document.prototype.exitFullscreen;
+  Document.prototype.exitFullscreen = function (...args) {
+    window.fullscreenCalls.push({ call: 'exit', gesture: navigator.userActivation.isActive });
+    return exit.apply(this, args);
+  };
+};
 test('w. a screen-sized page at devicePixelRatio 1 and 2 draws the whole scene and the HUD', async (t) => {
   for (const ratio of [1, 2]) {
     const { page, errors } = await t.open({
+      initScript: watchFullscreen,
       options: { viewport: { width: 800, height: 450 }, screen: { width: 800, height: 450 }, deviceScaleFactor: ratio },
     });
     await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
@@ -808,6 +825,12 @@ test('w. a screen-sized page at devicePixelRatio 1 and 2 draws the whole scene a
       assert.ok(w > 100 * ratio && h > 40 * ratio, `${ratio}x ${how}: no HUD`);
       assert.ok(sky.b > sky.r + 40, `${ratio}x ${how}: no sky at the top right: ${show(sky)}`);
       assert.ok(colourDistance(sky, ground) > 60, `${ratio}x ${how}: the bottom of the view is not the ground: ${show(ground)}`);
+      const calls = await page.evaluate(() => window.fullscreenCalls);
+      t.note(`${ratio}x ${how}: fullscreen calls ${JSON.stringify(calls)}`);
+      const expected = how === 'fullscreen' ? [{ call: 'request', gesture: true, id: 'HTML' }] : [];
+      assert.deepEqual(calls, expected, `${ratio}x ${how}: fullscreen was asked for or left by something other than the button`);
+      assert.equal(await page.evaluate(() => document.fullscreenElement?.tagName ?? null), how === 'fullscreen' ? 'HTML' : null,
+        `${ratio}x ${how}: not as fullscreen as the button left it`);
     }
     assertNoErrors(errors);
   }
