@@ -511,13 +511,14 @@
   // slider (bottom right) that stays where it is put. Pointer events cover fingers, pens and a
   // mouse alike; each control follows the one pointer that pressed it.
 
-  const touch = { stickX: 0, stickY: 0, throttle: 0, stickHeld: false };
+  // throttleSet: the slider has been used (until then it leaves the lever where it is).
+  const touch = { stickX: 0, stickY: 0, throttle: 0, throttleSet: false, stickHeld: false };
   let touchWanted = matchMedia('(pointer: coarse)').matches;
 
   function sendTouch() {
     if (state !== 'running' || typeof Module._skyscape_set_touch !== 'function') return;
-    const active = touch.stickHeld || touch.throttle > 0;
-    Module._skyscape_set_touch(touch.stickX, touch.stickY, touch.throttle, active ? 1 : 0);
+    const active = touch.stickHeld || touch.throttleSet;
+    Module._skyscape_set_touch(touch.stickX, touch.stickY, touch.throttleSet ? touch.throttle : -1, active ? 1 : 0);
   }
 
   function showTouchControls() {
@@ -574,6 +575,7 @@
     const inset = box.width / 2;  // the handle's centre stays inside the track
     const value = 1 - (event.clientY - box.top - inset) / Math.max(1, box.height - 2 * inset);
     touch.throttle = Math.min(1, Math.max(0, value));
+    touch.throttleSet = true;
     ui.throttle.style.setProperty('--throttle', touch.throttle.toFixed(3));
     sendTouch();
   }, () => {});

@@ -31,9 +31,10 @@ const overLand = (height) => [LAND.x, height, LAND.z];
 const firstLine = (text) => text.split('\n')[0];
 
 /* The flight stats of a scripted run with a fixed start, read back from --stats. */
-async function fly(t, name, { frames, dt, start, heading, script }) {
+async function fly(t, name, { frames, dt, start, heading, script, flight }) {
   const args = [...SMALL, '--dt', String(dt), '--pos', start.join(','), '--heading', String(heading)];
   if (script) args.push('--script', path.join(DATA, script));
+  if (flight) args.push('--flight', flight);
   return runFrames(t, name, args, frames);
 }
 
@@ -71,31 +72,38 @@ test('a. renders sky, ground and HUD and reports its stats', async (t) => {
     `no dark HUD window at the top left: ${show(hud)} vs sky ${show(sky)}`);
 });
 
-test('b. holding W speeds the plane up along its heading', async (t) => {
+test('b. holding W speeds the plane up along its heading, in both flight models', async (t) => {
   // Over the sea around the origin (the default world, seed 1): nothing to hit at 400 m.
-  const flight = { frames: 50, dt: 0.05, start: [0, 400, 0], heading: 0 };
-  const coasting = await fly(t, 'coast', flight);
-  const thrust = await fly(t, 'hold-w', { ...flight, script: 'hold_w.txt' });
-  t.note(`without W: ${showStats(coasting)}`);
-  t.note(`with W:    ${showStats(thrust)}`);
-  for (const s of [coasting, thrust]) {
-    assert.ok(!s.crashed && s.groundHeight < 300, `the start was not clear of the ground: ${showStats(s)}`);
+  // classic (the original design's thrust against drag) reacts at once; aero's W moves a throttle
+  // lever that stays where it is left (at 0.5 a second), so its flight is longer.
+  for (const [model, frames] of [['classic', 50], ['aero', 120]]) {
+    const flight = { frames, dt: 0.05, start: [0, 400, 0], heading: 0, flight: model };
+    const coasting = await fly(t, `coast-${model}`, flight);
+    const thrust = await fly(t, `hold-w-${model}`, { ...flight, script: 'hold_w.txt' });
+    t.note(`${model}, without W: ${showStats(coasting)}`);
+    t.note(`${model}, with W:    ${showStats(thrust)}`);
+    assert.equal(thrust.flight, model);
+    for (const s of [coasting, thrust]) {
+      assert.ok(!s.crashed && s.groundHeight < 300, `the start was not clear of the ground: ${showStats(s)}`);
+    }
+    assert.ok(thrust.speed > coasting.speed + 5,
+      `${model}: W did not speed the plane up: ${thrust.speed.toFixed(1)} vs ${coasting.speed.toFixed(1)} m/s`);
+    // Heading 0 faces +x: the flight must go that way, further with thrust than without.
+    const [dx, dy, dz] = thrust.position.map((v, i) => v - flight.start[i]);
+    assert.ok(dx >= 50, `${model}: moved only ${dx.toFixed(1)} m along +x`);
+    assert.ok(Math.abs(dz) < 0.1 * dx && Math.abs(dy) < 0.1 * dx,
+      `${model}: the displacement (${dx.toFixed(1)}, ${dy.toFixed(1)}, ${dz.toFixed(1)}) is not along +x`);
+    assert.ok(thrust.position[0] > coasting.position[0] + 10, `${model}: with W the plane got no further than without`);
   }
-  assert.ok(thrust.speed > coasting.speed + 5,
-    `W did not speed the plane up: ${thrust.speed.toFixed(1)} vs ${coasting.speed.toFixed(1)} m/s`);
-  // Heading 0 faces +x: the flight must go that way, further with thrust than without.
-  const [dx, dy, dz] = thrust.position.map((v, i) => v - flight.start[i]);
-  assert.ok(dx >= 50, `moved only ${dx.toFixed(1)} m along +x`);
-  assert.ok(Math.abs(dz) < 0.1 * dx && Math.abs(dy) < 0.1 * dx,
-    `the displacement (${dx.toFixed(1)}, ${dy.toFixed(1)}, ${dz.toFixed(1)}) is not along +x`);
-  assert.ok(thrust.position[0] > coasting.position[0] + 10, 'with W the plane got no further than without');
 });
 
 test('c. a dive into the ground crashes and stops on the surface', async (t) => {
-  // Nose down to 60 degrees from 150 m above the land: the impact comes at about 2.7 s, the
-  // respawn 2 s later, so at 3.5 s the plane lies crashed where it hit.
-  const s = await fly(t, 'dive', { frames: 70, dt: 0.05, start: overLand(LAND.ground + 150), heading: LAND.heading,
+  // In the default (aero) model: two seconds of full nose-down stick from 150 m above the land
+  // bring the nose to about 48 degrees down, which the assist then holds; the impact comes at
+  // about 4.1 s, the respawn 2 s later, so at 5 s the plane lies crashed where it hit.
+  const s = await fly(t, 'dive', { frames: 100, dt: 0.05, start: overLand(LAND.ground + 150), heading: LAND.heading,
     script: 'dive.txt' });
+  assert.equal(s.flight, 'aero', 'the dive is not flown in the default model');
   t.note(showStats(s));
   assert.equal(s.crashed, true, `no crash: ${showStats(s)}`);
   assert.ok(s.position[1] >= s.groundHeight - 0.01,
@@ -225,7 +233,8 @@ test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a
 // built on worker threads, never on the main thread, and no hole opens on the ground track ahead
 // (counted from the frame the first view had loaded, which must come early: else few frames are
 // judged). The main thread's time on terrain is a wall-clock figure (a busy machine stretches
-// it): it is shown, not judged.
+// it): it is shown, not judged. Flown in the classic model (the original design's), whose boost
+// is at full speed within seconds; aero's takes far longer to get there.
 test('i. a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
   const script = path.join(t.out, 'boost.txt');
   fs.writeFileSync(script, '0.0 press SHIFT\n');
@@ -235,7 +244,7 @@ test('i. a straight flight at full boost never waits for terrain or shows a hole
   // about 25 ms of a worker's second, by the bench's 760 ns a vertex). Classic's cheap tiles
   // keep this a test of the streaming's logistics; test p flies the default world at full boost.
   const s = await runFrames(t, 'boost', ['--terrain', 'classic', '--width', '160', '--height', '90', '--view', '1024',
-    '--hud', 'off', '--pos', '0,400,0', '--heading', '20', '--dt', String(1 / 30), '--script', script], 600);
+    '--hud', 'off', '--flight', 'classic', '--pos', '0,400,0', '--heading', '20', '--dt', String(1 / 30), '--script', script], 600);
   const travelled = Math.hypot(s.position[0], s.position[2]);
   t.note(`${travelled.toFixed(0)} m in ${s.simTime.toFixed(1)} s at up to ${s.speed.toFixed(0)} m/s; loaded at frame ` +
          `${s.loadedFrame}; ${s.holeFrames} frames with a hole ahead; ${s.workers} worker threads; ` +
@@ -275,7 +284,7 @@ test('l. --dt 1 simulates a second a frame, and a scripted run repeats exactly',
   t.note(`--frames 8 --dt 1: simTime ${long.simTime} s`);
   assert.equal(long.simTime, 8);
   const script = path.join(t.out, 'repeat.txt');
-  fs.writeFileSync(script, '0 press W\n0.4 axis roll 0.5\n1.1 axis roll 0\n1.5 press SHIFT\n');
+  fs.writeFileSync(script, '0 press W\n0.4 axis roll 0.5\n1.4 axis roll 0\n1.5 press SHIFT\n');
   const args = [...SMALL, '--hud', 'off', '--pos', '0,900,0', '--heading', '30', '--dt', '0.05', '--script', script];
   const a = await runFrames(t, 'repeat-a', args, 60);
   const b = await runFrames(t, 'repeat-b', args, 60);
@@ -283,7 +292,9 @@ test('l. --dt 1 simulates a second a frame, and a scripted run repeats exactly',
     pitchDeg: s.pitchDeg, simTime: s.simTime });
   t.note(`twice: ${JSON.stringify(flight(a))}`);
   assert.deepEqual(flight(b), flight(a), 'the same scripted run flew differently');
-  assert.ok(a.speed > 70 && Math.abs(a.headingDeg - 30) > 10, 'the script did not take effect');
+  // Hands off, the default (aero) model cruises at 50 m/s on heading 30: the bank turned it, the
+  // boost sped it up.
+  assert.ok(a.speed > 56 && Math.abs(a.headingDeg - 30) > 5, 'the script did not take effect');
 });
 
 // F12 saves a dated PNG in the user's pictures folder (here a private HOME), pressed by a script.
@@ -357,7 +368,7 @@ test('o. with --lod on a slow flight across level changes does not pop', async (
   const frames = 350, judgedFrom = 100, height = 720, bands = 24;
   const rows = (band) => `rows ${(band * height) / bands}..${((band + 1) * height) / bands - 1}`;
   const script = path.join(t.out, 'popping-flight.txt');
-  fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');  // holds cruise speed (50 m/s), as in test h
+  fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');  // holds classic's cruise speed (50 m/s), as in test h
   const source = path.join(REPO_ROOT, 'shaders');
   const shaderDir = (name, patchVertex) => {
     const dir = path.join(t.out, `popping-shaders-${name}`);
@@ -382,7 +393,8 @@ test('o. with --lod on a slow flight across level changes does not pop', async (
     fs.rmSync(dir, { recursive: true, force: true });
     fs.mkdirSync(dir);
     const s = await runFrames(t, `popping-${name}`, ['--width', '320', '--height', String(height), '--lod', 'on', '--view', '4000',
-      '--pos', `${POP_ORIGIN.x + 250},${POP_ORIGIN.ground + 450},${POP_ORIGIN.z}`, '--heading', '0', '--hud', 'off', '--msaa', 'off', '--dt', '0.02', '--script', script,
+      '--pos', `${POP_ORIGIN.x + 250},${POP_ORIGIN.ground + 450},${POP_ORIGIN.z}`, '--heading', '0', '--hud', 'off', '--msaa', 'off',
+      '--flight', 'classic', '--dt', '0.02', '--script', script,
       '--shader-dir', shaders, '--screenshot-dir', dir], frames);
     assert.ok(s.loadedFrame > 0 && s.loadedFrame <= judgedFrom,
       `${name}: the view was loaded at frame ${s.loadedFrame}, not by frame ${judgedFrom}`);
@@ -435,7 +447,7 @@ test('o. with --lod on a slow flight across level changes does not pop', async (
 // some level, coarse levels standing in while finer ones are built. Holes are counted from the
 // frame the whole view has first loaded (loadedFrame), which takes a couple of hundred frames at
 // 50 km (six uploads a frame), so the plane cruises until then and only boosts after it: every
-// boosted frame is judged. As in test i, 20 s at full boost.
+// boosted frame is judged. As in test i, 20 s at full boost, in the classic model.
 test('p. with --lod on and a 50 km view a flight at full boost never shows a hole', async (t) => {
   const dt = 0.05, boostSeconds = 20;
   for (let cruiseFrames = 300; ; cruiseFrames *= 2) {
@@ -444,8 +456,8 @@ test('p. with --lod on and a 50 km view a flight at full boost never shows a hol
     fs.writeFileSync(script, `0.0 axis throttle 0.4166667\n${cruise} press SHIFT\n`);
     const start = overLand(450);  // over the default world's land all the way, as in test i
     const s = await runFrames(t, 'far-boost', ['--width', '160', '--height', '90', '--lod', 'on', '--view', '50000',
-      '--hud', 'off', '--msaa', 'off', '--pos', start.join(','), '--heading', String(LAND.heading), '--dt', String(dt),
-      '--script', script], cruiseFrames + boostSeconds / dt);
+      '--hud', 'off', '--msaa', 'off', '--flight', 'classic', '--pos', start.join(','), '--heading', String(LAND.heading),
+      '--dt', String(dt), '--script', script], cruiseFrames + boostSeconds / dt);
     if (s.loadedFrame === 0 || s.loadedFrame > cruiseFrames) {
       t.note(`the view had not loaded by frame ${cruiseFrames} (loadedFrame ${s.loadedFrame}): cruising longer`);
       assert.ok(cruiseFrames < 1200, `the 50 km view had not loaded after ${cruiseFrames} frames of cruise`);
@@ -473,9 +485,11 @@ async function continentsStill(t, name, flags, { width = 480, height = 270, view
   fs.writeFileSync(script, '0.0 press C\n0.0 release C\n');
   const png = path.join(t.out, `${name}.png`);
   fs.rmSync(png, { force: true });
-  const s = await runUntilLoaded(t, name, ['--terrain', 'continents', '--width', String(width), '--height', String(height),
-    '--view', String(view), '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--script', script, '--screenshot', png,
-    ...flags], 40);
+  // The classic flight model starts with the nose level (aero's trim raises it by the angle of
+  // attack, a few degrees), so these stills look where their rows were chosen for.
+  const s = await runUntilLoaded(t, name, ['--terrain', 'continents', '--flight', 'classic', '--width', String(width),
+    '--height', String(height), '--view', String(view), '--hud', 'off', '--msaa', 'off', '--paused', 'on',
+    '--script', script, '--screenshot', png, ...flags], 40);
   assert.equal(s.view, 'cockpit', `${name}: not the cockpit view`);
   return { s, image: decodePng(fs.readFileSync(png)) };
 }

@@ -481,26 +481,31 @@ test('m. on a touch screen a stick steers pitch and roll and a slider sets the t
   assert.ok(s2.rollDeg - before.rollDeg > 5, `the plane did not roll right: ${angles(before)} -> ${angles(s2)}`);
   assert.ok(s2.pitchDeg - before.pitchDeg > 2, `the nose did not rise: ${angles(before)} -> ${angles(s2)}`);
 
-  // Let go: the knob springs back and the plane stops rolling.
+  // Let go: the knob springs back, and the assist rolls the wings back towards level (the
+  // default aero model). The slider, not yet used, says -1: it leaves the lever where it is.
   await finger('touchEnd');
   const released = await lastCall();
-  assert.deepEqual(released.args, [0, 0, 0, 0], 'letting go did not release the touch controls');
+  assert.deepEqual(released.args, [0, 0, -1, 0], 'letting go did not release the touch controls');
   assert.deepEqual(await page.evaluate(() => {
     const style = getComputedStyle(document.getElementById('stick'));
     return [style.getPropertyValue('--stick-x').trim(), style.getPropertyValue('--stick-y').trim()];
   }), ['0', '0'], 'the stick did not recentre');
   const s3 = await waitForSimTime(page, 0.1, timeoutMs, released.stats);
   const s4 = await waitForSimTime(page, WINDOW_S, timeoutMs, s3);
-  assert.ok(Math.abs(s4.rollDeg - s3.rollDeg) < 1, `still rolling after letting go: ${angles(s3)} -> ${angles(s4)}`);
+  t.note(`let go: ${angles(s3)} -> ${angles(s4)}`);
+  assert.ok(s4.rollDeg < s3.rollDeg - 5 && s4.rollDeg > -5,
+    `the wings did not roll back towards level after letting go: ${angles(s3)} -> ${angles(s4)}`);
 
-  // A tap near the top of the slider: full throttle, which stays after the finger lifts.
+  // A tap near the top of the slider: the throttle lever at full (aero's lever is where the
+  // slider is), which stays after the finger lifts.
   const slider = await page.locator('#throttle').boundingBox();
   await page.touchscreen.tap(slider.x + slider.width / 2, slider.y + 4);
   const { args: throttle, stats: s5 } = await lastCall();
   assert.ok(throttle[2] > 0.95 && throttle[3] === 1, `the slider sent ${throttle} for its top`);
   const s6 = await waitForSimTime(page, WINDOW_S, timeoutMs, s5);
-  t.note(`full throttle: ${s5.speed.toFixed(1)} -> ${s6.speed.toFixed(1)} m/s`);
-  assert.ok(s6.speed > s5.speed + 2, `full throttle did not speed the plane up: ${s5.speed} -> ${s6.speed} m/s`);
+  t.note(`full throttle: lever ${s5.throttle.toFixed(2)} -> ${s6.throttle.toFixed(2)}, ${s5.speed.toFixed(1)} -> ${s6.speed.toFixed(1)} m/s`);
+  assert.equal(s6.flight, 'aero');
+  assert.ok(s5.throttle < 0.5 && s6.throttle > 0.95, `the slider's top did not open the lever: ${s5.throttle} -> ${s6.throttle}`);
   assertNoErrors(errors);
 });
 
@@ -601,12 +606,17 @@ test('q. a real key press (W) speeds the plane up along its heading; Module.skys
   const { page, errors } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=0,400,0&heading=0`);
   await expectRunning(page, timeoutMs);
+  // The default (aero) model: W moves the throttle lever (0.5 a second), which stays where it
+  // is left, and the speed follows the thrust.
   const s0 = await waitForSimTime(page, 0.3, timeoutMs);
   await page.keyboard.down('KeyW');
-  const s1 = await waitForSimTime(page, 2.0, timeoutMs);
+  const pushed = await waitForSimTime(page, 2.0, timeoutMs);
   await page.keyboard.up('KeyW');
-  t.note(`W held ${(s1.simTime - s0.simTime).toFixed(1)} s: ${s0.speed.toFixed(1)} -> ${s1.speed.toFixed(1)} m/s, ` +
+  const s1 = await waitForSimTime(page, 3.0, timeoutMs, pushed);
+  t.note(`W held ${(pushed.simTime - s0.simTime).toFixed(1)} s: lever ${s0.throttle.toFixed(2)} -> ${pushed.throttle.toFixed(2)}; ` +
+         `3 s later ${s0.speed.toFixed(1)} -> ${s1.speed.toFixed(1)} m/s, ` +
          `x ${s0.position[0].toFixed(0)} -> ${s1.position[0].toFixed(0)} m, z ${s1.position[2].toFixed(1)} m`);
+  assert.ok(pushed.throttle > 0.95 && s1.throttle === pushed.throttle, 'W did not open the lever, or it did not stay');
   assert.ok(s1.speed > s0.speed + 5, 'holding W did not speed the plane up');
   assert.ok(s1.position[0] - s0.position[0] > 50 && Math.abs(s1.position[2]) < 5, 'the plane did not fly along +x (heading 0)');
 
@@ -617,7 +627,7 @@ test('q. a real key press (W) speeds the plane up along its heading; Module.skys
   const nul = await page.evaluate(() => Module.skyscapeRunScript('0.0 axis pitch 0\u0000junk\n'));
   t.note(`script with a NUL: ${JSON.stringify(nul)}`);
   assert.match(nul, /line 1/, 'the text after a NUL was dropped');
-  const ok = await page.evaluate(() => Module.skyscapeRunScript('0.0 axis pitch 1\n0.4 axis pitch 0\n'));
+  const ok = await page.evaluate(() => Module.skyscapeRunScript('0.0 axis pitch 1\n0.8 axis pitch 0\n'));
   assert.equal(ok, '', 'a valid script was refused');
   const s2 = await waitForSimTime(page, 1.0, timeoutMs);
   t.note(`after a scripted pull-up: pitch ${s2.pitchDeg.toFixed(1)} deg`);

@@ -49,7 +49,7 @@ struct Settings {
   double fogStart = 0.0, fogEnd = 0.0;  // metres; 0 = follow the view distance
   double mouseSensitivity = 2.5;     // milliradians of pitch/roll per pixel of mouse motion
   bool invertPitch = false;
-  FlightPreset flight = FlightPreset::Classic;  // classic: the original design's arcade model; aero: gravity, lift, stalls
+  FlightPreset flight = FlightPreset::Aero;  // aero: gravity, lift, stalls; classic: the original design's arcade model
   bool assist = true;                // aero: released controls level the wings and hold the flight path
   bool msaa = true;
   bool wireframe = false;

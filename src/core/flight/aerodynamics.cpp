@@ -74,8 +74,9 @@ LevelTrim levelFlightTrim(const AeroParams& p, double speed, double altitude) {
 
 glm::dvec3 aeroSubstep(FlightState& s, const FlightInput& input, double dt, const AeroParams& p, double pitchRate,
                        double rollRate, double yawRate, bool levelAssist) {
-  // The lever stays where W and S leave it; S with the lever closed is the air brake.
-  s.lever = std::clamp(s.lever + input.throttle * p.throttleRate * dt, 0.0, 1.0);
+  // The lever stays where W and S (or a slider) leave it; S with the lever closed is the air brake.
+  s.lever = input.lever >= 0.0 ? std::min(input.lever, 1.0)
+                               : std::clamp(s.lever + input.throttle * p.throttleRate * dt, 0.0, 1.0);
   const bool airBrake = input.throttle < 0.0 && s.lever == 0.0 && !input.boost;
   s.boost = input.boost;
   s.throttle = input.boost ? 1.0 : airBrake ? -1.0 : s.lever;

@@ -105,8 +105,9 @@ void FlightModel::step(const FlightInput& input, double dt, const GroundQuery& g
     if (state_.timeSinceCrash >= params_.respawnDelay) respawn(ground);
     return;
   }
+  const double lever = std::isfinite(input.lever) && input.lever >= 0.0 ? std::min(input.lever, 1.0) : -1.0;
   const FlightInput clean{cleanAxis(input.throttle), cleanAxis(input.yaw), cleanAxis(input.pitch),
-                          cleanAxis(input.roll), input.boost};
+                          cleanAxis(input.roll), input.boost, lever};
   dt = std::min(dt, kMaxStep);
   const int substeps = static_cast<int>(std::ceil(dt / kMaxSubstep));
   for (int i = 0; i < substeps && !state_.crashed; ++i) {

@@ -44,6 +44,7 @@ struct FlightInput {
   double pitch = 0.0;     // +1 raises the nose
   double roll = 0.0;      // +1 lowers the right wing
   bool boost = false;     // afterburner: full throttle at boostMultiplier times the thrust
+  double lever = -1.0;    // aero: puts the throttle lever here (0..1, a slider); < 0: W / S move it
 };
 
 struct FlightParams {

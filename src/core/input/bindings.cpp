@@ -32,11 +32,11 @@ struct HelpLine {
 };
 
 const HelpLine kHelp[] = {
-    {"", Action::ThrottleUp, Action::ThrottleDown, "thrust / air brake"},
+    {"", Action::ThrottleUp, Action::ThrottleDown, "throttle up / down (at idle: air brake)"},
     {"", Action::YawLeft, Action::YawRight, "yaw left / right"},
     {"Mouse X, ", Action::RollLeft, Action::RollRight, "roll"},
     {"Mouse Y, ", Action::PitchUp, Action::PitchDown, "pitch (nose up / down)"},
-    {"", Action::Boost, std::nullopt, "boost (top speed x2)"},
+    {"", Action::Boost, std::nullopt, "boost (x2)"},
     {"", Action::Respawn, std::nullopt, "respawn"},
     {"", Action::ToggleView, std::nullopt, "chase / cockpit view"},
     {"", Action::Pause, std::nullopt, "pause"},

@@ -25,6 +25,7 @@ std::string toJson(const FrameReport& r) {
       .add("pitchDeg", r.pitchDeg)
       .add("rollDeg", r.rollDeg)
       .add("verticalSpeed", r.verticalSpeed)
+      .add("throttle", r.throttle)
       .add("groundHeight", r.groundHeight)
       .add("angleOfAttackDeg", r.angleOfAttackDeg)
       .add("stalled", r.stalled)

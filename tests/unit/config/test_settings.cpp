@@ -79,8 +79,12 @@ const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames"
                                   "settings"};
 
 TEST(Settings, FlightModelIsAPresetByName) {
-  EXPECT_EQ(Settings{}.flight, FlightPreset::Classic);
+  EXPECT_EQ(Settings{}.flight, FlightPreset::Aero);
   EXPECT_TRUE(Settings{}.assist);
+  const ParsedSettings classic = parseSettings({"--flight", "classic", "--assist", "off"}, ParseMode::Strict);
+  ASSERT_TRUE(classic.ok()) << classic.error;
+  EXPECT_EQ(classic.settings.flight, FlightPreset::Classic);
+  EXPECT_NE(serializeSettings(classic.settings).find("flight=classic"), std::string::npos);
   const ParsedSettings aero = parseSettings({"--flight", "aero", "--assist", "off"}, ParseMode::Strict);
   ASSERT_TRUE(aero.ok()) << aero.error;
   EXPECT_EQ(aero.settings.flight, FlightPreset::Aero);
@@ -90,7 +94,7 @@ TEST(Settings, FlightModelIsAPresetByName) {
   EXPECT_NE(bad.error.find("classic or aero"), std::string::npos) << bad.error;
   const ParsedSettings page = parseSettings({"--flight=glider"}, ParseMode::Lenient);
   EXPECT_TRUE(page.ok());
-  EXPECT_EQ(page.settings.flight, FlightPreset::Classic) << "a bad value keeps the default";
+  EXPECT_EQ(page.settings.flight, FlightPreset::Aero) << "a bad value keeps the default";
   EXPECT_EQ(page.warnings.size(), 1u);
   EXPECT_NE(serializeSettings(aero.settings).find("flight=aero"), std::string::npos);
 }
@@ -292,8 +296,8 @@ TEST(Settings, TheTerrainPresetIsAFlagAURLParameterAndPersists) {
   EXPECT_EQ(Settings{}.terrain, TerrainPreset::Continents);
 }
 
-// Settings files saved before continents was the default: one that names classic keeps it, one
-// from before the terrain setting existed (no terrain line) opens the new default.
+// Settings files saved before continents (and aero) were the defaults: one that names classic
+// keeps it, one from before the setting existed (no terrain or flight line) opens the new default.
 TEST(SettingsPersistence, FilesFromBeforeTheDefaultChangeStillLoad) {
   const ParsedSettings named = parseSettingsText("seed=12\nterrain=classic\nview=2000\n");
   EXPECT_TRUE(named.warnings.empty());
@@ -303,6 +307,11 @@ TEST(SettingsPersistence, FilesFromBeforeTheDefaultChangeStillLoad) {
   EXPECT_TRUE(older.warnings.empty());
   EXPECT_EQ(older.settings.terrain, TerrainPreset::Continents);
   EXPECT_EQ(older.settings.viewDistance, 2000.0);
+  // The same for the flight model once aero became the default (#15).
+  EXPECT_EQ(older.settings.flight, FlightPreset::Aero);
+  const ParsedSettings arcade = parseSettingsText("seed=12\nflight=classic\n");
+  EXPECT_TRUE(arcade.warnings.empty());
+  EXPECT_EQ(arcade.settings.flight, FlightPreset::Classic);
 }
 
 TEST(SettingsPersistence, BadLinesWarnAndFallBackToDefaults) {

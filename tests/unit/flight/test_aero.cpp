@@ -267,6 +267,21 @@ TEST(AeroModel, TheLeverStaysWhereItWasLeftAndMoreThrustClimbsOrWithTheAssistSpe
     EXPECT_EQ(m.state().lever, 0.0);
     EXPECT_EQ(m.state().throttle, -1.0);
   }
+  {
+    // A slider (the page's) puts the lever where it is at once, whatever W and S do meanwhile,
+    // and it stays there once the slider is no longer used.
+    FlightModel m(aero(true));
+    m.reset({0.0, 1000.0, 0.0}, 0.0);
+    FlightInput slider;
+    slider.lever = 0.8;
+    slider.throttle = -1.0;
+    fly(m, slider, 0.5);
+    EXPECT_EQ(m.state().lever, 0.8);
+    EXPECT_EQ(m.state().throttle, 0.8);
+    fly(m, {}, 5.0);
+    EXPECT_EQ(m.state().lever, 0.8);
+    EXPECT_GT(m.state().speed, 55.0) << "more than the trim's lever speeds it up";
+  }
 }
 
 TEST(AeroModel, TheSameFlightAtAnyFrameRate) {

@@ -40,7 +40,7 @@ TEST(Bindings, EveryBoundKeyIsInTheHelp) {
     EXPECT_EQ(listed.count(std::string(keyLabel(key))), 1u) << keyLabel(key) << " missing from\n" << help;
   }
   EXPECT_NE(help.find("Q / E, Left / Right | roll"), std::string::npos) << help;
-  EXPECT_NE(help.find("W / S | thrust"), std::string::npos) << help;
+  EXPECT_NE(help.find("W / S | throttle"), std::string::npos) << help;
 }
 
 TEST(Bindings, ControlsSteerByTheTable) {
@@ -58,6 +58,21 @@ TEST(Bindings, ControlsSteerByTheTable) {
   in = c.combine({}, {});
   EXPECT_EQ(in.roll, 0.0);
   EXPECT_EQ(in.throttle, 1.0) << "a script's key was released by focus loss";
+  EXPECT_LT(in.lever, 0.0) << "no slider: the keys move the lever";
+}
+
+// The page's throttle slider is a lever position (for aero) besides a trigger (for classic).
+TEST(Bindings, ASliderPutsTheLeverWhereItIs) {
+  Controls c;
+  GamepadState slider;
+  slider.connected = true;
+  slider.rightTrigger = 0.3f;
+  slider.lever = 0.3f;
+  const FlightInput in = c.combine(slider, {});
+  EXPECT_NEAR(in.lever, 0.3, 1e-6);
+  EXPECT_NEAR(in.throttle, 0.3, 1e-6);
+  slider.lever = 7.0f;
+  EXPECT_EQ(c.combine(slider, {}).lever, 1.0);
 }
 
 TEST(Bindings, OnlySteeringIsHeld) {
