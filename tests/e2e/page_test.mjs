@@ -709,12 +709,62 @@ test('t. keys typed into the link box stay out of the game', async (t) => {
   assertNoErrors(errors);
 });
 
+// Keys typed into the HUD's own text field (the seed) are typing too: with the field active,
+// C, P and W neither switch the view, nor pause, nor move the throttle lever; Enter sets the
+// seed typed; after that the keys fly again. The HUD's layout is ImGui's fixed one at
+// devicePixelRatio 1, as in test s: the "Settings" header at y 231, the seed field below it.
+test('z. keys typed into the HUD\'s seed field stay out of the game', async (t) => {
+  const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await expectRunning(page, timeoutMs);
+  const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
+  await frame(2);
+  await page.mouse.click(60, 231);  // opens the settings
+  await frame(3);
+  await page.mouse.click(60, 254);  // the seed field
+  await frame(3);
+  const before = await stats(page);
+  await page.keyboard.press('Control+KeyA');
+  for (const key of ['KeyC', 'KeyP', 'Digit7']) await page.keyboard.press(key);
+  await page.keyboard.down('KeyW');
+  await waitForSimTime(page, 1.0, timeoutMs);
+  await page.keyboard.up('KeyW');
+  const typed = await frame(3);
+  await page.screenshot({ path: path.join(t.out, 'seed-field.png') });
+  t.note(`typing into the seed field: view ${typed.view}, paused ${typed.paused}, lever ${before.throttle.toFixed(2)} -> ` +
+    `${typed.throttle.toFixed(2)}, seed ${typed.seed}`);
+  assert.equal(typed.view, 'chase', 'C typed into the seed field switched the view');
+  assert.equal(typed.paused, false, 'P typed into the seed field paused the game');
+  assert.equal(typed.throttle, before.throttle, 'W typed into the seed field moved the throttle lever');
+  // Held over frames, as a person's key press is: this Dear ImGui (1.86) reads keys as they
+  // are when a frame starts, so a press and release between two frames would not count.
+  await page.keyboard.down('Enter');
+  await frame(2);
+  await page.keyboard.up('Enter');
+  const entered = await waitForStats(page, () => {
+    const s = Module.skyscapeStats();
+    return s.seed === 7 ? s : null;
+  }, null, timeoutMs, 'the seed typed was not taken after Enter');
+  t.note(`after Enter: seed ${entered.seed}, ${entered.frames - typed.frames} frames later`);
+
+  await page.mouse.click(30, 20);  // the HUD's readout: the field lets go of the keyboard
+  await frame(2);
+  await page.keyboard.press('KeyC');
+  const flown = await waitForStats(page, () => {
+    const s = Module.skyscapeStats();
+    return s.view === 'cockpit' ? s : null;
+  }, null, timeoutMs, 'no cockpit view after C outside the field');
+  assert.equal(flown.view, 'cockpit');
+  assertNoErrors(errors);
+});
+
 test('r. a scripted dive into the ground crashes the plane, which stops on the surface', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=${LAND.x},${LAND.ground + 150},${LAND.z}&heading=${LAND.heading}`);
   await expectRunning(page, timeoutMs);
   await waitForSimTime(page, 0.2, timeoutMs);
-  // Nose down for a second (a 60 degree dive), then hold it, with thrust.
+  // Nose down for a second, then hold the dive (the default aero model's assist keeps the flight
+  // path the stick left), with thrust.
   const error = await page.evaluate(() => Module.skyscapeRunScript('0.0 press W\n0.0 axis pitch -1\n1.0 axis pitch 0\n'));
   assert.equal(error, '', 'the dive script was refused');
   // The frame of the crash itself (the plane respawns 2 simulated seconds later).
