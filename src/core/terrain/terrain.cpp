@@ -113,23 +113,42 @@ double Terrain::moistureAt(double x, double z) const {
   return params_.preset == TerrainPreset::Classic ? 0.5 : continents_.moistureAt(x, z);
 }
 
-void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, TileScratch& s) const {
+namespace {
+
+std::size_t roundUp(std::size_t v, std::size_t multiple) { return (v + multiple - 1) / multiple * multiple; }
+
+}  // namespace
+
+void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const classic_kernel::Kernel& kernel,
+                                TileScratch& s) const {
+  using classic_kernel::kColumnBlock;
   const int n = params_.cellsPerTile + 1;
-  const std::size_t count = static_cast<std::size_t>(n) * n;
-  s.columns.resize(n);
+  // Rows padded to whole lanes (the padding columns are evaluated and left unused), the tile to
+  // whole vertex lanes.
+  const int stride = static_cast<int>(roundUp(static_cast<std::size_t>(n), kColumnBlock));
+  const int count = static_cast<int>(roundUp(static_cast<std::size_t>(n), static_cast<std::size_t>(kernel.columnLanes)));
+  const std::size_t total = roundUp(static_cast<std::size_t>(stride) * n, classic_kernel::kVertexBlock);
+  s.columns.resize(stride);
   s.rows.resize(n);
-  s.value.assign(count, fbm_.params().offset);
-  s.ddx.assign(count, 0.0);
-  s.ddz.assign(count, 0.0);
+  s.value.assign(total, fbm_.params().offset);
+  s.ddx.assign(total, 0.0);
+  s.ddz.assign(total, 0.0);
+  s.columnTerms.resize(static_cast<std::size_t>(classic_kernel::kColumnTermArrays) * stride);
+  double* terms[classic_kernel::kColumnTermArrays];
+  for (int j = 0; j < classic_kernel::kColumnTermArrays; ++j) terms[j] = &s.columnTerms[static_cast<std::size_t>(j) * stride];
+  double *nx00 = terms[0], *nx10 = terms[1], *nx01 = terms[2], *nx11 = terms[3];
+  double *gz00 = terms[4], *gz10 = terms[5], *gz01 = terms[6], *gz11 = terms[7];
+  double *wx = terms[8], *dwx = terms[9];
+  double *gxA = terms[10], *gxB = terms[11], *gxC = terms[12], *gzA = terms[13], *gzB = terms[14], *gzC = terms[15];
+  const classic_kernel::ColumnTerms columnTerms{nx00, nx10, nx01, nx11, gz00, gz10, gz01, gz11,
+                                                wx,   dwx,  gxA,  gxB,  gxC,  gzA,  gzB,  gzC};
 
   for (int i = 0; i < fbm_.params().octaves; ++i) {
     const double f = fbm_.octaveFrequency(i), a = fbm_.octaveAmplitude(i);
     const std::uint32_t seed = fbm_.octaveSeed(i);
     // World coordinates exactly as heightAt() forms them: origin + index * step.
-    for (int k = 0; k < n; ++k) {
-      s.columns[k] = latticeAxis((origin.x + k * step) * f);
-      s.rows[k] = latticeAxis((origin.z + k * step) * f);
-    }
+    for (int k = 0; k < stride; ++k) s.columns[k] = latticeAxis((origin.x + k * step) * f);
+    for (int k = 0; k < n; ++k) s.rows[k] = latticeAxis((origin.z + k * step) * f);
     const std::int64_t firstCell = s.columns.front().cell;
     const std::size_t span = static_cast<std::size_t>(s.columns.back().cell - firstCell) + 2;
     s.hashRow0.resize(span);
@@ -137,27 +156,86 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, TileScrat
     std::int64_t hashedRowCell = s.rows.front().cell - 1;
     for (int r = 0; r < n; ++r) {
       const LatticeAxis& az = s.rows[r];
-      if (az.cell != hashedRowCell) {  // corner hashes change only when the row enters a new cell
+      if (az.cell != hashedRowCell) {
+        // Corner hashes change only when the row enters a new cell, and with them the terms of
+        // gradientNoise (noise.h) that depend on the column alone, computed as it computes them.
         for (std::size_t k = 0; k < span; ++k) {
           s.hashRow0[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell);
           s.hashRow1[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell + 1);
         }
         hashedRowCell = az.cell;
+        for (int c = 0; c < stride; ++c) {
+          const LatticeAxis& ax = s.columns[c];
+          const std::size_t k = static_cast<std::size_t>(ax.cell - firstCell);
+          const std::uint32_t g00 = s.hashRow0[k] & 7u, g10 = s.hashRow0[k + 1] & 7u;
+          const std::uint32_t g01 = s.hashRow1[k] & 7u, g11 = s.hashRow1[k + 1] & 7u;
+          const double tx0 = ax.t, tx1 = ax.t - 1.0;
+          nx00[c] = kGradX[g00] * tx0;
+          nx10[c] = kGradX[g10] * tx1;
+          nx01[c] = kGradX[g01] * tx0;
+          nx11[c] = kGradX[g11] * tx1;
+          gz00[c] = kGradZ[g00];
+          gz10[c] = kGradZ[g10];
+          gz01[c] = kGradZ[g01];
+          gz11[c] = kGradZ[g11];
+          wx[c] = ax.w;
+          dwx[c] = ax.dw;
+          gxA[c] = kGradX[g00] + (kGradX[g10] - kGradX[g00]) * ax.w;
+          gxB[c] = kGradX[g01] - kGradX[g00];
+          gxC[c] = (kGradX[g00] - kGradX[g10] - kGradX[g01] + kGradX[g11]) * ax.w;
+          gzA[c] = kGradZ[g00] + (kGradZ[g10] - kGradZ[g00]) * ax.w;
+          gzB[c] = kGradZ[g01] - kGradZ[g00];
+          gzC[c] = (kGradZ[g00] - kGradZ[g10] - kGradZ[g01] + kGradZ[g11]) * ax.w;
+        }
       }
-      double* value = &s.value[static_cast<std::size_t>(r) * n];
-      double* ddx = &s.ddx[static_cast<std::size_t>(r) * n];
-      double* ddz = &s.ddz[static_cast<std::size_t>(r) * n];
-      for (int c = 0; c < n; ++c) {
-        const LatticeAxis& ax = s.columns[c];
-        const std::size_t k = static_cast<std::size_t>(ax.cell - firstCell);
-        const NoiseSample ns =
-            gradientNoise(ax, az, s.hashRow0[k], s.hashRow0[k + 1], s.hashRow1[k], s.hashRow1[k + 1]);
-        value[c] += a * ns.value;
-        ddx[c] += a * f * ns.ddx;
-        ddz[c] += a * f * ns.ddz;
-      }
+      const classic_kernel::RowTerms row{az.t, az.t - 1.0, az.w, az.dw, a, a * f};
+      const std::size_t at = static_cast<std::size_t>(r) * stride;
+      kernel.accumulateRow(columnTerms, row, count, &s.value[at], &s.ddx[at], &s.ddz[at]);
     }
   }
+}
+
+void Terrain::buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdPath path) const {
+  const classic_kernel::Kernel& kernel = classic_kernel::kernelFor(path);
+  const int cells = params_.cellsPerTile;
+  const int n = cells + 1;
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  const double step = params_.cellSize * std::ldexp(1.0, key.level);
+  const glm::dvec3 origin = tileOrigin(params_, key);
+  sampleClassicTile(origin, step, kernel, s);
+  const std::size_t total = s.value.size();
+  const std::size_t stride = roundUp(static_cast<std::size_t>(n), classic_kernel::kColumnBlock);
+  for (std::vector<float>* v : {&s.height, &s.nx, &s.ny, &s.nz}) v->resize(total);
+  s.rgba.resize(total);
+  static const classic_kernel::ClassicColourTable colours = classicColourTable();
+  kernel.finish(s.value.data(), s.ddx.data(), s.ddz.data(), static_cast<int>(total), colours,
+                {s.height.data(), s.nx.data(), s.ny.data(), s.nz.data(), s.rgba.data()});
+
+  out.key = key;
+  out.origin = origin;
+  out.vertices.resize(count);
+  s.coarseHeights.resize(count);
+  float minH = INFINITY, maxH = -INFINITY;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * n + c, j = static_cast<std::size_t>(r) * stride + c;
+      const float h = s.height[j];
+      const std::uint32_t rgba = s.rgba[j];
+      // classic has all its octaves at every level: the next level's normal and heights are its own.
+      out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step), s.nx[j], s.ny[j], s.nz[j],
+                         static_cast<std::uint8_t>(rgba), static_cast<std::uint8_t>(rgba >> 8),
+                         static_cast<std::uint8_t>(rgba >> 16), static_cast<std::uint8_t>(rgba >> 24), h,
+                         s.nx[j], s.nz[j]};
+      s.coarseHeights[i] = h;
+      minH = std::min(minH, h);
+      maxH = std::max(maxH, h);
+    }
+  }
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) out.vertices[static_cast<std::size_t>(r) * n + c].coarseHeight = coarseHeightAt(s.coarseHeights, cells, c, r);
+  }
+  out.minHeight = minH;
+  out.maxHeight = maxH;
 }
 
 void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int level, TileScratch& s) const {
@@ -192,18 +270,17 @@ void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int le
   }
 }
 
-void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const {
+void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdPath path) const {
+  if (params_.preset == TerrainPreset::Classic) {
+    buildClassicTile(key, out, s, path);
+    return;
+  }
   const int cells = params_.cellsPerTile;
   const int n = cells + 1;
   const std::size_t count = static_cast<std::size_t>(n) * n;
   const double step = params_.cellSize * std::ldexp(1.0, key.level);
   const glm::dvec3 origin = tileOrigin(params_, key);
-  const bool classic = params_.preset == TerrainPreset::Classic;
-  if (classic) {
-    sampleClassicTile(origin, step, s);
-  } else {
-    sampleContinentsTile(origin, step, key.level, s);
-  }
+  sampleContinentsTile(origin, step, key.level, s);
 
   out.key = key;
   out.origin = origin;
@@ -214,22 +291,16 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s) const
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       const float h = static_cast<float>(s.value[i]);
       const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
-      // The land under the beach, which terrain.frag draws per fragment; alpha: the moisture (continents).
-      const glm::vec3 col = classic ? terrainLandColour(h, 1.0f - nrm.y) : continentsTint(s, i);
-      const std::uint8_t moisture = classic ? 255 : toByte(s.moisture[i]);
-      // The next level's normal: classic's own (all its octaves at every level), the continents'
-      // from one octave fewer.
-      const glm::vec3 coarseNrm = classic ? nrm : normalFromGradient(s.coarseDdx[i], s.coarseDdz[i]);
+      // The land under the beach, which terrain.frag draws per fragment; alpha: the moisture.
+      const glm::vec3 col = continentsTint(s, i);
+      // The next level's normal, from one octave fewer.
+      const glm::vec3 coarseNrm = normalFromGradient(s.coarseDdx[i], s.coarseDdz[i]);
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),
-                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), moisture, h,
+                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), toByte(s.moisture[i]), h,
                          coarseNrm.x, coarseNrm.z};
       minH = std::min(minH, h);
       maxH = std::max(maxH, h);
     }
-  }
-  if (classic) {  // all its octaves at every level: the next level's heights are this one's
-    s.coarseHeights.resize(count);
-    for (std::size_t i = 0; i < count; ++i) s.coarseHeights[i] = out.vertices[i].py;
   }
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) out.vertices[static_cast<std::size_t>(r) * n + c].coarseHeight = coarseHeightAt(s.coarseHeights, cells, c, r);

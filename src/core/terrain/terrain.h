@@ -15,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/math/noise.h"
+#include "core/terrain/classic_kernel.h"
 #include "core/terrain/continents.h"
 #include "core/terrain/terrain_preset.h"
 
@@ -88,6 +89,11 @@ struct TileScratch {
   std::vector<LatticeAxis> columns, rows;
   std::vector<std::uint32_t> hashRow0, hashRow1;
   std::vector<double> value, ddx, ddz;
+  // Classic: an octave's per-column terms (classic_kernel::ColumnTerms), and the kernel's
+  // per-vertex results (rows padded to a multiple of classic_kernel::kColumnBlock).
+  std::vector<double> columnTerms;
+  std::vector<float> height, nx, ny, nz;
+  std::vector<std::uint32_t> rgba;
   std::vector<float> coarseHeights;  // the next level's height at each vertex
   std::vector<double> coarseDdx, coarseDdz;  // continents: the next level's gradient
   // Continents: the colours' height, gradient and moisture per vertex.
@@ -130,16 +136,24 @@ class Terrain {
   // vertex, the coarse heights the next level's (terrain.h's coarseHeightAt). Classic computes
   // its octaves' lattice axes once per row and column instead of per vertex (its lattices are
   // axis-aligned); continents, whose lattices are turned, evaluates each vertex, and takes its
-  // colours from Continents::kColourOctaves octaves.
-  void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch) const;
+  // colours from Continents::kColourOctaves octaves. Classic runs its hot loop in the fastest
+  // SIMD path this build and CPU have (bestSimdPath), or in `path`; every path gives the same
+  // bits (classic_kernel.h).
+  void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch) const {
+    buildTile(key, out, scratch, path_);
+  }
+  void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch, SimdPath path) const;
 
  private:
-  void sampleClassicTile(const glm::dvec3& origin, double step, TileScratch& s) const;
+  void buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdPath path) const;
+  void sampleClassicTile(const glm::dvec3& origin, double step, const classic_kernel::Kernel& kernel,
+                         TileScratch& s) const;
   void sampleContinentsTile(const glm::dvec3& origin, double step, int level, TileScratch& s) const;
 
   TerrainParams params_;
   Fbm fbm_;
   Continents continents_;
+  SimdPath path_ = bestSimdPath();
 };
 
 }  // namespace sky

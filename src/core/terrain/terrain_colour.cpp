@@ -8,27 +8,37 @@ namespace {
 
 // classic's bare rock on steep faces above the beach (snow does not hold on cliffs either).
 float classicCliff(float h, float steepness) {
-  return glm::smoothstep(0.25f, 0.45f, steepness) * glm::smoothstep(2.0f, 6.0f, h);
+  using namespace classicBands;
+  return glm::smoothstep(kCliffSteepFrom, kCliffSteepTo, steepness) * glm::smoothstep(kCliffHeightFrom, kCliffHeightTo, h);
 }
 
 }  // namespace
 
 glm::vec3 terrainColour(float h, float steepness) {
   using namespace colours;
+  using namespace classicBands;
   // Water darkens with depth; each boundary blends over a few metres.
   glm::vec3 c = glm::mix(kDeepWater, kShallowWater, glm::smoothstep(-40.0f, 0.0f, h));
   c = glm::mix(c, kSand, glm::smoothstep(-0.5f, 0.5f, h));
   c = glm::mix(c, kGrass, glm::smoothstep(1.5f, 3.0f, h));
-  c = glm::mix(c, kRock, glm::smoothstep(30.0f, 35.0f, h));
-  c = glm::mix(c, kSnow, glm::smoothstep(50.0f, 55.0f, h));
+  c = glm::mix(c, kRock, glm::smoothstep(kRockFrom, kRockTo, h));
+  c = glm::mix(c, kSnow, glm::smoothstep(kSnowFrom, kSnowTo, h));
   return glm::mix(c, kRock, classicCliff(h, steepness));
 }
 
 glm::vec3 terrainLandColour(float h, float steepness) {
   using namespace colours;
-  glm::vec3 c = glm::mix(kGrass, kRock, glm::smoothstep(30.0f, 35.0f, h));
-  c = glm::mix(c, kSnow, glm::smoothstep(50.0f, 55.0f, h));
+  using namespace classicBands;
+  glm::vec3 c = glm::mix(kGrass, kRock, glm::smoothstep(kRockFrom, kRockTo, h));
+  c = glm::mix(c, kSnow, glm::smoothstep(kSnowFrom, kSnowTo, h));
   return glm::mix(c, kRock, classicCliff(h, steepness));
+}
+
+classic_kernel::ClassicColourTable classicColourTable() {
+  using namespace colours;
+  using namespace classicBands;
+  return {{kGrass.r, kGrass.g, kGrass.b}, {kRock.r, kRock.g, kRock.b}, {kSnow.r, kSnow.g, kSnow.b},
+          kRockFrom, kRockTo, kSnowFrom, kSnowTo, kCliffSteepFrom, kCliffSteepTo, kCliffHeightFrom, kCliffHeightTo};
 }
 
 float terrainBeach(float h, float steepness) {

@@ -11,6 +11,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/terrain/classic_kernel.h"  // ClassicColourTable
+
 namespace sky {
 
 namespace colours {
@@ -21,6 +23,15 @@ inline constexpr glm::vec3 kGrass{0.24f, 0.47f, 0.17f};
 inline constexpr glm::vec3 kRock{0.45f, 0.40f, 0.36f};
 inline constexpr glm::vec3 kSnow{0.94f, 0.95f, 0.97f};
 }  // namespace colours
+
+// classic's bands in metres of height and in steepness (1 - normal.y), from where a colour starts
+// to where it is whole.
+namespace classicBands {
+inline constexpr float kRockFrom = 30.0f, kRockTo = 35.0f;
+inline constexpr float kSnowFrom = 50.0f, kSnowTo = 55.0f;
+inline constexpr float kCliffSteepFrom = 0.25f, kCliffSteepTo = 0.45f;  // bare rock on steep faces...
+inline constexpr float kCliffHeightFrom = 2.0f, kCliffHeightTo = 6.0f;  // ...above the beach
+}  // namespace classicBands
 
 namespace continentsColours {
 inline constexpr glm::vec3 kWetSand{0.62f, 0.57f, 0.42f};    // below sea level: the coast's fragments stay sand
@@ -37,6 +48,8 @@ glm::vec3 terrainColour(float height, float steepness);
 // sand's colour (wet towards the water line).
 glm::vec3 terrainLandColour(float height, float steepness);
 float terrainBeach(float height, float steepness);
+// terrainLandColour's colours and bands as the classic tile kernel takes them.
+classic_kernel::ClassicColourTable classicColourTable();
 glm::vec3 terrainSand(float height);
 
 // The continents preset. `moisture` in [0, 1] (Continents::moistureAt): drier ground is
