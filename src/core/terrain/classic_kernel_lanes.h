@@ -20,25 +20,30 @@ namespace sky::classic_kernel {
 namespace {
 
 template <class L>
-void accumulateRowLanes(const ColumnTerms& t, const RowTerms& row, int count, double* value, double* ddx,
-                        double* ddz) {
+void accumulateRowLanes(const ColumnTerms& t, const RowTerms& row, int count, double* __restrict value,
+                        double* __restrict ddx, double* __restrict ddz) {
   using D = typename L::D;
+  // The column arrays in locals: the compiler need not reload them after each store.
+  const double *nx00 = t.nx00, *nx10 = t.nx10, *nx01 = t.nx01, *nx11 = t.nx11;
+  const double *gz00 = t.gz00, *gz10 = t.gz10, *gz01 = t.gz01, *gz11 = t.gz11;
+  const double *wxs = t.wx, *dwx = t.dwx, *gxA = t.gxA, *gxB = t.gxB, *gxC = t.gxC, *gzA = t.gzA, *gzB = t.gzB,
+               *gzC = t.gzC;
   const D tz0 = L::set(row.tz0), tz1 = L::set(row.tz1), wz = L::set(row.wz), dwz = L::set(row.dwz);
   const D a = L::set(row.amplitude), af = L::set(row.amplitudeFrequency);
   for (int c = 0; c < count; c += L::kDoubles) {
     // Corner contributions: dot(gradient, offset from corner).
-    const D n00 = L::load(t.nx00 + c) + L::load(t.gz00 + c) * tz0;
-    const D n10 = L::load(t.nx10 + c) + L::load(t.gz10 + c) * tz0;
-    const D n01 = L::load(t.nx01 + c) + L::load(t.gz01 + c) * tz1;
-    const D n11 = L::load(t.nx11 + c) + L::load(t.gz11 + c) * tz1;
+    const D n00 = L::load(nx00 + c) + L::load(gz00 + c) * tz0;
+    const D n10 = L::load(nx10 + c) + L::load(gz10 + c) * tz0;
+    const D n01 = L::load(nx01 + c) + L::load(gz01 + c) * tz1;
+    const D n11 = L::load(nx11 + c) + L::load(gz11 + c) * tz1;
     const D b = n10 - n00;
     const D cc = n01 - n00;
     const D d = n00 - n10 - n01 + n11;
-    const D wx = L::load(t.wx + c);
+    const D wx = L::load(wxs + c);
     const D noise = n00 + b * wx + cc * wz + d * wx * wz;
-    const D gx = L::load(t.gxA + c) + L::load(t.gxB + c) * wz + L::load(t.gxC + c) * wz;
-    const D gz = L::load(t.gzA + c) + L::load(t.gzB + c) * wz + L::load(t.gzC + c) * wz;
-    const D noiseDdx = gx + (b + d * wz) * L::load(t.dwx + c);
+    const D gx = L::load(gxA + c) + L::load(gxB + c) * wz + L::load(gxC + c) * wz;
+    const D gz = L::load(gzA + c) + L::load(gzB + c) * wz + L::load(gzC + c) * wz;
+    const D noiseDdx = gx + (b + d * wz) * L::load(dwx + c);
     const D noiseDdz = gz + (cc + d * wx) * dwz;
     L::store(value + c, L::load(value + c) + a * noise);
     L::store(ddx + c, L::load(ddx + c) + af * noiseDdx);

@@ -149,24 +149,38 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const cla
     // World coordinates exactly as heightAt() forms them: origin + index * step.
     for (int k = 0; k < stride; ++k) s.columns[k] = latticeAxis((origin.x + k * step) * f);
     for (int k = 0; k < n; ++k) s.rows[k] = latticeAxis((origin.z + k * step) * f);
+    // The corner hashes of a row of cells: of every cell the columns span where they share cells,
+    // of each column's own corners where they are sparser (coarse levels: many cells a vertex).
     const std::int64_t firstCell = s.columns.front().cell;
     const std::size_t span = static_cast<std::size_t>(s.columns.back().cell - firstCell) + 2;
-    s.hashRow0.resize(span);
-    s.hashRow1.resize(span);
+    const bool perColumn = span > 2 * static_cast<std::size_t>(stride);
+    const std::size_t hashes = perColumn ? 2 * static_cast<std::size_t>(stride) : span;
+    s.hashRow0.resize(hashes);
+    s.hashRow1.resize(hashes);
     std::int64_t hashedRowCell = s.rows.front().cell - 1;
     for (int r = 0; r < n; ++r) {
       const LatticeAxis& az = s.rows[r];
       if (az.cell != hashedRowCell) {
         // Corner hashes change only when the row enters a new cell, and with them the terms of
         // gradientNoise (noise.h) that depend on the column alone, computed as it computes them.
-        for (std::size_t k = 0; k < span; ++k) {
-          s.hashRow0[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell);
-          s.hashRow1[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell + 1);
+        if (perColumn) {
+          for (int c = 0; c < stride; ++c) {
+            const std::int64_t cell = s.columns[c].cell;
+            for (int corner = 0; corner < 2; ++corner) {
+              s.hashRow0[2 * c + corner] = latticeHash(seed, cell + corner, az.cell);
+              s.hashRow1[2 * c + corner] = latticeHash(seed, cell + corner, az.cell + 1);
+            }
+          }
+        } else {
+          for (std::size_t k = 0; k < span; ++k) {
+            s.hashRow0[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell);
+            s.hashRow1[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell + 1);
+          }
         }
         hashedRowCell = az.cell;
         for (int c = 0; c < stride; ++c) {
           const LatticeAxis& ax = s.columns[c];
-          const std::size_t k = static_cast<std::size_t>(ax.cell - firstCell);
+          const std::size_t k = perColumn ? 2 * static_cast<std::size_t>(c) : static_cast<std::size_t>(ax.cell - firstCell);
           const std::uint32_t g00 = s.hashRow0[k] & 7u, g10 = s.hashRow0[k + 1] & 7u;
           const std::uint32_t g01 = s.hashRow1[k] & 7u, g11 = s.hashRow1[k + 1] & 7u;
           const double tx0 = ax.t, tx1 = ax.t - 1.0;
