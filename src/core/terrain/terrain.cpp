@@ -228,25 +228,28 @@ void Terrain::buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s
   out.key = key;
   out.origin = origin;
   out.vertices.resize(count);
-  s.coarseHeights.resize(count);
   float minH = INFINITY, maxH = -INFINITY;
+  const float* height = s.height.data();
   for (int r = 0; r < n; ++r) {
+    const float* row = height + static_cast<std::size_t>(r) * stride;
     for (int c = 0; c < n; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * n + c, j = static_cast<std::size_t>(r) * stride + c;
-      const float h = s.height[j];
+      const float h = row[c];
       const std::uint32_t rgba = s.rgba[j];
-      // classic has all its octaves at every level: the next level's normal and heights are its own.
+      // classic has all its octaves at every level: the next level's normal and heights are its
+      // own, the coarse height coarseHeightAt's of this tile's heights, here on the padded rows.
+      const bool oddC = c % 2 != 0, oddR = r % 2 != 0;
+      const float coarse = oddC && oddR ? 0.5f * (row[c + 1 - stride] + row[c - 1 + stride])
+                           : oddC       ? 0.5f * (row[c - 1] + row[c + 1])
+                           : oddR       ? 0.5f * (row[c - stride] + row[c + stride])
+                                        : h;
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step), s.nx[j], s.ny[j], s.nz[j],
                          static_cast<std::uint8_t>(rgba), static_cast<std::uint8_t>(rgba >> 8),
-                         static_cast<std::uint8_t>(rgba >> 16), static_cast<std::uint8_t>(rgba >> 24), h,
+                         static_cast<std::uint8_t>(rgba >> 16), static_cast<std::uint8_t>(rgba >> 24), coarse,
                          s.nx[j], s.nz[j]};
-      s.coarseHeights[i] = h;
       minH = std::min(minH, h);
       maxH = std::max(maxH, h);
     }
-  }
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) out.vertices[static_cast<std::size_t>(r) * n + c].coarseHeight = coarseHeightAt(s.coarseHeights, cells, c, r);
   }
   out.minHeight = minH;
   out.maxHeight = maxH;
