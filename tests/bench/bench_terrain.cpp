@@ -6,13 +6,16 @@
 //   (r) the same per-point structure over the project's own noise in double
 //       (tests/support/reference_terrain.h): the generator (b) must agree with it.
 //   (b) the project's generator, classic preset: per-row/column lattice axes, hashes per lattice
-//       cell, analytic gradients.
+//       cell, analytic gradients, in each SIMD path this build and CPU have (classic_kernel.h:
+//       scalar, SSE2, AVX2 natively; scalar, SIMD128 in WebAssembly), at levels 0, 3 and 6.
 //   (c) the continents preset (--terrain continents, core/terrain/continents.h): 19-23 octaves with
 //       second derivatives per vertex on turned lattices, over tiles spread across 1000 km
 //       (sea, plains and ranges: the ranges evaluate their ridges too, so they cost more), and
 //       the tiles of coarser levels over the same places, which leave out the finest octaves.
-// All single-threaded in one run; their ratios are what matters on a noisy machine.
+// All single-threaded in one run; their ratios are what matters on a noisy machine. Then the
+// tile builder's throughput with 1, 2, ... worker threads (where the runtime has threads).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -126,27 +129,67 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  // Interleave rounds so drift in machine speed hits all alike; keep the best of each.
+  // Interleave rounds so drift in machine speed hits all alike; keep the best of each. The
+  // design and every path at levels 0, 3 and 6 (classic evaluates all its octaves at each).
   const design::DesignTerrain original(42, terrain.params());
-  double bestA = 1e30, bestR = 1e30, bestB = 1e30;
+  std::vector<SimdPath> paths;
+  for (const SimdPath p : {SimdPath::Scalar, SimdPath::Sse2, SimdPath::Avx2, SimdPath::Simd128}) {
+    if (simdPathAvailable(p)) paths.push_back(p);
+  }
+  const int levels[] = {0, 3, 6};
+  constexpr int kLevels = 3;
+  const auto keysAt = [&](int level) {
+    std::vector<TileKey> at;
+    for (const TileKey& k : keys) at.push_back({level, k.x, k.z});
+    return at;
+  };
+  double bestA[kLevels], bestR = 1e30;
+  std::vector<std::array<double, kLevels>> bestPath(paths.size());
+  for (int l = 0; l < kLevels; ++l) {
+    bestA[l] = 1e30;
+    for (auto& b : bestPath) b[l] = 1e30;
+  }
   TileMesh mesh;
-  for (int round = 0; round < 3; ++round) {
-    auto t = Clock::now();
-    for (const TileKey& k : keys) original.buildChunk(k, mesh);
-    bestA = std::min(bestA, secondsSince(t));
-    t = Clock::now();
-    for (const TileKey& k : keys) reference::buildTile(terrain, k, mesh);
-    bestR = std::min(bestR, secondsSince(t));
-    t = Clock::now();
-    for (const TileKey& k : keys) terrain.buildTile(k, mesh, scratch);
-    bestB = std::min(bestB, secondsSince(t));
+  for (int round = 0; round < 5; ++round) {
+    for (int l = 0; l < kLevels; ++l) {
+      const std::vector<TileKey> at = keysAt(levels[l]);
+      auto t = Clock::now();
+      for (const TileKey& k : at) original.buildChunk(k, mesh);
+      bestA[l] = std::min(bestA[l], secondsSince(t));
+      for (std::size_t p = 0; p < paths.size(); ++p) {
+        t = Clock::now();
+        for (const TileKey& k : at) terrain.buildTile(k, mesh, scratch, paths[p]);
+        bestPath[p][l] = std::min(bestPath[p][l], secondsSince(t));
+      }
+    }
+    if (round < 3) {  // the slow per-point reference: level 0 only
+      const auto t = Clock::now();
+      for (const TileKey& k : keys) reference::buildTile(terrain, k, mesh);
+      bestR = std::min(bestR, secondsSince(t));
+    }
   }
   const auto ns = [&](double seconds) { return seconds * 1e9 / (tiles * verticesPerTile); };
-  std::printf("(a) original design : %8.1f ns/vertex (float Perlin + table, 4 normal queries, colour)\n", ns(bestA));
-  std::printf("(r) per-point double: %8.1f ns/vertex (our noise, the design's structure)\n", ns(bestR));
-  std::printf("(b) skyscape        : %8.1f ns/vertex (height + analytic normal + colour)\n", ns(bestB));
-  std::printf("speed-up a/b        : %8.1fx (against the design's algorithm)\n", bestA / bestB);
-  std::printf("speed-up r/b        : %8.1fx\n", bestR / bestB);
+  std::printf("== classic, one thread: ns/vertex (height + normal + colour), and x the design's speed at the level\n");
+  std::printf("%-26s %18s %18s %18s\n", "", "level 0", "level 3", "level 6");
+  std::printf("%-26s", "(a) original design");
+  for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f         ", ns(bestA[l]));
+  std::printf("  (float Perlin + table, 4 normal queries, colour)\n");
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    std::printf("(b) skyscape %-13s", simdPathName(paths[p]));
+    for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f (x%5.1f)", ns(bestPath[p][l]), bestA[l] / bestPath[p][l]);
+    std::printf("%s\n", paths[p] == bestSimdPath() ? "  <- used" : "");
+  }
+  const double bestB = bestPath.back()[0];  // the fastest path, level 0
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    if (paths[p] == bestSimdPath()) {
+      std::printf("speed-up a/b        : %8.1fx (%s against the design's algorithm, level 0)\n", bestA[0] / bestPath[p][0],
+                  simdPathName(paths[p]));
+      std::printf("speed-up of SIMD    : %8.2fx (%s against scalar, level 0)\n", bestPath[0][0] / bestPath[p][0],
+                  simdPathName(paths[p]));
+    }
+  }
+  std::printf("(r) per-point double: %8.1f ns/vertex (our noise, the design's structure; x%.1f slower than scalar (b))\n",
+              ns(bestR), bestR / bestPath[0][0]);
 
   TerrainParams continentsParams;
   continentsParams.preset = TerrainPreset::Continents;
@@ -170,7 +213,7 @@ int main(int argc, char** argv) {
   }
   std::printf("(c) continents      : %8.1f ns/vertex (--terrain continents; slowest tile %.1f ns/vertex, in a range)\n",
               ns(bestC), slowestTile * 1e9 / verticesPerTile);
-  std::printf("cost c/b            : %8.1fx (continents against classic)\n", bestC / bestB);
+  std::printf("cost c/b            : %8.1fx (continents against classic, %s)\n", bestC / bestB, simdPathName(bestSimdPath()));
   // Coarse levels evaluate fewer detail octaves (Continents::detailOctavesAt): the tiles of
   // levels 3 and 6 that hold the same places.
   for (const int level : {3, 6}) {
@@ -189,23 +232,40 @@ int main(int argc, char** argv) {
                 Continents::detailOctavesAt(level), Continents::kDetailOctaves, best / bestC);
   }
 
-  // Throughput with every worker thread (where this runtime has threads).
-  const int workers = SKYSCAPE_HAS_THREADS ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : 0;
-  if (workers > 0) {
-    auto shared = std::make_shared<const Terrain>(42);
-    TileBuilder builder(shared, workers);
-    const int count = tiles * 8;
-    const auto t = Clock::now();
-    for (int i = 0; i < count; ++i) builder.submit({0, i, -i});
-    int done = 0;
-    while (done < count) {
-      done += static_cast<int>(builder.collect().size());
-      std::this_thread::yield();
+  // Throughput of the tile builder with 1, 2, ... worker threads (where this runtime has threads):
+  // tiles a second from the first submit to the last collected, best of 3, for classic's cheap
+  // tiles and continents' dear ones; scaling is tiles/s against N x one worker's.
+  if (SKYSCAPE_HAS_THREADS) {
+    const int most = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()));
+    std::printf("== throughput: tile builder, %d x %d vertices a tile, %u hardware threads\n", n, n,
+                std::thread::hardware_concurrency());
+    for (const TerrainPreset preset : {TerrainPreset::Classic, TerrainPreset::Continents}) {
+      TerrainParams tp;
+      tp.preset = preset;
+      auto shared = std::make_shared<const Terrain>(42, tp);
+      const int count = preset == TerrainPreset::Classic ? tiles * 80 : tiles * 4;
+      double oneWorker = 0.0;
+      for (int workers = 1; workers <= most; ++workers) {
+        double best = 0.0;
+        for (int round = 0; round < 3; ++round) {
+          TileBuilder builder(shared, workers);
+          const auto t = Clock::now();
+          for (int i = 0; i < count; ++i) builder.submit({0, (i * 977) % 7800 - 3900, (i * 613) % 7800 - 3900});
+          int done = 0;
+          while (done < count) {
+            done += static_cast<int>(builder.collect().size());
+            std::this_thread::sleep_for(std::chrono::microseconds(200));  // leave the cores to the workers
+          }
+          best = std::max(best, count / secondsSince(t));
+        }
+        if (workers == 1) oneWorker = best;
+        std::printf("%-10s %d worker%s : %8.0f tiles/s (x%.2f one worker's; %.2f of %d x)\n", terrainPresetName(preset),
+                    workers, workers == 1 ? " " : "s", best, best / oneWorker, best / (oneWorker * workers), workers);
+      }
     }
-    const double s = secondsSince(t);
-    std::printf("throughput          : %8.0f tiles/s with %d worker threads (%d x %d vertices)\n", count / s, workers, n, n);
   } else {
-    std::printf("throughput          : %8.0f tiles/s on the main thread (no threads in this runtime)\n", tiles / bestB);
+    std::printf("throughput          : %8.0f tiles/s on the main thread (no threads in this runtime; %s)\n", tiles / bestB,
+                simdPathName(paths.back()));
   }
   benchLevelOfDetail(terrain.params());
   return 0;
