@@ -157,6 +157,17 @@
         hint: `Skyscape is compiled to WebAssembly. Enable it if a setting or extension turned it off, or ${TRY_CURRENT_BROWSER}.`,
       };
     }
+    // The terrain generator runs in WebAssembly SIMD (128-bit lanes; every current browser has
+    // them): one build, so a browser without them is told, as for WebGL2. The probe is a module
+    // of one function that uses two SIMD instructions (i8x16.splat, i8x16.popcnt).
+    const SIMD_PROBE = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0,
+      65, 0, 253, 15, 253, 98, 11]);
+    if (!WebAssembly.validate(SIMD_PROBE)) {
+      return {
+        title: 'This browser has no WebAssembly SIMD',
+        hint: `Skyscape's terrain generator uses WebAssembly SIMD (Chrome and Edge 91, Firefox 89, Safari 16.4 and later): update the browser, or ${TRY_CURRENT_BROWSER}.`,
+      };
+    }
     let gl = null;
     try {
       gl = document.createElement('canvas').getContext('webgl2');

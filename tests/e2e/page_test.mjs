@@ -145,6 +145,23 @@ test('c. without WebGL2 the page says so instead of loading', async (t) => {
   assert.ok(!requests.includes('/skyscape.wasm'), 'skyscape.wasm was downloaded although WebGL2 is missing');
 });
 
+test('c2. without WebAssembly SIMD the page says so instead of loading', async (t) => {
+  const { page, requests } = await t.open({
+    initScript: () => {
+      // A browser without SIMD validates no module that uses it (the shell's probe is one).
+      const validate = WebAssembly.validate;
+      WebAssembly.validate = (bytes) => (new Uint8Array(bytes).includes(253) ? false : validate(bytes));
+    },
+  });
+  await page.goto(url);
+  assert.equal(await waitForStart(page, timeoutMs), 'error');
+  const text = await overlayText(page);
+  t.note(`overlay: ${JSON.stringify(text)}`);
+  assert.match(text, /no WebAssembly SIMD/i);
+  assert.match(text, /update the browser/i);
+  assert.ok(!requests.includes('/skyscape.wasm'), 'skyscape.wasm was downloaded although SIMD is missing');
+});
+
 test('d. a failed wasm download (network error or HTTP 404) is explained', async (t) => {
   for (const [how, route] of [
     ['blocked', (r) => r.abort()],
