@@ -42,6 +42,8 @@ TEST(SimdPaths, TheTargetsPathsAreThere) {
   EXPECT_FALSE(simdPathAvailable(SimdPath::Simd128));
   EXPECT_EQ(bestSimdPath(), __builtin_cpu_supports("avx2") ? SimdPath::Avx2 : SimdPath::Sse2);
   if (!simdPathAvailable(SimdPath::Avx2)) std::printf("note: this CPU has no AVX2; that path is not compared\n");
+#else
+  GTEST_SKIP() << "no SIMD path for this target: the scalar one alone";
 #endif
   EXPECT_FALSE(simdPaths().empty()) << "no SIMD path to compare with the scalar one";
 }
