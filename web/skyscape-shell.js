@@ -537,6 +537,14 @@
     if (state === 'running') ui.touchControls.hidden = false;
   }
 
+  // Until the slider is first used it shows the throttle where it is (the start's trim, or
+  // where W / S put aero's lever); from then on it is the lever.
+  const showThrottle = (value) => ui.throttle.style.setProperty('--throttle', Math.min(1, Math.max(0, value)).toFixed(3));
+  setInterval(() => {
+    if (state !== 'running' || ui.touchControls.hidden || touch.throttleSet) return;
+    showThrottle(Module.skyscapeStats().throttle);
+  }, 250);
+
   /* Calls move(event) from press to release of one pointer on element, then end(). */
   function followPointer(element, move, end) {
     let pointer = null;
@@ -587,7 +595,7 @@
     const value = 1 - (event.clientY - box.top - inset) / Math.max(1, box.height - 2 * inset);
     touch.throttle = Math.min(1, Math.max(0, value));
     touch.throttleSet = true;
-    ui.throttle.style.setProperty('--throttle', touch.throttle.toFixed(3));
+    showThrottle(touch.throttle);
     sendTouch();
   }, () => {});
 

@@ -513,6 +513,14 @@ test('m. on a touch screen a stick steers pitch and roll and a slider sets the t
   assert.ok(s4.rollDeg < s3.rollDeg - 5 && s4.rollDeg > -5,
     `the wings did not roll back towards level after letting go: ${angles(s3)} -> ${angles(s4)}`);
 
+  // Untouched, the slider shows the lever where the start trimmed it.
+  const shown = await page.waitForFunction(() => {
+    const value = Number(getComputedStyle(document.getElementById('throttle')).getPropertyValue('--throttle'));
+    return Math.abs(value - Module.skyscapeStats().throttle) < 0.01 ? value : null;
+  }, null, { timeout: timeoutMs, polling: 100 }).then((handle) => handle.jsonValue())
+    .catch(() => { throw new Error("the slider does not show the lever's position"); });
+  t.note(`the slider shows ${shown}`);
+  assert.ok(shown > 0.1, `the slider shows ${shown}, not the start's trim`);
   // A tap near the top of the slider: the throttle lever at full (aero's lever is where the
   // slider is), which stays after the finger lifts.
   const slider = await page.locator('#throttle').boundingBox();
