@@ -17,6 +17,8 @@ add_library(skyscape_core STATIC
   core/report/frame_report.cpp
   core/report/stats.cpp
   core/sim/simulation.cpp
+  core/sky/air_tables.cpp
+  core/sky/atmosphere.cpp
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp
   core/terrain/continents.cpp

@@ -62,7 +62,7 @@ CubeCoords cubeCoords(const glm::vec3& d) {
   return c;
 }
 
-glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d, float cloudOpacity) {
+glm::vec3 gradientSky(const SkyState& sky, const glm::vec3& d) {
   const float e = d.y;  // sine of the elevation
   if (e <= 0.0f) {
     // Below the horizon: the haze darkens (and greys) slowly towards the ground far below.
@@ -70,15 +70,24 @@ glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d, float cloudOpacity)
     return glm::mix(sky.horizonColour, haze, glm::smoothstep(0.0f, 1.0f, -e));
   }
   // Flat at the horizon (smoothstep has zero slope there), the zenith colour from ~30 deg up.
-  glm::vec3 c = glm::mix(sky.horizonColour, sky.zenithColour, glm::smoothstep(0.0f, 0.55f, e));
+  return glm::mix(sky.horizonColour, sky.zenithColour, glm::smoothstep(0.0f, 0.55f, e));
+}
 
-  const float band = glm::smoothstep(kHorizonBandLow, kHorizonBandHigh, e);
-  if (band <= 0.0f) return c;
+float cloudCover(const glm::vec3& d) {
+  if (d.y < kHorizonBandLow) return 0.0f;
   // Clouds on a layer overhead: x, z where the ray meets it. Soft edges, so the texels of a
   // 128 px face do not show as steps.
-  const float k = 1.6f / (e + 0.15f);
+  const float k = 1.6f / (d.y + 0.15f);
   const float n = static_cast<float>(cloudNoise().height(d.x * k, d.z * k));
-  const float cover = glm::smoothstep(-0.05f, 0.75f, n) * glm::clamp(cloudOpacity, 0.0f, 1.0f) * band;
+  return glm::smoothstep(-0.05f, 0.75f, n);
+}
+
+glm::vec3 withCloudsAndSun(const SkyState& sky, const glm::vec3& d, glm::vec3 c, float cover, float cloudOpacity,
+                           float glowStrength) {
+  const float e = d.y;
+  const float band = glm::smoothstep(kHorizonBandLow, kHorizonBandHigh, e);
+  if (band <= 0.0f) return c;
+  cover *= glm::clamp(cloudOpacity, 0.0f, 1.0f) * band;
   const float cosAngle = glm::dot(d, sky.sunDirection);
   const float towardSun = glm::max(cosAngle, 0.0f);
   const glm::vec3 cloud = sky.ambient * 1.4f + sky.sunColour * (0.55f + 0.35f * towardSun * towardSun);
@@ -86,12 +95,18 @@ glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d, float cloudOpacity)
 
   // The sun: a soft-edged disc and two glows (wide and tight), dimmed where clouds cover it.
   const float disc = glm::smoothstep(kCosSunRadius, kCosSunCore, cosAngle);
-  const float glow = 0.30f * std::pow(towardSun, 6.0f) + 0.45f * std::pow(towardSun, 90.0f);
+  const float glow = glowStrength * (0.30f * std::pow(towardSun, 6.0f) + 0.45f * std::pow(towardSun, 90.0f));
   c += sky.sunColour * (glow * (1.0f - 0.6f * cover) + 1.6f * disc * (1.0f - cover)) * band;
   return glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
-SkyCubemap bakeSkyCubemap(const SkyState& sky, int size, float cloudOpacity) {
+glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d, float cloudOpacity) {
+  if (d.y <= 0.0f) return gradientSky(sky, d);
+  return withCloudsAndSun(sky, d, gradientSky(sky, d), cloudCover(d), cloudOpacity, 1.0f);
+}
+
+SkyCubemap bakeSkyCubemap(const std::function<glm::vec3(const glm::vec3&, float)>& colourAlong, int size,
+                          const CloudCover* clouds) {
   SkyCubemap map;
   map.size = size;
   for (int face = 0; face < kCubeFaces; ++face) {
@@ -102,7 +117,9 @@ SkyCubemap bakeSkyCubemap(const SkyState& sky, int size, float cloudOpacity) {
       for (int i = 0; i < size; ++i) {
         const float s = (static_cast<float>(i) + 0.5f) / static_cast<float>(size);
         const float t = (static_cast<float>(j) + 0.5f) / static_cast<float>(size);
-        const glm::vec3 c = skyColour(sky, glm::normalize(cubeDirection(face, s, t)), cloudOpacity);
+        const glm::vec3 d = glm::normalize(cubeDirection(face, s, t));
+        const float cover = clouds && clouds->size == size ? clouds->faces[face][static_cast<std::size_t>(j) * size + i] : cloudCover(d);
+        const glm::vec3 c = glm::clamp(colourAlong(d, cover), glm::vec3(0.0f), glm::vec3(1.0f));
         out[0] = static_cast<std::uint8_t>(std::lround(c.r * 255.0f));
         out[1] = static_cast<std::uint8_t>(std::lround(c.g * 255.0f));
         out[2] = static_cast<std::uint8_t>(std::lround(c.b * 255.0f));
@@ -112,6 +129,30 @@ SkyCubemap bakeSkyCubemap(const SkyState& sky, int size, float cloudOpacity) {
     }
   }
   return map;
+}
+
+SkyCubemap bakeSkyCubemap(const SkyState& sky, int size, float cloudOpacity) {
+  return bakeSkyCubemap(
+      [&](const glm::vec3& d, float cover) {
+        return d.y <= 0.0f ? gradientSky(sky, d) : withCloudsAndSun(sky, d, gradientSky(sky, d), cover, cloudOpacity, 1.0f);
+      },
+      size);
+}
+
+CloudCover bakeCloudCover(int size) {
+  CloudCover clouds;
+  clouds.size = size;
+  for (int face = 0; face < kCubeFaces; ++face) {
+    clouds.faces[face].resize(static_cast<std::size_t>(size) * size);
+    for (int j = 0; j < size; ++j) {
+      for (int i = 0; i < size; ++i) {
+        const float s = (static_cast<float>(i) + 0.5f) / static_cast<float>(size);
+        const float t = (static_cast<float>(j) + 0.5f) / static_cast<float>(size);
+        clouds.faces[face][static_cast<std::size_t>(j) * size + i] = cloudCover(glm::normalize(cubeDirection(face, s, t)));
+      }
+    }
+  }
+  return clouds;
 }
 
 }  // namespace sky

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -41,10 +42,32 @@ CubeCoords cubeCoords(const glm::vec3& direction);
 // How opaque the clouds are: 0 is a clear sky, 1 thick cloud where there is any.
 constexpr float kDefaultCloudOpacity = 0.8f;
 
-// The sky's colour (display RGB, 0..1) along unit `direction`.
+// The sky's colour (display RGB, 0..1) along unit `direction`: the gradient, then clouds and sun.
 glm::vec3 skyColour(const SkyState& sky, const glm::vec3& direction, float cloudOpacity = kDefaultCloudOpacity);
+// The gradient alone (--air fog): horizon to zenith, and the haze below the horizon.
+glm::vec3 gradientSky(const SkyState& sky, const glm::vec3& direction);
+// How much cloud there is along unit `direction` (0..1, before the opacity): one fixed layer.
+float cloudCover(const glm::vec3& direction);
+// Clouds (`cover` of them) and the sun's disc over a clear sky's colour `clear` (above the
+// horizon only; both fade in over a band just above it, so the horizon stays the clear sky's),
+// lit by the sky's sun and ambient. `glowStrength` scales the painted glow round the sun (0
+// where the clear sky has its own halo).
+glm::vec3 withCloudsAndSun(const SkyState& sky, const glm::vec3& direction, glm::vec3 clear, float cover,
+                           float cloudOpacity, float glowStrength);
 
 // Bakes all six faces; deterministic (a fixed cloud seed). 128 texels take under 10 ms.
 SkyCubemap bakeSkyCubemap(const SkyState& sky, int size = 128, float cloudOpacity = kDefaultCloudOpacity);
+// The cloud cover of every texel of a size x size cube map: the costly part of a bake and the
+// same for every sky, so a sky baked again and again (air_tables.h) computes it once.
+struct CloudCover {
+  int size = 0;
+  std::array<std::vector<float>, kCubeFaces> faces;  // as SkyCubemap's, one value a texel
+};
+CloudCover bakeCloudCover(int size);
+
+// The same from any sky: `colourAlong(unit direction, cloud cover)` in display RGB; the cover
+// from `clouds` when given (and of this size), else computed.
+SkyCubemap bakeSkyCubemap(const std::function<glm::vec3(const glm::vec3&, float)>& colourAlong, int size,
+                          const CloudCover* clouds = nullptr);
 
 }  // namespace sky
