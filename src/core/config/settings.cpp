@@ -41,7 +41,7 @@ namespace {
 
 using Field = std::variant<std::uint32_t Settings::*, int Settings::*, double Settings::*, bool Settings::*,
                            std::string Settings::*, std::optional<glm::dvec3> Settings::*, TerrainPreset Settings::*,
-                           FlightPreset Settings::*, HudLayout Settings::*>;
+                           FlightPreset Settings::*, HudLayout Settings::*, AirPreset Settings::*>;
 
 enum Flags : unsigned {
   kPersisted = 1u << 0,    // saved by the panel, read back from the settings file
@@ -87,8 +87,11 @@ const std::vector<Option>& options() {
       {"view", "METRES", "view distance; at most 6144 with --lod off", &Settings::viewDistance, kMinViewMetres,
        kMaxLodViewMetres, kPersisted, viewFromTiles},
       {"lod", "on|off", "quadtree level of detail, for views beyond 6144 m", &Settings::lod, 0, 0, kPersisted},
-      {"fog-start", "METRES", "fog start distance; 0 = follow the view distance", &Settings::fogStart, 0, 100000, kPersisted},
-      {"fog-end", "METRES", "fog end distance; 0 = follow the view distance", &Settings::fogEnd, 0, 100000, kPersisted},
+      {"air", "MODEL",
+       "the air: scattering (a physically based sky and aerial perspective) or fog (the original design's linear fog)",
+       &Settings::air, 0, 0, kPersisted},
+      {"fog-start", "METRES", "fog start distance (--air fog); 0 = follow the view distance", &Settings::fogStart, 0, 100000, kPersisted},
+      {"fog-end", "METRES", "fog end distance (--air fog); 0 = follow the view distance", &Settings::fogEnd, 0, 100000, kPersisted},
       {"mouse", "MRAD", "mouse sensitivity in milliradians per pixel", &Settings::mouseSensitivity, 0.5, 10, kPersisted},
       {"invert-pitch", "on|off", "mouse forward = nose up", &Settings::invertPitch, 0, 0, kPersisted},
       {"flight", "MODEL", "how it flies: classic (the original design's arcade model) or aero (gravity, lift, stalls)",
@@ -166,12 +169,15 @@ std::string rangeText(const Option& o) { return formatNumber(o.lo) + ".." + form
 constexpr const auto& choices(TerrainPreset) { return kTerrainPresets; }
 constexpr const auto& choices(FlightPreset) { return kFlightPresets; }
 constexpr const auto& choices(HudLayout) { return kHudLayouts; }
+constexpr const auto& choices(AirPreset) { return kAirPresets; }
 const char* presetName(TerrainPreset p) { return terrainPresetName(p); }
 const char* presetName(FlightPreset p) { return flightPresetName(p); }
 const char* presetName(HudLayout p) { return hudLayoutName(p); }
+const char* presetName(AirPreset p) { return airPresetName(p); }
 template <class T>
 constexpr bool kIsPreset =
-    std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset> || std::is_same_v<T, HudLayout>;
+    std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset> || std::is_same_v<T, HudLayout> ||
+    std::is_same_v<T, AirPreset>;
 
 // The choice a name means; false (and `out` unchanged) for a name that is none.
 template <class T>
@@ -427,7 +433,8 @@ std::string settingsUsage() {
     if (o.hi > o.lo && !std::holds_alternative<std::optional<glm::dvec3> Settings::*>(o.field)) {
       help += " (" + rangeText(o) + ", default " + formatValue(o, defaults) + ")";
     } else if (std::holds_alternative<bool Settings::*>(o.field) || std::holds_alternative<TerrainPreset Settings::*>(o.field) ||
-               std::holds_alternative<FlightPreset Settings::*>(o.field) || std::holds_alternative<HudLayout Settings::*>(o.field)) {
+               std::holds_alternative<FlightPreset Settings::*>(o.field) || std::holds_alternative<HudLayout Settings::*>(o.field) ||
+               std::holds_alternative<AirPreset Settings::*>(o.field)) {
       help += " (default " + formatValue(o, defaults) + ")";
     }
     s << lhs << " " << help << "\n";

@@ -15,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/flight/flight_preset.h"
+#include "core/sky/air_preset.h"
 #include "core/terrain/terrain_preset.h"
 
 namespace sky {
@@ -46,7 +47,8 @@ struct Settings {
   double timeOfDay = 15.5;           // hours, 0-24
   double viewDistance = 30000.0;     // metres of terrain around the viewer (core/terrain/view_range.h)
   bool lod = true;                   // quadtree level of detail: views up to 100 km (off: the design's circle of tiles, 6 km)
-  double fogStart = 0.0, fogEnd = 0.0;  // metres; 0 = follow the view distance
+  AirPreset air = AirPreset::Scattering;  // scattering: the physically based sky and haze; fog: the design's linear fog
+  double fogStart = 0.0, fogEnd = 0.0;  // metres, --air fog; 0 = follow the view distance
   double mouseSensitivity = 2.5;     // milliradians of pitch/roll per pixel of mouse motion
   bool invertPitch = false;
   FlightPreset flight = FlightPreset::Classic;  // classic: the original design's arcade model; aero: gravity, lift, stalls

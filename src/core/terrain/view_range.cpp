@@ -15,6 +15,8 @@ ViewRange viewRangeFor(const TerrainParams& terrain, double viewMetres, double f
   r.unloadMetres = view + 2.0 * tileSize(terrain, 0);
   r.fogEnd = fogEndSetting > 0.0 ? fogEndSetting : view * 0.92;
   r.fogStart = fogStartSetting > 0.0 ? std::min(fogStartSetting, r.fogEnd - 1.0) : r.fogEnd * 0.38;
+  r.edgeEnd = view * 0.92;
+  r.edgeStart = view * 0.5;
   r.farPlane = view * 1.1;
   return r;
 }

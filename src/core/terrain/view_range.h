@@ -1,5 +1,5 @@
 // How far the world reaches, and everything that follows from it, in metres: which tiles are
-// loaded and which are freed, where the fog starts and ends, where the far plane is. One
+// loaded and which are freed, where the fog (or the world's edge) starts and ends, where the far plane is. One
 // policy for the streamer, the renderer's fog and the camera.
 #pragma once
 
@@ -18,7 +18,10 @@ inline double maxViewMetres(bool lod) { return lod ? kMaxLodViewMetres : kMaxVie
 struct ViewRange {
   double loadMetres = 2048.0;    // tiles whose centre is within this (+ half a tile) are loaded
   double unloadMetres = 2560.0;  // and freed beyond this, a margin further, so none flickers
-  double fogStart = 0.0, fogEnd = 0.0;  // metres from the camera
+  double fogStart = 0.0, fogEnd = 0.0;  // metres from the camera (--air fog)
+  // --air scattering: the aerial perspective is the haze; over this band the terrain blends into
+  // the sky behind it, which it nearly matches by then, so the loaded edge is never seen.
+  double edgeStart = 0.0, edgeEnd = 0.0;
   double farPlane = 0.0;                // metres
   bool lod = false;  // the quadtree level of detail serves the view, not a circle of tiles
 };

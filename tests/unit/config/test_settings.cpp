@@ -73,7 +73,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 
 // The command line the README documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
-                                  "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "fog-start",
+                                  "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "fog-start",
                                   "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "hud", "hud-layout",
                                   "paused",
                                   "settings"};
@@ -93,6 +93,24 @@ TEST(Settings, FlightModelIsAPresetByName) {
   EXPECT_EQ(page.settings.flight, FlightPreset::Classic) << "a bad value keeps the default";
   EXPECT_EQ(page.warnings.size(), 1u);
   EXPECT_NE(serializeSettings(aero.settings).find("flight=aero"), std::string::npos);
+}
+
+TEST(Settings, TheAirIsScatteringByDefaultAndFogByName) {
+  EXPECT_EQ(Settings{}.air, AirPreset::Scattering);
+  const ParsedSettings fog = parseSettings({"--air", "fog", "--terrain", "classic"}, ParseMode::Strict);
+  ASSERT_TRUE(fog.ok()) << fog.error;
+  EXPECT_EQ(fog.settings.air, AirPreset::Fog);
+  EXPECT_NE(serializeSettings(fog.settings).find("air=fog"), std::string::npos);
+  EXPECT_EQ(parseSettingsText("air=fog\n").settings.air, AirPreset::Fog) << "persisted";
+  const ParsedSettings bad = parseSettings({"--air", "smog"}, ParseMode::Strict);
+  EXPECT_EQ(bad.error, "invalid value 'smog' for --air (expected scattering or fog)");
+  const ParsedSettings page = parseSettings({"--air=smog"}, ParseMode::Lenient);
+  EXPECT_TRUE(page.ok());
+  EXPECT_EQ(page.settings.air, AirPreset::Scattering) << "a bad value keeps the default";
+  ASSERT_EQ(page.warnings.size(), 1u);
+  EXPECT_NE(page.warnings[0].find("'air'"), std::string::npos) << page.warnings[0];
+  EXPECT_NE(settingsUsage().find("--air MODEL"), std::string::npos);
+  EXPECT_NE(settingsUsage().find("(default scattering)"), std::string::npos);
 }
 
 TEST(Settings, HudLayoutIsChosenByNameOrByTheViewsSize) {

@@ -16,6 +16,10 @@ TEST(ViewRange, FollowsTheViewDistance) {
   EXPECT_LT(r.fogEnd, r.loadMetres);  // the loaded edge is never seen
   EXPECT_LT(r.fogStart, r.fogEnd);
   EXPECT_GT(r.farPlane, r.loadMetres);
+  // --air scattering: the world's edge blends into the sky over the view's last stretch only.
+  EXPECT_LT(r.edgeEnd, r.loadMetres);
+  EXPECT_LT(r.edgeStart, r.edgeEnd);
+  EXPECT_GE(r.edgeStart, 0.5 * r.loadMetres);
 }
 
 TEST(ViewRange, FogSettingsWinAndStartStaysBeforeTheEnd) {
