@@ -1,5 +1,6 @@
 // Shared by every lit, fogged surface (terrain.frag, aircraft.frag), prepended to them after
-// the #version line: Phong lighting, distance fog towards the sky behind the fragment, and
+// the #version line: Phong lighting, the air between the eye and the fragment (--air scattering:
+// the aerial perspective; --air fog: distance fog towards the sky behind the fragment), and
 // logarithmic depth.
 uniform vec3 uSunDirection;  // unit, towards the sun
 uniform vec3 uSunColour;
@@ -8,6 +9,15 @@ uniform samplerCube uSky;  // fog colour: the sky behind the fragment (render/li
 uniform float uFogStart;
 uniform float uFogEnd;
 uniform float uLogDepth;  // 2 / log2(far + 1)
+// --air scattering (render/lighting.h, core/sky/air_tables.h): the light scattered into the
+// segment from the eye (azimuth from the sun x elevation x distance) and its transmittance
+// (elevation x distance), radiance per unit sun irradiance; the display mapping's constants.
+uniform bool uScattering;
+uniform highp sampler3D uAerialInscatter;
+uniform highp sampler2D uAerialTransmittance;
+uniform float uAerialReach;  // metres: the tables' last slice
+uniform float uAirExposure;
+uniform float uAirGamma;
 
 // Ambient + Lambert diffuse + specular (no highlight on faces turned from the sun).
 // `relative`: the fragment's position relative to the camera.
@@ -20,8 +30,44 @@ vec3 phong(vec3 albedo, vec3 n, vec3 relative, float shininess, float specularSt
   return albedo * (uAmbient + diffuse * uSunColour) + specular * uSunColour;
 }
 
-// Linear fog from uFogStart to uFogEnd, towards the sky seen through the fragment.
+const float kHalfPi = 1.5707963;
+// How bright the lit surfaces are against the physical sky: their colours were made for the fog's
+// painted sky, darker than the sky's exposure makes a sunlit field.
+const float kLitExposure = 2.0;
+
+// The aerial perspective, looked up as core/sky/air_tables.cpp's tableAerial does (the same
+// mappings: azimuthTexel, aerialElevationTexel, aerialSliceTexel). The lit colour is brought
+// into the sky's linear space (its power uAirGamma) and taken as a radiance, dimmed by the
+// transmittance, the in-scattered light added, and the sum mapped to the display as the sky is
+// (1 - exp(-exposure L), power 1 / gamma); so a far surface, all in-scattered light, is the colour
+// of the sky along its ray. Over
+// the view's last stretch (uFogStart..uFogEnd here) the rest of the way to the sky behind it is
+// blended in, so the loaded edge never shows.
+vec4 aerialPerspective(vec3 lit, vec3 relative) {
+  float metres = length(relative);
+  vec3 dir = relative / max(metres, 1e-3);
+  vec3 size = vec3(textureSize(uAerialInscatter, 0));
+  vec2 sunFlat = length(uSunDirection.xz) > 1e-6 ? normalize(uSunDirection.xz) : vec2(1.0, 0.0);
+  float cosAzimuth = length(dir.xz) > 1e-6 ? dot(normalize(dir.xz), sunFlat) : 1.0;
+  float azimuth = acos(clamp(cosAzimuth, -1.0, 1.0)) / (2.0 * kHalfPi);
+  float elevation = asin(clamp(dir.y, -1.0, 1.0));
+  float level = 0.5 + 0.5 * sign(elevation) * sqrt(abs(elevation) / kHalfPi);
+  float slice = sqrt(clamp(metres / uAerialReach, 0.0, 1.0)) * size.z - 1.0;
+  float near = clamp(slice + 1.0, 0.0, 1.0);  // before the first slice the air fades in from none
+  vec3 at = (vec3(azimuth * (size.x - 1.0), level * (size.y - 1.0), max(slice, 0.0)) + 0.5) / size;
+  vec3 inscatter = texture(uAerialInscatter, at).rgb * near;
+  vec3 through = mix(vec3(1.0), texture(uAerialTransmittance, at.yz).rgb, near);
+  // The lit colour as a radiance the display mapping turns back into itself, about, at 2x.
+  vec3 radiance = kLitExposure * pow(clamp(lit, 0.0, 1.0), vec3(uAirGamma));
+  vec3 seen = pow(1.0 - exp(-(radiance * through + uAirExposure * inscatter)), vec3(1.0 / uAirGamma));
+  float edge = smoothstep(uFogStart, uFogEnd, metres);
+  return vec4(mix(seen, texture(uSky, relative).rgb, edge), 1.0);
+}
+
+// The air between the eye and a lit fragment: the aerial perspective, or (--air fog) linear fog
+// from uFogStart to uFogEnd towards the sky seen through the fragment.
 vec4 fogged(vec3 lit, vec3 relative) {
+  if (uScattering) return aerialPerspective(lit, relative);
   float fog = clamp((uFogEnd - length(relative)) / (uFogEnd - uFogStart), 0.0, 1.0);
   return vec4(mix(texture(uSky, relative).rgb, lit, fog), 1.0);
 }

@@ -72,6 +72,7 @@ add_custom_command(
 
 # Render: the only code that calls GL.
 add_library(skyscape_render STATIC
+  render/aerial_textures.cpp
   render/aircraft_renderer.cpp
   render/frame.cpp
   render/imgui_renderer.cpp

@@ -1,6 +1,7 @@
 #include "app/app.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iterator>
 #include <utility>
@@ -8,6 +9,7 @@
 #include <imgui.h>
 
 #include "app/outputs.h"
+#include "core/sky/air_tables.h"
 #include "core/sky/sky_model.h"
 
 namespace sky {
@@ -15,6 +17,14 @@ namespace sky {
 namespace {
 
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The air's tables are baked for the eye's altitude; they are baked again once it has left
+// this band around it (metres).
+double airBand(double altitude) { return std::max(150.0, 0.1 * altitude); }
 
 }  // namespace
 
@@ -112,9 +122,33 @@ void App::applyViewRange() {
   range_ = viewRangeFor(terrainParams_, settings_.viewDistance, settings_.fogStart, settings_.fogEnd, settings_.lod);
   scene_.setFog(range_);
   camera_.farPlane = static_cast<float>(range_.farPlane);
+  // The aerial perspective reaches the far plane: a new view distance needs new tables.
+  if (settings_.air == AirPreset::Scattering && atmosphere_ && range_.farPlane != airReach_) bakeAir(airAltitude_);
 }
 
-void App::applyTimeOfDay() { scene_.setSky(skyAt(settings_.timeOfDay)); }
+void App::applyTimeOfDay() {
+  if (settings_.air == AirPreset::Fog) {
+    scene_.setSky(skyAt(settings_.timeOfDay));
+    return;
+  }
+  bakeAir(sim_.chase().position().y);
+}
+
+void App::bakeAir(double altitude) {
+  if (!atmosphere_) {
+    const auto start = std::chrono::steady_clock::now();
+    atmosphere_ = std::make_unique<Atmosphere>();
+    clouds_ = bakeCloudCover(128);
+    airSetupMs_ = millisecondsSince(start);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const AirTables tables = bakeAirTables(*atmosphere_, skyAt(settings_.timeOfDay).sunDirection, altitude, range_.farPlane);
+  scene_.setAir(tables, bakeAirCubemap(tables, *atmosphere_, &clouds_));
+  airBakeMs_ = millisecondsSince(start);
+  airAltitude_ = altitude;
+  airReach_ = range_.farPlane;
+  ++airBakes_;
+}
 
 // Saves what the person changed in the panel since the last save, on top of what was stored:
 // values that came from the command line or a shared link stay this run's.
@@ -268,6 +302,10 @@ FrameReport App::report() const {
   while (!r.patchesPerLevel.empty() && r.patchesPerLevel.back() == 0) r.patchesPerLevel.pop_back();
   r.lod = settings_.lod;
   r.detail = settings_.detail;
+  r.air = airPresetName(settings_.air);
+  r.airSetupMs = airSetupMs_;
+  r.airBakeMs = airBakeMs_;
+  r.airBakes = airBakes_;
   r.message = window_.seconds() < messageUntil_ ? message_ : std::string();
   return r;
 }
@@ -296,6 +334,10 @@ bool App::frame() {
   TerrainChanges changes = terrain_->update(camera_.position, camera_.front, TerrainBudget{});
   scene_.applyTerrain(changes);
   watchTerrain();
+
+  if (settings_.air == AirPreset::Scattering && std::fabs(camera_.position.y - airAltitude_) > airBand(airAltitude_)) {
+    bakeAir(camera_.position.y);
+  }
 
   const FlightState shown = sim_.shownState();
   const bool cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;

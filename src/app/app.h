@@ -13,6 +13,8 @@
 #include "core/math/camera.h"
 #include "core/report/frame_report.h"
 #include "core/report/stats.h"
+#include "core/sky/atmosphere.h"
+#include "core/sky/sky_cubemap.h"
 #include "core/sim/simulation.h"
 #include "core/terrain/terrain_pipeline.h"
 #include "platform/platform.h"
@@ -41,7 +43,8 @@ class App {
   void newWorld();        // new seed or terrain preset: terrain and the plane's start
   void streamTerrain();   // stream the terrain again (seed, preset, view distance, lost context)
   void applyViewRange();
-  void applyTimeOfDay();
+  void applyTimeOfDay();   // the sky and the lighting (--air scattering: bakes the air's tables)
+  void bakeAir(double altitude);
   void saveSettings();
   void watchTerrain();
   void onContextLost();
@@ -63,6 +66,11 @@ class App {
   HudActions pendingHud_;  // asked during the last frame's HUD, applied before this one
   FrameTimer timer_;
   DrawStats drawStats_;
+  std::unique_ptr<Atmosphere> atmosphere_;  // made on the first bake (--air scattering)
+  CloudCover clouds_;                       // the sky's clouds, the same in every bake
+  double airAltitude_ = 0.0, airReach_ = 0.0;  // what the air's tables were baked for, metres
+  double airSetupMs_ = 0.0, airBakeMs_ = 0.0;  // the atmosphere's own tables; the last bake (a person's clock)
+  long long airBakes_ = 0;
 
   double lastTime_ = -1.0;
   bool hidden_ = false, contextLost_ = false;

@@ -185,6 +185,13 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     }
     if (aero) actions.settingsChanged |= ImGui::Checkbox("Flight assist (levels the wings, holds the path)", &settings.assist);
     actions.settingsChanged |= ImGui::Checkbox("Ground detail (continents; off for slow GPUs)", &settings.detail);
+    bool scattering = settings.air == AirPreset::Scattering;
+    if (ImGui::Checkbox("Scattering air (off: the original linear fog)", &scattering)) {
+      settings.air = scattering ? AirPreset::Scattering : AirPreset::Fog;
+      actions.timeChanged = true;  // the sky and the lighting are made again
+      actions.settingsChanged = true;
+    }
+    if (scattering) ImGui::TextDisabled("air tables: %.1f ms a bake, %lld so far", r.airBakeMs, r.airBakes);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

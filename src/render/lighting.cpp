@@ -1,6 +1,7 @@
 #include "render/lighting.h"
 
 #include "core/math/depth.h"
+#include "core/sky/atmosphere.h"  // the display mapping's constants
 
 namespace sky {
 
@@ -14,6 +15,19 @@ void setLightingUniforms(const ShaderProgram& program, const Lighting& light, fl
   glBindTexture(GL_TEXTURE_CUBE_MAP, light.skyTexture);
   program.set("uFogStart", light.fogStart);
   program.set("uFogEnd", light.fogEnd);
+  // The aerial perspective's samplers always point at their own units: a sampler3D and the
+  // samplerCube on one unit would make every draw fail, fog or not.
+  program.set("uScattering", light.scattering ? 1 : 0);
+  program.set("uAerialInscatter", 2);
+  program.set("uAerialTransmittance", 3);
+  program.set("uAerialReach", light.aerialReach);
+  program.set("uAirExposure", static_cast<float>(kAirExposure));
+  program.set("uAirGamma", static_cast<float>(kAirGamma));
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_3D, light.aerialInscatter);
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(GL_TEXTURE_2D, light.aerialTransmittance);
+  glActiveTexture(GL_TEXTURE0);
 }
 
 }  // namespace sky

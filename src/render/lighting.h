@@ -18,10 +18,15 @@ struct Lighting {
   // fragment: fogColour at the horizon, the haze below it, so a fully fogged terrain edge
   // seen from high up vanishes into the sky as well.
   GLuint skyTexture = 0;
+  // --air scattering: the aerial perspective (render/aerial_textures.h) instead of the fog; the
+  // terrain blends into the sky behind it from fogStart to fogEnd (the view's edge band).
+  bool scattering = false;
+  GLuint aerialInscatter = 0, aerialTransmittance = 0;
+  float aerialReach = 1.0f;  // metres: the distance of the tables' last slice
 };
 
-// Sets the uniforms of shaders/lit_surface.glsl (uSun*, uAmbient, uFog*, uSky on unit 0,
-// uLogDepth for `farPlane` metres) on the program in use.
+// Sets the uniforms of shaders/lit_surface.glsl (uSun*, uAmbient, uFog*, uSky on unit 0, the
+// aerial perspective on units 2 and 3, uLogDepth for `farPlane` metres) on the program in use.
 void setLightingUniforms(const ShaderProgram& program, const Lighting& light, float farPlane);
 
 }  // namespace sky

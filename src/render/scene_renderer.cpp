@@ -1,5 +1,7 @@
 #include "render/scene_renderer.h"
 
+#include <utility>
+
 #include "render/frame.h"
 #include "render/imgui_renderer.h"
 
@@ -10,6 +12,9 @@ bool SceneRenderer::init(const TerrainParams& terrain, const std::string& shader
   if (!terrain_.init(terrain, shaderDir, error)) return false;
   if (!sky_.init(shaderDir, error)) return false;  // re-uploads the last baked sky
   lighting_.skyTexture = sky_.texture();           // the fog takes the sky's colour
+  aerial_.init();                                  // re-uploads the last tables
+  lighting_.aerialInscatter = aerial_.inscatter();
+  lighting_.aerialTransmittance = aerial_.transmittance();
   if (!aircraft_.init(shaderDir, error)) return false;
   driver_ = glRendererName();
   hud_ = imguiRendererInit();
@@ -25,6 +30,7 @@ void SceneRenderer::release() {
   hud_ = false;
   terrain_.release();
   sky_.release();
+  aerial_.release();
   aircraft_.release();
 }
 
@@ -33,12 +39,27 @@ void SceneRenderer::setSky(const SkyState& sky) {
   lighting_.sunColour = sky.sunColour;
   lighting_.ambient = sky.ambient;
   lighting_.fogColour = sky.horizonColour;
+  lighting_.scattering = false;
   sky_.setSky(sky);  // bakes the cube map: its horizon is this fog colour
+  setFog(range_);
+}
+
+void SceneRenderer::setAir(const AirTables& tables, SkyCubemap sky) {
+  lighting_.sunDirection = tables.state.sunDirection;
+  lighting_.sunColour = tables.state.sunColour;
+  lighting_.ambient = tables.state.ambient;
+  lighting_.fogColour = tables.state.horizonColour;
+  lighting_.scattering = true;
+  lighting_.aerialReach = static_cast<float>(tables.distance);
+  aerial_.set(tables);
+  sky_.setCubemap(std::move(sky));
+  setFog(range_);
 }
 
 void SceneRenderer::setFog(const ViewRange& range) {
-  lighting_.fogStart = static_cast<float>(range.fogStart);
-  lighting_.fogEnd = static_cast<float>(range.fogEnd);
+  range_ = range;
+  lighting_.fogStart = static_cast<float>(lighting_.scattering ? range.edgeStart : range.fogStart);
+  lighting_.fogEnd = static_cast<float>(lighting_.scattering ? range.edgeEnd : range.fogEnd);
 }
 
 DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& view) {

@@ -8,9 +8,11 @@
 
 #include "core/flight/flight_model.h"
 #include "core/math/camera.h"
+#include "core/sky/air_tables.h"
 #include "core/sky/sky_model.h"
 #include "core/terrain/terrain_changes.h"
 #include "core/terrain/view_range.h"
+#include "render/aerial_textures.h"
 #include "render/aircraft_renderer.h"
 #include "render/lighting.h"
 #include "render/sky_renderer.h"
@@ -37,8 +39,12 @@ class SceneRenderer {
   bool init(const TerrainParams& terrain, const std::string& shaderDir, std::string& error);
   void release();
 
-  void setSky(const SkyState& sky);  // sun, ambient, fog colour and the sky cube map
-  void setFog(const ViewRange& range);
+  // --air fog: sun, ambient, fog colour and the gradient sky's cube map, for a time of day.
+  void setSky(const SkyState& sky);
+  // --air scattering: the lighting, the sky cube map and the aerial perspective, all from the
+  // atmosphere's tables.
+  void setAir(const AirTables& tables, SkyCubemap sky);
+  void setFog(const ViewRange& range);  // the fog's distances, or the world's edge band
   void applyTerrain(TerrainChanges& changes) { terrain_.apply(changes); }
 
   // Clears the framebuffer and draws the scene (the sky last). Nothing for a 0 x 0 one.
@@ -54,7 +60,9 @@ class SceneRenderer {
   TerrainRenderer terrain_;
   SkyRenderer sky_;
   AircraftRenderer aircraft_;
+  AerialTextures aerial_;
   Lighting lighting_;
+  ViewRange range_;
   std::string driver_;
   bool hud_ = false;
 };

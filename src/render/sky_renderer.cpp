@@ -1,5 +1,7 @@
 #include "render/sky_renderer.h"
 
+#include <utility>
+
 #include <glm/matrix.hpp>  // inverse
 
 namespace sky {
@@ -50,6 +52,11 @@ bool SkyRenderer::init(const std::string& shaderDir, std::string& error) {
 
 void SkyRenderer::setSky(const SkyState& sky) {
   cubemap_ = bakeSkyCubemap(sky);
+  if (texture_) upload();
+}
+
+void SkyRenderer::setCubemap(SkyCubemap cubemap) {
+  cubemap_ = std::move(cubemap);
   if (texture_) upload();
 }
 

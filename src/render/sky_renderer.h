@@ -1,4 +1,4 @@
-// Draws the sky: a cube map baked on the CPU (core/sky_cubemap.h), looked up along each
+// Draws the sky: a cube map baked on the CPU (core/sky/sky_cubemap.h, air_tables.h), looked up along each
 // pixel's view ray by one screen-covering triangle, after everything else, at the far plane. Keeps the baked faces so a lost GL context
 // can be rebuilt without baking again.
 #pragma once
@@ -25,8 +25,10 @@ class SkyRenderer {
   void release();
   // Creates the GL objects (again after a lost context) and uploads the last baked sky.
   bool init(const std::string& shaderDir, std::string& error);
-  // Bakes the sky for a time of day (a few ms) and uploads it.
+  // Bakes the gradient sky for a time of day (a few ms) and uploads it (--air fog).
   void setSky(const SkyState& sky);
+  // Uploads a sky baked elsewhere (--air scattering: core/sky/air_tables.h).
+  void setCubemap(SkyCubemap cubemap);
   // Last in the frame (before the HUD): fills the pixels nothing else covered.
   void draw(const Camera& camera);
   GLuint texture() const { return texture_; }  // the cube map, for the fog (render/lighting.h)

@@ -12,7 +12,7 @@ namespace sky {
 
 namespace {
 
-constexpr GLuint kTileUnit = 1;  // texture unit of the tile pages (0 is the sky: lighting.h)
+constexpr GLuint kTileUnit = 1;  // texture unit of the tile pages (0 is the sky, 2 and 3 the air: lighting.h)
 constexpr int kMaxLayersPerPage = 512;
 
 double positiveModulo(double v, double period) {

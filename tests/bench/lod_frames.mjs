@@ -5,7 +5,8 @@
 // triangles, patches by level, terrain GPU memory and frame ms once the view has loaded, with
 // the growth per doubling. Then the fragment cost of the ground's close-up detail (--detail, the
 // continents): frame ms with it on and off, from the same low camera over land (cockpit view, 50 m
-// up), the two interleaved three times in this one run, as medians and their ratio. Figures
+// up), the two interleaved three times in this one run, as medians and their ratio. The same for
+// the air (--air scattering against fog), with the bake of the atmosphere's tables. Figures
 // only: nothing here is a test.
 //   node tests/bench/lod_frames.mjs --binary build/native/src/skyscape [--out DIR]
 import { spawnSync } from 'node:child_process';
@@ -76,19 +77,40 @@ function cpuSeconds(args) {
 }
 const settings = ['--hud', 'off', '--paused', 'on', '--settings', path.join(out, 'settings.ini')];
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
-const wall = { on: [], off: [] }, cpu = { on: [], off: [] };
-for (let round = 0; round < 3; ++round) {
-  for (const detail of ['on', 'off']) {
-    const loaded = run(`detail-${detail}-${round}`, ['--detail', detail, ...low.slice(4)], low.slice(0, 4));
-    wall[detail].push(loaded.recentFrameMs);
-    const args = [...settings, ...low, '--detail', detail];
-    const steady = cpuSeconds([...args, '--frames', String(loaded.frames + 200)]) - cpuSeconds([...args, '--frames', String(loaded.frames)]);
-    cpu[detail].push((steady / 200) * 1000);
-  }
-}
 const list = (v) => v.map((x) => x.toFixed(1)).join(' ');
-console.log('ground detail (continents, 1280x720, cockpit 50 m over a forest, 2 km view, MSAA off):');
-for (const [label, m] of [['CPU ms/frame', cpu], ['wall ms/frame', wall]]) {
-  const [on, off] = [median(m.on), median(m.off)];
-  console.log(`${label.padStart(14)}  on ${list(m.on)}, off ${list(m.off)}; medians ${on.toFixed(1)} / ${off.toFixed(1)} = x${(on / off).toFixed(2)}`);
+
+/* Steady frames of `camera` + `flags` with `--name` set to each of `values`, interleaved three times. */
+function compare(title, name, values, camera, flags) {
+  const wall = Object.fromEntries(values.map((v) => [v, []])), cpu = Object.fromEntries(values.map((v) => [v, []]));
+  const loadedStats = {};
+  for (let round = 0; round < 3; ++round) {
+    for (const value of values) {
+      const loaded = run(`${name}-${value}-${round}`, [`--${name}`, value, ...flags], camera);
+      loadedStats[value] = loaded;
+      wall[value].push(loaded.recentFrameMs);
+      const args = [...settings, ...camera, ...flags, `--${name}`, value];
+      const steady = cpuSeconds([...args, '--frames', String(loaded.frames + 200)]) - cpuSeconds([...args, '--frames', String(loaded.frames)]);
+      cpu[value].push((steady / 200) * 1000);
+    }
+  }
+  console.log(`${title}:`);
+  const [a, b] = values;
+  for (const [label, m] of [['CPU ms/frame', cpu], ['wall ms/frame', wall]]) {
+    const [x, y] = [median(m[a]), median(m[b])];
+    console.log(`${label.padStart(14)}  ${a} ${list(m[a])}, ${b} ${list(m[b])}; medians ${x.toFixed(1)} / ${y.toFixed(1)} = x${(x / y).toFixed(2)}`);
+  }
+  return loadedStats;
 }
+
+compare('ground detail (continents, 1280x720, cockpit 50 m over a forest, 2 km view, MSAA off)', 'detail', ['on', 'off'],
+  low.slice(0, 4), low.slice(4));
+
+// The air (--air): the aerial perspective's per-fragment cost against the linear fog, and the
+// bake of the atmosphere's tables (a person's clock, from the stats: the atmosphere's own tables
+// and the clouds once, then each bake of the sky view, the aerial perspective and the cube map).
+const air = compare('air (continents, 1280x720, chase view 800 m up over the plains, 20 km view, MSAA off)', 'air',
+  ['scattering', 'fog'], ['--pos', '-3000,800,3000', '--heading', '200'],
+  ['--terrain', 'continents', '--view', '20000', '--lod', 'on', '--msaa', 'off', '--width', '1280', '--height', '720']);
+const s = air.scattering;
+console.log(`air bake: the atmosphere's own tables and the clouds ${s.airSetupMs.toFixed(1)} ms once, then ` +
+  `${s.airBakeMs.toFixed(1)} ms a bake (${s.airBakes} in that run)`);

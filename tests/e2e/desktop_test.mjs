@@ -561,8 +561,11 @@ test('r. sea ripples do not repeat every 256 m, and repeat exactly every 4096 m'
 test('s. from high up the coast has an unbroken band of sand', async (t) => {
   const { image } = await continentsStill(t, 'coast', ['--pos', '-3000,3000,-4000', '--heading', '90'],
     { width: 640, height: 360, view: 30000 });
-  const water = (p) => p.b > p.r + 25 && p.b > 60 && p.g < p.b;
-  const sand = (p) => p.r > p.b + 30 && p.r >= p.g - 8 && p.r > 90;
+  // Through 3 km of air (--air scattering) the land turns blue-green and the sand pale grey (with
+  // the fog's painted sky they kept their green and yellow): water is the clearly blue (g well
+  // below b), sand the bright and not bluish.
+  const water = (p) => p.b > p.r + 25 && p.b > 60 && p.g < p.b - 30;
+  const sand = (p) => p.r > 90 && p.r >= p.b - 10 && p.r >= p.g - 8;
   let coasts = 0, sandy = 0;
   for (let y = Math.floor(image.height * 0.72); y < image.height; ++y) {
     for (const step of [1, -1]) {
@@ -668,6 +671,75 @@ test('u. the HUD is compact on a small view, H cycles it and the choice is kept'
   assert.equal(kept.hudLayout, 'hidden', 'the next run forgot the hidden HUD');
   const back = await run('hud-back', 1280, 720, '0.3 press H\n0.4 release H\n');
   assert.equal(back.hudLayout, 'full', 'H on the hidden HUD brings the full one');
+});
+
+// The air (--air, core/sky/air_preset.h): scattering, the default, bakes the atmosphere's tables
+// (at start, and again for a new time of day, altitude band or view distance) and says what they
+// cost; fog, the original design's, bakes none; a bad value is a usage error like any other.
+test('v. --air scattering bakes its tables and reports them, --air fog bakes none, a bad value exits 2', async (t) => {
+  const at = [...SMALL, '--pos', overLand(300).join(','), '--heading', String(LAND.heading), '--time', '12'];
+  const scattering = await runFrames(t, 'air-scattering', at, 3);
+  t.note(`scattering: ${scattering.airBakes} bake(s), the last ${scattering.airBakeMs.toFixed(1)} ms, ` +
+    `the atmosphere's own tables ${scattering.airSetupMs.toFixed(1)} ms (a person's clock: reported, not judged)`);
+  assert.equal(scattering.air, 'scattering', 'the default air is not scattering');
+  assert.ok(scattering.airBakes >= 1 && scattering.airBakeMs > 0 && scattering.airSetupMs > 0, 'no bake reported');
+  const fog = await runFrames(t, 'air-fog', [...at, '--air', 'fog'], 3);
+  assert.equal(fog.air, 'fog');
+  assert.equal(fog.airBakes, 0, '--air fog baked the atmosphere');
+
+  const result = await t.run(['--air', 'smog']);
+  t.note(`--air smog: exit ${result.code}, "${firstLine(result.stderr)}"`);
+  expectExit(result, 2, '--air smog');
+  const lines = result.stderr.split('\n');
+  assert.equal(lines[0], "skyscape: invalid value 'smog' for --air (expected scattering or fog)");
+  assert.match(lines[1] ?? '', /^usage:/, `no usage after the error: "${lines[1]}"`);
+});
+
+/* The clear sky between the clouds in the top `rows` (a fraction): the mean of the tenth of its pixels bluest against red. */
+function clearSky(image, rows) {
+  const pixels = [];
+  for (let y = 0; y < Math.floor(image.height * rows); ++y) {
+    for (let x = 0; x < image.width; ++x) {
+      const i = (y * image.width + x) * image.channels;
+      pixels.push({ r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] });
+    }
+  }
+  pixels.sort((p, q) => (q.b - q.r) - (p.b - p.r));
+  const bluest = pixels.slice(0, Math.max(1, Math.floor(pixels.length / 10)));
+  const mean = (k) => Math.round(bluest.reduce((sum, p) => sum + p[k], 0) / bluest.length);
+  return { r: mean('r'), g: mean('g'), b: mean('b') };
+}
+
+// The sky follows the time of day (the model's, not a painted gradient): a blue sky overhead at
+// noon, a warm horizon towards the setting sun, a dark blue one at dusk. And the tables follow
+// the eye: a climb of a few hundred metres bakes them again for the new altitude.
+test('w. the sky follows --time from noon to dusk, and a climb bakes the air again', async (t) => {
+  const still = async (name, time) => {
+    const png = path.join(t.out, `${name}.png`);
+    fs.rmSync(png, { force: true });
+    const s = await runFrames(t, name, [...SMALL, '--pos', overLand(300).join(','), '--heading', '180', '--time', String(time),
+      '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--screenshot', png], 3);
+    const image = decodePng(fs.readFileSync(png));
+    const top = clearSky(image, 0.1);
+    const horizon = meanColour(image, { x0: 0, y0: 0.42, x1: 1, y1: 0.48 });
+    t.note(`${time} h: clear sky overhead ${show(top)}, just above the horizon ${show(horizon)}`);
+    return { s, top, horizon };
+  };
+  const noon = await still('air-noon', 12), sunset = await still('air-sunset', 17.8), dusk = await still('air-dusk', 18.4);
+  assert.ok(noon.top.b > noon.top.r + 60, `the noon sky is not blue: ${show(noon.top)}`);
+  assert.ok(noon.horizon.b > noon.horizon.r && luminance(noon.horizon) > luminance(noon.top), 'the noon horizon is not pale blue');
+  assert.ok(sunset.horizon.r > sunset.horizon.b + 30, `the horizon below the setting sun is not warm: ${show(sunset.horizon)}`);
+  assert.ok(sunset.top.b > sunset.top.r, `the evening sky overhead is not blue: ${show(sunset.top)}`);
+  assert.ok(dusk.top.b > dusk.top.r && luminance(dusk.top) < luminance(noon.top) / 3,
+    `the dusk sky is not a dark blue: ${show(dusk.top)}`);
+
+  const script = path.join(t.out, 'climb.txt');
+  fs.writeFileSync(script, '0.0 axis pitch 1\n1.5 axis pitch 0\n');
+  const climb = await runFrames(t, 'air-climb', [...SMALL, '--pos', overLand(300).join(','), '--heading', String(LAND.heading),
+    '--dt', '0.05', '--script', script], 200);
+  t.note(`after ${climb.simTime.toFixed(1)} s: ${climb.position[1].toFixed(0)} m up, ${climb.airBakes} bakes`);
+  assert.ok(climb.position[1] > 500, `the plane did not climb: ${showStats(climb)}`);
+  assert.ok(climb.airBakes >= 2, 'a climb of more than 200 m did not bake the air again');
 });
 
 // ---- Runner ------------------------------------------------------------------------------------

@@ -35,6 +35,10 @@ const SCENES = [
   { name: 'diagonal', flags: { seed: 1, pos: '-200,140,60', heading: 45, time: 15.5 }, check: checkDiagonal },
   // Low over water looking west into a low sun: the sun's glint on the water.
   { name: 'glint', flags: { seed: 1, pos: '1400,25,0', heading: 180, time: 17 }, check: checkGlint },
+  // --air scattering (the default) at a 50 km view: the far edge of the world melts into the
+  // sky, at noon looking east and at sunset looking west into the sun.
+  { name: 'air-noon', flags: { seed: 1, pos: '0,2000,0', heading: 0, time: 12, view: 50000 }, check: checkAirNoon },
+  { name: 'air-sunset', flags: { seed: 1, pos: '0,2000,0', heading: 180, time: 17.7, view: 50000 }, check: checkAirSunset },
 ];
 
 // ---- What a person sees -----------------------------------------------------------------------
@@ -95,10 +99,86 @@ function checkDiagonal(image, t) {
 
 function checkGlint(image, t) {
   checkSkyAndGround(image, t);
-  // The glint: near-white pixels on the water below the horizon, around the sun's bearing.
-  const glint = countPixels(image, region(0.2, 0.5, 0.8, 0.8), (p) => luminance(p) > 195 && p.b > 150);
+  // The glint: bright pixels on the water below the horizon, around the sun's bearing, in the
+  // colour of the sun at 17:00, which the air (--air scattering) makes warm: no bluer than red.
+  const glint = countPixels(image, region(0.2, 0.5, 0.8, 0.8), (p) => luminance(p) > 170 && p.r >= p.b);
   t.note(`${glint} glint pixels below the horizon`);
   assert.ok(glint >= 20, `no sun glint on the water (${glint} bright pixels below the horizon)`);
+}
+
+// The far edge (--air scattering): the camera is level (paused at the start), so the horizon
+// is the middle row, and at 360 rows (60 degrees) level ground d metres away and h below the eye
+// lies 311.8 h / d rows below it. From 2000 m the end of a 50 km view (the terrain blends into
+// the sky behind it from 0.5 to 0.92 of it: core/terrain/view_range.h), 42 to 52 km away, is
+// rows +12..+15; ground 8 to 13 km away rows +48..+77. Strip by strip (16 of them), the sky just
+// above the horizon (rows -6..-2) and the terrain at the far edge must be the same colour within
+// AIR_EDGE_BOUND (the sum of the three channels' differences, 0..765), and from above the horizon
+// to past the far edge (rows -12..+18) no row may step from the next by more than AIR_STEP_BOUND
+// (row means): no fog edge, no seam. Measured here: edge 10 to 17, steps 5 (noon) and 19 (sunset,
+// the haze's gradient over the blend); with the blend left out of shaders/lit_surface.glsl the
+// sunset's edge differs from the sky by about 90 and steps by about 40 at the world's end.
+const AIR_EDGE_BOUND = 24;
+const AIR_STEP_BOUND = 30;
+
+function rowsMean(image, y0, y1, x0 = 0, x1 = image.width) {
+  const sum = { r: 0, g: 0, b: 0 };
+  for (let y = y0; y <= y1; ++y) {
+    for (let x = x0; x < x1; ++x) {
+      const p = pixel(image, x, y);
+      sum.r += p.r;
+      sum.g += p.g;
+      sum.b += p.b;
+    }
+  }
+  const n = (y1 - y0 + 1) * (x1 - x0);
+  return { r: Math.round(sum.r / n), g: Math.round(sum.g / n), b: Math.round(sum.b / n) };
+}
+
+function checkAirEdge(image, t) {
+  const mid = image.height / 2;
+  let total = 0, worst = 0;
+  const strips = 16;  // columns in strips of 40 px, each compared on its own
+  for (let i = 0; i < strips; ++i) {
+    const x0 = Math.floor(i * image.width / strips), x1 = Math.floor((i + 1) * image.width / strips);
+    const d = colourDistance(rowsMean(image, mid - 6, mid - 2, x0, x1), rowsMean(image, mid + 12, mid + 15, x0, x1));
+    total += d;
+    worst = Math.max(worst, d);
+  }
+  const sky = rowsMean(image, mid - 6, mid - 2), edge = rowsMean(image, mid + 12, mid + 15);
+  let step = 0;
+  for (let y = mid - 12; y < mid + 18; ++y) {
+    step = Math.max(step, colourDistance(rowsMean(image, y, y), rowsMean(image, y + 1, y + 1)));
+  }
+  t.note(`sky above the horizon ${show(sky)}, far edge ${show(edge)}: per strip ${(total / strips).toFixed(1)} on average, ` +
+         `${worst} at most (bound ${AIR_EDGE_BOUND}); largest step between rows around the horizon ${step} (bound ${AIR_STEP_BOUND})`);
+  assert.ok(worst <= AIR_EDGE_BOUND, `the far edge of the terrain differs from the sky above it by ${worst}: a fog edge`);
+  assert.ok(step <= AIR_STEP_BOUND, `a step of ${step} between rows at the horizon: a visible edge`);
+  return { sky, edge, mid };
+}
+
+function checkAirNoon(image, t) {
+  const sky = meanColour(image, region(0.0, 0.0, 1.0, 0.08));
+  const { edge, mid } = checkAirEdge(image, t);
+  t.note(`sky overhead ${show(sky)}`);
+  assert.ok(sky.b > sky.r + 60 && sky.b > 150, `the noon sky overhead is not blue: ${show(sky)}`);
+  assert.ok(edge.b > edge.r, `the horizon at noon is not pale blue: ${show(edge)}`);
+  // The aerial perspective: ground 8 to 13 km away is nearer the horizon's colour than the ground
+  // 3.5 to 4 km away (the bottom rows, either side of the aircraft).
+  const bottom = Math.floor(image.height * 0.9), third = Math.floor(image.width / 3);
+  const far = rowsMean(image, mid + 48, mid + 77);
+  const left = rowsMean(image, bottom, image.height - 1, 0, third), right = rowsMean(image, bottom, image.height - 1, 2 * third, image.width);
+  const near = { r: (left.r + right.r) / 2, g: (left.g + right.g) / 2, b: (left.b + right.b) / 2 };
+  t.note(`ground 8-13 km away ${show(far)}, near ground ${show(near)}`);
+  assert.ok(colourDistance(far, edge) < colourDistance(near, edge), 'the far ground is not nearer the horizon colour');
+}
+
+function checkAirSunset(image, t) {
+  const { edge } = checkAirEdge(image, t);
+  // Looking into the setting sun: a warm, bright horizon, a darker and bluer sky above.
+  const high = meanColour(image, region(0.0, 0.0, 1.0, 0.08));
+  t.note(`sky overhead ${show(high)}`);
+  assert.ok(edge.r > edge.b + 40, `the horizon below the setting sun is not red-orange: ${show(edge)}`);
+  assert.ok(high.b > high.r && luminance(high) < luminance(edge), `the sky overhead is not a darker blue: ${show(high)}`);
 }
 
 /* Mean absolute difference per channel, and the fraction of pixels far apart. */

@@ -813,6 +813,62 @@ test('w. a screen-sized page at devicePixelRatio 1 and 2 draws the whole scene a
   }
 });
 
+// The air in the page (?air=, the same option as the desktop's --air): fog is the original
+// design's linear fog, which bakes no atmosphere; a bad value is a warning and the default
+// (scattering) stays, its tables baked and their cost in the stats.
+test('x. ?air=fog gives the linear fog, ?air=smog a warning and the scattering air', async (t) => {
+  const { page, errors } = await t.open({ options: SMALL });
+  await page.goto(`${url}?${NEAR}&air=fog`);
+  await expectRunning(page, timeoutMs);
+  const fog = await waitForFrames(page, 3, timeoutMs);
+  t.note(`air=fog: ${fog.air}, ${fog.airBakes} bakes`);
+  assert.equal(fog.air, 'fog');
+  assert.equal(fog.airBakes, 0, 'the fog baked the atmosphere');
+
+  await page.goto(`${url}?${NEAR}&air=smog`);
+  await expectRunning(page, timeoutMs);
+  const banner = page.locator('#warning');
+  await banner.waitFor({ state: 'visible', timeout: timeoutMs });
+  const text = await banner.innerText();
+  t.note(`banner: ${JSON.stringify(text)}`);
+  assert.match(text, /'air'/, 'the warning does not name the air');
+  const scattering = await waitForFrames(page, 3, timeoutMs);
+  t.note(`air=smog: ${scattering.air}, ${scattering.airBakes} bake(s), the last ${scattering.airBakeMs.toFixed(1)} ms, ` +
+    `the atmosphere's own tables ${scattering.airSetupMs.toFixed(1)} ms (reported, not judged)`);
+  assert.equal(scattering.air, 'scattering', 'a bad value did not keep the default');
+  assert.ok(scattering.airBakes >= 1 && scattering.airBakeMs > 0, 'no bake reported');
+  assertNoErrors(errors);
+});
+
+// The HUD's "Scattering air" checkbox (the last of the settings panel, in ImGui's fixed layout
+// at devicePixelRatio 1, as in test s) turns the fog on, and the choice is saved: after a reload
+// the page draws the fog.
+test('y. the HUD\'s air checkbox switches to the fog, and the choice is kept after a reload', async (t) => {
+  const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await expectRunning(page, timeoutMs);
+  const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
+  await frame(2);
+  assert.equal((await stats(page)).air, 'scattering');
+  await page.mouse.click(60, 231);  // the "Settings" header opens the panel
+  await frame(3);
+  await page.screenshot({ path: path.join(t.out, 'settings-air.png') });
+  await page.mouse.click(AIR_CHECKBOX.x, AIR_CHECKBOX.y);
+  const switched = await frame(3);
+  t.note(`after the click: ${switched.air}`);
+  assert.equal(switched.air, 'fog', 'the checkbox did not switch the air to the fog');
+  const stored = await page.evaluate(() => localStorage.getItem('skyscape.settings'));
+  assert.match(stored ?? '', /^air=fog$/m, 'the choice was not saved');
+
+  await page.reload();
+  await expectRunning(page, timeoutMs);
+  const after = await waitForFrames(page, 1, timeoutMs);
+  t.note(`after the reload: ${after.air}`);
+  assert.equal(after.air, 'fog', 'the reloaded page forgot the fog');
+  assertNoErrors(errors);
+});
+const AIR_CHECKBOX = { x: 27, y: 523 };  // its box, below "Ground detail"
+
 runSuite({
   suite: 'page',
   script: 'page_test',

@@ -45,6 +45,10 @@ std::string toJson(const FrameReport& r) {
       .add("terrainMB", r.terrainMB)
       .add("lod", r.lod)
       .add("detail", r.detail)
+      .add("air", r.air)
+      .add("airSetupMs", r.airSetupMs)
+      .add("airBakeMs", r.airBakeMs)
+      .add("airBakes", r.airBakes)
       .add("patches", r.patches())
       .addArray("patchesPerLevel", std::vector<double>(r.patchesPerLevel.begin(), r.patchesPerLevel.end()))
       .addArray("cameraPosition", {r.cameraPosition.x, r.cameraPosition.y, r.cameraPosition.z});

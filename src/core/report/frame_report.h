@@ -54,6 +54,12 @@ struct FrameReport {
   double terrainMB = 0;              // GPU memory the terrain holds (MiB)
   bool lod = false;                  // the quadtree level of detail is on
   bool detail = false;               // the ground's close-up detail is on (the setting)
+  std::string air;                   // scattering or fog (core/sky/air_preset.h)
+  // --air scattering, a person's clock: the atmosphere's own tables and the clouds (once), the last bake of the
+  // sky, the aerial perspective and the sky cube map (at start, on a new time of day, altitude
+  // band or view distance), and how many bakes there were.
+  double airSetupMs = 0, airBakeMs = 0;
+  long long airBakes = 0;
   std::vector<int> patchesPerLevel;  // terrain patches drawn, by level (finest first)
   int patches() const {
     int n = 0;
