@@ -40,9 +40,8 @@ const float kLitExposure = 2.0;
 // into the sky's linear space (its power uAirGamma) and taken as a radiance, dimmed by the
 // transmittance, the in-scattered light added, and the sum mapped to the display as the sky is
 // (1 - exp(-exposure L), power 1 / gamma); so a far surface, all in-scattered light, is the colour
-// of the sky along its ray. Over
-// the view's last stretch (uFogStart..uFogEnd here) the rest of the way to the sky behind it is
-// blended in, so the loaded edge never shows.
+// of the sky along its ray. From half the view to its loaded edge (uFogStart..uFogEnd here) the
+// rest of the way to the sky behind it is blended in, so the world's end never shows.
 vec4 aerialPerspective(vec3 lit, vec3 relative) {
   float metres = length(relative);
   vec3 dir = relative / max(metres, 1e-3);
@@ -57,7 +56,7 @@ vec4 aerialPerspective(vec3 lit, vec3 relative) {
   vec3 at = (vec3(azimuth * (size.x - 1.0), level * (size.y - 1.0), max(slice, 0.0)) + 0.5) / size;
   vec3 inscatter = texture(uAerialInscatter, at).rgb * near;
   vec3 through = mix(vec3(1.0), texture(uAerialTransmittance, at.yz).rgb, near);
-  // The lit colour as a radiance the display mapping turns back into itself, about, at 2x.
+  // The lit colour as a radiance: the display mapping gives a dark colour back about twice as bright.
   vec3 radiance = kLitExposure * pow(clamp(lit, 0.0, 1.0), vec3(uAirGamma));
   vec3 seen = pow(1.0 - exp(-(radiance * through + uAirExposure * inscatter)), vec3(1.0 / uAirGamma));
   float edge = smoothstep(uFogStart, uFogEnd, metres);
