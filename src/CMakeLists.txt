@@ -17,6 +17,8 @@ add_library(skyscape_core STATIC
   core/report/frame_report.cpp
   core/report/stats.cpp
   core/sim/simulation.cpp
+  core/sky/air_tables.cpp
+  core/sky/atmosphere.cpp
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp
   core/terrain/classic_kernel.cpp
@@ -85,6 +87,7 @@ add_custom_command(
 
 # Render: the only code that calls GL.
 add_library(skyscape_render STATIC
+  render/aerial_textures.cpp
   render/aircraft_renderer.cpp
   render/frame.cpp
   render/imgui_renderer.cpp
