@@ -22,6 +22,8 @@ add_library(skyscape_core STATIC
   core/terrain/classic_kernel.cpp
   core/terrain/classic_kernel_scalar.cpp
   core/terrain/continents.cpp
+  core/terrain/continents_kernel.cpp
+  core/terrain/continents_kernel_scalar.cpp
   core/terrain/lod_selection.cpp
   core/terrain/terrain.cpp
   core/terrain/terrain_colour.cpp
@@ -31,17 +33,20 @@ add_library(skyscape_core STATIC
   core/terrain/tile_texels.cpp
   core/terrain/view_range.cpp)
 target_include_directories(skyscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The classic tile kernel per instruction set (core/terrain/classic_kernel.h). x86-64: SSE2 (the
+# The tile kernels per instruction set (core/terrain/classic_kernel.h, continents_kernel.h). x86-64: SSE2 (the
 # baseline) and AVX2, which only its own file is compiled for (no -mfma: no fused multiply-add)
 # and which runs only where the CPU has it. WebAssembly: SIMD128, which the page checks for
 # before it loads (web/skyscape-shell.js).
 if(EMSCRIPTEN)
-  target_sources(skyscape_core PRIVATE core/terrain/classic_kernel_simd128.cpp)
-  set_source_files_properties(core/terrain/classic_kernel_simd128.cpp PROPERTIES COMPILE_OPTIONS -msimd128)
+  target_sources(skyscape_core PRIVATE core/terrain/classic_kernel_simd128.cpp core/terrain/continents_kernel_simd128.cpp)
+  set_source_files_properties(core/terrain/classic_kernel_simd128.cpp core/terrain/continents_kernel_simd128.cpp
+                              PROPERTIES COMPILE_OPTIONS -msimd128)
   target_compile_definitions(skyscape_core PRIVATE SKYSCAPE_SIMD_WASM=1)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_sources(skyscape_core PRIVATE core/terrain/classic_kernel_sse2.cpp core/terrain/classic_kernel_avx2.cpp)
-  set_source_files_properties(core/terrain/classic_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  target_sources(skyscape_core PRIVATE core/terrain/classic_kernel_sse2.cpp core/terrain/classic_kernel_avx2.cpp
+                                       core/terrain/continents_kernel_sse2.cpp core/terrain/continents_kernel_avx2.cpp)
+  set_source_files_properties(core/terrain/classic_kernel_avx2.cpp core/terrain/continents_kernel_avx2.cpp
+                              PROPERTIES COMPILE_OPTIONS -mavx2)
   target_compile_definitions(skyscape_core PRIVATE SKYSCAPE_SIMD_X86=1)
 endif()
 target_link_libraries(skyscape_core PUBLIC skyscape_glm)

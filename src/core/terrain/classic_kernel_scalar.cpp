@@ -1,32 +1,9 @@
 // The classic kernel one vertex at a time: the reference every SIMD path must equal bit for bit.
-#include <cmath>  // std::sqrt: correctly rounded
 
 #include "core/terrain/classic_kernel_lanes.h"
+#include "core/terrain/simd_lanes_scalar.h"
 
 namespace sky::classic_kernel {
-namespace {
-
-struct ScalarLanes {
-  using D = double;
-  using F = float;
-  static constexpr int kDoubles = 1, kFloats = 1;
-  static D load(const double* p) { return *p; }
-  static void store(double* p, D v) { *p = v; }
-  static void store(float* p, F v) { *p = v; }
-  static D set(double x) { return x; }
-  static F set(float x) { return x; }
-  static F floats(const double* p) { return static_cast<float>(*p); }
-  static F negate(F v) { return -v; }
-  static F sqrt(F v) { return std::sqrt(v); }
-  static F maxOf(F x, F lo) { return x < lo ? lo : x; }
-  static F minOf(F x, F hi) { return hi < x ? hi : x; }
-  static void storeRgba(std::uint32_t* p, F r, F g, F b) {
-    *p = static_cast<std::uint32_t>(r) | static_cast<std::uint32_t>(g) << 8 | static_cast<std::uint32_t>(b) << 16 |
-         0xff000000u;
-  }
-};
-
-}  // namespace
 
 const Kernel kScalar = kernelOf<ScalarLanes>();
 

@@ -1,49 +1,9 @@
 // The classic kernel in SSE2 (every x86-64 CPU): 2 doubles, 4 floats per lane.
-#include <emmintrin.h>
 
 #include "core/terrain/classic_kernel_lanes.h"
+#include "core/terrain/simd_lanes_sse2.h"
 
 namespace sky::classic_kernel {
-namespace {
-
-struct D2 {
-  __m128d v;
-};
-inline D2 operator+(D2 a, D2 b) { return {_mm_add_pd(a.v, b.v)}; }
-inline D2 operator-(D2 a, D2 b) { return {_mm_sub_pd(a.v, b.v)}; }
-inline D2 operator*(D2 a, D2 b) { return {_mm_mul_pd(a.v, b.v)}; }
-
-struct F4 {
-  __m128 v;
-};
-inline F4 operator+(F4 a, F4 b) { return {_mm_add_ps(a.v, b.v)}; }
-inline F4 operator-(F4 a, F4 b) { return {_mm_sub_ps(a.v, b.v)}; }
-inline F4 operator*(F4 a, F4 b) { return {_mm_mul_ps(a.v, b.v)}; }
-inline F4 operator/(F4 a, F4 b) { return {_mm_div_ps(a.v, b.v)}; }
-
-struct Sse2Lanes {
-  using D = D2;
-  using F = F4;
-  static constexpr int kDoubles = 2, kFloats = 4;
-  static D load(const double* p) { return {_mm_loadu_pd(p)}; }
-  static void store(double* p, D v) { _mm_storeu_pd(p, v.v); }
-  static void store(float* p, F v) { _mm_storeu_ps(p, v.v); }
-  static D set(double x) { return {_mm_set1_pd(x)}; }
-  static F set(float x) { return {_mm_set1_ps(x)}; }
-  static F floats(const double* p) { return {_mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p + 2)))}; }
-  static F negate(F v) { return {_mm_xor_ps(v.v, _mm_set1_ps(-0.0f))}; }
-  static F sqrt(F v) { return {_mm_sqrt_ps(v.v)}; }
-  static F maxOf(F x, F lo) { return {_mm_max_ps(lo.v, x.v)}; }  // lo > x ? lo : x
-  static F minOf(F x, F hi) { return {_mm_min_ps(hi.v, x.v)}; }  // hi < x ? hi : x
-  static void storeRgba(std::uint32_t* p, F r, F g, F b) {
-    const __m128i rgba = _mm_or_si128(
-        _mm_or_si128(_mm_cvttps_epi32(r.v), _mm_slli_epi32(_mm_cvttps_epi32(g.v), 8)),
-        _mm_or_si128(_mm_slli_epi32(_mm_cvttps_epi32(b.v), 16), _mm_set1_epi32(static_cast<int>(0xff000000u))));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), rgba);
-  }
-};
-
-}  // namespace
 
 const Kernel kSse2 = kernelOf<Sse2Lanes>();
 

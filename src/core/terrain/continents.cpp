@@ -3,6 +3,8 @@
 #include <algorithm>  // std::clamp, std::fill
 #include <cmath>      // std::sqrt: IEEE 754 requires it correctly rounded (SSE2 sqrtsd, wasm f64.sqrt)
 
+#include "core/terrain/continents_kernel.h"
+
 namespace sky {
 
 namespace {
@@ -164,7 +166,7 @@ Jet Continents::octave(const Octave& o, double x, double z) const {
 
 double Continents::detailAmplitude(int i) { return std::ldexp(kDetailAmplitude, -i); }
 
-NoiseSample Continents::sample(double x, double z, int detailOctaves, NoiseSample* partials) const {
+Continents::Large Continents::largeShapes(double x, double z) const {
   // Land and sea.
   Jet continent;
   for (const Octave& o : continent_) continent = continent + o.amplitude * octave(o, x, z);
@@ -196,12 +198,16 @@ NoiseSample Continents::sample(double x, double z, int detailOctaves, NoiseSampl
   const Jet open = (constantJet(kPlainsRoughness) + (1.0 - kPlainsRoughness) * hills) *
                    (constantJet(kCoastRoughness) + (1.0 - kCoastRoughness) * inland);
   const Jet roughness = open + mask * (constantJet(kRangeRoughness) - open);
+  return {base + mountains, roughness};
+}
+
+NoiseSample Continents::sample(double x, double z, int detailOctaves, NoiseSample* partials) const {
+  const auto [large, roughness] = largeShapes(x, z);
 
   // Derivative-damped detail ("Elevated"): slope is k times the gradient of the undamped height
   // so far (base, mountains and the detail octaves up to this one) and curve its Jacobian, k
   // times the Hessian; each octave t counts with the weight w = 1 / (1 + |slope|^2), whose
   // gradient is -2 w^2 curve slope.
-  const Jet large = base + mountains;
   double sx = kDamping * large.ddx, sz = kDamping * large.ddz;
   double cxx = kDamping * large.dxx, cxz = kDamping * large.dxz, czz = kDamping * large.dzz;
   NoiseSample out{large.value, large.ddx, large.ddz};
@@ -224,6 +230,63 @@ NoiseSample Continents::sample(double x, double z, int detailOctaves, NoiseSampl
   }
   if (partials != nullptr) std::fill(partials + detailOctaves, partials + kDetailOctaves + 1, out);
   return out;
+}
+
+void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int kept[2], SimdPath path) const {
+  const continents_kernel::Kernel& kernel = continents_kernel::kernelFor(path);
+  // Whole lanes: the padding repeats the last point (evaluated, unused).
+  const int count = (b.count + kernel.lanes - 1) / kernel.lanes * kernel.lanes;
+  for (int i = b.count; i < count; ++i) {
+    b.x[i] = b.x[b.count - 1];
+    b.z[i] = b.z[b.count - 1];
+  }
+  for (int i = 0; i < count; ++i) {
+    const auto [large, roughness] = largeShapes(b.x[i], b.z[i]);
+    const double r[6] = {roughness.value, roughness.ddx, roughness.ddz, roughness.dxx, roughness.dxz, roughness.dzz};
+    for (int k = 0; k < 6; ++k) b.roughness[k][i] = r[k];
+    b.sx[i] = kDamping * large.ddx;
+    b.sz[i] = kDamping * large.ddz;
+    b.cxx[i] = kDamping * large.dxx;
+    b.cxz[i] = kDamping * large.dxz;
+    b.czz[i] = kDamping * large.dzz;
+    b.value[i] = large.value;
+    b.ddx[i] = large.ddx;
+    b.ddz[i] = large.ddz;
+  }
+  const continents_kernel::Lattice lattice{b.tx, b.tz, {b.gx[0], b.gx[1], b.gx[2], b.gx[3]}, {b.gz[0], b.gz[1], b.gz[2], b.gz[3]}};
+  const continents_kernel::State state{{b.roughness[0], b.roughness[1], b.roughness[2], b.roughness[3], b.roughness[4], b.roughness[5]},
+                                       b.sx, b.sz, b.cxx, b.cxz, b.czz, b.value, b.ddx, b.ddz};
+  const auto keep = [&](int octaves) {
+    for (int k = 0; k < 2; ++k) {
+      if (std::clamp(kept[k], 0, kDetailOctaves) != octaves) continue;
+      std::copy(b.value, b.value + count, b.keptValue[k]);
+      std::copy(b.ddx, b.ddx + count, b.keptDdx[k]);
+      std::copy(b.ddz, b.ddz + count, b.keptDdz[k]);
+    }
+  };
+  detailOctaves = std::clamp(detailOctaves, 0, kDetailOctaves);
+  for (int octave = 0; octave < detailOctaves; ++octave) {
+    keep(octave);
+    const Octave& o = detail_[octave];
+    // The lattice lookup per point, as octave() and perlinNoiseJet form it.
+    for (int i = 0; i < count; ++i) {
+      const LatticeAxis ax = latticeAxis(o.fc * b.x[i] - o.fs * b.z[i] + o.shiftU);
+      const LatticeAxis az = latticeAxis(o.fs * b.x[i] + o.fc * b.z[i] + o.shiftV);
+      b.tx[i] = ax.t;
+      b.tz[i] = az.t;
+      const std::uint32_t g[4] = {latticeHash(o.seed, ax.cell, az.cell) & 7u, latticeHash(o.seed, ax.cell + 1, az.cell) & 7u,
+                                  latticeHash(o.seed, ax.cell, az.cell + 1) & 7u,
+                                  latticeHash(o.seed, ax.cell + 1, az.cell + 1) & 7u};
+      for (int k = 0; k < 4; ++k) {
+        b.gx[k][i] = kGradX[g[k]];
+        b.gz[k][i] = kGradZ[g[k]];
+      }
+    }
+    const continents_kernel::OctaveTerms terms{o.fc,           o.fs, o.fc * o.fc, o.fs * o.fs, 2.0 * o.fc * o.fs, o.fc * o.fs,
+                                               o.fc * o.fc - o.fs * o.fs, o.amplitude, kDamping};
+    kernel.addOctave(terms, lattice, count, state);
+  }
+  for (int octaves = detailOctaves; octaves <= kDetailOctaves; ++octaves) keep(octaves);
 }
 
 double Continents::moistureAt(double x, double z) const {

@@ -21,8 +21,23 @@
 #include <cstdint>
 
 #include "core/math/noise.h"
+#include "core/terrain/classic_kernel.h"  // SimdPath
 
 namespace sky {
+
+// Points for Continents::sampleBlock, and its working arrays: x, z and count in; the samples out.
+struct ContinentsBlock {
+  static constexpr int kPoints = 64;  // a multiple of every path's lanes
+  int count = 0;                      // points used, at most kPoints
+  double x[kPoints], z[kPoints];      // world metres
+  // sample(x, z, detailOctaves), and with kept[k] detail octaves (sample's partials[kept[k]]).
+  double value[kPoints], ddx[kPoints], ddz[kPoints];
+  double keptValue[2][kPoints], keptDdx[2][kPoints], keptDdz[2][kPoints];
+  // The detail loop's state (the roughness jet; the damping's slope and curve) and one octave's
+  // lattice lookups (continents_kernel.h).
+  double roughness[6][kPoints], sx[kPoints], sz[kPoints], cxx[kPoints], cxz[kPoints], czz[kPoints];
+  double tx[kPoints], tz[kPoints], gx[4][kPoints], gz[4][kPoints];
+};
 
 class Continents {
  public:
@@ -40,6 +55,10 @@ class Continents {
   NoiseSample sample(double x, double z, int detailOctaves, NoiseSample* partials = nullptr) const;
   // Detail octaves a tile of `level` evaluates: all at level 0, one fewer per level up, so the
   // finest has about two of the level's cells per wavelength (7.8 m at 4 m cells, 15.6 m at 8 m).
+  // sample() of the block's points in SIMD path `path` (the scalar one where this build or CPU lacks
+  // it): the detail octaves in its lanes (continents_kernel.h), the rest per point; every path
+  // gives sample()'s bits.
+  void sampleBlock(ContinentsBlock& block, int detailOctaves, const int kept[2], SimdPath path) const;
   static int detailOctavesAt(int level) { return level >= kDetailOctaves ? 0 : kDetailOctaves - (level < 0 ? 0 : level); }
   // Detail octaves the colours see (down to 125 m): the rock on steep ground and the snow line
   // follow the large shapes the same way at every level up to 3 (a 65 km view), so a patch's
@@ -69,6 +88,11 @@ class Continents {
     double amplitude = 0.0;
   };
   Jet octave(const Octave& o, double x, double z) const;
+  // The height before the detail octaves (land, sea and ranges) and the detail's roughness.
+  struct Large {
+    Jet height, roughness;
+  };
+  Large largeShapes(double x, double z) const;
   Jet octave(const Octave& o, const Jet& x, const Jet& z) const;  // on warped ground
 
   Octave continent_[kContinentOctaves];

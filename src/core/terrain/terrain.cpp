@@ -255,34 +255,42 @@ void Terrain::buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s
   out.maxHeight = maxH;
 }
 
-void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int level, TileScratch& s) const {
+void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int level, SimdPath path, TileScratch& s) const {
   const int n = params_.cellsPerTile + 1;
   const std::size_t count = static_cast<std::size_t>(n) * n;
   const int octaves = Continents::detailOctavesAt(level);
   const int coarser = Continents::detailOctavesAt(level + 1);
   const int tint = std::min(octaves, Continents::kColourOctaves);
+  const int kept[2] = {coarser, tint};
   for (std::vector<double>* v : {&s.value, &s.ddx, &s.ddz, &s.coarseDdx, &s.coarseDdz, &s.tintValue, &s.tintDdx, &s.tintDdz}) {
     v->resize(count);
   }
   s.coarseHeights.resize(count);
   s.moisture.resize(count);
-  NoiseSample partials[Continents::kDetailOctaves + 1];
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) {
+  s.continentsBlock.resize(1);
+  ContinentsBlock& b = s.continentsBlock.front();
+  for (std::size_t first = 0; first < count; first += ContinentsBlock::kPoints) {
+    b.count = static_cast<int>(std::min<std::size_t>(ContinentsBlock::kPoints, count - first));
+    for (int k = 0; k < b.count; ++k) {
       // World coordinates exactly as heightAt() is asked for them: origin + index * step.
-      const double x = origin.x + c * step, z = origin.z + r * step;
-      const std::size_t i = static_cast<std::size_t>(r) * n + c;
-      const NoiseSample ns = continents_.sample(x, z, octaves, partials);
-      s.value[i] = ns.value;
-      s.ddx[i] = ns.ddx;
-      s.ddz[i] = ns.ddz;
-      s.coarseHeights[i] = static_cast<float>(partials[coarser].value);
-      s.coarseDdx[i] = partials[coarser].ddx;
-      s.coarseDdz[i] = partials[coarser].ddz;
-      s.tintValue[i] = partials[tint].value;
-      s.tintDdx[i] = partials[tint].ddx;
-      s.tintDdz[i] = partials[tint].ddz;
-      s.moisture[i] = static_cast<float>(continents_.moistureAt(x, z));
+      const std::size_t i = first + static_cast<std::size_t>(k);
+      const int r = static_cast<int>(i / static_cast<std::size_t>(n)), c = static_cast<int>(i % static_cast<std::size_t>(n));
+      b.x[k] = origin.x + c * step;
+      b.z[k] = origin.z + r * step;
+    }
+    continents_.sampleBlock(b, octaves, kept, path);
+    for (int k = 0; k < b.count; ++k) {
+      const std::size_t i = first + static_cast<std::size_t>(k);
+      s.value[i] = b.value[k];
+      s.ddx[i] = b.ddx[k];
+      s.ddz[i] = b.ddz[k];
+      s.coarseHeights[i] = static_cast<float>(b.keptValue[0][k]);
+      s.coarseDdx[i] = b.keptDdx[0][k];
+      s.coarseDdz[i] = b.keptDdz[0][k];
+      s.tintValue[i] = b.keptValue[1][k];
+      s.tintDdx[i] = b.keptDdx[1][k];
+      s.tintDdz[i] = b.keptDdz[1][k];
+      s.moisture[i] = static_cast<float>(continents_.moistureAt(b.x[k], b.z[k]));
     }
   }
 }
@@ -297,7 +305,7 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdP
   const std::size_t count = static_cast<std::size_t>(n) * n;
   const double step = params_.cellSize * std::ldexp(1.0, key.level);
   const glm::dvec3 origin = tileOrigin(params_, key);
-  sampleContinentsTile(origin, step, key.level, s);
+  sampleContinentsTile(origin, step, key.level, path, s);
 
   out.key = key;
   out.origin = origin;

@@ -99,6 +99,7 @@ struct TileScratch {
   // Continents: the colours' height, gradient and moisture per vertex.
   std::vector<double> tintValue, tintDdx, tintDdz;
   std::vector<float> moisture;
+  std::vector<ContinentsBlock> continentsBlock;  // one: the points in flight (Continents::sampleBlock)
 };
 
 class Terrain;
@@ -136,9 +137,10 @@ class Terrain {
   // vertex, the coarse heights the next level's (terrain.h's coarseHeightAt). Classic computes
   // its octaves' lattice axes once per row and column instead of per vertex (its lattices are
   // axis-aligned); continents, whose lattices are turned, evaluates each vertex, and takes its
-  // colours from Continents::kColourOctaves octaves. Classic runs its hot loop in the fastest
-  // SIMD path this build and CPU have (bestSimdPath), or in `path`; every path gives the same
-  // bits (classic_kernel.h).
+  // colours from Continents::kColourOctaves octaves. Both run their hot loops in the fastest SIMD
+  // path this build and CPU have (bestSimdPath), or in `path`: classic all its octaves
+  // (classic_kernel.h), continents its detail octaves (continents_kernel.h); every path gives
+  // the same bits.
   void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch) const {
     buildTile(key, out, scratch, path_);
   }
@@ -148,7 +150,7 @@ class Terrain {
   void buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdPath path) const;
   void sampleClassicTile(const glm::dvec3& origin, double step, const classic_kernel::Kernel& kernel,
                          TileScratch& s) const;
-  void sampleContinentsTile(const glm::dvec3& origin, double step, int level, TileScratch& s) const;
+  void sampleContinentsTile(const glm::dvec3& origin, double step, int level, SimdPath path, TileScratch& s) const;
 
   TerrainParams params_;
   Fbm fbm_;

@@ -1,7 +1,8 @@
-// The classic tile kernel's paths (scalar, SSE2, AVX2 where the CPU has it natively; scalar and
-// SIMD128 in WebAssembly) give the same bits: heights and gradients in double, and every vertex
-// (height, normal, colour, coarse height), on tiles of several sizes and levels near the origin and
-// 1e8 m out; and the scalar path is the per-point height function and colour table.
+// The tile kernels' paths (scalar, SSE2, AVX2 where the CPU has it natively; scalar and SIMD128 in
+// WebAssembly) give the same bits: heights and gradients in double, and every vertex (height,
+// normal, colour, coarse height), on tiles of several sizes and levels near the origin and 1e8 m
+// out, for classic and for the continents; and the scalar path is the per-point height function
+// and colour table.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/terrain/classic_kernel.h"
+#include "core/terrain/continents.h"
 #include "core/terrain/terrain.h"
 #include "core/terrain/terrain_colour.h"
 
@@ -103,6 +105,101 @@ TEST(SimdPaths, EveryPathBuildsTheScalarTileBitForBit) {
         }
         EXPECT_EQ(simd.minHeight, scalar.minHeight);
         EXPECT_EQ(simd.maxHeight, scalar.maxHeight);
+      }
+    }
+  }
+}
+
+TerrainParams continentsParams(int cells) {
+  TerrainParams p;
+  p.preset = TerrainPreset::Continents;
+  p.cellsPerTile = cells;
+  return p;
+}
+
+// The continents: tiles of levels 0 to 7 spread over 1000 km (sea, coasts, plains and ranges), and
+// around (1e8, -1e8) m.
+std::vector<TileKey> continentsTilesToCompare(const TerrainParams& p) {
+  std::vector<TileKey> keys;
+  for (int level = 0; level < 8; ++level) {
+    for (int i = 0; i < 6; ++i) {
+      const double x = ((i * 977 + level * 131) % 1000 - 500) * 1000.0, z = ((i * 613 + level * 257) % 1000 - 500) * 1000.0;
+      keys.push_back(tileAt(p, x, z, level));
+    }
+  }
+  for (const double far : {1e8, -1e8}) {
+    for (int i = 0; i < 6; ++i) keys.push_back(tileAt(p, far + i * 3000.0, -far + i * 1700.0, i % 4));
+  }
+  return keys;
+}
+
+TEST(SimdPaths, EveryPathBuildsTheScalarContinentsTileBitForBit) {
+  for (const int cells : {64, 38}) {
+    const TerrainParams p = continentsParams(cells);
+    const Terrain terrain(42, p);
+    int ranges = 0;  // tiles with mountains in them: their ridges are evaluated too
+    for (const TileKey& key : continentsTilesToCompare(p)) {
+      TileMesh scalar;
+      TileScratch scalarScratch;
+      terrain.buildTile(key, scalar, scalarScratch, SimdPath::Scalar);
+      ranges += scalar.maxHeight > 1500.0f;
+      for (const SimdPath path : simdPaths()) {
+        TileMesh simd;
+        TileScratch simdScratch;
+        terrain.buildTile(key, simd, simdScratch, path);
+        SCOPED_TRACE(std::string(simdPathName(path)) + ", continents, " + where(key, cells));
+        ASSERT_EQ(simd.vertices.size(), scalar.vertices.size());
+        ASSERT_EQ(0, std::memcmp(simd.vertices.data(), scalar.vertices.data(), scalar.vertices.size() * sizeof(TerrainVertex)))
+            << "the vertices differ";
+        // Heights and gradients in double: the level's, the next level's and the colours'.
+        const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+          return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+        };
+        EXPECT_TRUE(same(simdScratch.value, scalarScratch.value)) << "heights differ";
+        EXPECT_TRUE(same(simdScratch.ddx, scalarScratch.ddx)) << "d/dx differs";
+        EXPECT_TRUE(same(simdScratch.ddz, scalarScratch.ddz)) << "d/dz differs";
+        EXPECT_TRUE(same(simdScratch.coarseDdx, scalarScratch.coarseDdx) && same(simdScratch.coarseDdz, scalarScratch.coarseDdz))
+            << "the next level's gradients differ";
+        EXPECT_TRUE(same(simdScratch.tintValue, scalarScratch.tintValue) && same(simdScratch.tintDdx, scalarScratch.tintDdx) &&
+                    same(simdScratch.tintDdz, scalarScratch.tintDdz))
+            << "the colours' heights differ";
+        EXPECT_EQ(simd.minHeight, scalar.minHeight);
+        EXPECT_EQ(simd.maxHeight, scalar.maxHeight);
+      }
+    }
+    EXPECT_GT(ranges, 0) << "no tile in a range: the ridges went untested";
+  }
+}
+
+// The scalar path's blocks are Continents::sample per point, partials included, at every level.
+TEST(SimdPaths, TheContinentsScalarPathIsThePerPointFunction) {
+  const TerrainParams p = continentsParams(38);
+  const Terrain terrain(7, p);
+  const Continents continents(7);
+  const int n = p.cellsPerTile + 1;
+  for (const TileKey& key : {TileKey{0, -2, 3}, TileKey{3, 1, -1}, TileKey{9, 0, 0}, tileAt(p, 1e8, 1e8, 1)}) {
+    TileMesh m;
+    TileScratch s;
+    terrain.buildTile(key, m, s, SimdPath::Scalar);
+    const double step = tileSize(p, key.level) / p.cellsPerTile;
+    const int octaves = Continents::detailOctavesAt(key.level), coarser = Continents::detailOctavesAt(key.level + 1);
+    const int tint = std::min(octaves, Continents::kColourOctaves);
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c) {
+        const double x = m.origin.x + c * step, z = m.origin.z + r * step;
+        NoiseSample partials[Continents::kDetailOctaves + 1];
+        const NoiseSample e = continents.sample(x, z, octaves, partials);
+        const std::size_t i = static_cast<std::size_t>(r) * n + c;
+        SCOPED_TRACE(where(key, p.cellsPerTile) + " vertex " + std::to_string(c) + ", " + std::to_string(r));
+        ASSERT_EQ(0, std::memcmp(&s.value[i], &e.value, sizeof(double)));
+        ASSERT_EQ(0, std::memcmp(&s.ddx[i], &e.ddx, sizeof(double)));
+        ASSERT_EQ(0, std::memcmp(&s.ddz[i], &e.ddz, sizeof(double)));
+        ASSERT_EQ(0, std::memcmp(&s.coarseDdx[i], &partials[coarser].ddx, sizeof(double)));
+        ASSERT_EQ(0, std::memcmp(&s.coarseDdz[i], &partials[coarser].ddz, sizeof(double)));
+        ASSERT_EQ(s.coarseHeights[i], static_cast<float>(partials[coarser].value));
+        ASSERT_EQ(0, std::memcmp(&s.tintValue[i], &partials[tint].value, sizeof(double)));
+        ASSERT_EQ(0, std::memcmp(&s.tintDdx[i], &partials[tint].ddx, sizeof(double)));
+        ASSERT_EQ(0, std::memcmp(&s.tintDdz[i], &partials[tint].ddz, sizeof(double)));
       }
     }
   }

@@ -1,0 +1,56 @@
+// The lane type of AVX2: 4 doubles, 8 floats per lane; only for files compiled with -mavx2 (not -mfma: no fused
+// multiply-add), which run only where the CPU has AVX2 (classic_kernel.cpp asks it).
+// The kernels (classic_kernel_lanes.h, continents_kernel_lanes.h) are written over it; each
+// operation is the IEEE one per lane. Internal linkage: each file that includes it has its own copy.
+#pragma once
+
+#include <immintrin.h>
+#include <cstdint>
+
+namespace sky {
+namespace {
+
+struct D4 {
+  __m256d v;
+};
+inline D4 operator+(D4 a, D4 b) { return {_mm256_add_pd(a.v, b.v)}; }
+inline D4 operator-(D4 a, D4 b) { return {_mm256_sub_pd(a.v, b.v)}; }
+inline D4 operator*(D4 a, D4 b) { return {_mm256_mul_pd(a.v, b.v)}; }
+inline D4 operator/(D4 a, D4 b) { return {_mm256_div_pd(a.v, b.v)}; }
+
+struct F8 {
+  __m256 v;
+};
+inline F8 operator+(F8 a, F8 b) { return {_mm256_add_ps(a.v, b.v)}; }
+inline F8 operator-(F8 a, F8 b) { return {_mm256_sub_ps(a.v, b.v)}; }
+inline F8 operator*(F8 a, F8 b) { return {_mm256_mul_ps(a.v, b.v)}; }
+inline F8 operator/(F8 a, F8 b) { return {_mm256_div_ps(a.v, b.v)}; }
+
+struct Avx2Lanes {
+  using D = D4;
+  using F = F8;
+  static constexpr int kDoubles = 4, kFloats = 8;
+  static D load(const double* p) { return {_mm256_loadu_pd(p)}; }
+  static void store(double* p, D v) { _mm256_storeu_pd(p, v.v); }
+  static void store(float* p, F v) { _mm256_storeu_ps(p, v.v); }
+  static D set(double x) { return {_mm256_set1_pd(x)}; }
+  static F set(float x) { return {_mm256_set1_ps(x)}; }
+  static F floats(const double* p) {
+    return {_mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(_mm256_loadu_pd(p))),
+                                 _mm256_cvtpd_ps(_mm256_loadu_pd(p + 4)), 1)};
+  }
+  static F negate(F v) { return {_mm256_xor_ps(v.v, _mm256_set1_ps(-0.0f))}; }
+  static F sqrt(F v) { return {_mm256_sqrt_ps(v.v)}; }
+  static F maxOf(F x, F lo) { return {_mm256_max_ps(lo.v, x.v)}; }  // lo > x ? lo : x
+  static F minOf(F x, F hi) { return {_mm256_min_ps(hi.v, x.v)}; }  // hi < x ? hi : x
+  static void storeRgba(std::uint32_t* p, F r, F g, F b) {
+    const __m256i rgba = _mm256_or_si256(
+        _mm256_or_si256(_mm256_cvttps_epi32(r.v), _mm256_slli_epi32(_mm256_cvttps_epi32(g.v), 8)),
+        _mm256_or_si256(_mm256_slli_epi32(_mm256_cvttps_epi32(b.v), 16),
+                        _mm256_set1_epi32(static_cast<int>(0xff000000u))));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), rgba);
+  }
+};
+
+}  // namespace
+}  // namespace sky

@@ -1,0 +1,55 @@
+// The lane type of WebAssembly SIMD128 (files compiled with -msimd128): 2 doubles, 4 floats per lane.
+// The kernels (classic_kernel_lanes.h, continents_kernel_lanes.h) are written over it; each
+// operation is the IEEE one per lane. Internal linkage: each file that includes it has its own copy.
+#pragma once
+
+#include <wasm_simd128.h>
+#include <cstdint>
+
+namespace sky {
+namespace {
+
+struct D2 {
+  v128_t v;
+};
+inline D2 operator+(D2 a, D2 b) { return {wasm_f64x2_add(a.v, b.v)}; }
+inline D2 operator-(D2 a, D2 b) { return {wasm_f64x2_sub(a.v, b.v)}; }
+inline D2 operator*(D2 a, D2 b) { return {wasm_f64x2_mul(a.v, b.v)}; }
+inline D2 operator/(D2 a, D2 b) { return {wasm_f64x2_div(a.v, b.v)}; }
+
+struct F4 {
+  v128_t v;
+};
+inline F4 operator+(F4 a, F4 b) { return {wasm_f32x4_add(a.v, b.v)}; }
+inline F4 operator-(F4 a, F4 b) { return {wasm_f32x4_sub(a.v, b.v)}; }
+inline F4 operator*(F4 a, F4 b) { return {wasm_f32x4_mul(a.v, b.v)}; }
+inline F4 operator/(F4 a, F4 b) { return {wasm_f32x4_div(a.v, b.v)}; }
+
+struct Simd128Lanes {
+  using D = D2;
+  using F = F4;
+  static constexpr int kDoubles = 2, kFloats = 4;
+  static D load(const double* p) { return {wasm_v128_load(p)}; }
+  static void store(double* p, D v) { wasm_v128_store(p, v.v); }
+  static void store(float* p, F v) { wasm_v128_store(p, v.v); }
+  static D set(double x) { return {wasm_f64x2_splat(x)}; }
+  static F set(float x) { return {wasm_f32x4_splat(x)}; }
+  static F floats(const double* p) {
+    // Each demotion fills the low two floats; the two low halves side by side.
+    return {wasm_i64x2_shuffle(wasm_f32x4_demote_f64x2_zero(wasm_v128_load(p)),
+                               wasm_f32x4_demote_f64x2_zero(wasm_v128_load(p + 2)), 0, 2)};
+  }
+  static F negate(F v) { return {wasm_f32x4_neg(v.v)}; }
+  static F sqrt(F v) { return {wasm_f32x4_sqrt(v.v)}; }
+  static F maxOf(F x, F lo) { return {wasm_f32x4_pmax(x.v, lo.v)}; }  // x < lo ? lo : x
+  static F minOf(F x, F hi) { return {wasm_f32x4_pmin(x.v, hi.v)}; }  // hi < x ? hi : x
+  static void storeRgba(std::uint32_t* p, F r, F g, F b) {
+    const v128_t rgba = wasm_v128_or(
+        wasm_v128_or(wasm_i32x4_trunc_sat_f32x4(r.v), wasm_i32x4_shl(wasm_i32x4_trunc_sat_f32x4(g.v), 8)),
+        wasm_v128_or(wasm_i32x4_shl(wasm_i32x4_trunc_sat_f32x4(b.v), 16), wasm_i32x4_splat(static_cast<int>(0xff000000u))));
+    wasm_v128_store(p, rgba);
+  }
+};
+
+}  // namespace
+}  // namespace sky
