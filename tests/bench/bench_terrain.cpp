@@ -11,7 +11,8 @@
 //   (c) the continents preset (--terrain continents, core/terrain/continents.h): 19-23 octaves with
 //       second derivatives per vertex on turned lattices, over tiles spread across 1000 km
 //       (sea, plains and ranges: the ranges evaluate their ridges too, so they cost more), and
-//       the tiles of coarser levels over the same places, which leave out the finest octaves.
+//       the tiles of levels 3 and 6 over the same places, which leave out the finest octaves; in
+//       each SIMD path (its detail octaves in lanes: continents_kernel.h).
 // All single-threaded in one run; their ratios are what matters on a noisy machine. Then the
 // tile builder's throughput with 1, 2, ... worker threads (where the runtime has threads).
 #include <algorithm>
@@ -196,40 +197,52 @@ int main(int argc, char** argv) {
   const Terrain continents(42, continentsParams);
   std::vector<TileKey> spread;
   for (int i = 0; i < tiles; ++i) spread.push_back({0, (i * 977) % 7800 - 3900, (i * 613) % 7800 - 3900});
-  double bestC = 1e30, slowestTile = 0.0;
-  for (int round = 0; round < 3; ++round) {
-    double total = 0.0, slowest = 0.0;
-    for (const TileKey& k : spread) {
-      const auto t = Clock::now();
-      continents.buildTile(k, mesh, scratch);
-      const double s = secondsSince(t);
-      total += s;
-      slowest = std::max(slowest, s);
-    }
-    if (total < bestC) {
-      bestC = total;
-      slowestTile = slowest;
-    }
-  }
-  std::printf("(c) continents      : %8.1f ns/vertex (--terrain continents; slowest tile %.1f ns/vertex, in a range)\n",
-              ns(bestC), slowestTile * 1e9 / verticesPerTile);
-  std::printf("cost c/b            : %8.1fx (continents against classic, %s)\n", bestC / bestB, simdPathName(bestSimdPath()));
   // Coarse levels evaluate fewer detail octaves (Continents::detailOctavesAt): the tiles of
-  // levels 3 and 6 that hold the same places.
-  for (const int level : {3, 6}) {
-    std::vector<TileKey> coarse;
+  // levels 3 and 6 that hold the same places. Every path, interleaved rounds, the best of each.
+  std::vector<TileKey> continentsKeys[kLevels];
+  for (int l = 0; l < kLevels; ++l) {
     for (const TileKey& k : spread) {
       const glm::dvec3 o = tileOrigin(continents.params(), k);
-      coarse.push_back(tileAt(continents.params(), o.x, o.z, level));
+      continentsKeys[l].push_back(tileAt(continents.params(), o.x, o.z, levels[l]));
     }
-    double best = 1e30;
-    for (int round = 0; round < 3; ++round) {
-      const auto t = Clock::now();
-      for (const TileKey& k : coarse) continents.buildTile(k, mesh, scratch);
-      best = std::min(best, secondsSince(t));
+  }
+  std::vector<std::array<double, kLevels>> bestC(paths.size());
+  for (auto& b : bestC) b.fill(1e30);
+  double slowestTile = 0.0;
+  for (int round = 0; round < 3; ++round) {
+    for (int l = 0; l < kLevels; ++l) {
+      for (std::size_t p = 0; p < paths.size(); ++p) {
+        double total = 0.0, slowest = 0.0;
+        for (const TileKey& k : continentsKeys[l]) {
+          const auto t = Clock::now();
+          continents.buildTile(k, mesh, scratch, paths[p]);
+          const double s = secondsSince(t);
+          total += s;
+          slowest = std::max(slowest, s);
+        }
+        if (total < bestC[p][l]) {
+          bestC[p][l] = total;
+          if (l == 0 && paths[p] == bestSimdPath()) slowestTile = slowest;
+        }
+      }
     }
-    std::printf("(c) level %d         : %8.1f ns/vertex (%d of %d detail octaves; %.2fx level 0's cost)\n", level, ns(best),
-                Continents::detailOctavesAt(level), Continents::kDetailOctaves, best / bestC);
+  }
+  std::printf("== continents (--terrain continents), one thread: ns/vertex, and x the design's speed at the level\n");
+  std::printf("%-26s %18s %18s %18s\n", "", "level 0", "level 3", "level 6");
+  std::printf("%-26s", "detail octaves");
+  for (int l = 0; l < kLevels; ++l) std::printf(" %9d         ", Continents::detailOctavesAt(levels[l]));
+  std::printf("\n");
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    std::printf("(c) continents %-11s", simdPathName(paths[p]));
+    for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f (x%5.2f)", ns(bestC[p][l]), bestA[l] / bestC[p][l]);
+    std::printf("%s\n", paths[p] == bestSimdPath() ? "  <- used" : "");
+  }
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    if (paths[p] != bestSimdPath()) continue;
+    std::printf("speed-up of SIMD    : %8.2fx (%s against scalar, continents level 0; slowest tile %.1f ns/vertex, in a range)\n",
+                bestC[0][0] / bestC[p][0], simdPathName(paths[p]), slowestTile * 1e9 / verticesPerTile);
+    std::printf("cost c/b            : %8.1fx (continents against classic, %s, level 0)\n", bestC[p][0] / bestB,
+                simdPathName(paths[p]));
   }
 
   // Throughput of the tile builder with 1, 2, ... worker threads (where this runtime has threads):
