@@ -106,6 +106,12 @@ Jet compose(const Jet& n, const Jet& u, const Jet& v) {
   return j;
 }
 
+// The moisture from its octaves' sum m, clamped to [0, 1].
+double moistureFrom(double m) {
+  const double v = 0.5 + kMoistureGain * m;
+  return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v;
+}
+
 bool isZero(const Jet& j) {
   return j.value == 0.0 && j.ddx == 0.0 && j.ddz == 0.0 && j.dxx == 0.0 && j.dxz == 0.0 && j.dzz == 0.0;
 }
@@ -166,17 +172,17 @@ Jet Continents::octave(const Octave& o, double x, double z) const {
 
 double Continents::detailAmplitude(int i) { return std::ldexp(kDetailAmplitude, -i); }
 
-Continents::Large Continents::largeShapes(double x, double z) const {
+Continents::Large Continents::largeShapes(double x, double z, const Jet plain[kLargeOctaves]) const {
   // Land and sea.
   Jet continent;
-  for (const Octave& o : continent_) continent = continent + o.amplitude * octave(o, x, z);
+  for (int i = 0; i < kContinentOctaves; ++i) continent = continent + continent_[i].amplitude * plain[i];
   const Jet profile = sigmoid((1.0 / kProfileWidth) * (continent - constantJet(kProfileCentre)));
   const Jet base = kProfileScale * (profile - constantJet(sigmoid(-kProfileCentre / kProfileWidth)));
   const Jet inland = ramp(continent, kInlandFrom, kInlandTo);
 
   // Mountain ranges, inland where the range field is high: a ridged multifractal on an uplift.
   Jet rangeField;
-  for (const Octave& o : ranges_) rangeField = rangeField + o.amplitude * octave(o, x, z);
+  for (int i = 0; i < kRangeOctaves; ++i) rangeField = rangeField + ranges_[i].amplitude * plain[kContinentOctaves + i];
   const Jet mask = ramp(rangeField, kRangeFrom, kRangeTo) * ramp(continent, kRangeInlandFrom, kRangeInlandTo);
   Jet mountains;
   if (!isZero(mask)) {  // most of the world: no ranges, no ridges to evaluate
@@ -194,7 +200,7 @@ Continents::Large Continents::largeShapes(double x, double z) const {
   }
 
   // The detail's amplitude: hills or plains, calmer at the coast, rugged in the ranges.
-  const Jet hills = ramp(octave(roughness_, x, z), kHillsFrom, kHillsTo);
+  const Jet hills = ramp(plain[kLargeOctaves - 1], kHillsFrom, kHillsTo);
   const Jet open = (constantJet(kPlainsRoughness) + (1.0 - kPlainsRoughness) * hills) *
                    (constantJet(kCoastRoughness) + (1.0 - kCoastRoughness) * inland);
   const Jet roughness = open + mask * (constantJet(kRangeRoughness) - open);
@@ -202,7 +208,11 @@ Continents::Large Continents::largeShapes(double x, double z) const {
 }
 
 NoiseSample Continents::sample(double x, double z, int detailOctaves, NoiseSample* partials) const {
-  const auto [large, roughness] = largeShapes(x, z);
+  Jet plain[kLargeOctaves];
+  for (int i = 0; i < kContinentOctaves; ++i) plain[i] = octave(continent_[i], x, z);
+  for (int i = 0; i < kRangeOctaves; ++i) plain[kContinentOctaves + i] = octave(ranges_[i], x, z);
+  plain[kLargeOctaves - 1] = octave(roughness_, x, z);
+  const auto [large, roughness] = largeShapes(x, z, plain);
 
   // Derivative-damped detail ("Elevated"): slope is k times the gradient of the undamped height
   // so far (base, mountains and the detail octaves up to this one) and curve its Jacobian, k
@@ -232,6 +242,22 @@ NoiseSample Continents::sample(double x, double z, int detailOctaves, NoiseSampl
   return out;
 }
 
+void Continents::lookUp(const Octave& o, ContinentsBlock& b, int count) {
+  // As octave() and perlinNoiseJet form it.
+  for (int i = 0; i < count; ++i) {
+    const LatticeAxis ax = latticeAxis(o.fc * b.x[i] - o.fs * b.z[i] + o.shiftU);
+    const LatticeAxis az = latticeAxis(o.fs * b.x[i] + o.fc * b.z[i] + o.shiftV);
+    b.tx[i] = ax.t;
+    b.tz[i] = az.t;
+    const std::uint32_t g[4] = {latticeHash(o.seed, ax.cell, az.cell) & 7u, latticeHash(o.seed, ax.cell + 1, az.cell) & 7u,
+                                latticeHash(o.seed, ax.cell, az.cell + 1) & 7u, latticeHash(o.seed, ax.cell + 1, az.cell + 1) & 7u};
+    for (int k = 0; k < 4; ++k) {
+      b.gx[k][i] = kGradX[g[k]];
+      b.gz[k][i] = kGradZ[g[k]];
+    }
+  }
+}
+
 void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int kept[2], SimdPath path) const {
   const continents_kernel::Kernel& kernel = continents_kernel::kernelFor(path);
   // Whole lanes: the padding repeats the last point (evaluated, unused).
@@ -240,8 +266,26 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
     b.x[i] = b.x[b.count - 1];
     b.z[i] = b.z[b.count - 1];
   }
+  const continents_kernel::Lattice lattice{b.tx, b.tz, {b.gx[0], b.gx[1], b.gx[2], b.gx[3]}, {b.gz[0], b.gz[1], b.gz[2], b.gz[3]}};
+  const auto terms = [](const Octave& o) {
+    return continents_kernel::OctaveTerms{o.fc,        o.fs,        o.fc * o.fc, o.fs * o.fs, 2.0 * o.fc * o.fs,
+                                          o.fc * o.fs, o.fc * o.fc - o.fs * o.fs, o.amplitude, kDamping};
+  };
+  // The plain octaves in lanes: the large shapes' (continents, ranges, roughness), the moisture's.
+  const Octave* plain[8] = {&continent_[0], &continent_[1], &continent_[2], &ranges_[0],
+                            &ranges_[1],    &roughness_,    &moisture_[0],  &moisture_[1]};
+  static_assert(kLargeOctaves + kMoistureOctaves == 8, "the plain octaves: continents, ranges, roughness, moisture");
+  for (int k = 0; k < 8; ++k) {
+    lookUp(*plain[k], b, count);
+    double* const jet[6] = {b.plain[k][0], b.plain[k][1], b.plain[k][2], b.plain[k][3], b.plain[k][4], b.plain[k][5]};
+    kernel.octave(terms(*plain[k]), lattice, count, jet);
+  }
   for (int i = 0; i < count; ++i) {
-    const auto [large, roughness] = largeShapes(b.x[i], b.z[i]);
+    Jet octaves[kLargeOctaves];
+    for (int k = 0; k < kLargeOctaves; ++k) {
+      octaves[k] = {b.plain[k][0][i], b.plain[k][1][i], b.plain[k][2][i], b.plain[k][3][i], b.plain[k][4][i], b.plain[k][5][i]};
+    }
+    const auto [large, roughness] = largeShapes(b.x[i], b.z[i], octaves);
     const double r[6] = {roughness.value, roughness.ddx, roughness.ddz, roughness.dxx, roughness.dxz, roughness.dzz};
     for (int k = 0; k < 6; ++k) b.roughness[k][i] = r[k];
     b.sx[i] = kDamping * large.ddx;
@@ -252,8 +296,11 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
     b.value[i] = large.value;
     b.ddx[i] = large.ddx;
     b.ddz[i] = large.ddz;
+    // moistureAt: the octaves' values (perlinNoiseJet's value is perlinNoise's, bit for bit).
+    double m = 0.0;
+    for (int k = 0; k < kMoistureOctaves; ++k) m += moisture_[k].amplitude * b.plain[kLargeOctaves + k][0][i];
+    b.moisture[i] = moistureFrom(m);
   }
-  const continents_kernel::Lattice lattice{b.tx, b.tz, {b.gx[0], b.gx[1], b.gx[2], b.gx[3]}, {b.gz[0], b.gz[1], b.gz[2], b.gz[3]}};
   const continents_kernel::State state{{b.roughness[0], b.roughness[1], b.roughness[2], b.roughness[3], b.roughness[4], b.roughness[5]},
                                        b.sx, b.sz, b.cxx, b.cxz, b.czz, b.value, b.ddx, b.ddz};
   const auto keep = [&](int octaves) {
@@ -267,24 +314,8 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
   detailOctaves = std::clamp(detailOctaves, 0, kDetailOctaves);
   for (int octave = 0; octave < detailOctaves; ++octave) {
     keep(octave);
-    const Octave& o = detail_[octave];
-    // The lattice lookup per point, as octave() and perlinNoiseJet form it.
-    for (int i = 0; i < count; ++i) {
-      const LatticeAxis ax = latticeAxis(o.fc * b.x[i] - o.fs * b.z[i] + o.shiftU);
-      const LatticeAxis az = latticeAxis(o.fs * b.x[i] + o.fc * b.z[i] + o.shiftV);
-      b.tx[i] = ax.t;
-      b.tz[i] = az.t;
-      const std::uint32_t g[4] = {latticeHash(o.seed, ax.cell, az.cell) & 7u, latticeHash(o.seed, ax.cell + 1, az.cell) & 7u,
-                                  latticeHash(o.seed, ax.cell, az.cell + 1) & 7u,
-                                  latticeHash(o.seed, ax.cell + 1, az.cell + 1) & 7u};
-      for (int k = 0; k < 4; ++k) {
-        b.gx[k][i] = kGradX[g[k]];
-        b.gz[k][i] = kGradZ[g[k]];
-      }
-    }
-    const continents_kernel::OctaveTerms terms{o.fc,           o.fs, o.fc * o.fc, o.fs * o.fs, 2.0 * o.fc * o.fs, o.fc * o.fs,
-                                               o.fc * o.fc - o.fs * o.fs, o.amplitude, kDamping};
-    kernel.addOctave(terms, lattice, count, state);
+    lookUp(detail_[octave], b, count);
+    kernel.addOctave(terms(detail_[octave]), lattice, count, state);
   }
   for (int octaves = detailOctaves; octaves <= kDetailOctaves; ++octaves) keep(octaves);
 }
@@ -292,8 +323,7 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
 double Continents::moistureAt(double x, double z) const {
   double m = 0.0;
   for (const Octave& o : moisture_) m += o.amplitude * perlinNoise(o.seed, o.fc * x - o.fs * z + o.shiftU, o.fs * x + o.fc * z + o.shiftV).value;
-  const double v = 0.5 + kMoistureGain * m;
-  return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v;
+  return moistureFrom(m);
 }
 
 }  // namespace sky

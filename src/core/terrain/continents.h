@@ -37,6 +37,9 @@ struct ContinentsBlock {
   // lattice lookups (continents_kernel.h).
   double roughness[6][kPoints], sx[kPoints], sz[kPoints], cxx[kPoints], cxz[kPoints], czz[kPoints];
   double tx[kPoints], tz[kPoints], gx[4][kPoints], gz[4][kPoints];
+  // The octaves of the large shapes and the moisture, per point (Continents::octave's jets).
+  double plain[8][6][kPoints];
+  double moisture[kPoints];  // out: moistureAt(x, z)
 };
 
 class Continents {
@@ -55,9 +58,9 @@ class Continents {
   NoiseSample sample(double x, double z, int detailOctaves, NoiseSample* partials = nullptr) const;
   // Detail octaves a tile of `level` evaluates: all at level 0, one fewer per level up, so the
   // finest has about two of the level's cells per wavelength (7.8 m at 4 m cells, 15.6 m at 8 m).
-  // sample() of the block's points in SIMD path `path` (the scalar one where this build or CPU lacks
-  // it): the detail octaves in its lanes (continents_kernel.h), the rest per point; every path
-  // gives sample()'s bits.
+  // sample() and moistureAt() of the block's points in SIMD path `path` (the scalar one where this
+  // build or CPU lacks it): the octaves in its lanes (continents_kernel.h), the lattice lookups, the
+  // large shapes' profiles and the ridges per point; every path gives sample()'s bits.
   void sampleBlock(ContinentsBlock& block, int detailOctaves, const int kept[2], SimdPath path) const;
   static int detailOctavesAt(int level) { return level >= kDetailOctaves ? 0 : kDetailOctaves - (level < 0 ? 0 : level); }
   // Detail octaves the colours see (down to 125 m): the rock on steep ground and the snow line
@@ -88,11 +91,15 @@ class Continents {
     double amplitude = 0.0;
   };
   Jet octave(const Octave& o, double x, double z) const;
-  // The height before the detail octaves (land, sea and ranges) and the detail's roughness.
+  // The height before the detail octaves (land, sea and ranges) and the detail's roughness, given
+  // the plain octaves' jets octave(o, x, z) of continent_, ranges_ and roughness_, in that order.
   struct Large {
     Jet height, roughness;
   };
-  Large largeShapes(double x, double z) const;
+  static constexpr int kLargeOctaves = kContinentOctaves + kRangeOctaves + 1;
+  Large largeShapes(double x, double z, const Jet plain[kLargeOctaves]) const;
+  // The octave's lattice lookup at the block's first `count` points (continents_kernel::Lattice).
+  static void lookUp(const Octave& o, ContinentsBlock& block, int count);
   Jet octave(const Octave& o, const Jet& x, const Jet& z) const;  // on warped ground
 
   Octave continent_[kContinentOctaves];

@@ -1,6 +1,6 @@
-// The continents preset's detail octaves in SIMD lanes: the hot loop of Continents::sample (per
-// vertex 10 derivative-damped octaves with second derivatives at level 0, continents.h), once per
-// instruction set, over a block of points. The lattice lookup of each point (floor, cell hashes,
+// The continents preset's octaves in SIMD lanes: the hot loop of Continents::sample (per vertex 10
+// derivative-damped detail octaves with second derivatives at level 0, and the continents', ranges',
+// roughness and moisture octaves, continents.h), once per instruction set, over a block of points. The lattice lookup of each point (floor, cell hashes,
 // corner gradients) stays scalar, outside the lanes; the lanes do the rest: the fade, the noise's
 // jet, its turn to world axes, the roughness and the damping, the same IEEE operations in the same
 // order per lane as Continents::sample (no fused multiply-add, a true division), so every path gives
@@ -48,6 +48,9 @@ struct State {
 
 struct Kernel {
   int lanes;  // doubles per lane: addOctave's count is a multiple of it
+  // Continents::octave(o, x, z) of `count` points (no amplitude): jet[0..5] value, ddx, ddz,
+  // dxx, dxz, dzz.
+  void (*octave)(const OctaveTerms& octave, const Lattice& lattice, int count, double* const jet[6]);
   // One detail octave added to `count` points.
   void (*addOctave)(const OctaveTerms& octave, const Lattice& lattice, int count, const State& state);
 };

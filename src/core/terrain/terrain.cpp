@@ -290,7 +290,7 @@ void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int le
       s.tintValue[i] = b.keptValue[1][k];
       s.tintDdx[i] = b.keptDdx[1][k];
       s.tintDdz[i] = b.keptDdz[1][k];
-      s.moisture[i] = static_cast<float>(continents_.moistureAt(b.x[k], b.z[k]));
+      s.moisture[i] = static_cast<float>(b.moisture[k]);
     }
   }
 }

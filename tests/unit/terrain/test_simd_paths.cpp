@@ -171,7 +171,8 @@ TEST(SimdPaths, EveryPathBuildsTheScalarContinentsTileBitForBit) {
   }
 }
 
-// The scalar path's blocks are Continents::sample per point, partials included, at every level.
+// The scalar path's blocks are Continents::sample per point, partials included, at every level, and
+// its moistureAt.
 TEST(SimdPaths, TheContinentsScalarPathIsThePerPointFunction) {
   const TerrainParams p = continentsParams(38);
   const Terrain terrain(7, p);
@@ -200,6 +201,7 @@ TEST(SimdPaths, TheContinentsScalarPathIsThePerPointFunction) {
         ASSERT_EQ(0, std::memcmp(&s.tintValue[i], &partials[tint].value, sizeof(double)));
         ASSERT_EQ(0, std::memcmp(&s.tintDdx[i], &partials[tint].ddx, sizeof(double)));
         ASSERT_EQ(0, std::memcmp(&s.tintDdz[i], &partials[tint].ddz, sizeof(double)));
+        ASSERT_EQ(s.moisture[i], static_cast<float>(continents.moistureAt(x, z)));
       }
     }
   }
