@@ -267,6 +267,18 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
     b.z[i] = b.z[b.count - 1];
   }
   const continents_kernel::Lattice lattice{b.tx, b.tz, {b.gx[0], b.gx[1], b.gx[2], b.gx[3]}, {b.gz[0], b.gz[1], b.gz[2], b.gz[3]}};
+  // The lattice lookup in lanes where the path has it and every cell is below 2^31 in size (the
+  // lanes' integers): an octave's |u|, |v| are at most (|fc| + |fs|) (|x| + |z|) + 1.
+  const continents_kernel::LatticeOut lookUpOut{b.tx, b.tz, {b.gx[0], b.gx[1], b.gx[2], b.gx[3]}, {b.gz[0], b.gz[1], b.gz[2], b.gz[3]}};
+  double reach = 0.0;
+  for (int i = 0; i < count; ++i) reach = std::max(reach, std::fabs(b.x[i]) + std::fabs(b.z[i]));
+  const auto lookUpOctave = [&](const Octave& o) {
+    if (kernel.lookUp != nullptr && (std::fabs(o.fc) + std::fabs(o.fs)) * reach + 2.0 < 0x1p31) {
+      kernel.lookUp({o.seed, o.fc, o.fs, o.shiftU, o.shiftV}, b.x, b.z, count, lookUpOut);
+    } else {
+      lookUp(o, b, count);
+    }
+  };
   const auto terms = [](const Octave& o) {
     return continents_kernel::OctaveTerms{o.fc,        o.fs,        o.fc * o.fc, o.fs * o.fs, 2.0 * o.fc * o.fs,
                                           o.fc * o.fs, o.fc * o.fc - o.fs * o.fs, o.amplitude, kDamping};
@@ -276,7 +288,7 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
                             &ranges_[1],    &roughness_,    &moisture_[0],  &moisture_[1]};
   static_assert(kLargeOctaves + kMoistureOctaves == 8, "the plain octaves: continents, ranges, roughness, moisture");
   for (int k = 0; k < 8; ++k) {
-    lookUp(*plain[k], b, count);
+    lookUpOctave(*plain[k]);
     double* const jet[6] = {b.plain[k][0], b.plain[k][1], b.plain[k][2], b.plain[k][3], b.plain[k][4], b.plain[k][5]};
     kernel.octave(terms(*plain[k]), lattice, count, jet);
   }
@@ -314,7 +326,7 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
   detailOctaves = std::clamp(detailOctaves, 0, kDetailOctaves);
   for (int octave = 0; octave < detailOctaves; ++octave) {
     keep(octave);
-    lookUp(detail_[octave], b, count);
+    lookUpOctave(detail_[octave]);
     kernel.addOctave(terms(detail_[octave]), lattice, count, state);
   }
   for (int octaves = detailOctaves; octaves <= kDetailOctaves; ++octaves) keep(octaves);

@@ -32,6 +32,19 @@ struct Lattice {
   const double* gz[4];
 };
 
+// What the lattice lookup in lanes needs of an octave (continents.h's Octave): its seed, turn and
+// shift; and where it writes the Lattice.
+struct LookUpTerms {
+  unsigned seed;
+  double fc, fs, shiftU, shiftV;
+};
+struct LatticeOut {
+  double* tx;
+  double* tz;
+  double* gx[4];
+  double* gz[4];
+};
+
 // Per point: the roughness jet (read), the damping's slope and curve and the height with its
 // gradient so far (read and updated): Continents::sample's sx, sz, cxx, cxz, czz and out.
 struct State {
@@ -47,7 +60,10 @@ struct State {
 };
 
 struct Kernel {
-  int lanes;  // doubles per lane: addOctave's count is a multiple of it
+  int lanes;  // doubles per lane: the functions' counts are multiples of it
+  // The lattice lookup of `count` points x, z in lanes, as Continents::lookUp does it per point; only
+  // for cells below 2^31 in size (the caller checks). Null in paths without it (scalar, SSE2).
+  void (*lookUp)(const LookUpTerms& octave, const double* x, const double* z, int count, const LatticeOut& out);
   // Continents::octave(o, x, z) of `count` points (no amplitude): jet[0..5] value, ddx, ddz,
   // dxx, dxz, dzz.
   void (*octave)(const OctaveTerms& octave, const Lattice& lattice, int count, double* const jet[6]);

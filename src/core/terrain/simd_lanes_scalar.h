@@ -12,6 +12,7 @@ namespace {
 struct ScalarLanes {
   using D = double;
   using F = float;
+  static constexpr bool kLatticeInLanes = false;  // the lattice lookup per point (Continents::lookUp)
   static constexpr int kDoubles = 1, kFloats = 1;
   static D load(const double* p) { return *p; }
   static void store(double* p, D v) { *p = v; }

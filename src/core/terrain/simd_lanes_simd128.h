@@ -25,6 +25,17 @@ inline F4 operator-(F4 a, F4 b) { return {wasm_f32x4_sub(a.v, b.v)}; }
 inline F4 operator*(F4 a, F4 b) { return {wasm_f32x4_mul(a.v, b.v)}; }
 inline F4 operator/(F4 a, F4 b) { return {wasm_f32x4_div(a.v, b.v)}; }
 
+// 32-bit integers, the low two one per double lane (the lattice lookup's cells and hashes).
+struct I4 {
+  v128_t v;
+};
+inline I4 operator+(I4 a, I4 b) { return {wasm_i32x4_add(a.v, b.v)}; }
+inline I4 operator-(I4 a, I4 b) { return {wasm_i32x4_sub(a.v, b.v)}; }
+inline I4 operator*(I4 a, I4 b) { return {wasm_i32x4_mul(a.v, b.v)}; }  // the low 32 bits
+inline I4 operator^(I4 a, I4 b) { return {wasm_v128_xor(a.v, b.v)}; }
+inline I4 operator&(I4 a, I4 b) { return {wasm_v128_and(a.v, b.v)}; }
+inline I4 operator|(I4 a, I4 b) { return {wasm_v128_or(a.v, b.v)}; }
+
 struct Simd128Lanes {
   using D = D2;
   using F = F4;
@@ -34,6 +45,17 @@ struct Simd128Lanes {
   static void store(float* p, F v) { wasm_v128_store(p, v.v); }
   static D set(double x) { return {wasm_f64x2_splat(x)}; }
   static F set(float x) { return {wasm_f32x4_splat(x)}; }
+  // The lattice lookup in lanes (continents_kernel_lanes.h).
+  using I = I4;
+  static constexpr bool kLatticeInLanes = true;
+  static I set(std::uint32_t x) { return {wasm_i32x4_splat(static_cast<int>(x))}; }
+  static D floor(D v) { return {wasm_f64x2_floor(v.v)}; }
+  static I cells(D v) { return {wasm_i32x4_trunc_sat_f64x2_zero(v.v)}; }  // of whole numbers below 2^31 in size: exact
+  static D doubles(I v) { return {wasm_f64x2_convert_low_i32x4(v.v)}; }
+  template <int n>
+  static I shiftRight(I v) { return {wasm_u32x4_shr(v.v, n)}; }  // logical
+  static I lessThan(I a, I b) { return {wasm_i32x4_lt(a.v, b.v)}; }  // all ones where a < b
+  static I andNot(I mask, I v) { return {wasm_v128_andnot(v.v, mask.v)}; }  // ~mask & v
   static F floats(const double* p) {
     // Each demotion fills the low two floats; the two low halves side by side.
     return {wasm_i64x2_shuffle(wasm_f32x4_demote_f64x2_zero(wasm_v128_load(p)),

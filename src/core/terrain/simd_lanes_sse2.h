@@ -28,6 +28,7 @@ inline F4 operator/(F4 a, F4 b) { return {_mm_div_ps(a.v, b.v)}; }
 struct Sse2Lanes {
   using D = D2;
   using F = F4;
+  static constexpr bool kLatticeInLanes = false;  // the lattice lookup per point (Continents::lookUp)
   static constexpr int kDoubles = 2, kFloats = 4;
   static D load(const double* p) { return {_mm_loadu_pd(p)}; }
   static void store(double* p, D v) { _mm_storeu_pd(p, v.v); }

@@ -117,8 +117,9 @@ TerrainParams continentsParams(int cells) {
   return p;
 }
 
-// The continents: tiles of levels 0 to 7 spread over 1000 km (sea, coasts, plains and ranges), and
-// around (1e8, -1e8) m.
+// The continents: tiles of levels 0 to 7 spread over 1000 km (sea, coasts, plains and ranges),
+// around (1e8, -1e8) m, and at 1e10 m, the farthest start, where the finest octaves' cells pass
+// 2^31 and their lattice lookups leave the lanes.
 std::vector<TileKey> continentsTilesToCompare(const TerrainParams& p) {
   std::vector<TileKey> keys;
   for (int level = 0; level < 8; ++level) {
@@ -130,6 +131,7 @@ std::vector<TileKey> continentsTilesToCompare(const TerrainParams& p) {
   for (const double far : {1e8, -1e8}) {
     for (int i = 0; i < 6; ++i) keys.push_back(tileAt(p, far + i * 3000.0, -far + i * 1700.0, i % 4));
   }
+  for (int i = 0; i < 3; ++i) keys.push_back(tileAt(p, 1e10 - i * 9000.0, (i - 1) * 1e10, i));
   return keys;
 }
 
