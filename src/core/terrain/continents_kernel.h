@@ -60,7 +60,7 @@ struct State {
 };
 
 struct Kernel {
-  int lanes;  // doubles per lane: the functions' counts are multiples of it
+  int lanes;  // points per lane (doubles, or the lattice lookup's integers): the functions' counts are multiples of it
   // The lattice lookup of `count` points x, z in lanes, as Continents::lookUp does it per point; only
   // for cells below 2^31 in size (the caller checks). Null in paths without it (scalar, SSE2).
   void (*lookUp)(const LookUpTerms& octave, const double* x, const double* z, int count, const LatticeOut& out);

@@ -1,6 +1,6 @@
 // The continents kernel written once over a lane type L (simd_lanes_*.h: D with + - * /, L::load,
-// L::store, L::set; where L::kLatticeInLanes, 32-bit integer lanes I and floor, cells, doubles,
-// shiftRight, lessThan, andNot for the lattice lookup), included by one file per instruction set. The code below is noise.h's
+// L::store, L::set; where L::kLatticeInLanes, 32-bit integer lanes I of kInts points and floor,
+// cells, doubles, shiftRight, lessThan, andNot for the lattice lookup), included by one file per instruction set. The code below is noise.h's
 // perlinNoiseJet from the lattice lookup on, Continents::octave, and one pass of the detail loop of
 // Continents::sample, term for term, so every lane gives the scalar path's bits.
 #pragma once
@@ -104,9 +104,9 @@ void addOctaveLanes(const OctaveTerms& o, const Lattice& lattice, int count, con
 }
 
 // noise.h's latticeHash of the corner (ix, iz), its low 3 bits as kGradX and kGradZ (1, -1, 1, -1,
-// 1, -1, 0, 0 and 1, 1, -1, -1, 0, 0, 1, -1): one lane per point.
+// 1, -1, 0, 0 and 1, 1, -1, -1, 0, 0, 1, -1), as doubles: one integer lane per point.
 template <class L>
-void cornerGradient(typename L::I ix, typename L::I iz, typename L::I seedTerm, typename L::D& gx, typename L::D& gz) {
+void cornerGradient(typename L::I ix, typename L::I iz, typename L::I seedTerm, typename L::D* gx, typename L::D* gz) {
   using I = typename L::I;
   I h = ix * L::set(0x8da6b343u);
   h = h ^ iz * L::set(0xd8163841u);
@@ -118,46 +118,48 @@ void cornerGradient(typename L::I ix, typename L::I iz, typename L::I seedTerm, 
   h = h ^ L::template shiftRight<16>(h);
   const I g = h & L::set(7u), one = L::set(1u);
   const I below4 = L::lessThan(g, L::set(4u)), below6 = L::lessThan(g, L::set(6u));
-  const I alternate = one - ((g & one) + (g & one));                                   // 1 - 2 (g & 1)
-  const I pairs = one - (L::template shiftRight<1>(g) & one) - (L::template shiftRight<1>(g) & one);  // 1 - 2 ((g >> 1) & 1)
-  gx = L::doubles(below6 & alternate);
-  gz = L::doubles((below4 & pairs) | L::andNot(below6, alternate));
+  const I odd = g & one, second = L::template shiftRight<1>(g) & one;
+  const I alternate = one - (odd + odd), pairs = one - (second + second);  // 1 - 2 (g & 1), 1 - 2 ((g >> 1) & 1)
+  L::doubles(below6 & alternate, gx);
+  L::doubles((below4 & pairs) | L::andNot(below6, alternate), gz);
 }
 
 template <class L>
 void lookUpLanes(const LookUpTerms& o, const double* xs, const double* zs, int count, const LatticeOut& out) {
   using D = typename L::D;
   using I = typename L::I;
+  constexpr int kGroup = L::kInts / L::kDoubles;  // D's per I
   const D fc = L::set(o.fc), fs = L::set(o.fs), shiftU = L::set(o.shiftU), shiftV = L::set(o.shiftV);
   const I seedTerm = L::set(o.seed * 0xcb1ab31fu), one = L::set(1u);
-  for (int i = 0; i < count; i += L::kDoubles) {
+  for (int i = 0; i < count; i += L::kInts) {
     // octave(): u = fc x - fs z + shiftU, v = fs x + fc z + shiftV; latticeAxis: cell and offset.
-    const D x = L::load(xs + i), z = L::load(zs + i);
-    const D u = fc * x - fs * z + shiftU, v = fs * x + fc * z + shiftV;
-    const D cellU = L::floor(u), cellV = L::floor(v);
-    L::store(out.tx + i, u - cellU);
-    L::store(out.tz + i, v - cellV);
+    D cellU[kGroup], cellV[kGroup];
+    for (int k = 0; k < kGroup; ++k) {
+      const int at = i + k * L::kDoubles;
+      const D x = L::load(xs + at), z = L::load(zs + at);
+      const D u = fc * x - fs * z + shiftU, v = fs * x + fc * z + shiftV;
+      cellU[k] = L::floor(u);
+      cellV[k] = L::floor(v);
+      L::store(out.tx + at, u - cellU[k]);
+      L::store(out.tz + at, v - cellV[k]);
+    }
     const I ix = L::cells(cellU), iz = L::cells(cellV);
-    D gx, gz;
-    cornerGradient<L>(ix, iz, seedTerm, gx, gz);
-    L::store(out.gx[0] + i, gx);
-    L::store(out.gz[0] + i, gz);
-    cornerGradient<L>(ix + one, iz, seedTerm, gx, gz);
-    L::store(out.gx[1] + i, gx);
-    L::store(out.gz[1] + i, gz);
-    cornerGradient<L>(ix, iz + one, seedTerm, gx, gz);
-    L::store(out.gx[2] + i, gx);
-    L::store(out.gz[2] + i, gz);
-    cornerGradient<L>(ix + one, iz + one, seedTerm, gx, gz);
-    L::store(out.gx[3] + i, gx);
-    L::store(out.gz[3] + i, gz);
+    const I cornerX[4] = {ix, ix + one, ix, ix + one}, cornerZ[4] = {iz, iz, iz + one, iz + one};
+    for (int corner = 0; corner < 4; ++corner) {
+      D gx[kGroup], gz[kGroup];
+      cornerGradient<L>(cornerX[corner], cornerZ[corner], seedTerm, gx, gz);
+      for (int k = 0; k < kGroup; ++k) {
+        L::store(out.gx[corner] + i + k * L::kDoubles, gx[k]);
+        L::store(out.gz[corner] + i + k * L::kDoubles, gz[k]);
+      }
+    }
   }
 }
 
 template <class L>
 constexpr Kernel kernelOf() {
   if constexpr (L::kLatticeInLanes) {
-    return {L::kDoubles, &lookUpLanes<L>, &octaveLanes<L>, &addOctaveLanes<L>};
+    return {L::kInts, &lookUpLanes<L>, &octaveLanes<L>, &addOctaveLanes<L>};
   } else {
     return {L::kDoubles, nullptr, &octaveLanes<L>, &addOctaveLanes<L>};
   }

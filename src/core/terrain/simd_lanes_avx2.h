@@ -26,16 +26,16 @@ inline F8 operator-(F8 a, F8 b) { return {_mm256_sub_ps(a.v, b.v)}; }
 inline F8 operator*(F8 a, F8 b) { return {_mm256_mul_ps(a.v, b.v)}; }
 inline F8 operator/(F8 a, F8 b) { return {_mm256_div_ps(a.v, b.v)}; }
 
-// 4 32-bit integers, one per double lane (the lattice lookup's cells and hashes).
-struct I4 {
-  __m128i v;
+// 8 32-bit integers: two D4's points (the lattice lookup's cells and hashes).
+struct I8 {
+  __m256i v;
 };
-inline I4 operator+(I4 a, I4 b) { return {_mm_add_epi32(a.v, b.v)}; }
-inline I4 operator-(I4 a, I4 b) { return {_mm_sub_epi32(a.v, b.v)}; }
-inline I4 operator*(I4 a, I4 b) { return {_mm_mullo_epi32(a.v, b.v)}; }  // the low 32 bits
-inline I4 operator^(I4 a, I4 b) { return {_mm_xor_si128(a.v, b.v)}; }
-inline I4 operator&(I4 a, I4 b) { return {_mm_and_si128(a.v, b.v)}; }
-inline I4 operator|(I4 a, I4 b) { return {_mm_or_si128(a.v, b.v)}; }
+inline I8 operator+(I8 a, I8 b) { return {_mm256_add_epi32(a.v, b.v)}; }
+inline I8 operator-(I8 a, I8 b) { return {_mm256_sub_epi32(a.v, b.v)}; }
+inline I8 operator*(I8 a, I8 b) { return {_mm256_mullo_epi32(a.v, b.v)}; }  // the low 32 bits
+inline I8 operator^(I8 a, I8 b) { return {_mm256_xor_si256(a.v, b.v)}; }
+inline I8 operator&(I8 a, I8 b) { return {_mm256_and_si256(a.v, b.v)}; }
+inline I8 operator|(I8 a, I8 b) { return {_mm256_or_si256(a.v, b.v)}; }
 
 struct Avx2Lanes {
   using D = D4;
@@ -46,17 +46,22 @@ struct Avx2Lanes {
   static void store(float* p, F v) { _mm256_storeu_ps(p, v.v); }
   static D set(double x) { return {_mm256_set1_pd(x)}; }
   static F set(float x) { return {_mm256_set1_ps(x)}; }
-  // The lattice lookup in lanes (continents_kernel_lanes.h).
-  using I = I4;
+  // The lattice lookup in lanes (continents_kernel_lanes.h): kInts points at a time.
+  using I = I8;
   static constexpr bool kLatticeInLanes = true;
-  static I set(std::uint32_t x) { return {_mm_set1_epi32(static_cast<int>(x))}; }
+  static constexpr int kInts = 8;
+  static I set(std::uint32_t x) { return {_mm256_set1_epi32(static_cast<int>(x))}; }
   static D floor(D v) { return {_mm256_floor_pd(v.v)}; }
-  static I cells(D v) { return {_mm256_cvttpd_epi32(v.v)}; }  // of whole numbers below 2^31 in size: exact
-  static D doubles(I v) { return {_mm256_cvtepi32_pd(v.v)}; }
+  // Whole numbers below 2^31 in size, exactly, v[0]'s in the low half.
+  static I cells(const D v[2]) { return {_mm256_set_m128i(_mm256_cvttpd_epi32(v[1].v), _mm256_cvttpd_epi32(v[0].v))}; }
+  static void doubles(I v, D out[2]) {
+    out[0] = {_mm256_cvtepi32_pd(_mm256_castsi256_si128(v.v))};
+    out[1] = {_mm256_cvtepi32_pd(_mm256_extracti128_si256(v.v, 1))};
+  }
   template <int n>
-  static I shiftRight(I v) { return {_mm_srli_epi32(v.v, n)}; }  // logical
-  static I lessThan(I a, I b) { return {_mm_cmplt_epi32(a.v, b.v)}; }  // all ones where a < b
-  static I andNot(I mask, I v) { return {_mm_andnot_si128(mask.v, v.v)}; }  // ~mask & v
+  static I shiftRight(I v) { return {_mm256_srli_epi32(v.v, n)}; }  // logical
+  static I lessThan(I a, I b) { return {_mm256_cmpgt_epi32(b.v, a.v)}; }  // all ones where a < b
+  static I andNot(I mask, I v) { return {_mm256_andnot_si256(mask.v, v.v)}; }  // ~mask & v
   static F floats(const double* p) {
     return {_mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(_mm256_loadu_pd(p))),
                                  _mm256_cvtpd_ps(_mm256_loadu_pd(p + 4)), 1)};

@@ -25,7 +25,7 @@ inline F4 operator-(F4 a, F4 b) { return {wasm_f32x4_sub(a.v, b.v)}; }
 inline F4 operator*(F4 a, F4 b) { return {wasm_f32x4_mul(a.v, b.v)}; }
 inline F4 operator/(F4 a, F4 b) { return {wasm_f32x4_div(a.v, b.v)}; }
 
-// 32-bit integers, the low two one per double lane (the lattice lookup's cells and hashes).
+// 4 32-bit integers: two D2's points (the lattice lookup's cells and hashes).
 struct I4 {
   v128_t v;
 };
@@ -45,13 +45,20 @@ struct Simd128Lanes {
   static void store(float* p, F v) { wasm_v128_store(p, v.v); }
   static D set(double x) { return {wasm_f64x2_splat(x)}; }
   static F set(float x) { return {wasm_f32x4_splat(x)}; }
-  // The lattice lookup in lanes (continents_kernel_lanes.h).
+  // The lattice lookup in lanes (continents_kernel_lanes.h): kInts points at a time.
   using I = I4;
   static constexpr bool kLatticeInLanes = true;
+  static constexpr int kInts = 4;
   static I set(std::uint32_t x) { return {wasm_i32x4_splat(static_cast<int>(x))}; }
   static D floor(D v) { return {wasm_f64x2_floor(v.v)}; }
-  static I cells(D v) { return {wasm_i32x4_trunc_sat_f64x2_zero(v.v)}; }  // of whole numbers below 2^31 in size: exact
-  static D doubles(I v) { return {wasm_f64x2_convert_low_i32x4(v.v)}; }
+  // Whole numbers below 2^31 in size, exactly, v[0]'s in the low half.
+  static I cells(const D v[2]) {
+    return {wasm_i64x2_shuffle(wasm_i32x4_trunc_sat_f64x2_zero(v[0].v), wasm_i32x4_trunc_sat_f64x2_zero(v[1].v), 0, 2)};
+  }
+  static void doubles(I v, D out[2]) {
+    out[0] = {wasm_f64x2_convert_low_i32x4(v.v)};
+    out[1] = {wasm_f64x2_convert_low_i32x4(wasm_i64x2_shuffle(v.v, v.v, 1, 1))};
+  }
   template <int n>
   static I shiftRight(I v) { return {wasm_u32x4_shr(v.v, n)}; }  // logical
   static I lessThan(I a, I b) { return {wasm_i32x4_lt(a.v, b.v)}; }  // all ones where a < b
