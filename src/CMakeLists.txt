@@ -34,7 +34,7 @@ add_library(skyscape_core STATIC
   core/terrain/view_range.cpp)
 target_include_directories(skyscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The tile kernels per instruction set (core/terrain/classic_kernel.h, continents_kernel.h). x86-64: SSE2 (the
-# baseline) and AVX2, which only its own file is compiled for (no -mfma: no fused multiply-add)
+# baseline) and AVX2, which only its own files are compiled for (no -mfma: no fused multiply-add)
 # and which runs only where the CPU has it. WebAssembly: SIMD128, which the page checks for
 # before it loads (web/skyscape-shell.js).
 if(EMSCRIPTEN)

@@ -1,5 +1,4 @@
 // The classic kernel in WebAssembly SIMD128 (compiled with -msimd128): 2 doubles, 4 floats per lane.
-
 #include "core/terrain/classic_kernel_lanes.h"
 #include "core/terrain/simd_lanes_simd128.h"
 

@@ -1,5 +1,4 @@
 // The classic kernel in SSE2 (every x86-64 CPU): 2 doubles, 4 floats per lane.
-
 #include "core/terrain/classic_kernel_lanes.h"
 #include "core/terrain/simd_lanes_sse2.h"
 

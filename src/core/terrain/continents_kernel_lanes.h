@@ -1,8 +1,9 @@
 // The continents kernel written once over a lane type L (simd_lanes_*.h: D with + - * /, L::load,
 // L::store, L::set; where L::kLatticeInLanes, 32-bit integer lanes I of kInts points and floor,
-// cells, doubles, shiftRight, lessThan, andNot for the lattice lookup), included by one file per instruction set. The code below is noise.h's
-// perlinNoiseJet from the lattice lookup on, Continents::octave, and one pass of the detail loop of
-// Continents::sample, term for term, so every lane gives the scalar path's bits.
+// cells, doubles, shiftRight, lessThan, andNot for the lattice lookup), included by one file per
+// instruction set. The code below is noise.h's latticeAxis, latticeHash and perlinNoiseJet,
+// Continents::octave, and one pass of the detail loop of Continents::sample, term for term, so
+// every lane gives the scalar path's bits.
 #pragma once
 
 #include "core/terrain/continents_kernel.h"
