@@ -21,8 +21,26 @@
 #include <cstdint>
 
 #include "core/math/noise.h"
+#include "core/terrain/classic_kernel.h"  // SimdPath
 
 namespace sky {
+
+// Points for Continents::sampleBlock, and its working arrays: x, z and count in; the samples out.
+struct ContinentsBlock {
+  static constexpr int kPoints = 64;  // a multiple of every path's lanes
+  int count = 0;                      // points used, at most kPoints
+  double x[kPoints], z[kPoints];      // world metres
+  // sample(x, z, detailOctaves), and with kept[k] detail octaves (sample's partials[kept[k]]).
+  double value[kPoints], ddx[kPoints], ddz[kPoints];
+  double keptValue[2][kPoints], keptDdx[2][kPoints], keptDdz[2][kPoints];
+  // The detail loop's state (the roughness jet; the damping's slope and curve) and one octave's
+  // lattice lookups (continents_kernel.h).
+  double roughness[6][kPoints], sx[kPoints], sz[kPoints], cxx[kPoints], cxz[kPoints], czz[kPoints];
+  double tx[kPoints], tz[kPoints], gx[4][kPoints], gz[4][kPoints];
+  // The octaves of the large shapes and the moisture, per point (Continents::octave's jets).
+  double plain[8][6][kPoints];
+  double moisture[kPoints];  // out: moistureAt(x, z)
+};
 
 class Continents {
  public:
@@ -40,6 +58,10 @@ class Continents {
   NoiseSample sample(double x, double z, int detailOctaves, NoiseSample* partials = nullptr) const;
   // Detail octaves a tile of `level` evaluates: all at level 0, one fewer per level up, so the
   // finest has about two of the level's cells per wavelength (7.8 m at 4 m cells, 15.6 m at 8 m).
+  // sample() and moistureAt() of the block's points in SIMD path `path` (the scalar one where this
+  // build or CPU lacks it): the octaves in its lanes (continents_kernel.h), the lattice lookups, the
+  // large shapes' profiles and the ridges per point; every path gives sample()'s bits.
+  void sampleBlock(ContinentsBlock& block, int detailOctaves, const int kept[2], SimdPath path) const;
   static int detailOctavesAt(int level) { return level >= kDetailOctaves ? 0 : kDetailOctaves - (level < 0 ? 0 : level); }
   // Detail octaves the colours see (down to 125 m): the rock on steep ground and the snow line
   // follow the large shapes the same way at every level up to 3 (a 65 km view), so a patch's
@@ -69,6 +91,15 @@ class Continents {
     double amplitude = 0.0;
   };
   Jet octave(const Octave& o, double x, double z) const;
+  // The height before the detail octaves (land, sea and ranges) and the detail's roughness, given
+  // the plain octaves' jets octave(o, x, z) of continent_, ranges_ and roughness_, in that order.
+  struct Large {
+    Jet height, roughness;
+  };
+  static constexpr int kLargeOctaves = kContinentOctaves + kRangeOctaves + 1;
+  Large largeShapes(double x, double z, const Jet plain[kLargeOctaves]) const;
+  // The octave's lattice lookup at the block's first `count` points (continents_kernel::Lattice).
+  static void lookUp(const Octave& o, ContinentsBlock& block, int count);
   Jet octave(const Octave& o, const Jet& x, const Jet& z) const;  // on warped ground
 
   Octave continent_[kContinentOctaves];
