@@ -747,10 +747,11 @@ test('w. the sky follows --time from noon to dusk, and a climb bakes the air aga
   assert.ok(dusk.top.b > dusk.top.r && luminance(dusk.top) < luminance(noon.top) / 3,
     `the dusk sky is not a dark blue: ${show(dusk.top)}`);
 
+  // The climb in the classic model, which holds its speed in a steep climb (aero's would bleed it).
   const script = path.join(t.out, 'climb.txt');
   fs.writeFileSync(script, '0.0 axis pitch 1\n1.5 axis pitch 0\n');
-  const climb = await runFrames(t, 'air-climb', [...SMALL, '--pos', overLand(300).join(','), '--heading', String(LAND.heading),
-    '--dt', '0.05', '--script', script], 200);
+  const climb = await runFrames(t, 'air-climb', [...SMALL, '--flight', 'classic', '--pos', overLand(300).join(','),
+    '--heading', String(LAND.heading), '--dt', '0.05', '--script', script], 200);
   t.note(`after ${climb.simTime.toFixed(1)} s: ${climb.position[1].toFixed(0)} m up, ${climb.airBakes} bakes`);
   assert.ok(climb.position[1] > 500, `the plane did not climb: ${showStats(climb)}`);
   assert.ok(climb.airBakes >= 2, 'a climb of more than 200 m did not bake the air again');

@@ -21,7 +21,9 @@ import { folderWith, REPO_ROOT, runSuite, test } from './runner.mjs';
 
 const WIDTH = 640, HEIGHT = 360;
 // The scenes are the classic world's (its lake, its snow above 50 m), which stays as it was.
-const COMMON = { terrain: 'classic', hud: 'off', msaa: 'off', paused: 'on', view: 1536 };
+// The classic flight model starts with the nose level (aero's trim raises it by a few degrees):
+// the rows judged below are where the horizon of a level camera lies.
+const COMMON = { terrain: 'classic', flight: 'classic', hud: 'off', msaa: 'off', paused: 'on', view: 1536 };
 // The two targets run different GL stacks (llvmpipe vs SwiftShader through ANGLE): the same
 // scene, camera and colours, but not the same rasteriser. Mean absolute difference per channel
 // (0-255) must stay under this, and few pixels may differ a lot.

@@ -975,7 +975,7 @@ test('y. the HUD\'s air checkbox switches to the fog, and the choice is kept aft
   assert.equal(after.air, 'fog', 'the reloaded page forgot the fog');
   assertNoErrors(errors);
 });
-const AIR_CHECKBOX = { x: 27, y: 523 };  // its box, below "Ground detail"
+const AIR_CHECKBOX = { x: 27, y: 546 };  // its box, below "Ground detail" (the default aero flight shows its assist's line above)
 
 runSuite({
   suite: 'page',
