@@ -19,15 +19,57 @@ uniform float uAerialReach;  // metres: the tables' last slice
 uniform float uAirExposure;
 uniform float uAirGamma;
 
-// Ambient + Lambert diffuse + specular (no highlight on faces turned from the sun).
-// `relative`: the fragment's position relative to the camera.
+// The sun's shadows (core/sky/shadow_cascades.h, render/shadow_maps.h): per cascade its light
+// clip transform of camera-relative positions, its sphere (centre relative to the camera, radius)
+// and its texel's size in metres; one layer of the depth array each, compared in hardware.
+uniform highp sampler2DArrayShadow uShadowMap;
+uniform int uShadowCascades;  // 0: no shadows
+uniform int uShadowTaps;      // 1, or 4 (a softer edge)
+uniform float uShadowResolution;
+uniform mat4 uShadowMatrix[4];
+uniform vec4 uShadowSphere[4];
+uniform vec4 uShadowTexel;
+
+// How much of the sun reaches a fragment: 0 in shadow, 1 in full light. The first cascade whose
+// sphere holds it answers. The lookup is pushed off the surface along its normal by a texel or
+// more (more where the light grazes), so a surface never shades itself; the last cascade fades
+// to light toward its edge.
+float sunLight(vec3 relative, vec3 n) {
+  if (uShadowCascades == 0) return 1.0;
+  float grazing = 1.0 - clamp(dot(n, normalize(uSunDirection)), 0.0, 1.0);
+  for (int i = 0; i < 4; ++i) {
+    if (i >= uShadowCascades) break;
+    vec3 fromCentre = relative - uShadowSphere[i].xyz;
+    float radius = uShadowSphere[i].w;
+    if (dot(fromCentre, fromCentre) > radius * radius) continue;
+    vec3 at = relative + n * (uShadowTexel[i] * (1.0 + 2.0 * grazing));
+    vec3 m = (uShadowMatrix[i] * vec4(at, 1.0)).xyz * 0.5 + 0.5;
+    float lit;
+    if (uShadowTaps > 1) {  // four 2 x 2 comparisons half a texel apart: a 3 x 3 texel tent
+      float h = 0.5 / uShadowResolution;
+      lit = 0.25 * (texture(uShadowMap, vec4(m.x - h, m.y - h, float(i), m.z)) +
+                    texture(uShadowMap, vec4(m.x + h, m.y - h, float(i), m.z)) +
+                    texture(uShadowMap, vec4(m.x - h, m.y + h, float(i), m.z)) +
+                    texture(uShadowMap, vec4(m.x + h, m.y + h, float(i), m.z)));
+    } else {
+      lit = texture(uShadowMap, vec4(m.xy, float(i), m.z));
+    }
+    if (i == uShadowCascades - 1) lit = mix(lit, 1.0, smoothstep(0.8 * radius, radius, length(fromCentre)));
+    return lit;
+  }
+  return 1.0;
+}
+
+// Ambient + Lambert diffuse + specular (no highlight on faces turned from the sun), the sun's
+// part in its shadows. `relative`: the fragment's position relative to the camera.
 vec3 phong(vec3 albedo, vec3 n, vec3 relative, float shininess, float specularStrength) {
   vec3 l = normalize(uSunDirection);
   vec3 v = normalize(-relative);
   float diffuse = max(dot(n, l), 0.0);
   vec3 r = reflect(-l, n);
   float specular = specularStrength * pow(max(dot(v, r), 0.0), shininess) * step(0.0, dot(n, l));
-  return albedo * (uAmbient + diffuse * uSunColour) + specular * uSunColour;
+  float sun = diffuse > 0.0 ? sunLight(relative, n) : 1.0;
+  return albedo * (uAmbient + sun * diffuse * uSunColour) + sun * specular * uSunColour;
 }
 
 const float kHalfPi = 1.5707963;

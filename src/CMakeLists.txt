@@ -19,6 +19,7 @@ add_library(skyscape_core STATIC
   core/sim/simulation.cpp
   core/sky/air_tables.cpp
   core/sky/atmosphere.cpp
+  core/sky/shadow_cascades.cpp
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp
   core/terrain/classic_kernel.cpp
@@ -75,6 +76,7 @@ set(SKYSCAPE_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/aircraft.vert
   ${PROJECT_SOURCE_DIR}/shaders/aircraft.frag
   ${PROJECT_SOURCE_DIR}/shaders/lit_surface.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.frag
   ${PROJECT_SOURCE_DIR}/shaders/sky.vert
   ${PROJECT_SOURCE_DIR}/shaders/sky.frag
   ${PROJECT_SOURCE_DIR}/shaders/surface_noise.glsl
@@ -99,6 +101,7 @@ add_library(skyscape_render STATIC
   render/lighting.cpp
   render/scene_renderer.cpp
   render/shader_program.cpp
+  render/shadow_maps.cpp
   render/sky_renderer.cpp
   render/terrain_renderer.cpp
   ${SKYSCAPE_EMBEDDED_SHADERS})

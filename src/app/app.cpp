@@ -179,6 +179,16 @@ void App::applyHud(const HudActions& actions) {
   if (actions.timeChanged) applyTimeOfDay();
 }
 
+// This frame's shadow cascades for the camera and the sun, and the terrain each one's light sees.
+void App::castShadows() {
+  shadowQuality_ = settings_.shadows == ShadowQuality::Auto ? host_.capabilities().autoShadows : settings_.shadows;
+  const glm::dvec3 sun(skyAt(settings_.timeOfDay).sunDirection);
+  const double casterTop = std::max(kHighestGround, camera_.position.y + 50.0);  // the plane too, however high
+  shadowSetup_ = shadowCascades(camera_, sun, shadowConfig(shadowQuality_), casterTop);
+  casters_.clear();
+  for (const ShadowCascade& c : shadowSetup_.cascades) casters_.push_back(terrain_->drawList(camera_, c.lightViewProjection));
+}
+
 // Evidence that streaming keeps up: once the first view has loaded, the worst main-thread
 // time spent on terrain in a frame, and the frames with a hole on the ground track ahead
 // (up to where the fog has nearly hidden the terrain).
@@ -303,6 +313,9 @@ FrameReport App::report() const {
   r.lod = settings_.lod;
   r.detail = settings_.detail;
   r.air = airPresetName(settings_.air);
+  r.shadows = shadowQualityName(shadowQuality_);
+  r.shadowCascades = static_cast<int>(shadowSetup_.cascades.size());
+  r.shadowDrawCalls = drawStats_.shadowDrawCalls;
   r.airSetupMs = airSetupMs_;
   r.airBakeMs = airBakeMs_;
   r.airBakes = airBakes_;
@@ -346,8 +359,10 @@ bool App::frame() {
     coveredFrame_ = timer_.frames() + 1;  // this frame
     coveredSeconds_ = window_.seconds() - startSeconds_;
   }
+  castShadows();
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
-                                               TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe}});
+                                         TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe},
+                                         &shadowSetup_, &casters_});
   timer_.record(realDt);
   const FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {

@@ -47,6 +47,7 @@ class App {
   void bakeAir(double altitude);
   void saveSettings();
   void watchTerrain();
+  void castShadows();
   void onContextLost();
   void onContextRestored();
   FrameReport report() const;
@@ -66,6 +67,9 @@ class App {
   HudActions pendingHud_;  // asked during the last frame's HUD, applied before this one
   FrameTimer timer_;
   DrawStats drawStats_;
+  ShadowQuality shadowQuality_ = ShadowQuality::Off;  // --shadows, auto resolved for this target
+  ShadowSetup shadowSetup_;                           // this frame's cascades
+  std::vector<TerrainDrawList> casters_;              // and the terrain each one's light sees
   std::unique_ptr<Atmosphere> atmosphere_;  // made on the first bake (--air scattering)
   CloudCover clouds_;                       // the sky's clouds, the same in every bake
   double airAltitude_ = 0.0, airReach_ = 0.0;  // what the air's tables were baked for, metres

@@ -192,6 +192,15 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
       actions.settingsChanged = true;
     }
     if (scattering) ImGui::TextDisabled("air tables: %.1f ms a bake, %lld so far", r.airBakeMs, r.airBakes);
+    ImGui::TextUnformatted("Shadows");
+    for (const ShadowQuality q : kShadowQualities) {
+      ImGui::SameLine();
+      if (ImGui::RadioButton(shadowQualityName(q), settings.shadows == q)) {
+        settings.shadows = q;
+        actions.settingsChanged = true;
+      }
+    }
+    ImGui::TextDisabled("shadows %s: %d cascades, %d draw calls", r.shadows.c_str(), r.shadowCascades, r.shadowDrawCalls);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

@@ -9,6 +9,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+
+#include "core/sky/shadow_cascades.h"
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -68,6 +70,7 @@ struct HostCapabilities {
   bool runtimeScripts = false;  // scripts can arrive while running (Module.skyscapeRunScript(text))
   bool touchScreen = false;     // fingers, not a mouse, point (the page on a phone or tablet)
   float topRightInset = 0.0f;   // interface units the page's own buttons take at the top right
+  ShadowQuality autoShadows = ShadowQuality::High;  // what --shadows auto draws here
 };
 
 class Host {

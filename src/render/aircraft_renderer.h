@@ -26,10 +26,13 @@ class AircraftRenderer {
   bool init(const std::string& shaderDir, std::string& error);
   // `plane` is the state to show (interpolated between fixed steps).
   void draw(const Camera& camera, const Lighting& light, const FlightState& plane);
+  // Its depth as the sun sees it (the shadow pass, render/shadow_maps.h).
+  void drawDepth(const Camera& camera, const glm::mat4& lightViewProjection, const FlightState& plane);
   int triangleCount() const { return vertexCount_ / 3; }
 
  private:
   ShaderProgram program_;
+  ShaderProgram depthProgram_;  // aircraft.vert with shadow_depth.frag
   GLuint vao_ = 0, vbo_ = 0;
   GLsizei vertexCount_ = 0;
 };

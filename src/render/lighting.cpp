@@ -1,5 +1,8 @@
 #include "render/lighting.h"
 
+#include <algorithm>
+#include <string>
+
 #include "core/math/depth.h"
 #include "core/sky/atmosphere.h"  // the display mapping's constants
 
@@ -27,6 +30,24 @@ void setLightingUniforms(const ShaderProgram& program, const Lighting& light, fl
   glBindTexture(GL_TEXTURE_3D, light.aerialInscatter);
   glActiveTexture(GL_TEXTURE3);
   glBindTexture(GL_TEXTURE_2D, light.aerialTransmittance);
+
+  const ShadowSetup& shadows = light.shadows;
+  const int cascades = std::min(static_cast<int>(shadows.cascades.size()), kMaxShadowCascades);
+  program.set("uShadowMap", 4);
+  program.set("uShadowCascades", cascades);
+  program.set("uShadowTaps", shadows.taps);
+  program.set("uShadowResolution", static_cast<float>(std::max(shadows.resolution, 1)));
+  glm::vec4 texels(0.0f);
+  for (int i = 0; i < cascades; ++i) {
+    const ShadowCascade& c = shadows.cascades[static_cast<std::size_t>(i)];
+    const std::string at = "[" + std::to_string(i) + "]";
+    program.set(("uShadowMatrix" + at).c_str(), c.lightViewProjection);
+    program.set(("uShadowSphere" + at).c_str(), glm::vec4(c.centre, c.radius));
+    texels[i] = c.texelMetres;
+  }
+  program.set("uShadowTexel", texels);
+  glActiveTexture(GL_TEXTURE4);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, light.shadowTexture);
   glActiveTexture(GL_TEXTURE0);
 }
 

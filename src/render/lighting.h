@@ -3,6 +3,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/sky/shadow_cascades.h"
 #include "render/gl.h"  // GLuint
 #include "render/shader_program.h"
 
@@ -23,10 +24,17 @@ struct Lighting {
   bool scattering = false;
   GLuint aerialInscatter = 0, aerialTransmittance = 0;
   float aerialReach = 1.0f;  // metres: the distance of the tables' last slice
+  // The sun's shadows (render/shadow_maps.h): the maps' depth texture array, and this frame's
+  // cascades (none: every surface is lit).
+  GLuint shadowTexture = 0;
+  ShadowSetup shadows;
 };
+// The most cascades the shaders take (shaders/lit_surface.glsl).
+inline constexpr int kMaxShadowCascades = 4;
 
 // Sets the uniforms of shaders/lit_surface.glsl (uSun*, uAmbient, uFog*, uSky on unit 0, the
-// aerial perspective on units 2 and 3, uLogDepth for `farPlane` metres) on the program in use.
+// aerial perspective on units 2 and 3, the shadow maps on unit 4, uLogDepth for `farPlane`
+// metres) on the program in use.
 void setLightingUniforms(const ShaderProgram& program, const Lighting& light, float farPlane);
 
 }  // namespace sky

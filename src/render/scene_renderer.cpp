@@ -1,5 +1,6 @@
 #include "render/scene_renderer.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "render/frame.h"
@@ -13,6 +14,8 @@ bool SceneRenderer::init(const TerrainParams& terrain, const std::string& shader
   if (!sky_.init(shaderDir, error)) return false;  // re-uploads the last baked sky
   lighting_.skyTexture = sky_.texture();           // the fog takes the sky's colour
   aerial_.init();                                  // re-uploads the last tables
+  shadows_.ensure(0, 1);                           // the stand-in until a frame has cascades
+  lighting_.shadowTexture = shadows_.texture();
   lighting_.aerialInscatter = aerial_.inscatter();
   lighting_.aerialTransmittance = aerial_.transmittance();
   if (!aircraft_.init(shaderDir, error)) return false;
@@ -31,6 +34,7 @@ void SceneRenderer::release() {
   terrain_.release();
   sky_.release();
   aerial_.release();
+  shadows_.release();
   aircraft_.release();
 }
 
@@ -64,8 +68,27 @@ void SceneRenderer::setFog(const ViewRange& range) {
 
 DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& view) {
   if (framebuffer.x <= 0 || framebuffer.y <= 0) return {};  // minimised: nothing to draw into
+  // The shadow pass first: each cascade's casters into its layer.
+  const bool shadows = view.shadows && view.casters && !view.shadows->cascades.empty();
+  const int cascades = shadows ? std::min(static_cast<int>(view.shadows->cascades.size()), kMaxShadowCascades) : 0;
+  shadows_.ensure(cascades, shadows ? view.shadows->resolution : 1);
+  lighting_.shadowTexture = shadows_.texture();
+  lighting_.shadows = shadows ? *view.shadows : ShadowSetup{};
+  lighting_.shadows.cascades.resize(static_cast<std::size_t>(cascades));
+  int shadowCalls = 0;
+  for (int i = 0; i < cascades && i < static_cast<int>(view.casters->size()); ++i) {
+    const glm::mat4& light = view.shadows->cascades[static_cast<std::size_t>(i)].lightViewProjection;
+    shadows_.begin(i);
+    shadowCalls += terrain_.drawDepth((*view.casters)[static_cast<std::size_t>(i)], view.camera, light);
+    if (view.aircraft) {
+      aircraft_.drawDepth(view.camera, light, *view.aircraft);
+      ++shadowCalls;
+    }
+    shadows_.end();
+  }
   beginFrame(framebuffer, lighting_.fogColour);
   DrawStats stats = terrain_.draw(view.terrain, view.camera, lighting_, view.seconds, view.terrainStyle);
+  stats.shadowDrawCalls = shadowCalls;
   if (view.aircraft) {
     aircraft_.draw(view.camera, lighting_, *view.aircraft);
     stats.drawCalls += 1;

@@ -15,6 +15,7 @@
 #include "render/aerial_textures.h"
 #include "render/aircraft_renderer.h"
 #include "render/lighting.h"
+#include "render/shadow_maps.h"
 #include "render/sky_renderer.h"
 #include "render/terrain_renderer.h"
 
@@ -27,6 +28,10 @@ struct SceneView {
   const FlightState* aircraft;        // nullptr: not drawn (cockpit view)
   double seconds;                     // simulated time (the waves)
   TerrainStyle terrainStyle;
+  // The sun's shadows this frame: the cascades and, for each, the terrain patches its light
+  // sees (TerrainPipeline::drawList with the cascade's matrix). Null: no shadows.
+  const ShadowSetup* shadows = nullptr;
+  const std::vector<TerrainDrawList>* casters = nullptr;
 };
 
 class SceneRenderer {
@@ -61,6 +66,7 @@ class SceneRenderer {
   SkyRenderer sky_;
   AircraftRenderer aircraft_;
   AerialTextures aerial_;
+  ShadowMaps shadows_;
   Lighting lighting_;
   ViewRange range_;
   std::string driver_;

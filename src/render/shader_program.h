@@ -47,6 +47,7 @@ class ShaderProgram {
   void set(const char* name, float v) const { glUniform1f(uniform(name), v); }
   void set(const char* name, int v) const { glUniform1i(uniform(name), v); }
   void set(const char* name, const glm::vec3& v) const { glUniform3f(uniform(name), v.x, v.y, v.z); }
+  void set(const char* name, const glm::vec4& v) const { glUniform4f(uniform(name), v.x, v.y, v.z, v.w); }
   void set(const char* name, const glm::mat4& m) const;
   void set(const char* name, const glm::mat3& m) const;
 

@@ -34,6 +34,7 @@ void TerrainRenderer::release() {
   vao_ = gridBuffer_ = indexBuffer_ = instanceBuffer_ = 0;
   instanceCapacity_ = 0;
   program_.release();
+  depthProgram_.release();
 }
 
 bool TerrainRenderer::init(const TerrainParams& params, const std::string& shaderDir, std::string& error) {
@@ -41,6 +42,7 @@ bool TerrainRenderer::init(const TerrainParams& params, const std::string& shade
   params_ = params;
   wavePeriod_ = 4096.0;  // the noise's period (shaders/surface_noise.glsl): too long to be seen repeating
   if (!program_.build("terrain.vert", "terrain.frag", {"lit_surface.glsl", "surface_noise.glsl"}, shaderDir, error)) return false;
+  if (!depthProgram_.build("terrain.vert", "shadow_depth.frag", {}, shaderDir, error)) return false;
   GLint maxLayers = 0;
   glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
   layersPerPage_ = std::clamp(static_cast<int>(maxLayers), 1, kMaxLayersPerPage);
@@ -147,8 +149,7 @@ double TerrainRenderer::bytesHeld() const {
          static_cast<double>(indexCount_) * sizeof(std::uint16_t) + static_cast<double>(instanceCapacity_) * sizeof(Instance);
 }
 
-DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light,
-                                double seconds, const TerrainStyle& style) {
+DrawStats TerrainRenderer::collect(const TerrainDrawList& list, const Camera& camera) {
   DrawStats stats;
   // Group the patches it holds by page, each page's instances one run in the buffer.
   byPage_.resize(pages_.size());
@@ -178,30 +179,16 @@ DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camer
                     static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)), instances.data());
     first += instances.size();
   }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  return stats;
+}
 
-  program_.use();
-  program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
-  setLightingUniforms(program_, light, camera.farPlane);
-  program_.set("uTime", static_cast<float>(std::fmod(seconds, 60.0)));  // wrapped in double
-  program_.set("uWavePeriod", static_cast<float>(wavePeriod_));
-  program_.set("uShallowWater", colours::kShallowWater);
-  program_.set("uDeepWater", colours::kDeepWater);
-  program_.set("uSand", colours::kSand);
-  program_.set("uWetSand", continentsColours::kWetSand);
-  const bool continents = style.preset == TerrainPreset::Continents;
-  program_.set("uContinents", continents ? 1 : 0);
-  program_.set("uDetail", continents && style.detail ? 1 : 0);  // classic keeps the original design's look
-  program_.set("uEyeHeight", list.eyeHeight);
-  program_.set("uCameraY", static_cast<float>(camera.position.y));  // tiles' origins lie at y = 0
-  program_.set("uTiles", static_cast<int>(kTileUnit));
-#if SKY_GL_HAS_POLYGON_MODE
-  if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-#else
-  (void)style.wireframe;
-#endif
+void TerrainRenderer::drawPages(const ShaderProgram& program, DrawStats& stats) {
+  program.set("uTiles", static_cast<int>(kTileUnit));
   glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, instanceBuffer_);
   glActiveTexture(GL_TEXTURE0 + kTileUnit);
-  first = 0;
+  std::size_t first = 0;
   for (std::size_t page = 0; page < byPage_.size(); ++page) {
     const auto& instances = byPage_[page];
     if (instances.empty()) continue;
@@ -219,11 +206,46 @@ DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camer
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light,
+                                double seconds, const TerrainStyle& style) {
+  DrawStats stats = collect(list, camera);
+  program_.use();
+  program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
+  setLightingUniforms(program_, light, camera.farPlane);
+  program_.set("uTime", static_cast<float>(std::fmod(seconds, 60.0)));  // wrapped in double
+  program_.set("uWavePeriod", static_cast<float>(wavePeriod_));
+  program_.set("uShallowWater", colours::kShallowWater);
+  program_.set("uDeepWater", colours::kDeepWater);
+  program_.set("uSand", colours::kSand);
+  program_.set("uWetSand", continentsColours::kWetSand);
+  const bool continents = style.preset == TerrainPreset::Continents;
+  program_.set("uContinents", continents ? 1 : 0);
+  program_.set("uDetail", continents && style.detail ? 1 : 0);  // classic keeps the original design's look
+  program_.set("uEyeHeight", list.eyeHeight);
+  program_.set("uCameraY", static_cast<float>(camera.position.y));  // tiles' origins lie at y = 0
+#if SKY_GL_HAS_POLYGON_MODE
+  if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+#else
+  (void)style.wireframe;
+#endif
+  drawPages(program_, stats);
 #if SKY_GL_HAS_POLYGON_MODE
   if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 #endif
   stats.terrainBytes = bytesHeld();
   return stats;
+}
+
+int TerrainRenderer::drawDepth(const TerrainDrawList& casters, const Camera& camera, const glm::mat4& lightViewProjection) {
+  DrawStats stats = collect(casters, camera);
+  depthProgram_.use();
+  depthProgram_.set("uViewProjection", lightViewProjection);
+  depthProgram_.set("uEyeHeight", casters.eyeHeight);  // the camera's morph: the same surface it sees
+  depthProgram_.set("uCameraY", static_cast<float>(camera.position.y));
+  drawPages(depthProgram_, stats);
+  return stats.drawCalls;
 }
 
 }  // namespace sky

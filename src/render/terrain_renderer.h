@@ -31,7 +31,8 @@ struct TerrainStyle {
 };
 
 struct DrawStats {
-  int drawCalls = 0;
+  int drawCalls = 0;        // the view's (terrain, plane)
+  int shadowDrawCalls = 0;  // the shadow pass's, every cascade
   long long triangles = 0;
   static constexpr int kLevels = 12;
   int patchesPerLevel[kLevels] = {};  // the last counts that level and coarser ones
@@ -55,6 +56,9 @@ class TerrainRenderer {
   // Draws the patches of `list` that it holds, each with its morph range.
   DrawStats draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light, double seconds,
                  const TerrainStyle& style);
+  // Draws the casters' depth as the light sees them (the shadow pass, render/shadow_maps.h):
+  // the same morphing surface the camera sees. Returns the draw calls.
+  int drawDepth(const TerrainDrawList& casters, const Camera& camera, const glm::mat4& lightViewProjection);
   static bool wireframeSupported() { return SKY_GL_HAS_POLYGON_MODE != 0; }
 
  private:
@@ -73,6 +77,9 @@ class TerrainRenderer {
     float morphStart, morphEnd, waveX, waveZ; // metres; the origin's place in the wave period
   };
 
+  // Fills the instance buffer with the patches of `list` it holds, by page; then draws them.
+  DrawStats collect(const TerrainDrawList& list, const Camera& camera);
+  void drawPages(const ShaderProgram& program, DrawStats& stats);
   void upload(const TileMesh& mesh);
   void remove(const TileKey& key);
   void clear();
@@ -80,6 +87,7 @@ class TerrainRenderer {
   double bytesHeld() const;
 
   ShaderProgram program_;
+  ShaderProgram depthProgram_;  // terrain.vert with shadow_depth.frag
   TerrainParams params_;
   GLuint vao_ = 0, gridBuffer_ = 0, indexBuffer_ = 0, instanceBuffer_ = 0;
   GLsizei indexCount_ = 0;

@@ -709,6 +709,30 @@ test('v. --air scattering bakes its tables and reports them, --air fog bakes non
   assert.match(lines[1] ?? '', /^usage:/, `no usage after the error: "${lines[1]}"`);
 });
 
+// The sun's shadows (--shadows): auto is high on the desktop, four cascades drawn in a shadow pass
+// of their own; off draws none; a sun below the horizon casts none; a bad value exits 2.
+test('x. --shadows auto draws four cascades here, off and the night none, a bad value exits 2', async (t) => {
+  const at = [...SMALL, '--pos', overLand(300).join(','), '--heading', String(LAND.heading), '--time', '15'];
+  const auto = await runFrames(t, 'shadows-auto', at, 3);
+  t.note(`auto: ${auto.shadows}, ${auto.shadowCascades} cascades, ${auto.shadowDrawCalls} shadow draw calls, ` +
+    `${auto.drawCalls} for the view`);
+  assert.equal(auto.shadows, 'high', 'auto is not high on the desktop');
+  assert.equal(auto.shadowCascades, 4);
+  assert.ok(auto.shadowDrawCalls >= 4, 'the shadow pass drew nothing');
+  const off = await runFrames(t, 'shadows-off', [...at, '--shadows', 'off'], 3);
+  assert.equal(off.shadows, 'off');
+  assert.equal(off.shadowCascades, 0);
+  assert.equal(off.shadowDrawCalls, 0, '--shadows off drew a shadow pass');
+  const low = await runFrames(t, 'shadows-low-night', [...at, '--shadows', 'low', '--time', '1'], 3);
+  assert.equal(low.shadows, 'low');
+  assert.equal(low.shadowCascades, 0, 'the sun below the horizon cast shadows');
+
+  const result = await t.run(['--shadows', 'ultra']);
+  t.note(`--shadows ultra: exit ${result.code}, "${firstLine(result.stderr)}"`);
+  expectExit(result, 2, '--shadows ultra');
+  assert.equal(firstLine(result.stderr), "skyscape: invalid value 'ultra' for --shadows (expected auto or off or low or high)");
+});
+
 /* The clear sky between the clouds in the top `rows` (a fraction): the mean of the tenth of its pixels bluest against red. */
 function clearSky(image, rows) {
   const pixels = [];

@@ -23,13 +23,15 @@ const WIDTH = 640, HEIGHT = 360;
 // The scenes are the classic world's (its lake, its snow above 50 m), which stays as it was.
 // The classic flight model starts with the nose level (aero's trim raises it by a few degrees):
 // the rows judged below are where the horizon of a level camera lies.
-const COMMON = { terrain: 'classic', flight: 'classic', hud: 'off', msaa: 'off', paused: 'on', view: 1536 };
+// Shadows are pinned to one quality, the same on both targets (auto would pick low in the page).
+const COMMON = { terrain: 'classic', flight: 'classic', hud: 'off', msaa: 'off', paused: 'on', view: 1536, shadows: 'high' };
 // The two targets run different GL stacks (llvmpipe vs SwiftShader through ANGLE): the same
 // scene, camera and colours, but not the same rasteriser. Mean absolute difference per channel
 // (0-255) must stay under this, and few pixels may differ a lot.
 const MAX_MEAN_DIFFERENCE = 10;
 const MAX_FAR_OFF_PIXELS = 0.05;  // fraction of pixels differing by more than 96 (sum of channels)
 
+const RANGE = { terrain: 'continents', seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 17.4, view: 30000 };
 const SCENES = [
   // Over the coast east of the origin: a lake ahead, snow on the peaks behind it, afternoon sun.
   { name: 'overview', flags: { seed: 1, pos: '0,150,0', heading: 0, time: 15.5 }, check: checkOverview },
@@ -41,6 +43,11 @@ const SCENES = [
   // sky, at noon looking east and at sunset looking west into the sun.
   { name: 'air-noon', flags: { seed: 1, pos: '0,2000,0', heading: 0, time: 12, view: 50000 }, check: checkAirNoon },
   { name: 'air-sunset', flags: { seed: 1, pos: '0,2000,0', heading: 180, time: 17.7, view: 50000 }, check: checkAirSunset },
+  // The sun low in the west-south-west behind the range 60 km west of the origin (continents):
+  // the range's shadow falls across the valley to the right of its peak. The same view with
+  // shadows off is the reference (checkShadows).
+  { name: 'shadows', flags: { ...RANGE, shadows: 'high' }, check: checkSkyAndGround },
+  { name: 'shadows-off', flags: { ...RANGE, shadows: 'off' }, check: checkSkyAndGround },
 ];
 
 // ---- What a person sees -----------------------------------------------------------------------
@@ -229,14 +236,17 @@ async function renderPage(t, scene) {
 
 // ---- Tests ----------------------------------------------------------------------------------------
 
+const rendered = new Map();  // 'scene target' -> picture, for tests that compare scenes
 for (const scene of SCENES) {
   let desktop = null, page = null;
   test(`${scene.name}: desktop`, async (t) => {
     desktop = await renderDesktop(t, scene);
+    rendered.set(`${scene.name} desktop`, desktop);
     scene.check(desktop, t);
   });
   test(`${scene.name}: page`, async (t) => {
     page = await renderPage(t, scene);
+    rendered.set(`${scene.name} page`, page);
     scene.check(page, t);
   });
   test(`${scene.name}: desktop and page match`, async (t) => {
@@ -246,6 +256,47 @@ for (const scene of SCENES) {
            `${(100 * d.farFraction).toFixed(2)} % of pixels far apart (bound ${100 * MAX_FAR_OFF_PIXELS} %)`);
     assert.ok(d.mean <= MAX_MEAN_DIFFERENCE, 'the two targets differ too much on average');
     assert.ok(d.farFraction <= MAX_FAR_OFF_PIXELS, 'too many pixels differ a lot between the targets');
+  });
+}
+
+// The range's shadow, on each target: against the same view with shadows off, the valley right
+// of the peak is darker, the sunlit slopes and the sky are as they were (no acne: a surface that
+// shades itself darkens where it is lit), and nothing is brighter. Measured here (desktop): the
+// valley 69.0 -> 62.4 (x0.90) on both targets, the slopes and the sky unchanged, 1.3 % of the
+// picture darker by over 15 %, none brighter.
+const SHADOWED_VALLEY = region(0.69, 0.61, 0.88, 0.72);  // the wedge right of the peak
+const SUNLIT_SLOPES = region(0.0, 0.75, 0.3, 1.0);       // the near slopes facing the sun, bottom left
+const SKY = region(0.0, 0.0, 1.0, 0.45);
+
+function checkShadows(on, off, t) {
+  const lum = (image, r) => luminance(meanColour(image, r));
+  const valley = [lum(off, SHADOWED_VALLEY), lum(on, SHADOWED_VALLEY)];
+  const slope = [lum(off, SUNLIT_SLOPES), lum(on, SUNLIT_SLOPES)];
+  const sky = [lum(off, SKY), lum(on, SKY)];
+  let darker = 0, brighter = 0;
+  for (let y = 0; y < on.height; ++y) {
+    for (let x = 0; x < on.width; ++x) {
+      const a = luminance(pixel(off, x, y)), b = luminance(pixel(on, x, y));
+      darker += b < 0.85 * a;
+      brighter += b > 1.02 * a + 1;
+    }
+  }
+  const n = on.width * on.height;
+  t.note(`valley ${valley[0].toFixed(1)} -> ${valley[1].toFixed(1)}, sunlit slopes ${slope[0].toFixed(1)} -> ` +
+         `${slope[1].toFixed(1)}, sky ${sky[0].toFixed(1)} -> ${sky[1].toFixed(1)}; ${(100 * darker / n).toFixed(2)} % ` +
+         `of pixels darker by over 15 %, ${(100 * brighter / n).toFixed(3)} % brighter`);
+  assert.ok(valley[1] < 0.94 * valley[0], 'the valley in the range\'s shadow is not darker with shadows on');
+  assert.ok(Math.abs(slope[1] - slope[0]) < 0.02 * slope[0], 'the sunlit slopes changed with shadows on: acne');
+  assert.ok(Math.abs(sky[1] - sky[0]) < 0.5, 'the sky changed with shadows on');
+  assert.ok(darker > 0.005 * n, 'almost nothing is in shadow');
+  assert.ok(brighter < 0.001 * n, 'shadows made pixels brighter');
+}
+
+for (const target of ['desktop', 'page']) {
+  test(`shadows: the range's shadow (${target})`, (t) => {
+    const on = rendered.get(`shadows ${target}`), off = rendered.get(`shadows-off ${target}`);
+    assert.ok(on && off, 'a picture was not rendered');
+    checkShadows(on, off, t);
   });
 }
 

@@ -948,6 +948,36 @@ test('x. ?air=fog gives the linear fog, ?air=smog a warning and the scattering a
   assertNoErrors(errors);
 });
 
+// The page's shadows: auto is low here (three cascades, one lookup a fragment: the frame budget
+// of a phone), ?shadows=high draws four, and a bad value is a warning that keeps auto.
+test('x2. the page\'s auto shadows are low, ?shadows=high draws four cascades, ?shadows=ultra warns', async (t) => {
+  const { page, errors } = await t.open({ options: SMALL });
+  await page.goto(`${url}?${NEAR}`);
+  await expectRunning(page, timeoutMs);
+  const auto = await waitForFrames(page, 3, timeoutMs);
+  t.note(`auto: ${auto.shadows}, ${auto.shadowCascades} cascades, ${auto.shadowDrawCalls} shadow draw calls`);
+  assert.equal(auto.shadows, 'low', 'auto is not low in the page');
+  assert.equal(auto.shadowCascades, 3);
+  assert.ok(auto.shadowDrawCalls >= 3, 'the shadow pass drew nothing');
+
+  await page.goto(`${url}?${NEAR}&shadows=high`);
+  await expectRunning(page, timeoutMs);
+  const high = await waitForFrames(page, 3, timeoutMs);
+  assert.equal(high.shadows, 'high');
+  assert.equal(high.shadowCascades, 4);
+
+  await page.goto(`${url}?${NEAR}&shadows=ultra`);
+  await expectRunning(page, timeoutMs);
+  const banner = page.locator('#warning');
+  await banner.waitFor({ state: 'visible', timeout: timeoutMs });
+  const text = await banner.innerText();
+  t.note(`banner: ${JSON.stringify(text)}`);
+  assert.match(text, /'shadows'/, 'the warning does not name the shadows');
+  const kept = await waitForFrames(page, 3, timeoutMs);
+  assert.equal(kept.shadows, 'low', 'a bad value did not keep auto');
+  assertNoErrors(errors);
+});
+
 // The HUD's "Scattering air" checkbox (the last of the settings panel, in ImGui's fixed layout
 // at devicePixelRatio 1, as in test s) turns the fog on, and the choice is saved: after a reload
 // the page draws the fog.

@@ -55,6 +55,11 @@ struct FrameReport {
   bool lod = false;                  // the quadtree level of detail is on
   bool detail = false;               // the ground's close-up detail is on (the setting)
   std::string air;                   // scattering or fog (core/sky/air_preset.h)
+  // The sun's shadows: the quality drawn (auto resolved: off, low or high), this frame's cascades
+  // (0 when off or the sun is down) and the shadow pass's draw calls (not in drawCalls).
+  std::string shadows;
+  int shadowCascades = 0;
+  int shadowDrawCalls = 0;
   // --air scattering, a person's clock: the atmosphere's own tables and the clouds (once), the last bake of the
   // sky, the aerial perspective and the sky cube map (at start, on a new time of day, altitude
   // band or view distance), and how many bakes there were.

@@ -76,7 +76,11 @@ LodSelection TerrainPipeline::select(const glm::dvec3& eye, double heightAboveGr
 }
 
 TerrainDrawList TerrainPipeline::drawList(const Camera& camera) const {
-  const Frustum frustum(camera.projectionMatrix() * camera.rotationViewMatrix());
+  return drawList(camera, camera.projectionMatrix() * camera.rotationViewMatrix());
+}
+
+TerrainDrawList TerrainPipeline::drawList(const Camera& camera, const glm::mat4& cull) const {
+  const Frustum frustum(cull);
   TerrainDrawList out;
   if (range_.lod) {
     const double h = eyeHeight(camera.position);

@@ -42,6 +42,9 @@ class TerrainPipeline {
   // The ready tiles whose bounds (with the sea surface) the camera's frustum can see; with the
   // level of detail, the selection's patches (never morphing without it).
   TerrainDrawList drawList(const Camera& camera) const;
+  // The same patches (the camera's levels and morph, so the surface is the one it sees), culled
+  // instead by `cull`, a view-projection of camera-relative positions: a shadow cascade's light.
+  TerrainDrawList drawList(const Camera& camera, const glm::mat4& cull) const;
 
   const Terrain& terrain() const { return *terrain_; }
   // For what must outlive this pipeline (the height query of a flight).

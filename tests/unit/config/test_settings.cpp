@@ -73,7 +73,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 
 // The command line the README documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
-                                  "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "fog-start",
+                                  "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "shadows", "fog-start",
                                   "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "hud", "hud-layout",
                                   "paused",
                                   "settings"};
@@ -115,6 +115,23 @@ TEST(Settings, TheAirIsScatteringByDefaultAndFogByName) {
   EXPECT_NE(page.warnings[0].find("'air'"), std::string::npos) << page.warnings[0];
   EXPECT_NE(settingsUsage().find("--air MODEL"), std::string::npos);
   EXPECT_NE(settingsUsage().find("(default scattering)"), std::string::npos);
+}
+
+TEST(Settings, ShadowsAreAutoByDefaultAndPersistByName) {
+  EXPECT_EQ(Settings{}.shadows, ShadowQuality::Auto);
+  for (const ShadowQuality q : kShadowQualities) {
+    const ParsedSettings s = parseSettings({"--shadows", shadowQualityName(q)}, ParseMode::Strict);
+    ASSERT_TRUE(s.ok()) << s.error;
+    EXPECT_EQ(s.settings.shadows, q);
+    EXPECT_EQ(parseSettingsText(serializeSettings(s.settings)).settings.shadows, q) << "persisted";
+  }
+  const ParsedSettings bad = parseSettings({"--shadows", "ultra"}, ParseMode::Strict);
+  EXPECT_EQ(bad.error, "invalid value 'ultra' for --shadows (expected auto or off or low or high)");
+  const ParsedSettings page = parseSettings({"--shadows=ultra"}, ParseMode::Lenient);
+  EXPECT_TRUE(page.ok());
+  EXPECT_EQ(page.settings.shadows, ShadowQuality::Auto) << "a bad value keeps the default";
+  EXPECT_EQ(page.warnings.size(), 1u);
+  EXPECT_NE(settingsUsage().find("--shadows QUALITY"), std::string::npos);
 }
 
 TEST(Settings, HudLayoutIsChosenByNameOrByTheViewsSize) {

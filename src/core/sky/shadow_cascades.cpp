@@ -1,0 +1,117 @@
+#include "core/sky/shadow_cascades.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>  // ortho
+
+namespace sky {
+
+const char* shadowQualityName(ShadowQuality q) {
+  switch (q) {
+    case ShadowQuality::Auto: return "auto";
+    case ShadowQuality::Off: return "off";
+    case ShadowQuality::Low: return "low";
+    case ShadowQuality::High: return "high";
+  }
+  return "auto";
+}
+
+ShadowConfig shadowConfig(ShadowQuality q) {
+  ShadowConfig c;
+  switch (q) {
+    case ShadowQuality::Low:  // the page's: three maps of 1024^2 (12 MB), one lookup a fragment
+      c.cascades = 3;
+      c.resolution = 1024;
+      c.firstSplit = 120.0;
+      c.reach = 16000.0;
+      c.taps = 1;
+      break;
+    case ShadowQuality::High:  // four maps of 2048^2 (64 MB), four lookups: a softer edge
+      c.cascades = 4;
+      c.resolution = 2048;
+      c.firstSplit = 100.0;
+      c.reach = 30000.0;
+      c.taps = 4;
+      break;
+    case ShadowQuality::Auto:
+    case ShadowQuality::Off: c.cascades = 0; break;
+  }
+  return c;
+}
+
+std::vector<double> shadowSplits(const ShadowConfig& config, double farPlane) {
+  std::vector<double> ends;
+  if (config.cascades <= 0) return ends;
+  const double reach = std::min(config.reach, farPlane);
+  const double first = std::min(config.firstSplit, reach);
+  for (int i = 0; i < config.cascades; ++i) {
+    const double t = config.cascades == 1 ? 1.0 : static_cast<double>(i) / (config.cascades - 1);
+    ends.push_back(i + 1 == config.cascades ? reach : first * std::pow(reach / first, t));
+  }
+  return ends;
+}
+
+ShadowSetup shadowCascades(const Camera& camera, const glm::dvec3& sunDirection, const ShadowConfig& config,
+                           double casterTop) {
+  ShadowSetup setup;
+  const glm::dvec3 sun = glm::normalize(sunDirection);
+  setup.sunDirection = glm::vec3(sun);
+  setup.resolution = config.resolution;
+  setup.taps = config.taps;
+  if (config.cascades <= 0 || !(sun.y >= kLowestShadowSun)) return setup;
+
+  // The light's axes: across (right, up) and along the light (toward the ground, -sun).
+  const glm::dvec3 along = -sun;
+  const glm::dvec3 reference = std::fabs(sun.y) < 0.99 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
+  const glm::dvec3 right = glm::normalize(glm::cross(along, reference));
+  const glm::dvec3 up = glm::cross(right, along);
+
+  // A slice [a, b] of view depth: corners at a * k and b * k from the axis, k the tangent of
+  // the half diagonal of the field of view. Its smallest sphere is centred on the axis where
+  // the near and far corners are equally far, or at the far face when that lies beyond it.
+  const double tanY = std::tan(static_cast<double>(camera.fovY) * 0.5);
+  const double k2 = tanY * tanY * (1.0 + static_cast<double>(camera.aspect) * camera.aspect);
+  const std::vector<double> ends = shadowSplits(config, camera.farPlane);
+  double a = camera.nearPlane;
+  for (const double b : ends) {
+    ShadowCascade c;
+    c.nearMetres = a;
+    c.farMetres = b;
+    const double z = std::min(0.5 * (a + b) * (1.0 + k2), b);
+    const double sphere = std::sqrt((b - z) * (b - z) + b * b * k2);
+    // The map reaches a texel beyond the sphere on every side: the snapped centre is up to
+    // 0.71 texel from the true one, and the sphere around it of this radius still holds the slice.
+    const double radius = sphere * config.resolution / (config.resolution - 2.0);
+    const double texel = 2.0 * radius / config.resolution;
+
+    // Snap the centre to the texel grid across the light, in world coordinates (double).
+    const glm::dvec3 world = camera.position + camera.front * z;
+    const double x = glm::dot(world, right), y = glm::dot(world, up);
+    const double dx = std::round(x / texel) * texel - x, dy = std::round(y / texel) * texel - y;
+    const glm::dvec3 centre = camera.front * z + right * dx + up * dy;  // relative to the camera
+
+    // Toward the sun the box reaches every caster up to casterTop above the lowest surface in
+    // the sphere (the sea is drawn at 0 over drowned land, so nothing lower receives light).
+    const double lowest = std::max(camera.position.y + centre.y - radius, 0.0);
+    const double rise = std::max(0.0, casterTop - lowest);
+    const double back = std::clamp(radius + rise / sun.y, radius, std::max(radius, kMostCasterReach));
+    const glm::dmat4 view = lookAtMatrix(centre + sun * back, centre, up);
+    const glm::dmat4 projection = glm::ortho(-radius, radius, -radius, radius, 0.0, back + radius);
+    c.centre = glm::vec3(centre);
+    c.radius = static_cast<float>(radius);
+    c.texelMetres = static_cast<float>(texel);
+    c.lightViewProjection = glm::mat4(projection * view);
+    setup.cascades.push_back(c);
+    a = b;
+  }
+  return setup;
+}
+
+glm::dvec3 shadowMapCoordinates(const ShadowCascade& cascade, int resolution, const glm::dvec3& relative) {
+  const glm::dvec4 clip = glm::dmat4(cascade.lightViewProjection) * glm::dvec4(relative, 1.0);
+  return {(clip.x * 0.5 + 0.5) * resolution, (clip.y * 0.5 + 0.5) * resolution, clip.z * 0.5 + 0.5};
+}
+
+}  // namespace sky
