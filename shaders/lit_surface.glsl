@@ -26,36 +26,47 @@ uniform highp sampler2DArrayShadow uShadowMap;
 uniform int uShadowCascades;  // 0: no shadows
 uniform int uShadowTaps;      // 1, or 4 (a softer edge)
 uniform float uShadowResolution;
+uniform float uShadowStrength;  // 0..1: shadows fade in as the sun rises from the horizon
 uniform mat4 uShadowMatrix[4];
 uniform vec4 uShadowSphere[4];
 uniform vec4 uShadowTexel;
 
-// How much of the sun reaches a fragment: 0 in shadow, 1 in full light. The first cascade whose
-// sphere holds it answers. The lookup is pushed off the surface along its normal by a texel or
-// more (more where the light grazes), so a surface never shades itself; the last cascade fades
-// to light toward its edge.
+// Cascade i's answer: 0 in shadow, 1 in light. The lookup is pushed off the surface along its
+// normal by a texel or more (more where the light grazes), so a surface never shades itself.
+float cascadeLight(int i, vec3 relative, vec3 n, float grazing) {
+  vec3 at = relative + n * (uShadowTexel[i] * (1.0 + 2.0 * grazing));
+  vec3 m = (uShadowMatrix[i] * vec4(at, 1.0)).xyz * 0.5 + 0.5;
+  if (uShadowTaps <= 1) return texture(uShadowMap, vec4(m.xy, float(i), m.z));
+  float h = 0.5 / uShadowResolution;  // four 2 x 2 comparisons half a texel apart: a 3 x 3 texel tent
+  return 0.25 * (texture(uShadowMap, vec4(m.x - h, m.y - h, float(i), m.z)) +
+                 texture(uShadowMap, vec4(m.x + h, m.y - h, float(i), m.z)) +
+                 texture(uShadowMap, vec4(m.x - h, m.y + h, float(i), m.z)) +
+                 texture(uShadowMap, vec4(m.x + h, m.y + h, float(i), m.z)));
+}
+
+bool inSphere(int i, vec3 relative) {
+  vec3 d = relative - uShadowSphere[i].xyz;
+  return dot(d, d) <= uShadowSphere[i].w * uShadowSphere[i].w;
+}
+
+// How much of the sun reaches a fragment: the first cascade whose sphere holds it answers. Over
+// the outer sixth of its sphere it blends into the next cascade (where that one holds the
+// fragment too), so the change of resolution shows no line; the last one fades to light.
 float sunLight(vec3 relative, vec3 n) {
   if (uShadowCascades == 0) return 1.0;
   float grazing = 1.0 - clamp(dot(n, normalize(uSunDirection)), 0.0, 1.0);
   for (int i = 0; i < 4; ++i) {
     if (i >= uShadowCascades) break;
-    vec3 fromCentre = relative - uShadowSphere[i].xyz;
+    if (!inSphere(i, relative)) continue;
     float radius = uShadowSphere[i].w;
-    if (dot(fromCentre, fromCentre) > radius * radius) continue;
-    vec3 at = relative + n * (uShadowTexel[i] * (1.0 + 2.0 * grazing));
-    vec3 m = (uShadowMatrix[i] * vec4(at, 1.0)).xyz * 0.5 + 0.5;
-    float lit;
-    if (uShadowTaps > 1) {  // four 2 x 2 comparisons half a texel apart: a 3 x 3 texel tent
-      float h = 0.5 / uShadowResolution;
-      lit = 0.25 * (texture(uShadowMap, vec4(m.x - h, m.y - h, float(i), m.z)) +
-                    texture(uShadowMap, vec4(m.x + h, m.y - h, float(i), m.z)) +
-                    texture(uShadowMap, vec4(m.x - h, m.y + h, float(i), m.z)) +
-                    texture(uShadowMap, vec4(m.x + h, m.y + h, float(i), m.z)));
-    } else {
-      lit = texture(uShadowMap, vec4(m.xy, float(i), m.z));
+    float lit = cascadeLight(i, relative, n, grazing);
+    float edge = smoothstep(0.83 * radius, radius, length(relative - uShadowSphere[i].xyz));
+    if (edge > 0.0) {
+      bool last = i + 1 >= uShadowCascades;
+      if (last) lit = mix(lit, 1.0, edge);
+      else if (inSphere(i + 1, relative)) lit = mix(lit, cascadeLight(i + 1, relative, n, grazing), edge);
     }
-    if (i == uShadowCascades - 1) lit = mix(lit, 1.0, smoothstep(0.8 * radius, radius, length(fromCentre)));
-    return lit;
+    return mix(1.0, lit, uShadowStrength);
   }
   return 1.0;
 }

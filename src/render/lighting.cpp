@@ -37,6 +37,7 @@ void setLightingUniforms(const ShaderProgram& program, const Lighting& light, fl
   program.set("uShadowCascades", cascades);
   program.set("uShadowTaps", shadows.taps);
   program.set("uShadowResolution", static_cast<float>(std::max(shadows.resolution, 1)));
+  program.set("uShadowStrength", shadows.strength);
   glm::vec4 texels(0.0f);
   for (int i = 0; i < cascades; ++i) {
     const ShadowCascade& c = shadows.cascades[static_cast<std::size_t>(i)];

@@ -7,8 +7,11 @@
 // continents): frame ms with it on and off, from the same low camera over land (cockpit view, 50 m
 // up), the two interleaved three times in this one run, as medians and their ratio. The same for
 // the air (--air scattering against fog), with the bake of the atmosphere's tables. Figures
-// only: nothing here is a test.
-//   node tests/bench/lod_frames.mjs --binary build/native/src/skyscape [--out DIR]
+// the air (--air scattering against fog), with the bake of the atmosphere's tables, and the sun's
+// shadows (--shadows high, low and off: frame ms and the shadow pass's draw calls). Everything but
+// the shadows' own comparison runs with --shadows off, so its figures compare with earlier runs.
+// Figures only: nothing here is a test.
+//   node tests/bench/lod_frames.mjs --binary build/native/src/skyscape [--out DIR] [--only views,detail,air,shadows]
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -21,6 +24,8 @@ const arg = (name, fallback) => {
 const binary = arg('binary', 'build/native/src/skyscape');
 const out = arg('out', fs.mkdtempSync(path.join(os.tmpdir(), 'skyscape-lod-frames-')));
 fs.mkdirSync(out, { recursive: true });
+const only = arg('only', null)?.split(',');
+const section = (name) => !only || only.includes(name);
 
 // Frames until the view has loaded (pendingTiles 0), from 60 and doubling up to 960.
 function run(name, extra, camera = ['--pos', '0,300,0', '--heading', '0']) {
@@ -29,7 +34,7 @@ function run(name, extra, camera = ['--pos', '0,300,0', '--heading', '0']) {
     fs.rmSync(stats, { force: true });
     const r = spawnSync(binary, ['--width', '640', '--height', '360', '--hud', 'off', '--paused', 'on',
       ...camera, '--settings', path.join(out, 'settings.ini'), '--frames', String(frames),
-      '--stats', stats, ...extra], { encoding: 'utf8', timeout: 900000 });
+      '--stats', stats, '--shadows', 'off', ...extra], { encoding: 'utf8', timeout: 900000 });
     if (r.status !== 0) throw new Error(`${name}: exit ${r.status}\n${r.stderr}`);
     const s = JSON.parse(fs.readFileSync(stats, 'utf8'));
     if (s.pendingTiles === 0) return s;
@@ -42,6 +47,7 @@ const row = (label, s) => console.log(`${label.padStart(14)} ${String(s.drawCall
   `${(s.patchesPerLevel ?? []).join(' ')}`);
 
 console.log(`renderer: ${run('probe', ['--view', '2048', '--lod', 'off']).renderer}`);
+if (section('views')) {
 console.log(`${'view'.padStart(14)} ${'draws'.padStart(6)} ${'triangles'.padStart(10)} ${'terrain MB'.padStart(10)} ` +
   `${'frame ms'.padStart(9)}  patches by level (finest first)`);
 row('2 km, lod off', run('off-2', ['--view', '2048', '--lod', 'off']));
@@ -55,6 +61,7 @@ for (const km of [2, 5, 10, 20, 50, 100]) {
       `frame ms x${per(last.s.recentFrameMs, s.recentFrameMs).toFixed(2)}`);
   }
   last = { km, s };
+}
 }
 
 // The ground's close-up detail: a low pass over a forest of the continents, 50 m up, seen from
@@ -75,42 +82,64 @@ function cpuSeconds(args) {
   const children = r.stdout.trim().split('\n').pop().split(/\s+/);  // "1m2.345s 0m0.678s"
   return children.reduce((sum, t) => { const [, m, sec] = t.match(/(\d+)m([\d.]+)s/); return sum + 60 * m + Number(sec); }, 0);
 }
-const settings = ['--hud', 'off', '--paused', 'on', '--settings', path.join(out, 'settings.ini')];
+const settings = ['--hud', 'off', '--paused', 'on', '--settings', path.join(out, 'settings.ini'), '--shadows', 'off'];
 const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
 const list = (v) => v.map((x) => x.toFixed(1)).join(' ');
 
-/* Steady frames of `camera` + `flags` with `--name` set to each of `values`, interleaved three times. */
-function compare(title, name, values, camera, flags) {
+/* Steady frames of `camera` + `flags` with `--name` set to each of `values`, interleaved `rounds` times;
+   the ratios are against the last value. */
+function compare(title, name, values, camera, flags, steadyFrames = 200, rounds = 3) {
   const wall = Object.fromEntries(values.map((v) => [v, []])), cpu = Object.fromEntries(values.map((v) => [v, []]));
   const loadedStats = {};
-  for (let round = 0; round < 3; ++round) {
+  for (let round = 0; round < rounds; ++round) {
     for (const value of values) {
       const loaded = run(`${name}-${value}-${round}`, [`--${name}`, value, ...flags], camera);
       loadedStats[value] = loaded;
       wall[value].push(loaded.recentFrameMs);
       const args = [...settings, ...camera, ...flags, `--${name}`, value];
-      const steady = cpuSeconds([...args, '--frames', String(loaded.frames + 200)]) - cpuSeconds([...args, '--frames', String(loaded.frames)]);
-      cpu[value].push((steady / 200) * 1000);
+      const steady = cpuSeconds([...args, '--frames', String(loaded.frames + steadyFrames)]) -
+        cpuSeconds([...args, '--frames', String(loaded.frames)]);
+      cpu[value].push((steady / steadyFrames) * 1000);
     }
   }
   console.log(`${title}:`);
-  const [a, b] = values;
+  const base = values[values.length - 1];
   for (const [label, m] of [['CPU ms/frame', cpu], ['wall ms/frame', wall]]) {
-    const [x, y] = [median(m[a]), median(m[b])];
-    console.log(`${label.padStart(14)}  ${a} ${list(m[a])}, ${b} ${list(m[b])}; medians ${x.toFixed(1)} / ${y.toFixed(1)} = x${(x / y).toFixed(2)}`);
+    const medians = values.map((v) => median(m[v]));
+    console.log(`${label.padStart(14)}  ${values.map((v) => `${v} ${list(m[v])}`).join(', ')}; medians ` +
+      `${medians.map((x) => x.toFixed(1)).join(' / ')} = ` +
+      `${values.slice(0, -1).map((v) => `x${(median(m[v]) / median(m[base])).toFixed(2)}`).join(', ')} (against ${base})`);
   }
   return loadedStats;
 }
 
+if (section('detail')) {
 compare('ground detail (continents, 1280x720, cockpit 50 m over a forest, 2 km view, MSAA off)', 'detail', ['on', 'off'],
   low.slice(0, 4), low.slice(4));
+}
 
 // The air (--air): the aerial perspective's per-fragment cost against the linear fog, and the
 // bake of the atmosphere's tables (a person's clock, from the stats: the atmosphere's own tables
 // and the clouds once, then each bake of the sky view, the aerial perspective and the cube map).
+if (section('air')) {
 const air = compare('air (continents, 1280x720, chase view 800 m up over the plains, 20 km view, MSAA off)', 'air',
   ['scattering', 'fog'], ['--pos', '-3000,800,3000', '--heading', '200'],
   ['--terrain', 'continents', '--view', '20000', '--lod', 'on', '--msaa', 'off', '--width', '1280', '--height', '720']);
 const s = air.scattering;
 console.log(`air bake: the atmosphere's own tables and the clouds ${s.airSetupMs.toFixed(1)} ms once, then ` +
   `${s.airBakeMs.toFixed(1)} ms a bake (${s.airBakes} in that run)`);
+}
+
+// The sun's shadows (--shadows): the range 60 km west of the origin with the sun low behind it
+// (the image test's scene), at 960 x 540 and a 30 km view: the shadow pass's draw calls and the
+// frame's cost with high, low and off (100 steady frames, two rounds: its runs are long).
+if (section('shadows')) {
+const shadows = compare('shadows (continents, 960x540, chase view 2200 m up by a range, sun low, 30 km view, MSAA off)',
+  'shadows', ['high', 'low', 'off'], ['--pos', '-60000,2200,-16000', '--heading', '287'],
+  ['--terrain', 'continents', '--time', '17.4', '--view', '30000', '--lod', 'on', '--msaa', 'off', '--width', '960',
+    '--height', '540'], 100, 2);
+for (const [quality, s] of Object.entries(shadows)) {
+  console.log(`${quality.padStart(14)}  ${s.shadowCascades} cascades, ${s.shadowDrawCalls} shadow draw calls, ` +
+    `${s.drawCalls} for the view`);
+}
+}

@@ -61,6 +61,8 @@ ShadowSetup shadowCascades(const Camera& camera, const glm::dvec3& sunDirection,
   setup.resolution = config.resolution;
   setup.taps = config.taps;
   if (config.cascades <= 0 || !(sun.y >= kLowestShadowSun)) return setup;
+  const double rise = std::clamp((sun.y - kLowestShadowSun) / (2.0 * kLowestShadowSun), 0.0, 1.0);
+  setup.strength = static_cast<float>(rise * rise * (3.0 - 2.0 * rise));  // smoothstep
 
   // The light's axes: across (right, up) and along the light (toward the ground, -sun).
   const glm::dvec3 along = -sun;
@@ -95,8 +97,8 @@ ShadowSetup shadowCascades(const Camera& camera, const glm::dvec3& sunDirection,
     // Toward the sun the box reaches every caster up to casterTop above the lowest surface in
     // the sphere (the sea is drawn at 0 over drowned land, so nothing lower receives light).
     const double lowest = std::max(camera.position.y + centre.y - radius, 0.0);
-    const double rise = std::max(0.0, casterTop - lowest);
-    const double back = std::clamp(radius + rise / sun.y, radius, std::max(radius, kMostCasterReach));
+    const double climb = std::max(0.0, casterTop - lowest);
+    const double back = std::clamp(radius + climb / sun.y, radius, std::max(radius, kMostCasterReach));
     const glm::dmat4 view = lookAtMatrix(centre + sun * back, centre, up);
     const glm::dmat4 projection = glm::ortho(-radius, radius, -radius, radius, 0.0, back + radius);
     c.centre = glm::vec3(centre);

@@ -61,6 +61,9 @@ struct ShadowSetup {
   glm::vec3 sunDirection{0.0f, 1.0f, 0.0f};
   int resolution = 0;
   int taps = 1;
+  // 0..1: how dark the shadows are. They fade in as the sun rises from kLowestShadowSun to three
+  // times that (about 3 degrees), so they do not appear or vanish at once at dawn and dusk.
+  float strength = 0.0f;
 };
 
 // The view depth at which each cascade ends: geometric from firstSplit to the reach (clipped to

@@ -61,6 +61,20 @@ TEST(ShadowCascades, QualitiesAndTheSunBelowTheHorizon) {
   EXPECT_TRUE(shadowCascades(cam, towards(0.5, 180.0), kHigh, kHighestGround).cascades.empty()) << "sun on the horizon";
 }
 
+TEST(ShadowCascades, ShadowsFadeInAsTheSunRisesFromTheHorizon) {
+  const Camera cam = cameraAt({0.0, 500.0, 0.0}, 0.0, -5.0);
+  float last = 0.0f;
+  for (double elevation = 1.0; elevation <= 6.0; elevation += 0.25) {
+    const ShadowSetup s = shadowCascades(cam, towards(elevation, 180.0), kHigh, kHighestGround);
+    if (s.cascades.empty()) continue;
+    EXPECT_GE(s.strength, last) << elevation << " degrees";
+    last = s.strength;
+  }
+  EXPECT_LT(shadowCascades(cam, towards(1.1, 180.0), kHigh, kHighestGround).strength, 0.1f) << "faint at first";
+  EXPECT_EQ(shadowCascades(cam, towards(4.0, 180.0), kHigh, kHighestGround).strength, 1.0f) << "full by 3 degrees";
+  EXPECT_EQ(shadowCascades(cam, towards(60.0, 180.0), kHigh, kHighestGround).strength, 1.0f);
+}
+
 TEST(ShadowCascades, SplitsGrowGeometricallyToTheReachOrTheFarPlane) {
   const std::vector<double> ends = shadowSplits(kHigh, 60000.0);
   ASSERT_EQ(ends.size(), 4u);
@@ -98,8 +112,8 @@ TEST(ShadowCascades, EachSliceOfTheViewLiesInItsMap) {
   }
 }
 
-// A peak toward a low sun that shades a valley: the same texel, nearer the light, and inside
-// the depth range, however far toward the sun the column reaches.
+// A peak toward a low sun (4 degrees) that shades a valley: the same texel, nearer the light, and
+// inside the depth range, though the peak stands 68 km toward the sun.
 TEST(ShadowCascades, CastersTowardTheSunAreInTheMapAndNearer) {
   const glm::dvec3 sun = towards(4.0, 170.0);
   const Camera cam = cameraAt({0.0, 300.0, 0.0}, 10.0, -10.0);
