@@ -135,6 +135,7 @@ void App::applyTimeOfDay() {
 }
 
 void App::bakeAir(double altitude) {
+  if (airInFlight_.valid()) airInFlight_.get();  // superseded by this one
   if (!atmosphere_) {
     const auto start = std::chrono::steady_clock::now();
     atmosphere_ = std::make_unique<Atmosphere>();
@@ -147,6 +148,37 @@ void App::bakeAir(double altitude) {
   airBakeMs_ = millisecondsSince(start);
   airAltitude_ = altitude;
   airReach_ = range_.farPlane;
+  ++airBakes_;
+}
+
+void App::startAirBake(double altitude) {
+  if (!atmosphere_ || !host_.capabilities().backgroundBakes) {
+    bakeAir(altitude);
+    return;
+  }
+  const Atmosphere* air = atmosphere_.get();
+  const CloudCover* clouds = &clouds_;
+  const glm::vec3 sun = skyAt(settings_.timeOfDay).sunDirection;
+  const double reach = range_.farPlane;
+  airInFlight_ = std::async(std::launch::async, [air, clouds, sun, altitude, reach] {
+    const auto start = std::chrono::steady_clock::now();
+    AirBake bake;
+    bake.tables = bakeAirTables(*air, sun, altitude, reach);
+    bake.sky = bakeAirCubemap(bake.tables, *air, clouds);
+    bake.ms = millisecondsSince(start);
+    return bake;
+  });
+  airApplyFrame_ = timer_.frames() + kAirBakeFrames;
+  airInFlightAltitude_ = altitude;
+  airInFlightReach_ = reach;
+}
+
+void App::finishAirBake() {
+  AirBake bake = airInFlight_.get();
+  scene_.setAir(bake.tables, std::move(bake.sky));
+  airBakeMs_ = bake.ms;
+  airAltitude_ = airInFlightAltitude_;
+  airReach_ = airInFlightReach_;
   ++airBakes_;
 }
 
@@ -186,7 +218,7 @@ void App::castShadows() {
   const double casterTop = std::max(kHighestGround, camera_.position.y + 50.0);  // the plane too, however high
   shadowSetup_ = shadowCascades(camera_, sun, shadowConfig(shadowQuality_), casterTop);
   casters_.clear();
-  for (const ShadowCascade& c : shadowSetup_.cascades) casters_.push_back(terrain_->drawList(camera_, c.lightViewProjection));
+  for (const ShadowCascade& c : shadowSetup_.cascades) casters_.push_back(terrain_->drawList(camera_, c.casters));
 }
 
 // Evidence that streaming keeps up: once the first view has loaded, the worst main-thread
@@ -348,8 +380,11 @@ bool App::frame() {
   scene_.applyTerrain(changes);
   watchTerrain();
 
-  if (settings_.air == AirPreset::Scattering && std::fabs(camera_.position.y - airAltitude_) > airBand(airAltitude_)) {
-    bakeAir(camera_.position.y);
+  if (settings_.air == AirPreset::Scattering) {
+    if (airInFlight_.valid() && timer_.frames() >= airApplyFrame_) finishAirBake();
+    if (!airInFlight_.valid() && std::fabs(camera_.position.y - airAltitude_) > airBand(airAltitude_)) {
+      startAirBake(camera_.position.y);
+    }
   }
 
   const FlightState shown = sim_.shownState();

@@ -3,6 +3,7 @@
 // HUD, and reports what it shows. What the HUD asks for is applied between frames.
 #pragma once
 
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,7 +45,9 @@ class App {
   void streamTerrain();   // stream the terrain again (seed, preset, view distance, lost context)
   void applyViewRange();
   void applyTimeOfDay();   // the sky and the lighting (--air scattering: bakes the air's tables)
-  void bakeAir(double altitude);
+  void bakeAir(double altitude);       // now, on this thread (what was in flight is dropped)
+  void startAirBake(double altitude);  // on a thread of its own, applied kAirBakeFrames later
+  void finishAirBake();                // waits for the one in flight, if it is still baking, and applies it
   void saveSettings();
   void watchTerrain();
   void castShadows();
@@ -75,6 +78,20 @@ class App {
   double airAltitude_ = 0.0, airReach_ = 0.0;  // what the air's tables were baked for, metres
   double airSetupMs_ = 0.0, airBakeMs_ = 0.0;  // the atmosphere's own tables; the last bake (a person's clock)
   long long airBakes_ = 0;
+  // A bake for a new altitude band, on a thread of its own where the host has them
+  // (HostCapabilities::backgroundBakes): applied a fixed number of frames after it began, so a
+  // scripted run stays frame for frame the same however fast the machine is, and the frames
+  // between keep the tables of the band before (the air changes little within 10 % of altitude).
+  // Declared after the atmosphere and the clouds it reads: destroyed (joined) before them.
+  struct AirBake {
+    AirTables tables;
+    SkyCubemap sky;
+    double ms = 0.0;  // the bake's own time, on its thread
+  };
+  static constexpr long long kAirBakeFrames = 3;
+  std::future<AirBake> airInFlight_;
+  long long airApplyFrame_ = 0;
+  double airInFlightAltitude_ = 0.0, airInFlightReach_ = 0.0;
 
   double lastTime_ = -1.0;
   bool hidden_ = false, contextLost_ = false;

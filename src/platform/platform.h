@@ -71,6 +71,7 @@ struct HostCapabilities {
   bool touchScreen = false;     // fingers, not a mouse, point (the page on a phone or tablet)
   float topRightInset = 0.0f;   // interface units the page's own buttons take at the top right
   ShadowQuality autoShadows = ShadowQuality::High;  // what --shadows auto draws here
+  bool backgroundBakes = false;  // the air's tables may be baked on a thread of their own
 };
 
 class Host {

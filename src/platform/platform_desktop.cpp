@@ -88,7 +88,11 @@ class DesktopWindow final : public GlfwWindow {
 class DesktopHost final : public Host {
  public:
   // The desktop takes scripts as --script FILE and statistics as --stats FILE.
-  HostCapabilities capabilities() const override { return {}; }
+  HostCapabilities capabilities() const override {
+    HostCapabilities c;
+    c.backgroundBakes = true;
+    return c;
+  }
   ParseMode argumentMode() const override { return ParseMode::Strict; }
 
   int workerThreads() const override {

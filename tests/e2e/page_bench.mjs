@@ -12,7 +12,8 @@
 // from navigation start in a fresh browser context (nothing cached), median of the loads.
 // Figures only: the times are not checked (software WebGL on a shared machine), and the size
 // line says OVER BUDGET rather than failing. Exit 1 only if a load did not reach a first frame
-// (within --timeout, default 300 s x SKYSCAPE_E2E_TIMEOUT_SCALE: a safety net).
+// (within --timeout, default 300 s x SKYSCAPE_E2E_TIMEOUT_SCALE: a safety net). Then the frame's
+// cost of the sun's shadows in the page (off, low: the page's auto, and high).
 // As a module: pageSize(dist) and PAGE_BUDGET, also used by the page test.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -97,6 +98,29 @@ async function timeLoad(browser, url, timeoutMs) {
   }
 }
 
+// The sun's shadows in the page: the range 60 km west of the origin with the sun low behind it
+// (the image test's scene), paused, at 1280 x 720, the page's frame time (about the last second,
+// from its stats) once the view has loaded and 60 more frames are drawn, with ?shadows=off, low
+// (the page's auto) and high, interleaved twice. Wall-clock figures on software WebGL.
+const SHADOW_SCENE = 'terrain=continents&seed=1&pos=-60000,2200,-16000&heading=287&time=17.4&view=30000&paused=on&hud=off&msaa=off';
+const SHADOW_QUALITIES = ['off', 'low', 'high'];
+
+async function shadowFrame(browser, url, quality, timeoutMs) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  context.setDefaultTimeout(timeoutMs);
+  try {
+    const page = await context.newPage();
+    await page.goto(`${url}?${SHADOW_SCENE}&shadows=${quality}`);
+    await page.waitForFunction(() => { const s = window.Module?.skyscapeStats?.(); return s && s.frames > 5 && s.pendingTiles === 0; },
+      null, { timeout: timeoutMs, polling: 100 });
+    const start = await page.evaluate(() => Module.skyscapeStats().frames);
+    await page.waitForFunction((n) => Module.skyscapeStats().frames >= n, start + 60, { timeout: timeoutMs, polling: 100 });
+    return await page.evaluate(() => Module.skyscapeStats());
+  } finally {
+    await context.close();
+  }
+}
+
 async function main(options, signal, rig) {
   const size = pageSize(options.dist);
   console.log(`page files: ${size.files.map((f) => `${f.name} ${kB(f.raw)} (${kB(f.gzip)} gz)`).join(', ')}`);
@@ -127,6 +151,20 @@ async function main(options, signal, rig) {
       `(wasm downloaded at ${med('skyscape:wasm-downloaded')} ms, runtime initialised at ${med('skyscape:runtime-initialized')} ms; ` +
       `the default view whole ${(median(loads.map((l) => l.coveredSeconds)) * 1000).toFixed(0)} ms after the world began) ` +
       `in headless Chromium ${rig.browser.version()}, software WebGL (SwiftShader), ${VIEWPORT.width}x${VIEWPORT.height}, 127.0.0.1`);
+
+    const frames = Object.fromEntries(SHADOW_QUALITIES.map((q) => [q, []]));
+    const last = {};
+    for (let round = 0; round < 2 && !signal.interrupted; ++round) {
+      for (const q of SHADOW_QUALITIES) {
+        last[q] = await shadowFrame(rig.browser, rig.isolated.url, q, options.timeout * 1000);
+        frames[q].push(last[q].recentFrameMs);
+      }
+    }
+    const base = median(frames.off);
+    console.log(`shadows in the page (the range, sun low, 30 km view, ${VIEWPORT.width}x${VIEWPORT.height}, paused): frame ms ` +
+      SHADOW_QUALITIES.map((q) => `${q} ${frames[q].map((x) => x.toFixed(1)).join(' ')} (median ${median(frames[q]).toFixed(1)}, ` +
+        `x${(median(frames[q]) / base).toFixed(2)}; ${last[q].shadowCascades} cascades, ${last[q].shadowDrawCalls} shadow draw calls)`)
+        .join(', '));
   } catch (e) {
     console.error(`page_bench: ${String(e.message || e).split('Call log:')[0].trim()}`);
     rc = 1;

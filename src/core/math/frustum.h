@@ -16,8 +16,18 @@ class Frustum {
   // False only when the axis-aligned box [lo, hi] is entirely outside one plane.
   bool intersects(const glm::vec3& lo, const glm::vec3& hi) const;
 
+  // What this volume sweeps moving along `direction` without end (an open volume holding it):
+  // only the planes that moving along `direction` never leaves. A shadow's casters: the
+  // receivers' volume swept toward the sun.
+  Frustum sweptAlong(const glm::vec3& direction) const;
+  // The intersection of the two: the planes of both.
+  Frustum operator&(const Frustum& other) const;
+  int planeCount() const { return count_; }
+
  private:
-  std::array<glm::vec4, 6> planes_;  // ax + by + cz + d >= 0 inside
+  Frustum() = default;
+  std::array<glm::vec4, 12> planes_{};  // ax + by + cz + d >= 0 inside
+  int count_ = 0;
 };
 
 }  // namespace sky

@@ -19,26 +19,10 @@ const char* shadowQualityName(ShadowQuality q) {
 }
 
 ShadowConfig shadowConfig(ShadowQuality q) {
-  ShadowConfig c;
-  switch (q) {
-    case ShadowQuality::Low:  // the page's: three maps of 1024^2 (12 MB), one lookup a fragment
-      c.cascades = 3;
-      c.resolution = 1024;
-      c.firstSplit = 120.0;
-      c.reach = 16000.0;
-      c.taps = 1;
-      break;
-    case ShadowQuality::High:  // four maps of 2048^2 (64 MB), four lookups: a softer edge
-      c.cascades = 4;
-      c.resolution = 2048;
-      c.firstSplit = 100.0;
-      c.reach = 30000.0;
-      c.taps = 4;
-      break;
-    case ShadowQuality::Auto:
-    case ShadowQuality::Off: c.cascades = 0; break;
-  }
-  return c;
+  // Cascades, texels a side, first split and reach (metres), lookups a fragment.
+  if (q == ShadowQuality::Low) return {3, 1024, 120.0, 16000.0, 1};   // the page's: 12 MB, one lookup
+  if (q == ShadowQuality::High) return {4, 2048, 100.0, 30000.0, 4};  // 64 MB, a softer edge
+  return {0, 1024, 100.0, 20000.0, 1};                                // off (and auto, unresolved)
 }
 
 std::vector<double> shadowSplits(const ShadowConfig& config, double farPlane) {
@@ -105,6 +89,9 @@ ShadowSetup shadowCascades(const Camera& camera, const glm::dvec3& sunDirection,
     c.radius = static_cast<float>(radius);
     c.texelMetres = static_cast<float>(texel);
     c.lightViewProjection = glm::mat4(projection * view);
+    const glm::mat4 slice = perspectiveMatrix(camera.fovY, camera.aspect, static_cast<float>(a), static_cast<float>(b)) *
+                            camera.rotationViewMatrix();
+    c.casters = Frustum(c.lightViewProjection) & Frustum(slice).sweptAlong(glm::vec3(sun));
     setup.cascades.push_back(c);
     a = b;
   }

@@ -18,6 +18,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/math/camera.h"
+#include "core/math/frustum.h"
 
 namespace sky {
 
@@ -54,6 +55,10 @@ struct ShadowCascade {
   // Camera-relative position to the light's clip space [-1, 1]^3 (depth: 0 at the casters'
   // furthest reach toward the sun).
   glm::mat4 lightViewProjection{1.0f};
+  // What can shade the slice (camera-relative): the light's box, and the slice of the view swept
+  // toward the sun. A cascade far ahead of a camera facing the sun draws none of the ground near
+  // the camera, which its sphere and box hold too.
+  Frustum casters{glm::mat4(1.0f)};
 };
 
 struct ShadowSetup {

@@ -76,11 +76,10 @@ LodSelection TerrainPipeline::select(const glm::dvec3& eye, double heightAboveGr
 }
 
 TerrainDrawList TerrainPipeline::drawList(const Camera& camera) const {
-  return drawList(camera, camera.projectionMatrix() * camera.rotationViewMatrix());
+  return drawList(camera, Frustum(camera.projectionMatrix() * camera.rotationViewMatrix()));
 }
 
-TerrainDrawList TerrainPipeline::drawList(const Camera& camera, const glm::mat4& cull) const {
-  const Frustum frustum(cull);
+TerrainDrawList TerrainPipeline::drawList(const Camera& camera, const Frustum& frustum) const {
   TerrainDrawList out;
   if (range_.lod) {
     const double h = eyeHeight(camera.position);

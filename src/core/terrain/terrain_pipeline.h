@@ -43,8 +43,8 @@ class TerrainPipeline {
   // level of detail, the selection's patches (never morphing without it).
   TerrainDrawList drawList(const Camera& camera) const;
   // The same patches (the camera's levels and morph, so the surface is the one it sees), culled
-  // instead by `cull`, a view-projection of camera-relative positions: a shadow cascade's light.
-  TerrainDrawList drawList(const Camera& camera, const glm::mat4& cull) const;
+  // instead by `cull`, in camera-relative positions: a shadow cascade's casters.
+  TerrainDrawList drawList(const Camera& camera, const Frustum& cull) const;
 
   const Terrain& terrain() const { return *terrain_; }
   // For what must outlive this pipeline (the height query of a flight).

@@ -94,5 +94,29 @@ TEST(Frustum, CullsBoxesBehindAndKeepsBoxesInFront) {
   EXPECT_TRUE(f.intersects({-5, -5, -5}, {5, 5, 5}));  // around the camera
 }
 
+// Swept forward, the view is an open cone: beyond the far plane is in, behind the camera out.
+// Swept backward, everything before the far plane is in, beyond it out. Joined with another
+// frustum, a box must be inside both.
+TEST(Frustum, SweptAlongADirectionAndJoined) {
+  Camera c;
+  c.lookAlong({1.0, 0.0, 0.0}, {0.0, 1.0, 0.0});
+  const Frustum f(c.projectionMatrix() * c.rotationViewMatrix());
+  const glm::vec3 beyondLo(c.farPlane + 10.0f, -1, -1), beyondHi(c.farPlane + 20.0f, 1, 1);
+  const Frustum forward = f.sweptAlong({1.0f, 0.0f, 0.0f});
+  EXPECT_LT(forward.planeCount(), f.planeCount());
+  EXPECT_TRUE(forward.intersects(beyondLo, beyondHi));
+  EXPECT_FALSE(forward.intersects({-120, -10, -10}, {-100, 10, 10}));
+  const Frustum backward = f.sweptAlong({-1.0f, 0.0f, 0.0f});
+  EXPECT_TRUE(backward.intersects({-120, -10, -10}, {-100, 10, 10}));
+  EXPECT_FALSE(backward.intersects(beyondLo, beyondHi));
+
+  Camera other = c;
+  other.lookAlong({0.0, 0.0, 1.0}, {0.0, 1.0, 0.0});  // looking along +z
+  const Frustum both = f & Frustum(other.projectionMatrix() * other.rotationViewMatrix());
+  EXPECT_EQ(both.planeCount(), 12);
+  EXPECT_TRUE(both.intersects({100, -10, 100}, {120, 10, 120}));  // ahead of both
+  EXPECT_FALSE(both.intersects({100, -10, -10}, {120, 10, 10}));  // ahead of one only
+}
+
 }  // namespace
 }  // namespace sky

@@ -132,6 +132,25 @@ TEST(ShadowCascades, CastersTowardTheSunAreInTheMapAndNearer) {
   }
 }
 
+// The casters a cascade draws: the peak toward the sun that shades its slice is in; a box 400 m
+// ahead of a camera facing a low sun, nearer than the far cascade's slice, is not (it can only
+// shade what lies further from the sun); with the sun behind the camera it is.
+TEST(ShadowCascades, CastersAreTheSliceSweptTowardTheSun) {
+  const Camera cam = cameraAt({0.0, 300.0, 0.0}, 0.0, -10.0);  // facing east
+  const glm::vec3 seen = glm::vec3(cam.front * 400.0);  // 400 m ahead: in the second slice
+  const glm::vec3 nearLo = seen - 20.0f, nearHi = seen + 20.0f;
+  const ShadowSetup ahead = shadowCascades(cam, towards(8.0, 0.0), kHigh, kHighestGround);  // low in the east
+  ASSERT_EQ(ahead.cascades.size(), 4u);
+  const ShadowCascade& far = ahead.cascades.back();
+  EXPECT_FALSE(far.casters.intersects(nearLo, nearHi)) << "the sun ahead: the near ground cannot shade the far slice";
+  EXPECT_TRUE(ahead.cascades[1].casters.intersects(nearLo, nearHi)) << "but it is in the second slice";
+  const glm::vec3 slicePoint = glm::vec3(cam.front * 0.5 * (far.nearMetres + far.farMetres));
+  const glm::vec3 peak = slicePoint + glm::vec3(towards(8.0, 0.0) * 20000.0);  // 20 km toward the sun, 2.8 km up
+  EXPECT_TRUE(far.casters.intersects(peak - 50.0f, peak + 50.0f));
+  const ShadowSetup behind = shadowCascades(cam, towards(8.0, 180.0), kHigh, kHighestGround);  // low in the west
+  EXPECT_TRUE(behind.cascades.back().casters.intersects(nearLo, nearHi)) << "the sun behind: the near ground shades ahead";
+}
+
 // The camera moves by fractions of a texel; a fixed world point stays at the same place within
 // its texel in every cascade (the maps move by whole texels), and the spheres keep their size.
 void expectStableUnderMotion(const glm::dvec3& origin) {
