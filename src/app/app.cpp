@@ -351,6 +351,7 @@ FrameReport App::report() const {
   r.airSetupMs = airSetupMs_;
   r.airBakeMs = airBakeMs_;
   r.airBakes = airBakes_;
+  r.airAltitude = airAltitude_;
   r.message = window_.seconds() < messageUntil_ ? message_ : std::string();
   return r;
 }

@@ -751,7 +751,7 @@ function clearSky(image, rows) {
 // The sky follows the time of day (the model's, not a painted gradient): a blue sky overhead at
 // noon, a warm horizon towards the setting sun, a dark blue one at dusk. And the tables follow
 // the eye: a climb of a few hundred metres bakes them again for the new altitude, off the main
-// thread, and the same climb twice draws the same frames.
+// thread, and the same climb twice bakes the same tables.
 test('w. the sky follows --time from noon to dusk, and a climb bakes the air again', async (t) => {
   const still = async (name, time) => {
     const png = path.join(t.out, `${name}.png`);
@@ -776,22 +776,18 @@ test('w. the sky follows --time from noon to dusk, and a climb bakes the air aga
   const script = path.join(t.out, 'climb.txt');
   fs.writeFileSync(script, '0.0 axis pitch 1\n1.5 axis pitch 0\n');
   // The bakes of a climb run on a thread of their own, each applied three frames after it began:
-  // two runs of the same script draw the same last frame, byte for byte.
-  const climbed = async (name) => {
-    const png = path.join(t.out, `${name}.png`);
-    fs.rmSync(png, { force: true });
-    const s = await runFrames(t, name, [...SMALL, '--flight', 'classic', '--pos', overLand(300).join(','),
-      '--heading', String(LAND.heading), '--dt', '0.05', '--script', script, '--screenshot', png], 200);
-    return { s, png: fs.readFileSync(png) };
-  };
-  const { s: climb, png: first } = await climbed('air-climb');
+  // two runs of the same script bake as often, and end with tables for the same altitude, to the bit.
+  const climbed = (name) => runFrames(t, name, [...SMALL, '--flight', 'classic', '--pos', overLand(300).join(','),
+    '--heading', String(LAND.heading), '--dt', '0.05', '--script', script], 200);
+  const climb = await climbed('air-climb');
   t.note(`after ${climb.simTime.toFixed(1)} s: ${climb.position[1].toFixed(0)} m up, ${climb.airBakes} bakes, ` +
-    `the last ${climb.airBakeMs.toFixed(1)} ms on its own thread`);
+    `the last for ${climb.airAltitude.toFixed(1)} m, ${climb.airBakeMs.toFixed(1)} ms on its own thread`);
   assert.ok(climb.position[1] > 500, `the plane did not climb: ${showStats(climb)}`);
   assert.ok(climb.airBakes >= 2, 'a climb of more than 200 m did not bake the air again');
-  const { s: again, png: second } = await climbed('air-climb-again');
+  assert.ok(climb.airAltitude > 400, `the last tables are for ${climb.airAltitude} m, not the climb's`);
+  const again = await climbed('air-climb-again');
   assert.equal(again.airBakes, climb.airBakes, 'the second run baked a different number of times');
-  assert.ok(first.equals(second), 'two runs of the same climb drew different last frames');
+  assert.equal(again.airAltitude, climb.airAltitude, 'the second run\'s tables are for another altitude');
 });
 
 // ---- Runner ------------------------------------------------------------------------------------

@@ -53,6 +53,7 @@ std::string toJson(const FrameReport& r) {
       .add("airSetupMs", r.airSetupMs)
       .add("airBakeMs", r.airBakeMs)
       .add("airBakes", r.airBakes)
+      .add("airAltitude", r.airAltitude)
       .add("patches", r.patches())
       .addArray("patchesPerLevel", std::vector<double>(r.patchesPerLevel.begin(), r.patchesPerLevel.end()))
       .addArray("cameraPosition", {r.cameraPosition.x, r.cameraPosition.y, r.cameraPosition.z});

@@ -65,6 +65,7 @@ struct FrameReport {
   // band or view distance), and how many bakes there were.
   double airSetupMs = 0, airBakeMs = 0;
   long long airBakes = 0;
+  double airAltitude = 0;  // metres: the eye's altitude the air's tables in use were baked for
   std::vector<int> patchesPerLevel;  // terrain patches drawn, by level (finest first)
   int patches() const {
     int n = 0;
