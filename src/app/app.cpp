@@ -348,6 +348,7 @@ FrameReport App::report() const {
   r.shadows = shadowQualityName(shadowQuality_);
   r.shadowCascades = static_cast<int>(shadowSetup_.cascades.size());
   r.shadowDrawCalls = drawStats_.shadowDrawCalls;
+  for (const TerrainDrawList& list : casters_) r.shadowPatches.push_back(static_cast<int>(list.patches.size()));
   r.airSetupMs = airSetupMs_;
   r.airBakeMs = airBakeMs_;
   r.airBakes = airBakes_;

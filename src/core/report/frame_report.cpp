@@ -50,6 +50,7 @@ std::string toJson(const FrameReport& r) {
       .add("shadows", r.shadows)
       .add("shadowCascades", r.shadowCascades)
       .add("shadowDrawCalls", r.shadowDrawCalls)
+      .addArray("shadowPatches", std::vector<double>(r.shadowPatches.begin(), r.shadowPatches.end()))
       .add("airSetupMs", r.airSetupMs)
       .add("airBakeMs", r.airBakeMs)
       .add("airBakes", r.airBakes)

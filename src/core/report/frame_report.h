@@ -60,6 +60,7 @@ struct FrameReport {
   std::string shadows;
   int shadowCascades = 0;
   int shadowDrawCalls = 0;
+  std::vector<int> shadowPatches;  // terrain patches each cascade's shadow pass draws
   // --air scattering, a person's clock: the atmosphere's own tables and the clouds (once), the last bake of the
   // sky, the aerial perspective and the sky cube map (at start, on a new time of day, altitude
   // band or view distance), and how many bakes there were.

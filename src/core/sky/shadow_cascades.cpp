@@ -91,7 +91,8 @@ ShadowSetup shadowCascades(const Camera& camera, const glm::dvec3& sunDirection,
     c.lightViewProjection = glm::mat4(projection * view);
     const glm::mat4 slice = perspectiveMatrix(camera.fovY, camera.aspect, static_cast<float>(a), static_cast<float>(b)) *
                             camera.rotationViewMatrix();
-    c.casters = Frustum(c.lightViewProjection) & Frustum(slice).sweptAlong(glm::vec3(sun));
+    const float seaLevel = static_cast<float>(-camera.position.y);
+    c.casters = (Frustum(c.lightViewProjection) & Frustum(slice).above(seaLevel)).sweepingBoxes(glm::vec3(-sun), seaLevel);
     setup.cascades.push_back(c);
     a = b;
   }

@@ -55,9 +55,10 @@ struct ShadowCascade {
   // Camera-relative position to the light's clip space [-1, 1]^3 (depth: 0 at the casters'
   // furthest reach toward the sun).
   glm::mat4 lightViewProjection{1.0f};
-  // What can shade the slice (camera-relative): the light's box, and the slice of the view swept
-  // toward the sun. A cascade far ahead of a camera facing the sun draws none of the ground near
-  // the camera, which its sphere and box hold too.
+  // What can shade the slice (camera-relative): boxes inside the light's box that, swept along
+  // the sunlight down to sea level (nothing lower receives light), meet the slice of the view.
+  // So a cascade draws only the ground whose shadow can reach its slice: a low hill shades a few
+  // kilometres, a high peak tens, and nothing the sphere's box merely holds.
   Frustum casters{glm::mat4(1.0f)};
 };
 

@@ -94,28 +94,27 @@ TEST(Frustum, CullsBoxesBehindAndKeepsBoxesInFront) {
   EXPECT_TRUE(f.intersects({-5, -5, -5}, {5, 5, 5}));  // around the camera
 }
 
-// Swept forward, the view is an open cone: beyond the far plane is in, behind the camera out.
-// Swept backward, everything before the far plane is in, beyond it out. Joined with another
-// frustum, a box must be inside both.
-TEST(Frustum, SweptAlongADirectionAndJoined) {
+// Joined with another frustum, a box must be inside both; above() cuts off what is below a
+// height. A box swept down along a direction to a floor: behind the camera and high enough, its
+// sweep reaches the view; lower, it reaches the floor first.
+TEST(Frustum, JoinedCutAndSweepingBoxes) {
   Camera c;
   c.lookAlong({1.0, 0.0, 0.0}, {0.0, 1.0, 0.0});
   const Frustum f(c.projectionMatrix() * c.rotationViewMatrix());
-  const glm::vec3 beyondLo(c.farPlane + 10.0f, -1, -1), beyondHi(c.farPlane + 20.0f, 1, 1);
-  const Frustum forward = f.sweptAlong({1.0f, 0.0f, 0.0f});
-  EXPECT_LT(forward.planeCount(), f.planeCount());
-  EXPECT_TRUE(forward.intersects(beyondLo, beyondHi));
-  EXPECT_FALSE(forward.intersects({-120, -10, -10}, {-100, 10, 10}));
-  const Frustum backward = f.sweptAlong({-1.0f, 0.0f, 0.0f});
-  EXPECT_TRUE(backward.intersects({-120, -10, -10}, {-100, 10, 10}));
-  EXPECT_FALSE(backward.intersects(beyondLo, beyondHi));
-
   Camera other = c;
   other.lookAlong({0.0, 0.0, 1.0}, {0.0, 1.0, 0.0});  // looking along +z
   const Frustum both = f & Frustum(other.projectionMatrix() * other.rotationViewMatrix());
   EXPECT_EQ(both.planeCount(), 12);
   EXPECT_TRUE(both.intersects({100, -10, 100}, {120, 10, 120}));  // ahead of both
   EXPECT_FALSE(both.intersects({100, -10, -10}, {120, 10, 10}));  // ahead of one only
+  EXPECT_FALSE(f.above(20.0f).intersects({100, -10, -10}, {120, 10, 10}));
+  EXPECT_TRUE(f.above(0.0f).intersects({100, -10, -10}, {120, 10, 10}));
+
+  const glm::vec3 light = glm::normalize(glm::vec3(1.0f, -0.1f, 0.0f));  // a low sun behind the camera
+  const Frustum casters = f.above(-50.0f).sweepingBoxes(light, -50.0f);
+  EXPECT_TRUE(casters.intersects({-520, 80, -20}, {-480, 100, 20})) << "150 m above the floor: it shades 1.5 km on";
+  EXPECT_FALSE(casters.intersects({-520, -40, -20}, {-480, -30, 20})) << "20 m above the floor: only 200 m on";
+  EXPECT_FALSE(f.intersects({-520, 80, -20}, {-480, 100, 20})) << "the box itself is behind the camera";
 }
 
 }  // namespace

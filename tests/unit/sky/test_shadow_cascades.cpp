@@ -132,23 +132,31 @@ TEST(ShadowCascades, CastersTowardTheSunAreInTheMapAndNearer) {
   }
 }
 
-// The casters a cascade draws: the peak toward the sun that shades its slice is in; a box 400 m
-// ahead of a camera facing a low sun, nearer than the far cascade's slice, is not (it can only
-// shade what lies further from the sun); with the sun behind the camera it is.
-TEST(ShadowCascades, CastersAreTheSliceSweptTowardTheSun) {
-  const Camera cam = cameraAt({0.0, 300.0, 0.0}, 0.0, -10.0);  // facing east
-  const glm::vec3 seen = glm::vec3(cam.front * 400.0);  // 400 m ahead: in the second slice
-  const glm::vec3 nearLo = seen - 20.0f, nearHi = seen + 20.0f;
-  const ShadowSetup ahead = shadowCascades(cam, towards(8.0, 0.0), kHigh, kHighestGround);  // low in the east
+// The casters a cascade draws: a peak toward the sun that shades the ground in its slice is in, a
+// hill in its place is not;
+// a box 400 m ahead of a camera facing a low sun, nearer than the far cascade's slice, is not (it
+// shades what lies further from the sun); with the sun behind the camera it shades the ground
+// about 1.6 km on, in the third cascade's slice, and not the fourth's.
+TEST(ShadowCascades, CastersAreWhatCanShadeTheSlice) {
+  const Camera cam = cameraAt({0.0, 300.0, 0.0}, 0.0, -10.0);  // facing east, 300 m over the sea
+  const glm::vec3 seen = glm::vec3(cam.front * 400.0);      // in the second slice, 230 m up
+  const glm::vec3 boxLo = seen - 20.0f, boxHi = seen + 20.0f;
+  const glm::dvec3 eastSun = towards(8.0, 0.0), westSun = towards(8.0, 180.0);
+  const ShadowSetup ahead = shadowCascades(cam, eastSun, kHigh, kHighestGround);
   ASSERT_EQ(ahead.cascades.size(), 4u);
   const ShadowCascade& far = ahead.cascades.back();
-  EXPECT_FALSE(far.casters.intersects(nearLo, nearHi)) << "the sun ahead: the near ground cannot shade the far slice";
-  EXPECT_TRUE(ahead.cascades[1].casters.intersects(nearLo, nearHi)) << "but it is in the second slice";
-  const glm::vec3 slicePoint = glm::vec3(cam.front * 0.5 * (far.nearMetres + far.farMetres));
-  const glm::vec3 peak = slicePoint + glm::vec3(towards(8.0, 0.0) * 20000.0);  // 20 km toward the sun, 2.8 km up
-  EXPECT_TRUE(far.casters.intersects(peak - 50.0f, peak + 50.0f));
-  const ShadowSetup behind = shadowCascades(cam, towards(8.0, 180.0), kHigh, kHighestGround);  // low in the west
-  EXPECT_TRUE(behind.cascades.back().casters.intersects(nearLo, nearHi)) << "the sun behind: the near ground shades ahead";
+  EXPECT_FALSE(far.casters.intersects(boxLo, boxHi)) << "the sun ahead: the box cannot shade the far slice";
+  EXPECT_TRUE(ahead.cascades[1].casters.intersects(boxLo, boxHi)) << "but it is in the second slice, lit";
+
+  const glm::dvec3 ground(25000.0, -300.0, 0.0);  // sea level 25 km ahead: in the far slice
+  const glm::vec3 peak = glm::vec3(ground + eastSun * (2000.0 / eastSun.y));  // 2000 m up, 14 km toward the sun
+  EXPECT_TRUE(far.casters.intersects(peak - glm::vec3(50.0f, 2000.0f, 50.0f), peak + 50.0f)) << "the peak";
+  EXPECT_FALSE(far.casters.intersects(peak - glm::vec3(50.0f, 2000.0f, 50.0f), peak - glm::vec3(-50.0f, 1800.0f, -50.0f)))
+      << "a hill 200 m high there shades only 1.4 km on, beyond the view";
+
+  const ShadowSetup behind = shadowCascades(cam, westSun, kHigh, kHighestGround);
+  EXPECT_TRUE(behind.cascades[2].casters.intersects(boxLo, boxHi)) << "the sun behind: it shades ground ahead";
+  EXPECT_FALSE(behind.cascades[3].casters.intersects(boxLo, boxHi)) << "but not as far as the last slice";
 }
 
 // The camera moves by fractions of a texel; a fixed world point stays at the same place within
