@@ -1,8 +1,9 @@
-// The classic preset's tile in SIMD lanes: the hot loop of Terrain::buildTile (height, analytic
-// gradient, normal and colour per vertex), once per instruction set. Every path does the same
-// IEEE operations in the same order per lane as the scalar one (no fused multiply-add, no
-// approximate reciprocals, floor and hashes outside the lanes), so all give the same bits; the
-// unit test test_simd_paths.cpp compares them on large grids, 1e8 m out too.
+// The classic preset's tile in SIMD lanes: the hot loops of Terrain::buildTile (the octaves' lattice
+// axes and per-column terms, then height, analytic gradient, normal and colour per vertex), once
+// per instruction set. Every path does the same IEEE operations in the same order per lane as
+// the scalar one (no fused multiply-add, no approximate reciprocals, the hashes outside the lanes),
+// so all give the same bits; the unit test test_simd_paths.cpp compares them on large grids, 1e8 m
+// out too.
 //
 // The interface is plain pointers and numbers: a file compiled for AVX2 includes nothing else
 // (no inline library code built for AVX2 that the linker could pick for a CPU without it).
@@ -30,29 +31,30 @@ namespace classic_kernel {
 inline constexpr int kColumnBlock = 4;
 inline constexpr int kVertexBlock = 8;
 
-// One octave's per-column terms while the rows stay in one lattice row of cells: everything of
-// gradientNoise (noise.h) that depends on the column alone, as the scalar code computes it.
-// Corner gradients (gx, gz) of the cell corners 00, 10, 01, 11; tx0 = t, tx1 = t - 1; wx, dwx:
-// the fade and its derivative.
-struct ColumnTerms {
-  const double* nx00;  // gx00 * tx0
-  const double* nx10;  // gx10 * tx1
-  const double* nx01;  // gx01 * tx0
-  const double* nx11;  // gx11 * tx1
-  const double* gz00;
-  const double* gz10;
-  const double* gz01;
-  const double* gz11;
-  const double* wx;
-  const double* dwx;
-  const double* gxA;  // gx00 + (gx10 - gx00) * wx
-  const double* gxB;  // gx01 - gx00
-  const double* gxC;  // (gx00 - gx10 - gx01 + gx11) * wx
-  const double* gzA;  // the same for gz
-  const double* gzB;
-  const double* gzC;
+// One octave's lattice axes along a row or column of grid points: latticeAxis(u) (noise.h) of
+// u = (origin + k * step) * frequency for k < count, split into arrays. The cell is the whole
+// number floor(u) as a double.
+struct AxisArrays {
+  double* cell;
+  double* t;   // offset in [0, 1)
+  double* w;   // fade(t)
+  double* dw;  // fadeDerivative(t)
 };
-inline constexpr int kColumnTermArrays = 16;
+
+// The corner gradients (kGradX, kGradZ of the corner's hash) of one row of lattice cells, the
+// cell row's lower edge (x0, z0) and its upper edge (x1, z1), at the corners a column indexes:
+// a column whose cell's lower corners are at index k has its other corners at k + 1.
+struct CornerGradients {
+  const double* x0;
+  const double* z0;
+  const double* x1;
+  const double* z1;
+};
+
+// Doubles per column of one octave's column terms (Kernel::columnTerms): everything of
+// gradientNoise (noise.h) that depends on the column alone while the rows stay in one row of
+// lattice cells, computed as the scalar code computes it, laid out by the kernel for its lanes.
+inline constexpr int kColumnTerms = 16;
 
 // One row of one octave: its offset tz0 = t, tz1 = t - 1 in the cell, the fade and its derivative,
 // and the octave's amplitude a and a * f (the gradient's scale).
@@ -79,11 +81,19 @@ struct VertexOut {
 };
 
 struct Kernel {
-  int columnLanes;  // doubles per lane: accumulateRow's count is a multiple of it
+  int columnLanes;  // doubles per lane: the counts below (but finish's) are multiples of it
   int vertexLanes;  // floats per lane: finish's count is a multiple of it
-  // value[c] += a * noise, ddx[c] += (a f) * d/dx, ddz[c] += (a f) * d/dz for c < count.
-  void (*accumulateRow)(const ColumnTerms& columns, const RowTerms& row, int count, double* value, double* ddx,
-                        double* ddz);
+  // The lattice axes of `count` grid points (AxisArrays).
+  void (*latticeAxes)(double origin, double step, double frequency, int count, const AxisArrays& out);
+  // One octave's column terms of `count` columns (kColumnTerms doubles each, into terms) from
+  // the corner gradients of the cell row, each column's corner index, and its axis t, w, dw.
+  void (*columnTerms)(const CornerGradients& gradients, const std::int32_t* corner, const double* t, const double* w,
+                      const double* dw, int count, double* terms);
+  // One row of the height function for c < count: value[c] = offset + sum of a * noise over the
+  // octaves in order, ddx[c] and ddz[c] the sums of (a f) * d/dx and (a f) * d/dz from 0, as Fbm::sample
+  // adds them; octave i's column terms at terms[i], its row terms rows[i].
+  void (*sumOctaves)(const double* const* terms, const RowTerms* rows, int octaves, double offset, int count,
+                     double* value, double* ddx, double* ddz);
   // Height, normal and colour of `count` vertices from value and gradient.
   void (*finish)(const double* value, const double* ddx, const double* ddz, int count,
                  const ClassicColourTable& colours, const VertexOut& out);

@@ -4,14 +4,17 @@
 //   L::kDoubles, L::kFloats     lanes per D and per F
 //   L::load(p), L::store(p, v)  kDoubles doubles at p (unaligned)
 //   L::set(x)                   every lane x (double or float)
+//   L::floor(v)                 the whole number below, exactly (std::floor)
+//   L::gather(p, k)             p[k[0]], p[k[1]], ... for kDoubles 32-bit indices at k
 //   L::floats(p)                kFloats doubles at p rounded to float (as static_cast<float>)
 //   L::negate(v)                the sign flipped (-x, also of zeros)
 //   L::sqrt(v)                  correctly rounded square root
 //   L::maxOf(x, lo)             x < lo ? lo : x   (glm::max, std::clamp: the same lane for zeros)
 //   L::minOf(x, hi)             hi < x ? hi : x   (glm::min)
 //   L::store(p, F), L::storeRgba(p, r, g, b): floats, and bytes truncated from r, g, b packed.
-// The code below is noise.h's gradientNoise and terrain_colour.cpp's terrainLandColour term for
-// term, so every lane gives the scalar path's bits. Internal linkage: each file has its own copy.
+// The code below is noise.h's latticeAxis, gradientNoise and Fbm::sample and terrain_colour.cpp's
+// terrainLandColour term for term, so every lane gives the scalar path's bits. Internal linkage:
+// each file has its own copy.
 #pragma once
 
 #include "core/terrain/classic_kernel.h"
@@ -19,35 +22,94 @@
 namespace sky::classic_kernel {
 namespace {
 
+// The first lanes' grid indices (k = 0, 1, ...), as doubles.
+alignas(32) constexpr double kFirstIndices[4] = {0.0, 1.0, 2.0, 3.0};
+
 template <class L>
-void accumulateRowLanes(const ColumnTerms& t, const RowTerms& row, int count, double* __restrict value,
-                        double* __restrict ddx, double* __restrict ddz) {
+void latticeAxesLanes(double origin, double step, double frequency, int count, const AxisArrays& out) {
   using D = typename L::D;
-  // The column arrays in locals: the compiler need not reload them after each store.
-  const double *nx00 = t.nx00, *nx10 = t.nx10, *nx01 = t.nx01, *nx11 = t.nx11;
-  const double *gz00 = t.gz00, *gz10 = t.gz10, *gz01 = t.gz01, *gz11 = t.gz11;
-  const double *wxs = t.wx, *dwx = t.dwx, *gxA = t.gxA, *gxB = t.gxB, *gxC = t.gxC, *gzA = t.gzA, *gzB = t.gzB,
-               *gzC = t.gzC;
-  const D tz0 = L::set(row.tz0), tz1 = L::set(row.tz1), wz = L::set(row.wz), dwz = L::set(row.dwz);
-  const D a = L::set(row.amplitude), af = L::set(row.amplitudeFrequency);
-  for (int c = 0; c < count; c += L::kDoubles) {
-    // Corner contributions: dot(gradient, offset from corner).
-    const D n00 = L::load(nx00 + c) + L::load(gz00 + c) * tz0;
-    const D n10 = L::load(nx10 + c) + L::load(gz10 + c) * tz0;
-    const D n01 = L::load(nx01 + c) + L::load(gz01 + c) * tz1;
-    const D n11 = L::load(nx11 + c) + L::load(gz11 + c) * tz1;
-    const D b = n10 - n00;
-    const D cc = n01 - n00;
-    const D d = n00 - n10 - n01 + n11;
-    const D wx = L::load(wxs + c);
-    const D noise = n00 + b * wx + cc * wz + d * wx * wz;
-    const D gx = L::load(gxA + c) + L::load(gxB + c) * wz + L::load(gxC + c) * wz;
-    const D gz = L::load(gzA + c) + L::load(gzB + c) * wz + L::load(gzC + c) * wz;
-    const D noiseDdx = gx + (b + d * wz) * L::load(dwx + c);
-    const D noiseDdz = gz + (cc + d * wx) * dwz;
-    L::store(value + c, L::load(value + c) + a * noise);
-    L::store(ddx + c, L::load(ddx + c) + af * noiseDdx);
-    L::store(ddz + c, L::load(ddz + c) + af * noiseDdz);
+  const D o = L::set(origin), s = L::set(step), f = L::set(frequency);
+  D k = L::load(kFirstIndices);
+  for (int c = 0; c < count; c += L::kDoubles, k = k + L::set(static_cast<double>(L::kDoubles))) {
+    // The world coordinate exactly as heightAt() forms it (origin + index * step), then latticeAxis.
+    const D u = (o + k * s) * f;
+    const D cell = L::floor(u);
+    const D t = u - cell;
+    L::store(out.cell + c, cell);
+    L::store(out.t + c, t);
+    // fade(t) = t t t (t (t 6 - 15) + 10), fadeDerivative(t) = 30 t t (t (t - 2) + 1).
+    L::store(out.w + c, t * t * t * (t * (t * L::set(6.0) - L::set(15.0)) + L::set(10.0)));
+    L::store(out.dw + c, L::set(30.0) * t * t * (t * (t - L::set(2.0)) + L::set(1.0)));
+  }
+}
+
+// The column terms of kDoubles columns lie side by side: term j of the columns from c at
+// terms[c * kColumnTerms + j * kDoubles].
+template <class L>
+void columnTermsLanes(const CornerGradients& g, const std::int32_t* corner, const double* t, const double* w,
+                      const double* dw, int count, double* __restrict terms) {
+  using D = typename L::D;
+  constexpr int n = L::kDoubles;
+  for (int c = 0; c < count; c += n) {
+    const std::int32_t* k = corner + c;
+    const D gx00 = L::gather(g.x0, k), gx10 = L::gather(g.x0 + 1, k), gx01 = L::gather(g.x1, k), gx11 = L::gather(g.x1 + 1, k);
+    const D gz00 = L::gather(g.z0, k), gz10 = L::gather(g.z0 + 1, k), gz01 = L::gather(g.z1, k), gz11 = L::gather(g.z1 + 1, k);
+    const D tx0 = L::load(t + c), tx1 = tx0 - L::set(1.0), wx = L::load(w + c);
+    double* out = terms + c * kColumnTerms;
+    L::store(out + 0 * n, gx00 * tx0);
+    L::store(out + 1 * n, gx10 * tx1);
+    L::store(out + 2 * n, gx01 * tx0);
+    L::store(out + 3 * n, gx11 * tx1);
+    L::store(out + 4 * n, gz00);
+    L::store(out + 5 * n, gz10);
+    L::store(out + 6 * n, gz01);
+    L::store(out + 7 * n, gz11);
+    L::store(out + 8 * n, wx);
+    L::store(out + 9 * n, L::load(dw + c));
+    L::store(out + 10 * n, gx00 + (gx10 - gx00) * wx);
+    L::store(out + 11 * n, gx01 - gx00);
+    L::store(out + 12 * n, (gx00 - gx10 - gx01 + gx11) * wx);
+    L::store(out + 13 * n, gz00 + (gz10 - gz00) * wx);
+    L::store(out + 14 * n, gz01 - gz00);
+    L::store(out + 15 * n, (gz00 - gz10 - gz01 + gz11) * wx);
+  }
+}
+
+template <class L>
+void sumOctavesLanes(const double* const* terms, const RowTerms* rows, int octaves, double offset, int count,
+                     double* __restrict value, double* __restrict ddx, double* __restrict ddz) {
+  using D = typename L::D;
+  constexpr int n = L::kDoubles;
+  for (int c = 0; c < count; c += n) {
+    // The sums stay in registers over the octaves, added in Fbm::sample's order.
+    D sum = L::set(offset), sumDdx = L::set(0.0), sumDdz = L::set(0.0);
+    for (int i = 0; i < octaves; ++i) {
+      const double* p = terms[i] + c * kColumnTerms;
+      const RowTerms& row = rows[i];
+      const D tz0 = L::set(row.tz0), tz1 = L::set(row.tz1), wz = L::set(row.wz);
+      // Corner contributions: dot(gradient, offset from corner).
+      const D n00 = L::load(p + 0 * n) + L::load(p + 4 * n) * tz0;
+      const D n10 = L::load(p + 1 * n) + L::load(p + 5 * n) * tz0;
+      const D n01 = L::load(p + 2 * n) + L::load(p + 6 * n) * tz1;
+      const D n11 = L::load(p + 3 * n) + L::load(p + 7 * n) * tz1;
+      const D b = n10 - n00;
+      const D cc = n01 - n00;
+      // gradientNoise's n00 - n10 - n01 + n11 is, rounding for rounding, n11 - (b + n01): IEEE
+      // subtraction is sign-symmetric, so only a zero's sign can differ, which no sum below keeps.
+      const D d = n11 - (b + n01);
+      const D wx = L::load(p + 8 * n);
+      const D noise = n00 + b * wx + cc * wz + d * wx * wz;
+      const D gx = L::load(p + 10 * n) + L::load(p + 11 * n) * wz + L::load(p + 12 * n) * wz;
+      const D gz = L::load(p + 13 * n) + L::load(p + 14 * n) * wz + L::load(p + 15 * n) * wz;
+      const D noiseDdx = gx + (b + d * wz) * L::load(p + 9 * n);
+      const D noiseDdz = gz + (cc + d * wx) * L::set(row.dwz);
+      sum = sum + L::set(row.amplitude) * noise;
+      sumDdx = sumDdx + L::set(row.amplitudeFrequency) * noiseDdx;
+      sumDdz = sumDdz + L::set(row.amplitudeFrequency) * noiseDdz;
+    }
+    L::store(value + c, sum);
+    L::store(ddx + c, sumDdx);
+    L::store(ddz + c, sumDdz);
   }
 }
 
@@ -104,7 +166,7 @@ void finishLanes(const double* value, const double* ddx, const double* ddz, int 
 
 template <class L>
 constexpr Kernel kernelOf() {
-  return {L::kDoubles, L::kFloats, &accumulateRowLanes<L>, &finishLanes<L>};
+  return {L::kDoubles, L::kFloats, &latticeAxesLanes<L>, &columnTermsLanes<L>, &sumOctavesLanes<L>, &finishLanes<L>};
 }
 
 }  // namespace

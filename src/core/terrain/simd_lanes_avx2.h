@@ -52,6 +52,8 @@ struct Avx2Lanes {
   static constexpr int kInts = 8;
   static I set(std::uint32_t x) { return {_mm256_set1_epi32(static_cast<int>(x))}; }
   static D floor(D v) { return {_mm256_floor_pd(v.v)}; }
+  // Four loads: faster here than the gather instruction (vgatherdpd) on the CPU measured.
+  static D gather(const double* p, const std::int32_t* k) { return {_mm256_set_pd(p[k[3]], p[k[2]], p[k[1]], p[k[0]])}; }
   // Whole numbers below 2^31 in size, exactly, v[0]'s in the low half.
   static I cells(const D v[2]) { return {_mm256_set_m128i(_mm256_cvttpd_epi32(v[1].v), _mm256_cvttpd_epi32(v[0].v))}; }
   static void doubles(I v, D out[2]) {

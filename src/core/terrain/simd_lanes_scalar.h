@@ -3,7 +3,7 @@
 // operation is the IEEE one per lane. Internal linkage: each file that includes it has its own copy.
 #pragma once
 
-#include <cmath>  // std::sqrt: correctly rounded
+#include <cmath>  // std::sqrt: correctly rounded; std::floor
 #include <cstdint>
 
 namespace sky {
@@ -19,6 +19,8 @@ struct ScalarLanes {
   static void store(float* p, F v) { *p = v; }
   static D set(double x) { return x; }
   static F set(float x) { return x; }
+  static D floor(D v) { return std::floor(v); }
+  static D gather(const double* p, const std::int32_t* k) { return p[*k]; }
   static F floats(const double* p) { return static_cast<float>(*p); }
   static F negate(F v) { return -v; }
   static F sqrt(F v) { return std::sqrt(v); }

@@ -51,6 +51,7 @@ struct Simd128Lanes {
   static constexpr int kInts = 4;
   static I set(std::uint32_t x) { return {wasm_i32x4_splat(static_cast<int>(x))}; }
   static D floor(D v) { return {wasm_f64x2_floor(v.v)}; }
+  static D gather(const double* p, const std::int32_t* k) { return {wasm_f64x2_make(p[k[0]], p[k[1]])}; }
   // Whole numbers below 2^31 in size, exactly, v[0]'s in the low half.
   static I cells(const D v[2]) {
     return {wasm_i64x2_shuffle(wasm_i32x4_trunc_sat_f64x2_zero(v[0].v), wasm_i32x4_trunc_sat_f64x2_zero(v[1].v), 0, 2)};

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <emmintrin.h>
+#include <cmath>  // std::floor (SSE2 has no rounding instruction; this file is built for the baseline)
 #include <cstdint>
 
 namespace sky {
@@ -35,6 +36,12 @@ struct Sse2Lanes {
   static void store(float* p, F v) { _mm_storeu_ps(p, v.v); }
   static D set(double x) { return {_mm_set1_pd(x)}; }
   static F set(float x) { return {_mm_set1_ps(x)}; }
+  static D floor(D v) {
+    double lanes[2];
+    _mm_storeu_pd(lanes, v.v);
+    return {_mm_set_pd(std::floor(lanes[1]), std::floor(lanes[0]))};
+  }
+  static D gather(const double* p, const std::int32_t* k) { return {_mm_set_pd(p[k[1]], p[k[0]])}; }
   static F floats(const double* p) { return {_mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p + 2)))}; }
   static F negate(F v) { return {_mm_xor_ps(v.v, _mm_set1_ps(-0.0f))}; }
   static F sqrt(F v) { return {_mm_sqrt_ps(v.v)}; }

@@ -122,90 +122,102 @@ std::size_t roundUp(std::size_t v, std::size_t multiple) { return (v + multiple 
 void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const classic_kernel::Kernel& kernel,
                                 TileScratch& s) const {
   using classic_kernel::kColumnBlock;
+  using classic_kernel::kColumnTerms;
   const int n = params_.cellsPerTile + 1;
+  const int octaves = fbm_.params().octaves;
   // Rows padded to whole lanes (the padding columns are evaluated and left unused), the tile to
   // whole vertex lanes.
   const int stride = static_cast<int>(roundUp(static_cast<std::size_t>(n), kColumnBlock));
   const int count = static_cast<int>(roundUp(static_cast<std::size_t>(n), static_cast<std::size_t>(kernel.columnLanes)));
   const std::size_t total = roundUp(static_cast<std::size_t>(stride) * n, classic_kernel::kVertexBlock);
-  s.columns.resize(stride);
-  s.rows.resize(n);
-  s.value.assign(total, fbm_.params().offset);
-  s.ddx.assign(total, 0.0);
-  s.ddz.assign(total, 0.0);
-  s.columnTerms.resize(static_cast<std::size_t>(classic_kernel::kColumnTermArrays) * stride);
-  double* terms[classic_kernel::kColumnTermArrays];
-  for (int j = 0; j < classic_kernel::kColumnTermArrays; ++j) terms[j] = &s.columnTerms[static_cast<std::size_t>(j) * stride];
-  double *nx00 = terms[0], *nx10 = terms[1], *nx01 = terms[2], *nx11 = terms[3];
-  double *gz00 = terms[4], *gz10 = terms[5], *gz01 = terms[6], *gz11 = terms[7];
-  double *wx = terms[8], *dwx = terms[9];
-  double *gxA = terms[10], *gxB = terms[11], *gxC = terms[12], *gzA = terms[13], *gzB = terms[14], *gzC = terms[15];
-  const classic_kernel::ColumnTerms columnTerms{nx00, nx10, nx01, nx11, gz00, gz10, gz01, gz11,
-                                                wx,   dwx,  gxA,  gxB,  gxC,  gzA,  gzB,  gzC};
+  const std::size_t line = static_cast<std::size_t>(stride);
+  s.value.resize(total);
+  s.ddx.resize(total);
+  s.ddz.resize(total);
+  // Per octave: the axes of the columns and of the rows (AxisArrays), each column's corner index,
+  // the corner gradients of the row of cells the rows are in, and the column terms for it.
+  s.axes.resize(static_cast<std::size_t>(octaves) * 8 * line);
+  s.corners.resize(static_cast<std::size_t>(octaves) * line);
+  s.cornerGradients.resize(static_cast<std::size_t>(octaves) * 4 * (2 * line + 1));
+  s.columnTerms.resize(static_cast<std::size_t>(octaves) * kColumnTerms * line);
+  const auto axes = [&](int octave, int which) {  // which: 0 columns, 1 rows
+    double* a = &s.axes[(static_cast<std::size_t>(octave) * 8 + 4 * static_cast<std::size_t>(which)) * line];
+    return classic_kernel::AxisArrays{a, a + line, a + 2 * line, a + 3 * line};
+  };
+  const auto gradients = [&](int octave) {
+    double* g = &s.cornerGradients[static_cast<std::size_t>(octave) * 4 * (2 * line + 1)];
+    return g;
+  };
+  const double* terms[Fbm::kMaxOctaves];
+  classic_kernel::RowTerms rows[Fbm::kMaxOctaves];
+  std::int64_t firstCell[Fbm::kMaxOctaves], hashedRowCell[Fbm::kMaxOctaves];
+  bool perColumn[Fbm::kMaxOctaves];
 
-  for (int i = 0; i < fbm_.params().octaves; ++i) {
-    const double f = fbm_.octaveFrequency(i), a = fbm_.octaveAmplitude(i);
-    const std::uint32_t seed = fbm_.octaveSeed(i);
+  for (int i = 0; i < octaves; ++i) {
+    const double f = fbm_.octaveFrequency(i);
+    terms[i] = &s.columnTerms[static_cast<std::size_t>(i) * kColumnTerms * line];
     // World coordinates exactly as heightAt() forms them: origin + index * step.
-    for (int k = 0; k < stride; ++k) s.columns[k] = latticeAxis((origin.x + k * step) * f);
-    for (int k = 0; k < n; ++k) s.rows[k] = latticeAxis((origin.z + k * step) * f);
+    const classic_kernel::AxisArrays columns = axes(i, 0), rowAxes = axes(i, 1);
+    kernel.latticeAxes(origin.x, step, f, stride, columns);
+    kernel.latticeAxes(origin.z, step, f, stride, rowAxes);
     // The corner hashes of a row of cells: of every cell the columns span where they share cells,
     // of each column's own corners where they are sparser (coarse levels: many cells a vertex).
-    const std::int64_t firstCell = s.columns.front().cell;
-    const std::size_t span = static_cast<std::size_t>(s.columns.back().cell - firstCell) + 2;
-    const bool perColumn = span > 2 * static_cast<std::size_t>(stride);
-    const std::size_t hashes = perColumn ? 2 * static_cast<std::size_t>(stride) : span;
-    s.hashRow0.resize(hashes);
-    s.hashRow1.resize(hashes);
-    std::int64_t hashedRowCell = s.rows.front().cell - 1;
-    for (int r = 0; r < n; ++r) {
-      const LatticeAxis& az = s.rows[r];
-      if (az.cell != hashedRowCell) {
+    firstCell[i] = static_cast<std::int64_t>(columns.cell[0]);
+    const std::size_t span = static_cast<std::size_t>(static_cast<std::int64_t>(columns.cell[stride - 1]) - firstCell[i]) + 2;
+    perColumn[i] = span > 2 * line;
+    std::int32_t* corner = &s.corners[static_cast<std::size_t>(i) * line];
+    for (int c = 0; c < stride; ++c) {
+      corner[c] = perColumn[i] ? 2 * c : static_cast<std::int32_t>(static_cast<std::int64_t>(columns.cell[c]) - firstCell[i]);
+    }
+    hashedRowCell[i] = static_cast<std::int64_t>(rowAxes.cell[0]) - 1;
+  }
+
+  for (int r = 0; r < n; ++r) {
+    for (int i = 0; i < octaves; ++i) {
+      const classic_kernel::AxisArrays columns = axes(i, 0), rowAxes = axes(i, 1);
+      const std::int64_t rowCell = static_cast<std::int64_t>(rowAxes.cell[r]);
+      if (rowCell != hashedRowCell[i]) {
         // Corner hashes change only when the row enters a new cell, and with them the terms of
-        // gradientNoise (noise.h) that depend on the column alone, computed as it computes them.
-        if (perColumn) {
+        // gradientNoise (noise.h) that depend on the column alone.
+        const std::uint32_t seed = fbm_.octaveSeed(i);
+        const std::size_t corners = 2 * line + 1;
+        double* g = gradients(i);
+        double *x0 = g, *z0 = g + corners, *x1 = g + 2 * corners, *z1 = g + 3 * corners;
+        const auto put = [&](std::size_t k, std::int64_t cell) {
+          const std::uint32_t g0 = latticeHash(seed, cell, rowCell) & 7u, g1 = latticeHash(seed, cell, rowCell + 1) & 7u;
+          x0[k] = kGradX[g0];
+          z0[k] = kGradZ[g0];
+          x1[k] = kGradX[g1];
+          z1[k] = kGradZ[g1];
+        };
+        if (perColumn[i]) {
           for (int c = 0; c < stride; ++c) {
-            const std::int64_t cell = s.columns[c].cell;
-            for (int corner = 0; corner < 2; ++corner) {
-              s.hashRow0[2 * c + corner] = latticeHash(seed, cell + corner, az.cell);
-              s.hashRow1[2 * c + corner] = latticeHash(seed, cell + corner, az.cell + 1);
-            }
+            const std::int64_t cell = static_cast<std::int64_t>(columns.cell[c]);
+            put(2 * static_cast<std::size_t>(c), cell);
+            put(2 * static_cast<std::size_t>(c) + 1, cell + 1);
           }
         } else {
-          for (std::size_t k = 0; k < span; ++k) {
-            s.hashRow0[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell);
-            s.hashRow1[k] = latticeHash(seed, firstCell + static_cast<std::int64_t>(k), az.cell + 1);
-          }
+          const std::size_t span = static_cast<std::size_t>(static_cast<std::int64_t>(columns.cell[stride - 1]) - firstCell[i]) + 2;
+          for (std::size_t k = 0; k < span; ++k) put(k, firstCell[i] + static_cast<std::int64_t>(k));
         }
-        hashedRowCell = az.cell;
-        for (int c = 0; c < stride; ++c) {
-          const LatticeAxis& ax = s.columns[c];
-          const std::size_t k = perColumn ? 2 * static_cast<std::size_t>(c) : static_cast<std::size_t>(ax.cell - firstCell);
-          const std::uint32_t g00 = s.hashRow0[k] & 7u, g10 = s.hashRow0[k + 1] & 7u;
-          const std::uint32_t g01 = s.hashRow1[k] & 7u, g11 = s.hashRow1[k + 1] & 7u;
-          const double tx0 = ax.t, tx1 = ax.t - 1.0;
-          nx00[c] = kGradX[g00] * tx0;
-          nx10[c] = kGradX[g10] * tx1;
-          nx01[c] = kGradX[g01] * tx0;
-          nx11[c] = kGradX[g11] * tx1;
-          gz00[c] = kGradZ[g00];
-          gz10[c] = kGradZ[g10];
-          gz01[c] = kGradZ[g01];
-          gz11[c] = kGradZ[g11];
-          wx[c] = ax.w;
-          dwx[c] = ax.dw;
-          gxA[c] = kGradX[g00] + (kGradX[g10] - kGradX[g00]) * ax.w;
-          gxB[c] = kGradX[g01] - kGradX[g00];
-          gxC[c] = (kGradX[g00] - kGradX[g10] - kGradX[g01] + kGradX[g11]) * ax.w;
-          gzA[c] = kGradZ[g00] + (kGradZ[g10] - kGradZ[g00]) * ax.w;
-          gzB[c] = kGradZ[g01] - kGradZ[g00];
-          gzC[c] = (kGradZ[g00] - kGradZ[g10] - kGradZ[g01] + kGradZ[g11]) * ax.w;
-        }
+        hashedRowCell[i] = rowCell;
+        kernel.columnTerms({x0, z0, x1, z1}, &s.corners[static_cast<std::size_t>(i) * line], columns.t, columns.w, columns.dw,
+                           stride, &s.columnTerms[static_cast<std::size_t>(i) * kColumnTerms * line]);
       }
-      const classic_kernel::RowTerms row{az.t, az.t - 1.0, az.w, az.dw, a, a * f};
-      const std::size_t at = static_cast<std::size_t>(r) * stride;
-      kernel.accumulateRow(columnTerms, row, count, &s.value[at], &s.ddx[at], &s.ddz[at]);
+      const double f = fbm_.octaveFrequency(i), a = fbm_.octaveAmplitude(i);
+      rows[i] = {rowAxes.t[r], rowAxes.t[r] - 1.0, rowAxes.w[r], rowAxes.dw[r], a, a * f};
     }
+    const std::size_t at = static_cast<std::size_t>(r) * line;
+    kernel.sumOctaves(terms, rows, octaves, fbm_.params().offset, count, &s.value[at], &s.ddx[at], &s.ddz[at]);
+    // The padding the kernel's lanes do not reach: what an empty sum is.
+    for (int c = count; c < stride; ++c) {
+      s.value[at + c] = fbm_.params().offset;
+      s.ddx[at + c] = s.ddz[at + c] = 0.0;
+    }
+  }
+  for (std::size_t i = static_cast<std::size_t>(n) * line; i < total; ++i) {
+    s.value[i] = fbm_.params().offset;
+    s.ddx[i] = s.ddz[i] = 0.0;
   }
 }
 

@@ -86,12 +86,12 @@ std::vector<std::uint16_t> buildTileIndices(int cells);
 
 // Reusable buffers for building tiles: one per worker thread, no allocation per tile.
 struct TileScratch {
-  std::vector<LatticeAxis> columns, rows;
-  std::vector<std::uint32_t> hashRow0, hashRow1;
   std::vector<double> value, ddx, ddz;
-  // Classic: an octave's per-column terms (classic_kernel::ColumnTerms), and the kernel's
-  // per-vertex results (rows padded to a multiple of classic_kernel::kColumnBlock).
-  std::vector<double> columnTerms;
+  // Classic, per octave: the lattice axes of the columns and rows (classic_kernel::AxisArrays),
+  // each column's corner index, the corner gradients of a row of cells and the column terms for
+  // it; then the kernel's per-vertex results (rows padded to a multiple of classic_kernel::kColumnBlock).
+  std::vector<double> axes, cornerGradients, columnTerms;
+  std::vector<std::int32_t> corners;
   std::vector<float> height, nx, ny, nz;
   std::vector<std::uint32_t> rgba;
   std::vector<float> coarseHeights;  // the next level's height at each vertex
