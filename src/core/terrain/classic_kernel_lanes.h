@@ -8,6 +8,7 @@
 //   L::gather(p, k)             p[k[0]], p[k[1]], ... for kDoubles 32-bit indices at k
 //   L::floats(p)                kFloats doubles at p rounded to float (as static_cast<float>)
 //   L::negate(v)                the sign flipped (-x, also of zeros)
+//   L::allAtMost(v, e), L::allAtLeast(v, e): whether every lane v <= e, v >= e (false for NaN)
 //   L::sqrt(v)                  correctly rounded square root
 //   L::maxOf(x, lo)             x < lo ? lo : x   (glm::max, std::clamp: the same lane for zeros)
 //   L::minOf(x, hi)             hi < x ? hi : x   (glm::min)
@@ -133,6 +134,21 @@ typename L::F byteLanes(typename L::F v) {
   return L::minOf(L::maxOf(v, L::set(0.0f)), L::set(1.0f)) * L::set(255.0f) + L::set(0.5f);
 }
 
+// The band every vertex of the lanes is in, where they are all in one and none on a cliff: grass,
+// rock or snow, whose colour the blends give there bit for bit (a smoothstep is exactly 0 at and
+// below its lower edge and exactly 1 at and above its upper edge, and a blend of positive colours
+// by 0 or 1 is exactly its end), so the divisions of the smoothsteps can be skipped. Null
+// otherwise (NaN too).
+template <class L>
+const float* oneBand(typename L::F h, typename L::F steepness, const ClassicColourTable& k) {
+  const bool noCliff = L::allAtMost(steepness, k.cliffSteepFrom) || L::allAtMost(h, k.cliffHeightFrom);
+  if (!noCliff) return nullptr;
+  if (L::allAtMost(h, k.rockFrom) && L::allAtMost(h, k.snowFrom)) return k.grass;
+  if (L::allAtLeast(h, k.rockTo) && L::allAtMost(h, k.snowFrom)) return k.rock;
+  if (L::allAtLeast(h, k.rockTo) && L::allAtLeast(h, k.snowTo)) return k.snow;
+  return nullptr;
+}
+
 template <class L>
 void finishLanes(const double* value, const double* ddx, const double* ddz, int count, const ClassicColourTable& k,
                  const VertexOut& out) {
@@ -146,15 +162,19 @@ void finishLanes(const double* value, const double* ddx, const double* ddz, int 
     const F nx = x * inverse, ny = one * inverse, nz = z * inverse;
     // terrainLandColour(h, 1 - ny): grass, rock from rockFrom, snow from snowFrom, rock on cliffs.
     const F steepness = one - ny;
-    const F rock = smoothstepLanes<L>(k.rockFrom, k.rockTo, h);
-    const F snow = smoothstepLanes<L>(k.snowFrom, k.snowTo, h);
-    const F cliff = smoothstepLanes<L>(k.cliffSteepFrom, k.cliffSteepTo, steepness) *
-                    smoothstepLanes<L>(k.cliffHeightFrom, k.cliffHeightTo, h);
     F channel[3];
-    for (int ch = 0; ch < 3; ++ch) {
-      F c = mixLanes<L>(L::set(k.grass[ch]), k.rock[ch], rock);
-      c = mixLanes<L>(c, k.snow[ch], snow);
-      channel[ch] = byteLanes<L>(mixLanes<L>(c, k.rock[ch], cliff));
+    if (const float* band = oneBand<L>(h, steepness, k)) {
+      for (int ch = 0; ch < 3; ++ch) channel[ch] = byteLanes<L>(L::set(band[ch]));
+    } else {
+      const F rock = smoothstepLanes<L>(k.rockFrom, k.rockTo, h);
+      const F snow = smoothstepLanes<L>(k.snowFrom, k.snowTo, h);
+      const F cliff = smoothstepLanes<L>(k.cliffSteepFrom, k.cliffSteepTo, steepness) *
+                      smoothstepLanes<L>(k.cliffHeightFrom, k.cliffHeightTo, h);
+      for (int ch = 0; ch < 3; ++ch) {
+        F c = mixLanes<L>(L::set(k.grass[ch]), k.rock[ch], rock);
+        c = mixLanes<L>(c, k.snow[ch], snow);
+        channel[ch] = byteLanes<L>(mixLanes<L>(c, k.rock[ch], cliff));
+      }
     }
     L::store(out.height + i, h);
     L::store(out.nx + i, nx);

@@ -69,6 +69,8 @@ struct Avx2Lanes {
                                  _mm256_cvtpd_ps(_mm256_loadu_pd(p + 4)), 1)};
   }
   static F negate(F v) { return {_mm256_xor_ps(v.v, _mm256_set1_ps(-0.0f))}; }
+  static bool allAtMost(F v, float e) { return _mm256_movemask_ps(_mm256_cmp_ps(v.v, _mm256_set1_ps(e), _CMP_LE_OQ)) == 0xff; }
+  static bool allAtLeast(F v, float e) { return _mm256_movemask_ps(_mm256_cmp_ps(v.v, _mm256_set1_ps(e), _CMP_GE_OQ)) == 0xff; }
   static F sqrt(F v) { return {_mm256_sqrt_ps(v.v)}; }
   static F maxOf(F x, F lo) { return {_mm256_max_ps(lo.v, x.v)}; }  // lo > x ? lo : x
   static F minOf(F x, F hi) { return {_mm256_min_ps(hi.v, x.v)}; }  // hi < x ? hi : x

@@ -23,6 +23,8 @@ struct ScalarLanes {
   static D gather(const double* p, const std::int32_t* k) { return p[*k]; }
   static F floats(const double* p) { return static_cast<float>(*p); }
   static F negate(F v) { return -v; }
+  static bool allAtMost(F v, float e) { return v <= e; }
+  static bool allAtLeast(F v, float e) { return v >= e; }
   static F sqrt(F v) { return std::sqrt(v); }
   static F maxOf(F x, F lo) { return x < lo ? lo : x; }
   static F minOf(F x, F hi) { return hi < x ? hi : x; }

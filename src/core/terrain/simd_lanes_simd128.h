@@ -70,6 +70,8 @@ struct Simd128Lanes {
                                wasm_f32x4_demote_f64x2_zero(wasm_v128_load(p + 2)), 0, 2)};
   }
   static F negate(F v) { return {wasm_f32x4_neg(v.v)}; }
+  static bool allAtMost(F v, float e) { return wasm_i32x4_all_true(wasm_f32x4_le(v.v, wasm_f32x4_splat(e))); }
+  static bool allAtLeast(F v, float e) { return wasm_i32x4_all_true(wasm_f32x4_ge(v.v, wasm_f32x4_splat(e))); }
   static F sqrt(F v) { return {wasm_f32x4_sqrt(v.v)}; }
   static F maxOf(F x, F lo) { return {wasm_f32x4_pmax(x.v, lo.v)}; }  // x < lo ? lo : x
   static F minOf(F x, F hi) { return {wasm_f32x4_pmin(x.v, hi.v)}; }  // hi < x ? hi : x

@@ -44,6 +44,8 @@ struct Sse2Lanes {
   static D gather(const double* p, const std::int32_t* k) { return {_mm_set_pd(p[k[1]], p[k[0]])}; }
   static F floats(const double* p) { return {_mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p + 2)))}; }
   static F negate(F v) { return {_mm_xor_ps(v.v, _mm_set1_ps(-0.0f))}; }
+  static bool allAtMost(F v, float e) { return _mm_movemask_ps(_mm_cmple_ps(v.v, _mm_set1_ps(e))) == 0xf; }
+  static bool allAtLeast(F v, float e) { return _mm_movemask_ps(_mm_cmpge_ps(v.v, _mm_set1_ps(e))) == 0xf; }
   static F sqrt(F v) { return {_mm_sqrt_ps(v.v)}; }
   static F maxOf(F x, F lo) { return {_mm_max_ps(lo.v, x.v)}; }  // lo > x ? lo : x
   static F minOf(F x, F hi) { return {_mm_min_ps(hi.v, x.v)}; }  // hi < x ? hi : x

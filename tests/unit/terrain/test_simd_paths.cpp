@@ -261,11 +261,26 @@ TEST(SimdPaths, FinishAgreesOnTheBandsEdgesAndZeros) {
       }
     }
   }
-  while (value.size() % classic_kernel::kVertexBlock != 0) {
-    value.push_back(1.0);
-    ddx.push_back(0.0);
-    ddz.push_back(0.0);
+  const auto pad = [&] {
+    while (value.size() % classic_kernel::kVertexBlock != 0) {
+      value.push_back(1.0);
+      ddx.push_back(0.0);
+      ddz.push_back(0.0);
+    }
+  };
+  pad();
+  // Whole lane groups of one height on gentle and on steep ground: the kernels' shortcut where every
+  // vertex of the lanes is in one band (finishLanes), at the bands' edges too.
+  for (const double h : heights) {
+    for (const double slope : {0.0, 0.2, 0.6, 0.8819171036881969}) {
+      for (int i = 0; i < classic_kernel::kVertexBlock; ++i) {
+        value.push_back(h);
+        ddx.push_back(slope);
+        ddz.push_back(-0.5 * slope);
+      }
+    }
   }
+  pad();
   const int count = static_cast<int>(value.size());
   struct Out {
     std::vector<float> h, nx, ny, nz;
