@@ -125,12 +125,14 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const cla
   using classic_kernel::kColumnTerms;
   const int n = params_.cellsPerTile + 1;
   const int octaves = fbm_.params().octaves;
+  const double offset = fbm_.params().offset;
   // Rows padded to whole lanes (the padding columns are evaluated and left unused), the tile to
   // whole vertex lanes.
   const int stride = static_cast<int>(roundUp(static_cast<std::size_t>(n), kColumnBlock));
   const int count = static_cast<int>(roundUp(static_cast<std::size_t>(n), static_cast<std::size_t>(kernel.columnLanes)));
   const std::size_t total = roundUp(static_cast<std::size_t>(stride) * n, classic_kernel::kVertexBlock);
   const std::size_t line = static_cast<std::size_t>(stride);
+  const std::size_t corners = 2 * line + 1;  // corner gradients a row of cells can need
   s.value.resize(total);
   s.ddx.resize(total);
   s.ddz.resize(total);
@@ -138,51 +140,58 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const cla
   // the corner gradients of the row of cells the rows are in, and the column terms for it.
   s.axes.resize(static_cast<std::size_t>(octaves) * 8 * line);
   s.corners.resize(static_cast<std::size_t>(octaves) * line);
-  s.cornerGradients.resize(static_cast<std::size_t>(octaves) * 4 * (2 * line + 1));
+  s.cornerGradients.resize(static_cast<std::size_t>(octaves) * 4 * corners);
   s.columnTerms.resize(static_cast<std::size_t>(octaves) * kColumnTerms * line);
-  const auto axes = [&](int octave, int which) {  // which: 0 columns, 1 rows
-    double* a = &s.axes[(static_cast<std::size_t>(octave) * 8 + 4 * static_cast<std::size_t>(which)) * line];
-    return classic_kernel::AxisArrays{a, a + line, a + 2 * line, a + 3 * line};
+  struct OctaveLattice {
+    classic_kernel::AxisArrays columns, rows;
+    std::int32_t* corner;
+    double* gradients;  // x0, z0, x1, z1 of `corners` each (classic_kernel::CornerGradients)
+    double* terms;
+    std::int64_t firstCell, hashedRowCell;
+    std::size_t span;  // cells the columns span, plus one: their corners
+    bool perColumn;
   };
-  const auto gradients = [&](int octave) {
-    double* g = &s.cornerGradients[static_cast<std::size_t>(octave) * 4 * (2 * line + 1)];
-    return g;
-  };
+  OctaveLattice lattice[Fbm::kMaxOctaves];
   const double* terms[Fbm::kMaxOctaves];
   classic_kernel::RowTerms rows[Fbm::kMaxOctaves];
-  std::int64_t firstCell[Fbm::kMaxOctaves], hashedRowCell[Fbm::kMaxOctaves];
-  bool perColumn[Fbm::kMaxOctaves];
 
   for (int i = 0; i < octaves; ++i) {
-    const double f = fbm_.octaveFrequency(i);
-    terms[i] = &s.columnTerms[static_cast<std::size_t>(i) * kColumnTerms * line];
+    OctaveLattice& o = lattice[i];
+    const std::size_t k = static_cast<std::size_t>(i);
+    double* a = &s.axes[k * 8 * line];
+    o.columns = {a, a + line, a + 2 * line, a + 3 * line};
+    o.rows = {a + 4 * line, a + 5 * line, a + 6 * line, a + 7 * line};
+    o.corner = &s.corners[k * line];
+    o.gradients = &s.cornerGradients[k * 4 * corners];
+    o.terms = &s.columnTerms[k * kColumnTerms * line];
+    terms[i] = o.terms;
     // World coordinates exactly as heightAt() forms them: origin + index * step.
-    const classic_kernel::AxisArrays columns = axes(i, 0), rowAxes = axes(i, 1);
-    kernel.latticeAxes(origin.x, step, f, stride, columns);
-    kernel.latticeAxes(origin.z, step, f, stride, rowAxes);
+    const double f = fbm_.octaveFrequency(i);
+    kernel.latticeAxes(origin.x, step, f, stride, o.columns);
+    kernel.latticeAxes(origin.z, step, f, stride, o.rows);
     // The corner hashes of a row of cells: of every cell the columns span where they share cells,
     // of each column's own corners where they are sparser (coarse levels: many cells a vertex).
-    firstCell[i] = static_cast<std::int64_t>(columns.cell[0]);
-    const std::size_t span = static_cast<std::size_t>(static_cast<std::int64_t>(columns.cell[stride - 1]) - firstCell[i]) + 2;
-    perColumn[i] = span > 2 * line;
-    std::int32_t* corner = &s.corners[static_cast<std::size_t>(i) * line];
+    o.firstCell = static_cast<std::int64_t>(o.columns.cell[0]);
+    o.span = static_cast<std::size_t>(static_cast<std::int64_t>(o.columns.cell[stride - 1]) - o.firstCell) + 2;
+    o.perColumn = o.span > 2 * line;
     for (int c = 0; c < stride; ++c) {
-      corner[c] = perColumn[i] ? 2 * c : static_cast<std::int32_t>(static_cast<std::int64_t>(columns.cell[c]) - firstCell[i]);
+      o.corner[c] = o.perColumn ? 2 * c : static_cast<std::int32_t>(static_cast<std::int64_t>(o.columns.cell[c]) - o.firstCell);
     }
-    hashedRowCell[i] = static_cast<std::int64_t>(rowAxes.cell[0]) - 1;
+    o.hashedRowCell = static_cast<std::int64_t>(o.rows.cell[0]) - 1;
+    const double amplitude = fbm_.octaveAmplitude(i);
+    rows[i].amplitude = amplitude;
+    rows[i].amplitudeFrequency = amplitude * f;
   }
 
   for (int r = 0; r < n; ++r) {
     for (int i = 0; i < octaves; ++i) {
-      const classic_kernel::AxisArrays columns = axes(i, 0), rowAxes = axes(i, 1);
-      const std::int64_t rowCell = static_cast<std::int64_t>(rowAxes.cell[r]);
-      if (rowCell != hashedRowCell[i]) {
+      OctaveLattice& o = lattice[i];
+      const std::int64_t rowCell = static_cast<std::int64_t>(o.rows.cell[r]);
+      if (rowCell != o.hashedRowCell) {
         // Corner hashes change only when the row enters a new cell, and with them the terms of
         // gradientNoise (noise.h) that depend on the column alone.
         const std::uint32_t seed = fbm_.octaveSeed(i);
-        const std::size_t corners = 2 * line + 1;
-        double* g = gradients(i);
-        double *x0 = g, *z0 = g + corners, *x1 = g + 2 * corners, *z1 = g + 3 * corners;
+        double *x0 = o.gradients, *z0 = x0 + corners, *x1 = z0 + corners, *z1 = x1 + corners;
         const auto put = [&](std::size_t k, std::int64_t cell) {
           const std::uint32_t g0 = latticeHash(seed, cell, rowCell) & 7u, g1 = latticeHash(seed, cell, rowCell + 1) & 7u;
           x0[k] = kGradX[g0];
@@ -190,33 +199,35 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const cla
           x1[k] = kGradX[g1];
           z1[k] = kGradZ[g1];
         };
-        if (perColumn[i]) {
+        if (o.perColumn) {
           for (int c = 0; c < stride; ++c) {
-            const std::int64_t cell = static_cast<std::int64_t>(columns.cell[c]);
+            const std::int64_t cell = static_cast<std::int64_t>(o.columns.cell[c]);
             put(2 * static_cast<std::size_t>(c), cell);
             put(2 * static_cast<std::size_t>(c) + 1, cell + 1);
           }
         } else {
-          const std::size_t span = static_cast<std::size_t>(static_cast<std::int64_t>(columns.cell[stride - 1]) - firstCell[i]) + 2;
-          for (std::size_t k = 0; k < span; ++k) put(k, firstCell[i] + static_cast<std::int64_t>(k));
+          for (std::size_t k = 0; k < o.span; ++k) put(k, o.firstCell + static_cast<std::int64_t>(k));
         }
-        hashedRowCell[i] = rowCell;
-        kernel.columnTerms({x0, z0, x1, z1}, &s.corners[static_cast<std::size_t>(i) * line], columns.t, columns.w, columns.dw,
-                           stride, &s.columnTerms[static_cast<std::size_t>(i) * kColumnTerms * line]);
+        o.hashedRowCell = rowCell;
+        kernel.columnTerms({x0, z0, x1, z1}, o.corner, o.columns.t, o.columns.w, o.columns.dw, stride, o.terms);
       }
-      const double f = fbm_.octaveFrequency(i), a = fbm_.octaveAmplitude(i);
-      rows[i] = {rowAxes.t[r], rowAxes.t[r] - 1.0, rowAxes.w[r], rowAxes.dw[r], a, a * f};
+      const double t = o.rows.t[r];
+      rows[i].tz0 = t;
+      rows[i].tz1 = t - 1.0;
+      rows[i].wz = o.rows.w[r];
+      rows[i].dwz = o.rows.dw[r];
     }
     const std::size_t at = static_cast<std::size_t>(r) * line;
-    kernel.sumOctaves(terms, rows, octaves, fbm_.params().offset, count, &s.value[at], &s.ddx[at], &s.ddz[at]);
+    double *value = &s.value[at], *ddx = &s.ddx[at], *ddz = &s.ddz[at];
+    kernel.sumOctaves(terms, rows, octaves, offset, count, value, ddx, ddz);
     // The padding the kernel's lanes do not reach: what an empty sum is.
     for (int c = count; c < stride; ++c) {
-      s.value[at + c] = fbm_.params().offset;
-      s.ddx[at + c] = s.ddz[at + c] = 0.0;
+      value[c] = offset;
+      ddx[c] = ddz[c] = 0.0;
     }
   }
   for (std::size_t i = static_cast<std::size_t>(n) * line; i < total; ++i) {
-    s.value[i] = fbm_.params().offset;
+    s.value[i] = offset;
     s.ddx[i] = s.ddz[i] = 0.0;
   }
 }
