@@ -41,15 +41,10 @@ struct AxisArrays {
   double* dw;  // fadeDerivative(t)
 };
 
-// The corner gradients (kGradX, kGradZ of the corner's hash) of one row of lattice cells, the
-// cell row's lower edge (x0, z0) and its upper edge (x1, z1), at the corners a column indexes:
-// a column whose cell's lower corners are at index k has its other corners at k + 1.
-struct CornerGradients {
-  const double* x0;
-  const double* z0;
-  const double* x1;
-  const double* z1;
-};
+// The corner gradients (kGradX, kGradZ of the corner's hash) of one row of lattice cells: four
+// doubles for corner index k at 4 k, the gradient (x, z) on the cell row's lower edge, then on its
+// upper edge. A column whose cell's lower corners are at index k has its other corners at k + 1.
+inline constexpr int kCornerGradient = 4;
 
 // Doubles per column of one octave's column terms (Kernel::columnTerms): everything of
 // gradientNoise (noise.h) that depends on the column alone while the rows stay in one row of
@@ -87,7 +82,7 @@ struct Kernel {
   void (*latticeAxes)(double origin, double step, double frequency, int count, const AxisArrays& out);
   // One octave's column terms of `count` columns (kColumnTerms doubles each, into terms) from
   // the corner gradients of the cell row, each column's corner index, and its axis t, w, dw.
-  void (*columnTerms)(const CornerGradients& gradients, const std::int32_t* corner, const double* t, const double* w,
+  void (*columnTerms)(const double* cornerGradients, const std::int32_t* corner, const double* t, const double* w,
                       const double* dw, int count, double* terms);
   // One row of the height function for c < count: value[c] = offset + sum of a * noise over the
   // octaves in order, ddx[c] and ddz[c] the sums of (a f) * d/dx and (a f) * d/dz from 0, as Fbm::sample

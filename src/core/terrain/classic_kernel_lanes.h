@@ -5,7 +5,8 @@
 //   L::load(p), L::store(p, v)  kDoubles doubles at p (unaligned)
 //   L::set(x)                   every lane x (double or float)
 //   L::floor(v)                 the whole number below, exactly (std::floor)
-//   L::gather(p, k)             p[k[0]], p[k[1]], ... for kDoubles 32-bit indices at k
+//   L::corners(p, k, a, b, c, d) the four doubles at p + 4 k[j] of the lanes j, each in a lane of a, b, c
+//                               and d (kDoubles 32-bit indices at k)
 //   L::floats(p)                kFloats doubles at p rounded to float (as static_cast<float>)
 //   L::negate(v)                the sign flipped (-x, also of zeros)
 //   L::allAtMost(v, e), L::allAtLeast(v, e): whether every lane v <= e, v >= e (false for NaN)
@@ -47,14 +48,15 @@ void latticeAxesLanes(double origin, double step, double frequency, int count, c
 // The column terms of kDoubles columns lie side by side: term j of the columns from c at
 // terms[c * kColumnTerms + j * kDoubles].
 template <class L>
-void columnTermsLanes(const CornerGradients& g, const std::int32_t* corner, const double* t, const double* w,
+void columnTermsLanes(const double* gradients, const std::int32_t* corner, const double* t, const double* w,
                       const double* dw, int count, double* __restrict terms) {
   using D = typename L::D;
   constexpr int n = L::kDoubles;
   for (int c = 0; c < count; c += n) {
     const std::int32_t* k = corner + c;
-    const D gx00 = L::gather(g.x0, k), gx10 = L::gather(g.x0 + 1, k), gx01 = L::gather(g.x1, k), gx11 = L::gather(g.x1 + 1, k);
-    const D gz00 = L::gather(g.z0, k), gz10 = L::gather(g.z0 + 1, k), gz01 = L::gather(g.z1, k), gz11 = L::gather(g.z1 + 1, k);
+    D gx00, gz00, gx01, gz01, gx10, gz10, gx11, gz11;
+    L::corners(gradients, k, gx00, gz00, gx01, gz01);
+    L::corners(gradients + kCornerGradient, k, gx10, gz10, gx11, gz11);
     const D tx0 = L::load(t + c), tx1 = tx0 - L::set(1.0), wx = L::load(w + c);
     double* out = terms + c * kColumnTerms;
     L::store(out + 0 * n, gx00 * tx0);

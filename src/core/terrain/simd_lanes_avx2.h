@@ -52,8 +52,17 @@ struct Avx2Lanes {
   static constexpr int kInts = 8;
   static I set(std::uint32_t x) { return {_mm256_set1_epi32(static_cast<int>(x))}; }
   static D floor(D v) { return {_mm256_floor_pd(v.v)}; }
-  // Four loads: faster here than the gather instruction (vgatherdpd) on the CPU measured.
-  static D gather(const double* p, const std::int32_t* k) { return {_mm256_set_pd(p[k[3]], p[k[2]], p[k[1]], p[k[0]])}; }
+  // Four loads and a 4 x 4 transpose: faster here than four gather instructions (vgatherdpd).
+  static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
+    const __m256d r0 = _mm256_loadu_pd(p + 4 * k[0]), r1 = _mm256_loadu_pd(p + 4 * k[1]);
+    const __m256d r2 = _mm256_loadu_pd(p + 4 * k[2]), r3 = _mm256_loadu_pd(p + 4 * k[3]);
+    const __m256d ac01 = _mm256_unpacklo_pd(r0, r1), bd01 = _mm256_unpackhi_pd(r0, r1);  // a0 a1 c0 c1, b0 b1 d0 d1
+    const __m256d ac23 = _mm256_unpacklo_pd(r2, r3), bd23 = _mm256_unpackhi_pd(r2, r3);
+    a = {_mm256_permute2f128_pd(ac01, ac23, 0x20)};
+    b = {_mm256_permute2f128_pd(bd01, bd23, 0x20)};
+    c = {_mm256_permute2f128_pd(ac01, ac23, 0x31)};
+    d = {_mm256_permute2f128_pd(bd01, bd23, 0x31)};
+  }
   // Whole numbers below 2^31 in size, exactly, v[0]'s in the low half.
   static I cells(const D v[2]) { return {_mm256_set_m128i(_mm256_cvttpd_epi32(v[1].v), _mm256_cvttpd_epi32(v[0].v))}; }
   static void doubles(I v, D out[2]) {

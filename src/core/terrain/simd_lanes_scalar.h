@@ -20,7 +20,13 @@ struct ScalarLanes {
   static D set(double x) { return x; }
   static F set(float x) { return x; }
   static D floor(D v) { return std::floor(v); }
-  static D gather(const double* p, const std::int32_t* k) { return p[*k]; }
+  static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
+    const double* r = p + 4 * k[0];
+    a = r[0];
+    b = r[1];
+    c = r[2];
+    d = r[3];
+  }
   static F floats(const double* p) { return static_cast<float>(*p); }
   static F negate(F v) { return -v; }
   static bool allAtMost(F v, float e) { return v <= e; }

@@ -51,7 +51,14 @@ struct Simd128Lanes {
   static constexpr int kInts = 4;
   static I set(std::uint32_t x) { return {wasm_i32x4_splat(static_cast<int>(x))}; }
   static D floor(D v) { return {wasm_f64x2_floor(v.v)}; }
-  static D gather(const double* p, const std::int32_t* k) { return {wasm_f64x2_make(p[k[0]], p[k[1]])}; }
+  static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
+    const double *r0 = p + 4 * k[0], *r1 = p + 4 * k[1];
+    const v128_t lo0 = wasm_v128_load(r0), hi0 = wasm_v128_load(r0 + 2), lo1 = wasm_v128_load(r1), hi1 = wasm_v128_load(r1 + 2);
+    a = {wasm_i64x2_shuffle(lo0, lo1, 0, 2)};
+    b = {wasm_i64x2_shuffle(lo0, lo1, 1, 3)};
+    c = {wasm_i64x2_shuffle(hi0, hi1, 0, 2)};
+    d = {wasm_i64x2_shuffle(hi0, hi1, 1, 3)};
+  }
   // Whole numbers below 2^31 in size, exactly, v[0]'s in the low half.
   static I cells(const D v[2]) {
     return {wasm_i64x2_shuffle(wasm_i32x4_trunc_sat_f64x2_zero(v[0].v), wasm_i32x4_trunc_sat_f64x2_zero(v[1].v), 0, 2)};

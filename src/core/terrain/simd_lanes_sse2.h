@@ -41,7 +41,14 @@ struct Sse2Lanes {
     _mm_storeu_pd(lanes, v.v);
     return {_mm_set_pd(std::floor(lanes[1]), std::floor(lanes[0]))};
   }
-  static D gather(const double* p, const std::int32_t* k) { return {_mm_set_pd(p[k[1]], p[k[0]])}; }
+  static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
+    const double *r0 = p + 4 * k[0], *r1 = p + 4 * k[1];
+    const __m128d lo0 = _mm_loadu_pd(r0), hi0 = _mm_loadu_pd(r0 + 2), lo1 = _mm_loadu_pd(r1), hi1 = _mm_loadu_pd(r1 + 2);
+    a = {_mm_unpacklo_pd(lo0, lo1)};
+    b = {_mm_unpackhi_pd(lo0, lo1)};
+    c = {_mm_unpacklo_pd(hi0, hi1)};
+    d = {_mm_unpackhi_pd(hi0, hi1)};
+  }
   static F floats(const double* p) { return {_mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p + 2)))}; }
   static F negate(F v) { return {_mm_xor_ps(v.v, _mm_set1_ps(-0.0f))}; }
   static bool allAtMost(F v, float e) { return _mm_movemask_ps(_mm_cmple_ps(v.v, _mm_set1_ps(e))) == 0xf; }

@@ -140,12 +140,12 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const cla
   // the corner gradients of the row of cells the rows are in, and the column terms for it.
   s.axes.resize(static_cast<std::size_t>(octaves) * 8 * line);
   s.corners.resize(static_cast<std::size_t>(octaves) * line);
-  s.cornerGradients.resize(static_cast<std::size_t>(octaves) * 4 * corners);
+  s.cornerGradients.resize(static_cast<std::size_t>(octaves) * classic_kernel::kCornerGradient * corners);
   s.columnTerms.resize(static_cast<std::size_t>(octaves) * kColumnTerms * line);
   struct OctaveLattice {
     classic_kernel::AxisArrays columns, rows;
     std::int32_t* corner;
-    double* gradients;  // x0, z0, x1, z1 of `corners` each (classic_kernel::CornerGradients)
+    double* gradients;  // classic_kernel::kCornerGradient doubles per corner index
     double* terms;
     std::int64_t firstCell, hashedRowCell;
     std::size_t span;  // cells the columns span, plus one: their corners
@@ -162,7 +162,7 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const cla
     o.columns = {a, a + line, a + 2 * line, a + 3 * line};
     o.rows = {a + 4 * line, a + 5 * line, a + 6 * line, a + 7 * line};
     o.corner = &s.corners[k * line];
-    o.gradients = &s.cornerGradients[k * 4 * corners];
+    o.gradients = &s.cornerGradients[k * classic_kernel::kCornerGradient * corners];
     o.terms = &s.columnTerms[k * kColumnTerms * line];
     terms[i] = o.terms;
     // World coordinates exactly as heightAt() forms them: origin + index * step.
@@ -191,13 +191,13 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const cla
         // Corner hashes change only when the row enters a new cell, and with them the terms of
         // gradientNoise (noise.h) that depend on the column alone.
         const std::uint32_t seed = fbm_.octaveSeed(i);
-        double *x0 = o.gradients, *z0 = x0 + corners, *x1 = z0 + corners, *z1 = x1 + corners;
         const auto put = [&](std::size_t k, std::int64_t cell) {
           const std::uint32_t g0 = latticeHash(seed, cell, rowCell) & 7u, g1 = latticeHash(seed, cell, rowCell + 1) & 7u;
-          x0[k] = kGradX[g0];
-          z0[k] = kGradZ[g0];
-          x1[k] = kGradX[g1];
-          z1[k] = kGradZ[g1];
+          double* to = o.gradients + classic_kernel::kCornerGradient * k;
+          to[0] = kGradX[g0];
+          to[1] = kGradZ[g0];
+          to[2] = kGradX[g1];
+          to[3] = kGradZ[g1];
         };
         if (o.perColumn) {
           for (int c = 0; c < stride; ++c) {
@@ -209,7 +209,7 @@ void Terrain::sampleClassicTile(const glm::dvec3& origin, double step, const cla
           for (std::size_t k = 0; k < o.span; ++k) put(k, o.firstCell + static_cast<std::int64_t>(k));
         }
         o.hashedRowCell = rowCell;
-        kernel.columnTerms({x0, z0, x1, z1}, o.corner, o.columns.t, o.columns.w, o.columns.dw, stride, o.terms);
+        kernel.columnTerms(o.gradients, o.corner, o.columns.t, o.columns.w, o.columns.dw, stride, o.terms);
       }
       const double t = o.rows.t[r];
       rows[i].tz0 = t;
