@@ -217,7 +217,8 @@ TEST(SimdPaths, TheScalarPathIsThePerPointFunctionAtEveryVertex) {
   const Terrain terrain(7, p);
   const int n = p.cellsPerTile + 1;
   const std::size_t stride = rowStride(n);
-  for (const TileKey& key : {TileKey{0, -2, 3}, TileKey{4, 1, -1}, tileAt(p, 1e8, 1e8, 1)}) {
+  for (const TileKey& key : {TileKey{0, -2, 3}, TileKey{4, 1, -1}, TileKey{7, -1, 0}, tileAt(p, 1e8, 1e8, 1),
+                             tileAt(p, -1e8, 1e8, 0), tileAt(p, 1e10, -1e10, 2)}) {
     TileMesh m;
     TileScratch s;
     terrain.buildTile(key, m, s, SimdPath::Scalar);
