@@ -52,6 +52,17 @@ struct Avx2Lanes {
   static constexpr int kInts = 8;
   static I set(std::uint32_t x) { return {_mm256_set1_epi32(static_cast<int>(x))}; }
   static D floor(D v) { return {_mm256_floor_pd(v.v)}; }
+  // Four loads and a 4 x 4 transpose: faster here than four gather instructions (vgatherdpd).
+  static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
+    const __m256d r0 = _mm256_loadu_pd(p + 4 * k[0]), r1 = _mm256_loadu_pd(p + 4 * k[1]);
+    const __m256d r2 = _mm256_loadu_pd(p + 4 * k[2]), r3 = _mm256_loadu_pd(p + 4 * k[3]);
+    const __m256d ac01 = _mm256_unpacklo_pd(r0, r1), bd01 = _mm256_unpackhi_pd(r0, r1);  // a0 a1 c0 c1, b0 b1 d0 d1
+    const __m256d ac23 = _mm256_unpacklo_pd(r2, r3), bd23 = _mm256_unpackhi_pd(r2, r3);
+    a = {_mm256_permute2f128_pd(ac01, ac23, 0x20)};
+    b = {_mm256_permute2f128_pd(bd01, bd23, 0x20)};
+    c = {_mm256_permute2f128_pd(ac01, ac23, 0x31)};
+    d = {_mm256_permute2f128_pd(bd01, bd23, 0x31)};
+  }
   // Whole numbers below 2^31 in size, exactly, v[0]'s in the low half.
   static I cells(const D v[2]) { return {_mm256_set_m128i(_mm256_cvttpd_epi32(v[1].v), _mm256_cvttpd_epi32(v[0].v))}; }
   static void doubles(I v, D out[2]) {
@@ -67,6 +78,8 @@ struct Avx2Lanes {
                                  _mm256_cvtpd_ps(_mm256_loadu_pd(p + 4)), 1)};
   }
   static F negate(F v) { return {_mm256_xor_ps(v.v, _mm256_set1_ps(-0.0f))}; }
+  static bool allAtMost(F v, float e) { return _mm256_movemask_ps(_mm256_cmp_ps(v.v, _mm256_set1_ps(e), _CMP_LE_OQ)) == 0xff; }
+  static bool allAtLeast(F v, float e) { return _mm256_movemask_ps(_mm256_cmp_ps(v.v, _mm256_set1_ps(e), _CMP_GE_OQ)) == 0xff; }
   static F sqrt(F v) { return {_mm256_sqrt_ps(v.v)}; }
   static F maxOf(F x, F lo) { return {_mm256_max_ps(lo.v, x.v)}; }  // lo > x ? lo : x
   static F minOf(F x, F hi) { return {_mm256_min_ps(hi.v, x.v)}; }  // hi < x ? hi : x

@@ -3,7 +3,7 @@
 // operation is the IEEE one per lane. Internal linkage: each file that includes it has its own copy.
 #pragma once
 
-#include <cmath>  // std::sqrt: correctly rounded
+#include <cmath>  // std::sqrt: correctly rounded; std::floor
 #include <cstdint>
 
 namespace sky {
@@ -19,8 +19,18 @@ struct ScalarLanes {
   static void store(float* p, F v) { *p = v; }
   static D set(double x) { return x; }
   static F set(float x) { return x; }
+  static D floor(D v) { return std::floor(v); }
+  static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
+    const double* r = p + 4 * k[0];
+    a = r[0];
+    b = r[1];
+    c = r[2];
+    d = r[3];
+  }
   static F floats(const double* p) { return static_cast<float>(*p); }
   static F negate(F v) { return -v; }
+  static bool allAtMost(F v, float e) { return v <= e; }
+  static bool allAtLeast(F v, float e) { return v >= e; }
   static F sqrt(F v) { return std::sqrt(v); }
   static F maxOf(F x, F lo) { return x < lo ? lo : x; }
   static F minOf(F x, F hi) { return hi < x ? hi : x; }

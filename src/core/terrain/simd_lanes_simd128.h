@@ -51,6 +51,14 @@ struct Simd128Lanes {
   static constexpr int kInts = 4;
   static I set(std::uint32_t x) { return {wasm_i32x4_splat(static_cast<int>(x))}; }
   static D floor(D v) { return {wasm_f64x2_floor(v.v)}; }
+  static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
+    const double *r0 = p + 4 * k[0], *r1 = p + 4 * k[1];
+    const v128_t lo0 = wasm_v128_load(r0), hi0 = wasm_v128_load(r0 + 2), lo1 = wasm_v128_load(r1), hi1 = wasm_v128_load(r1 + 2);
+    a = {wasm_i64x2_shuffle(lo0, lo1, 0, 2)};
+    b = {wasm_i64x2_shuffle(lo0, lo1, 1, 3)};
+    c = {wasm_i64x2_shuffle(hi0, hi1, 0, 2)};
+    d = {wasm_i64x2_shuffle(hi0, hi1, 1, 3)};
+  }
   // Whole numbers below 2^31 in size, exactly, v[0]'s in the low half.
   static I cells(const D v[2]) {
     return {wasm_i64x2_shuffle(wasm_i32x4_trunc_sat_f64x2_zero(v[0].v), wasm_i32x4_trunc_sat_f64x2_zero(v[1].v), 0, 2)};
@@ -69,6 +77,8 @@ struct Simd128Lanes {
                                wasm_f32x4_demote_f64x2_zero(wasm_v128_load(p + 2)), 0, 2)};
   }
   static F negate(F v) { return {wasm_f32x4_neg(v.v)}; }
+  static bool allAtMost(F v, float e) { return wasm_i32x4_all_true(wasm_f32x4_le(v.v, wasm_f32x4_splat(e))); }
+  static bool allAtLeast(F v, float e) { return wasm_i32x4_all_true(wasm_f32x4_ge(v.v, wasm_f32x4_splat(e))); }
   static F sqrt(F v) { return {wasm_f32x4_sqrt(v.v)}; }
   static F maxOf(F x, F lo) { return {wasm_f32x4_pmax(x.v, lo.v)}; }  // x < lo ? lo : x
   static F minOf(F x, F hi) { return {wasm_f32x4_pmin(x.v, hi.v)}; }  // hi < x ? hi : x

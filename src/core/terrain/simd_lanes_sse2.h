@@ -4,6 +4,7 @@
 #pragma once
 
 #include <emmintrin.h>
+#include <cmath>  // std::floor (SSE2 has no rounding instruction; this file is built for the baseline)
 #include <cstdint>
 
 namespace sky {
@@ -35,8 +36,23 @@ struct Sse2Lanes {
   static void store(float* p, F v) { _mm_storeu_ps(p, v.v); }
   static D set(double x) { return {_mm_set1_pd(x)}; }
   static F set(float x) { return {_mm_set1_ps(x)}; }
+  static D floor(D v) {
+    double lanes[2];
+    _mm_storeu_pd(lanes, v.v);
+    return {_mm_set_pd(std::floor(lanes[1]), std::floor(lanes[0]))};
+  }
+  static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
+    const double *r0 = p + 4 * k[0], *r1 = p + 4 * k[1];
+    const __m128d lo0 = _mm_loadu_pd(r0), hi0 = _mm_loadu_pd(r0 + 2), lo1 = _mm_loadu_pd(r1), hi1 = _mm_loadu_pd(r1 + 2);
+    a = {_mm_unpacklo_pd(lo0, lo1)};
+    b = {_mm_unpackhi_pd(lo0, lo1)};
+    c = {_mm_unpacklo_pd(hi0, hi1)};
+    d = {_mm_unpackhi_pd(hi0, hi1)};
+  }
   static F floats(const double* p) { return {_mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p + 2)))}; }
   static F negate(F v) { return {_mm_xor_ps(v.v, _mm_set1_ps(-0.0f))}; }
+  static bool allAtMost(F v, float e) { return _mm_movemask_ps(_mm_cmple_ps(v.v, _mm_set1_ps(e))) == 0xf; }
+  static bool allAtLeast(F v, float e) { return _mm_movemask_ps(_mm_cmpge_ps(v.v, _mm_set1_ps(e))) == 0xf; }
   static F sqrt(F v) { return {_mm_sqrt_ps(v.v)}; }
   static F maxOf(F x, F lo) { return {_mm_max_ps(lo.v, x.v)}; }  // lo > x ? lo : x
   static F minOf(F x, F hi) { return {_mm_min_ps(hi.v, x.v)}; }  // hi < x ? hi : x

@@ -217,7 +217,8 @@ TEST(SimdPaths, TheScalarPathIsThePerPointFunctionAtEveryVertex) {
   const Terrain terrain(7, p);
   const int n = p.cellsPerTile + 1;
   const std::size_t stride = rowStride(n);
-  for (const TileKey& key : {TileKey{0, -2, 3}, TileKey{4, 1, -1}, tileAt(p, 1e8, 1e8, 1)}) {
+  for (const TileKey& key : {TileKey{0, -2, 3}, TileKey{4, 1, -1}, TileKey{7, -1, 0}, tileAt(p, 1e8, 1e8, 1),
+                             tileAt(p, -1e8, 1e8, 0), tileAt(p, 1e10, -1e10, 2)}) {
     TileMesh m;
     TileScratch s;
     terrain.buildTile(key, m, s, SimdPath::Scalar);
@@ -261,11 +262,26 @@ TEST(SimdPaths, FinishAgreesOnTheBandsEdgesAndZeros) {
       }
     }
   }
-  while (value.size() % classic_kernel::kVertexBlock != 0) {
-    value.push_back(1.0);
-    ddx.push_back(0.0);
-    ddz.push_back(0.0);
+  const auto pad = [&] {
+    while (value.size() % classic_kernel::kVertexBlock != 0) {
+      value.push_back(1.0);
+      ddx.push_back(0.0);
+      ddz.push_back(0.0);
+    }
+  };
+  pad();
+  // Whole lane groups of one height on gentle and on steep ground: the kernels' shortcut where every
+  // vertex of the lanes is in one band (finishLanes), at the bands' edges too.
+  for (const double h : heights) {
+    for (const double slope : {0.0, 0.2, 0.6, 0.8819171036881969}) {
+      for (int i = 0; i < classic_kernel::kVertexBlock; ++i) {
+        value.push_back(h);
+        ddx.push_back(slope);
+        ddz.push_back(-0.5 * slope);
+      }
+    }
   }
+  pad();
   const int count = static_cast<int>(value.size());
   struct Out {
     std::vector<float> h, nx, ny, nz;
