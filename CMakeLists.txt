@@ -44,8 +44,14 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
+# Terrain worker threads of the page's threaded build: the pthread pool is made this size at
+# start-up, and the platform layer starts as many workers (so does its benchmark's pool).
+set(SKYSCAPE_WEB_WORKERS 2)
+
 add_subdirectory(src)
 if(SKYSCAPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(EMSCRIPTEN AND SKYSCAPE_WEB_THREADS)
+  include(tests/benchmark.cmake)  # the threaded page's build: its benchmark, built only when asked for
 endif()

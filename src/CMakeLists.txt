@@ -67,10 +67,7 @@ if(NOT SKYSCAPE_BUILD_APP)
   return()
 endif()
 
-# Terrain worker threads of the page's threaded build: the pthread pool is made this size at
-# start-up, and the platform layer starts as many workers.
-set(SKYSCAPE_WEB_WORKERS 2)
-
+# SKYSCAPE_WEB_WORKERS (the top-level CMakeLists.txt): the threaded page's terrain workers.
 # Shaders are written once in shaders/ and embedded into the binary at build time.
 set(SKYSCAPE_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/aircraft.vert

@@ -2,9 +2,7 @@
 # .js through CMAKE_CROSSCOMPILING_EMULATOR, set by the web preset).
 include(GoogleTest)
 
-add_library(skyscape_reference STATIC support/reference_terrain.cpp support/design_terrain.cpp)
-target_include_directories(skyscape_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skyscape_reference PUBLIC skyscape_core)
+include(${CMAKE_CURRENT_SOURCE_DIR}/benchmark.cmake)  # the reference generators and skyscape-bench
 
 add_executable(skyscape_unit_tests
   unit/config/test_settings.cpp
@@ -41,9 +39,3 @@ if(EMSCRIPTEN)
 endif()
 gtest_discover_tests(skyscape_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
-# The terrain benchmark (prints figures; ./skyscape.sh bench runs it natively and in Node).
-add_executable(skyscape-bench bench/bench_terrain.cpp)
-target_link_libraries(skyscape-bench PRIVATE skyscape_core skyscape_reference)
-if(EMSCRIPTEN)
-  target_link_options(skyscape-bench PRIVATE -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1)
-endif()

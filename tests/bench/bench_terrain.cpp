@@ -98,13 +98,61 @@ void benchLevelOfDetail(const sky::TerrainParams& params) {
   }
 }
 
+// Throughput of the tile builder with 1, 2, ... worker threads (where this runtime has threads):
+// tiles a second from the first submit to the last collected, best of 3, for classic's cheap
+// tiles and continents' dear ones; scaling is tiles/s against N x one worker's.
+void benchThroughput(int n, int tiles) {
+  using namespace sky;
+#ifdef SKYSCAPE_BENCH_MOST_WORKERS  // the threaded page's build: as many as its pool holds
+  const int most = SKYSCAPE_BENCH_MOST_WORKERS;
+#else
+  const int most = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()));
+#endif
+  std::printf("== throughput: tile builder, %d x %d vertices a tile, %u hardware threads\n", n, n,
+              std::thread::hardware_concurrency());
+  for (const TerrainPreset preset : {TerrainPreset::Classic, TerrainPreset::Continents}) {
+    TerrainParams tp;
+    tp.preset = preset;
+    auto shared = std::make_shared<const Terrain>(42, tp);
+    const int count = preset == TerrainPreset::Classic ? tiles * 80 : tiles * 4;
+    double oneWorker = 0.0;
+    for (int workers = 1; workers <= most; ++workers) {
+      double best = 0.0;
+      for (int round = 0; round < 3; ++round) {
+        TileBuilder builder(shared, workers);
+        const auto t = Clock::now();
+        for (int i = 0; i < count; ++i) builder.submit({0, (i * 977) % 7800 - 3900, (i * 613) % 7800 - 3900});
+        int done = 0;
+        while (done < count) {
+          done += static_cast<int>(builder.collect().size());
+          std::this_thread::sleep_for(std::chrono::microseconds(200));  // leave the cores to the workers
+        }
+        best = std::max(best, count / secondsSince(t));
+      }
+      if (workers == 1) oneWorker = best;
+      std::printf("%-10s %d worker%s : %8.0f tiles/s (x%.2f one worker's; %.2f of %d x)\n", terrainPresetName(preset),
+                  workers, workers == 1 ? " " : "s", best, best / oneWorker, best / (oneWorker * workers), workers);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace sky;
-  const int tiles = argc > 1 ? std::max(1, std::atoi(argv[1])) : 24;
+  // `--throughput`: only the tile builder's throughput (the threaded page's build, under Node).
+  const bool throughputOnly = argc > 1 && std::string(argv[1]) == "--throughput";
+  const int tiles = argc > 1 && !throughputOnly ? std::max(1, std::atoi(argv[1])) : 24;
   const Terrain terrain(42);
   const int n = terrain.params().cellsPerTile + 1;
+  if (throughputOnly) {
+    if (!SKYSCAPE_HAS_THREADS) {
+      std::printf("FAIL: --throughput needs a build with threads\n");
+      return 1;
+    }
+    benchThroughput(n, tiles);
+    return 0;
+  }
   const double verticesPerTile = static_cast<double>(n) * n;
   std::vector<TileKey> keys;
   for (int i = 0; i < tiles; ++i) keys.push_back({0, i * 7 - 40, i * 3 - 20});
@@ -245,37 +293,8 @@ int main(int argc, char** argv) {
                 simdPathName(paths[p]));
   }
 
-  // Throughput of the tile builder with 1, 2, ... worker threads (where this runtime has threads):
-  // tiles a second from the first submit to the last collected, best of 3, for classic's cheap
-  // tiles and continents' dear ones; scaling is tiles/s against N x one worker's.
   if (SKYSCAPE_HAS_THREADS) {
-    const int most = static_cast<int>(std::max(2u, std::thread::hardware_concurrency()));
-    std::printf("== throughput: tile builder, %d x %d vertices a tile, %u hardware threads\n", n, n,
-                std::thread::hardware_concurrency());
-    for (const TerrainPreset preset : {TerrainPreset::Classic, TerrainPreset::Continents}) {
-      TerrainParams tp;
-      tp.preset = preset;
-      auto shared = std::make_shared<const Terrain>(42, tp);
-      const int count = preset == TerrainPreset::Classic ? tiles * 80 : tiles * 4;
-      double oneWorker = 0.0;
-      for (int workers = 1; workers <= most; ++workers) {
-        double best = 0.0;
-        for (int round = 0; round < 3; ++round) {
-          TileBuilder builder(shared, workers);
-          const auto t = Clock::now();
-          for (int i = 0; i < count; ++i) builder.submit({0, (i * 977) % 7800 - 3900, (i * 613) % 7800 - 3900});
-          int done = 0;
-          while (done < count) {
-            done += static_cast<int>(builder.collect().size());
-            std::this_thread::sleep_for(std::chrono::microseconds(200));  // leave the cores to the workers
-          }
-          best = std::max(best, count / secondsSince(t));
-        }
-        if (workers == 1) oneWorker = best;
-        std::printf("%-10s %d worker%s : %8.0f tiles/s (x%.2f one worker's; %.2f of %d x)\n", terrainPresetName(preset),
-                    workers, workers == 1 ? " " : "s", best, best / oneWorker, best / (oneWorker * workers), workers);
-      }
-    }
+    benchThroughput(n, tiles);
   } else {
     std::printf("throughput          : %8.0f tiles/s on the main thread (no threads in this runtime; %s)\n", tiles / bestB,
                 simdPathName(paths.back()));

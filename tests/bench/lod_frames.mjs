@@ -83,7 +83,10 @@ function cpuSeconds(args) {
   return children.reduce((sum, t) => { const [, m, sec] = t.match(/(\d+)m([\d.]+)s/); return sum + 60 * m + Number(sec); }, 0);
 }
 const settings = ['--hud', 'off', '--paused', 'on', '--settings', path.join(out, 'settings.ini'), '--shadows', 'off'];
-const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+const median = (v) => {
+  const sorted = [...v].sort((a, b) => a - b), mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+};
 const list = (v) => v.map((x) => x.toFixed(1)).join(' ');
 
 /* Steady frames of `camera` + `flags` with `--name` set to each of `values`, interleaved `rounds` times;
