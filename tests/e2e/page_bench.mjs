@@ -111,8 +111,14 @@ async function shadowFrame(browser, url, quality, timeoutMs) {
   try {
     const page = await context.newPage();
     await page.goto(`${url}?${SHADOW_SCENE}&shadows=${quality}`);
-    await page.waitForFunction(() => { const s = window.Module?.skyscapeStats?.(); return s && s.frames > 5 && s.pendingTiles === 0; },
-      null, { timeout: timeoutMs, polling: 100 });
+    await page.waitForFunction(() => {
+      try {
+        const s = Module.skyscapeStats();
+        return s.frames > 5 && s.pendingTiles === 0;
+      } catch {
+        return false;  // the runtime is not up yet
+      }
+    }, null, { timeout: timeoutMs, polling: 100 });
     const start = await page.evaluate(() => Module.skyscapeStats().frames);
     await page.waitForFunction((n) => Module.skyscapeStats().frames >= n, start + 60, { timeout: timeoutMs, polling: 100 });
     return await page.evaluate(() => Module.skyscapeStats());
