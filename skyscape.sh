@@ -133,8 +133,12 @@ cmd_bench() {
   echo "== terrain generator, WebAssembly (Node)"
   node --no-experimental-fetch build/web/tests/skyscape-bench.js || die "wasm benchmark failed"
   echo "== tile builder with worker threads, the threaded page's build (WebAssembly threads under Node)"
-  cmake --build build/web/threads --target skyscape-bench || die "building the threaded benchmark failed"
-  node --no-experimental-fetch build/web/threads/skyscape-bench.js --throughput || die "threaded wasm benchmark failed"
+  if [ -f build/web/threads/CMakeCache.txt ]; then
+    cmake --build build/web/threads --target skyscape-bench || die "building the threaded benchmark failed"
+    node --no-experimental-fetch build/web/threads/skyscape-bench.js --throughput || die "threaded wasm benchmark failed"
+  else
+    echo "(no threaded page's build here: skipped)"
+  fi
   echo "== far view frames, desktop (--lod on; the software renderer where there is no GPU)"
   with_display node tests/bench/lod_frames.mjs --binary build/native/src/skyscape || die "far view benchmark failed"
   echo "== page"
