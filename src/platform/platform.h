@@ -9,8 +9,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-
-#include "core/sky/shadow_cascades.h"
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -18,6 +16,7 @@
 #include "core/config/settings.h"  // ParseMode
 #include "core/input/gamepad.h"
 #include "core/input/keys.h"
+#include "core/sky/shadow_cascades.h"  // ShadowQuality
 
 namespace sky {
 

@@ -1,7 +1,6 @@
 #include "render/lighting.h"
 
 #include <algorithm>
-#include <string>
 
 #include "core/math/depth.h"
 #include "core/sky/atmosphere.h"  // the display mapping's constants
@@ -38,12 +37,15 @@ void setLightingUniforms(const ShaderProgram& program, const Lighting& light, fl
   program.set("uShadowTaps", shadows.taps);
   program.set("uShadowResolution", static_cast<float>(std::max(shadows.resolution, 1)));
   program.set("uShadowStrength", shadows.strength);
+  static constexpr const char* kMatrix[kMaxShadowCascades] = {"uShadowMatrix[0]", "uShadowMatrix[1]",
+                                                               "uShadowMatrix[2]", "uShadowMatrix[3]"};
+  static constexpr const char* kSphere[kMaxShadowCascades] = {"uShadowSphere[0]", "uShadowSphere[1]",
+                                                               "uShadowSphere[2]", "uShadowSphere[3]"};
   glm::vec4 texels(0.0f);
   for (int i = 0; i < cascades; ++i) {
     const ShadowCascade& c = shadows.cascades[static_cast<std::size_t>(i)];
-    const std::string at = "[" + std::to_string(i) + "]";
-    program.set(("uShadowMatrix" + at).c_str(), c.lightViewProjection);
-    program.set(("uShadowSphere" + at).c_str(), glm::vec4(c.centre, c.radius));
+    program.set(kMatrix[i], c.lightViewProjection);
+    program.set(kSphere[i], glm::vec4(c.centre, c.radius));
     texels[i] = c.texelMetres;
   }
   program.set("uShadowTexel", texels);

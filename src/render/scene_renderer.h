@@ -29,7 +29,7 @@ struct SceneView {
   double seconds;                     // simulated time (the waves)
   TerrainStyle terrainStyle;
   // The sun's shadows this frame: the cascades and, for each, the terrain patches its light
-  // sees (TerrainPipeline::drawList with the cascade's matrix). Null: no shadows.
+  // sees (TerrainPipeline::drawList with the cascade's casters). Null: no shadows.
   const ShadowSetup* shadows = nullptr;
   const std::vector<TerrainDrawList>* casters = nullptr;
 };

@@ -41,7 +41,6 @@ ShadowSetup shadowCascades(const Camera& camera, const glm::dvec3& sunDirection,
                            double casterTop) {
   ShadowSetup setup;
   const glm::dvec3 sun = glm::normalize(sunDirection);
-  setup.sunDirection = glm::vec3(sun);
   setup.resolution = config.resolution;
   setup.taps = config.taps;
   if (config.cascades <= 0 || !(sun.y >= kLowestShadowSun)) return setup;

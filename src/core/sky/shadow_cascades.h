@@ -64,7 +64,6 @@ struct ShadowCascade {
 
 struct ShadowSetup {
   std::vector<ShadowCascade> cascades;  // empty: no shadows this frame
-  glm::vec3 sunDirection{0.0f, 1.0f, 0.0f};
   int resolution = 0;
   int taps = 1;
   // 0..1: how dark the shadows are. They fade in as the sun rises from kLowestShadowSun to three
