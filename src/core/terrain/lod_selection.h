@@ -21,7 +21,7 @@ namespace sky {
 
 struct LodParams {
   // Metres of level 0 (8 tiles): >= 2.83 tiles / (1 - morphFraction) for neighbours one level
-  // apart, 4 m cells to 1 km; the triangles at 100 km scale with its square (README).
+  // apart, 4 m cells to 1 km; the triangles at 100 km scale with its square (docs/terrain.md).
   double baseRange = 1024.0;
   double morphFraction = 0.3;  // of the span between a level's range and the finer one's
 };

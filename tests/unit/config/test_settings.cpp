@@ -71,7 +71,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
   EXPECT_NE(p.warnings[0].find("desktop"), std::string::npos);
 }
 
-// The command line the README documents, flag by flag.
+// The command line docs/automation.md documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
                                   "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "shadows", "fog-start",
                                   "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "hud", "hud-layout",
