@@ -27,6 +27,7 @@ add_library(skyscape_core STATIC
   core/terrain/continents.cpp
   core/terrain/continents_kernel.cpp
   core/terrain/continents_kernel_scalar.cpp
+  core/terrain/erosion.cpp
   core/terrain/lod_selection.cpp
   core/terrain/terrain.cpp
   core/terrain/terrain_colour.cpp

@@ -26,6 +26,7 @@ add_executable(skyscape_unit_tests
   unit/sky/test_sky_cubemap.cpp
   unit/terrain/test_continents.cpp
   unit/terrain/test_design_terrain.cpp
+  unit/terrain/test_erosion.cpp
   unit/terrain/test_lod_selection.cpp
   unit/terrain/test_simd_paths.cpp
   unit/terrain/test_streaming_flight.cpp

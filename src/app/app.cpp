@@ -95,6 +95,7 @@ void App::streamTerrain() {
   applyViewRange();
   terrain_.reset();  // joins the old workers before the new terrain starts
   terrainParams_.preset = settings_.terrain;
+  terrainParams_.erosion = settings_.erosion;
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
   sim_.setGround([t = terrain_->sharedTerrain()](double x, double z) { return t->heightAt(x, z); });
   terrainWarm_ = false;
@@ -201,7 +202,7 @@ void App::applyHud(const HudActions& actions) {
   settings_ = clampSettings(settings_);  // typed values obey the flags' limits
   if (actions.settingsChanged) saveSettings();
   sim_.setFlightModel(settings_.flight, settings_.assist);  // from the panel; nothing when unchanged
-  if (actions.regenerate || settings_.terrain != terrainParams_.preset) {
+  if (actions.regenerate || settings_.terrain != terrainParams_.preset || settings_.erosion != terrainParams_.erosion) {
     newWorld();
   } else if (actions.viewChanged) {
     streamTerrain();

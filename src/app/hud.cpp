@@ -201,6 +201,8 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
       }
     }
     ImGui::TextDisabled("shadows %s: %d cascades, %d draw calls", r.shadows.c_str(), r.shadowCascades, r.shadowDrawCalls);
+    // Last in the panel: the rows above keep the places the page's tests find them at.
+    actions.settingsChanged |= ImGui::Checkbox("Eroded land (continents: gullies and spurs)", &settings.erosion);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

@@ -293,6 +293,34 @@ int main(int argc, char** argv) {
                 simdPathName(paths[p]));
   }
 
+  // The erosion filter's cost (--erosion on): the same tiles with and without it, in the fastest
+  // path, interleaved rounds, the best of each.
+  TerrainParams erodedParams = continentsParams;
+  erodedParams.erosion = true;
+  const Terrain eroded(42, erodedParams);
+  std::array<double, kLevels> bestOff, bestOn;
+  bestOff.fill(1e30);
+  bestOn.fill(1e30);
+  for (int round = 0; round < 3; ++round) {
+    for (int l = 0; l < kLevels; ++l) {
+      for (const Terrain* t : {&continents, &eroded}) {
+        const auto start = Clock::now();
+        for (const TileKey& k : continentsKeys[l]) t->buildTile(k, mesh, scratch);
+        double& best = t == &eroded ? bestOn[l] : bestOff[l];
+        best = std::min(best, secondsSince(start));
+      }
+    }
+  }
+  std::printf("== erosion (--erosion on), continents, %s, one thread: ns/vertex\n", simdPathName(bestSimdPath()));
+  std::printf("%-26s %18s %18s %18s\n", "", "level 0", "level 3", "level 6");
+  std::printf("%-26s", "erosion octaves");
+  for (int l = 0; l < kLevels; ++l) std::printf(" %9d         ", Erosion::octavesFor(Continents::detailOctavesAt(levels[l])));
+  std::printf("\n%-26s", "(e) erosion off");
+  for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f         ", ns(bestOff[l]));
+  std::printf("\n%-26s", "(e) erosion on");
+  for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f (x%5.2f)", ns(bestOn[l]), bestOn[l] / bestOff[l]);
+  std::printf("\n");
+
   if (SKYSCAPE_HAS_THREADS) {
     benchThroughput(n, tiles);
   } else {

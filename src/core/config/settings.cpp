@@ -72,6 +72,8 @@ const std::vector<Option>& options() {
       {"seed", "N", "world seed", &Settings::seed, 0, 4294967295.0, kPersisted},
       {"terrain", "PRESET", "the world: classic (the original design's hills) or continents (coasts, ranges, plains)",
        &Settings::terrain, 0, 0, kPersisted},
+      {"erosion", "on|off", "continents: gullies and spurs carved by water into every slope (the erosion filter)",
+       &Settings::erosion, 0, 0, kPersisted},
       {"width", "W", "window width", &Settings::width, 64, 16384},
       {"height", "H", "window height", &Settings::height, 64, 16384},
       {"frames", "N", "render N frames, then exit; 0 = until closed", &Settings::frames, 0, 100000000, kDesktopOnly},

@@ -79,7 +79,7 @@ glm::dvec3 landNear(const Terrain& terrain, double x, double z, double lowest, d
 }
 
 Terrain::Terrain(std::uint32_t seed, const TerrainParams& params)
-    : params_(params), fbm_(seed, params.fbm), continents_(seed) {}
+    : params_(params), fbm_(seed, params.fbm), continents_(seed), erosion_(seed) {}
 
 namespace {
 
@@ -91,10 +91,11 @@ std::uint8_t toByte(float v) {
   return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
 }
 
-// The continents' colour of vertex i from the colours' octaves (sampleContinentsTile).
-glm::vec3 continentsTint(const TileScratch& s, std::size_t i) {
+// The continents' colour of vertex i from the colours' octaves (sampleContinentsTile), and the
+// erosion's crease where the world is eroded.
+glm::vec3 continentsTint(const TileScratch& s, std::size_t i, bool eroded) {
   const glm::vec3 n = normalFromGradient(s.tintDdx[i], s.tintDdz[i]);
-  return continentsLandColour(static_cast<float>(s.tintValue[i]), 1.0f - n.y, s.moisture[i]);
+  return continentsLandColour(static_cast<float>(s.tintValue[i]), 1.0f - n.y, s.moisture[i], eroded ? s.crease[i] : 0.0f);
 }
 
 }  // namespace
@@ -106,7 +107,8 @@ glm::vec3 Terrain::normalAt(double x, double z) const {
 
 NoiseSample Terrain::sampleAtLevel(double x, double z, int level) const {
   if (params_.preset == TerrainPreset::Classic) return fbm_.sample(x, z);
-  return continents_.sample(x, z, Continents::detailOctavesAt(level));
+  const int octaves = Continents::detailOctavesAt(level);
+  return params_.erosion ? erosion_.sample(continents_, x, z, octaves) : continents_.sample(x, z, octaves);
 }
 
 double Terrain::moistureAt(double x, double z) const {
@@ -278,17 +280,17 @@ void Terrain::buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s
   out.maxHeight = maxH;
 }
 
-void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int level, SimdPath path, TileScratch& s) const {
-  const int n = params_.cellsPerTile + 1;
+void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path,
+                                   TileScratch& s) const {
   const std::size_t count = static_cast<std::size_t>(n) * n;
   const int octaves = Continents::detailOctavesAt(level);
   const int coarser = Continents::detailOctavesAt(level + 1);
   const int tint = std::min(octaves, Continents::kColourOctaves);
   const int kept[2] = {coarser, tint};
-  for (std::vector<double>* v : {&s.value, &s.ddx, &s.ddz, &s.coarseDdx, &s.coarseDdz, &s.tintValue, &s.tintDdx, &s.tintDdz}) {
+  for (std::vector<double>* v :
+       {&s.value, &s.ddx, &s.ddz, &s.coarseValue, &s.coarseDdx, &s.coarseDdz, &s.tintValue, &s.tintDdx, &s.tintDdz}) {
     v->resize(count);
   }
-  s.coarseHeights.resize(count);
   s.moisture.resize(count);
   s.continentsBlock.resize(1);
   ContinentsBlock& b = s.continentsBlock.front();
@@ -307,13 +309,77 @@ void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int le
       s.value[i] = b.value[k];
       s.ddx[i] = b.ddx[k];
       s.ddz[i] = b.ddz[k];
-      s.coarseHeights[i] = static_cast<float>(b.keptValue[0][k]);
+      s.coarseValue[i] = b.keptValue[0][k];
       s.coarseDdx[i] = b.keptDdx[0][k];
       s.coarseDdz[i] = b.keptDdz[0][k];
       s.tintValue[i] = b.keptValue[1][k];
       s.tintDdx[i] = b.keptDdx[1][k];
       s.tintDdz[i] = b.keptDdz[1][k];
       s.moisture[i] = static_cast<float>(b.moisture[k]);
+    }
+  }
+}
+
+void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, int level, TileScratch& s) const {
+  const int cells = n - 1;
+  const int detail = Continents::detailOctavesAt(level);
+  const int octaves = Erosion::octavesFor(detail);
+  const int coarser = Erosion::octavesFor(Continents::detailOctavesAt(level + 1));
+  const int tint = Erosion::octavesFor(std::min(detail, Continents::kColourOctaves));
+  s.erosionCells.resize(Erosion::kOctaves);
+  // The tile's last vertex is origin + cells * step, as below.
+  erosion_.prepare(origin.x, origin.z, origin.x + cells * step, origin.z + cells * step, octaves, s.erosionCells.data());
+  s.crease.resize(static_cast<std::size_t>(n) * n);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      // The points sampleContinentsTile sampled; each height gets its own level's octaves, in order
+      // (Erosion::sample).
+      const std::size_t i = static_cast<std::size_t>(r) * n + c;
+      const double x = origin.x + c * step, z = origin.z + r * step;
+      double crease = 0.0;
+      for (int j = 0; j < octaves; ++j) {
+        const ErosionSample e = erosion_.octaveAt(continents_, j, s.erosionCells.data(), x, z);
+        s.value[i] += e.value;
+        s.ddx[i] += e.ddx;
+        s.ddz[i] += e.ddz;
+        if (j < coarser) {
+          s.coarseValue[i] += e.value;
+          s.coarseDdx[i] += e.ddx;
+          s.coarseDdz[i] += e.ddz;
+        }
+        if (j < tint) {
+          s.tintValue[i] += e.value;
+          s.tintDdx[i] += e.ddx;
+          s.tintDdz[i] += e.ddz;
+          crease += e.value;
+        }
+      }
+      s.crease[i] = static_cast<float>(Erosion::colourCrease(crease, tint));
+    }
+  }
+}
+
+void Terrain::sampleGrid(double x0, double z0, double step, int columns, int rows, int level, std::vector<double>& heights,
+                         TileScratch& s) const {
+  heights.resize(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows));
+  if (params_.preset == TerrainPreset::Classic) {
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < columns; ++c) heights[static_cast<std::size_t>(r) * columns + c] = fbm_.height(x0 + c * step, z0 + r * step);
+    }
+    return;
+  }
+  // Square blocks of kBlock points, each sampled as a tile is (the same points: x0 + index * step).
+  constexpr int kBlock = 65;
+  for (int br = 0; br < rows; br += kBlock) {
+    for (int bc = 0; bc < columns; bc += kBlock) {
+      const glm::dvec3 origin(x0 + bc * step, 0.0, z0 + br * step);
+      sampleContinentsTile(origin, step, kBlock, level, path_, s);
+      if (params_.erosion) erodeContinentsTile(origin, step, kBlock, level, s);
+      for (int r = br; r < std::min(rows, br + kBlock); ++r) {
+        for (int c = bc; c < std::min(columns, bc + kBlock); ++c) {
+          heights[static_cast<std::size_t>(r) * columns + c] = s.value[static_cast<std::size_t>(r - br) * kBlock + (c - bc)];
+        }
+      }
     }
   }
 }
@@ -328,7 +394,10 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdP
   const std::size_t count = static_cast<std::size_t>(n) * n;
   const double step = params_.cellSize * std::ldexp(1.0, key.level);
   const glm::dvec3 origin = tileOrigin(params_, key);
-  sampleContinentsTile(origin, step, key.level, path, s);
+  sampleContinentsTile(origin, step, n, key.level, path, s);
+  if (params_.erosion) erodeContinentsTile(origin, step, n, key.level, s);
+  s.coarseHeights.resize(count);
+  for (std::size_t i = 0; i < count; ++i) s.coarseHeights[i] = static_cast<float>(s.coarseValue[i]);
 
   out.key = key;
   out.origin = origin;
@@ -340,7 +409,7 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdP
       const float h = static_cast<float>(s.value[i]);
       const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
       // The land under the beach, which terrain.frag draws per fragment; alpha: the moisture.
-      const glm::vec3 col = continentsTint(s, i);
+      const glm::vec3 col = continentsTint(s, i, params_.erosion);
       // The next level's normal, from one octave fewer.
       const glm::vec3 coarseNrm = normalFromGradient(s.coarseDdx[i], s.coarseDdz[i]);
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),

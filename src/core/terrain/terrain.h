@@ -17,6 +17,7 @@
 #include "core/math/noise.h"
 #include "core/terrain/classic_kernel.h"
 #include "core/terrain/continents.h"
+#include "core/terrain/erosion.h"
 #include "core/terrain/terrain_preset.h"
 
 namespace sky {
@@ -26,6 +27,7 @@ struct TerrainParams {
   // (what the reference generators in tests/support describe); the app's is Settings::terrain.
   TerrainPreset preset = TerrainPreset::Classic;
   FbmParams fbm;  // classic's octaves
+  bool erosion = false;  // continents: the erosion filter's gullies and spurs (erosion.h); classic has none
   // Cells along each side of a tile (vertices: cellsPerTile + 1): 128 m tiles at level 0, small
   // enough that the level of detail's patches hug the view (lod_selection.h).
   int cellsPerTile = 32;
@@ -99,6 +101,9 @@ struct TileScratch {
   // Continents: the colours' height, gradient and moisture per vertex.
   std::vector<double> tintValue, tintDdx, tintDdz;
   std::vector<float> moisture;
+  std::vector<double> coarseValue;  // continents: the next level's height (before it is a float)
+  std::vector<float> crease;        // eroded continents: the colours' crease (Erosion::colourCrease)
+  std::vector<ErosionWindow> erosionCells;  // eroded continents: each erosion octave's cells for the tile
   std::vector<ContinentsBlock> continentsBlock;  // one: the points in flight (Continents::sampleBlock)
 };
 
@@ -121,14 +126,13 @@ class Terrain {
 
   // Height in metres and its gradient at a world point: the function the finest tiles are built
   // from, and what the flight collides with.
-  NoiseSample sample(double x, double z) const {
-    return params_.preset == TerrainPreset::Classic ? fbm_.sample(x, z) : continents_.sample(x, z);
-  }
+  NoiseSample sample(double x, double z) const { return sampleAtLevel(x, z, 0); }
   double heightAt(double x, double z) const { return sample(x, z).value; }
   glm::vec3 normalAt(double x, double z) const;
   // The height function as a tile of level-of-detail `level` evaluates it: the continents leave
   // out the detail octaves finer than the level's grid can show (Continents::detailOctavesAt), so
-  // a coarse tile costs less; classic evaluates all its octaves at every level. Level 0 is sample().
+  // a coarse tile costs less, and so do the erosion's (Erosion::octavesFor); classic evaluates all
+  // its octaves at every level. Level 0 is sample().
   NoiseSample sampleAtLevel(double x, double z, int level) const;
   // The continents' moisture in [0, 1] (terrain_colour.h); classic has none (0.5).
   double moistureAt(double x, double z) const;
@@ -145,16 +149,23 @@ class Terrain {
     buildTile(key, out, scratch, path_);
   }
   void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch, SimdPath path) const;
+  // Heights of a grid of columns x rows points, (x0 + c * step, z0 + r * step), row-major, as a
+  // tile of `level` has them (sampleAtLevel's, bit for bit), in tile-sized blocks.
+  void sampleGrid(double x0, double z0, double step, int columns, int rows, int level, std::vector<double>& heights,
+                  TileScratch& scratch) const;
 
  private:
   void buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdPath path) const;
   void sampleClassicTile(const glm::dvec3& origin, double step, const classic_kernel::Kernel& kernel,
                          TileScratch& s) const;
-  void sampleContinentsTile(const glm::dvec3& origin, double step, int level, SimdPath path, TileScratch& s) const;
+  // A square of n x n points from `origin`, `step` metres apart, as a tile of `level` samples them.
+  void sampleContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path, TileScratch& s) const;
+  void erodeContinentsTile(const glm::dvec3& origin, double step, int n, int level, TileScratch& s) const;
 
   TerrainParams params_;
   Fbm fbm_;
   Continents continents_;
+  Erosion erosion_;
   SimdPath path_ = bestSimdPath();
 };
 

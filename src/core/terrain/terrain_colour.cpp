@@ -49,12 +49,20 @@ glm::vec3 terrainSand(float h) {
   return glm::mix(colours::kShallowWater, colours::kSand, glm::smoothstep(-0.5f, 0.5f, h));
 }
 
-float continentsSnow(float h, float steepness, float moisture) {
-  const float snowLine = 2200.0f - 400.0f * (moisture - 0.5f);
-  return glm::smoothstep(snowLine, snowLine + 150.0f, h) * (1.0f - glm::smoothstep(0.22f, 0.32f, steepness));
+float continentsSnow(float h, float steepness, float moisture, float crease) {
+  float snowLine = 2200.0f - 400.0f * (moisture - 0.5f);
+  float steepFrom = 0.22f, steepTo = 0.32f;
+  if (crease < 0.0f) {
+    // Gullies hold their snow: drifts lie in them lower down, and on steeper ground.
+    const float gully = glm::smoothstep(0.1f, 0.6f, -crease);
+    snowLine -= 250.0f * gully;
+    steepFrom += 0.1f * gully;
+    steepTo += 0.1f * gully;
+  }
+  return glm::smoothstep(snowLine, snowLine + 150.0f, h) * (1.0f - glm::smoothstep(steepFrom, steepTo, steepness));
 }
 
-glm::vec3 continentsLandColour(float h, float steepness, float moisture) {
+glm::vec3 continentsLandColour(float h, float steepness, float moisture, float crease) {
   using namespace colours;
   using namespace continentsColours;
   // Vegetation by moisture: dry grass, grass, then forest, which thins out towards the tree line.
@@ -64,10 +72,15 @@ glm::vec3 continentsLandColour(float h, float steepness, float moisture) {
   c = glm::mix(c, kAlpine, glm::smoothstep(treeLine, treeLine + 300.0f, h));
   // Bare rock high up, and on slopes steeper than about 35 degrees (less steep the higher).
   c = glm::mix(c, kRock, glm::smoothstep(1900.0f, 2400.0f, h));
-  const float rockSlope = 0.17f - 0.06f * glm::smoothstep(1000.0f, 2500.0f, h);
+  float rockSlope = 0.17f - 0.06f * glm::smoothstep(1000.0f, 2500.0f, h);
+  if (crease > 0.0f) rockSlope += 0.08f * glm::smoothstep(0.1f, 0.6f, crease);  // plants hold on the spurs
   c = glm::mix(c, glm::mix(kRock, kDarkRock, glm::smoothstep(0.3f, 0.5f, steepness)),
                glm::smoothstep(rockSlope, rockSlope + 0.1f, steepness));
-  return glm::mix(c, kSnow, continentsSnow(h, steepness, moisture));
+  if (crease < 0.0f) {
+    // Bare scree in the gullies of slopes steep enough for water to strip them.
+    c = glm::mix(c, kScree, glm::smoothstep(0.1f, 0.6f, -crease) * glm::smoothstep(0.04f, 0.12f, steepness));
+  }
+  return glm::mix(c, kSnow, continentsSnow(h, steepness, moisture, crease));
 }
 
 float continentsBeach(float h, float steepness, float moisture) {

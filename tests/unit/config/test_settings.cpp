@@ -72,11 +72,25 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 }
 
 // The command line docs/automation.md documents, flag by flag.
-const char* const kEveryFlag[] = {"seed", "terrain", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
+const char* const kEveryFlag[] = {"seed", "terrain", "erosion", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
                                   "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "shadows", "fog-start",
                                   "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "hud", "hud-layout",
                                   "paused",
                                   "settings"};
+
+TEST(Settings, ErosionIsAPersistedSwitchOffByDefault) {
+  EXPECT_FALSE(Settings{}.erosion);
+  const ParsedSettings on = parseSettings({"--erosion", "on"}, ParseMode::Strict);
+  ASSERT_TRUE(on.ok()) << on.error;
+  EXPECT_TRUE(on.settings.erosion);
+  EXPECT_NE(serializeSettings(on.settings).find("erosion=on\n"), std::string::npos);
+  const ParsedSettings back = parseSettingsText(serializeSettings(on.settings));
+  EXPECT_TRUE(back.settings.erosion);
+  EXPECT_NE(parseSettings({"--erosion", "yes please"}, ParseMode::Strict).error.find("--erosion"), std::string::npos);
+  const ParsedSettings page = parseSettings({"--erosion=maybe"}, ParseMode::Lenient);
+  EXPECT_FALSE(page.settings.erosion) << "a bad value keeps the default";
+  EXPECT_EQ(page.warnings.size(), 1u);
+}
 
 TEST(Settings, FlightModelIsAPresetByName) {
   EXPECT_EQ(Settings{}.flight, FlightPreset::Aero);

@@ -1,0 +1,236 @@
+#include "core/terrain/erosion.h"
+
+#include <algorithm>  // std::min, std::max, std::fill
+#include <cmath>      // std::floor, std::sqrt: exact or correctly rounded on every IEEE target
+
+namespace sky {
+
+namespace {
+
+// ---- The filter's constants ------------------------------------------------------------------
+constexpr double kFirstSpacing = 2000.0;  // metres between the coarsest gullies
+// A gully's depth (half the height from its bed to the spurs beside it) is kDepth times its
+// spacing times the land's slope (up to kSlopeCap): on a slope of 0.4 the 2 km gullies are 120 m
+// deep, the 16 m ones 0.9 m.
+constexpr double kDepth = 0.15, kSlopeCap = 0.8;
+// Water runs where the slope is above kRunFrom (fully from kRunTo): flat ground, broad valley
+// floors and summits keep their shape, where sediment would lie.
+constexpr double kRunFrom = 0.03, kRunTo = 0.15;
+// No gullies under the sea; they fade in over the first metres above it.
+constexpr double kShoreFrom = 0.0, kShoreTo = 20.0;
+// The phasor's blend is normalised softly: |(c, s)|^2 + kSoft, so two cells out of phase fade
+// smoothly instead of dividing by zero.
+constexpr double kSoft = 0.04;
+// What colourCrease divides by: each octave's depth on a typical slope.
+constexpr double kTypicalSlope = 0.3;
+
+// 0 below lo, 1 above hi, the quintic fade between.
+double ramp(double v, double lo, double hi) {
+  const double t = (v - lo) / (hi - lo);
+  return t <= 0.0 ? 0.0 : t >= 1.0 ? 1.0 : fade(t);
+}
+
+// The stripes' profile, period 1 in t: 1 on the spur (t whole), -1 in the gully's bed (t half),
+// 1 - 6q^2 + 4q^3 with q = 2 |t - round(t)| (a smoothstep each half period: C2, like a cosine
+// within 3 %); `slope` is its derivative in t.
+void wave(double t, double& value, double& slope) {
+  const double r = t - std::floor(t + 0.5);
+  const double q = r < 0.0 ? -2.0 * r : 2.0 * r;
+  value = 1.0 - q * q * (6.0 - 4.0 * q);
+  const double dq = 24.0 * q * (q - 1.0);
+  slope = r < 0.0 ? -dq : dq;
+}
+
+// The simplex lattice's skew and unskew (as in 2D simplex noise): skewed (i, k) is world
+// ((i - (i + k) kUnskew), (k - (i + k) kUnskew)) cells, neighbours 0.816 cells apart; a point lies
+// in one triangle of three corners.
+constexpr double kSkew = 0.36602540378443864676, kUnskew = 0.21132486540518711775;
+// A corner's weight (kReach - d^2)^3 (d in cells) reaches 0.707 cells: a point sees its triangle's
+// corners only, the nearest with a weight of at least 0.02.
+constexpr double kReach = 0.5;
+// Stripes (gullies) a cell spacing holds: more keeps each corner's stripes straight for longer,
+// fewer lets them bend with the coarser gullies sooner.
+constexpr double kStripesPerCell = 2.0;
+
+}  // namespace
+
+double Erosion::spacing(int j) { return std::ldexp(kFirstSpacing, -j); }
+
+double Erosion::cellSize(int j) { return spacing(j) * kStripesPerCell; }
+
+Erosion::Erosion(std::uint32_t seed) {
+  double depth = kDepth * kFirstSpacing;
+  for (int j = 0; j < kOctaves; ++j, depth *= 0.5) {
+    Octave& o = octaves_[j];
+    o.spacing = cellSize(j);
+    o.inverse = 1.0 / o.spacing;
+    o.depth = depth;
+    // Each octave's lattice is shifted by a fraction of its cell, so no two share their lines.
+    const std::uint32_t s = octaveSeed(seed, 2000 + j);
+    o.shiftX = static_cast<double>(latticeHash(s, 1, 0) >> 8) * 0x1p-24 * o.spacing;
+    o.shiftZ = static_cast<double>(latticeHash(s, 0, 1) >> 8) * 0x1p-24 * o.spacing;
+  }
+}
+
+// The skewed cell a world point falls in (the triangle's first corner).
+void Erosion::skewedCell(int j, double x, double z, std::int64_t& i, std::int64_t& k) const {
+  const Octave& o = octaves_[j];
+  const double u = (x - o.shiftX) * o.inverse, v = (z - o.shiftZ) * o.inverse;
+  const double s = (u + v) * kSkew;
+  i = static_cast<std::int64_t>(std::floor(u + s));
+  k = static_cast<std::int64_t>(std::floor(v + s));
+}
+
+void Erosion::prepare(double x0, double z0, double x1, double z1, int octaves, ErosionWindow* windows) const {
+  octaves = std::min(std::max(octaves, 0), kOctaves);
+  // From the finest octave out: each coarser one serves the points and the finer corners, which
+  // lie within a cell of them.
+  for (int j = octaves - 1; j >= 0; --j) {
+    std::int64_t i0, k0, i1, k1;
+    skewedCell(j, x0, z0, i0, k0);  // the skewed cells grow with x and z
+    skewedCell(j, x1, z1, i1, k1);
+    ErosionWindow& w = windows[j];
+    w.firstX = i0;
+    w.firstZ = k0;
+    w.columns = static_cast<int>(i1 - i0 + 2);
+    w.rows = static_cast<int>(k1 - k0 + 2);
+    w.cells.assign(static_cast<std::size_t>(w.columns) * static_cast<std::size_t>(w.rows), ErosionCell{});
+    const double reach = octaves_[j].spacing;
+    x0 -= reach;
+    z0 -= reach;
+    x1 += reach;
+    z1 += reach;
+  }
+}
+
+const ErosionCell& Erosion::cell(const Continents& world, int j, ErosionWindow* windows, std::int64_t i,
+                                 std::int64_t k) const {
+  ErosionWindow& w = windows[j];
+  ErosionCell& cell = w.cells[static_cast<std::size_t>(k - w.firstZ) * w.columns + static_cast<std::size_t>(i - w.firstX)];
+  if (cell.ready) return cell;
+  const Octave& o = octaves_[j];
+  const double t = static_cast<double>(i + k) * kUnskew;
+  cell.x = (static_cast<double>(i) - t) * o.spacing + o.shiftX;
+  cell.z = (static_cast<double>(k) - t) * o.spacing + o.shiftZ;
+  // The land's slope at the corner, and where water runs: down the land and the coarser gullies.
+  const NoiseSample land = world.sample(cell.x, cell.z, steeringOctaves(j));
+  double gx = land.ddx, gz = land.ddz;
+  for (int c = 0; c < j; ++c) {
+    const ErosionSample coarser = octaveAt(world, c, windows, cell.x, cell.z);
+    gx += coarser.ddx;
+    gz += coarser.ddz;
+  }
+  const double steer = std::sqrt(gx * gx + gz * gz);
+  if (steer > 0.0) {
+    cell.acrossX = -gz / steer;
+    cell.acrossZ = gx / steer;
+  }
+  const double slope = std::sqrt(land.ddx * land.ddx + land.ddz * land.ddz);
+  cell.depth = o.depth * std::min(slope, kSlopeCap) * ramp(slope, kRunFrom, kRunTo) * ramp(land.value, kShoreFrom, kShoreTo);
+  cell.ready = true;
+  return cell;
+}
+
+ErosionSample Erosion::octaveAt(const Continents& world, int j, ErosionWindow* windows, double x, double z) const {
+  const Octave& o = octaves_[j];
+  std::int64_t i, k;
+  skewedCell(j, x, z, i, k);
+  const double u = (x - o.shiftX) * o.inverse, v = (z - o.shiftZ) * o.inverse;
+  const double t = static_cast<double>(i + k) * kUnskew;
+  const double u0 = u - (static_cast<double>(i) - t), v0 = v - (static_cast<double>(k) - t);
+  const bool lower = u0 > v0;  // the triangle's middle corner: (1, 0) below the diagonal, else (0, 1)
+  const std::int64_t ci[3] = {i, i + (lower ? 1 : 0), i + 1}, ck[3] = {k, k + (lower ? 0 : 1), k + 1};
+  const double du[3] = {u0, u0 - (lower ? 1.0 : 0.0) + kUnskew, u0 - 1.0 + 2.0 * kUnskew};
+  const double dv[3] = {v0, v0 - (lower ? 0.0 : 1.0) + kUnskew, v0 - 1.0 + 2.0 * kUnskew};
+  // Each corner's stripes (phasor c, s), weighted by (kReach - d^2)^3, and the depth; with their
+  // gradients in world x and z.
+  double c = 0.0, cx = 0.0, cz = 0.0, s = 0.0, sx = 0.0, sz = 0.0, a = 0.0, ax = 0.0, az = 0.0;
+  double weights = 0.0, wx = 0.0, wz = 0.0;
+  for (int m = 0; m < 3; ++m) {
+    const double f = kReach - du[m] * du[m] - dv[m] * dv[m];
+    if (f <= 0.0) continue;
+    const ErosionCell& corner = cell(world, j, windows, ci[m], ck[m]);
+    const double weight = f * f * f, slope = -6.0 * f * f * o.inverse;
+    const double weightX = slope * du[m], weightZ = slope * dv[m];
+    const double phase = (du[m] * corner.acrossX + dv[m] * corner.acrossZ) * kStripesPerCell;
+    double cw, cd, sw, sd;
+    wave(phase, cw, cd);
+    wave(phase - 0.25, sw, sd);
+    const double px = corner.acrossX * o.inverse * kStripesPerCell, pz = corner.acrossZ * o.inverse * kStripesPerCell;
+    c += weight * cw;
+    cx += weightX * cw + weight * cd * px;
+    cz += weightZ * cw + weight * cd * pz;
+    s += weight * sw;
+    sx += weightX * sw + weight * sd * px;
+    sz += weightZ * sw + weight * sd * pz;
+    a += weight * corner.depth;
+    ax += weightX * corner.depth;
+    az += weightZ * corner.depth;
+    weights += weight;
+    wx += weightX;
+    wz += weightZ;
+  }
+  // The depth's weighted mean; stripe = c / sqrt(c^2 + s^2 + kSoft weights^2), so the phasor's
+  // length (and the weights' scale) drop out.
+  const double depth = a / weights;
+  const double depthX = (ax - depth * wx) / weights, depthZ = (az - depth * wz) / weights;
+  const double r2 = c * c + s * s + kSoft * weights * weights;
+  const double r = std::sqrt(r2);
+  const double stripe = c / r;
+  const double k3 = c / (r2 * r);
+  const double stripeX = cx / r - k3 * (c * cx + s * sx + kSoft * weights * wx);
+  const double stripeZ = cz / r - k3 * (c * cz + s * sz + kSoft * weights * wz);
+  // The cross-section: 1 - 2 sqrt((1 - stripe) / 2), which is 1 - 2 |sin(phase / 2)| for a
+  // cosine: a sharp spur between rounded gully beds (stripe stays below 1: no division by zero).
+  const double root = std::sqrt((1.0 - stripe) * 0.5);
+  const double profile = 1.0 - 2.0 * root;
+  const double profileX = stripeX / (2.0 * root), profileZ = stripeZ / (2.0 * root);
+  ErosionSample out;
+  out.value = depth * profile;
+  out.ddx = depthX * profile + depth * profileX;
+  out.ddz = depthZ * profile + depth * profileZ;
+  out.stripe = profile;
+  return out;
+}
+
+double Erosion::colourCrease(double sum, int octaves) {
+  double deepest = 0.0, depth = kDepth * kFirstSpacing * kTypicalSlope;
+  for (int j = 0; j < octaves; ++j, depth *= 0.5) deepest += depth;
+  if (deepest <= 0.0) return 0.0;
+  const double v = sum / deepest;
+  return v < -1.0 ? -1.0 : v > 1.0 ? 1.0 : v;
+}
+
+NoiseSample Erosion::sample(const Continents& world, double x, double z, int detailOctaves, NoiseSample* partials,
+                            double* crease, int creaseDetailOctaves) const {
+  detailOctaves = std::min(std::max(detailOctaves, 0), Continents::kDetailOctaves);
+  NoiseSample land[Continents::kDetailOctaves + 1];
+  const NoiseSample top = world.sample(x, z, detailOctaves, land);
+  const int octaves = octavesFor(detailOctaves);
+  ErosionWindow windows[kOctaves];
+  prepare(x, z, x, z, octaves, windows);
+  ErosionSample e[kOctaves];
+  for (int j = 0; j < octaves; ++j) e[j] = octaveAt(world, j, windows, x, z);
+  // A height with d detail octaves: the land's, then its erosion octaves, in order.
+  const auto eroded = [&](const NoiseSample& base, int d) {
+    NoiseSample out = base;
+    for (int j = 0; j < octavesFor(d); ++j) {
+      out.value += e[j].value;
+      out.ddx += e[j].ddx;
+      out.ddz += e[j].ddz;
+    }
+    return out;
+  };
+  if (partials != nullptr) {
+    for (int d = 0; d <= Continents::kDetailOctaves; ++d) partials[d] = eroded(land[d], std::min(d, detailOctaves));
+  }
+  if (crease != nullptr) {
+    const int creaseOctaves = octavesFor(std::min(creaseDetailOctaves, detailOctaves));
+    double sum = 0.0;
+    for (int j = 0; j < creaseOctaves; ++j) sum += e[j].value;
+    *crease = colourCrease(sum, creaseOctaves);
+  }
+  return eroded(top, detailOctaves);
+}
+
+}  // namespace sky
