@@ -32,13 +32,19 @@ double ramp(double v, double lo, double hi) {
 
 // The stripes' profile, period 1 in t: 1 on the spur (t whole), -1 in the gully's bed (t half),
 // 1 - 6q^2 + 4q^3 with q = 2 |t - round(t)| (a smoothstep each half period: C2, like a cosine
-// within 3 %); `slope` is its derivative in t.
-void wave(double t, double& value, double& slope) {
-  const double r = t - std::floor(t + 0.5);
+// within 3 %), and the same a quarter period on (the phasor's sine); `slope`, `sineSlope`: their
+// derivatives in t.
+double halfWave(double r, double& slope) {  // r in [-0.5, 0.5]
   const double q = r < 0.0 ? -2.0 * r : 2.0 * r;
-  value = 1.0 - q * q * (6.0 - 4.0 * q);
   const double dq = 24.0 * q * (q - 1.0);
   slope = r < 0.0 ? -dq : dq;
+  return 1.0 - q * q * (6.0 - 4.0 * q);
+}
+void wave(double t, double& value, double& slope, double& sine, double& sineSlope) {
+  const double r = t - std::floor(t + 0.5);
+  value = halfWave(r, slope);
+  const double quarter = r - 0.25;
+  sine = halfWave(quarter < -0.5 ? quarter + 1.0 : quarter, sineSlope);
 }
 
 // The simplex lattice's skew and unskew (as in 2D simplex noise): skewed (i, k) is world
@@ -64,6 +70,7 @@ Erosion::Erosion(std::uint32_t seed) {
     Octave& o = octaves_[j];
     o.spacing = cellSize(j);
     o.inverse = 1.0 / o.spacing;
+    o.phaseScale = o.inverse * kStripesPerCell;
     o.depth = depth;
     // Each octave's lattice is shifted by a fraction of its cell, so no two share their lines.
     const std::uint32_t s = octaveSeed(seed, 2000 + j);
@@ -142,54 +149,63 @@ ErosionSample Erosion::octaveAt(const Continents& world, int j, ErosionWindow* w
   const std::int64_t ci[3] = {i, i + (lower ? 1 : 0), i + 1}, ck[3] = {k, k + (lower ? 0 : 1), k + 1};
   const double du[3] = {u0, u0 - (lower ? 1.0 : 0.0) + kUnskew, u0 - 1.0 + 2.0 * kUnskew};
   const double dv[3] = {v0, v0 - (lower ? 0.0 : 1.0) + kUnskew, v0 - 1.0 + 2.0 * kUnskew};
-  // Each corner's stripes (phasor c, s), weighted by (kReach - d^2)^3, and the depth; with their
-  // gradients in world x and z.
-  double c = 0.0, cx = 0.0, cz = 0.0, s = 0.0, sx = 0.0, sz = 0.0, a = 0.0, ax = 0.0, az = 0.0;
-  double weights = 0.0, wx = 0.0, wz = 0.0;
+  // The corners a point sees, each weighted by (kReach - d^2)^3 (with its gradient in x and z),
+  // and the depth's weighted sum: where it is 0 (flat ground, the sea) the octave is 0.
+  const ErosionCell* corner[3] = {nullptr, nullptr, nullptr};
+  double weight[3], weightX[3], weightZ[3];
+  double a = 0.0, ax = 0.0, az = 0.0, weights = 0.0, wx = 0.0, wz = 0.0;
   for (int m = 0; m < 3; ++m) {
     const double f = kReach - du[m] * du[m] - dv[m] * dv[m];
     if (f <= 0.0) continue;
-    const ErosionCell& corner = cell(world, j, windows, ci[m], ck[m]);
-    const double weight = f * f * f, slope = -6.0 * f * f * o.inverse;
-    const double weightX = slope * du[m], weightZ = slope * dv[m];
-    const double phase = (du[m] * corner.acrossX + dv[m] * corner.acrossZ) * kStripesPerCell;
+    corner[m] = &cell(world, j, windows, ci[m], ck[m]);
+    const double slope = -6.0 * f * f * o.inverse;
+    weight[m] = f * f * f;
+    weightX[m] = slope * du[m];
+    weightZ[m] = slope * dv[m];
+    a += weight[m] * corner[m]->depth;
+    ax += weightX[m] * corner[m]->depth;
+    az += weightZ[m] * corner[m]->depth;
+    weights += weight[m];
+    wx += weightX[m];
+    wz += weightZ[m];
+  }
+  if (a == 0.0) return {};
+  // Each corner's stripes as a phasor (c, s), with their gradients.
+  double c = 0.0, cx = 0.0, cz = 0.0, s = 0.0, sx = 0.0, sz = 0.0;
+  for (int m = 0; m < 3; ++m) {
+    if (corner[m] == nullptr) continue;
+    const ErosionCell& e = *corner[m];
+    const double phase = (du[m] * e.acrossX + dv[m] * e.acrossZ) * kStripesPerCell;
     double cw, cd, sw, sd;
-    wave(phase, cw, cd);
-    wave(phase - 0.25, sw, sd);
-    const double px = corner.acrossX * o.inverse * kStripesPerCell, pz = corner.acrossZ * o.inverse * kStripesPerCell;
-    c += weight * cw;
-    cx += weightX * cw + weight * cd * px;
-    cz += weightZ * cw + weight * cd * pz;
-    s += weight * sw;
-    sx += weightX * sw + weight * sd * px;
-    sz += weightZ * sw + weight * sd * pz;
-    a += weight * corner.depth;
-    ax += weightX * corner.depth;
-    az += weightZ * corner.depth;
-    weights += weight;
-    wx += weightX;
-    wz += weightZ;
+    wave(phase, cw, cd, sw, sd);
+    const double px = e.acrossX * o.phaseScale, pz = e.acrossZ * o.phaseScale;
+    c += weight[m] * cw;
+    cx += weightX[m] * cw + weight[m] * cd * px;
+    cz += weightZ[m] * cw + weight[m] * cd * pz;
+    s += weight[m] * sw;
+    sx += weightX[m] * sw + weight[m] * sd * px;
+    sz += weightZ[m] * sw + weight[m] * sd * pz;
   }
   // The depth's weighted mean; stripe = c / sqrt(c^2 + s^2 + kSoft weights^2), so the phasor's
   // length (and the weights' scale) drop out.
-  const double depth = a / weights;
-  const double depthX = (ax - depth * wx) / weights, depthZ = (az - depth * wz) / weights;
+  const double perWeight = 1.0 / weights;
+  const double depth = a * perWeight;
+  const double depthX = (ax - depth * wx) * perWeight, depthZ = (az - depth * wz) * perWeight;
   const double r2 = c * c + s * s + kSoft * weights * weights;
-  const double r = std::sqrt(r2);
-  const double stripe = c / r;
-  const double k3 = c / (r2 * r);
-  const double stripeX = cx / r - k3 * (c * cx + s * sx + kSoft * weights * wx);
-  const double stripeZ = cz / r - k3 * (c * cz + s * sz + kSoft * weights * wz);
+  const double perR = 1.0 / std::sqrt(r2);
+  const double stripe = c * perR;
+  const double k3 = stripe * perR;
+  const double stripeX = (cx - k3 * (c * cx + s * sx + kSoft * weights * wx)) * perR;
+  const double stripeZ = (cz - k3 * (c * cz + s * sz + kSoft * weights * wz)) * perR;
   // The cross-section: 1 - 2 sqrt((1 - stripe) / 2), which is 1 - 2 |sin(phase / 2)| for a
   // cosine: a sharp spur between rounded gully beds (stripe stays below 1: no division by zero).
   const double root = std::sqrt((1.0 - stripe) * 0.5);
   const double profile = 1.0 - 2.0 * root;
-  const double profileX = stripeX / (2.0 * root), profileZ = stripeZ / (2.0 * root);
+  const double perTwoRoots = 0.5 / root;
   ErosionSample out;
   out.value = depth * profile;
-  out.ddx = depthX * profile + depth * profileX;
-  out.ddz = depthZ * profile + depth * profileZ;
-  out.stripe = profile;
+  out.ddx = depthX * profile + depth * (stripeX * perTwoRoots);
+  out.ddz = depthZ * profile + depth * (stripeZ * perTwoRoots);
   return out;
 }
 

@@ -47,11 +47,9 @@ struct ErosionWindow {
   std::vector<ErosionCell> cells;
 };
 
-// One octave's share at a point: metres and gradient, and its cross-section's value (-1 in the
-// gully's bed, 1 on the spur's crest).
+// One octave's share at a point: metres and gradient.
 struct ErosionSample {
   double value = 0.0, ddx = 0.0, ddz = 0.0;
-  double stripe = 0.0;
 };
 
 class Erosion {
@@ -89,6 +87,7 @@ class Erosion {
  private:
   struct Octave {
     double spacing, inverse;  // the cell's size in metres, 1 / metres
+    double phaseScale;        // stripes a metre across the slope
     double shiftX, shiftZ;    // the lattice's offset, metres
     double depth;             // metres of gully per unit of slope (kDepth times the spacing)
   };
