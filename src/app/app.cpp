@@ -370,9 +370,11 @@ bool App::frame() {
   const glm::dvec2 moved = window_.mouseDelta();  // always read, so motion never piles up
   if (running && !sim_.paused() && window_.mouseCaptured()) sim_.addMouse(moved, settings_.mouseSensitivity / 1000.0, settings_.invertPitch);
   const bool realTime = settings_.fixedDt <= 0.0;
+  const int repairs = sim_.repairs();
   for (const Action a : sim_.advance(running ? (realTime ? realDt : settings_.fixedDt) : 0.0, realTime, window_.gamepad())) {
     act(a);
   }
+  if (sim_.repairs() != repairs) say("The flight's numbers went wrong: started again above the ground");
   if (contextLost_) return true;  // paused until the browser restores the context
 
   camera_.position = sim_.chase().position();

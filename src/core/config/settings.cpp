@@ -66,6 +66,9 @@ double viewFromTiles(double v) { return v >= 2 && v <= 24 && v == std::floor(v) 
 
 // 1e10 m: lattice cells are hashed from 32 bits, which the finest octave reaches near 8.6e10 m.
 constexpr double kMaxCoordinate = 1e10;
+// A start higher than this falls for minutes through air too thin to fly in, towards a ground it
+// cannot see (the air's model ends at 100 km).
+constexpr double kMaxStartHeight = 50000.0;
 
 const std::vector<Option>& options() {
   static const std::vector<Option> table = {
@@ -243,6 +246,9 @@ std::string applyValue(const Option& o, const std::string& value, Settings& s) {
             const std::string part = value.substr(start, last ? std::string::npos : comma - start);
             if (!parseDouble(part, c[i]) || std::fabs(c[i]) > o.hi) return expected;
             start = comma + 1;
+          }
+          if (member == &Settings::startPosition && c[1] > kMaxStartHeight) {
+            return "a height Y of at most " + formatNumber(kMaxStartHeight) + " m (where the air still carries a wing)";
           }
           s.*member = glm::dvec3(c[0], c[1], c[2]);
           return {};

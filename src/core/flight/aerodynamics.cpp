@@ -63,9 +63,11 @@ LevelTrim levelFlightTrim(const AeroParams& p, double speed, double altitude) {
   const double weight = p.mass * p.gravity;
   LevelTrim t;
   double thrust = 0.0;
+  // In air too thin to hold the plane up (tens of km high) no angle short of the stall does:
+  // the trim stops at the stall, and the plane sinks until the air carries it.
   for (int i = 0; i < 8; ++i) {
-    const double cl = (weight - thrust * std::sin(t.alpha)) / qs;
-    t.alpha = (cl - p.liftAtZero) / p.liftSlope;
+    const double cl = std::min((weight - thrust * std::sin(t.alpha)) / qs, liftCoefficient(p, p.stallAngle));
+    t.alpha = std::clamp((cl - p.liftAtZero) / p.liftSlope, p.negativeStallAngle, p.stallAngle);
     thrust = qs * (p.parasiticDrag + p.inducedDrag * cl * cl) / std::cos(t.alpha);
   }
   t.lever = std::clamp(thrust / p.maxThrust, 0.0, 1.0);

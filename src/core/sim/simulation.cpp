@@ -6,6 +6,18 @@
 
 namespace sky {
 
+namespace {
+
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+bool finite(const FlightState& s) {
+  return finite(s.position) && finite(s.velocity) && finite(s.bodyRate) && std::isfinite(s.speed) &&
+         std::isfinite(s.orientation.w) && std::isfinite(s.orientation.x) && std::isfinite(s.orientation.y) &&
+         std::isfinite(s.orientation.z);
+}
+
 Simulation::Simulation(GroundQuery ground)
     : ground_(std::move(ground)) {}
 
@@ -82,6 +94,14 @@ std::vector<Action> Simulation::advance(double seconds, bool realTime, const Gam
     const FlightInput input = controls_.combine(pad, scriptedAxes_);
     previous_ = flight_.state();
     flight_.step(controls_.forStep(input, stepper_.step(), flight_.params()), stepper_.step(), ground_);
+    if (!finite(flight_.state())) {
+      // A state that is not a number would poison the camera, the air's tables and the terrain's
+      // streaming: start again above the ground instead, and say so.
+      const bool good = finite(previous_);
+      flight_.reset(good ? previous_.position : glm::dvec3(0.0), good ? previous_.yaw() : 0.0);
+      respawn();
+      ++repairs_;
+    }
     if (previous_.crashed && !flight_.crashed()) snapToPlane();  // respawned after the delay
     ++steps_;
     time_ = static_cast<double>(steps_) * stepper_.step();  // no drift from summing steps

@@ -75,6 +75,9 @@ class Simulation {
   const ChaseCamera& chase() const { return chase_; }
   FlightState shownState() const;  // interpolated between the last two fixed steps
   double time() const { return time_; }  // seconds simulated, counted in whole steps
+  // Steps whose flight state came out not finite (NaN or infinite) and were started again above
+  // the ground where the last good state was: 0 unless something went wrong.
+  int repairs() const { return repairs_; }
   const GroundQuery& ground() const { return ground_; }
 
  private:
@@ -92,6 +95,10 @@ class Simulation {
   long long steps_ = 0;
   double time_ = 0.0;
   bool paused_ = false;
+  int repairs_ = 0;
 };
+
+// Every number of the state is finite.
+bool finite(const FlightState& s);
 
 }  // namespace sky

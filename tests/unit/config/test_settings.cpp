@@ -78,6 +78,18 @@ const char* const kEveryFlag[] = {"seed", "terrain", "erosion", "width", "height
                                   "paused",
                                   "settings"};
 
+TEST(Settings, AStartHigherThanTheAirCarriesIsRefusedByName) {
+  const ParsedSettings high = parseSettings({"--pos", "0,1e5,0"}, ParseMode::Strict);
+  EXPECT_NE(high.error.find("--pos"), std::string::npos) << high.error;
+  EXPECT_NE(high.error.find("50000"), std::string::npos) << high.error;
+  const ParsedSettings page = parseSettings({"--pos", "1e10,1e10,1e10"}, ParseMode::Lenient);
+  EXPECT_FALSE(page.settings.startPosition.has_value()) << "the page warns and keeps the default start";
+  EXPECT_EQ(page.warnings.size(), 1u);
+  const ParsedSettings top = parseSettings({"--pos", "1e10,50000,-1e10"}, ParseMode::Strict);
+  ASSERT_TRUE(top.ok()) << top.error;
+  EXPECT_EQ(top.settings.startPosition->y, 50000.0);
+}
+
 TEST(Settings, ErosionIsAPersistedSwitchOffByDefault) {
   EXPECT_FALSE(Settings{}.erosion);
   const ParsedSettings on = parseSettings({"--erosion", "on"}, ParseMode::Strict);

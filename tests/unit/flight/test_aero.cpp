@@ -37,6 +37,22 @@ void fly(FlightModel& m, const FlightInput& in, double seconds) {
 
 double degrees(double radians) { return radians * 57.29577951308232; }
 
+TEST(AeroModel, AStartInAirTooThinToFlySinksUntilItCarries) {
+  // Up to the highest start (50 km) and beyond it the trim stays a number (it stops at the stall
+  // where no angle holds the plane up) and the plane falls, finite, instead of becoming NaN.
+  for (const double height : {20000.0, 50000.0, 100000.0}) {
+    const LevelTrim trim = levelFlightTrim(AeroParams{}, FlightParams{}.cruiseSpeed, height);
+    EXPECT_TRUE(std::isfinite(trim.alpha) && std::isfinite(trim.lever)) << height;
+    EXPECT_LE(trim.alpha, AeroParams{}.stallAngle) << height;
+    FlightModel m(aero());
+    m.reset({0.0, height, 0.0}, 0.0);
+    fly(m, {}, 20.0, [&](const FlightModel& f) {
+      ASSERT_TRUE(std::isfinite(f.state().position.y) && std::isfinite(f.state().velocity.y)) << height;
+    });
+    EXPECT_LT(m.state().position.y, height - 100.0) << "nothing holds it up at " << height << " m";
+  }
+}
+
 TEST(AeroModel, LiftGrowsWithTheAngleOfAttackUpToTheStallThenFalls) {
   const AeroParams p;
   EXPECT_DOUBLE_EQ(liftCoefficient(p, 0.0), p.liftAtZero);

@@ -2,6 +2,7 @@
 // frame clamp, script actions handed back to the app, repeatability.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "core/sim/simulation.h"
@@ -20,6 +21,21 @@ Simulation flyingAt(double height) {
 bool sameState(const FlightState& a, const FlightState& b) {
   return std::memcmp(&a.position, &b.position, sizeof a.position) == 0 &&
          std::memcmp(&a.orientation, &b.orientation, sizeof a.orientation) == 0 && a.speed == b.speed;
+}
+
+TEST(Simulation, AStateThatIsNotANumberStartsAgainAboveTheGround) {
+  // Whatever made it (here a start at NaN metres), a state that is not finite never reaches the
+  // camera or the terrain: the step puts the plane back above the ground and counts a repair.
+  Simulation sim(kFlat);
+  sim.start({0.0, std::nan(""), 0.0}, 0.0, false);
+  sim.advance(0.5, false, {});
+  EXPECT_TRUE(finite(sim.flight().state()));
+  EXPECT_TRUE(finite(sim.shownState()));
+  EXPECT_GT(sim.flight().state().position.y, 10.0);
+  EXPECT_EQ(sim.repairs(), 1);
+  sim.advance(0.5, false, {});
+  EXPECT_EQ(sim.repairs(), 1) << "repaired once, then it flies";
+  EXPECT_EQ(flyingAt(500.0).repairs(), 0);
 }
 
 TEST(Simulation, ARealFrameIsClampedAFixedOneIsSimulatedInFull) {
