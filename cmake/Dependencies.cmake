@@ -58,6 +58,11 @@ if(SKYSCAPE_BUILD_APP)
     if(NOT SKYSCAPE_STB_DIR)
       message(FATAL_ERROR "stb_image_write.h not found: install libstb-dev or set -DSKYSCAPE_STB_DIR")
     endif()
+    # libpng: the heightmap export's 16-bit greyscale PNGs (stb writes 8 bits only).
+    find_package(PNG)
+    if(NOT PNG_FOUND)
+      message(FATAL_ERROR "libpng not found: install libpng-dev or set -DPNG_LIBRARY and -DPNG_PNG_INCLUDE_DIR")
+    endif()
   endif()
 endif()
 

@@ -28,6 +28,7 @@ add_library(skyscape_core STATIC
   core/terrain/continents_kernel.cpp
   core/terrain/continents_kernel_scalar.cpp
   core/terrain/erosion.cpp
+  core/terrain/heightmap.cpp
   core/terrain/lod_selection.cpp
   core/terrain/terrain.cpp
   core/terrain/terrain_colour.cpp
@@ -114,8 +115,9 @@ if(EMSCRIPTEN)
   target_compile_definitions(skyscape_platform PRIVATE
     SKYSCAPE_WEB_WORKERS=$<IF:$<BOOL:${SKYSCAPE_WEB_THREADS}>,${SKYSCAPE_WEB_WORKERS},0>)
 else()
-  add_library(skyscape_platform STATIC platform/platform_desktop.cpp platform/glfw_window.cpp)
+  add_library(skyscape_platform STATIC platform/platform_desktop.cpp platform/glfw_window.cpp platform/grey_png.cpp)
   target_include_directories(skyscape_platform SYSTEM PRIVATE ${SKYSCAPE_STB_DIR})
+  target_link_libraries(skyscape_platform PRIVATE PNG::PNG)  # the heightmap export (the page has none)
 endif()
 target_link_libraries(skyscape_platform PUBLIC skyscape_core skyscape_imgui)
 
@@ -123,6 +125,7 @@ target_link_libraries(skyscape_platform PUBLIC skyscape_core skyscape_imgui)
 add_executable(skyscape
   app/main.cpp
   app/app.cpp
+  app/heightmap_export.cpp
   app/hud.cpp
   app/outputs.cpp)
 target_link_libraries(skyscape PRIVATE skyscape_platform skyscape_render skyscape_imgui skyscape_core)

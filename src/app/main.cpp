@@ -1,5 +1,6 @@
 // Skyscape: open flight over an endless procedural world. Parses the settings (desktop flags
-// or the page's URL parameters, through one parser), then hands the frame loop to the platform.
+// or the page's URL parameters, through one parser), then hands the frame loop to the platform,
+// or, for --export-heightmap, writes the heights and exits without opening a window.
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "app/app.h"
+#include "app/heightmap_export.h"
 #include "core/config/settings.h"
 #include "core/input/input_script.h"
 #include "platform/platform.h"
@@ -47,6 +49,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "skyscape: %s\n%s", parsed.error.c_str(), sky::settingsUsage().c_str());
     return 2;
   }
+  if (parsed.settings.exportArea && parsed.settings.exportHeightmapPath.empty()) {
+    std::fprintf(stderr, "skyscape: --export-area is for --export-heightmap FILE.png\n");
+    return 2;
+  }
 
   std::vector<sky::ScriptEvent> script;
   std::string error;
@@ -69,6 +75,7 @@ int main(int argc, char** argv) {
   }
   if (const std::string w = sky::viewLimitWarning(settings, host.argumentMode()); !w.empty()) warnings.push_back(w);
   for (const std::string& w : warnings) host.warn(w);
+  if (!settings.exportHeightmapPath.empty()) return sky::exportHeightmap(settings, host);  // no window, no App
   static sky::App app(*platform.window, host, settings, stored, std::move(script));
   if (!app.init(error)) {
     host.fatal(error);

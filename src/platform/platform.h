@@ -6,6 +6,7 @@
 // render/gl.h knows the target (GL or GLES, as feature macros).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -63,6 +64,16 @@ class Window {
   virtual void imguiShutdown() = 0;
 };
 
+// An image written a row at a time, top row first, so a large one is never whole in memory.
+// The file is whole only once finish() returns true; a writer dropped before that removes it.
+class ImageRowWriter {
+ public:
+  virtual ~ImageRowWriter() = default;
+  // False, with `error` set (the path and why), when the row could not be written.
+  virtual bool writeRow(const std::vector<std::uint16_t>& samples, std::string& error) = 0;
+  virtual bool finish(std::string& error) = 0;
+};
+
 // What a target's host can do beyond the common services; the app asks before it uses one.
 struct HostCapabilities {
   bool statsExport = false;     // publishStats() reaches someone (the page's Module.skyscapeStats())
@@ -95,6 +106,10 @@ class Host {
   // `error` set.
   virtual std::string saveImage(const std::string& suggestedName, int width, int height,
                                 const std::vector<unsigned char>& rgba, std::string& error) = 0;
+  // Starts a 16-bit greyscale PNG of width x height samples at `path` (the heightmap export; the
+  // desktop's only: the page writes no files). Null, with `error` set, when it cannot be written.
+  virtual std::unique_ptr<ImageRowWriter> createGreyPng16(const std::string& path, int width, int height,
+                                                          std::string& error) = 0;
 
   // Only where capabilities() says so.
   virtual void publishStats(const std::string& json) = 0;

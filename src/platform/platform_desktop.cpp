@@ -1,5 +1,6 @@
 // Desktop platform: a GLFW window with an OpenGL 3.3 core context (epoxy loads the
-// functions), and a host that writes files: settings in the user's config folder, PNGs.
+// functions), and a host that writes files: settings in the user's config folder, PNGs
+// (screenshots through stb, 16-bit heightmaps through libpng).
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -13,6 +14,7 @@
 
 #include "core/io/file_write.h"
 #include "platform/glfw_window.h"
+#include "platform/grey_png.h"  // the heightmap export's 16-bit PNGs (libpng)
 
 namespace sky {
 
@@ -138,6 +140,11 @@ class DesktopHost final : public Host {
     const bool ok = writeFile(path, std::string_view(reinterpret_cast<const char*>(png), static_cast<std::size_t>(size)), error);
     STBIW_FREE(png);
     return ok ? path : std::string();
+  }
+
+  std::unique_ptr<ImageRowWriter> createGreyPng16(const std::string& path, int width, int height,
+                                                  std::string& error) override {
+    return createGreyPng16File(path, width, height, error);
   }
 
   void publishStats(const std::string&) override {}

@@ -246,6 +246,11 @@ class WebHost final : public Host {
     return "downloaded " + name;
   }
 
+  std::unique_ptr<ImageRowWriter> createGreyPng16(const std::string& path, int, int, std::string& error) override {
+    error = "cannot write '" + path + "': the page writes no files";
+    return nullptr;
+  }
+
   void publishStats(const std::string& json) override { stats_ = json; }
   void setScriptHandler(ScriptHandler handler) override { scriptHandler_ = std::move(handler); }
 

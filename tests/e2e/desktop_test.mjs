@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // End-to-end test of the Skyscape desktop binary under Xvfb (Mesa llvmpipe: real GL, in software).
 //
-//   node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape [--out DIR] [--timeout SECONDS] [--only a,h,...]
+//   node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape [--out DIR] [--timeout SECONDS] [--only a,heightmap,...]
 //
 // Starts its own Xvfb on the first free display from :90 up, runs the binary once or more per
 // test with --frames/--dt (fixed simulated time, so every run is repeatable), checks its exit
@@ -13,8 +13,8 @@
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { desktopHooks, desktopOptions, expectExit, runFrames, runUntilLoaded } from './desktop.mjs';
-import { bandDifferences, colourDistance, decodePng, luminance, meanColour, show, skyBelowSkyline } from './image.mjs';
+import { desktopHooks, desktopOptions, expectExit, readJson, runFrames, runUntilLoaded } from './desktop.mjs';
+import { bandDifferences, colourDistance, decodeGreyPng16, decodePng, luminance, meanColour, show, skyBelowSkyline } from './image.mjs';
 import { REPO_ROOT, runSuite, test } from './runner.mjs';
 
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
@@ -788,6 +788,84 @@ test('w. the sky follows --time from noon to dusk, and a climb bakes the air aga
   const again = await climbed('air-climb-again');
   assert.equal(again.airBakes, climb.airBakes, 'the second run baked a different number of times');
   assert.equal(again.airAltitude, climb.airAltitude, 'the second run\'s tables are for another altitude');
+});
+
+// The heights as a file: no display at all (so no window could open), the PNG's header and its
+// samples decoded (the lowest 0, the highest 65535), the JSON beside it, a part of the square
+// exported alone the same as the whole there; bad areas are usage errors.
+test('heightmap: --export-heightmap writes the area as a 16-bit PNG and its JSON with no window, bad areas exit 2, a missing folder 1', async (t) => {
+  const png = path.join(t.out, 'heightmap.png'), json = path.join(t.out, 'heightmap.json');
+  const part = path.join(t.out, 'heightmap-part.png'), partJson = path.join(t.out, 'heightmap-part.json');
+  for (const file of [png, json, part, partJson]) fs.rmSync(file, { force: true });
+  const area = ['--export-area', '1000,2000,512', '--export-cell', '8'];
+  const noDisplay = { DISPLAY: '', WAYLAND_DISPLAY: '' };
+  const result = await t.run(['--export-heightmap', png, ...area, '--seed', '3', '--erosion', 'on'], noDisplay);
+  expectExit(result, 0, 'the export');
+  t.note(result.stdout.trim());
+  assert.equal(result.stdout.trim().split('\n').length, 1, `not one line on stdout: "${result.stdout.trim()}"`);
+  assert.ok(result.stdout.includes(`wrote ${png} (65 x 65 samples`) && result.stdout.includes(json),
+    `stdout does not say what was written: "${result.stdout.trim()}"`);
+
+  const bytes = fs.readFileSync(png);
+  assert.equal(bytes.toString('latin1', 12, 16), 'IHDR', 'the first chunk is not IHDR');
+  const ihdr = { width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20), bitDepth: bytes[24], colourType: bytes[25] };
+  assert.deepEqual(ihdr, { width: 65, height: 65, bitDepth: 16, colourType: 0 });
+  const image = decodeGreyPng16(bytes);  // the IDAT inflated to 65 rows of a filter byte and 130 bytes, filters undone
+  const meta = readJson(json);
+  t.note(`${json}: ${JSON.stringify(meta)}`);
+  const { min, max, ...settings } = meta;
+  assert.deepEqual(settings, { x: 1000, z: 2000, size: 512, cell: 8, seed: 3, terrain: 'continents', erosion: true });
+  assert.ok(Number.isFinite(min) && max > min, `no height range: ${min} .. ${max} m`);
+  let lowest = 65535, highest = 0;
+  for (const v of image.samples) {
+    lowest = Math.min(lowest, v);
+    highest = Math.max(highest, v);
+  }
+  const distinct = new Set(image.samples).size;
+  t.note(`samples ${lowest} .. ${highest} (${distinct} distinct values) for ${min.toFixed(1)} .. ${max.toFixed(1)} m`);
+  assert.equal(lowest, 0, 'the lowest sample is not 0 (min)');
+  assert.equal(highest, 65535, 'the highest sample is not 65535 (max)');
+  assert.ok(distinct > 1000, `only ${distinct} distinct heights in 65 x 65 samples`);
+
+  // A part of the square exported alone, 128 m east and 256 m south of its corner: the same
+  // heights at columns 16 on and rows 32 on (columns along x, rows along z), to a step of each.
+  expectExit(await t.run(['--export-heightmap', part, '--export-area', '1128,2256,256', '--export-cell', '8',
+    '--seed', '3', '--erosion', 'on'], noDisplay), 0, 'the part');
+  const partImage = decodeGreyPng16(fs.readFileSync(part));
+  const partMeta = readJson(partJson);
+  assert.equal(partImage.width, 33);
+  const metres = (v, m) => m.min + (v / 65535) * (m.max - m.min);
+  const tolerance = (max - min) / 65535 + (partMeta.max - partMeta.min) / 65535;
+  let worst = 0;
+  for (let r = 0; r < 33; ++r) {
+    for (let c = 0; c < 33; ++c) {
+      const whole = metres(image.samples[(r + 32) * 65 + c + 16], meta);
+      worst = Math.max(worst, Math.abs(whole - metres(partImage.samples[r * 33 + c], partMeta)));
+    }
+  }
+  t.note(`the part alone against the whole: at most ${(worst * 100).toFixed(2)} cm apart (a step: ${(tolerance * 100).toFixed(2)} cm)`);
+  assert.ok(worst <= tolerance, `the part differs from the whole by ${worst} m`);
+
+  // Usage errors: one line naming the flag, no usage, nothing written.
+  const bad = path.join(t.out, 'bad-heightmap.png');
+  fs.rmSync(bad, { force: true });
+  for (const [args, flag] of [[['--export-area', '1000,2000,500', '--export-cell', '8'], '--export-area'],
+    [['--export-area', '0,0,512', '--export-cell', '0'], '--export-cell'],
+    [['--export-area', '0,0,16384', '--export-cell', '1'], '--export-area']]) {
+    const r = await t.run(['--export-heightmap', bad, ...args], noDisplay);
+    t.note(`${args.join(' ')}: exit ${r.code}, "${r.stderr.trim()}"`);
+    expectExit(r, 2, args.join(' '));
+    assert.equal(r.stderr.trim().split('\n').length, 1, `not one line on stderr: "${r.stderr.trim()}"`);
+    assert.ok(r.stderr.includes(flag), `stderr does not name ${flag}`);
+    assert.ok(!fs.existsSync(bad), `${bad} was written`);
+  }
+  // A folder that is not there: exit 1, naming the file.
+  const missing = path.join(t.out, 'no-such-folder', 'heightmap.png');
+  const r = await t.run(['--export-heightmap', missing, ...area], noDisplay);
+  t.note(`into a missing folder: exit ${r.code}, "${r.stderr.trim()}"`);
+  expectExit(r, 1, 'an export into a missing folder');
+  assert.ok(r.stderr.includes(missing), `stderr does not name ${missing}`);
+  assert.ok(!/wrote/.test(r.stdout), `stdout claims it was written: "${r.stdout.trim()}"`);
 });
 
 // ---- Runner ------------------------------------------------------------------------------------

@@ -1,25 +1,23 @@
 // Screenshot pixels for the end-to-end tests (page and desktop): a small PNG decoder (no
-// packages) and colour helpers.
+// packages; 8-bit colour, and the heightmap export's 16-bit grey) and colour helpers.
 import assert from 'node:assert/strict';
 import zlib from 'node:zlib';
 
-/* Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium's screenshots are). */
-export function decodePng(buffer) {
-  assert.equal(buffer.toString('latin1', 1, 4), 'PNG', 'screenshot is not a PNG');
+const PNG_SIGNATURE = Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+
+/* A PNG's header fields and its image data inflated (the IDAT chunks' zlib stream, filters still on). */
+function readPng(buffer, what) {
+  assert.ok(buffer.subarray(0, 8).equals(PNG_SIGNATURE), `${what} is not a PNG`);
   let offset = 8;
-  let width = 0, height = 0, channels = 0;
+  let header = null;
   const idat = [];
   while (offset < buffer.length) {
     const length = buffer.readUInt32BE(offset);
     const type = buffer.toString('latin1', offset + 4, offset + 8);
     const data = buffer.subarray(offset + 8, offset + 8 + length);
     if (type === 'IHDR') {
-      width = data.readUInt32BE(0);
-      height = data.readUInt32BE(4);
       const [bitDepth, colourType, , , interlace] = data.subarray(8, 13);
-      assert.ok(bitDepth === 8 && (colourType === 2 || colourType === 6) && interlace === 0,
-        `unsupported PNG (bit depth ${bitDepth}, colour type ${colourType}, interlace ${interlace})`);
-      channels = colourType === 6 ? 4 : 3;
+      header = { width: data.readUInt32BE(0), height: data.readUInt32BE(4), bitDepth, colourType, interlace };
     } else if (type === 'IDAT') {
       idat.push(data);
     } else if (type === 'IEND') {
@@ -27,18 +25,24 @@ export function decodePng(buffer) {
     }
     offset += 12 + length;
   }
-  const raw = zlib.inflateSync(Buffer.concat(idat));
-  const stride = width * channels;
+  assert.ok(header, `${what} has no IHDR chunk`);
+  return { ...header, raw: zlib.inflateSync(Buffer.concat(idat)) };
+}
+
+/* The rows of inflated PNG data with each row's filter undone: height x stride bytes. */
+function unfilter(raw, height, stride, bytesPerPixel) {
+  assert.equal(raw.length, height * (stride + 1), 'the image data is not one filter byte and a row per row');
   const pixels = Buffer.alloc(height * stride);
   for (let y = 0; y < height; ++y) {
     const filter = raw[y * (stride + 1)];
+    assert.ok(filter <= 4, `row ${y} has filter type ${filter}`);
     const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
     const out = pixels.subarray(y * stride, (y + 1) * stride);
     const above = y > 0 ? pixels.subarray((y - 1) * stride, y * stride) : Buffer.alloc(stride);
     for (let i = 0; i < stride; ++i) {
-      const a = i >= channels ? out[i - channels] : 0;
+      const a = i >= bytesPerPixel ? out[i - bytesPerPixel] : 0;
       const b = above[i];
-      const c = i >= channels ? above[i - channels] : 0;
+      const c = i >= bytesPerPixel ? above[i - bytesPerPixel] : 0;
       let predictor = 0;
       if (filter === 1) predictor = a;
       else if (filter === 2) predictor = b;
@@ -50,7 +54,27 @@ export function decodePng(buffer) {
       out[i] = (line[i] + predictor) & 0xff;
     }
   }
-  return { width, height, channels, pixels };
+  return pixels;
+}
+
+/* Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium's screenshots are). */
+export function decodePng(buffer) {
+  const { width, height, bitDepth, colourType, interlace, raw } = readPng(buffer, 'screenshot');
+  assert.ok(bitDepth === 8 && (colourType === 2 || colourType === 6) && interlace === 0,
+    `unsupported PNG (bit depth ${bitDepth}, colour type ${colourType}, interlace ${interlace})`);
+  const channels = colourType === 6 ? 4 : 3;
+  return { width, height, channels, pixels: unfilter(raw, height, width * channels, channels) };
+}
+
+/* Decodes a 16-bit greyscale, non-interlaced PNG (the heightmap export): samples row by row, top first. */
+export function decodeGreyPng16(buffer) {
+  const { width, height, bitDepth, colourType, interlace, raw } = readPng(buffer, 'heightmap');
+  assert.ok(bitDepth === 16 && colourType === 0 && interlace === 0,
+    `not a 16-bit greyscale PNG (bit depth ${bitDepth}, colour type ${colourType}, interlace ${interlace})`);
+  const bytes = unfilter(raw, height, width * 2, 2);
+  const samples = new Uint16Array(width * height);
+  for (let i = 0; i < samples.length; ++i) samples[i] = bytes.readUInt16BE(2 * i);  // PNG's samples are big-endian
+  return { width, height, samples };
 }
 
 /* Mean colour {r, g, b} of a rectangle given in fractions of the image size. */

@@ -115,6 +115,14 @@ const std::vector<Option>& options() {
       {"paused", "on|off", "start paused (P resumes)", &Settings::startPaused},
       {"settings", "FILE", "read and save settings in FILE (default: the user's config folder)", &Settings::settingsPath,
        0, 0, kDesktopOnly},
+      {"export-heightmap", "FILE.png",
+       "write the heights of --export-area as a 16-bit greyscale PNG and FILE.json beside it, then exit (no window)",
+       &Settings::exportHeightmapPath, 0, 0, kDesktopOnly},
+      {"export-area", "X,Z,SIZE", "the square --export-heightmap writes: from (X, Z) to (X + SIZE, Z + SIZE) metres",
+       &Settings::exportArea, 0, kMaxCoordinate, kDesktopOnly},
+      {"export-cell", "METRES",
+       "metres between --export-heightmap's samples; the heights hold the octaves the level of detail draws on a grid that fine",
+       &Settings::exportCell, 0, 1000000, kDesktopOnly},
   };
   return table;
 }
@@ -232,8 +240,8 @@ std::string applyValue(const Option& o, const std::string& value, Settings& s) {
           if (value.empty()) return std::string(o.valueHint) == "DIR" ? "a folder" : "a file name";
           s.*member = value;
           return {};
-        } else {  // a position
-          const std::string expected = "three numbers X,Y,Z within " + formatNumber(o.hi) + " m";
+        } else {  // a position or an area: three numbers, named by the value hint
+          const std::string expected = "three numbers " + std::string(o.valueHint) + " within " + formatNumber(o.hi) + " m";
           double c[3];
           std::size_t start = 0;
           for (int i = 0; i < 3; ++i) {
@@ -429,7 +437,9 @@ SettingRange settingRange(double Settings::*field, const Settings& current) {
   return r;
 }
 
-bool usesSavedSettings(const Settings& s) { return s.frames == 0 || !s.settingsPath.empty(); }
+bool usesSavedSettings(const Settings& s) {
+  return (s.frames == 0 && s.exportHeightmapPath.empty()) || !s.settingsPath.empty();
+}
 
 std::string settingsUsage() {
   const Settings defaults;

@@ -63,6 +63,11 @@ struct Settings {
   HudLayout hudLayout = HudLayout::Auto;
   bool startPaused = false;          // a still scene until P (image tests, screenshots)
   std::string settingsPath;          // where settings persist (desktop); empty = the default place
+  // --export-heightmap: write the heights of a square as a 16-bit PNG (and a JSON beside it) and
+  // exit, with no window (core/terrain/heightmap.h).
+  std::string exportHeightmapPath;
+  std::optional<glm::dvec3> exportArea;  // metres: the square's corner x, z and its size, as (x, z, size)
+  double exportCell = 4.0;               // metres between samples (4: the finest level's grid)
 };
 
 struct ParsedSettings {
@@ -107,8 +112,9 @@ SettingRange settingRange(double Settings::*field);
 // The same, as `current`'s modes allow (the view distance: maxViewMetres of its --lod).
 SettingRange settingRange(double Settings::*field, const Settings& current);
 
-// Runs that read and write saved settings: interactive ones, and automation runs (--frames)
-// only when --settings names a file, so automation behaves the same on every machine.
+// Runs that read and write saved settings: interactive ones, and automation runs (--frames,
+// --export-heightmap) only when --settings names a file, so automation behaves the same on
+// every machine.
 bool usesSavedSettings(const Settings& s);
 
 std::string settingsUsage();

@@ -369,7 +369,7 @@ void Terrain::sampleGrid(double x0, double z0, double step, int columns, int row
     return;
   }
   // Square blocks of kBlock points, each sampled as a tile is (the same points: x0 + index * step).
-  constexpr int kBlock = 65;
+  constexpr int kBlock = kGridBlock;
   for (int br = 0; br < rows; br += kBlock) {
     for (int bc = 0; bc < columns; bc += kBlock) {
       const glm::dvec3 origin(x0 + bc * step, 0.0, z0 + br * step);

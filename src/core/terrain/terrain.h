@@ -150,7 +150,9 @@ class Terrain {
   }
   void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch, SimdPath path) const;
   // Heights of a grid of columns x rows points, (x0 + c * step, z0 + r * step), row-major, as a
-  // tile of `level` has them (sampleAtLevel's, bit for bit), in tile-sized blocks.
+  // tile of `level` has them (sampleAtLevel's, bit for bit), in tile-sized blocks of
+  // kGridBlock x kGridBlock points (a grid of whole blocks wastes none).
+  static constexpr int kGridBlock = 65;
   void sampleGrid(double x0, double z0, double step, int columns, int rows, int level, std::vector<double>& heights,
                   TileScratch& scratch) const;
 

@@ -76,7 +76,30 @@ const char* const kEveryFlag[] = {"seed", "terrain", "erosion", "width", "height
                                   "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "shadows", "fog-start",
                                   "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "hud", "hud-layout",
                                   "paused",
-                                  "settings"};
+                                  "settings", "export-heightmap", "export-area", "export-cell"};
+
+TEST(Settings, TheHeightmapExportIsDesktopFlagsNeverSaved) {
+  const ParsedSettings p = parseSettings({"--export-heightmap", "out.png", "--export-area", "1000,-2000.5,512",
+                                          "--export-cell", "8"}, ParseMode::Strict);
+  ASSERT_TRUE(p.ok()) << p.error;
+  EXPECT_EQ(p.settings.exportHeightmapPath, "out.png");
+  ASSERT_TRUE(p.settings.exportArea.has_value());
+  EXPECT_EQ(*p.settings.exportArea, glm::dvec3(1000.0, -2000.5, 512.0)) << "(x, z, size)";
+  EXPECT_EQ(p.settings.exportCell, 8.0);
+  EXPECT_EQ(Settings{}.exportCell, 4.0) << "the finest level's grid by default";
+  EXPECT_EQ(serializeSettings(p.settings).find("export"), std::string::npos) << "never persisted";
+  EXPECT_FALSE(usesSavedSettings(p.settings)) << "an automation run: the same on every machine";
+  const std::string bad = parseSettings({"--export-area", "1,2"}, ParseMode::Strict).error;
+  EXPECT_NE(bad.find("--export-area"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("X,Z,SIZE"), std::string::npos) << bad;
+  EXPECT_NE(parseSettings({"--export-cell", "-1"}, ParseMode::Strict).error.find("--export-cell"), std::string::npos);
+  const ParsedSettings page = parseSettings({"--export-heightmap=out.png", "--export-area=0,0,64", "--export-cell=8"},
+                                            ParseMode::Lenient);
+  EXPECT_TRUE(page.settings.exportHeightmapPath.empty());
+  EXPECT_FALSE(page.settings.exportArea.has_value());
+  ASSERT_EQ(page.warnings.size(), 3u);
+  EXPECT_NE(page.warnings[0].find("desktop"), std::string::npos) << page.warnings[0];
+}
 
 TEST(Settings, ErosionIsAPersistedSwitchOffByDefault) {
   EXPECT_FALSE(Settings{}.erosion);
