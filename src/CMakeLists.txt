@@ -2,6 +2,7 @@
 add_library(skyscape_core STATIC
   core/config/settings.cpp
   core/input/bindings.cpp
+  core/io/file_read.cpp
   core/io/file_write.cpp
   core/input/controls.cpp
   core/flight/aircraft_mesh.cpp

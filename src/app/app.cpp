@@ -192,10 +192,11 @@ void App::saveSettings() {
   std::string error;
   if (host_.storeSettings(settings_.settingsPath, serializeSettings(stored_), error)) {
     if (message_.rfind("Settings not saved", 0) == 0) message_.clear();
-  } else {
-    host_.warn("settings not saved: " + error);
+  } else if (error != saveError_) {  // a file that is no file fails every save alike: said once
+    host_.warn("settings not saved (kept for this run): " + error);
     say("Settings not saved: " + error);
   }
+  saveError_ = error;
 }
 
 void App::applyHud(const HudActions& actions) {

@@ -61,6 +61,7 @@ class App {
   Settings settings_;
   Settings stored_;      // what the settings file holds
   Settings panelBase_;   // settings_ as of the last save: the panel's edits since differ from it
+  std::string saveError_;  // why the last save failed ("" when it worked): the same one is said once
   SceneRenderer scene_;
   std::unique_ptr<TerrainPipeline> terrain_;
   ViewRange range_;

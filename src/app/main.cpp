@@ -1,31 +1,25 @@
 // Skyscape: open flight over an endless procedural world. Parses the settings (desktop flags
 // or the page's URL parameters, through one parser), then hands the frame loop to the platform.
-#include <cerrno>
+#include <cstddef>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/app.h"
 #include "core/config/settings.h"
 #include "core/input/input_script.h"
+#include "core/io/file_read.h"
 #include "platform/platform.h"
 
 namespace {
 
-// A script is input like a flag: a missing, unreadable or malformed one is a usage error.
+// A script is input like a flag: a missing, unreadable, oversized or malformed one, or one that
+// is no regular file (a FIFO, a device), is a usage error.
 bool readScript(const std::string& path, std::vector<sky::ScriptEvent>& events, std::string& error) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return error = "script '" + path + "' is a folder, not a file", false;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return error = "cannot read script file '" + path + "': " + std::strerror(errno), false;
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return error = "cannot read script file '" + path + "'", false;
-  sky::ScriptParseResult result = sky::parseInputScript(text.str());
+  constexpr std::size_t kMaxScriptBytes = std::size_t{16} << 20;  // far more than any script; /dev/zero is no script
+  std::string text;
+  if (!sky::readFile(path, "script file", kMaxScriptBytes, text, error)) return false;
+  sky::ScriptParseResult result = sky::parseInputScript(text);
   if (!result.ok()) return error = path + ": " + result.error, false;
   events = std::move(result.events);
   return true;

@@ -1,16 +1,16 @@
 // Desktop platform: a GLFW window with an OpenGL 3.3 core context (epoxy loads the
 // functions), and a host that writes files: settings in the user's config folder, PNGs.
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>  // PNG screenshots (encoded in memory, written by writeFile)
 
+#include "core/io/file_read.h"
 #include "core/io/file_write.h"
 #include "platform/glfw_window.h"
 
@@ -104,12 +104,16 @@ class DesktopHost final : public Host {
   void fatal(const std::string& message) override { std::fprintf(stderr, "skyscape: %s\n", message.c_str()); }
   void firstFrameShown() override {}
 
+  // None saved yet is no news; one that cannot be read (a FIFO, a device, too large) is a
+  // warning, and the defaults are used, as for a malformed one.
   std::string loadSettings(const std::string& path) override {
-    std::ifstream in(settingsFile(path));
-    if (!in) return {};
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    constexpr std::size_t kMaxSettingsBytes = std::size_t{1} << 20;  // a few hundred bytes is usual
+    const std::filesystem::path file = settingsFile(path);
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec) && !ec) return {};  // a dangling link too: the save creates its target
+    std::string text, error;
+    if (!readFile(file.string(), "settings file", kMaxSettingsBytes, text, error)) warn(error + "; using the defaults");
+    return text;
   }
 
   bool storeSettings(const std::string& path, const std::string& text, std::string& error) override {

@@ -11,6 +11,7 @@
 // the clock). OUT (default build/native/e2e) receives desktop.png, the stats files and one log per
 // test (command lines, exit codes, stdout and stderr).
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { desktopHooks, desktopOptions, expectExit, runFrames, runUntilLoaded } from './desktop.mjs';
@@ -788,6 +789,103 @@ test('w. the sky follows --time from noon to dusk, and a climb bakes the air aga
   const again = await climbed('air-climb-again');
   assert.equal(again.airBakes, climb.airBakes, 'the second run baked a different number of times');
   assert.equal(again.airAltitude, climb.airAltitude, 'the second run\'s tables are for another altitude');
+});
+
+// Files named on the command line are read only when they are regular files of a sane size: a
+// FIFO would block before any window opens, a device such as /dev/zero would be read without end.
+const FRAMES_2 = ['--width', '64', '--height', '64', '--view', '1024', '--dt', '0.05', '--frames', '2'];
+const makeFifo = (file) => execFileSync('mkfifo', [file]);
+
+test('special-script: a script that is a device, a FIFO or over 16 MiB is a usage error naming it', async (t) => {
+  const fifo = path.join(t.out, 'script-pipe.txt');
+  const big = path.join(t.out, 'script-big.txt');
+  fs.rmSync(fifo, { force: true });
+  makeFifo(fifo);
+  fs.writeFileSync(big, '');
+  fs.truncateSync(big, 17 * 1024 * 1024);  // sparse: costs no disk
+  for (const [script, why] of [['/dev/zero', /not a regular file/], [fifo, /not a regular file/], [big, /larger than 16 MiB/]]) {
+    const result = await t.run(['--script', script, ...FRAMES_2]);
+    t.note(`${script}: exit ${result.code}, "${firstLine(result.stderr)}"`);
+    expectExit(result, 2, `--script ${script}`);
+    assert.ok(firstLine(result.stderr).includes(script), `stderr's first line does not name ${script}`);
+    assert.match(firstLine(result.stderr), why);
+  }
+  fs.rmSync(big);
+  fs.rmSync(fifo);  // nothing that later reads OUT should find a FIFO there
+});
+
+/* A run of 20 frames that presses H twice (two saves of the HUD's layout) with these settings; resolves to the run. */
+async function pressHTwice(t, name, settings) {
+  const script = path.join(t.out, 'press-h-twice.txt');
+  fs.writeFileSync(script, '0.1 press H\n0.15 release H\n0.3 press H\n0.35 release H\n');
+  const result = await t.run(['--width', '640', '--height', '360', '--msaa', 'off', '--view', '1024', '--dt', String(1 / 30),
+    '--settings', settings, '--script', script, '--frames', '20']);
+  t.note(`${name}: exit ${result.code}, ${result.stderr.trim() ? `"${result.stderr.trim().split('\n').join(' | ')}"` : 'nothing on stderr'}`);
+  expectExit(result, 0, name);
+  return result;
+}
+
+const warningsNaming = (stderr, file) => stderr.split('\n').filter((line) => /warning/.test(line) && line.includes(file));
+
+test('special-settings: settings that link to a device, a FIFO or a huge file are a warning, the defaults are used and a save leaves them as they are', async (t) => {
+  const dir = path.join(t.out, 'special-settings');
+  fs.rmSync(dir, { recursive: true, force: true });
+  fs.mkdirSync(dir);
+  const pipe = path.join(dir, 'pipe');
+  makeFifo(pipe);
+  const huge = path.join(dir, 'huge.ini');
+  fs.writeFileSync(huge, '');
+  fs.truncateSync(huge, 2 * 1024 * 1024);
+  const readWarning = (result, settings) => {
+    const lines = warningsNaming(result.stderr, settings).filter((line) => /cannot read settings file/.test(line));
+    assert.equal(lines.length, 1, `not one warning that ${settings} cannot be read`);
+    assert.match(lines[0], /defaults/, 'the warning does not say the defaults are used');
+  };
+  // Through links, as a hostile settings.ini would be. Only the FIFO is saved to: a device
+  // (/dev/null) is what a failed fix would replace.
+  for (const [target, name] of [['/dev/zero', 'zero'], [huge, 'huge']]) {
+    const settings = path.join(dir, `${name}-settings.ini`);
+    fs.symlinkSync(target, settings);
+    const result = await t.run(['--settings', settings, ...FRAMES_2]);
+    t.note(`${name}: exit ${result.code}, "${firstLine(result.stderr)}"`);
+    expectExit(result, 0, `--settings linked to ${target}`);
+    readWarning(result, settings);
+  }
+  const settings = path.join(dir, 'fifo-settings.ini');
+  fs.symlinkSync(pipe, settings);
+  const result = await pressHTwice(t, 'settings-fifo', settings);
+  readWarning(result, settings);
+  const unsaved = warningsNaming(result.stderr, settings).filter((line) => /not saved/.test(line));
+  assert.equal(unsaved.length, 1, `two saves to a FIFO are not one "not saved" warning: ${unsaved.length}`);
+  assert.match(unsaved[0], /not a regular file/);
+  assert.ok(fs.lstatSync(settings).isSymbolicLink(), `${settings} is no longer a link`);
+  assert.ok(fs.lstatSync(pipe).isFIFO(), 'a save replaced the FIFO with a file');
+  fs.rmSync(dir, { recursive: true });
+});
+
+test('settings-links: a save through a dangling settings link creates its target, links that loop are refused by name', async (t) => {
+  const dir = path.join(t.out, 'settings-links');
+  fs.rmSync(dir, { recursive: true, force: true });
+  fs.mkdirSync(path.join(dir, 'config'), { recursive: true });
+  fs.mkdirSync(path.join(dir, 'elsewhere'));
+  // Relative: read from the link's folder, not the binary's current one.
+  const dangling = path.join(dir, 'config', 'settings.ini');
+  const real = path.join(dir, 'elsewhere', 'real.ini');
+  fs.symlinkSync(path.join('..', 'elsewhere', 'real.ini'), dangling);
+  await pressHTwice(t, 'settings-dangling', dangling);
+  assert.ok(fs.lstatSync(dangling).isSymbolicLink(), 'the dangling link was replaced by a file');
+  assert.ok(fs.existsSync(real), `the link's target ${real} was not created`);
+  assert.match(fs.readFileSync(real, 'utf8'), /^hud-layout=/m, 'the target does not hold the HUD layout');
+
+  const loop = path.join(dir, 'loop.ini');
+  const other = path.join(dir, 'loop-back.ini');
+  fs.symlinkSync('loop-back.ini', loop);
+  fs.symlinkSync('loop.ini', other);
+  const result = await pressHTwice(t, 'settings-loop', loop);
+  const unsaved = warningsNaming(result.stderr, loop).filter((line) => /not saved/.test(line));
+  assert.equal(unsaved.length, 1, `not one "not saved" warning naming ${loop}`);
+  assert.match(unsaved[0], /loop/);
+  assert.ok(fs.lstatSync(loop).isSymbolicLink() && fs.lstatSync(other).isSymbolicLink(), 'a link of the loop was replaced');
 });
 
 // ---- Runner ------------------------------------------------------------------------------------

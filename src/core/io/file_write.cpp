@@ -40,6 +40,23 @@ bool writeTo(const std::string& path, int flags, std::string_view bytes, bool sy
   return ok;
 }
 
+// Where `path`'s chain of symbolic links ends (`path` itself when it is none): a name that may
+// not exist yet (a dangling link's target, created by the save). False for a loop.
+bool linkTarget(const std::string& path, std::string& target, std::string& error) {
+  namespace fs = std::filesystem;
+  constexpr int kMaxLinks = 40;  // Linux's own limit: more is a loop
+  fs::path at = path;
+  for (int links = 0; links <= kMaxLinks; ++links) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(at, ec))) return target = at.string(), true;
+    const fs::path next = fs::read_symlink(at, ec);
+    if (ec) return error = "cannot write '" + path + "' (readlink): " + ec.message(), false;
+    at = at.parent_path() / next;  // a relative link is read from its own folder ("/" keeps an absolute one)
+  }
+  error = "cannot write '" + path + "': its symbolic links form a loop";
+  return false;
+}
+
 }  // namespace
 
 bool writeFile(const std::string& path, std::string_view bytes, std::string& error) {
@@ -47,25 +64,27 @@ bool writeFile(const std::string& path, std::string_view bytes, std::string& err
 }
 
 bool replaceFile(const std::string& path, std::string_view bytes, std::string& error) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::path target = path;
-  if (fs::is_symlink(target, ec)) {  // write through the links, to the file they end at
-    const fs::path real = fs::weakly_canonical(target, ec);
-    if (!ec) target = real;
-  }
+  std::string target;
+  if (!linkTarget(path, target, error)) return false;
   struct stat old {};
-  const mode_t mode = ::stat(target.c_str(), &old) == 0 ? (old.st_mode & 07777) : 0644;  // keep 0600 a 0600
+  if (::lstat(target.c_str(), &old) != 0 && errno != ENOENT) return error = why(target, "stat"), false;
+  // Only a file is replaced: a rename over a FIFO or a device (/dev/null) would turn it into one.
+  if (old.st_mode != 0 && !S_ISREG(old.st_mode)) {
+    const std::string what = target == path ? "it" : "its link's target '" + target + "'";
+    error = "cannot write '" + path + "': " + what + " is not a regular file, so it is left as it is";
+    return false;
+  }
+  const mode_t mode = old.st_mode != 0 ? (old.st_mode & 07777) : 0644;  // keep 0600 a 0600
   // One temporary name per process and save: two instances never share one.
   static std::atomic<unsigned> counter{0};
-  const std::string partial = target.string() + ".partial-" + std::to_string(::getpid()) + "-" +
+  const std::string partial = target + ".partial-" + std::to_string(::getpid()) + "-" +
                               std::to_string(counter.fetch_add(1));
   if (!writeTo(partial, O_CREAT | O_EXCL, bytes, true, error, mode)) {
     ::unlink(partial.c_str());
     return false;
   }
-  if (std::rename(partial.c_str(), target.string().c_str()) != 0) {
-    error = why(target.string(), "rename");
+  if (std::rename(partial.c_str(), target.c_str()) != 0) {
+    error = why(target, "rename");
     ::unlink(partial.c_str());
     return false;
   }

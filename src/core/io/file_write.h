@@ -15,7 +15,9 @@ bool writeFile(const std::string& path, std::string_view bytes, std::string& err
 // Replaces `path` with `bytes` all at once: written to a temporary file of its own beside
 // the target, synced, then renamed over it, so a failure (a full disk) keeps the old file
 // whole. Symbolic links are written through: the file they end at is replaced (keeping its
-// permissions), the links stay.
+// permissions), or created where a link dangles (read from the link's folder), and the links
+// stay. Refused, with nothing written: a target that is not a regular file (a FIFO, a device
+// such as /dev/null, a folder), and links that form a loop.
 bool replaceFile(const std::string& path, std::string_view bytes, std::string& error);
 
 }  // namespace sky

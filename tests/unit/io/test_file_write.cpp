@@ -1,10 +1,14 @@
-// Writes that fail say so, and a failed replacement keeps the old file whole.
+// Writes that fail say so, a failed replacement keeps the old file whole, and a replacement
+// goes through symbolic links to a file, never over a FIFO or a device.
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,6 +83,60 @@ TEST_F(FileWrite, ReplacingThroughASymlinkKeepsTheLink) {
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_EQ(readAll(real), "new\n");
 }
+
+TEST_F(FileWrite, ADanglingSymlinkGetsItsTargetCreated) {
+  // settings.ini -> ../elsewhere/real.ini, read from the link's folder (not the current one).
+  fs::create_directories(dir_ / "config");
+  fs::create_directories(dir_ / "elsewhere");
+  const fs::path link = dir_ / "config" / "settings.ini", real = dir_ / "elsewhere" / "real.ini";
+  fs::create_symlink(fs::path("..") / "elsewhere" / "real.ini", link);
+  std::string error;
+  ASSERT_TRUE(replaceFile(link.string(), "seed=7\n", error)) << error;
+  EXPECT_TRUE(fs::is_symlink(link)) << "the link was replaced by a file";
+  EXPECT_EQ(readAll(real), "seed=7\n");
+  // A chain of links ends at the same file.
+  fs::create_symlink(link, dir_ / "chain.ini");
+  ASSERT_TRUE(replaceFile((dir_ / "chain.ini").string(), "seed=8\n", error)) << error;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "chain.ini"));
+  EXPECT_EQ(readAll(real), "seed=8\n");
+}
+
+TEST_F(FileWrite, SymlinksThatLoopAreRefusedAndKept) {
+  const fs::path a = dir_ / "a.ini", b = dir_ / "b.ini";
+  fs::create_symlink("b.ini", a);
+  fs::create_symlink("a.ini", b);
+  std::string error;
+  EXPECT_FALSE(replaceFile(a.string(), "seed=7\n", error));
+  EXPECT_NE(error.find(a.string()), std::string::npos) << error;
+  EXPECT_NE(error.find("loop"), std::string::npos) << error;
+  EXPECT_TRUE(fs::is_symlink(a) && fs::is_symlink(b)) << "a link was replaced by a file";
+}
+
+#ifndef __EMSCRIPTEN__  // mkfifo: a FIFO stands in for a device (/dev/null), which a test must not risk
+
+bool isFifo(const fs::path& p) {
+  struct stat s {};
+  return ::lstat(p.c_str(), &s) == 0 && S_ISFIFO(s.st_mode);
+}
+
+TEST_F(FileWrite, AFifoIsLeftAsItIsThroughALinkOrNot) {
+  const fs::path fifo = dir_ / "pipe", link = dir_ / "settings.ini";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0) << std::strerror(errno);
+  fs::create_symlink("pipe", link);
+  for (const fs::path& p : {fifo, link}) {
+    std::string error;
+    EXPECT_FALSE(replaceFile(p.string(), "seed=7\n", error)) << p;
+    EXPECT_NE(error.find(p.string()), std::string::npos) << error;
+    EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
+    EXPECT_TRUE(isFifo(fifo)) << "the FIFO was replaced by a file, saving through " << p;
+    EXPECT_TRUE(fs::is_symlink(link));
+  }
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_TRUE(entry.path() == fifo || entry.path() == link) << "left behind: " << entry.path();
+  }
+}
+
+#endif
 
 }  // namespace
 }  // namespace sky
