@@ -19,7 +19,8 @@ const DEFAULT_DIR = path.join(REPO_ROOT, 'build', 'web', 'dist');
 
 // serve-static (with send) maps request paths to files, answers ranges, HEAD, ETag and
 // If-Modified-Since, and refuses malformed or escaping paths (400, 403); finalhandler writes
-// the error pages. What is ours: the headers below, the request-target checks and symlinks.
+// the error pages. What is ours: the headers below, the request-target checks, symlinks and
+// what is neither a file nor a folder.
 
 const MIME_TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -94,17 +95,23 @@ function fileFor(root, pathname) {
 
 const isInside = (realRoot, real) => real === realRoot || real.startsWith(realRoot + path.sep);
 
-/* Whether file (or, for a folder, its index.html) is a symlink, or inside one, that leads out of realRoot. */
-async function leavesRoot(realRoot, file) {
+/*
+ * Whether file (or, for a folder, its index.html) is to be answered as not there: a symlink, or
+ * inside one, that leads out of realRoot, or neither a file nor a folder (a FIFO, a device, a
+ * socket: opening a FIFO waits for a writer, and each such wait holds one of libuv's few threads).
+ */
+async function refused(realRoot, file) {
   for (const candidate of [file, path.join(file, 'index.html')]) {
     let real;
+    let stats;
     try {
       real = await fs.promises.realpath(candidate);
+      stats = await fs.promises.stat(real);  // stat opens nothing
     } catch {
       return false;  // not there (or not readable): serve-static answers that
     }
     if (!isInside(realRoot, real)) return true;
-    if (!(await fs.promises.stat(real)).isDirectory()) return false;
+    if (!stats.isDirectory()) return !stats.isFile();
   }
   return false;
 }
@@ -154,9 +161,9 @@ function handler(root, isolation, log) {
       }
       req.url = target;
       const file = fileFor(root, target.split('?')[0]);
-      const checked = file === null ? Promise.resolve(false) : leavesRoot(realRoot, file);
-      checked.then((leaves) => {
-        if (leaves) done(httpError(404));  // a symlink to elsewhere: as if it were not there
+      const checked = file === null ? Promise.resolve(false) : refused(realRoot, file);
+      checked.then((refuse) => {
+        if (refuse) done(httpError(404));  // a symlink to elsewhere, a FIFO: as if it were not there
         else serve(req, res, done);
       }).catch(done);
     } catch (e) {

@@ -15,7 +15,7 @@
 // and the server's start have safety-net timeouts (5 s and 10 s, x SKYSCAPE_E2E_TIMEOUT_SCALE).
 // Ends with one line: "server e2e: N passed, M failed" (exit 1 if M > 0).
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import crypto from 'node:crypto';
 import fs from 'node:fs';
 import net from 'node:net';
@@ -64,6 +64,11 @@ function makeFolders() {
   fs.symlinkSync(path.join(outside, 'index.html'), path.join(served, 'trap', 'index.html'));
   fs.symlinkSync('index.html', path.join(served, 'inside-link.html'));
   fs.writeFileSync(path.join(served, '.env'), `${SECRET}\n`);  // dotfiles are not served
+  // Neither files nor folders: a FIFO (opening it waits for a writer), a link to it, a folder whose index.html is one.
+  execFileSync('mkfifo', [path.join(served, 'pipe.txt')]);
+  fs.symlinkSync('pipe.txt', path.join(served, 'link-pipe.txt'));
+  fs.mkdirSync(path.join(served, 'pipes'));
+  execFileSync('mkfifo', [path.join(served, 'pipes', 'index.html')]);
   return { base, served };
 }
 
@@ -356,6 +361,14 @@ cases('symlinks: a link out of the folder is refused, one inside it is served', 
     { method: 'HEAD', target: '/link-out.txt' },
     { name: 'GET /link-out.txt with a Range', target: '/link-out.txt', headers: ['Range: bytes=0-5'] }),
   ...each(servesIndex(), { target: '/inside-link.html', note: 'symlink inside the folder is served' }),
+]);
+
+// More requests for a FIFO than libuv has threads (4): once they all waited, so did every file.
+cases('special: a FIFO, a link to one or a folder whose index.html is one is not there, and never waited on', [
+  ...each(status(404), ...Array.from({ length: 5 }, (_, i) => ({ target: '/pipe.txt', note: `a FIFO, request ${i + 1}` })),
+    { method: 'HEAD', target: '/pipe.txt' }, { name: 'GET /pipe.txt with a Range', target: '/pipe.txt', headers: ['Range: bytes=0-5'] },
+    { target: '/link-pipe.txt', note: 'a symlink to a FIFO' }, { target: '/pipes/', note: 'its index.html is a FIFO' },
+    { target: '/pipes', note: 'the same folder, no slash' }, { target: '/pipes/index.html', note: 'a FIFO named index.html' }),
 ]);
 
 cases('dotfiles: are not served', each(status(403, 404), { target: '/.env', note: 'a dotfile' },
