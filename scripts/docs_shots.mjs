@@ -29,6 +29,12 @@ export const SHOTS = [
   { name: 'range', flags: { seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 15 } },
   // A coastal plain south-west of that range, low hills and the range behind.
   { name: 'plain', flags: { seed: 1, pos: '-70000,250,-16000', heading: 318, time: 15.5 } },
+  // Erosion (--erosion on) and without: the range at noon from its southern foothills, and a
+  // valley below its flank in the afternoon sun, low over the valley floor.
+  { name: 'range-noon', flags: { seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 12, erosion: 'off' } },
+  { name: 'range-noon-eroded', flags: { seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 12, erosion: 'on' } },
+  { name: 'valley', flags: { seed: 1, pos: '-58000,1500,-19000', heading: 300, time: 17, erosion: 'off' } },
+  { name: 'valley-eroded', flags: { seed: 1, pos: '-58000,1500,-19000', heading: 300, time: 17, erosion: 'on' } },
   // The original design's hills: the lake east of the origin, snow on the tops.
   { name: 'classic', flags: { terrain: 'classic', seed: 1, pos: '0,150,0', heading: 0, time: 15.5 } },
 ];

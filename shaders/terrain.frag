@@ -40,15 +40,18 @@ vec3 sand(float h) {
 // Five octaves of noise over the ground, cells from 8 m down to 0.3 m, each faded out as its
 // cells near two pixels (`footprint`: metres a pixel covers) and all by `fade`: the first two
 // octaves' value (coarse), the other three's (fine), and the slope of a bump field whose height
-// is in proportion to each octave's cell size (per metre, world x and z).
+// is in proportion to each octave's cell size (per metre, world x and z); and the 1.6 m and 0.7 m
+// octaves alone, for the shapes cut out of them.
 struct Detail {
   float coarse, fine;
   vec2 slope;
+  float clump, clumpWeight;  // the 1.6 m octave alone, and how much of it is left
+  float grain, grainWeight;  // the 0.7 m octave alone, likewise
 };
 
 Detail groundDetail(vec2 wave, float footprint, float fade) {
   const uint cells = 512u;
-  Detail d = Detail(0.0, 0.0, vec2(0.0));
+  Detail d = Detail(0.0, 0.0, vec2(0.0), 0.0, 0.0, 0.0, 0.0);
   vec2 p = wave * (float(cells) / uWavePeriod), axis = vec2(1.0, 0.0);
   float cell = uWavePeriod / float(cells);
   for (int k = 0; k < 5; ++k) {
@@ -57,6 +60,13 @@ Detail groundDetail(vec2 wave, float footprint, float fade) {
     vec3 n = gradientNoise(p, cells, uint(k) + 1u);
     if (k < 2) d.coarse += w * n.x * (k == 0 ? 0.65 : 0.35);
     else d.fine += w * n.x * 0.4;
+    if (k == 2) {
+      d.clump = n.x;
+      d.clumpWeight = w;
+    } else if (k == 3) {
+      d.grain = n.x;
+      d.grainWeight = w;
+    }
     d.slope += w * fromOctave(n.yz, axis);
     p = nextOctave(mod(p, float(cells)));
     axis = nextOctave(axis) * 0.4472136;
@@ -122,6 +132,26 @@ void main() {
                         sandy * 0.25 * d.fine + snow * 0.06 * d.fine;
       albedo *= 1.0 + variation;
       albedo.r *= 1.0 + 0.25 * plants * d.coarse;  // drier-looking patches among the plants
+      // Crisp structure at the scale of metres: the 1.6 m and 0.7 m octaves cut at a level, their
+      // edge about a pixel wide (the noise changes by about 1.4 a cell), so tufts and stones stay
+      // sharp up close and fade into the mottling as their cells shrink towards two pixels.
+      float clumpEdge = max(0.9 * footprint / 1.6, 0.04), grainEdge = max(0.9 * footprint / 0.72, 0.04);
+      // Shrubs stand in clumps of a few metres among the grass (more where the land is wet),
+      // darker and with a crisp edge.
+      float shrubEdge = max(0.9 * footprint / 3.6, 0.04);
+      float shrub = smoothstep(0.3 - 0.45 * vMoisture - shrubEdge, 0.3 - 0.45 * vMoisture + shrubEdge, d.coarse);
+      albedo = mix(albedo, albedo * vec3(0.55, 0.68, 0.5), plants * fade * shrub);
+      // Plants grow in tufts with bare soil between them, more of it where the land is dry.
+      float bare = 1.0 - smoothstep(-clumpEdge, clumpEdge, d.clump + 0.55 * vMoisture - 0.05);
+      float tips = smoothstep(0.25 - grainEdge, 0.25 + grainEdge, d.grain);
+      vec3 soil = vec3(0.30, 0.24, 0.16) * (1.0 + 0.3 * d.coarse);
+      albedo = mix(albedo, soil, plants * d.clumpWeight * bare * 0.85);
+      albedo *= 1.0 + plants * d.grainWeight * (0.22 * tips - 0.12 * (1.0 - tips)) * (1.0 - bare);
+      // Rock breaks into stones: pale faces where the clumps rise, dark cracks where the grain
+      // crosses zero.
+      float stones = smoothstep(0.3 - clumpEdge, 0.3 + clumpEdge, d.clump);
+      float crack = 1.0 - smoothstep(0.5 * grainEdge, 0.08 + grainEdge, abs(d.grain));
+      albedo *= 1.0 + rock * (0.18 * d.clumpWeight * stones - 0.4 * d.grainWeight * crack);
       float bump = 0.12 * plants + 0.35 * rock + 0.06 * sandy + 0.05 * snow;
       n = normalize(n - bump * vec3(d.slope.x, 0.0, d.slope.y));
     }
