@@ -14,6 +14,7 @@
 
 #include "core/terrain/terrain.h"
 #include "core/terrain/terrain_colour.h"
+#include "support/gradient_check.h"
 #include "support/mesh_surface.h"
 
 namespace sky {
@@ -104,20 +105,9 @@ TEST(Continents, GradientMatchesCentralDifferences) {
   // Up to the mountains' crests (a crease on purpose, which these points miss), the gradient is
   // the exact derivative of the height, the damping's share included. The difference quotient
   // with a 1 mm step is good to about 1e-6 here; measured worst 1e-6 over 200 000 points.
-  const Terrain terrain(42, continentsParams());
-  const double e = 1e-3;
-  double worst = 0.0;
-  int steep = 0;
-  for (int i = 0; i < 3000; ++i) {
-    const double x = -300000.0 + i * 211.37, z = 200000.0 - i * 157.93;
-    const NoiseSample s = terrain.sample(x, z);
-    const double gx = (terrain.heightAt(x + e, z) - terrain.heightAt(x - e, z)) / (2 * e);
-    const double gz = (terrain.heightAt(x, z + e) - terrain.heightAt(x, z - e)) / (2 * e);
-    worst = std::max({worst, std::fabs(gx - s.ddx), std::fabs(gz - s.ddz)});
-    steep += std::hypot(s.ddx, s.ddz) > 0.5;
-  }
-  EXPECT_LT(worst, 1e-4);
-  EXPECT_GT(steep, 30) << "the sample reaches steep ground, where the damping acts";
+  const GradientCheck c = checkGradient(Terrain(42, continentsParams()), 3000);
+  EXPECT_LT(c.worst, 1e-4);
+  EXPECT_GT(c.steep, 30) << "the sample reaches steep ground, where the damping acts";
 }
 
 TEST(Continents, HeightsAreSmoothAndTheGradientExact1e8MetresOut) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/terrain/terrain.h"
+#include "support/gradient_check.h"
 #include "support/mesh_surface.h"
 
 namespace sky {
@@ -96,21 +97,10 @@ TEST(Erosion, ChangesTheContinentsSlopesButNotTheSeaOrClassic) {
 TEST(Erosion, GradientMatchesCentralDifferences) {
   // Each corner's direction and depth are its own constants, so the gradient is the blend's exact
   // derivative: a difference quotient with a 1 mm step agrees, on steep ground too.
-  const Terrain terrain(42, erodedParams());
-  const double e = 1e-3;
-  double worst = 0.0;
-  int steep = 0;
-  for (int i = 0; i < 1500; ++i) {
-    const double x = -300000.0 + i * 211.37, z = 200000.0 - i * 157.93;
-    const NoiseSample s = terrain.sample(x, z);
-    const double gx = (terrain.heightAt(x + e, z) - terrain.heightAt(x - e, z)) / (2 * e);
-    const double gz = (terrain.heightAt(x, z + e) - terrain.heightAt(x, z - e)) / (2 * e);
-    worst = std::max({worst, std::fabs(gx - s.ddx), std::fabs(gz - s.ddz)});
-    steep += std::hypot(s.ddx, s.ddz) > 0.5;
-  }
-  std::printf("worst gradient error %.2g (%d of 1500 points steeper than 0.5)\n", worst, steep);
-  EXPECT_LT(worst, 1e-4);
-  EXPECT_GT(steep, 15);
+  const GradientCheck c = checkGradient(Terrain(42, erodedParams()), 1500);
+  std::printf("worst gradient error %.2g (%d of 1500 points steeper than 0.5)\n", c.worst, c.steep);
+  EXPECT_LT(c.worst, 1e-4);
+  EXPECT_GT(c.steep, 15);
 }
 
 TEST(Erosion, TileVerticesAreTheirLevelsHeightsAndTheParentsForTheMorph) {
