@@ -21,6 +21,9 @@ constexpr double kShoreFrom = 0.0, kShoreTo = 20.0;
 // The phasor's blend is normalised softly: |(c, s)|^2 + kSoft, so two cells out of phase fade
 // smoothly instead of dividing by zero.
 constexpr double kSoft = 0.04;
+// Sediment lies on ground flatter than kSedimentFlatTo (none from kSedimentSlopeTo), from
+// kSedimentBelowFrom to kSedimentBelowTo metres below the land around it.
+constexpr double kSedimentFlatTo = 0.03, kSedimentSlopeTo = 0.1, kSedimentBelowFrom = 20.0, kSedimentBelowTo = 150.0;
 // What colourCrease divides by: each octave's depth on a typical slope.
 constexpr double kTypicalSlope = 0.3;
 
@@ -133,6 +136,7 @@ const ErosionCell& Erosion::cell(const Continents& world, int j, ErosionWindow* 
     cell.acrossZ = gx / steer;
   }
   const double slope = std::sqrt(land.ddx * land.ddx + land.ddz * land.ddz);
+  cell.land = land.value;
   cell.depth = o.depth * std::min(slope, kSlopeCap) * ramp(slope, kRunFrom, kRunTo) * ramp(land.value, kShoreFrom, kShoreTo);
   cell.ready = true;
   return cell;
@@ -153,7 +157,7 @@ ErosionSample Erosion::octaveAt(const Continents& world, int j, ErosionWindow* w
   // and the depth's weighted sum: where it is 0 (flat ground, the sea) the octave is 0.
   const ErosionCell* corner[3] = {nullptr, nullptr, nullptr};
   double weight[3], weightX[3], weightZ[3];
-  double a = 0.0, ax = 0.0, az = 0.0, weights = 0.0, wx = 0.0, wz = 0.0;
+  double a = 0.0, ax = 0.0, az = 0.0, weights = 0.0, wx = 0.0, wz = 0.0, land = 0.0;
   for (int m = 0; m < 3; ++m) {
     const double f = kReach - du[m] * du[m] - dv[m] * dv[m];
     if (f <= 0.0) continue;
@@ -162,6 +166,7 @@ ErosionSample Erosion::octaveAt(const Continents& world, int j, ErosionWindow* w
     weight[m] = f * f * f;
     weightX[m] = slope * du[m];
     weightZ[m] = slope * dv[m];
+    land += weight[m] * corner[m]->land;
     a += weight[m] * corner[m]->depth;
     ax += weightX[m] * corner[m]->depth;
     az += weightZ[m] * corner[m]->depth;
@@ -169,7 +174,7 @@ ErosionSample Erosion::octaveAt(const Continents& world, int j, ErosionWindow* w
     wx += weightX[m];
     wz += weightZ[m];
   }
-  if (a == 0.0) return {};
+  if (a == 0.0) return {0.0, 0.0, 0.0, land / weights};
   // Each corner's stripes as a phasor (c, s), with their gradients.
   double c = 0.0, cx = 0.0, cz = 0.0, s = 0.0, sx = 0.0, sz = 0.0;
   for (int m = 0; m < 3; ++m) {
@@ -206,7 +211,12 @@ ErosionSample Erosion::octaveAt(const Continents& world, int j, ErosionWindow* w
   out.value = depth * profile;
   out.ddx = depthX * profile + depth * (stripeX * perTwoRoots);
   out.ddz = depthZ * profile + depth * (stripeZ * perTwoRoots);
+  out.surroundings = land * perWeight;
   return out;
+}
+
+double Erosion::colourSediment(double height, double slope, double surroundings) {
+  return ramp(surroundings - height, kSedimentBelowFrom, kSedimentBelowTo) * (1.0 - ramp(slope, kSedimentFlatTo, kSedimentSlopeTo));
 }
 
 double Erosion::colourCrease(double sum, int octaves) {

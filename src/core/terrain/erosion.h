@@ -36,6 +36,7 @@ struct ErosionCell {
   double x = 0.0, z = 0.0;
   double acrossX = 1.0, acrossZ = 0.0;
   double depth = 0.0;
+  double land = 0.0;   // the land's height at the corner, metres
   bool ready = false;  // computed when a point first needs it
 };
 
@@ -47,9 +48,11 @@ struct ErosionWindow {
   std::vector<ErosionCell> cells;
 };
 
-// One octave's share at a point: metres and gradient.
+// One octave's share at a point: metres and gradient; and the weighted mean of its corners'
+// land heights (metres), the ground around the point at the octave's scale, for the colours.
 struct ErosionSample {
   double value = 0.0, ddx = 0.0, ddz = 0.0;
+  double surroundings = 0.0;
 };
 
 class Erosion {
@@ -83,6 +86,10 @@ class Erosion {
   // The colours' reading of a point's first `octaves` erosion octaves: their sum over the deepest
   // they could be, in [-1, 1] (-1: the bed of a gully on a steep slope; 0: flat ground).
   static double colourCrease(double sum, int octaves);
+  // Where sediment lies, 0..1: flat ground (`slope`) well below the land around it
+  // (`surroundings`, octave 0's: within about 3 km), a valley's floor rather than a plain's or a
+  // summit's.
+  static double colourSediment(double height, double slope, double surroundings);
 
  private:
   struct Octave {

@@ -95,7 +95,8 @@ std::uint8_t toByte(float v) {
 // erosion's crease where the world is eroded.
 glm::vec3 continentsTint(const TileScratch& s, std::size_t i, bool eroded) {
   const glm::vec3 n = normalFromGradient(s.tintDdx[i], s.tintDdz[i]);
-  return continentsLandColour(static_cast<float>(s.tintValue[i]), 1.0f - n.y, s.moisture[i], eroded ? s.crease[i] : 0.0f);
+  return continentsLandColour(static_cast<float>(s.tintValue[i]), 1.0f - n.y, s.moisture[i], eroded ? s.crease[i] : 0.0f,
+                              eroded ? s.sediment[i] : 0.0f);
 }
 
 }  // namespace
@@ -330,15 +331,17 @@ void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, 
   // The tile's last vertex is origin + cells * step, as below.
   erosion_.prepare(origin.x, origin.z, origin.x + cells * step, origin.z + cells * step, octaves, s.erosionCells.data());
   s.crease.resize(static_cast<std::size_t>(n) * n);
+  s.sediment.resize(static_cast<std::size_t>(n) * n);
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
       // The points sampleContinentsTile sampled; each height gets its own level's octaves, in order
       // (Erosion::sample).
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       const double x = origin.x + c * step, z = origin.z + r * step;
-      double crease = 0.0;
+      double crease = 0.0, surroundings = s.tintValue[i];
       for (int j = 0; j < octaves; ++j) {
         const ErosionSample e = erosion_.octaveAt(continents_, j, s.erosionCells.data(), x, z);
+        if (j == 0) surroundings = e.surroundings;
         s.value[i] += e.value;
         s.ddx[i] += e.ddx;
         s.ddz[i] += e.ddz;
@@ -355,6 +358,8 @@ void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, 
         }
       }
       s.crease[i] = static_cast<float>(Erosion::colourCrease(crease, tint));
+      s.sediment[i] = static_cast<float>(
+          Erosion::colourSediment(s.tintValue[i], std::sqrt(s.tintDdx[i] * s.tintDdx[i] + s.tintDdz[i] * s.tintDdz[i]), surroundings));
     }
   }
 }

@@ -103,6 +103,7 @@ struct TileScratch {
   std::vector<float> moisture;
   std::vector<double> coarseValue;  // continents: the next level's height (before it is a float)
   std::vector<float> crease;        // eroded continents: the colours' crease (Erosion::colourCrease)
+  std::vector<float> sediment;      // eroded continents: the colours' sediment (Erosion::colourSediment)
   std::vector<ErosionWindow> erosionCells;  // eroded continents: each erosion octave's cells for the tile
   std::vector<ContinentsBlock> continentsBlock;  // one: the points in flight (Continents::sampleBlock)
 };

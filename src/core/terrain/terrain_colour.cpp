@@ -62,7 +62,7 @@ float continentsSnow(float h, float steepness, float moisture, float crease) {
   return glm::smoothstep(snowLine, snowLine + 150.0f, h) * (1.0f - glm::smoothstep(steepFrom, steepTo, steepness));
 }
 
-glm::vec3 continentsLandColour(float h, float steepness, float moisture, float crease) {
+glm::vec3 continentsLandColour(float h, float steepness, float moisture, float crease, float sediment) {
   using namespace colours;
   using namespace continentsColours;
   // Vegetation by moisture: dry grass, grass, then forest, which thins out towards the tree line.
@@ -80,6 +80,7 @@ glm::vec3 continentsLandColour(float h, float steepness, float moisture, float c
     // Bare scree in the gullies of slopes steep enough for water to strip them.
     c = glm::mix(c, kScree, glm::smoothstep(0.1f, 0.6f, -crease) * glm::smoothstep(0.04f, 0.12f, steepness));
   }
+  if (sediment > 0.0f) c = glm::mix(c, kSediment, sediment * (0.7f - 0.4f * moisture));
   return glm::mix(c, kSnow, continentsSnow(h, steepness, moisture, crease));
 }
 

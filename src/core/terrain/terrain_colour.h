@@ -40,6 +40,7 @@ inline constexpr glm::vec3 kForest{0.11f, 0.25f, 0.10f};
 inline constexpr glm::vec3 kAlpine{0.42f, 0.44f, 0.30f};     // sparse meadow above the tree line
 inline constexpr glm::vec3 kDarkRock{0.34f, 0.32f, 0.30f};
 inline constexpr glm::vec3 kScree{0.55f, 0.51f, 0.46f};      // loose stones in the gullies of steep slopes
+inline constexpr glm::vec3 kSediment{0.62f, 0.58f, 0.44f};   // gravel and silt on valley floors
 }  // namespace continentsColours
 
 // `steepness` is 1 - normal.y (0 flat, 1 vertical).
@@ -60,7 +61,8 @@ glm::vec3 continentsColour(float height, float steepness, float moisture);
 // `crease` is the erosion's (Erosion::colourCrease; 0 where the world is not eroded): bare rock and
 // scree in the gullies of steep slopes (crease towards -1), plants on the spurs (towards 1), snow
 // lingering in the gullies below the snow line.
-glm::vec3 continentsLandColour(float height, float steepness, float moisture, float crease = 0.0f);
+// `sediment` (Erosion::colourSediment; 0 likewise) lightens valley floors, less where they are wet.
+glm::vec3 continentsLandColour(float height, float steepness, float moisture, float crease = 0.0f, float sediment = 0.0f);
 float continentsBeach(float height, float steepness, float moisture);
 glm::vec3 continentsSand(float height);
 // How much of that colour is snow, 0..1: above a snow line near 2200 m (2000-2400 m with the

@@ -65,7 +65,7 @@ std::uint64_t hashEroded(std::uint32_t seed) {
 TEST(Erosion, GoldenHashIsIdenticalOnEveryTarget) {
   // Computed once and committed: the native run and the WebAssembly run under Node must both
   // reproduce it bit for bit. The uneroded continents keep their own (test_continents.cpp).
-  EXPECT_EQ(hashEroded(42), 0xd82811027177745cull) << std::hex << "got 0x" << hashEroded(42);
+  EXPECT_EQ(hashEroded(42), 0xf3b68440794d8f81ull) << std::hex << "got 0x" << hashEroded(42);
 }
 
 TEST(Erosion, ChangesTheContinentsSlopesButNotTheSeaOrClassic) {
@@ -149,6 +149,29 @@ TEST(Erosion, GridsAreTheTilesHeights) {
     const int c = i % 70, r = i / 70;
     EXPECT_EQ(heights[static_cast<std::size_t>(i)], terrain.sampleAtLevel(x0 + c * step, z0 + r * step, 2).value);
   }
+}
+
+TEST(Erosion, SedimentLiesOnValleyFloorsNotOnSlopesSummitsOrPlains) {
+  EXPECT_GT(Erosion::colourSediment(400.0, 0.01, 520.0), 0.5) << "a flat floor 120 m below the land around";
+  EXPECT_EQ(Erosion::colourSediment(400.0, 0.2, 520.0), 0.0) << "a slope";
+  EXPECT_EQ(Erosion::colourSediment(900.0, 0.01, 700.0), 0.0) << "a flat summit above the land around";
+  EXPECT_EQ(Erosion::colourSediment(100.0, 0.01, 105.0), 0.0) << "a plain, level with the land around";
+  // In the range at (167 km, -397 km) some vertices of a level-3 tile's neighbourhood are on floors.
+  const Terrain terrain(1, erodedParams());
+  int floors = 0, lighter = 0;
+  for (std::int64_t tx = 160; tx < 166; ++tx) {
+    for (std::int64_t tz = -391; tz < -385; ++tz) {
+      const TileMesh eroded = build(terrain, {3, tx, tz}), plain = build(Terrain(1, erodedParams(false)), {3, tx, tz});
+      for (std::size_t i = 0; i < eroded.vertices.size(); ++i) {
+        const double slope = std::sqrt(1.0 / (eroded.vertices[i].ny * eroded.vertices[i].ny) - 1.0);
+        if (slope > 0.02 || eroded.vertices[i].py < 50.0) continue;
+        ++floors;
+        lighter += eroded.vertices[i].r + eroded.vertices[i].g > plain.vertices[i].r + plain.vertices[i].g + 8;
+      }
+    }
+  }
+  std::printf("%d flat vertices, %d of them lighter with erosion\n", floors, lighter);
+  EXPECT_GT(lighter, 0);
 }
 
 // The measure of an eroded look: on land slopes (above 0.1) of a grid of `cell` metres, with t the
