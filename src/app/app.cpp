@@ -11,12 +11,12 @@
 #include "app/outputs.h"
 #include "core/sky/air_tables.h"
 #include "core/sky/sky_model.h"
+#include "core/math/units.h"
 
 namespace sky {
 
 namespace {
 
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -111,12 +111,12 @@ void App::newWorld() {
   // and ahead.
   glm::dvec3 start(0.0);
   if (settings_.terrain == TerrainPreset::Continents) {
-    const double heading = settings_.headingDegrees / kDegrees;
+    const double heading = settings_.headingDegrees / kDegreesPerRadian;
     const glm::dvec2 facing(std::cos(heading), std::sin(heading));
     start = landNear(terrain_->terrain(), 0.0, 0.0, 30.0, 600.0, 500.0, 100000.0, facing) * glm::dvec3(1, 0, 1);
   }
   sim_.setFlightModel(settings_.flight, settings_.assist);
-  sim_.start(settings_.startPosition.value_or(start), settings_.headingDegrees / kDegrees, !settings_.startPosition);
+  sim_.start(settings_.startPosition.value_or(start), settings_.headingDegrees / kDegreesPerRadian, !settings_.startPosition);
 }
 
 void App::applyViewRange() {
@@ -308,7 +308,7 @@ FrameReport App::report() const {
   r.hudRect.assign(std::begin(hud_.rect), std::end(hud_.rect));
   r.touchScreen = hud_.touchScreen;
   if (sim_.flight().params().model == FlightPreset::Aero) {
-    r.angleOfAttackDeg = s.angleOfAttack * kDegrees;
+    r.angleOfAttackDeg = s.angleOfAttack * kDegreesPerRadian;
     r.stalled = s.stalled && !s.crashed;
     r.stallWarning = s.stallWarning && !s.crashed;
   }
@@ -317,8 +317,8 @@ FrameReport App::report() const {
   r.position = s.position;
   r.speed = s.speed;
   r.headingDeg = s.headingDegrees();
-  r.pitchDeg = s.pitch() * kDegrees;
-  r.rollDeg = s.roll() * kDegrees;
+  r.pitchDeg = s.pitch() * kDegreesPerRadian;
+  r.rollDeg = s.roll() * kDegreesPerRadian;
   r.verticalSpeed = sim_.flight().verticalSpeed();
   r.throttle = s.throttle;
   r.groundHeight = surfaceHeight(sim_.ground(), s.position.x, s.position.z);

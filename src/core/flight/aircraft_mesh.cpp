@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include "core/math/units.h"
 
 namespace sky {
 
@@ -86,7 +87,7 @@ class MeshBuilder {
 Ring fuselageSection(float x, float w, float h, float y) {
   Ring r;
   for (int k = 0; k < 8; ++k) {
-    const float a = (22.5f + 45.0f * static_cast<float>(k)) * 3.14159265f / 180.0f;
+    const float a = (22.5f + 45.0f * static_cast<float>(k)) * static_cast<float>(kPi) / 180.0f;
     r.push_back({x, y + h * std::sin(a), w * std::cos(a)});
   }
   return r;

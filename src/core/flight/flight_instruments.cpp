@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include "core/math/units.h"
 
 namespace sky {
 
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 // A direction at `elevation` above the horizon and `azimuth` from +x towards +z (radians).
 glm::dvec3 directionAt(double elevation, double azimuth) {
@@ -32,8 +32,8 @@ CockpitInstruments cockpitInstruments(const Camera& camera, const glm::dvec3& ve
   for (int degrees = 0; degrees <= 80; degrees += 10) {
     for (const int sign : {1, -1}) {
       if (degrees == 0 && sign < 0) continue;
-      const double elevation = sign * degrees * kDegree;
-      const double half = (degrees == 0 ? 60.0 : 5.0) * kDegree;
+      const double elevation = sign * degrees * kRadiansPerDegree;
+      const double half = (degrees == 0 ? 60.0 : 5.0) * kRadiansPerDegree;
       const auto a = projectDirection(camera, directionAt(elevation, heading - half));
       const auto b = projectDirection(camera, directionAt(elevation, heading + half));
       if (a && b) out.ladder.push_back({*a, *b, sign * degrees});

@@ -7,12 +7,12 @@
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
+#include "core/math/units.h"
 
 namespace sky {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSkySteps = 24;
 // A faint night sky (starlight and airglow), linear radiance: the sky never goes pure black.
 const glm::dvec3 kNightRadiance(0.0003, 0.0004, 0.0009);

@@ -6,12 +6,12 @@
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
+#include "core/math/units.h"
 
 namespace sky {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Transmittance table: x the distance to space along the ray between its shortest and longest
 // (Bruneton's mapping: fine near the horizon), y the altitude (as the distance to the horizon).

@@ -4,12 +4,12 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include "core/math/units.h"
 
 namespace sky {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
