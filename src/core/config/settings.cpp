@@ -218,8 +218,10 @@ std::string presetNames() {  // "classic or continents"
   return names;
 }
 
-// Applies `value` to the option's field; returns what is expected when the value is bad.
-std::string applyValue(const Option& o, const std::string& value, Settings& s) {
+// Applies `value` to the option's field; returns what is expected when the value is bad. An older
+// version's numbers keep their meaning in settings files and the page's links (lenient), not in
+// flags typed now (strict), which take only what --help says.
+std::string applyValue(const Option& o, const std::string& value, Settings& s, ParseMode mode) {
   return std::visit(
       [&](auto member) -> std::string {
         using T = FieldType<decltype(member)>;
@@ -235,7 +237,7 @@ std::string applyValue(const Option& o, const std::string& value, Settings& s) {
         } else if constexpr (std::is_same_v<T, double>) {
           double x;
           if (!parseDouble(value, x)) return "a number " + rangeText(o);
-          if (o.fromOlder) x = o.fromOlder(x);
+          if (o.fromOlder && mode == ParseMode::Lenient) x = o.fromOlder(x);
           if (x < o.lo || x > o.hi) return "a number " + rangeText(o);
           s.*member = x;
           return {};
@@ -351,7 +353,7 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       value = args[++i];
     }
     Settings candidate = out.settings;
-    const std::string expected = applyValue(*opt, value, candidate);
+    const std::string expected = applyValue(*opt, value, candidate, mode);
     if (expected.empty()) {
       out.settings = candidate;
     } else {
@@ -396,7 +398,7 @@ Settings withChangedSettings(const Settings& before, const Settings& after, Sett
   for (const Option& o : options()) {
     if (!(o.flags & kPersisted)) continue;
     const std::string value = formatValue(o, after);
-    if (value != formatValue(o, before)) applyValue(o, value, into);
+    if (value != formatValue(o, before)) applyValue(o, value, into, ParseMode::Strict);
   }
   return into;
 }

@@ -260,8 +260,12 @@ TEST(SettingsPersistence, AViewSavedInTilesKeepsItsMeaning) {
   const ParsedSettings p = parseSettingsText("view=8\n");
   EXPECT_TRUE(p.warnings.empty());
   EXPECT_EQ(p.settings.viewDistance, 2048.0);
-  EXPECT_EQ(parseSettings({"--view", "24"}, ParseMode::Lenient).settings.viewDistance, 6144.0);
+  EXPECT_EQ(parseSettings({"--view", "24"}, ParseMode::Lenient).settings.viewDistance, 6144.0) << "an old link";
   EXPECT_EQ(parseSettings({"--view", "1000"}, ParseMode::Strict).settings.viewDistance, 1000.0);
+  // A flag typed now takes metres only, as --help says: 24 is no longer 24 tiles.
+  const ParsedSettings typed = parseSettings({"--view", "24"}, ParseMode::Strict);
+  EXPECT_NE(typed.error.find("--view"), std::string::npos) << typed.error;
+  EXPECT_NE(typed.error.find("512"), std::string::npos) << typed.error;
 }
 
 TEST(SettingsPersistence, ByteOrderMarkDoesNotCostTheFirstLine) {
