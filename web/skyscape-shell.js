@@ -263,13 +263,11 @@
     return bytes;
   }
 
-  /* ?seed=42&demo -> ['--seed', '42', '--demo'] */
+  /* ?seed=42&demo -> ['--seed=42', '--demo']: one argument a parameter, so a nameless one
+     (?=5) is reported as such, not as a stray '--' and '5' */
   function argumentsFromQuery(query) {
     const args = [];
-    for (const [key, value] of new URLSearchParams(query)) {
-      args.push(`--${key}`);
-      if (value !== '') args.push(value);
-    }
+    for (const [key, value] of new URLSearchParams(query)) args.push(value === '' ? `--${key}` : `--${key}=${value}`);
     return args;
   }
 

@@ -333,6 +333,11 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       name.resize(eq);
       hasValue = true;
     }
+    if (name.empty()) {
+      problem(std::string(mode == ParseMode::Strict ? "a flag" : "a setting") + " with no name (its value " +
+              quoteValue(value) + ")");
+      continue;
+    }
     const Option* opt = findOption(name);
     if (!opt) {
       problem(mode == ParseMode::Strict ? "unknown flag '--" + quoteValue(name).substr(1)

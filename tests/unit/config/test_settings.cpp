@@ -101,6 +101,15 @@ TEST(Settings, TheHeightmapExportIsDesktopFlagsNeverSaved) {
   EXPECT_NE(page.warnings[0].find("desktop"), std::string::npos) << page.warnings[0];
 }
 
+TEST(Settings, ASettingWithNoNameIsCalledThat) {
+  // The page's ?=5 arrives as --=5.
+  const ParsedSettings page = parseSettings({"--=5", "--seed=9"}, ParseMode::Lenient);
+  ASSERT_EQ(page.warnings.size(), 1u);
+  EXPECT_EQ(page.warnings[0], "a setting with no name (its value '5')");
+  EXPECT_EQ(page.settings.seed, 9u) << "the rest still counts";
+  EXPECT_EQ(parseSettings({"--=5"}, ParseMode::Strict).error, "a flag with no name (its value '5')");
+}
+
 TEST(Settings, AStartHigherThanTheAirCarriesIsRefusedByName) {
   const ParsedSettings high = parseSettings({"--pos", "0,1e5,0"}, ParseMode::Strict);
   EXPECT_NE(high.error.find("--pos"), std::string::npos) << high.error;
