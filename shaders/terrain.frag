@@ -40,18 +40,19 @@ vec3 sand(float h) {
 // Five octaves of noise over the ground, cells from 8 m down to 0.3 m, each faded out as its
 // cells near two pixels (`footprint`: metres a pixel covers) and all by `fade`: the first two
 // octaves' value (coarse), the other three's (fine), and the slope of a bump field whose height
-// is in proportion to each octave's cell size (per metre, world x and z); and the 1.6 m and 0.7 m
-// octaves alone, for the shapes cut out of them.
+// is in proportion to each octave's cell size (per metre, world x and z); and the 3.6 m, 1.6 m and
+// 0.7 m octaves alone, for the shapes cut out of them.
 struct Detail {
   float coarse, fine;
   vec2 slope;
-  float clump, clumpWeight;  // the 1.6 m octave alone, and how much of it is left
+  float shrub, shrubWeight;  // the 3.6 m octave alone, and how much of it is left
+  float clump, clumpWeight;  // the 1.6 m octave alone, likewise
   float grain, grainWeight;  // the 0.7 m octave alone, likewise
 };
 
 Detail groundDetail(vec2 wave, float footprint, float fade) {
   const uint cells = 512u;
-  Detail d = Detail(0.0, 0.0, vec2(0.0), 0.0, 0.0, 0.0, 0.0);
+  Detail d = Detail(0.0, 0.0, vec2(0.0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   vec2 p = wave * (float(cells) / uWavePeriod), axis = vec2(1.0, 0.0);
   float cell = uWavePeriod / float(cells);
   for (int k = 0; k < 5; ++k) {
@@ -60,7 +61,10 @@ Detail groundDetail(vec2 wave, float footprint, float fade) {
     vec3 n = gradientNoise(p, cells, uint(k) + 1u);
     if (k < 2) d.coarse += w * n.x * (k == 0 ? 0.65 : 0.35);
     else d.fine += w * n.x * 0.4;
-    if (k == 2) {
+    if (k == 1) {
+      d.shrub = n.x;
+      d.shrubWeight = w;
+    } else if (k == 2) {
       d.clump = n.x;
       d.clumpWeight = w;
     } else if (k == 3) {
@@ -139,8 +143,8 @@ void main() {
       // Shrubs stand in clumps of a few metres among the grass (more where the land is wet),
       // darker and with a crisp edge.
       float shrubEdge = max(0.9 * footprint / 3.6, 0.04);
-      float shrub = smoothstep(0.3 - 0.45 * vMoisture - shrubEdge, 0.3 - 0.45 * vMoisture + shrubEdge, d.coarse);
-      albedo = mix(albedo, albedo * vec3(0.55, 0.68, 0.5), plants * fade * shrub);
+      float shrub = smoothstep(0.3 - 0.45 * vMoisture - shrubEdge, 0.3 - 0.45 * vMoisture + shrubEdge, d.shrub);
+      albedo = mix(albedo, albedo * vec3(0.62, 0.74, 0.58), plants * d.shrubWeight * shrub);
       // Plants grow in tufts with bare soil between them, more of it where the land is dry.
       float bare = 1.0 - smoothstep(-clumpEdge, clumpEdge, d.clump + 0.55 * vMoisture - 0.05);
       float tips = smoothstep(0.25 - grainEdge, 0.25 + grainEdge, d.grain);
