@@ -33,8 +33,8 @@ export const SHOTS = [
   // valley below its flank in the afternoon sun, low over the valley floor.
   { name: 'range-noon', flags: { seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 12, erosion: 'off' } },
   { name: 'range-noon-eroded', flags: { seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 12, erosion: 'on' } },
-  { name: 'valley', flags: { seed: 1, pos: '-58000,1500,-19000', heading: 300, time: 17, erosion: 'off' } },
-  { name: 'valley-eroded', flags: { seed: 1, pos: '-58000,1500,-19000', heading: 300, time: 17, erosion: 'on' } },
+  { name: 'valley', flags: { seed: 1, pos: '-58000,1500,-19000', heading: 300, time: 17.5, erosion: 'off' } },
+  { name: 'valley-eroded', flags: { seed: 1, pos: '-58000,1500,-19000', heading: 300, time: 17.5, erosion: 'on' } },
   // The original design's hills: the lake east of the origin, snow on the tops.
   { name: 'classic', flags: { terrain: 'classic', seed: 1, pos: '0,150,0', heading: 0, time: 15.5 } },
 ];
