@@ -1,6 +1,6 @@
 #include "core/terrain/erosion.h"
 
-#include <algorithm>  // std::min, std::max, std::fill
+#include <algorithm>  // std::min, std::max
 #include <cmath>      // std::floor, std::sqrt: exact or correctly rounded on every IEEE target
 
 namespace sky {
@@ -18,8 +18,8 @@ constexpr double kDepth = 0.15, kSlopeCap = 0.8;
 constexpr double kRunFrom = 0.03, kRunTo = 0.15;
 // No gullies under the sea; they fade in over the first metres above it.
 constexpr double kShoreFrom = 0.0, kShoreTo = 20.0;
-// The phasor's blend is normalised softly: |(c, s)|^2 + kSoft, so two cells out of phase fade
-// smoothly instead of dividing by zero.
+// The phasor's blend is normalised softly, by |(c, s)|^2 + kSoft weights^2, so corners out of
+// phase fade smoothly instead of dividing by zero.
 constexpr double kSoft = 0.04;
 // Sediment lies on ground flatter than kSedimentFlatTo (none from kSedimentSlopeTo), from
 // kSedimentBelowFrom to kSedimentBelowTo metres below the land around it.
