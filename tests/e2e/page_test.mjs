@@ -193,9 +193,10 @@ test('f. URL parameters become program arguments', async (t) => {
   const { page } = await t.open();
   // Only the mapping is checked; skyscape.wasm is held back so the program never starts.
   await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
-  await page.goto(`${url}?seed=7&demo&speed=&name=a%20b`);
+  await page.goto(`${url}?seed=7&demo&speed=&name=a%20b&=5`);
   const args = await page.evaluate(() => Module.arguments);
-  assert.deepEqual(args, ['--seed', '7', '--demo', '--speed', '--name', 'a b']);
+  // One argument a parameter, so the program can name a parameter without a name (?=5).
+  assert.deepEqual(args, ['--seed=7', '--demo', '--speed', '--name=a b', '--=5']);
 });
 
 test('g. arrow keys and Space do not scroll the page but still reach the program', async (t) => {
