@@ -150,9 +150,11 @@ class Terrain {
     buildTile(key, out, scratch, path_);
   }
   void buildTile(const TileKey& key, TileMesh& out, TileScratch& scratch, SimdPath path) const;
-  // Heights of a grid of columns x rows points, (x0 + c * step, z0 + r * step), row-major, as a
-  // tile of `level` has them (sampleAtLevel's, bit for bit), in tile-sized blocks of
-  // kGridBlock x kGridBlock points (a grid of whole blocks wastes none).
+  // Heights of a grid of columns x rows points about (x0 + c * step, z0 + r * step), row-major, as a
+  // tile of `level` has them, in tile-sized blocks of kGridBlock x kGridBlock points (a grid of
+  // whole blocks wastes none). Each point is its block's corner plus its index in the block times
+  // `step`, as a tile forms its vertices: sampleAtLevel's bits there, and within a rounding of
+  // x0 + c * step where the sums are not exact.
   static constexpr int kGridBlock = 65;
   void sampleGrid(double x0, double z0, double step, int columns, int rows, int level, std::vector<double>& heights,
                   TileScratch& scratch) const;
