@@ -294,32 +294,59 @@ int main(int argc, char** argv) {
   }
 
   // The erosion filter's cost (--erosion on): the same tiles with and without it, in the fastest
-  // path, interleaved rounds, the best of each.
+  // path, interleaved rounds, the best of each. Cold: each tile alone (the corners' memo emptied
+  // before it, as the spread tiles share none). In a sweep: a block of 6 x 6 neighbouring tiles in a
+  // range, row by row, as a flight's ring of new tiles meets the tiles built before it (the memo
+  // emptied before each block).
   TerrainParams erodedParams = continentsParams;
   erodedParams.erosion = true;
   const Terrain eroded(42, erodedParams);
-  std::array<double, kLevels> bestOff, bestOn;
-  bestOff.fill(1e30);
-  bestOn.fill(1e30);
+  constexpr int kSweep = 6;
+  std::vector<TileKey> sweepKeys[kLevels];
+  for (int l = 0; l < kLevels; ++l) {
+    const TileKey corner = tileAt(continents.params(), 20000.0, -31000.0, levels[l]);
+    for (int r = 0; r < kSweep; ++r) {
+      for (int c = 0; c < kSweep; ++c) sweepKeys[l].push_back({corner.level, corner.x + c, corner.z + r});
+    }
+  }
+  std::array<double, kLevels> bestOff, bestOn, bestSweepOff, bestSweepOn;
+  for (auto* b : {&bestOff, &bestOn, &bestSweepOff, &bestSweepOn}) b->fill(1e30);
+  std::array<std::size_t, kLevels> memoCorners{};
   for (int round = 0; round < 3; ++round) {
     for (int l = 0; l < kLevels; ++l) {
       for (const Terrain* t : {&continents, &eroded}) {
-        const auto start = Clock::now();
-        for (const TileKey& k : continentsKeys[l]) t->buildTile(k, mesh, scratch);
+        auto start = Clock::now();
+        for (const TileKey& k : continentsKeys[l]) {
+          scratch.erosionCorners.clear();
+          t->buildTile(k, mesh, scratch);
+        }
         double& best = t == &eroded ? bestOn[l] : bestOff[l];
         best = std::min(best, secondsSince(start));
+        scratch.erosionCorners.clear();
+        start = Clock::now();
+        for (const TileKey& k : sweepKeys[l]) t->buildTile(k, mesh, scratch);
+        double& sweep = t == &eroded ? bestSweepOn[l] : bestSweepOff[l];
+        sweep = std::min(sweep, secondsSince(start));
+        if (t == &eroded) memoCorners[l] = scratch.erosionCorners.size();
       }
     }
   }
+  const auto nsSweep = [&](double seconds) { return seconds * 1e9 / (kSweep * kSweep * verticesPerTile); };
   std::printf("== erosion (--erosion on), continents, %s, one thread: ns/vertex\n", simdPathName(bestSimdPath()));
   std::printf("%-26s %18s %18s %18s\n", "", "level 0", "level 3", "level 6");
   std::printf("%-26s", "erosion octaves");
   for (int l = 0; l < kLevels; ++l) std::printf(" %9d         ", Erosion::octavesFor(Continents::detailOctavesAt(levels[l])));
   std::printf("\n%-26s", "(e) erosion off");
   for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f         ", ns(bestOff[l]));
-  std::printf("\n%-26s", "(e) erosion on");
+  std::printf("\n%-26s", "(e) erosion on, cold");
   for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f (x%5.2f)", ns(bestOn[l]), bestOn[l] / bestOff[l]);
-  std::printf("\n");
+  std::printf("\n%-26s", "(e) off, in a sweep");
+  for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f         ", nsSweep(bestSweepOff[l]));
+  std::printf("\n%-26s", "(e) on, in a sweep");
+  for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f (x%5.2f)", nsSweep(bestSweepOn[l]), bestSweepOn[l] / bestSweepOff[l]);
+  std::printf("\n%-26s", "corners in the memo");
+  for (int l = 0; l < kLevels; ++l) std::printf(" %9zu         ", memoCorners[l]);
+  std::printf("  (after a sweep of %d tiles)\n", kSweep * kSweep);
 
   if (SKYSCAPE_HAS_THREADS) {
     benchThroughput(n, tiles);

@@ -118,7 +118,7 @@ bool isZero(const Jet& j) {
 
 }  // namespace
 
-Continents::Continents(std::uint32_t seed) {
+Continents::Continents(std::uint32_t seed) : seed_(seed) {
   // Each octave turns its lattice by a further 36.87 degrees (the 3-4-5 triangle's angle,
   // cos 0.8, sin 0.6), shifts it by a fraction of a cell (else every octave would be 0 at the
   // origin, which would always be on the coast), and hashes with a seed of its own.

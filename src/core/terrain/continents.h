@@ -45,6 +45,7 @@ struct ContinentsBlock {
 class Continents {
  public:
   explicit Continents(std::uint32_t seed);
+  std::uint32_t seed() const { return seed_; }
 
   // Height in metres above sea level and its gradient, every octave.
   NoiseSample sample(double x, double z) const { return sample(x, z, kDetailOctaves); }
@@ -109,6 +110,7 @@ class Continents {
   Octave roughness_;
   Octave detail_[kDetailOctaves];
   Octave moisture_[kMoistureOctaves];
+  std::uint32_t seed_;
 };
 
 }  // namespace sky

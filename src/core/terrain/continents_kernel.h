@@ -10,6 +10,7 @@
 #pragma once
 
 #include "core/terrain/classic_kernel.h"  // SimdPath
+#include "core/terrain/erosion_kernel.h"
 
 namespace sky::continents_kernel {
 
@@ -69,6 +70,8 @@ struct Kernel {
   void (*octave)(const OctaveTerms& octave, const Lattice& lattice, int count, double* const jet[6]);
   // One detail octave added to `count` points.
   void (*addOctave)(const OctaveTerms& octave, const Lattice& lattice, int count, const State& state);
+  // One erosion octave (erosion_kernel.h) at `count` points x, z.
+  void (*erode)(const erosion_kernel::Terms& octave, const double* x, const double* z, int count, const erosion_kernel::Out& out);
 };
 
 // The kernel of `path`; the scalar one where this build or CPU lacks it (simdPathAvailable).

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/terrain/continents_kernel.h"
+#include "core/terrain/erosion_kernel_lanes.h"
 
 namespace sky::continents_kernel {
 namespace {
@@ -160,9 +161,9 @@ void lookUpLanes(const LookUpTerms& o, const double* xs, const double* zs, int c
 template <class L>
 constexpr Kernel kernelOf() {
   if constexpr (L::kLatticeInLanes) {
-    return {L::kInts, &lookUpLanes<L>, &octaveLanes<L>, &addOctaveLanes<L>};
+    return {L::kInts, &lookUpLanes<L>, &octaveLanes<L>, &addOctaveLanes<L>, &erosion_kernel::erodeLanes<L>};
   } else {
-    return {L::kDoubles, nullptr, &octaveLanes<L>, &addOctaveLanes<L>};
+    return {L::kDoubles, nullptr, &octaveLanes<L>, &addOctaveLanes<L>, &erosion_kernel::erodeLanes<L>};
   }
 }
 

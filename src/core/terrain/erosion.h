@@ -22,37 +22,57 @@
 // partial sums.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "core/math/noise.h"
 #include "core/terrain/continents.h"
+#include "core/terrain/erosion_kernel.h"
 
 namespace sky {
 
-// One cell of an octave: its centre (world metres), the unit direction across its slope (the
-// stripes' phase runs along it) and the gullies' depth there (metres).
-struct ErosionCell {
-  double x = 0.0, z = 0.0;
-  double acrossX = 1.0, acrossZ = 0.0;
-  double depth = 0.0;
-  double land = 0.0;   // the land's height at the corner, metres
-  bool ready = false;  // computed when a point first needs it
-};
-
-// The cells of one octave that a region may need, row-major in the octave's skewed lattice:
-// columns firstX.., rows firstZ...
+// The corners of one octave that a region needs, row-major in the octave's skewed lattice:
+// columns firstX.., rows firstZ..; four doubles a cell (erosion_kernel::Terms: the direction
+// across the slope, the gullies' depth, the land's height), zeros where no point of the region
+// reaches.
 struct ErosionWindow {
   std::int64_t firstX = 0, firstZ = 0;
   int columns = 0, rows = 0;
-  std::vector<ErosionCell> cells;
+  std::vector<double> corners;
 };
 
-// One octave's share at a point: metres and gradient; and the weighted mean of its corners'
-// land heights (metres), the ground around the point at the octave's scale, for the colours.
-struct ErosionSample {
-  double value = 0.0, ddx = 0.0, ddz = 0.0;
-  double surroundings = 0.0;
+class Erosion;
+
+// Corners computed for earlier regions, kept for the next (neighbouring tiles share most of their
+// corners, and a flight's point queries theirs): a memo of one Erosion's corners, which never
+// changes a result. One per thread (TileScratch's); at most kMaxCorners, then it starts afresh.
+class ErosionCorners {
+ public:
+  static constexpr std::size_t kMaxCorners = 1 << 16;
+  void clear() { corners_.clear(); }
+  std::size_t size() const { return corners_.size(); }
+
+ private:
+  friend class Erosion;
+  struct Key {
+    std::int64_t i, k;
+    int octave;
+    bool operator==(const Key& o) const { return i == o.i && k == o.k && octave == o.octave; }
+  };
+  struct Hash {
+    std::size_t operator()(const Key& key) const {
+      std::uint64_t h = static_cast<std::uint64_t>(key.i) * 0x9e3779b97f4a7c15ull;
+      h ^= (static_cast<std::uint64_t>(key.k) + static_cast<std::uint64_t>(key.octave) * 0x632be59bd9b4e019ull) * 0xc2b2ae3d27d4eb4full;
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  // Whose corners they are: the filter's and the land's addresses and seeds.
+  const Erosion* owner_ = nullptr;
+  const Continents* world_ = nullptr;
+  std::uint32_t ownerSeed_ = 0, worldSeed_ = 0;
+  std::unordered_map<Key, std::array<double, 4>, Hash> corners_;
 };
 
 class Erosion {
@@ -67,21 +87,29 @@ class Erosion {
   static int steeringOctaves(int j) { return j + 1; }
   static double spacing(int j);   // metres between octave j's gullies
   static double cellSize(int j);  // metres: its lattice's cells
+  // Points octave() takes at a time in `path`: a count is a multiple of it.
+  static int lanes(SimdPath path);
 
   explicit Erosion(std::uint32_t seed);
+  std::uint32_t seed() const { return seed_; }
 
-  // Room for the cells every erosion octave below `octaves` may need for points in [x0, x1] x
-  // [z0, z1] (world metres), in `windows` (kOctaves of them); a cell is computed when first used.
-  void prepare(double x0, double z0, double x1, double z1, int octaves, ErosionWindow* windows) const;
-  // Octave j of `world`'s erosion at (x, z), from windows prepared for a region that holds the point.
-  ErosionSample octaveAt(const Continents& world, int j, ErosionWindow* windows, double x, double z) const;
+  // The corners every erosion octave below `octaves` needs for points in [x0, x1] x [z0, z1]
+  // (world metres), in `windows` (kOctaves of them): each corner's direction from the land and
+  // the coarser octaves at it, computed in `path`'s lanes, a block of corners at a time; those
+  // `memo` holds (when given) are taken from it, and those computed are added.
+  void prepare(const Continents& world, double x0, double z0, double x1, double z1, int octaves, ErosionWindow* windows,
+               ContinentsBlock& block, SimdPath path, ErosionCorners* memo = nullptr) const;
+  // Octave j at `count` points (a multiple of lanes(path)) of a region `windows` were prepared
+  // for, in `path`'s lanes: every path gives the same bits.
+  void octave(int j, const ErosionWindow* windows, const double* x, const double* z, int count, const erosion_kernel::Out& out,
+              SimdPath path) const;
 
   // The eroded world at a point: Continents::sample(x, z, detailOctaves) plus its erosion
   // octaves; `partials` (kDetailOctaves + 1, optional) as Continents::sample's, each with the
   // erosion octaves of its own detail count. `crease`, when given, gets colourCrease of the
   // octaves of `creaseDetailOctaves` detail octaves.
   NoiseSample sample(const Continents& world, double x, double z, int detailOctaves, NoiseSample* partials = nullptr, double* crease = nullptr,
-                     int creaseDetailOctaves = Continents::kColourOctaves) const;
+                     int creaseDetailOctaves = Continents::kColourOctaves, SimdPath path = SimdPath::Scalar) const;
 
   // The colours' reading of a point's first `octaves` erosion octaves: their sum over the deepest
   // they could be, in [-1, 1] (-1: the bed of a gully on a steep slope; 0: flat ground).
@@ -99,9 +127,10 @@ class Erosion {
     double depth;             // metres of gully per unit of slope (kDepth times the spacing)
   };
   void skewedCell(int j, double x, double z, std::int64_t& i, std::int64_t& k) const;
-  const ErosionCell& cell(const Continents& world, int j, ErosionWindow* windows, std::int64_t i, std::int64_t k) const;
+  erosion_kernel::Terms terms(int j, const ErosionWindow& window) const;
 
   Octave octaves_[kOctaves];
+  std::uint32_t seed_;
 };
 
 }  // namespace sky

@@ -52,6 +52,16 @@ struct Avx2Lanes {
   static constexpr int kInts = 8;
   static I set(std::uint32_t x) { return {_mm256_set1_epi32(static_cast<int>(x))}; }
   static D floor(D v) { return {_mm256_floor_pd(v.v)}; }
+  // The erosion kernel's (erosion_kernel_lanes.h): comparisons, a choice per lane, sqrt, and whole
+  // numbers' indices.
+  using Mask = D4;
+  static Mask less(D a, D b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
+  static Mask equal(D a, D b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_EQ_OQ)}; }
+  static D select(Mask m, D ifTrue, D ifFalse) { return {_mm256_blendv_pd(ifFalse.v, ifTrue.v, m.v)}; }
+  static D sqrt(D v) { return {_mm256_sqrt_pd(v.v)}; }
+  static D abs(D v) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), v.v)}; }
+  static D max(D a, D b) { return {_mm256_max_pd(a.v, b.v)}; }  // a > b ? a : b
+  static void indices(D v, std::int32_t* out) { _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm256_cvttpd_epi32(v.v)); }
   // Four loads and a 4 x 4 transpose: faster here than four gather instructions (vgatherdpd).
   static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
     const __m256d r0 = _mm256_loadu_pd(p + 4 * k[0]), r1 = _mm256_loadu_pd(p + 4 * k[1]);

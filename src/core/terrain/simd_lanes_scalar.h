@@ -20,6 +20,16 @@ struct ScalarLanes {
   static D set(double x) { return x; }
   static F set(float x) { return x; }
   static D floor(D v) { return std::floor(v); }
+  // The erosion kernel's (erosion_kernel_lanes.h): comparisons, a choice per lane, sqrt, and a
+  // whole number's index.
+  using Mask = bool;
+  static Mask less(D a, D b) { return a < b; }
+  static Mask equal(D a, D b) { return a == b; }
+  static D select(Mask m, D ifTrue, D ifFalse) { return m ? ifTrue : ifFalse; }
+  static D sqrt(D v) { return std::sqrt(v); }
+  static D abs(D v) { return std::fabs(v); }
+  static D max(D a, D b) { return a > b ? a : b; }
+  static void indices(D v, std::int32_t* out) { *out = static_cast<std::int32_t>(v); }
   static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
     const double* r = p + 4 * k[0];
     a = r[0];

@@ -51,6 +51,20 @@ struct Simd128Lanes {
   static constexpr int kInts = 4;
   static I set(std::uint32_t x) { return {wasm_i32x4_splat(static_cast<int>(x))}; }
   static D floor(D v) { return {wasm_f64x2_floor(v.v)}; }
+  // The erosion kernel's (erosion_kernel_lanes.h): comparisons, a choice per lane, sqrt, and whole
+  // numbers' indices.
+  using Mask = D2;
+  static Mask less(D a, D b) { return {wasm_f64x2_lt(a.v, b.v)}; }
+  static Mask equal(D a, D b) { return {wasm_f64x2_eq(a.v, b.v)}; }
+  static D select(Mask m, D ifTrue, D ifFalse) { return {wasm_v128_bitselect(ifTrue.v, ifFalse.v, m.v)}; }
+  static D sqrt(D v) { return {wasm_f64x2_sqrt(v.v)}; }
+  static D abs(D v) { return {wasm_f64x2_abs(v.v)}; }
+  static D max(D a, D b) { return {wasm_f64x2_pmax(b.v, a.v)}; }  // b < a ? a : b
+  static void indices(D v, std::int32_t* out) {
+    const v128_t i = wasm_i32x4_trunc_sat_f64x2_zero(v.v);
+    out[0] = wasm_i32x4_extract_lane(i, 0);
+    out[1] = wasm_i32x4_extract_lane(i, 1);
+  }
   static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
     const double *r0 = p + 4 * k[0], *r1 = p + 4 * k[1];
     const v128_t lo0 = wasm_v128_load(r0), hi0 = wasm_v128_load(r0 + 2), lo1 = wasm_v128_load(r1), hi1 = wasm_v128_load(r1 + 2);

@@ -41,6 +41,16 @@ struct Sse2Lanes {
     _mm_storeu_pd(lanes, v.v);
     return {_mm_set_pd(std::floor(lanes[1]), std::floor(lanes[0]))};
   }
+  // The erosion kernel's (erosion_kernel_lanes.h): comparisons, a choice per lane, sqrt, and whole
+  // numbers' indices.
+  using Mask = D2;
+  static Mask less(D a, D b) { return {_mm_cmplt_pd(a.v, b.v)}; }
+  static Mask equal(D a, D b) { return {_mm_cmpeq_pd(a.v, b.v)}; }
+  static D select(Mask m, D ifTrue, D ifFalse) { return {_mm_or_pd(_mm_and_pd(m.v, ifTrue.v), _mm_andnot_pd(m.v, ifFalse.v))}; }
+  static D sqrt(D v) { return {_mm_sqrt_pd(v.v)}; }
+  static D abs(D v) { return {_mm_andnot_pd(_mm_set1_pd(-0.0), v.v)}; }
+  static D max(D a, D b) { return {_mm_max_pd(a.v, b.v)}; }  // a > b ? a : b
+  static void indices(D v, std::int32_t* out) { _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_cvttpd_epi32(v.v)); }
   static void corners(const double* p, const std::int32_t* k, D& a, D& b, D& c, D& d) {
     const double *r0 = p + 4 * k[0], *r1 = p + 4 * k[1];
     const __m128d lo0 = _mm_loadu_pd(r0), hi0 = _mm_loadu_pd(r0 + 2), lo1 = _mm_loadu_pd(r1), hi1 = _mm_loadu_pd(r1 + 2);

@@ -109,7 +109,8 @@ glm::vec3 Terrain::normalAt(double x, double z) const {
 NoiseSample Terrain::sampleAtLevel(double x, double z, int level) const {
   if (params_.preset == TerrainPreset::Classic) return fbm_.sample(x, z);
   const int octaves = Continents::detailOctavesAt(level);
-  return params_.erosion ? erosion_.sample(continents_, x, z, octaves) : continents_.sample(x, z, octaves);
+  return params_.erosion ? erosion_.sample(continents_, x, z, octaves, nullptr, nullptr, Continents::kColourOctaves, path_)
+                         : continents_.sample(x, z, octaves);
 }
 
 double Terrain::moistureAt(double x, double z) const {
@@ -321,7 +322,7 @@ void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int n,
   }
 }
 
-void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, int level, TileScratch& s) const {
+void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path, TileScratch& s) const {
   const int cells = n - 1;
   const int detail = Continents::detailOctavesAt(level);
   const int octaves = Erosion::octavesFor(detail);
@@ -329,38 +330,53 @@ void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, 
   const int tint = Erosion::octavesFor(std::min(detail, Continents::kColourOctaves));
   s.erosionCells.resize(Erosion::kOctaves);
   // The tile's last vertex is origin + cells * step, as below.
-  erosion_.prepare(origin.x, origin.z, origin.x + cells * step, origin.z + cells * step, octaves, s.erosionCells.data());
-  s.crease.resize(static_cast<std::size_t>(n) * n);
-  s.sediment.resize(static_cast<std::size_t>(n) * n);
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) {
-      // The points sampleContinentsTile sampled; each height gets its own level's octaves, in order
-      // (Erosion::sample).
-      const std::size_t i = static_cast<std::size_t>(r) * n + c;
-      const double x = origin.x + c * step, z = origin.z + r * step;
-      double crease = 0.0, surroundings = s.tintValue[i];
-      for (int j = 0; j < octaves; ++j) {
-        const ErosionSample e = erosion_.octaveAt(continents_, j, s.erosionCells.data(), x, z);
-        if (j == 0) surroundings = e.surroundings;
-        s.value[i] += e.value;
-        s.ddx[i] += e.ddx;
-        s.ddz[i] += e.ddz;
-        if (j < coarser) {
-          s.coarseValue[i] += e.value;
-          s.coarseDdx[i] += e.ddx;
-          s.coarseDdz[i] += e.ddz;
-        }
-        if (j < tint) {
-          s.tintValue[i] += e.value;
-          s.tintDdx[i] += e.ddx;
-          s.tintDdz[i] += e.ddz;
-          crease += e.value;
-        }
-      }
-      s.crease[i] = static_cast<float>(Erosion::colourCrease(crease, tint));
-      s.sediment[i] = static_cast<float>(
-          Erosion::colourSediment(s.tintValue[i], std::sqrt(s.tintDdx[i] * s.tintDdx[i] + s.tintDdz[i] * s.tintDdz[i]), surroundings));
+  erosion_.prepare(continents_, origin.x, origin.z, origin.x + cells * step, origin.z + cells * step, octaves, s.erosionCells.data(),
+                   s.continentsBlock.front(), path, &s.erosionCorners);
+  // The points sampleContinentsTile sampled, in whole lanes (the padding repeats the last point).
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  const int lanes = Erosion::lanes(path);
+  const std::size_t padded = (count + lanes - 1) / lanes * lanes;
+  s.erosionX.resize(padded);
+  s.erosionZ.resize(padded);
+  for (std::size_t i = 0; i < padded; ++i) {
+    const std::size_t at = std::min(i, count - 1);
+    const int r = static_cast<int>(at / static_cast<std::size_t>(n)), c = static_cast<int>(at % static_cast<std::size_t>(n));
+    s.erosionX[i] = origin.x + c * step;
+    s.erosionZ[i] = origin.z + r * step;
+  }
+  for (auto* v : {&s.erosionValue, &s.erosionDdx, &s.erosionDdz, &s.erosionSurroundings}) v->resize(padded);
+  s.crease.assign(count, 0.0f);
+  std::vector<double>& crease = s.erosionCrease;
+  crease.assign(count, 0.0);
+  if (octaves == 0) std::copy(s.tintValue.begin(), s.tintValue.begin() + static_cast<std::ptrdiff_t>(count), s.erosionSurroundings.begin());
+  // Each height gets its own level's octaves, in order (Erosion::sample).
+  for (int j = 0; j < octaves; ++j) {
+    erosion_.octave(j, s.erosionCells.data(), s.erosionX.data(), s.erosionZ.data(), static_cast<int>(padded),
+                    {s.erosionValue.data(), s.erosionDdx.data(), s.erosionDdz.data(), j == 0 ? s.erosionSurroundings.data() : nullptr},
+                    path);
+    const auto add = [count](std::vector<double>& sum, const std::vector<double>& share) {
+      for (std::size_t i = 0; i < count; ++i) sum[i] += share[i];
+    };
+    add(s.value, s.erosionValue);
+    add(s.ddx, s.erosionDdx);
+    add(s.ddz, s.erosionDdz);
+    if (j < coarser) {
+      add(s.coarseValue, s.erosionValue);
+      add(s.coarseDdx, s.erosionDdx);
+      add(s.coarseDdz, s.erosionDdz);
     }
+    if (j < tint) {
+      add(s.tintValue, s.erosionValue);
+      add(s.tintDdx, s.erosionDdx);
+      add(s.tintDdz, s.erosionDdz);
+      add(crease, s.erosionValue);
+    }
+  }
+  s.sediment.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    s.crease[i] = static_cast<float>(Erosion::colourCrease(crease[i], tint));
+    s.sediment[i] = static_cast<float>(Erosion::colourSediment(
+        s.tintValue[i], std::sqrt(s.tintDdx[i] * s.tintDdx[i] + s.tintDdz[i] * s.tintDdz[i]), s.erosionSurroundings[i]));
   }
 }
 
@@ -379,7 +395,7 @@ void Terrain::sampleGrid(double x0, double z0, double step, int columns, int row
     for (int bc = 0; bc < columns; bc += kBlock) {
       const glm::dvec3 origin(x0 + bc * step, 0.0, z0 + br * step);
       sampleContinentsTile(origin, step, kBlock, level, path_, s);
-      if (params_.erosion) erodeContinentsTile(origin, step, kBlock, level, s);
+      if (params_.erosion) erodeContinentsTile(origin, step, kBlock, level, path_, s);
       for (int r = br; r < std::min(rows, br + kBlock); ++r) {
         for (int c = bc; c < std::min(columns, bc + kBlock); ++c) {
           heights[static_cast<std::size_t>(r) * columns + c] = s.value[static_cast<std::size_t>(r - br) * kBlock + (c - bc)];
@@ -400,7 +416,7 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdP
   const double step = params_.cellSize * std::ldexp(1.0, key.level);
   const glm::dvec3 origin = tileOrigin(params_, key);
   sampleContinentsTile(origin, step, n, key.level, path, s);
-  if (params_.erosion) erodeContinentsTile(origin, step, n, key.level, s);
+  if (params_.erosion) erodeContinentsTile(origin, step, n, key.level, path, s);
   s.coarseHeights.resize(count);
   for (std::size_t i = 0; i < count; ++i) s.coarseHeights[i] = static_cast<float>(s.coarseValue[i]);
 

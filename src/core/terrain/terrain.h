@@ -104,7 +104,10 @@ struct TileScratch {
   std::vector<double> coarseValue;  // continents: the next level's height (before it is a float)
   std::vector<float> crease;        // eroded continents: the colours' crease (Erosion::colourCrease)
   std::vector<float> sediment;      // eroded continents: the colours' sediment (Erosion::colourSediment)
-  std::vector<ErosionWindow> erosionCells;  // eroded continents: each erosion octave's cells for the tile
+  std::vector<ErosionWindow> erosionCells;  // eroded continents: each erosion octave's corners for the tile
+  ErosionCorners erosionCorners;            // eroded continents: the corners of the tiles built before
+  // Eroded continents: the points in lanes, one octave's share at them, the crease's sum.
+  std::vector<double> erosionX, erosionZ, erosionValue, erosionDdx, erosionDdz, erosionSurroundings, erosionCrease;
   std::vector<ContinentsBlock> continentsBlock;  // one: the points in flight (Continents::sampleBlock)
 };
 
@@ -165,7 +168,7 @@ class Terrain {
                          TileScratch& s) const;
   // A square of n x n points from `origin`, `step` metres apart, as a tile of `level` samples them.
   void sampleContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path, TileScratch& s) const;
-  void erodeContinentsTile(const glm::dvec3& origin, double step, int n, int level, TileScratch& s) const;
+  void erodeContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path, TileScratch& s) const;
 
   TerrainParams params_;
   Fbm fbm_;

@@ -65,7 +65,7 @@ std::uint64_t hashEroded(std::uint32_t seed) {
 TEST(Erosion, GoldenHashIsIdenticalOnEveryTarget) {
   // Computed once and committed: the native run and the WebAssembly run under Node must both
   // reproduce it bit for bit. The uneroded continents keep their own (test_continents.cpp).
-  EXPECT_EQ(hashEroded(42), 0xf3b68440794d8f81ull) << std::hex << "got 0x" << hashEroded(42);
+  EXPECT_EQ(hashEroded(42), 0xf92e1a407782ca79ull) << std::hex << "got 0x" << hashEroded(42);
 }
 
 TEST(Erosion, ChangesTheContinentsSlopesButNotTheSeaOrClassic) {

@@ -137,39 +137,47 @@ std::vector<TileKey> continentsTilesToCompare(const TerrainParams& p) {
 
 TEST(SimdPaths, EveryPathBuildsTheScalarContinentsTileBitForBit) {
   for (const int cells : {64, 38}) {
-    const TerrainParams p = continentsParams(cells);
-    const Terrain terrain(42, p);
-    int ranges = 0;  // tiles with mountains in them: their ridges are evaluated too
-    for (const TileKey& key : continentsTilesToCompare(p)) {
-      TileMesh scalar;
-      TileScratch scalarScratch;
-      terrain.buildTile(key, scalar, scalarScratch, SimdPath::Scalar);
-      ranges += scalar.maxHeight > 1500.0f;
-      for (const SimdPath path : simdPaths()) {
-        TileMesh simd;
-        TileScratch simdScratch;
-        terrain.buildTile(key, simd, simdScratch, path);
-        SCOPED_TRACE(std::string(simdPathName(path)) + ", continents, " + where(key, cells));
-        ASSERT_EQ(simd.vertices.size(), scalar.vertices.size());
-        ASSERT_EQ(0, std::memcmp(simd.vertices.data(), scalar.vertices.data(), scalar.vertices.size() * sizeof(TerrainVertex)))
-            << "the vertices differ";
-        // Heights and gradients in double: the level's, the next level's and the colours'.
-        const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
-          return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-        };
-        EXPECT_TRUE(same(simdScratch.value, scalarScratch.value)) << "heights differ";
-        EXPECT_TRUE(same(simdScratch.ddx, scalarScratch.ddx)) << "d/dx differs";
-        EXPECT_TRUE(same(simdScratch.ddz, scalarScratch.ddz)) << "d/dz differs";
-        EXPECT_TRUE(same(simdScratch.coarseDdx, scalarScratch.coarseDdx) && same(simdScratch.coarseDdz, scalarScratch.coarseDdz))
-            << "the next level's gradients differ";
-        EXPECT_TRUE(same(simdScratch.tintValue, scalarScratch.tintValue) && same(simdScratch.tintDdx, scalarScratch.tintDdx) &&
-                    same(simdScratch.tintDdz, scalarScratch.tintDdz))
-            << "the colours' heights differ";
-        EXPECT_EQ(simd.minHeight, scalar.minHeight);
-        EXPECT_EQ(simd.maxHeight, scalar.maxHeight);
+    for (const bool erosion : {false, true}) {
+      TerrainParams p = continentsParams(cells);
+      p.erosion = erosion;
+      const Terrain terrain(42, p);
+      int ranges = 0;  // tiles with mountains in them: their ridges are evaluated too
+      for (const TileKey& key : continentsTilesToCompare(p)) {
+        TileMesh scalar;
+        TileScratch scalarScratch;
+        terrain.buildTile(key, scalar, scalarScratch, SimdPath::Scalar);
+        ranges += scalar.maxHeight > 1500.0f;
+        for (const SimdPath path : simdPaths()) {
+          TileMesh simd;
+          TileScratch simdScratch;
+          terrain.buildTile(key, simd, simdScratch, path);
+          SCOPED_TRACE(std::string(simdPathName(path)) + (erosion ? ", eroded" : "") + " continents, " + where(key, cells));
+          ASSERT_EQ(simd.vertices.size(), scalar.vertices.size());
+          ASSERT_EQ(0, std::memcmp(simd.vertices.data(), scalar.vertices.data(), scalar.vertices.size() * sizeof(TerrainVertex)))
+              << "the vertices differ";
+          // Heights and gradients in double: the level's, the next level's and the colours'.
+          const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+            return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+          };
+          EXPECT_TRUE(same(simdScratch.value, scalarScratch.value)) << "heights differ";
+          EXPECT_TRUE(same(simdScratch.ddx, scalarScratch.ddx)) << "d/dx differs";
+          EXPECT_TRUE(same(simdScratch.ddz, scalarScratch.ddz)) << "d/dz differs";
+          EXPECT_TRUE(same(simdScratch.coarseDdx, scalarScratch.coarseDdx) &&
+                      same(simdScratch.coarseDdz, scalarScratch.coarseDdz))
+              << "the next level's gradients differ";
+          EXPECT_TRUE(same(simdScratch.tintValue, scalarScratch.tintValue) && same(simdScratch.tintDdx, scalarScratch.tintDdx) &&
+                      same(simdScratch.tintDdz, scalarScratch.tintDdz))
+              << "the colours' heights differ";
+          if (erosion) {
+            EXPECT_TRUE(simdScratch.crease == scalarScratch.crease && simdScratch.sediment == scalarScratch.sediment)
+                << "the erosion's colours differ";
+          }
+          EXPECT_EQ(simd.minHeight, scalar.minHeight);
+          EXPECT_EQ(simd.maxHeight, scalar.maxHeight);
+        }
       }
+      EXPECT_GT(ranges, 0) << "no tile in a range: the ridges went untested";
     }
-    EXPECT_GT(ranges, 0) << "no tile in a range: the ridges went untested";
   }
 }
 
