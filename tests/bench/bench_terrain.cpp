@@ -311,8 +311,7 @@ int main(int argc, char** argv) {
   }
   std::array<double, kLevels> bestOff, bestOn, bestSweepOff, bestSweepOn;
   for (auto* b : {&bestOff, &bestOn, &bestSweepOff, &bestSweepOn}) b->fill(1e30);
-  std::array<std::size_t, kLevels> memoCorners{};
-  for (int round = 0; round < 3; ++round) {
+  for (int round = 0; round < 7; ++round) {  // more rounds than above: the ratio is the figure
     for (int l = 0; l < kLevels; ++l) {
       for (const Terrain* t : {&continents, &eroded}) {
         auto start = Clock::now();
@@ -327,7 +326,6 @@ int main(int argc, char** argv) {
         for (const TileKey& k : sweepKeys[l]) t->buildTile(k, mesh, scratch);
         double& sweep = t == &eroded ? bestSweepOn[l] : bestSweepOff[l];
         sweep = std::min(sweep, secondsSince(start));
-        if (t == &eroded) memoCorners[l] = scratch.erosionCorners.size();
       }
     }
   }
@@ -344,9 +342,7 @@ int main(int argc, char** argv) {
   for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f         ", nsSweep(bestSweepOff[l]));
   std::printf("\n%-26s", "(e) on, in a sweep");
   for (int l = 0; l < kLevels; ++l) std::printf(" %9.1f (x%5.2f)", nsSweep(bestSweepOn[l]), bestSweepOn[l] / bestSweepOff[l]);
-  std::printf("\n%-26s", "corners in the memo");
-  for (int l = 0; l < kLevels; ++l) std::printf(" %9zu         ", memoCorners[l]);
-  std::printf("  (after a sweep of %d tiles)\n", kSweep * kSweep);
+  std::printf("\n");
 
   if (SKYSCAPE_HAS_THREADS) {
     benchThroughput(n, tiles);

@@ -72,6 +72,8 @@ struct Kernel {
   void (*addOctave)(const OctaveTerms& octave, const Lattice& lattice, int count, const State& state);
   // One erosion octave (erosion_kernel.h) at `count` points x, z.
   void (*erode)(const erosion_kernel::Terms& octave, const double* x, const double* z, int count, const erosion_kernel::Out& out);
+  // A row of `count` points blended from an erosion octave's lattice (erosion_kernel::Blend).
+  void (*blend)(const erosion_kernel::Blend& row, int count, double* value, double* ddx, double* ddz);
 };
 
 // The kernel of `path`; the scalar one where this build or CPU lacks it (simdPathAvailable).

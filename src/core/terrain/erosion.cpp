@@ -3,6 +3,7 @@
 #include <algorithm>  // std::min, std::max
 #include <cmath>      // std::floor, std::sqrt: exact or correctly rounded on every IEEE target
 #include <memory>     // std::unique_ptr
+#include <utility>    // std::pair
 
 #include "core/terrain/continents_kernel.h"
 
@@ -41,15 +42,58 @@ using erosion_kernel::kUnskew;
 using erosion_kernel::kSkew;
 using erosion_kernel::kStripesPerCell;
 
-// The distance from (x, z) to the rectangle [x0, x1] x [z0, z1], squared.
-double distanceSquared(double x, double z, double x0, double z0, double x1, double z1) {
-  const double dx = x < x0 ? x0 - x : x > x1 ? x - x1 : 0.0, dz = z < z0 ? z0 - z : z > z1 ? z - z1 : 0.0;
+// The distance from (x, z) to a region, squared.
+double distanceSquared(double x, double z, const ErosionRegion& r) {
+  const double dx = x < r.x0 ? r.x0 - x : x > r.x1 ? x - r.x1 : 0.0, dz = z < r.z0 ? r.z0 - z : z > r.z1 ? z - r.z1 : 0.0;
   return dx * dx + dz * dz;
+}
+
+// The coarsest octave's lattice spacing, metres (the grid of level 7, whose finest octave is 0).
+constexpr double kFirstLattice = 512.0;
+
+// The cubic Hermite weights at t in [0, 1] of a segment's two ends' values (a0, a1) and slopes
+// times its length (b0, b1), and their derivatives in t (da0, da1, db0, db1).
+struct Basis {
+  double a0, a1, b0, b1, da0, da1, db0, db1;
+};
+Basis hermite(double t) {
+  const double m = 1.0 - t, t2 = t * t, s = t2 * (3.0 - 2.0 * t);
+  return {1.0 - s, s, t * m * m, t2 * (t - 1.0), 6.0 * t * (t - 1.0), 6.0 * t * m, m * (1.0 - 3.0 * t), t * (3.0 * t - 2.0)};
+}
+
+// A lattice column's terms at a point's row, blended along z from its points at rows b (`at0`) and
+// b + 1 (`at1`), `t` of the way: the value, its z derivative, the x derivative, and that's z
+// derivative. On the row itself (t = 0) they are the point's own: what the blend gives there, but
+// for the sign of a zero.
+struct ColumnTerms {
+  double v, vz, gx, gxz;
+};
+void store(const ColumnTerms& c, double* p) {
+  p[0] = c.v;
+  p[1] = c.vz;
+  p[2] = c.gx;
+  p[3] = c.gxz;
+}
+inline ColumnTerms columnTerms(const ErosionGrid::Lattice& l, std::size_t at0, std::size_t at1, double t, const Basis& bz, double h,
+                               double perH) {
+  const double *v = l.value.data(), *gx = l.ddx.data(), *gz = l.ddz.data();
+  if (t == 0.0) return {v[at0], gz[at0], gx[at0], 0.0};
+  return {v[at0] * bz.a0 + v[at1] * bz.a1 + h * (gz[at0] * bz.b0 + gz[at1] * bz.b1),
+          (v[at0] * bz.da0 + v[at1] * bz.da1) * perH + (gz[at0] * bz.db0 + gz[at1] * bz.db1), gx[at0] * bz.a0 + gx[at1] * bz.a1,
+          (gx[at0] * bz.da0 + gx[at1] * bz.da1) * perH};
+}
+// A coordinate's lattice cell (floor) and its place in it, exactly: perH is a power of two.
+void latticeAxis(double x, double perH, std::int64_t& cell, double& t) {
+  const double u = x * perH, f = std::floor(u);
+  cell = static_cast<std::int64_t>(f);
+  t = u - f;
 }
 
 }  // namespace
 
 double Erosion::spacing(int j) { return std::ldexp(kFirstSpacing, -j); }
+
+double Erosion::latticeSpacing(int j) { return std::ldexp(kFirstLattice, -j); }
 
 double Erosion::cellSize(int j) { return spacing(j) * kStripesPerCell; }
 
@@ -91,19 +135,20 @@ erosion_kernel::Terms Erosion::terms(int j, const ErosionWindow& w) const {
           w.corners.data()};
 }
 
-void Erosion::prepare(const Continents& world, double x0, double z0, double x1, double z1, int octaves, ErosionWindow* windows,
-                      ContinentsBlock& block, SimdPath path, ErosionCorners* memo) const {
+void Erosion::prepare(const Continents& world, const ErosionRegion* regions, int octaves, ErosionWindow* windows, ContinentsBlock& block,
+                      SimdPath path, ErosionCorners* memo) const {
   octaves = std::min(std::max(octaves, 0), kOctaves);
-  if (memo != nullptr && (memo->owner_ != this || memo->ownerSeed_ != seed_ || memo->world_ != &world ||
-                          memo->worldSeed_ != world.seed() || memo->size() > ErosionCorners::kMaxCorners)) {
+  if (memo != nullptr && memo->slots_.empty()) memo->slots_.resize(ErosionCorners::kSlots);
+  if (memo != nullptr && (memo->owner_ != this || memo->ownerSeed_ != seed_ || memo->world_ != &world || memo->worldSeed_ != world.seed())) {
     memo->clear();
     memo->owner_ = this;
     memo->ownerSeed_ = seed_;
     memo->world_ = &world;
     memo->worldSeed_ = world.seed();
   }
-  // Octave j serves the region's points and the finer octaves' corners (each a corner's reach
-  // from the points it serves): it needs the corners within `reach[j]` of the region.
+  // Octave j serves its region's points and the finer octaves' corners (each a corner's reach
+  // from the points it serves, in the finer regions, which its region holds): it needs the
+  // corners within `reach[j]` of its region.
   double reach[kOctaves];
   double finer = 0.0;
   for (int j = octaves - 1; j >= 0; --j) {
@@ -117,10 +162,11 @@ void Erosion::prepare(const Continents& world, double x0, double z0, double x1, 
   double value[ContinentsBlock::kPoints], ddx[ContinentsBlock::kPoints], ddz[ContinentsBlock::kPoints];
   for (int j = 0; j < octaves; ++j) {
     const Octave& o = octaves_[j];
+    const ErosionRegion& region = regions[j];
     const double r = reach[j];
     std::int64_t i0, k0, i1, k1;
-    skewedCell(j, x0 - r, z0 - r, i0, k0);  // the skewed cells grow with x and z
-    skewedCell(j, x1 + r, z1 + r, i1, k1);
+    skewedCell(j, region.x0 - r, region.z0 - r, i0, k0);  // the skewed cells grow with x and z
+    skewedCell(j, region.x1 + r, region.z1 + r, i1, k1);
     ErosionWindow& w = windows[j];
     w.firstX = i0;
     w.firstZ = k0;
@@ -154,7 +200,14 @@ void Erosion::prepare(const Continents& world, double x0, double z0, double x1, 
         const double slope = std::sqrt(landX * landX + landZ * landZ);
         corner[2] = o.depth * std::min(slope, kSlopeCap) * ramp(slope, kRunFrom, kRunTo) * ramp(land, kShoreFrom, kShoreTo);
         corner[3] = land;
-        if (memo != nullptr) memo->corners_[{pendingI[m], pendingK[m], j}] = {corner[0], corner[1], corner[2], corner[3]};
+        if (memo != nullptr) {
+          ErosionCorners::Slot& slot = memo->slots_[ErosionCorners::slotOf(pendingI[m], pendingK[m], j)];
+          slot.i = pendingI[m];
+          slot.k = pendingK[m];
+          slot.octave = static_cast<std::uint32_t>(j);
+          slot.generation = memo->generation_;
+          std::copy(corner, corner + 4, slot.corner);
+        }
       }
     };
     int count = 0;
@@ -164,12 +217,12 @@ void Erosion::prepare(const Continents& world, double x0, double z0, double x1, 
         const double t = static_cast<double>(i + k) * kUnskew;
         const double x = (static_cast<double>(i) - t) * o.spacing + o.shiftX;
         const double z = (static_cast<double>(k) - t) * o.spacing + o.shiftZ;
-        if (distanceSquared(x, z, x0, z0, x1, z1) > r * r) continue;
+        if (distanceSquared(x, z, region) > r * r) continue;
         const std::size_t at = static_cast<std::size_t>(row) * static_cast<std::size_t>(w.columns) + static_cast<std::size_t>(column);
         if (memo != nullptr) {
-          const auto known = memo->corners_.find({i, k, j});
-          if (known != memo->corners_.end()) {
-            std::copy(known->second.begin(), known->second.end(), w.corners.begin() + static_cast<std::ptrdiff_t>(4 * at));
+          const ErosionCorners::Slot& slot = memo->slots_[ErosionCorners::slotOf(i, k, j)];
+          if (slot.generation == memo->generation_ && slot.i == i && slot.k == k && slot.octave == static_cast<std::uint32_t>(j)) {
+            std::copy(slot.corner, slot.corner + 4, w.corners.begin() + static_cast<std::ptrdiff_t>(4 * at));
             continue;
           }
         }
@@ -188,9 +241,119 @@ void Erosion::prepare(const Continents& world, double x0, double z0, double x1, 
   }
 }
 
-void Erosion::octave(int j, const ErosionWindow* windows, const double* x, const double* z, int count, const erosion_kernel::Out& out,
+void Erosion::filter(int j, const ErosionWindow* windows, const double* x, const double* z, int count, const erosion_kernel::Out& out,
                      SimdPath path) const {
   continents_kernel::kernelFor(path).erode(terms(j, windows[j]), x, z, count, out);
+}
+
+void Erosion::prepareGrid(const Continents& world, double x0, double z0, double step, int n, int octaves, ErosionGrid& grid,
+                          ContinentsBlock& block, SimdPath path, ErosionCorners* memo) const {
+  octaves = std::min(std::max(octaves, 0), kOctaves);
+  grid.x0 = x0;
+  grid.z0 = z0;
+  grid.step = step;
+  grid.n = n;
+  grid.octaves = octaves;
+  grid.path = path;
+  // Each octave's lattice points around the grid: from the cell of its first point to the one past
+  // the cell of its last (a point blends its cell's four).
+  const double x1 = x0 + (n - 1) * step, z1 = z0 + (n - 1) * step;  // as the points are formed below
+  ErosionRegion regions[kOctaves];
+  for (int j = 0; j < octaves; ++j) {
+    const double h = latticeSpacing(j), perH = 1.0 / h;
+    std::int64_t a0, b0, a1, b1;
+    double t;
+    latticeAxis(x0, perH, a0, t);
+    latticeAxis(z0, perH, b0, t);
+    latticeAxis(x1, perH, a1, t);
+    latticeAxis(z1, perH, b1, t);
+    ErosionGrid::Lattice& l = grid.lattice[j];
+    l.firstX = a0;
+    l.firstZ = b0;
+    l.columns = static_cast<int>(a1 - a0 + 2);
+    l.rows = static_cast<int>(b1 - b0 + 2);
+    regions[j] = {static_cast<double>(a0) * h, static_cast<double>(b0) * h, static_cast<double>(a1 + 1) * h, static_cast<double>(b1 + 1) * h};
+  }
+  prepare(world, regions, octaves, grid.windows, block, path, memo);
+  // The filter at every lattice point, in whole lanes (the padding repeats the last point).
+  const int lanes = Erosion::lanes(path);
+  for (int j = 0; j < octaves; ++j) {
+    ErosionGrid::Lattice& l = grid.lattice[j];
+    const double h = latticeSpacing(j);
+    const std::size_t count = static_cast<std::size_t>(l.columns) * static_cast<std::size_t>(l.rows);
+    const std::size_t padded = (count + lanes - 1) / lanes * lanes;
+    for (auto* v : {&l.x, &l.z, &l.value, &l.ddx, &l.ddz}) v->resize(padded);
+    for (std::size_t i = 0; i < padded; ++i) {
+      const std::size_t at = std::min(i, count - 1);
+      l.x[i] = static_cast<double>(l.firstX + static_cast<std::int64_t>(at % static_cast<std::size_t>(l.columns))) * h;
+      l.z[i] = static_cast<double>(l.firstZ + static_cast<std::int64_t>(at / static_cast<std::size_t>(l.columns))) * h;
+    }
+    if (j == 0) l.surroundings.resize(padded);
+    filter(j, grid.windows, l.x.data(), l.z.data(), static_cast<int>(padded),
+           {l.value.data(), l.ddx.data(), l.ddz.data(), j == 0 ? l.surroundings.data() : nullptr}, path);
+  }
+}
+
+void Erosion::octaveOnGrid(int j, ErosionGrid& grid, const ErosionSum* sums, int sumCount, bool add, double* surroundings) const {
+  const ErosionGrid::Lattice& l = grid.lattice[j];
+  const double h = latticeSpacing(j), perH = 1.0 / h;
+  const int n = grid.n;
+  const continents_kernel::Kernel& kernel = continents_kernel::kernelFor(grid.path);
+  const int lanes = kernel.lanes;
+  const std::size_t columnCount = static_cast<std::size_t>(n), padded = (columnCount + lanes - 1) / lanes * lanes;
+  // Each grid column's blend weights along x, its place t and its lattice column (the padding
+  // repeats the last); then row by row: the lattice columns' terms along z, and each point's blend
+  // of its two columns, in lanes.
+  grid.basis.resize(padded * 9);
+  grid.cell.resize(padded);
+  grid.row.resize(padded * 3);
+  erosion_kernel::Blend row{{}, grid.basis.data() + 8 * padded, grid.cell.data(), nullptr, h, perH};
+  for (int k = 0; k < 8; ++k) row.weight[k] = grid.basis.data() + k * padded;
+  for (std::size_t c = 0; c < padded; ++c) {
+    std::int64_t a;
+    double t;
+    latticeAxis(grid.x0 + static_cast<int>(std::min(c, columnCount - 1)) * grid.step, perH, a, t);
+    const Basis b = hermite(t);
+    const double w[9] = {b.a0, b.a1, b.b0, b.b1, b.da0, b.da1, b.db0, b.db1, t};
+    for (std::size_t k = 0; k < 9; ++k) grid.basis[k * padded + c] = w[k];
+    grid.cell[c] = static_cast<std::int32_t>(a - l.firstX);
+  }
+  grid.columnTerms.resize(static_cast<std::size_t>(l.columns) * 4);
+  double* columns = grid.columnTerms.data();
+  row.columns = columns;
+  double *rowValue = grid.row.data(), *rowDdx = rowValue + padded, *rowDdz = rowDdx + padded;
+  for (int r = 0; r < n; ++r) {
+    std::int64_t b;
+    double t;
+    latticeAxis(grid.z0 + r * grid.step, perH, b, t);
+    const Basis bz = hermite(t);
+    const std::size_t row0 = static_cast<std::size_t>(b - l.firstZ) * static_cast<std::size_t>(l.columns);
+    const std::size_t row1 = row0 + static_cast<std::size_t>(l.columns);
+    for (int a = 0; a < l.columns; ++a) store(columnTerms(l, row0 + a, row1 + a, t, bz, h, perH), columns + 4 * a);
+    kernel.blend(row, static_cast<int>(padded), rowValue, rowDdx, rowDdz);
+    const std::size_t first = static_cast<std::size_t>(r) * columnCount;
+    for (int k = 0; k < sumCount; ++k) {
+      const ErosionSum& sum = sums[k];
+      const std::pair<double*, const double*> parts[3] = {{sum.value, rowValue}, {sum.ddx, rowDdx}, {sum.ddz, rowDdz}};
+      for (const auto& [to, from] : parts) {
+        if (to == nullptr) continue;
+        double* out = to + first;
+        if (add) {
+          for (std::size_t c = 0; c < columnCount; ++c) out[c] += from[c];
+        } else {
+          std::copy(from, from + columnCount, out);
+        }
+      }
+    }
+    if (surroundings != nullptr) {
+      const double* s = l.surroundings.data();
+      for (std::size_t c = 0; c < columnCount; ++c) {
+        const std::size_t left = row0 + static_cast<std::size_t>(grid.cell[c]), right = left + 1;
+        surroundings[first + c] = (s[left] * bz.a0 + s[left + l.columns] * bz.a1) * row.weight[0][c] +
+                                  (s[right] * bz.a0 + s[right + l.columns] * bz.a1) * row.weight[1][c];
+      }
+    }
+  }
 }
 
 double Erosion::colourSediment(double height, double slope, double surroundings) {
@@ -209,30 +372,24 @@ NoiseSample Erosion::sample(const Continents& world, double x, double z, int det
                             double* crease, int creaseDetailOctaves, SimdPath path) const {
   detailOctaves = std::min(std::max(detailOctaves, 0), Continents::kDetailOctaves);
   NoiseSample land[Continents::kDetailOctaves + 1];
-  const NoiseSample top = world.sample(x, z, detailOctaves, land);
+  const NoiseSample top = world.sample(x, z, landOctaves(detailOctaves), land);
   const int octaves = octavesFor(detailOctaves);
-  // The corners, their memo and the continents' block are this thread's, kept from one point to
-  // the next.
+  // The point as a grid of one; its lattices, their corners' memo and the continents' block are
+  // this thread's, kept from one point to the next.
   struct Scratch {
-    ErosionWindow windows[kOctaves];
+    ErosionGrid grid;
     ContinentsBlock block;
     ErosionCorners memo;
   };
   thread_local std::unique_ptr<Scratch> scratch;
   if (scratch == nullptr) scratch = std::make_unique<Scratch>();
-  prepare(world, x, z, x, z, octaves, scratch->windows, scratch->block, path, &scratch->memo);
+  prepareGrid(world, x, z, 1.0, 1, octaves, scratch->grid, scratch->block, path, &scratch->memo);
   struct Share {
     double value = 0.0, ddx = 0.0, ddz = 0.0;
   } e[kOctaves];
-  const int n = lanes(path);
   for (int j = 0; j < octaves; ++j) {
-    double xs[8], zs[8], value[8], ddx[8], ddz[8];
-    for (int m = 0; m < n; ++m) {
-      xs[m] = x;
-      zs[m] = z;
-    }
-    octave(j, scratch->windows, xs, zs, n, {value, ddx, ddz, nullptr}, path);
-    e[j] = {value[0], ddx[0], ddz[0]};
+    const ErosionSum share{&e[j].value, &e[j].ddx, &e[j].ddz};
+    octaveOnGrid(j, scratch->grid, &share, 1, false, nullptr);
   }
   // A height with d detail octaves: the land's, then its erosion octaves, in order.
   const auto eroded = [&](const NoiseSample& base, int d) {
@@ -245,7 +402,10 @@ NoiseSample Erosion::sample(const Continents& world, double x, double z, int det
     return out;
   };
   if (partials != nullptr) {
-    for (int d = 0; d <= Continents::kDetailOctaves; ++d) partials[d] = eroded(land[d], std::min(d, detailOctaves));
+    for (int d = 0; d <= Continents::kDetailOctaves; ++d) {
+      const int level = std::min(d, detailOctaves);
+      partials[d] = eroded(land[landOctaves(level)], level);
+    }
   }
   if (crease != nullptr) {
     const int creaseOctaves = octavesFor(std::min(creaseDetailOctaves, detailOctaves));

@@ -20,11 +20,18 @@
 // octavesFor(d) = d - 2 erosion octaves (at most kOctaves), so a tile evaluates only the gullies its
 // grid can show (about four of its cells a gully or more), and its next level's heights are its own
 // partial sums.
+//
+// Octave j is that filter sampled on a square lattice of latticeSpacing(j) = 512 m / 2^j (four
+// points a gully) and, between its points, the bicubic Hermite blend of the values and gradients
+// at the four around (C1: heights and normals continuous; the gradient is the blend's own; on a
+// lattice line, the blend along it alone, which is what the full blend gives there). That
+// lattice is the grid of the level whose finest octave j is, and twice, four times... coarser than
+// the finer levels' grids: a tile evaluates the filter at about 1.3 points a vertex whatever its
+// octaves, and blends the rest. A point gives the tile's bits: the same blend in the same order.
 #pragma once
 
-#include <array>
+#include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "core/math/noise.h"
@@ -32,6 +39,11 @@
 #include "core/terrain/erosion_kernel.h"
 
 namespace sky {
+
+// A rectangle of world metres, [x0, x1] x [z0, z1].
+struct ErosionRegion {
+  double x0 = 0.0, z0 = 0.0, x1 = 0.0, z1 = 0.0;
+};
 
 // The corners of one octave that a region needs, row-major in the octave's skewed lattice:
 // columns firstX.., rows firstZ..; four doubles a cell (erosion_kernel::Terms: the direction
@@ -47,32 +59,62 @@ class Erosion;
 
 // Corners computed for earlier regions, kept for the next (neighbouring tiles share most of their
 // corners, and a flight's point queries theirs): a memo of one Erosion's corners, which never
-// changes a result. One per thread (TileScratch's); at most kMaxCorners, then it starts afresh.
+// changes a result. One per thread (TileScratch's): a direct-mapped table of kSlots corners, a
+// corner replacing the one in its slot; clear() empties it at once (a new generation).
 class ErosionCorners {
  public:
-  static constexpr std::size_t kMaxCorners = 1 << 16;
-  void clear() { corners_.clear(); }
-  std::size_t size() const { return corners_.size(); }
+  static constexpr std::size_t kSlots = std::size_t{1} << 14;
+  void clear() {
+    if (++generation_ == 0) {  // after 2^32 generations: empty every slot for real
+      slots_.assign(slots_.size(), Slot{});
+      generation_ = 1;
+    }
+  }
 
  private:
   friend class Erosion;
-  struct Key {
-    std::int64_t i, k;
-    int octave;
-    bool operator==(const Key& o) const { return i == o.i && k == o.k && octave == o.octave; }
+  struct Slot {
+    std::int64_t i = 0, k = 0;
+    std::uint32_t octave = 0, generation = 0;  // generation 0: never filled
+    double corner[4] = {};
   };
-  struct Hash {
-    std::size_t operator()(const Key& key) const {
-      std::uint64_t h = static_cast<std::uint64_t>(key.i) * 0x9e3779b97f4a7c15ull;
-      h ^= (static_cast<std::uint64_t>(key.k) + static_cast<std::uint64_t>(key.octave) * 0x632be59bd9b4e019ull) * 0xc2b2ae3d27d4eb4full;
-      return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-  };
+  static std::size_t slotOf(std::int64_t i, std::int64_t k, int octave) {
+    std::uint64_t h = static_cast<std::uint64_t>(i) * 0x9e3779b97f4a7c15ull;
+    h ^= (static_cast<std::uint64_t>(k) + static_cast<std::uint64_t>(octave) * 0x632be59bd9b4e019ull) * 0xc2b2ae3d27d4eb4full;
+    return static_cast<std::size_t>(h ^ (h >> 31)) & (kSlots - 1);
+  }
   // Whose corners they are: the filter's and the land's addresses and seeds.
   const Erosion* owner_ = nullptr;
   const Continents* world_ = nullptr;
   std::uint32_t ownerSeed_ = 0, worldSeed_ = 0;
-  std::unordered_map<Key, std::array<double, 4>, Hash> corners_;
+  std::uint32_t generation_ = 1;
+  std::vector<Slot> slots_;
+};
+
+// Per octave, its lattice's points around a grid of n x n points x0 + c step, z0 + r step, the
+// filter there, and the blend's terms (Erosion::prepareGrid, octaveOnGrid).
+struct ErosionGrid {
+  struct Lattice {
+    std::int64_t firstX = 0, firstZ = 0;  // lattice indices (multiples of latticeSpacing)
+    int columns = 0, rows = 0;
+    std::vector<double> x, z, value, ddx, ddz, surroundings;  // row-major, padded to whole lanes
+  };
+  double x0 = 0.0, z0 = 0.0, step = 0.0;
+  int n = 0, octaves = 0;
+  SimdPath path = SimdPath::Scalar;
+  ErosionWindow windows[8];
+  Lattice lattice[8];
+  std::vector<double> basis;        // each grid column's blend weights along x and its place t: 9 arrays
+  std::vector<std::int32_t> cell;   // its lattice column, from the lattice's first
+  std::vector<double> columnTerms;  // a row's terms of each lattice column, 4 each
+  std::vector<double> row;          // a row's octave: heights, d/dx, d/dz (n each, padded to whole lanes)
+};
+
+// Where octaveOnGrid puts an octave's share, row-major: heights and, where not null, gradients.
+struct ErosionSum {
+  double* value;
+  double* ddx;
+  double* ddz;
 };
 
 class Erosion {
@@ -83,29 +125,46 @@ class Erosion {
     const int n = detailOctaves - 2;
     return n < 0 ? 0 : n > kOctaves ? kOctaves : n;
   }
+  // The land's detail octaves under the gullies where a point has `detailOctaves` (Continents'):
+  // down to 16 m (8 of 10), as the finest gullies; finer bumps would be noise across them.
+  static constexpr int kLandOctaves = 7;
+  static int landOctaves(int detailOctaves) { return detailOctaves < kLandOctaves ? detailOctaves : kLandOctaves; }
   // The continents' detail octaves that steer octave j (down to twice its spacing).
-  static int steeringOctaves(int j) { return j + 1; }
+  static int steeringOctaves(int j) { return landOctaves(j + 1); }
   static double spacing(int j);   // metres between octave j's gullies
   static double cellSize(int j);  // metres: its lattice's cells
+  // Metres between the points of octave j's lattice: 512 m / 2^j.
+  static double latticeSpacing(int j);
   // Points octave() takes at a time in `path`: a count is a multiple of it.
   static int lanes(SimdPath path);
 
   explicit Erosion(std::uint32_t seed);
   std::uint32_t seed() const { return seed_; }
 
-  // The corners every erosion octave below `octaves` needs for points in [x0, x1] x [z0, z1]
-  // (world metres), in `windows` (kOctaves of them): each corner's direction from the land and
-  // the coarser octaves at it, computed in `path`'s lanes, a block of corners at a time; those
-  // `memo` holds (when given) are taken from it, and those computed are added.
-  void prepare(const Continents& world, double x0, double z0, double x1, double z1, int octaves, ErosionWindow* windows,
-               ContinentsBlock& block, SimdPath path, ErosionCorners* memo = nullptr) const;
-  // Octave j at `count` points (a multiple of lanes(path)) of a region `windows` were prepared
-  // for, in `path`'s lanes: every path gives the same bits.
-  void octave(int j, const ErosionWindow* windows, const double* x, const double* z, int count, const erosion_kernel::Out& out,
+  // The corners every erosion octave j below `octaves` needs for the filter at points in
+  // `regions[j]` (each holding the finer octaves' regions), in `windows` (kOctaves of them):
+  // each corner's direction from the land and the coarser octaves at it, computed in `path`'s
+  // lanes, a block of corners at a time; those `memo` holds (when given) are taken from it, and
+  // those computed are added.
+  void prepare(const Continents& world, const ErosionRegion* regions, int octaves, ErosionWindow* windows, ContinentsBlock& block,
+               SimdPath path, ErosionCorners* memo = nullptr) const;
+  // The filter of octave j (not blended from its lattice) at `count` points (a multiple of
+  // lanes(path)) of the region `windows` were prepared for, in `path`'s lanes: every path gives
+  // the same bits.
+  void filter(int j, const ErosionWindow* windows, const double* x, const double* z, int count, const erosion_kernel::Out& out,
               SimdPath path) const;
 
-  // The eroded world at a point: Continents::sample(x, z, detailOctaves) plus its erosion
-  // octaves; `partials` (kDetailOctaves + 1, optional) as Continents::sample's, each with the
+  // A grid of n x n points x0 + c step, z0 + r step (c, r from 0): its erosion octaves below
+  // `octaves` at their lattices' points, in `grid`.
+  void prepareGrid(const Continents& world, double x0, double z0, double step, int n, int octaves, ErosionGrid& grid,
+                   ContinentsBlock& block, SimdPath path, ErosionCorners* memo = nullptr) const;
+  // Octave j at the grid's points, added to each of `sums` (`add`) or written to the one; and where
+  // `surroundings` is not null, octave 0's land around each point (blended from the lattice's,
+  // for the colours).
+  void octaveOnGrid(int j, ErosionGrid& grid, const ErosionSum* sums, int sumCount, bool add, double* surroundings) const;
+
+  // The eroded world at a point: Continents::sample(x, z, landOctaves(detailOctaves)) plus its
+  // erosion octaves (octavesFor(detailOctaves)); `partials` (kDetailOctaves + 1, optional) as Continents::sample's, each with the
   // erosion octaves of its own detail count. `crease`, when given, gets colourCrease of the
   // octaves of `creaseDetailOctaves` detail octaves.
   NoiseSample sample(const Continents& world, double x, double z, int detailOctaves, NoiseSample* partials = nullptr, double* crease = nullptr,

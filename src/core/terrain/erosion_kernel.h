@@ -3,6 +3,8 @@
 // numbers, as continents_kernel.h, which carries it in each instruction set's Kernel.
 #pragma once
 
+#include <cstdint>
+
 namespace sky::erosion_kernel {
 
 // The simplex lattice's skew and unskew (as in 2D simplex noise): skewed (i, k) is world
@@ -37,6 +39,19 @@ struct Out {
   double* ddx;
   double* ddz;
   double* surroundings;
+};
+
+// A row of points blended from their lattice columns (erosion.h): each point's weights along x
+// (the cubic Hermite ones of its place t in its column: a0, a1, b0, b1 and their derivatives da0,
+// da1, db0, db1), t itself, its lattice column, and each lattice column's terms at the row, four
+// doubles (the value, its z derivative, the x derivative, that's z derivative); h the lattice's
+// spacing in metres, perH its inverse (powers of two).
+struct Blend {
+  const double* weight[8];
+  const double* place;
+  const std::int32_t* cell;
+  const double* columns;
+  double h, perH;
 };
 
 }  // namespace sky::erosion_kernel

@@ -130,6 +130,25 @@ void erodeOctave(const Terms& o, const double* xs, const double* zs, int count, 
   }
 }
 
+// Erosion::octaveOnGrid's row: each point's two columns (a and a + 1) blended along x, or on
+// its column (t = 0) that column's terms; `count` a multiple of L::kDoubles.
+template <class L>
+void blendLanes(const Blend& b, int count, double* value, double* ddx, double* ddz) {
+  using D = typename L::D;
+  const D zero = L::set(0.0), h = L::set(b.h), perH = L::set(b.perH);
+  for (int i = 0; i < count; i += L::kDoubles) {
+    D lv, lvz, lgx, lgxz, rv, rvz, rgx, rgxz;
+    L::corners(b.columns, b.cell + i, lv, lvz, lgx, lgxz);
+    L::corners(b.columns + 4, b.cell + i, rv, rvz, rgx, rgxz);
+    const D a0 = L::load(b.weight[0] + i), a1 = L::load(b.weight[1] + i), b0 = L::load(b.weight[2] + i), b1 = L::load(b.weight[3] + i);
+    const D da0 = L::load(b.weight[4] + i), da1 = L::load(b.weight[5] + i), db0 = L::load(b.weight[6] + i), db1 = L::load(b.weight[7] + i);
+    const auto onColumn = L::equal(L::load(b.place + i), zero);
+    L::store(value + i, L::select(onColumn, lv, lv * a0 + rv * a1 + h * (lgx * b0 + rgx * b1)));
+    L::store(ddx + i, L::select(onColumn, lgx, (lv * da0 + rv * da1) * perH + (lgx * db0 + rgx * db1)));
+    L::store(ddz + i, L::select(onColumn, lvz, lvz * a0 + rvz * a1 + h * (lgxz * b0 + rgxz * b1)));
+  }
+}
+
 template <class L>
 void erodeLanes(const Terms& o, const double* xs, const double* zs, int count, const Out& out) {
   if (out.surroundings != nullptr) {

@@ -285,9 +285,11 @@ void Terrain::buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s
 void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path,
                                    TileScratch& s) const {
   const std::size_t count = static_cast<std::size_t>(n) * n;
-  const int octaves = Continents::detailOctavesAt(level);
-  const int coarser = Continents::detailOctavesAt(level + 1);
-  const int tint = std::min(octaves, Continents::kColourOctaves);
+  // The eroded world's land keeps fewer (Erosion::landOctaves): its gullies are the detail below.
+  const auto land = [&](int octaves) { return params_.erosion ? Erosion::landOctaves(octaves) : octaves; };
+  const int octaves = land(Continents::detailOctavesAt(level));
+  const int coarser = land(Continents::detailOctavesAt(level + 1));
+  const int tint = land(std::min(Continents::detailOctavesAt(level), Continents::kColourOctaves));
   const int kept[2] = {coarser, tint};
   for (std::vector<double>* v :
        {&s.value, &s.ddx, &s.ddz, &s.coarseValue, &s.coarseDdx, &s.coarseDdz, &s.tintValue, &s.tintDdx, &s.tintDdz}) {
@@ -323,54 +325,30 @@ void Terrain::sampleContinentsTile(const glm::dvec3& origin, double step, int n,
 }
 
 void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path, TileScratch& s) const {
-  const int cells = n - 1;
   const int detail = Continents::detailOctavesAt(level);
   const int octaves = Erosion::octavesFor(detail);
   const int coarser = Erosion::octavesFor(Continents::detailOctavesAt(level + 1));
   const int tint = Erosion::octavesFor(std::min(detail, Continents::kColourOctaves));
-  s.erosionCells.resize(Erosion::kOctaves);
-  // The tile's last vertex is origin + cells * step, as below.
-  erosion_.prepare(continents_, origin.x, origin.z, origin.x + cells * step, origin.z + cells * step, octaves, s.erosionCells.data(),
-                   s.continentsBlock.front(), path, &s.erosionCorners);
-  // The points sampleContinentsTile sampled, in whole lanes (the padding repeats the last point).
+  // The points sampleContinentsTile sampled: origin + index * step.
+  erosion_.prepareGrid(continents_, origin.x, origin.z, step, n, octaves, s.erosionGrid, s.continentsBlock.front(), path,
+                       &s.erosionCorners);
   const std::size_t count = static_cast<std::size_t>(n) * n;
-  const int lanes = Erosion::lanes(path);
-  const std::size_t padded = (count + lanes - 1) / lanes * lanes;
-  s.erosionX.resize(padded);
-  s.erosionZ.resize(padded);
-  for (std::size_t i = 0; i < padded; ++i) {
-    const std::size_t at = std::min(i, count - 1);
-    const int r = static_cast<int>(at / static_cast<std::size_t>(n)), c = static_cast<int>(at % static_cast<std::size_t>(n));
-    s.erosionX[i] = origin.x + c * step;
-    s.erosionZ[i] = origin.z + r * step;
-  }
-  for (auto* v : {&s.erosionValue, &s.erosionDdx, &s.erosionDdz, &s.erosionSurroundings}) v->resize(padded);
+  s.erosionSurroundings.resize(count);
   s.crease.assign(count, 0.0f);
   std::vector<double>& crease = s.erosionCrease;
   crease.assign(count, 0.0);
   if (octaves == 0) std::copy(s.tintValue.begin(), s.tintValue.begin() + static_cast<std::ptrdiff_t>(count), s.erosionSurroundings.begin());
   // Each height gets its own level's octaves, in order (Erosion::sample).
   for (int j = 0; j < octaves; ++j) {
-    erosion_.octave(j, s.erosionCells.data(), s.erosionX.data(), s.erosionZ.data(), static_cast<int>(padded),
-                    {s.erosionValue.data(), s.erosionDdx.data(), s.erosionDdz.data(), j == 0 ? s.erosionSurroundings.data() : nullptr},
-                    path);
-    const auto add = [count](std::vector<double>& sum, const std::vector<double>& share) {
-      for (std::size_t i = 0; i < count; ++i) sum[i] += share[i];
-    };
-    add(s.value, s.erosionValue);
-    add(s.ddx, s.erosionDdx);
-    add(s.ddz, s.erosionDdz);
-    if (j < coarser) {
-      add(s.coarseValue, s.erosionValue);
-      add(s.coarseDdx, s.erosionDdx);
-      add(s.coarseDdz, s.erosionDdz);
-    }
+    // Added to the level's heights, the next level's (j < coarser) and the colours' (j < tint).
+    ErosionSum sums[4] = {{s.value.data(), s.ddx.data(), s.ddz.data()}};
+    int sumCount = 1;
+    if (j < coarser) sums[sumCount++] = {s.coarseValue.data(), s.coarseDdx.data(), s.coarseDdz.data()};
     if (j < tint) {
-      add(s.tintValue, s.erosionValue);
-      add(s.tintDdx, s.erosionDdx);
-      add(s.tintDdz, s.erosionDdz);
-      add(crease, s.erosionValue);
+      sums[sumCount++] = {s.tintValue.data(), s.tintDdx.data(), s.tintDdz.data()};
+      sums[sumCount++] = {crease.data(), nullptr, nullptr};
     }
+    erosion_.octaveOnGrid(j, s.erosionGrid, sums, sumCount, true, j == 0 ? s.erosionSurroundings.data() : nullptr);
   }
   s.sediment.resize(count);
   for (std::size_t i = 0; i < count; ++i) {

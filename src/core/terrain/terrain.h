@@ -104,10 +104,10 @@ struct TileScratch {
   std::vector<double> coarseValue;  // continents: the next level's height (before it is a float)
   std::vector<float> crease;        // eroded continents: the colours' crease (Erosion::colourCrease)
   std::vector<float> sediment;      // eroded continents: the colours' sediment (Erosion::colourSediment)
-  std::vector<ErosionWindow> erosionCells;  // eroded continents: each erosion octave's corners for the tile
-  ErosionCorners erosionCorners;            // eroded continents: the corners of the tiles built before
-  // Eroded continents: the points in lanes, one octave's share at them, the crease's sum.
-  std::vector<double> erosionX, erosionZ, erosionValue, erosionDdx, erosionDdz, erosionSurroundings, erosionCrease;
+  ErosionGrid erosionGrid;        // eroded continents: each erosion octave's lattice and corners for the tile
+  ErosionCorners erosionCorners;  // eroded continents: the corners of the tiles built before
+  // Eroded continents: the land around each vertex (octave 0's), the crease's sum.
+  std::vector<double> erosionSurroundings, erosionCrease;
   std::vector<ContinentsBlock> continentsBlock;  // one: the points in flight (Continents::sampleBlock)
 };
 

@@ -65,11 +65,12 @@ std::uint64_t hashEroded(std::uint32_t seed) {
 TEST(Erosion, GoldenHashIsIdenticalOnEveryTarget) {
   // Computed once and committed: the native run and the WebAssembly run under Node must both
   // reproduce it bit for bit. The uneroded continents keep their own (test_continents.cpp).
-  EXPECT_EQ(hashEroded(42), 0xf92e1a407782ca79ull) << std::hex << "got 0x" << hashEroded(42);
+  EXPECT_EQ(hashEroded(42), 0x617debad88c16319ull) << std::hex << "got 0x" << hashEroded(42);
 }
 
 TEST(Erosion, ChangesTheContinentsSlopesButNotTheSeaOrClassic) {
   const Terrain eroded(42, erodedParams()), plain(42, erodedParams(false));
+  const Continents land(42);
   // Classic is the original design's FBM whatever the setting.
   TerrainParams classicEroded;
   classicEroded.erosion = true;
@@ -81,8 +82,9 @@ TEST(Erosion, ChangesTheContinentsSlopesButNotTheSeaOrClassic) {
     EXPECT_EQ(classic.heightAt(x, z), classicWithFlag.heightAt(x, z));
     const double slope = std::hypot(b.ddx, b.ddz);
     if (b.value < -900.0) {
-      // Far under the sea no corner has a gully: the heights are the same bits.
-      EXPECT_EQ(a.value, b.value) << x << "," << z;
+      // Far under the sea no corner has a gully: the heights are the land's bits, its detail down
+      // to Erosion::kLandOctaves.
+      EXPECT_EQ(a.value, land.sample(x, z, Erosion::kLandOctaves).value) << x << "," << z;
       ++deepSea;
     } else if (b.value > 50.0 && slope > 0.2) {
       ++slopes;
@@ -230,7 +232,7 @@ TEST(Erosion, SlopesCurveMoreAcrossThanAlong) {
     if (level == 2) {
       EXPECT_GT(off, 0.7) << "isotropic noise: about 1";
       EXPECT_LT(off, 1.1) << "isotropic noise: about 1";
-      EXPECT_GT(on, 1.1);
+      EXPECT_GE(on, 1.3) << "eroded slopes curve across more than along";
       EXPECT_GT(on, 1.3 * off);
     }
   }
