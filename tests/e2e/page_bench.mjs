@@ -13,7 +13,8 @@
 // Figures only: the times are not checked (software WebGL on a shared machine), and the size
 // line says OVER BUDGET rather than failing. Exit 1 only if a load did not reach a first frame
 // (within --timeout, default 300 s x SKYSCAPE_E2E_TIMEOUT_SCALE: a safety net). Then the frame's
-// cost of the sun's shadows in the page (off, low: the page's auto, and high).
+// cost of the sun's shadows in the page (off, low: the page's auto, and high), and the erosion
+// filter's cost to the default view (?erosion=off against on).
 // As a module: pageSize(dist) and PAGE_BUDGET, also used by the page test.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -72,12 +73,12 @@ const median = (values) => {
 };
 
 /* One cold load: the performance marks' times in ms from navigation start. */
-async function timeLoad(browser, url, timeoutMs) {
+async function timeLoad(browser, url, timeoutMs, query = '') {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
   context.setDefaultTimeout(timeoutMs);  // navigation included, instead of Playwright's 30 s
   try {
     const page = await context.newPage();
-    await page.goto(url);
+    await page.goto(`${url}${query}`);
     await page.waitForFunction(() => performance.getEntriesByName('skyscape:first-frame').length > 0 ||
       document.body.dataset.state === 'error', null, { timeout: timeoutMs, polling: 50 });
     const marks = await page.evaluate((names) => {
@@ -157,6 +158,20 @@ async function main(options, signal, rig) {
       `(wasm downloaded at ${med('skyscape:wasm-downloaded')} ms, runtime initialised at ${med('skyscape:runtime-initialized')} ms; ` +
       `the default view whole ${(median(loads.map((l) => l.coveredSeconds)) * 1000).toFixed(0)} ms after the world began) ` +
       `in headless Chromium ${rig.browser.version()}, software WebGL (SwiftShader), ${VIEWPORT.width}x${VIEWPORT.height}, 127.0.0.1`);
+
+    // The erosion filter's cost to the first view: the default view whole with ?erosion=off and
+    // on, interleaved loads, the medians and their ratio.
+    const covered = { off: [], on: [] };
+    for (let i = 0; i < options.loads && !signal.interrupted; ++i) {
+      for (const e of ['off', 'on']) {
+        covered[e].push((await timeLoad(rig.browser, rig.isolated.url, options.timeout * 1000, `?erosion=${e}`)).coveredSeconds);
+      }
+    }
+    const coveredMs = (e) => median(covered[e]) * 1000;
+    console.log(`erosion and the first view: the default view whole ${coveredMs('off').toFixed(0)} ms after the world began ` +
+      `with ?erosion=off, ${coveredMs('on').toFixed(0)} ms with ?erosion=on (x${(coveredMs('on') / coveredMs('off')).toFixed(2)}; ` +
+      `medians of ${covered.off.length} loads each: off ${covered.off.map((s) => (s * 1000).toFixed(0)).join(' ')}, ` +
+      `on ${covered.on.map((s) => (s * 1000).toFixed(0)).join(' ')})`);
 
     const frames = Object.fromEntries(SHADOW_QUALITIES.map((q) => [q, []]));
     const last = {};

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "core/terrain/terrain.h"
@@ -150,6 +151,29 @@ TEST(Erosion, GridsAreTheTilesHeights) {
   for (int i = 0; i < 210; i += 11) {
     const int c = i % 70, r = i / 70;
     EXPECT_EQ(heights[static_cast<std::size_t>(i)], terrain.sampleAtLevel(x0 + c * step, z0 + r * step, 2).value);
+  }
+}
+
+TEST(Erosion, TilesAfterTheirNeighboursAreTheTilesBuiltAlone) {
+  // The corners' memo (ErosionCorners) keeps what neighbouring tiles computed; it never changes a
+  // result: a block of tiles built in one scratch, row by row, are bit for bit each tile built in a
+  // fresh one. And a memo filled by another seed's world at the same address is not used.
+  TileScratch shared;
+  for (const std::uint32_t seed : {1u, 2u}) {
+    const Terrain terrain(seed, erodedParams());
+    for (const int level : {0, 3}) {
+      const TileKey corner = tileAt(terrain.params(), -60000.0, -16000.0, level);
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) {
+          const TileKey key{level, corner.x + c, corner.z + r};
+          TileMesh after;
+          terrain.buildTile(key, after, shared);
+          const TileMesh alone = build(terrain, key);
+          ASSERT_EQ(0, std::memcmp(after.vertices.data(), alone.vertices.data(), alone.vertices.size() * sizeof(TerrainVertex)))
+              << "seed " << seed << ", level " << level << ", tile " << c << ", " << r;
+        }
+      }
+    }
   }
 }
 
