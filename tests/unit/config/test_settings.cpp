@@ -122,17 +122,17 @@ TEST(Settings, AStartHigherThanTheAirCarriesIsRefusedByName) {
   EXPECT_EQ(top.settings.startPosition->y, 50000.0);
 }
 
-TEST(Settings, ErosionIsAPersistedSwitchOffByDefault) {
-  EXPECT_FALSE(Settings{}.erosion);
-  const ParsedSettings on = parseSettings({"--erosion", "on"}, ParseMode::Strict);
-  ASSERT_TRUE(on.ok()) << on.error;
-  EXPECT_TRUE(on.settings.erosion);
-  EXPECT_NE(serializeSettings(on.settings).find("erosion=on\n"), std::string::npos);
-  const ParsedSettings back = parseSettingsText(serializeSettings(on.settings));
-  EXPECT_TRUE(back.settings.erosion);
+TEST(Settings, ErosionIsAPersistedSwitchOnByDefault) {
+  EXPECT_TRUE(Settings{}.erosion);
+  const ParsedSettings off = parseSettings({"--erosion", "off"}, ParseMode::Strict);
+  ASSERT_TRUE(off.ok()) << off.error;
+  EXPECT_FALSE(off.settings.erosion);
+  EXPECT_NE(serializeSettings(off.settings).find("erosion=off\n"), std::string::npos);
+  const ParsedSettings back = parseSettingsText(serializeSettings(off.settings));
+  EXPECT_FALSE(back.settings.erosion);
   EXPECT_NE(parseSettings({"--erosion", "yes please"}, ParseMode::Strict).error.find("--erosion"), std::string::npos);
   const ParsedSettings page = parseSettings({"--erosion=maybe"}, ParseMode::Lenient);
-  EXPECT_FALSE(page.settings.erosion) << "a bad value keeps the default";
+  EXPECT_TRUE(page.settings.erosion) << "a bad value keeps the default";
   EXPECT_EQ(page.warnings.size(), 1u);
 }
 

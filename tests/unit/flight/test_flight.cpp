@@ -360,10 +360,12 @@ TEST(FlightCrash, RespawnKeyWorksAtOnce) {
 // them, on a flank, a crest or a valley floor, facing any way, leaves the plane in clear air for
 // kClearSeconds of level cruise. The ranges are found by the height function itself (the highest
 // points of a 200 km square), so the test follows the terrain if its design changes.
-TEST(FlightCrash, RespawnInTheMountainsLeavesClearAirAhead) {
+// The eroded ranges (the default world) too, six of them: their gullies' walls are steeper still.
+void respawnsInTheMountains(bool erosion) {
   constexpr double kClearSeconds = 10.0;
   TerrainParams params;
   params.preset = TerrainPreset::Continents;
+  params.erosion = erosion;
   const Terrain terrain(1, params);
   const GroundQuery ground = [&](double x, double z) { return terrain.heightAt(x, z); };
 
@@ -381,6 +383,7 @@ TEST(FlightCrash, RespawnInTheMountainsLeavesClearAirAhead) {
     }
   }
   ASSERT_GE(peaks.size(), 4u) << "too few ranges in the 200 km square to test";
+  if (erosion && peaks.size() > 6) peaks.resize(6);  // its heights cost more: six ranges
   const FlightInput cruise{FlightParams{}.cruiseSpeed / FlightParams{}.topSpeed, 0, 0, 0, false};
   int flights = 0, crashes = 0;
   for (const glm::dvec3& peak : peaks) {
@@ -404,8 +407,13 @@ TEST(FlightCrash, RespawnInTheMountainsLeavesClearAirAhead) {
       }
     }
   }
-  EXPECT_EQ(crashes, 0) << crashes << " of " << flights << " respawns in " << peaks.size() << " ranges crashed";
+  EXPECT_EQ(crashes, 0) << crashes << " of " << flights << " respawns in " << peaks.size() << " ranges crashed"
+                         << (erosion ? ", eroded" : "");
 }
+
+TEST(FlightCrash, RespawnInTheMountainsLeavesClearAirAhead) { respawnsInTheMountains(false); }
+
+TEST(FlightCrash, RespawnInTheErodedMountainsLeavesClearAirAhead) { respawnsInTheMountains(true); }
 
 TEST(FlightFarAway, StaysPreciseAHundredMillionMetresOut) {
   FlightModel model;

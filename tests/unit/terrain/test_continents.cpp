@@ -339,16 +339,19 @@ struct WorldStats {
   double p10 = 0, p50 = 0, p90 = 0, p99 = 0, highest = 0, deepest = 0;
 };
 
-// 1000 km x 1000 km around the origin, one sample every 2 km (250 000), heights with their
-// analytic slope. Steep: slope over 0.7 (35 degrees); snow: continentsSnow above 0.5.
-WorldStats measure(std::uint32_t seed) {
-  const Terrain terrain(seed, continentsParams());
+// 1000 km x 1000 km around the origin, one sample every `spacing` metres (2 km: 250 000), heights
+// with their analytic slope. Steep: slope over 0.7 (35 degrees); snow: continentsSnow above 0.5.
+WorldStats measure(std::uint32_t seed, bool erosion = false, double spacing = 2000.0) {
+  TerrainParams params = continentsParams();
+  params.erosion = erosion;
+  const Terrain terrain(seed, params);
   std::vector<double> land;
   WorldStats w;
   int count = 0, snow = 0, steep = 0, sand = 0;
-  for (int j = 0; j < 500; ++j) {
-    for (int i = 0; i < 500; ++i) {
-      const double x = -500000.0 + i * 2000.0 + 0.37, z = -500000.0 + j * 2000.0 + 0.61;
+  const int side = static_cast<int>(1000000.0 / spacing);
+  for (int j = 0; j < side; ++j) {
+    for (int i = 0; i < side; ++i) {
+      const double x = -500000.0 + i * spacing + 0.37, z = -500000.0 + j * spacing + 0.61;
       const NoiseSample s = terrain.sample(x, z);
       ++count;
       w.deepest = std::min(w.deepest, s.value);
@@ -386,25 +389,33 @@ TEST(ContinentsStatistics, LandSeaRangesAndSnowInProportion) {
   // (2000-3200 m), peaks 3000-4500 m; snow 1-8 % of land (the high peaks, not the ranges
   // entire); steep ground 1-8 % (cliffs and range flanks, not everywhere); the sea reaching
   // 1000 m deep.
-  for (const std::uint32_t seed : {1u, 42u, 2024u}) {
-    const WorldStats w = measure(seed);
-    std::printf("seed %u: land %.1f %%, heights p10 %.0f p50 %.0f p90 %.0f p99 %.0f max %.0f m, deepest %.0f m, "
-                "snow %.1f %% of land, steep %.1f %%, beach (< 2 m) %.2f %%\n",
-                seed, 100 * w.land, w.p10, w.p50, w.p90, w.p99, w.highest, w.deepest, 100 * w.snowOfLand,
-                100 * w.steepOfLand, 100 * w.sandOfLand);
-    EXPECT_GT(w.land, 0.35) << seed;
-    EXPECT_LT(w.land, 0.65) << seed;
-    EXPECT_GT(w.p50, 250.0) << seed;
-    EXPECT_LT(w.p50, 600.0) << seed;
-    EXPECT_GT(w.p99, 2000.0) << seed;
-    EXPECT_LT(w.p99, 3200.0) << seed;
-    EXPECT_GT(w.highest, 3000.0) << seed;
-    EXPECT_LT(w.highest, 4500.0) << seed;
-    EXPECT_LT(w.deepest, -1000.0) << seed;
-    EXPECT_GT(w.snowOfLand, 0.01) << seed;
-    EXPECT_LT(w.snowOfLand, 0.08) << seed;
-    EXPECT_GT(w.steepOfLand, 0.01) << seed;
-    EXPECT_LT(w.steepOfLand, 0.08) << seed;
+  // The eroded world (--erosion on, the default) every 8 km (15 625 samples: point queries of the
+  // eroded world cost more), the same bounds but two: its gullies' walls make more ground steep
+  // (1-15 %), and steep ground holds no snow, so a little less lies (0.5-8 %; the colours' snow
+  // that lingers in the gullies is not counted here). Measured, seeds 1 / 42 / 2024: land 49.1 /
+  // 51.1 / 50.0 %, p50 403 / 397 / 408 m, p99 2457 / 2554 / 2572 m, highest 3517 / 3561 / 3868 m,
+  // snow 1.0 / 0.9 / 1.1 % of land, steep 8.3 / 9.4 / 9.7 %.
+  for (const bool erosion : {false, true}) {
+    for (const std::uint32_t seed : {1u, 42u, 2024u}) {
+      const WorldStats w = measure(seed, erosion, erosion ? 8000.0 : 2000.0);
+      std::printf("seed %u%s: land %.1f %%, heights p10 %.0f p50 %.0f p90 %.0f p99 %.0f max %.0f m, deepest %.0f m, "
+                  "snow %.1f %% of land, steep %.1f %%, beach (< 2 m) %.2f %%\n",
+                  seed, erosion ? ", eroded" : "", 100 * w.land, w.p10, w.p50, w.p90, w.p99, w.highest, w.deepest,
+                  100 * w.snowOfLand, 100 * w.steepOfLand, 100 * w.sandOfLand);
+      EXPECT_GT(w.land, 0.35) << seed;
+      EXPECT_LT(w.land, 0.65) << seed;
+      EXPECT_GT(w.p50, 250.0) << seed;
+      EXPECT_LT(w.p50, 600.0) << seed;
+      EXPECT_GT(w.p99, 2000.0) << seed;
+      EXPECT_LT(w.p99, 3200.0) << seed;
+      EXPECT_GT(w.highest, 3000.0) << seed;
+      EXPECT_LT(w.highest, 4500.0) << seed;
+      EXPECT_LT(w.deepest, -1000.0) << seed;
+      EXPECT_GT(w.snowOfLand, erosion ? 0.005 : 0.01) << seed;
+      EXPECT_LT(w.snowOfLand, 0.08) << seed;
+      EXPECT_GT(w.steepOfLand, 0.01) << seed;
+      EXPECT_LT(w.steepOfLand, erosion ? 0.15 : 0.08) << seed;
+    }
   }
 }
 
