@@ -433,9 +433,12 @@ bool App::frame() {
     const std::string where = saveScreenshot(host_, fb, "", error);
     say(where.empty() ? "Screenshot failed: " + error : "Screenshot: " + where);
   }
-  const bool last = settings_.frames > 0 && timer_.frames() >= settings_.frames;
+  // The last frame: the run's count reached, or a stop signal (Ctrl+C) came.
+  const int stop = host_.stopSignal();
+  const bool last = (settings_.frames > 0 && timer_.frames() >= settings_.frames) || stop != 0;
   if (last) {  // reads the back buffer before it is presented
     exitCode_ = writeRunOutputs(host_, fb, settings_.screenshotPath, settings_.statsPath, toJson(r));
+    if (stop != 0 && exitCode_ == 0) exitCode_ = 128 + stop;
     close();
   }
   window_.present();

@@ -111,6 +111,11 @@ class Host {
   virtual std::unique_ptr<ImageRowWriter> createGreyPng16(const std::string& path, int width, int height,
                                                           std::string& error) = 0;
 
+  // The signal that asked the program to stop (the desktop's SIGINT, Ctrl+C, or SIGTERM), once it
+  // has come; 0 before, and always in the page. The app ends the run at its next frame as if it
+  // were the last (--stats and --screenshot written), and exits 128 + the signal.
+  virtual int stopSignal() const { return 0; }
+
   // Only where capabilities() says so.
   virtual void publishStats(const std::string& json) = 0;
   using ScriptHandler = std::function<std::string(const std::string& text)>;  // "" or the error

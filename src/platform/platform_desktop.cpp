@@ -1,12 +1,16 @@
 // Desktop platform: a GLFW window with an OpenGL 3.3 core context (epoxy loads the
 // functions), and a host that writes files: settings in the user's config folder, PNGs
 // (screenshots through stb, 16-bit heightmaps through libpng).
+#include <csignal>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <thread>
+#if !defined(_WIN32)
+#include <signal.h>  // sigaction
+#endif
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>  // PNG screenshots (encoded in memory, written by writeFile)
@@ -87,8 +91,32 @@ class DesktopWindow final : public GlfwWindow {
   glm::dvec2 lastCursor_{0.0};
 };
 
+// SIGINT or SIGTERM, once one has come (StopSignals).
+volatile std::sig_atomic_t stopSignalSeen = 0;
+
+void onStopSignal(int signal) { stopSignalSeen = signal; }
+
+// Ctrl+C and SIGTERM end the run at the next frame, its outputs written; each handler is reset as
+// it runs, so a second one stops the program at once, as it would have without them.
+void catchStopSignals() {
+#if defined(_WIN32)
+  std::signal(SIGINT, onStopSignal);  // reset to the default as it runs
+  std::signal(SIGTERM, onStopSignal);
+#else
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+#endif
+}
+
 class DesktopHost final : public Host {
  public:
+  DesktopHost() { catchStopSignals(); }
+  int stopSignal() const override { return stopSignalSeen; }
+
   // The desktop takes scripts as --script FILE and statistics as --stats FILE.
   HostCapabilities capabilities() const override {
     HostCapabilities c;

@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { killChildren, privateXvfb, runProcess, stopXvfb } from './processes.mjs';
+import { killChildren, privateXvfb, runProcess, startProcess, stopXvfb } from './processes.mjs';
 import { executableOption, timeoutOption } from './runner.mjs';
 
 /* The options of a suite that runs the binary: --binary FILE and --timeout SECONDS (per run). */
@@ -17,17 +17,24 @@ export const desktopHooks = {
     env.xvfb = await privateXvfb();
     env.processEnv = { ...process.env, DISPLAY: env.xvfb.display };
   },
-  extend: (t, env) => ({
-    /* Runs the binary in OUT on the suite's display (with `extraEnv` added to its environment); the command, exit code and output go to the test's log. */
-    run: async (args, extraEnv = {}) => {
-      const { binary, out, timeout } = t.options;
-      const result = await runProcess(binary, args, { env: { ...env.processEnv, ...extraEnv }, cwd: out,
-        timeoutMs: timeout * 1000 });
+  extend: (t, env) => {
+    const { binary, out, timeout } = t.options;
+    const logged = (args) => (result) => {
       t.log(`$ ${[binary, ...args].join(' ')}\nexit ${result.code}${result.timedOut ? ' (killed: timeout)' : ''}` +
         `\n--- stdout\n${result.stdout}--- stderr\n${result.stderr}`);
       return result;
-    },
-  }),
+    };
+    return {
+      /* Runs the binary in OUT on the suite's display (with `extraEnv` added to its environment); the command, exit code and output go to the test's log. */
+      run: async (args, extraEnv = {}) => logged(args)(await runProcess(binary, args,
+        { env: { ...env.processEnv, ...extraEnv }, cwd: out, timeoutMs: timeout * 1000 })),
+      /* run() without the wait: { child, done }, `done` resolving to run()'s result once it has exited (and is logged). */
+      start: (args) => {
+        const started = startProcess(binary, args, { env: env.processEnv, cwd: out, timeoutMs: timeout * 1000 });
+        return { child: started.child, done: started.done.then(logged(args)) };
+      },
+    };
+  },
   // Ctrl-C / SIGTERM: the running binary is killed, so its test fails; no further test starts.
   interrupt: () => killChildren(),
   async teardown(env) {

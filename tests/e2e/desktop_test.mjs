@@ -16,6 +16,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { desktopHooks, desktopOptions, expectExit, readJson, runFrames, runUntilLoaded } from './desktop.mjs';
 import { bandDifferences, colourDistance, decodeGreyPng16, decodePng, luminance, meanColour, show, skyBelowSkyline } from './image.mjs';
+import { sleep } from './processes.mjs';
 import { REPO_ROOT, runSuite, test } from './runner.mjs';
 
 const DATA = path.join(REPO_ROOT, 'tests', 'e2e', 'data');
@@ -964,6 +965,31 @@ test('settings-links: a save through a dangling settings link creates its target
   assert.equal(unsaved.length, 1, `not one "not saved" warning naming ${loop}`);
   assert.match(unsaved[0], /loop/);
   assert.ok(fs.lstatSync(loop).isSymbolicLink() && fs.lstatSync(other).isSymbolicLink(), 'a link of the loop was replaced');
+});
+
+test('stop-signals: Ctrl+C (SIGINT) and SIGTERM end a run at its next frame with its stats and screenshot written, exit 130 and 143', async (t) => {
+  for (const [signal, code] of [['SIGINT', 130], ['SIGTERM', 143]]) {
+    const frames = path.join(t.out, `stopped-${signal}-frames`);
+    const stats = path.join(t.out, `stopped-${signal}.json`), shot = path.join(t.out, `stopped-${signal}.png`);
+    fs.rmSync(frames, { recursive: true, force: true });
+    fs.mkdirSync(frames);
+    for (const file of [stats, shot]) fs.rmSync(file, { force: true });
+    // No --frames: the run would go on for ever. The signal comes once it has drawn three frames
+    // (the frame folder says so); the run's timeout is the safety net.
+    const run = t.start([...SMALL, '--dt', '0.05', '--pos', overLand(300).join(','), '--heading', String(LAND.heading),
+      '--stats', stats, '--screenshot', shot, '--screenshot-dir', frames]);
+    let exited = false;
+    run.done.then(() => { exited = true; });
+    while (!exited && fs.readdirSync(frames).length < 3) await sleep(100);
+    assert.ok(!exited, `${signal}: the run ended before it was signalled`);
+    run.child.kill(signal);
+    const result = await run.done;
+    expectExit(result, code, signal);
+    const s = readJson(stats);
+    t.note(`${signal}: exit ${result.code} after ${s.frames} frames, stats and screenshot written`);
+    assert.ok(s.frames >= 3, `${signal}: the stats say ${s.frames} frames`);
+    assert.ok(decodePng(fs.readFileSync(shot)).width === 320, `${signal}: the screenshot is not the 320 px frame`);
+  }
 });
 
 // ---- Runner ------------------------------------------------------------------------------------

@@ -14,9 +14,14 @@ export function killChildren() {
 }
 
 /* Runs a command to its end, or kills it after timeoutMs; resolves to { code, stdout, stderr, timedOut }. */
-export function runProcess(command, args, { env, cwd, timeoutMs }) {
-  return new Promise((resolve) => {
-    const child = spawn(command, args, { env, cwd, stdio: ['ignore', 'pipe', 'pipe'] });
+export function runProcess(command, args, options) {
+  return startProcess(command, args, options).done;
+}
+
+/* runProcess without the wait: { child, done }, `done` resolving as runProcess does. */
+export function startProcess(command, args, { env, cwd, timeoutMs }) {
+  const child = spawn(command, args, { env, cwd, stdio: ['ignore', 'pipe', 'pipe'] });
+  const done = new Promise((resolve) => {
     running.add(child);
     let stdout = '', stderr = '', timedOut = false;
     child.stdout.on('data', (d) => { stdout += d; });
@@ -30,6 +35,7 @@ export function runProcess(command, args, { env, cwd, timeoutMs }) {
     child.on('error', (error) => finish(null, error));
     child.on('close', (code, signal) => finish(code ?? signal, null));
   });
+  return { child, done };
 }
 
 export const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
