@@ -295,9 +295,9 @@ int main(int argc, char** argv) {
 
   // The erosion filter's cost (--erosion on): the same tiles with and without it, in the fastest
   // path, interleaved rounds, the best of each. Cold: each tile alone (the corners' memo emptied
-  // before it, as the spread tiles share none). In a sweep: a block of 6 x 6 neighbouring tiles in a
+  // and the lattices forgotten before it, as the spread tiles share none). In a sweep: a block of 6 x 6 neighbouring tiles in a
   // range, row by row, as a flight's ring of new tiles meets the tiles built before it (the memo
-  // emptied before each block).
+  // emptied and the lattices forgotten before each block).
   TerrainParams erodedParams = continentsParams;
   erodedParams.erosion = true;
   const Terrain eroded(42, erodedParams);
@@ -317,11 +317,13 @@ int main(int argc, char** argv) {
         auto start = Clock::now();
         for (const TileKey& k : continentsKeys[l]) {
           scratch.erosionCorners.clear();
+          scratch.erosionGrid.forget();
           t->buildTile(k, mesh, scratch);
         }
         double& best = t == &eroded ? bestOn[l] : bestOff[l];
         best = std::min(best, secondsSince(start));
         scratch.erosionCorners.clear();
+        scratch.erosionGrid.forget();
         start = Clock::now();
         for (const TileKey& k : sweepKeys[l]) t->buildTile(k, mesh, scratch);
         double& sweep = t == &eroded ? bestSweepOn[l] : bestSweepOff[l];

@@ -136,7 +136,7 @@ erosion_kernel::Terms Erosion::terms(int j, const ErosionWindow& w) const {
 }
 
 void Erosion::prepare(const Continents& world, const ErosionRegion* regions, int octaves, ErosionWindow* windows, ContinentsBlock& block,
-                      SimdPath path, ErosionCorners* memo) const {
+                      SimdPath path, ErosionCorners* memo, int first) const {
   octaves = std::min(std::max(octaves, 0), kOctaves);
   if (memo != nullptr && memo->slots_.empty()) memo->slots_.resize(ErosionCorners::kSlots);
   if (memo != nullptr && (memo->owner_ != this || memo->ownerSeed_ != seed_ || memo->world_ != &world || memo->worldSeed_ != world.seed())) {
@@ -160,7 +160,7 @@ void Erosion::prepare(const Continents& world, const ErosionRegion* regions, int
   int pending[ContinentsBlock::kPoints];
   std::int64_t pendingI[ContinentsBlock::kPoints], pendingK[ContinentsBlock::kPoints];
   double value[ContinentsBlock::kPoints], ddx[ContinentsBlock::kPoints], ddz[ContinentsBlock::kPoints];
-  for (int j = 0; j < octaves; ++j) {
+  for (int j = std::max(first, 0); j < octaves; ++j) {
     const Octave& o = octaves_[j];
     const ErosionRegion& region = regions[j];
     const double r = reach[j];
@@ -249,12 +249,19 @@ void Erosion::filter(int j, const ErosionWindow* windows, const double* x, const
 void Erosion::prepareGrid(const Continents& world, double x0, double z0, double step, int n, int octaves, ErosionGrid& grid,
                           ContinentsBlock& block, SimdPath path, ErosionCorners* memo) const {
   octaves = std::min(std::max(octaves, 0), kOctaves);
+  const bool same = grid.owner == this && grid.ownerSeed == seed_ && grid.world == &world && grid.worldSeed == world.seed() &&
+                    grid.octaves == octaves;
   grid.x0 = x0;
   grid.z0 = z0;
   grid.step = step;
   grid.n = n;
   grid.octaves = octaves;
   grid.path = path;
+  grid.owner = this;
+  grid.ownerSeed = seed_;
+  grid.world = &world;
+  grid.worldSeed = world.seed();
+  int keep = same ? octaves : 0;  // the coarse octaves whose lattice points are the ones before
   // Each octave's lattice points around the grid: from the cell of its first point to the one past
   // the cell of its last (a point blends its cell's four).
   const double x1 = x0 + (n - 1) * step, z1 = z0 + (n - 1) * step;  // as the points are formed below
@@ -268,16 +275,18 @@ void Erosion::prepareGrid(const Continents& world, double x0, double z0, double 
     latticeAxis(x1, perH, a1, t);
     latticeAxis(z1, perH, b1, t);
     ErosionGrid::Lattice& l = grid.lattice[j];
+    const int columns = static_cast<int>(a1 - a0 + 2), rows = static_cast<int>(b1 - b0 + 2);
+    if (j < keep && (l.firstX != a0 || l.firstZ != b0 || l.columns != columns || l.rows != rows)) keep = j;
     l.firstX = a0;
     l.firstZ = b0;
-    l.columns = static_cast<int>(a1 - a0 + 2);
-    l.rows = static_cast<int>(b1 - b0 + 2);
+    l.columns = columns;
+    l.rows = rows;
     regions[j] = {static_cast<double>(a0) * h, static_cast<double>(b0) * h, static_cast<double>(a1 + 1) * h, static_cast<double>(b1 + 1) * h};
   }
-  prepare(world, regions, octaves, grid.windows, block, path, memo);
+  prepare(world, regions, octaves, grid.windows, block, path, memo, keep);
   // The filter at every lattice point, in whole lanes (the padding repeats the last point).
   const int lanes = Erosion::lanes(path);
-  for (int j = 0; j < octaves; ++j) {
+  for (int j = keep; j < octaves; ++j) {
     ErosionGrid::Lattice& l = grid.lattice[j];
     const double h = latticeSpacing(j);
     const std::size_t count = static_cast<std::size_t>(l.columns) * static_cast<std::size_t>(l.rows);

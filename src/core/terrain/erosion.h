@@ -102,6 +102,13 @@ struct ErosionGrid {
   double x0 = 0.0, z0 = 0.0, step = 0.0;
   int n = 0, octaves = 0;
   SimdPath path = SimdPath::Scalar;
+  // Whose lattices they are (the filter's and the land's addresses and seeds): the next grid of
+  // the same keeps the coarse octaves whose lattice points are the same (neighbouring tiles,
+  // a flight's point queries). forget() drops them.
+  const Erosion* owner = nullptr;
+  const Continents* world = nullptr;
+  std::uint32_t ownerSeed = 0, worldSeed = 0;
+  void forget() { owner = nullptr; }
   ErosionWindow windows[8];
   Lattice lattice[8];
   std::vector<double> basis;        // each grid column's blend weights along x and its place t: 9 arrays
@@ -146,8 +153,9 @@ class Erosion {
   // each corner's direction from the land and the coarser octaves at it, computed in `path`'s
   // lanes, a block of corners at a time; those `memo` holds (when given) are taken from it, and
   // those computed are added.
+  // Octaves below `first` keep their windows (prepared before for the same regions and octaves).
   void prepare(const Continents& world, const ErosionRegion* regions, int octaves, ErosionWindow* windows, ContinentsBlock& block,
-               SimdPath path, ErosionCorners* memo = nullptr) const;
+               SimdPath path, ErosionCorners* memo = nullptr, int first = 0) const;
   // The filter of octave j (not blended from its lattice) at `count` points (a multiple of
   // lanes(path)) of the region `windows` were prepared for, in `path`'s lanes: every path gives
   // the same bits.
@@ -155,7 +163,8 @@ class Erosion {
               SimdPath path) const;
 
   // A grid of n x n points x0 + c step, z0 + r step (c, r from 0): its erosion octaves below
-  // `octaves` at their lattices' points, in `grid`.
+  // `octaves` at their lattices' points, in `grid` (the coarse ones kept from the grid before
+  // where their lattice points are the same).
   void prepareGrid(const Continents& world, double x0, double z0, double step, int n, int octaves, ErosionGrid& grid,
                    ContinentsBlock& block, SimdPath path, ErosionCorners* memo = nullptr) const;
   // Octave j at the grid's points, added to each of `sums` (`add`) or written to the one; and where
