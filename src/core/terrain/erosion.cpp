@@ -139,12 +139,9 @@ void Erosion::prepare(const Continents& world, const ErosionRegion* regions, int
                       SimdPath path, ErosionCorners* memo, int first) const {
   octaves = std::min(std::max(octaves, 0), kOctaves);
   if (memo != nullptr && memo->slots_.empty()) memo->slots_.resize(ErosionCorners::kSlots);
-  if (memo != nullptr && (memo->owner_ != this || memo->ownerSeed_ != seed_ || memo->world_ != &world || memo->worldSeed_ != world.seed())) {
+  if (memo != nullptr && !(memo->owner_ == identity(world))) {
     memo->clear();
-    memo->owner_ = this;
-    memo->ownerSeed_ = seed_;
-    memo->world_ = &world;
-    memo->worldSeed_ = world.seed();
+    memo->owner_ = identity(world);
   }
   // Octave j serves its region's points and the finer octaves' corners (each a corner's reach
   // from the points it serves, in the finer regions, which its region holds): it needs the
@@ -249,18 +246,14 @@ void Erosion::filter(int j, const ErosionWindow* windows, const double* x, const
 void Erosion::prepareGrid(const Continents& world, double x0, double z0, double step, int n, int octaves, ErosionGrid& grid,
                           ContinentsBlock& block, SimdPath path, ErosionCorners* memo) const {
   octaves = std::min(std::max(octaves, 0), kOctaves);
-  const bool same = grid.owner == this && grid.ownerSeed == seed_ && grid.world == &world && grid.worldSeed == world.seed() &&
-                    grid.octaves == octaves;
+  const bool same = grid.owner == identity(world) && grid.octaves == octaves;
   grid.x0 = x0;
   grid.z0 = z0;
   grid.step = step;
   grid.n = n;
   grid.octaves = octaves;
   grid.path = path;
-  grid.owner = this;
-  grid.ownerSeed = seed_;
-  grid.world = &world;
-  grid.worldSeed = world.seed();
+  grid.owner = identity(world);
   int keep = same ? octaves : 0;  // the coarse octaves whose lattice points are the ones before
   // Each octave's lattice points around the grid: from the cell of its first point to the one past
   // the cell of its last (a point blends its cell's four).

@@ -57,6 +57,17 @@ struct ErosionWindow {
 
 class Erosion;
 
+// Whose corners or lattices a memo holds: the filter's and the land's addresses and seeds (an
+// address alone may be a new filter's, after the old one went).
+struct ErosionOwner {
+  const Erosion* erosion = nullptr;
+  const Continents* world = nullptr;
+  std::uint32_t erosionSeed = 0, worldSeed = 0;
+  bool operator==(const ErosionOwner& o) const {
+    return erosion == o.erosion && world == o.world && erosionSeed == o.erosionSeed && worldSeed == o.worldSeed;
+  }
+};
+
 // Corners computed for earlier regions, kept for the next (neighbouring tiles share most of their
 // corners, and a flight's point queries theirs): a memo of one Erosion's corners, which never
 // changes a result. One per thread (TileScratch's): a direct-mapped table of kSlots corners, a
@@ -83,10 +94,7 @@ class ErosionCorners {
     h ^= (static_cast<std::uint64_t>(k) + static_cast<std::uint64_t>(octave) * 0x632be59bd9b4e019ull) * 0xc2b2ae3d27d4eb4full;
     return static_cast<std::size_t>(h ^ (h >> 31)) & (kSlots - 1);
   }
-  // Whose corners they are: the filter's and the land's addresses and seeds.
-  const Erosion* owner_ = nullptr;
-  const Continents* world_ = nullptr;
-  std::uint32_t ownerSeed_ = 0, worldSeed_ = 0;
+  ErosionOwner owner_;
   std::uint32_t generation_ = 1;
   std::vector<Slot> slots_;
 };
@@ -102,13 +110,10 @@ struct ErosionGrid {
   double x0 = 0.0, z0 = 0.0, step = 0.0;
   int n = 0, octaves = 0;
   SimdPath path = SimdPath::Scalar;
-  // Whose lattices they are (the filter's and the land's addresses and seeds): the next grid of
-  // the same keeps the coarse octaves whose lattice points are the same (neighbouring tiles,
-  // a flight's point queries). forget() drops them.
-  const Erosion* owner = nullptr;
-  const Continents* world = nullptr;
-  std::uint32_t ownerSeed = 0, worldSeed = 0;
-  void forget() { owner = nullptr; }
+  // Whose lattices they are: the next grid of the same keeps the coarse octaves whose lattice
+  // points are the same (neighbouring tiles, a flight's point queries). forget() drops them.
+  ErosionOwner owner;
+  void forget() { owner = {}; }
   ErosionWindow windows[8];
   Lattice lattice[8];
   std::vector<double> basis;        // each grid column's blend weights along x and its place t: 9 arrays
@@ -133,7 +138,7 @@ class Erosion {
     return n < 0 ? 0 : n > kOctaves ? kOctaves : n;
   }
   // The land's detail octaves under the gullies where a point has `detailOctaves` (Continents'):
-  // down to 16 m (8 of 10), as the finest gullies; finer bumps would be noise across them.
+  // down to 62 m (7 of 10); below that the gullies are its detail, where bumps would be noise.
   static constexpr int kLandOctaves = 7;
   static int landOctaves(int detailOctaves) { return detailOctaves < kLandOctaves ? detailOctaves : kLandOctaves; }
   // The continents' detail octaves that steer octave j (down to twice its spacing).
@@ -142,7 +147,7 @@ class Erosion {
   static double cellSize(int j);  // metres: its lattice's cells
   // Metres between the points of octave j's lattice: 512 m / 2^j.
   static double latticeSpacing(int j);
-  // Points octave() takes at a time in `path`: a count is a multiple of it.
+  // Points filter() takes at a time in `path`: a count is a multiple of it.
   static int lanes(SimdPath path);
 
   explicit Erosion(std::uint32_t seed);
@@ -196,6 +201,7 @@ class Erosion {
   };
   void skewedCell(int j, double x, double z, std::int64_t& i, std::int64_t& k) const;
   erosion_kernel::Terms terms(int j, const ErosionWindow& window) const;
+  ErosionOwner identity(const Continents& world) const { return {this, &world, seed_, world.seed()}; }
 
   Octave octaves_[kOctaves];
   std::uint32_t seed_;

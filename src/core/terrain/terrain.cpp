@@ -334,7 +334,7 @@ void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, 
                        &s.erosionCorners);
   const std::size_t count = static_cast<std::size_t>(n) * n;
   s.erosionSurroundings.resize(count);
-  s.crease.assign(count, 0.0f);
+  s.crease.resize(count);
   std::vector<double>& crease = s.erosionCrease;
   crease.assign(count, 0.0);
   if (octaves == 0) std::copy(s.tintValue.begin(), s.tintValue.begin() + static_cast<std::ptrdiff_t>(count), s.erosionSurroundings.begin());
