@@ -29,6 +29,7 @@ add_library(skyscape_core STATIC
   core/terrain/continents_kernel.cpp
   core/terrain/continents_kernel_scalar.cpp
   core/terrain/erosion.cpp
+  core/terrain/forest.cpp
   core/terrain/heightmap.cpp
   core/terrain/lod_selection.cpp
   core/terrain/terrain.cpp
@@ -37,6 +38,7 @@ add_library(skyscape_core STATIC
   core/terrain/tile_builder.cpp
   core/terrain/tile_streamer.cpp
   core/terrain/tile_texels.cpp
+  core/terrain/tree_mesh.cpp
   core/terrain/view_range.cpp)
 target_include_directories(skyscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The tile kernels per instruction set (core/terrain/classic_kernel.h, continents_kernel.h). x86-64: SSE2 (the
@@ -81,7 +83,9 @@ set(SKYSCAPE_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/sky.frag
   ${PROJECT_SOURCE_DIR}/shaders/surface_noise.glsl
   ${PROJECT_SOURCE_DIR}/shaders/terrain.vert
-  ${PROJECT_SOURCE_DIR}/shaders/terrain.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/terrain.frag
+  ${PROJECT_SOURCE_DIR}/shaders/tree.vert
+  ${PROJECT_SOURCE_DIR}/shaders/tree.frag)
 set(SKYSCAPE_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
 string(REPLACE ";" "|" SKYSCAPE_SHADER_LIST "${SKYSCAPE_SHADERS}")  # one argument on the command line
 add_custom_command(
@@ -104,6 +108,7 @@ add_library(skyscape_render STATIC
   render/shadow_maps.cpp
   render/sky_renderer.cpp
   render/terrain_renderer.cpp
+  render/tree_renderer.cpp
   ${SKYSCAPE_EMBEDDED_SHADERS})
 target_link_libraries(skyscape_render PUBLIC skyscape_core skyscape_imgui)
 if(NOT EMSCRIPTEN)

@@ -28,6 +28,7 @@ add_executable(skyscape_unit_tests
   unit/terrain/test_continents.cpp
   unit/terrain/test_design_terrain.cpp
   unit/terrain/test_erosion.cpp
+  unit/terrain/test_forest.cpp
   unit/terrain/test_heightmap.cpp
   unit/terrain/test_lod_selection.cpp
   unit/terrain/test_simd_paths.cpp

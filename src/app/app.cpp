@@ -10,6 +10,7 @@
 
 #include "app/outputs.h"
 #include "core/sky/air_tables.h"
+#include "core/terrain/forest.h"
 #include "core/sky/sky_model.h"
 #include "core/math/units.h"
 
@@ -96,8 +97,17 @@ void App::streamTerrain() {
   terrain_.reset();  // joins the old workers before the new terrain starts
   terrainParams_.preset = settings_.terrain;
   terrainParams_.erosion = settings_.erosion;
+  terrainParams_.trees = treeQuality() != TreeQuality::Off;
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
   sim_.setGround([t = terrain_->sharedTerrain()](double x, double z) { return t->heightAt(x, z); });
+  ObstacleQuery trees;  // the tiles' trees, from the height function: the plane crashes into them
+  if (terrainParams_.trees) {
+    trees.hit = [f = std::make_shared<const Forest>(terrain_->sharedTerrain())](const glm::dvec3& p, double margin) {
+      return f->hit(p, margin);
+    };
+    trees.reach = forest::kTallest;
+  }
+  sim_.setObstacles(std::move(trees));
   terrainWarm_ = false;
   loadedFrame_ = 0;
   coveredFrame_ = 0;
@@ -205,12 +215,17 @@ void App::applyHud(const HudActions& actions) {
   sim_.setFlightModel(settings_.flight, settings_.assist);  // from the panel; nothing when unchanged
   if (actions.regenerate || settings_.terrain != terrainParams_.preset || settings_.erosion != terrainParams_.erosion) {
     newWorld();
-  } else if (actions.viewChanged) {
+  } else if (actions.viewChanged || (treeQuality() != TreeQuality::Off) != terrainParams_.trees) {
     streamTerrain();
   } else if (actions.fogChanged) {
     applyViewRange();
   }
   if (actions.timeChanged) applyTimeOfDay();
+}
+
+TreeQuality App::treeQuality() const {
+  if (settings_.trees != TreeQuality::Auto) return settings_.trees;
+  return settings_.terrain == TerrainPreset::Classic ? TreeQuality::Off : host_.capabilities().autoTrees;
 }
 
 // This frame's shadow cascades for the camera and the sun, and the terrain each one's light sees.
@@ -327,6 +342,7 @@ FrameReport App::report() const {
   r.tileZ = tile.z;
   r.boost = s.boost;
   r.crashed = s.crashed;
+  r.crashCause = s.crashed ? crashCauseName(s.crashCause) : "";
   r.paused = sim_.paused() || hidden_;
   r.mouseCaptured = window_.mouseCaptured();
   r.cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
@@ -351,6 +367,14 @@ FrameReport App::report() const {
   r.shadowCascades = static_cast<int>(shadowSetup_.cascades.size());
   r.shadowDrawCalls = drawStats_.shadowDrawCalls;
   for (const TerrainDrawList& list : casters_) r.shadowPatches.push_back(static_cast<int>(list.patches.size()));
+  const TreeDrawStats& trees = scene_.treeStats();
+  r.trees = treeQualityName(terrainParams_.trees ? treeQuality() : TreeQuality::Off);
+  r.treeMeshInstances = trees.meshInstances;
+  r.treeCardInstances = trees.cardInstances;
+  r.treeDrawCalls = trees.drawCalls;
+  r.treeShadowDrawCalls = trees.shadowDrawCalls;
+  r.treeTriangles = trees.triangles;
+  r.treeMB = trees.bytes / (1024.0 * 1024.0);
   r.airSetupMs = airSetupMs_;
   r.airBakeMs = airBakeMs_;
   r.airBakes = airBakes_;
@@ -401,9 +425,10 @@ bool App::frame() {
     coveredSeconds_ = window_.seconds() - startSeconds_;
   }
   castShadows();
+  if (terrainParams_.trees) treeBands_ = treeBands(treeQuality());
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
                                          TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe},
-                                         &shadowSetup_, &casters_});
+                                         &shadowSetup_, &casters_, terrainParams_.trees ? &treeBands_ : nullptr});
   timer_.record(realDt);
   const FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {

@@ -72,6 +72,8 @@ class App {
   FrameTimer timer_;
   DrawStats drawStats_;
   ShadowQuality shadowQuality_ = ShadowQuality::Off;  // --shadows, auto resolved for this target
+  TreeQuality treeQuality() const;  // --trees, auto resolved for this world and target
+  TreeBands treeBands_;             // where the trees are drawn (when they are)
   ShadowSetup shadowSetup_;                           // this frame's cascades
   std::vector<TerrainDrawList> casters_;              // and the terrain each one's light sees
   std::unique_ptr<Atmosphere> atmosphere_;  // made on the first bake (--air scattering)

@@ -203,6 +203,17 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     ImGui::TextDisabled("shadows %s: %d cascades, %d draw calls", r.shadows.c_str(), r.shadowCascades, r.shadowDrawCalls);
     // Last in the panel: the rows above keep the places the page's tests find them at.
     actions.settingsChanged |= ImGui::Checkbox("Eroded land (continents: gullies and spurs)", &settings.erosion);
+    ImGui::TextUnformatted("Trees");
+    for (const TreeQuality q : kTreeQualities) {
+      ImGui::SameLine();
+      // The same names as the shadows' buttons: their own ids.
+      if (ImGui::RadioButton((std::string(treeQualityName(q)) + "##trees").c_str(), settings.trees == q)) {
+        settings.trees = q;
+        actions.settingsChanged = true;
+      }
+    }
+    ImGui::TextDisabled("trees %s: %d near, %d far, %d draw calls", r.trees.c_str(), r.treeMeshInstances, r.treeCardInstances,
+                        r.treeDrawCalls);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

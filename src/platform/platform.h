@@ -18,6 +18,7 @@
 #include "core/input/gamepad.h"
 #include "core/input/keys.h"
 #include "core/sky/shadow_cascades.h"  // ShadowQuality
+#include "core/terrain/tree.h"         // TreeQuality
 
 namespace sky {
 
@@ -81,6 +82,7 @@ struct HostCapabilities {
   bool touchScreen = false;     // fingers, not a mouse, point (the page on a phone or tablet)
   float topRightInset = 0.0f;   // interface units the page's own buttons take at the top right
   ShadowQuality autoShadows = ShadowQuality::High;  // what --shadows auto draws here
+  TreeQuality autoTrees = TreeQuality::High;        // what --trees auto draws here (in continents)
   bool backgroundBakes = false;  // the air's tables may be baked on a thread of their own
 };
 

@@ -213,6 +213,7 @@ class WebHost final : public Host {
     c.statsExport = true;
     c.runtimeScripts = true;
     c.autoShadows = ShadowQuality::Low;  // three small maps, one lookup: the page's frame budget
+    c.autoTrees = TreeQuality::Low;      // fewer near meshes, nearer cards
     c.topRightInset = 150.0f;  // web/index.html's toolbar: three 40 px buttons and their gaps
     c.touchScreen = EM_ASM_INT({ return matchMedia('(pointer: coarse)').matches || navigator.maxTouchPoints > 0 ? 1 : 0; }) != 0;
     return c;

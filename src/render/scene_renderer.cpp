@@ -11,6 +11,7 @@ namespace sky {
 bool SceneRenderer::init(const TerrainParams& terrain, const std::string& shaderDir, std::string& error) {
   release();
   if (!terrain_.init(terrain, shaderDir, error)) return false;
+  if (!trees_.init(terrain, shaderDir, error)) return false;
   if (!sky_.init(shaderDir, error)) return false;  // re-uploads the last baked sky
   lighting_.skyTexture = sky_.texture();           // the fog takes the sky's colour
   aerial_.init();                                  // re-uploads the last tables
@@ -32,6 +33,7 @@ void SceneRenderer::release() {
   if (hud_) imguiRendererShutdown();
   hud_ = false;
   terrain_.release();
+  trees_.release();
   sky_.release();
   aerial_.release();
   shadows_.release();
@@ -75,11 +77,16 @@ DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& vi
   lighting_.shadowTexture = shadows_.texture();
   lighting_.shadows = shadows ? *view.shadows : ShadowSetup{};
   lighting_.shadows.cascades.resize(static_cast<std::size_t>(cascades));
+  // This frame's trees: the view's, and the first cascades' casters'.
+  static const TerrainDrawList kNoPatches;
+  trees_.prepare(view.trees ? view.terrain : kNoPatches, shadows && view.trees ? view.casters : nullptr, view.camera,
+                 view.trees ? *view.trees : TreeBands{});
   int shadowCalls = 0;
   for (int i = 0; i < cascades && i < static_cast<int>(view.casters->size()); ++i) {
     const glm::mat4& light = view.shadows->cascades[static_cast<std::size_t>(i)].lightViewProjection;
     shadows_.begin(i);
     shadowCalls += terrain_.drawDepth((*view.casters)[static_cast<std::size_t>(i)], view.camera, light);
+    shadowCalls += trees_.drawDepth(i, light);
     if (view.aircraft) {
       aircraft_.drawDepth(view.camera, light, *view.aircraft);
       ++shadowCalls;
@@ -89,6 +96,9 @@ DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& vi
   beginFrame(framebuffer, lighting_.fogColour);
   DrawStats stats = terrain_.draw(view.terrain, view.camera, lighting_, view.seconds, view.terrainStyle);
   stats.shadowDrawCalls = shadowCalls;
+  trees_.draw(view.camera, lighting_);
+  stats.drawCalls += trees_.stats().drawCalls;
+  stats.triangles += trees_.stats().triangles;
   if (view.aircraft) {
     aircraft_.draw(view.camera, lighting_, *view.aircraft);
     stats.drawCalls += 1;

@@ -18,6 +18,7 @@
 #include "render/shadow_maps.h"
 #include "render/sky_renderer.h"
 #include "render/terrain_renderer.h"
+#include "render/tree_renderer.h"
 
 namespace sky {
 
@@ -32,6 +33,8 @@ struct SceneView {
   // sees (TerrainPipeline::drawList with the cascade's casters). Null: no shadows.
   const ShadowSetup* shadows = nullptr;
   const std::vector<TerrainDrawList>* casters = nullptr;
+  // The forests' bands (--trees low or high); null: no trees drawn.
+  const TreeBands* trees = nullptr;
 };
 
 class SceneRenderer {
@@ -50,10 +53,15 @@ class SceneRenderer {
   // atmosphere's tables.
   void setAir(const AirTables& tables, SkyCubemap sky);
   void setFog(const ViewRange& range);  // the fog's distances, or the world's edge band
-  void applyTerrain(TerrainChanges& changes) { terrain_.apply(changes); }
+  void applyTerrain(TerrainChanges& changes) {
+    trees_.apply(changes);  // copies the trees before the terrain takes the tiles
+    terrain_.apply(changes);
+  }
 
-  // Clears the framebuffer and draws the scene (the sky last). Nothing for a 0 x 0 one.
+  // Clears the framebuffer and draws the scene (the sky last). Nothing for a 0 x 0 one. The draw
+  // calls and triangles count the trees too; treeStats() has theirs alone.
   DrawStats draw(const glm::ivec2& framebuffer, const SceneView& view);
+  const TreeDrawStats& treeStats() const { return trees_.stats(); }
   // The HUD's GL side, around ImGui's frame.
   void beginHud();
   void drawHud();
@@ -63,6 +71,7 @@ class SceneRenderer {
 
  private:
   TerrainRenderer terrain_;
+  TreeRenderer trees_;
   SkyRenderer sky_;
   AircraftRenderer aircraft_;
   AerialTextures aerial_;

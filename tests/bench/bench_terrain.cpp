@@ -14,6 +14,7 @@
 //       the tiles of levels 3 and 6 over the same places, which leave out the finest octaves; in
 //       each SIMD path (its detail octaves in lanes: continents_kernel.h).
 // All single-threaded in one run; their ratios are what matters on a noisy machine. Then the
+// forests' placement a tile against the tile's cost, the
 // tile builder's throughput with 1, 2, ... worker threads (where the runtime has threads).
 #include <algorithm>
 #include <array>
@@ -27,6 +28,7 @@
 
 #include "core/math/camera.h"
 #include "core/math/frustum.h"
+#include "core/terrain/forest.h"
 #include "core/terrain/lod_selection.h"
 #include "core/terrain/tile_builder.h"
 #include "core/terrain/tile_texels.h"
@@ -96,6 +98,42 @@ void benchLevelOfDetail(const sky::TerrainParams& params) {
     lastPatches = patches;
     lastKm = km;
   }
+}
+
+// The forests' placement (--trees, forest.h's plantTrees, which the tile builder runs after each
+// finest tile): its cost a tile against the tile's own, over 6 x 6 tiles of a dense forest in the
+// default world (seed 1, eroded continents, 7 km west of the start), best of 7 interleaved rounds;
+// the builder's throughput with trees is the tile's cost over the tile's and the placement's.
+void benchForests() {
+  using namespace sky;
+  TerrainParams params;
+  params.preset = TerrainPreset::Continents;
+  params.erosion = true;
+  params.trees = true;
+  const Terrain terrain(1, params);
+  const TileKey corner = tileAt(params, -7100.0, 2100.0);
+  constexpr int kSide = 6;
+  std::vector<TileMesh> meshes(kSide * kSide);
+  TileScratch scratch;
+  double build = 1e30, plant = 1e30;
+  std::size_t trees = 0;
+  for (int round = 0; round < 7; ++round) {
+    auto t = Clock::now();
+    for (int i = 0; i < kSide * kSide; ++i) terrain.buildTile({0, corner.x + i % kSide, corner.z + i / kSide}, meshes[i], scratch);
+    build = std::min(build, secondsSince(t));
+    t = Clock::now();
+    for (TileMesh& m : meshes) plantTrees(terrain.seed(), params, m);
+    plant = std::min(plant, secondsSince(t));
+    trees = 0;
+    for (const TileMesh& m : meshes) trees += m.trees.size();
+  }
+  const double tiles = kSide * kSide;
+  std::printf("== forests (--trees), eroded continents, a dense forest, one thread: %d x %d level-0 tiles\n", kSide, kSide);
+  std::printf("trees a tile        : %8.1f (of %d cells; %zu bytes a tree)\n", trees / tiles,
+              (params.cellsPerTile / 2) * (params.cellsPerTile / 2), sizeof(Tree));
+  std::printf("tile, trees off     : %8.1f us\n", build / tiles * 1e6);
+  std::printf("placement a tile    : %8.1f us (x%.3f the tile's cost)\n", plant / tiles * 1e6, plant / build);
+  std::printf("throughput with trees: %.3f of without (budget: at least 0.8)\n", build / (build + plant));
 }
 
 // Throughput of the tile builder with 1, 2, ... worker threads (where this runtime has threads):
@@ -352,6 +390,7 @@ int main(int argc, char** argv) {
     std::printf("throughput          : %8.0f tiles/s on the main thread (no threads in this runtime; %s)\n", tiles / bestB,
                 simdPathName(paths.back()));
   }
+  benchForests();
   benchLevelOfDetail(terrain.params());
   return 0;
 }

@@ -8,10 +8,12 @@
 // up), the two interleaved three times in this one run, as medians and their ratio. The same for
 // the air (--air scattering against fog), with the bake of the atmosphere's tables. Figures
 // the air (--air scattering against fog), with the bake of the atmosphere's tables, and the sun's
-// shadows (--shadows high, low and off: frame ms and the shadow pass's draw calls). Everything but
-// the shadows' own comparison runs with --shadows off, so its figures compare with earlier runs.
+// shadows (--shadows high, low and off: frame ms and the shadow pass's draw calls), and the forests
+// (--trees high, low and off over the densest forest: frame ms, trees, triangles, draw calls).
+// Everything but their own comparisons runs with --shadows off and --trees off, so its figures
+// compare with earlier runs.
 // Figures only: nothing here is a test.
-//   node tests/bench/lod_frames.mjs --binary build/native/src/skyscape [--out DIR] [--only views,detail,air,shadows]
+//   node tests/bench/lod_frames.mjs --binary build/native/src/skyscape [--out DIR] [--only views,detail,air,shadows,trees]
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -34,7 +36,7 @@ function run(name, extra, camera = ['--pos', '0,300,0', '--heading', '0']) {
     fs.rmSync(stats, { force: true });
     const r = spawnSync(binary, ['--width', '640', '--height', '360', '--hud', 'off', '--paused', 'on',
       ...camera, '--settings', path.join(out, 'settings.ini'), '--frames', String(frames),
-      '--stats', stats, '--shadows', 'off', ...extra], { encoding: 'utf8', timeout: 900000 });
+      '--stats', stats, '--shadows', 'off', '--trees', 'off', ...extra], { encoding: 'utf8', timeout: 900000 });
     if (r.status !== 0) throw new Error(`${name}: exit ${r.status}\n${r.stderr}`);
     const s = JSON.parse(fs.readFileSync(stats, 'utf8'));
     if (s.pendingTiles === 0) return s;
@@ -82,7 +84,8 @@ function cpuSeconds(args) {
   const children = r.stdout.trim().split('\n').pop().split(/\s+/);  // "1m2.345s 0m0.678s"
   return children.reduce((sum, t) => { const [, m, sec] = t.match(/(\d+)m([\d.]+)s/); return sum + 60 * m + Number(sec); }, 0);
 }
-const settings = ['--hud', 'off', '--paused', 'on', '--settings', path.join(out, 'settings.ini'), '--shadows', 'off'];
+const settings = ['--hud', 'off', '--paused', 'on', '--settings', path.join(out, 'settings.ini'), '--shadows', 'off',
+  '--trees', 'off'];
 const median = (v) => {
   const sorted = [...v].sort((a, b) => a - b), mid = sorted.length >> 1;
   return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
@@ -144,5 +147,22 @@ const shadows = compare('shadows (continents, 960x540, chase view 2200 m up by a
 for (const [quality, s] of Object.entries(shadows)) {
   console.log(`${quality.padStart(14)}  ${s.shadowCascades} cascades, ${s.shadowDrawCalls} shadow draw calls, ` +
     `${s.drawCalls} for the view`);
+}
+}
+
+// The forests (--trees): 100 m over the densest forest of the default world (seed 1, eroded
+// continents, 7 km west of the start), chase view at 1280 x 720 with the desktop's shadows (high),
+// a 4 km view: the frame's CPU cost with high, low and off (its budget: x1.5 high, x1.25 low), and
+// the trees drawn as meshes and as cards, their triangles and draw calls in the view and the
+// shadow pass, and the view's draw calls in all (budget: 400 k tree triangles, 10 draw calls).
+if (section('trees')) {
+const trees = compare('trees (eroded continents, 1280x720, chase view 100 m over a forest, 4 km view, shadows high, MSAA off)',
+  'trees', ['high', 'low', 'off'], ['--pos', '-7300,302,2100', '--heading', '20'],
+  ['--terrain', 'continents', '--erosion', 'on', '--seed', '1', '--shadows', 'high', '--view', '4096', '--lod', 'on',
+    '--msaa', 'off', '--width', '1280', '--height', '720'], 100, 2);
+for (const [quality, s] of Object.entries(trees)) {
+  console.log(`${quality.padStart(14)}  trees ${s.treeInstances.mesh} meshes + ${s.treeInstances.card} cards, ` +
+    `${s.treeTriangles} tree triangles, ${s.treeDrawCalls} tree draw calls + ${s.treeShadowDrawCalls} in the shadows, ` +
+    `${s.drawCalls} draw calls in the view, ${s.triangles} triangles, ${s.treeMB.toFixed(2)} tree MB`);
 }
 }

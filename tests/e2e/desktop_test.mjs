@@ -33,8 +33,8 @@ const overLand = (height) => [LAND.x, height, LAND.z];
 const firstLine = (text) => text.split('\n')[0];
 
 /* The flight stats of a scripted run with a fixed start, read back from --stats. */
-async function fly(t, name, { frames, dt, start, heading, script, flight }) {
-  const args = [...SMALL, '--dt', String(dt), '--pos', start.join(','), '--heading', String(heading)];
+async function fly(t, name, { frames, dt, start, heading, script, flight, extra = [] }) {
+  const args = [...SMALL, '--dt', String(dt), '--pos', start.join(','), '--heading', String(heading), ...extra];
   if (script) args.push('--script', path.join(DATA, script));
   if (flight) args.push('--flight', flight);
   return runFrames(t, name, args, frames);
@@ -102,9 +102,10 @@ test('b. holding W speeds the plane up along its heading, in both flight models'
 test('c. a dive into the ground crashes and stops on the surface', async (t) => {
   // In the default (aero) model: two seconds of full nose-down stick from 150 m above the land
   // bring the nose to about 48 degrees down, which the assist then holds; the impact comes at
-  // about 4.1 s, the respawn 2 s later, so at 5 s the plane lies crashed where it hit.
+  // about 4.1 s, the respawn 2 s later, so at 5 s the plane lies crashed where it hit. The land
+  // there is wooded: without the trees, so the ground is what it hits.
   const s = await fly(t, 'dive', { frames: 100, dt: 0.05, start: overLand(LAND.ground + 150), heading: LAND.heading,
-    script: 'dive.txt' });
+    script: 'dive.txt', extra: ['--trees', 'off'] });
   assert.equal(s.flight, 'aero', 'the dive is not flown in the default model');
   t.note(showStats(s));
   assert.equal(s.crashed, true, `no crash: ${showStats(s)}`);
@@ -112,6 +113,7 @@ test('c. a dive into the ground crashes and stops on the surface', async (t) => 
     `the plane is below the surface: y ${s.position[1]} vs ground ${s.groundHeight}`);
   assert.ok(s.position[1] <= s.groundHeight + 1, `the crashed plane hangs ${(s.position[1] - s.groundHeight).toFixed(2)} m above the surface`);
   assert.ok(s.groundHeight > 0, `the plane came down on the sea, not on the land: ${showStats(s)}`);
+  assert.equal(s.crashCause, 'terrain');
 });
 
 test('d. a bad flag exits 2 naming the flag, with the usage', async (t) => {
@@ -733,6 +735,52 @@ test('x. --shadows auto draws four cascades here, off and the night none, a bad 
   t.note(`--shadows ultra: exit ${result.code}, "${firstLine(result.stderr)}"`);
   expectExit(result, 2, '--shadows ultra');
   assert.equal(firstLine(result.stderr), "skyscape: invalid value 'ultra' for --shadows (expected auto or off or low or high)");
+});
+
+// The forests (--trees): auto is high on the desktop in the continents; 100 m over the densest
+// forest of the default world it draws near meshes and far cards in at most 3 draw calls (4 in the
+// shadows) within the budgets (400 k tree triangles, 10 draw calls in the view); over the open sea
+// and with --trees off none; classic has none unless asked. A level flight 3 m over the forest is
+// a crash into a tree, and with --trees off it flies on. A bad value exits 2.
+const FOREST = { x: -7300, ground: 202.67, z: 2100, heading: 20 };
+test('y. --trees draws the forest near and far within its budgets, none over the sea or when off; 3 m over it a tree is hit', async (t) => {
+  const over = (height) => ['--pos', [FOREST.x, FOREST.ground + height, FOREST.z].join(','), '--heading', String(FOREST.heading)];
+  const view = [...SMALL, '--paused', 'on'];
+  const high = await runUntilLoaded(t, 'trees-auto', [...view, ...over(100)], 30);
+  t.note(`auto over the forest: ${high.trees}, ${high.treeInstances.mesh} meshes + ${high.treeInstances.card} cards, ` +
+    `${high.treeTriangles} tree triangles, ${high.treeDrawCalls} + ${high.treeShadowDrawCalls} shadow draw calls, ` +
+    `${high.drawCalls} in the view, ${high.treeMB.toFixed(2)} MB`);
+  assert.equal(high.trees, 'high', 'auto is not high on the desktop');
+  assert.ok(high.treeInstances.mesh > 500 && high.treeInstances.card > 1000, 'too few trees over the forest');
+  assert.ok(high.treeDrawCalls >= 2 && high.treeDrawCalls <= 3, `${high.treeDrawCalls} tree draw calls`);
+  assert.ok(high.treeShadowDrawCalls >= 2 && high.treeShadowDrawCalls <= 4, `${high.treeShadowDrawCalls} in the shadows`);
+  assert.ok(high.treeTriangles <= 400000, `${high.treeTriangles} tree triangles, over the budget of 400 k`);
+  assert.ok(high.drawCalls <= 10, `${high.drawCalls} draw calls in the view, over the budget of 10`);
+  const low = await runUntilLoaded(t, 'trees-low', [...view, ...over(100), '--trees', 'low'], 30);
+  assert.equal(low.trees, 'low');
+  assert.ok(low.treeTriangles < high.treeTriangles / 2 && low.treeInstances.mesh > 0, `low: ${low.treeTriangles} triangles`);
+  const off = await runUntilLoaded(t, 'trees-off', [...view, ...over(100), '--trees', 'off'], 30);
+  assert.equal(off.trees, 'off');
+  assert.deepEqual(off.treeInstances, { mesh: 0, card: 0 }, '--trees off drew trees');
+  assert.equal(off.treeTriangles, 0);
+  const sea = await runUntilLoaded(t, 'trees-sea', [...view, '--pos', '0,300,0', '--heading', '0'], 30);
+  assert.equal(sea.groundHeight, 0, 'not over the sea');
+  assert.deepEqual(sea.treeInstances, { mesh: 0, card: 0 }, 'trees over the open sea');
+  const classic = await runFrames(t, 'trees-classic', [...view, '--terrain', 'classic'], 3);
+  assert.equal(classic.trees, 'off', 'classic has trees unasked');
+
+  // 1.5 s of level flight (the classic model, 50 m/s) 3 m above the forest floor.
+  const low3 = ['--width', '160', '--height', '90', '--view', '1024', '--flight', 'classic', ...over(3), '--dt', String(1 / 60)];
+  const hit = await runFrames(t, 'trees-crash', low3, 90);
+  t.note(`3 m over the forest: crashed ${hit.crashed} (${hit.crashCause}) at ${hit.position.map((v) => v.toFixed(1)).join(', ')}`);
+  assert.equal(hit.crashed, true, 'flew through the forest');
+  assert.equal(hit.crashCause, 'tree');
+  const through = await runFrames(t, 'trees-crash-off', [...low3, '--trees', 'off'], 90);
+  assert.equal(through.crashed, false, `with --trees off it crashed into the ${through.crashCause}`);
+
+  const result = await t.run(['--trees', 'many']);
+  expectExit(result, 2, '--trees many');
+  assert.equal(firstLine(result.stderr), "skyscape: invalid value 'many' for --trees (expected auto or off or low or high)");
 });
 
 /* The clear sky between the clouds in the top `rows` (a fraction): the mean of the tenth of its pixels bluest against red. */

@@ -13,8 +13,8 @@
 // Figures only: the times are not checked (software WebGL on a shared machine), and the size
 // line says OVER BUDGET rather than failing. Exit 1 only if a load did not reach a first frame
 // (within --timeout, default 300 s x SKYSCAPE_E2E_TIMEOUT_SCALE: a safety net). Then the frame's
-// cost of the sun's shadows in the page (off, low: the page's auto, and high), and the erosion
-// filter's cost to the default view (?erosion=off against on).
+// cost of the sun's shadows in the page (off, low: the page's auto, and high), of the forests (the
+// same three), and the erosion filter's cost to the default view (?erosion=off against on).
 // As a module: pageSize(dist) and PAGE_BUDGET, also used by the page test.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -103,15 +103,20 @@ async function timeLoad(browser, url, timeoutMs, query = '') {
 // (the image test's scene), paused, at 1280 x 720, the page's frame time (about the last second,
 // from its stats) once the view has loaded and 60 more frames are drawn, with ?shadows=off, low
 // (the page's auto) and high, interleaved twice. Wall-clock figures on software WebGL.
-const SHADOW_SCENE = 'terrain=continents&seed=1&pos=-60000,2200,-16000&heading=287&time=17.4&view=30000&paused=on&hud=off&msaa=off';
+const SHADOW_SCENE = 'terrain=continents&seed=1&pos=-60000,2200,-16000&heading=287&time=17.4&view=30000&paused=on&hud=off&msaa=off&trees=off';
 const SHADOW_QUALITIES = ['off', 'low', 'high'];
 
-async function shadowFrame(browser, url, quality, timeoutMs) {
+// The forests in the page: 100 m over the densest forest of the default world, paused, 4 km view,
+// the page's shadows (low), with ?trees=off, low (the page's auto) and high, interleaved twice.
+const FOREST_SCENE = 'terrain=continents&erosion=on&seed=1&pos=-7300,302,2100&heading=20&view=4096&paused=on&hud=off&msaa=off';
+const TREE_QUALITIES = ['off', 'low', 'high'];
+
+async function sceneFrame(browser, url, query, timeoutMs) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
   context.setDefaultTimeout(timeoutMs);
   try {
     const page = await context.newPage();
-    await page.goto(`${url}?${SHADOW_SCENE}&shadows=${quality}`);
+    await page.goto(`${url}?${query}`);
     await page.waitForFunction(() => {
       try {
         const s = Module.skyscapeStats();
@@ -177,7 +182,7 @@ async function main(options, signal, rig) {
     const last = {};
     for (let round = 0; round < 2 && !signal.interrupted; ++round) {
       for (const q of SHADOW_QUALITIES) {
-        last[q] = await shadowFrame(rig.browser, rig.isolated.url, q, options.timeout * 1000);
+        last[q] = await sceneFrame(rig.browser, rig.isolated.url, `${SHADOW_SCENE}&shadows=${q}`, options.timeout * 1000);
         frames[q].push(last[q].recentFrameMs);
       }
     }
@@ -185,6 +190,21 @@ async function main(options, signal, rig) {
     console.log(`shadows in the page (the range, sun low, 30 km view, ${VIEWPORT.width}x${VIEWPORT.height}, paused): frame ms ` +
       SHADOW_QUALITIES.map((q) => `${q} ${frames[q].map((x) => x.toFixed(1)).join(' ')} (median ${median(frames[q]).toFixed(1)}, ` +
         `x${(median(frames[q]) / base).toFixed(2)}; ${last[q].shadowCascades} cascades, ${last[q].shadowDrawCalls} shadow draw calls)`)
+        .join(', '));
+
+    const treeFrames = Object.fromEntries(TREE_QUALITIES.map((q) => [q, []]));
+    const lastTrees = {};
+    for (let round = 0; round < 2 && !signal.interrupted; ++round) {
+      for (const q of TREE_QUALITIES) {
+        lastTrees[q] = await sceneFrame(rig.browser, rig.isolated.url, `${FOREST_SCENE}&trees=${q}`, options.timeout * 1000);
+        treeFrames[q].push(lastTrees[q].recentFrameMs);
+      }
+    }
+    const treeBase = median(treeFrames.off);
+    console.log(`trees in the page (100 m over a forest, 4 km view, ${VIEWPORT.width}x${VIEWPORT.height}, paused): frame ms ` +
+      TREE_QUALITIES.map((q) => `${q} ${treeFrames[q].map((x) => x.toFixed(1)).join(' ')} (median ${median(treeFrames[q]).toFixed(1)}, ` +
+        `x${(median(treeFrames[q]) / treeBase).toFixed(2)}; ${lastTrees[q].treeInstances.mesh} meshes, ` +
+        `${lastTrees[q].treeInstances.card} cards, ${lastTrees[q].treeTriangles} tree triangles, ${lastTrees[q].drawCalls} draw calls)`)
         .join(', '));
   } catch (e) {
     console.error(`page_bench: ${String(e.message || e).split('Call log:')[0].trim()}`);

@@ -42,7 +42,7 @@ namespace {
 using Field = std::variant<std::uint32_t Settings::*, int Settings::*, double Settings::*, bool Settings::*,
                            std::string Settings::*, std::optional<glm::dvec3> Settings::*, TerrainPreset Settings::*,
                            FlightPreset Settings::*, HudLayout Settings::*, AirPreset Settings::*,
-                           ShadowQuality Settings::*>;
+                           ShadowQuality Settings::*, TreeQuality Settings::*>;
 
 enum Flags : unsigned {
   kPersisted = 1u << 0,    // saved by the panel, read back from the settings file
@@ -100,6 +100,10 @@ const std::vector<Option>& options() {
        "the sun's shadows: off, low (3 cascades of 1024^2), high (4 of 2048^2, softer edges) or auto (high on the desktop, "
        "low in the page)",
        &Settings::shadows, 0, 0, kPersisted},
+      {"trees", "QUALITY",
+       "the forests: off, low (trees to 240 m, cards to 700 m), high (trees to 450 m, cards to 1 km, shadows in two "
+       "cascades) or auto (none in classic; high on the desktop, low in the page)",
+       &Settings::trees, 0, 0, kPersisted},
       {"fog-start", "METRES", "fog start distance (--air fog); 0 = follow the view distance", &Settings::fogStart, 0, 100000, kPersisted},
       {"fog-end", "METRES", "fog end distance (--air fog); 0 = follow the view distance", &Settings::fogEnd, 0, 100000, kPersisted},
       {"mouse", "MRAD", "mouse sensitivity in milliradians per pixel", &Settings::mouseSensitivity, 0.5, 10, kPersisted},
@@ -189,15 +193,17 @@ constexpr const auto& choices(FlightPreset) { return kFlightPresets; }
 constexpr const auto& choices(HudLayout) { return kHudLayouts; }
 constexpr const auto& choices(AirPreset) { return kAirPresets; }
 constexpr const auto& choices(ShadowQuality) { return kShadowQualities; }
+constexpr const auto& choices(TreeQuality) { return kTreeQualities; }
 const char* presetName(TerrainPreset p) { return terrainPresetName(p); }
 const char* presetName(FlightPreset p) { return flightPresetName(p); }
 const char* presetName(HudLayout p) { return hudLayoutName(p); }
 const char* presetName(AirPreset p) { return airPresetName(p); }
 const char* presetName(ShadowQuality p) { return shadowQualityName(p); }
+const char* presetName(TreeQuality p) { return treeQualityName(p); }
 template <class T>
 constexpr bool kIsPreset =
     std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset> || std::is_same_v<T, HudLayout> ||
-    std::is_same_v<T, AirPreset> || std::is_same_v<T, ShadowQuality>;
+    std::is_same_v<T, AirPreset> || std::is_same_v<T, ShadowQuality> || std::is_same_v<T, TreeQuality>;
 
 // The choice a name means; false (and `out` unchanged) for a name that is none.
 template <class T>
@@ -466,7 +472,8 @@ std::string settingsUsage() {
       help += " (" + rangeText(o) + ", default " + formatValue(o, defaults) + ")";
     } else if (std::holds_alternative<bool Settings::*>(o.field) || std::holds_alternative<TerrainPreset Settings::*>(o.field) ||
                std::holds_alternative<FlightPreset Settings::*>(o.field) || std::holds_alternative<HudLayout Settings::*>(o.field) ||
-               std::holds_alternative<AirPreset Settings::*>(o.field) || std::holds_alternative<ShadowQuality Settings::*>(o.field)) {
+               std::holds_alternative<AirPreset Settings::*>(o.field) || std::holds_alternative<ShadowQuality Settings::*>(o.field) ||
+               std::holds_alternative<TreeQuality Settings::*>(o.field)) {
       help += " (default " + formatValue(o, defaults) + ")";
     }
     s << lhs << " " << help << "\n";

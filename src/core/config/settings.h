@@ -18,6 +18,7 @@
 #include "core/sky/air_preset.h"
 #include "core/sky/shadow_cascades.h"
 #include "core/terrain/terrain_preset.h"
+#include "core/terrain/tree.h"
 
 namespace sky {
 
@@ -51,6 +52,7 @@ struct Settings {
   bool lod = true;                   // quadtree level of detail: views up to 100 km (off: the design's circle of tiles, 6 km)
   AirPreset air = AirPreset::Scattering;  // scattering: the physically based sky and haze; fog: the design's linear fog
   ShadowQuality shadows = ShadowQuality::Auto;  // the sun's shadows; auto: high on the desktop, low in the page
+  TreeQuality trees = TreeQuality::Auto;  // the forests; auto: none in classic, high on the desktop, low in the page
   double fogStart = 0.0, fogEnd = 0.0;  // metres, --air fog; 0 = follow the view distance
   double mouseSensitivity = 2.5;     // milliradians of pitch/roll per pixel of mouse motion
   bool invertPitch = false;

@@ -27,6 +27,15 @@ double surfaceHeight(const GroundQuery& ground, double x, double z) {
   return std::isfinite(h) && h > kSeaLevel ? h : kSeaLevel;
 }
 
+const char* crashCauseName(CrashCause cause) {
+  switch (cause) {
+    case CrashCause::Terrain: return "terrain";
+    case CrashCause::Sea: return "sea";
+    case CrashCause::Tree: return "tree";
+    default: return "";
+  }
+}
+
 glm::dquat orientationFromAngles(double yaw, double pitch, double roll) {
   // Positive yaw turns the nose from +X towards +Z, i.e. about -Y.
   return glm::angleAxis(yaw, -kWorldUp) * glm::angleAxis(pitch, kBodyRight) *
@@ -163,14 +172,19 @@ void FlightModel::moveTo(const glm::dvec3& to, const GroundQuery& ground) {
     const glm::dvec3 p = glm::mix(from, to, static_cast<double>(i) / checks);
     const double surface = surfaceHeight(ground, p.x, p.z);
     if (p.y < surface + params_.crashClearance) {
-      crashAt(p, surface);
+      crashAt(p, surface, surface > kSeaLevel ? CrashCause::Terrain : CrashCause::Sea);
+      return;
+    }
+    if (obstacles_.hit && p.y < surface + obstacles_.reach + params_.crashClearance &&
+        obstacles_.hit(p, params_.crashClearance)) {
+      crashAt(p, p.y, CrashCause::Tree);  // caught in the tree, where it hit
       return;
     }
   }
   state_.position = to;
 }
 
-void FlightModel::crashAt(glm::dvec3 contact, double surface) {
+void FlightModel::crashAt(glm::dvec3 contact, double surface, CrashCause cause) {
   state_.position = glm::dvec3(contact.x, surface, contact.z);
   state_.speed = 0.0;
   state_.velocity = glm::dvec3(0.0);
@@ -179,6 +193,7 @@ void FlightModel::crashAt(glm::dvec3 contact, double surface) {
   state_.boost = false;
   state_.crashed = true;
   state_.timeSinceCrash = 0.0;
+  state_.crashCause = cause;
 }
 
 void FlightModel::respawn(const GroundQuery& ground) {

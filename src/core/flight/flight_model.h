@@ -14,7 +14,9 @@
 //     it for the HUD only; steering never goes through Euler angles, so loops work.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <utility>
 
 #include <glm/glm.hpp>             // dvec3
 #include <glm/gtc/quaternion.hpp>  // dquat
@@ -28,6 +30,18 @@ namespace sky {
 using GroundQuery = std::function<double(double x, double z)>;
 
 constexpr double kSeaLevel = 0.0;  // metres; water is as solid as rock for the plane
+
+// What the plane collides with besides the surface (the forests' trees): true when the point is
+// inside something, grown by `margin` metres. `reach` is how far above the surface anything can
+// be: higher points are not asked. An empty query means nothing stands on the ground.
+struct ObstacleQuery {
+  std::function<bool(const glm::dvec3& p, double margin)> hit;
+  double reach = 0.0;
+};
+
+// What the last crash hit.
+enum class CrashCause : std::uint8_t { None, Terrain, Sea, Tree };
+const char* crashCauseName(CrashCause cause);  // "", "terrain", "sea", "tree"
 
 // What the plane collides with: max(ground(x, z), sea level).
 double surfaceHeight(const GroundQuery& ground, double x, double z);
@@ -90,6 +104,7 @@ struct FlightState {
   bool boost = false;     // afterburner lit in the last step
   bool crashed = false;
   double timeSinceCrash = 0.0;  // s; meaningful while crashed
+  CrashCause crashCause = CrashCause::None;  // what it hit; meaningful while crashed
   // The aero model's own (the classic one flies along front() at `speed`):
   glm::dvec3 velocity{0.0};  // m/s, world axes
   glm::dvec3 bodyRate{0.0};  // rad/s about the nose, the top and the right wing
@@ -140,15 +155,18 @@ class FlightModel {
   // Takes effect from the next step; a change of model levels the plane at cruise speed where it is.
   void setParams(const FlightParams& params);
   bool crashed() const { return state_.crashed; }
+  // From the next step, the plane also crashes into these (the trees).
+  void setObstacles(ObstacleQuery obstacles) { obstacles_ = std::move(obstacles); }
 
  private:
   void flySubstep(const FlightInput& input, double dt, const GroundQuery& ground);
   void moveTo(const glm::dvec3& to, const GroundQuery& ground);  // straight there, unless the surface is in the way
-  void crashAt(glm::dvec3 contact, double surface);
+  void crashAt(glm::dvec3 contact, double surface, CrashCause cause);
   void cruise();
 
   FlightParams params_;
   FlightState state_;
+  ObstacleQuery obstacles_;
 };
 
 }  // namespace sky

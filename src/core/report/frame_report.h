@@ -37,6 +37,7 @@ struct FrameReport {
   double groundHeight = 0;            // the surface under the plane (terrain or sea)
   long long tileX = 0, tileZ = 0;
   bool boost = false, crashed = false, paused = false, mouseCaptured = false, cockpit = false;
+  std::string crashCause;             // while crashed: terrain, sea or tree ("" otherwise)
   glm::dvec3 cameraPosition{0.0};
 
   // Terrain and drawing.
@@ -61,6 +62,13 @@ struct FrameReport {
   int shadowCascades = 0;
   int shadowDrawCalls = 0;
   std::vector<int> shadowPatches;  // terrain patches each cascade's shadow pass draws
+  // The forests: the quality drawn (auto resolved: off, low or high), the trees drawn this frame
+  // as meshes and as cards, their draw calls in the view (in drawCalls too) and in the shadow
+  // pass (in shadowDrawCalls too), their triangles (in triangles too), and their memory (MiB).
+  std::string trees;
+  int treeMeshInstances = 0, treeCardInstances = 0, treeDrawCalls = 0, treeShadowDrawCalls = 0;
+  long long treeTriangles = 0;
+  double treeMB = 0;
   // --air scattering, a person's clock: the atmosphere's own tables and the clouds (once), the last bake of the
   // sky, the aerial perspective and the sky cube map (at start, on a new time of day, altitude
   // band or view distance), and how many bakes there were.

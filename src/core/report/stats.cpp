@@ -90,6 +90,11 @@ JsonObject& JsonObject::add(const std::string& key, const std::string& value) {
   return *this;
 }
 
+JsonObject& JsonObject::addObject(const std::string& key, const JsonObject& value) {
+  fields_.emplace_back(key, value.str());
+  return *this;
+}
+
 JsonObject& JsonObject::addArray(const std::string& key, const std::vector<double>& values) {
   std::string text = "[";
   for (std::size_t i = 0; i < values.size(); ++i) text += (i ? "," : "") + number(values[i]);

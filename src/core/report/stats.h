@@ -33,7 +33,7 @@ class FrameTimer {
   std::size_t head_ = 0;
 };
 
-// A flat JSON object built field by field (numbers, strings, booleans).
+// A JSON object built field by field (numbers, strings, booleans, arrays of numbers, objects).
 class JsonObject {
  public:
   JsonObject& add(const std::string& key, double value);
@@ -44,6 +44,7 @@ class JsonObject {
   JsonObject& add(const std::string& key, const std::string& value);
   JsonObject& add(const std::string& key, const char* value) { return add(key, std::string(value)); }
   JsonObject& addArray(const std::string& key, const std::vector<double>& values);
+  JsonObject& addObject(const std::string& key, const JsonObject& value);
   std::string str() const;
 
  private:

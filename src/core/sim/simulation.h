@@ -29,6 +29,8 @@ class Simulation {
 
   // A new world (or the first): the ground the plane and the camera stay above.
   void setGround(GroundQuery ground) { ground_ = std::move(ground); }
+  // What stands on it (the trees): the plane crashes into these too.
+  void setObstacles(ObstacleQuery obstacles) { flight_.setObstacles(std::move(obstacles)); }
   // Level flight from `position`; with `clearOfTerrain`, lifted clear of the terrain there
   // and ahead. The camera jumps to the plane.
   void start(const glm::dvec3& position, double headingRadians, bool clearOfTerrain);

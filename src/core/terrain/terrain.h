@@ -19,6 +19,7 @@
 #include "core/terrain/continents.h"
 #include "core/terrain/erosion.h"
 #include "core/terrain/terrain_preset.h"
+#include "core/terrain/tree.h"
 
 namespace sky {
 
@@ -28,6 +29,7 @@ struct TerrainParams {
   TerrainPreset preset = TerrainPreset::Classic;
   FbmParams fbm;  // classic's octaves
   bool erosion = false;  // continents: the erosion filter's gullies and spurs (erosion.h); classic has none
+  bool trees = false;    // the finest tiles carry their forest (forest.h's plantTrees)
   // Cells along each side of a tile (vertices: cellsPerTile + 1): 128 m tiles at level 0, small
   // enough that the level of detail's patches hug the view (lod_selection.h).
   int cellsPerTile = 32;
@@ -81,6 +83,7 @@ struct TileMesh {
   glm::dvec3 origin{0.0};          // world position of vertex (0, 0) before its height
   std::vector<TerrainVertex> vertices;  // (cells + 1)^2, row-major in z then x
   float minHeight = 0.0f, maxHeight = 0.0f;
+  std::vector<Tree> trees;  // level 0: its forest (forest.h's plantTrees, on the builder's threads)
 };
 
 // Two triangles per cell, counter-clockwise seen from above, for a tile of `cells` cells.

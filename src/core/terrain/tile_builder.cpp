@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "core/terrain/forest.h"
+
 namespace sky {
 
 TileBuilder::TileBuilder(std::shared_ptr<const Terrain> terrain, int workers)
@@ -37,6 +39,7 @@ bool TileBuilder::buildOne(TileScratch& scratch) {
   }
   auto mesh = std::make_unique<TileMesh>();
   terrain_->buildTile(key, *mesh, scratch);
+  if (terrain_->params().trees) plantTrees(terrain_->seed(), terrain_->params(), *mesh);
   std::lock_guard<std::mutex> lock(mutex_);
   done_.push_back(std::move(mesh));
   return true;

@@ -73,7 +73,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 
 // The command line docs/automation.md documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "erosion", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
-                                  "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "shadows", "fog-start",
+                                  "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "shadows", "trees", "fog-start",
                                   "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "hud", "hud-layout",
                                   "paused",
                                   "settings", "export-heightmap", "export-area", "export-cell"};
@@ -190,6 +190,22 @@ TEST(Settings, ShadowsAreAutoByDefaultAndPersistByName) {
   EXPECT_EQ(page.settings.shadows, ShadowQuality::Auto) << "a bad value keeps the default";
   EXPECT_EQ(page.warnings.size(), 1u);
   EXPECT_NE(settingsUsage().find("--shadows QUALITY"), std::string::npos);
+}
+
+TEST(Settings, TreesAreAutoByDefaultAndPersistByName) {
+  EXPECT_EQ(Settings{}.trees, TreeQuality::Auto);
+  for (const TreeQuality q : kTreeQualities) {
+    const ParsedSettings s = parseSettings({"--trees", treeQualityName(q)}, ParseMode::Strict);
+    ASSERT_TRUE(s.ok()) << s.error;
+    EXPECT_EQ(s.settings.trees, q);
+    EXPECT_EQ(parseSettingsText(serializeSettings(s.settings)).settings.trees, q) << "persisted";
+  }
+  EXPECT_EQ(parseSettings({"--trees", "many"}, ParseMode::Strict).error,
+            "invalid value 'many' for --trees (expected auto or off or low or high)");
+  const ParsedSettings page = parseSettings({"--trees=many"}, ParseMode::Lenient);
+  EXPECT_TRUE(page.ok());
+  EXPECT_EQ(page.settings.trees, TreeQuality::Auto) << "a bad value keeps the default";
+  EXPECT_EQ(page.warnings.size(), 1u);
 }
 
 TEST(Settings, HudLayoutIsChosenByNameOrByTheViewsSize) {

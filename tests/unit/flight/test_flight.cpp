@@ -274,6 +274,8 @@ TEST(FlightCrash, HitsMountainAndRestsOnItsSurface) {
   EXPECT_LT(p.x, 500.0);  // on the near slope
   EXPECT_GT(p.x, 100.0);
   EXPECT_EQ(model.state().speed, 0.0);
+  EXPECT_EQ(model.state().crashCause, CrashCause::Terrain);
+  EXPECT_STREQ(crashCauseName(model.state().crashCause), "terrain");
 }
 
 TEST(FlightCrash, FastPlaneDoesNotTunnelThroughThinRidge) {
@@ -299,6 +301,7 @@ TEST(FlightCrash, TouchingWaterIsACrash) {
   flyUntilCrash(model, {0, 0, -1.0, 0, false}, seabed, 10.0, 1.0 / 120);
   ASSERT_TRUE(model.crashed());
   EXPECT_DOUBLE_EQ(model.state().position.y, kSeaLevel);
+  EXPECT_EQ(model.state().crashCause, CrashCause::Sea);
 }
 
 TEST(FlightCrash, InputsIgnoredWhileCrashed) {

@@ -1,0 +1,30 @@
+// One tree as the forests (forest.h) place it and a finest-level tile (TileMesh) carries it.
+#pragma once
+
+#include <cstdint>
+
+namespace sky {
+
+// --trees: how far the forests are drawn, in what (off: not placed either). forest.cpp names them.
+enum class TreeQuality { Auto, Off, Low, High };
+inline constexpr TreeQuality kTreeQualities[] = {TreeQuality::Auto, TreeQuality::Off, TreeQuality::Low, TreeQuality::High};
+const char* treeQualityName(TreeQuality q);
+
+enum class TreeKind : std::uint8_t { Conifer = 0, Broadleaf = 1 };
+inline constexpr int kTreeKinds = 2;
+
+// One tree, relative to its tile's origin (TileMesh::origin): 32 bytes.
+struct Tree {
+  float x = 0.0f, z = 0.0f;  // metres from the tile's origin
+  float base = 0.0f;         // height of the trunk's foot: on the finest level's surface, sunk
+  float coarseBase = 0.0f;   // the same on the next coarser level's surface
+  float height = 0.0f;       // metres, foot to top
+  float radius = 0.0f;       // the crown's widest radius, metres
+  float yaw = 0.0f;          // radians
+  TreeKind kind = TreeKind::Conifer;
+  std::uint8_t tint = 0;     // the foliage's shade, darker (0) to lighter (255)
+  std::uint8_t pad[2] = {};
+};
+static_assert(sizeof(Tree) == 32, "Tree is kept per tile and copied as is");
+
+}  // namespace sky

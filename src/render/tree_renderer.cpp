@@ -1,0 +1,234 @@
+#include "render/tree_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/terrain/tree_mesh.h"
+#include "render/lit_vertex.h"
+
+namespace sky {
+
+TreeBands treeBands(TreeQuality quality) {
+  TreeBands b;
+  if (quality == TreeQuality::Low) {
+    b.meshFade = 160.0f;
+    b.meshEnd = 240.0f;
+    b.cardFade = 560.0f;
+    b.cardEnd = 700.0f;
+    b.shadowCascades = 1;
+  }
+  return b;
+}
+
+TreeRenderer::~TreeRenderer() { release(); }
+
+void TreeRenderer::release() {
+  for (int k = 0; k < kTreeKinds; ++k) {
+    if (meshBuffer_[k]) glDeleteBuffers(1, &meshBuffer_[k]);
+    if (meshVao_[k]) glDeleteVertexArrays(1, &meshVao_[k]);
+    meshBuffer_[k] = meshVao_[k] = 0;
+  }
+  for (GLuint* b : {&cardBuffer_, &viewInstances_, &shadowInstances_}) {
+    if (*b) glDeleteBuffers(1, b);
+    *b = 0;
+  }
+  if (cardVao_) glDeleteVertexArrays(1, &cardVao_);
+  cardVao_ = 0;
+  viewCapacity_ = shadowCapacity_ = 0;
+  program_.release();
+  depthProgram_.release();
+  ready_ = false;
+}
+
+namespace {
+
+// A vertex array of `mesh` (locations 0 - 2) with the per-tree attributes (3, 4) stepping per instance.
+GLuint meshArray(const std::vector<TreeVertex>& mesh, GLuint& buffer) {
+  GLuint vao = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.size() * sizeof(TreeVertex)), mesh.data(), GL_STATIC_DRAW);
+  setLitVertexAttributes<TreeVertex>();
+  for (GLuint a = 3; a <= 4; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribDivisor(a, 1);
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  return vao;
+}
+
+}  // namespace
+
+bool TreeRenderer::init(const TerrainParams& params, const std::string& shaderDir, std::string& error) {
+  release();
+  params_ = params;
+  if (!program_.build("tree.vert", "tree.frag", {"lit_surface.glsl"}, shaderDir, error)) return false;
+  if (!depthProgram_.build("tree.vert", "shadow_depth.frag", {}, shaderDir, error)) return false;
+  for (int k = 0; k < kTreeKinds; ++k) {
+    const std::vector<TreeVertex> mesh = buildTreeMesh(static_cast<TreeKind>(k));
+    meshVertices_[k] = static_cast<GLsizei>(mesh.size());
+    meshVao_[k] = meshArray(mesh, meshBuffer_[k]);
+  }
+  const std::vector<TreeVertex> card = buildTreeCard();
+  cardVertices_ = static_cast<GLsizei>(card.size());
+  cardVao_ = meshArray(card, cardBuffer_);
+  glGenBuffers(1, &viewInstances_);
+  glGenBuffers(1, &shadowInstances_);
+  ready_ = true;
+  return true;
+}
+
+void TreeRenderer::apply(const TerrainChanges& changes) {
+  if (changes.dropAll) {
+    tiles_.clear();
+    treesHeld_ = 0;
+  }
+  for (const TileKey& key : changes.evictions) {
+    const auto it = tiles_.find(key);
+    if (it == tiles_.end()) continue;
+    treesHeld_ -= it->second.size();
+    tiles_.erase(it);
+  }
+  for (const auto& mesh : changes.uploads) {
+    if (mesh->trees.empty()) continue;
+    std::vector<Tree>& held = tiles_[mesh->key];
+    treesHeld_ -= held.size();
+    held = mesh->trees;
+    treesHeld_ += held.size();
+  }
+}
+
+void TreeRenderer::gather(const TerrainDrawList& list, const Camera& camera, float meshFrom, float meshTo, float cardFrom,
+                          float cardTo, std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const {
+  const float eye2 = list.eyeHeight * list.eyeHeight;
+  const float reach = std::max(meshTo, cardTo);
+  for (const DrawPatch& patch : list.patches) {
+    if (patch.key.level != 0) continue;
+    const auto it = tiles_.find(patch.key);
+    if (it == tiles_.end()) continue;
+    const glm::dvec3 origin = tileOrigin(params_, patch.key) - camera.position;  // double, then float
+    const float ox = static_cast<float>(origin.x), oz = static_cast<float>(origin.z), oy = static_cast<float>(origin.y);
+    const float morphSpan = std::max(patch.morphEnd - patch.morphStart, 1e-3f);
+    for (const Tree& t : it->second) {
+      const float x = ox + t.x, z = oz + t.z;
+      const float across2 = x * x + z * z;
+      const float d = std::sqrt(across2 + eye2);  // the terrain's morph distance (terrain.vert)
+      if (d >= reach) continue;
+      const float k = std::clamp((d - patch.morphStart) / morphSpan, 0.0f, 1.0f);
+      const Instance in{x, oy + t.base + (t.coarseBase - t.base) * k, z, t.height,
+                        t.radius, t.yaw, static_cast<float>(t.tint) / 255.0f, static_cast<float>(t.kind)};
+      if (d >= meshFrom && d < meshTo) mesh[static_cast<int>(t.kind)].push_back(in);
+      if (cards && d >= cardFrom && d < cardTo) cards->push_back(in);
+    }
+  }
+}
+
+void TreeRenderer::prepare(const TerrainDrawList& view, const std::vector<TerrainDrawList>* casters, const Camera& camera,
+                           const TreeBands& bands) {
+  bands_ = bands;
+  stats_ = TreeDrawStats{};
+  for (int k = 0; k < kTreeKinds; ++k) viewMesh_[k].clear(), shadowMesh_[k].clear();
+  cards_.clear();
+  if (!ready_) return;
+  gather(view, camera, 0.0f, bands.meshEnd, bands.meshFade, bands.cardEnd, viewMesh_, &cards_);
+  // The casters of the first cascades: the patches each one's light sees, the near trees on them
+  // (a patch two cascades share gives its trees once).
+  shadowCascades_ = 0;
+  if (casters && !casters->empty()) {
+    shadowCascades_ = std::min(bands.shadowCascades, static_cast<int>(casters->size()));
+    TerrainDrawList merged;
+    merged.eyeHeight = view.eyeHeight;
+    for (int i = 0; i < shadowCascades_; ++i) {
+      for (const DrawPatch& p : (*casters)[static_cast<std::size_t>(i)].patches) {
+        if (p.key.level != 0) continue;
+        const bool seen = std::any_of(merged.patches.begin(), merged.patches.end(), [&](const DrawPatch& q) { return q.key == p.key; });
+        if (!seen) merged.patches.push_back(p);
+      }
+    }
+    gather(merged, camera, 0.0f, bands.meshEnd, 0.0f, 0.0f, shadowMesh_, nullptr);
+  }
+  // The view's instances: the conifers, the broadleaves, then the cards; the shadows' likewise.
+  const std::vector<Instance>* seen[3] = {&viewMesh_[0], &viewMesh_[1], &cards_};
+  upload(viewInstances_, viewCapacity_, seen, 3);
+  const std::vector<Instance>* shadow[2] = {&shadowMesh_[0], &shadowMesh_[1]};
+  upload(shadowInstances_, shadowCapacity_, shadow, 2);
+  stats_.meshInstances = static_cast<int>(viewMesh_[0].size() + viewMesh_[1].size());
+  stats_.cardInstances = static_cast<int>(cards_.size());
+  stats_.bytes = static_cast<double>(treesHeld_ * sizeof(Tree) + viewCapacity_ + shadowCapacity_) +
+                 static_cast<double>(meshVertices_[0] + meshVertices_[1] + cardVertices_) * sizeof(TreeVertex);
+}
+
+void TreeRenderer::upload(GLuint buffer, std::size_t& capacity, const std::vector<Instance>* const* lists, int count) {
+  staging_.clear();
+  for (int i = 0; i < count; ++i) staging_.insert(staging_.end(), lists[i]->begin(), lists[i]->end());
+  if (staging_.empty()) return;
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  const std::size_t bytes = staging_.size() * sizeof(Instance);
+  if (bytes > capacity) {
+    capacity = bytes * 3 / 2;  // room to grow, so the store is seldom made again
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity), nullptr, GL_STREAM_DRAW);
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), staging_.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void TreeRenderer::drawInstances(GLuint vao, GLsizei vertices, GLuint buffer, std::size_t first, std::size_t count) {
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  const GLsizei stride = sizeof(Instance);
+  const std::size_t at = first * sizeof(Instance);
+  glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(at));
+  glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(at + 4 * sizeof(float)));
+  glDrawArraysInstanced(GL_TRIANGLES, 0, vertices, static_cast<GLsizei>(count));
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindVertexArray(0);
+}
+
+int TreeRenderer::drawDepth(int cascade, const glm::mat4& lightViewProjection) {
+  if (!ready_ || cascade >= shadowCascades_) return 0;
+  depthProgram_.use();
+  depthProgram_.set("uViewProjection", lightViewProjection);
+  depthProgram_.set("uCard", 0);
+  int calls = 0;
+  std::size_t first = 0;
+  for (int k = 0; k < kTreeKinds; ++k) {
+    if (!shadowMesh_[k].empty()) {
+      drawInstances(meshVao_[k], meshVertices_[k], shadowInstances_, first, shadowMesh_[k].size());
+      ++calls;
+    }
+    first += shadowMesh_[k].size();
+  }
+  stats_.shadowDrawCalls += calls;
+  return calls;
+}
+
+void TreeRenderer::draw(const Camera& camera, const Lighting& light) {
+  if (!ready_) return;
+  program_.use();
+  program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
+  setLightingUniforms(program_, light, camera.farPlane);
+  program_.set("uMeshFade", glm::vec4(bands_.meshFade, bands_.meshEnd, bands_.cardFade, bands_.cardEnd));
+  program_.set("uCard", 0);
+  std::size_t first = 0;
+  for (int k = 0; k < kTreeKinds; ++k) {
+    if (!viewMesh_[k].empty()) {
+      drawInstances(meshVao_[k], meshVertices_[k], viewInstances_, first, viewMesh_[k].size());
+      ++stats_.drawCalls;
+      stats_.triangles += static_cast<long long>(meshVertices_[k] / 3) * static_cast<long long>(viewMesh_[k].size());
+    }
+    first += viewMesh_[k].size();
+  }
+  if (!cards_.empty()) {
+    program_.set("uCard", 1);
+    glDisable(GL_CULL_FACE);  // seen from both sides
+    drawInstances(cardVao_, cardVertices_, viewInstances_, first, cards_.size());
+    glEnable(GL_CULL_FACE);
+    ++stats_.drawCalls;
+    stats_.triangles += static_cast<long long>(cardVertices_ / 3) * static_cast<long long>(cards_.size());
+  }
+}
+
+}  // namespace sky

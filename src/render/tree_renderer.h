@@ -1,0 +1,91 @@
+// Draws the forests (core/terrain/forest.h): the trees the finest tiles carry, kept per tile as
+// the terrain pipeline uploads and evicts them. Each frame the trees of the finest patches in the
+// draw list are sorted by distance into the near trees (3D meshes, one instanced draw per kind)
+// and the far ones (crossed cards whose outline the fragment shader cuts, both kinds in one
+// draw); over a band where the two meet each fades into the other by a screen-space dither, and
+// the cards fade out the same way before the finest patches end, so no ring pops. The near
+// trees of the first shadow cascades' casters go into those cascades (one draw per kind each).
+// The instances carry the tree's foot relative to the camera, computed in double, and on the
+// surface the terrain draws there: the foot morphs with its patch towards the coarser level.
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/math/camera.h"
+#include "core/terrain/forest.h"
+#include "core/terrain/terrain_changes.h"
+#include "render/gl.h"
+#include "render/lighting.h"
+#include "render/shader_program.h"
+
+namespace sky {
+
+// Where each representation is drawn (metres from the eye, over the ground): the meshes to
+// meshEnd, fading into the cards from meshFade; the cards to cardEnd, fading out from cardFade.
+struct TreeBands {
+  float meshFade = 350.0f, meshEnd = 450.0f;
+  float cardFade = 800.0f, cardEnd = 1000.0f;
+  int shadowCascades = 2;  // the first cascades the near trees cast into
+};
+// --trees low or high (off: nothing drawn).
+TreeBands treeBands(TreeQuality quality);
+
+struct TreeDrawStats {
+  int meshInstances = 0, cardInstances = 0;  // drawn this frame, in the view
+  int drawCalls = 0, shadowDrawCalls = 0;
+  long long triangles = 0;  // the view's
+  double bytes = 0.0;       // CPU copies of the tiles' trees, the GPU's meshes and instances
+};
+
+class TreeRenderer {
+ public:
+  TreeRenderer() = default;
+  ~TreeRenderer();
+  TreeRenderer(const TreeRenderer&) = delete;
+  TreeRenderer& operator=(const TreeRenderer&) = delete;
+
+  void release();
+  bool init(const TerrainParams& params, const std::string& shaderDir, std::string& error);
+  // The trees of the tiles the pipeline uploads and evicts this frame (before the terrain
+  // renderer takes the uploads).
+  void apply(const TerrainChanges& changes);
+  // This frame's instances: the view's from `view`, the shadows' from the first cascades' casters.
+  void prepare(const TerrainDrawList& view, const std::vector<TerrainDrawList>* casters, const Camera& camera,
+               const TreeBands& bands);
+  // The near trees' depth into one cascade (after prepare). Returns the draw calls.
+  int drawDepth(int cascade, const glm::mat4& lightViewProjection);
+  void draw(const Camera& camera, const Lighting& light);
+  const TreeDrawStats& stats() const { return stats_; }
+
+ private:
+  // Per tree, per draw (shaders/tree.vert): aTree, aShape.
+  struct Instance {
+    float x, y, z, height;  // foot minus camera (metres); metres
+    float radius, yaw, tint, kind;
+  };
+  void gather(const TerrainDrawList& list, const Camera& camera, float meshFrom, float meshTo, float cardFrom,
+              float cardTo, std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const;
+  // The lists one after the other into `buffer` (grown as needed).
+  void upload(GLuint buffer, std::size_t& capacity, const std::vector<Instance>* const* lists, int count);
+  void drawInstances(GLuint vao, GLsizei vertices, GLuint buffer, std::size_t first, std::size_t count);
+
+  TerrainParams params_;
+  ShaderProgram program_, depthProgram_;
+  GLuint meshVao_[kTreeKinds] = {}, meshBuffer_[kTreeKinds] = {};
+  GLsizei meshVertices_[kTreeKinds] = {};
+  GLuint cardVao_ = 0, cardBuffer_ = 0;
+  GLsizei cardVertices_ = 0;
+  GLuint viewInstances_ = 0, shadowInstances_ = 0;
+  std::size_t viewCapacity_ = 0, shadowCapacity_ = 0;
+  bool ready_ = false;
+  std::unordered_map<TileKey, std::vector<Tree>, TileKeyHash> tiles_;
+  std::size_t treesHeld_ = 0;
+  std::vector<Instance> viewMesh_[kTreeKinds], cards_, shadowMesh_[kTreeKinds], staging_;
+  TreeBands bands_;
+  int shadowCascades_ = 0;
+  TreeDrawStats stats_;
+};
+
+}  // namespace sky
