@@ -54,7 +54,10 @@ namespace {
 
 // Crashed, paused, stalled: shown in every layout, hidden included.
 void warnings(const FrameReport& r) {
-  if (r.crashed) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED - respawning (R)");
+  if (r.crashed) {
+    const char* into = r.crashCause == "tree" ? " INTO A TREE" : r.crashCause == "sea" ? " INTO THE SEA" : "";
+    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED%s - respawning (R)", into);
+  }
   if (r.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
   if (r.stalled) {
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "STALL - lower the nose");

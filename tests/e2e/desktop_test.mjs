@@ -531,7 +531,7 @@ function meanDifference(a, b, y0, y1) {
 // picture. Level flight: the row of a flat ground point D metres ahead lies (eye height / D) *
 // focal length below the horizon (the middle row), with 60 degrees of vertical view.
 test('q. --detail on gives the near ground texture and leaves the far view as it was', async (t) => {
-  const at = ['--pos', '-3000,110,3000', '--heading', '180'];
+  const at = ['--pos', '-3000,110,3000', '--heading', '180', '--trees', 'off'];  // the ground, not the woods on it
   const on = await continentsStill(t, 'detail-on', [...at, '--detail', 'on']);
   const off = await continentsStill(t, 'detail-off', [...at, '--detail', 'off']);
   assert.equal(on.s.detail, true);

@@ -24,7 +24,9 @@ const WIDTH = 640, HEIGHT = 360;
 // The classic flight model starts with the nose level (aero's trim raises it by a few degrees):
 // the rows judged below are where the horizon of a level camera lies.
 // Shadows are pinned to one quality, the same on both targets (auto would pick low in the page).
-const COMMON = { terrain: 'classic', flight: 'classic', hud: 'off', msaa: 'off', paused: 'on', view: 1536, shadows: 'high' };
+// So are the trees: none but in the forest's scenes.
+const COMMON = { terrain: 'classic', flight: 'classic', hud: 'off', msaa: 'off', paused: 'on', view: 1536, shadows: 'high',
+  trees: 'off' };
 // The two targets run different GL stacks (llvmpipe vs SwiftShader through ANGLE): the same
 // scene, camera and colours, but not the same rasteriser. Mean absolute difference per channel
 // (0-255) must stay under this, and few pixels may differ a lot.
@@ -32,6 +34,7 @@ const MAX_MEAN_DIFFERENCE = 10;
 const MAX_FAR_OFF_PIXELS = 0.05;  // fraction of pixels differing by more than 96 (sum of channels)
 
 const RANGE = { terrain: 'continents', seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 17.4, view: 30000 };
+const FOREST = { terrain: 'continents', erosion: 'on', seed: 1, pos: '-7300,222,2100', heading: 20, time: 15, view: 4096 };
 const SCENES = [
   // Over the coast east of the origin: a lake ahead, snow on the peaks behind it, afternoon sun.
   { name: 'overview', flags: { seed: 1, pos: '0,150,0', heading: 0, time: 15.5 }, check: checkOverview },
@@ -48,6 +51,10 @@ const SCENES = [
   // shadows off is the reference (checkShadows).
   { name: 'shadows', flags: { ...RANGE, shadows: 'high' }, check: checkSkyAndGround },
   { name: 'shadows-off', flags: { ...RANGE, shadows: 'off' }, check: checkSkyAndGround },
+  // 20 m over the densest forest of the default world, among its trees, in the afternoon: the trees
+  // stand against the sky. The same view with trees off is the reference (checkForest).
+  { name: 'forest', flags: { ...FOREST, trees: 'high' }, check: checkSkyAndGround },
+  { name: 'forest-off', flags: { ...FOREST, trees: 'off' }, check: checkSkyAndGround },
 ];
 
 // ---- What a person sees -----------------------------------------------------------------------
@@ -297,6 +304,44 @@ for (const target of ['desktop', 'page']) {
     const on = rendered.get(`shadows ${target}`), off = rendered.get(`shadows-off ${target}`);
     assert.ok(on && off, 'a picture was not rendered');
     checkShadows(on, off, t);
+  });
+}
+
+// The forest's trees against the sky, on each target: each column's skyline (the first row from a
+// quarter of the way down that is not sky) is, with trees, jagged and above the flat horizon of
+// the same view without them; and what is below is green. Measured here (desktop): ...
+const isSky = (p) => p.b > p.g + 8 && luminance(p) > 90;
+
+function skyline(image) {
+  const rows = [];
+  for (let x = 0; x < image.width; ++x) {
+    let y = Math.floor(image.height * 0.25);
+    while (y < image.height - 1 && isSky(pixel(image, x, y))) ++y;
+    rows.push(y);
+  }
+  return rows;
+}
+
+function checkForest(on, off, t) {
+  const a = skyline(on), b = skyline(off);
+  const roughness = (rows) => rows.slice(1).reduce((sum, y, i) => sum + Math.abs(y - rows[i]), 0) / (rows.length - 1);
+  const horizon = [...b].sort((p, q) => p - q)[b.length >> 1];
+  const above = a.filter((y) => y < horizon - 4).length / a.length;
+  const highest = Math.min(...a);
+  const canopy = meanColour(on, region(0.0, 0.7, 1.0, 1.0));
+  t.note(`skyline roughness ${roughness(a).toFixed(2)} px with trees, ${roughness(b).toFixed(2)} without; horizon at row ` +
+         `${horizon} without, ${(100 * above).toFixed(0)} % of columns above it with trees (the highest at row ${highest}); ` +
+         `below: ${show(canopy)}`);
+  assert.ok(roughness(a) > 3 * roughness(b) + 0.5, 'the skyline with trees is not jagged');
+  assert.ok(above > 0.3, 'the trees do not stand above the horizon');
+  assert.ok(canopy.g > canopy.r && canopy.g > canopy.b, `the forest is not green: ${show(canopy)}`);
+}
+
+for (const target of ['desktop', 'page']) {
+  test(`forest: trees against the sky (${target})`, (t) => {
+    const on = rendered.get(`forest ${target}`), off = rendered.get(`forest-off ${target}`);
+    assert.ok(on && off, 'a picture was not rendered');
+    checkForest(on, off, t);
   });
 }
 
