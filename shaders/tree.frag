@@ -10,6 +10,7 @@ in vec3 vAcross;
 in vec3 vFace;
 in float vKind;
 in float vTint;
+in float vAlpha;
 in float vLogZ;
 
 uniform bool uCard;
@@ -33,7 +34,7 @@ void main() {
     if (t < meshOut) discard;
   } else {
     float cardOut = clamp((d - uMeshFade.z) / (uMeshFade.w - uMeshFade.z), 0.0, 1.0);
-    if (t >= meshOut || t < cardOut) discard;
+    if (t >= meshOut || t < cardOut || t >= vAlpha) discard;
     // The outline: a conifer's stacked tiers, or a broadleaf's round crown on its trunk.
     float u = abs(vCard.x), v = vCard.y;
     bool trunk = false, crown = false;
@@ -52,8 +53,8 @@ void main() {
       around = vec3(e.x, e.y, 0.0);
     }
     if (!crown && !trunk) discard;
-    // A rounded normal over the card (as if the crown were a solid of this outline), facing the eye.
-    vec3 face = gl_FrontFacing ? vFace : -vFace;
+    // A rounded normal over the card (as if the crown were a solid of this outline).
+    vec3 face = vFace;  // the card faces the eye
     float r2 = min(dot(around.xy, around.xy), 1.0);
     n = normalize(vAcross * around.x + vec3(0.0, 1.0, 0.0) * (0.35 + 0.5 * around.y) + face * sqrt(1.0 - r2));
     vec3 shade = mix(vec3(0.82, 0.86, 0.92), vec3(1.12, 1.1, 0.9), vTint);

@@ -406,6 +406,8 @@ bool App::frame() {
   camera_.lookAlong(sim_.chase().front(), sim_.chase().up());
   const glm::ivec2 fb = window_.framebufferSize();
   if (fb.x > 0 && fb.y > 0) camera_.aspect = static_cast<float>(fb.x) / static_cast<float>(fb.y);
+  if (terrainParams_.trees) treeBands_ = treeBands(treeQuality());
+  terrain_->setForestReach(terrainParams_.trees ? treeBands_.cardEnd : 0.0);  // the far trees' tiles
   TerrainChanges changes = terrain_->update(camera_.position, camera_.front, TerrainBudget{});
   scene_.applyTerrain(changes);
   watchTerrain();
@@ -425,7 +427,6 @@ bool App::frame() {
     coveredSeconds_ = window_.seconds() - startSeconds_;
   }
   castShadows();
-  if (terrainParams_.trees) treeBands_ = treeBands(treeQuality());
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
                                          TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe},
                                          &shadowSetup_, &casters_, terrainParams_.trees ? &treeBands_ : nullptr});

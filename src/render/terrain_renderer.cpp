@@ -139,7 +139,9 @@ void TerrainRenderer::clear() {
 void TerrainRenderer::apply(TerrainChanges& changes) {
   if (changes.dropAll) clear();
   for (const TileKey& key : changes.evictions) remove(key);
-  for (const auto& mesh : changes.uploads) upload(*mesh);
+  for (const auto& mesh : changes.uploads) {
+    if (mesh->key.level != kForestLevel) upload(*mesh);  // a forest alone: the trees' (tree_renderer.h)
+  }
 }
 
 double TerrainRenderer::bytesHeld() const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/frustum.h"
 #include "core/terrain/tree_mesh.h"
 #include "render/lit_vertex.h"
 
@@ -13,8 +14,9 @@ TreeBands treeBands(TreeQuality quality) {
   if (quality == TreeQuality::Low) {
     b.meshFade = 160.0f;
     b.meshEnd = 240.0f;
-    b.cardFade = 560.0f;
-    b.cardEnd = 700.0f;
+    b.thinFrom = 500.0f;
+    b.cardFade = 900.0f;
+    b.cardEnd = 1200.0f;
     b.shadowCascades = 1;
   }
   return b;
@@ -84,21 +86,56 @@ bool TreeRenderer::init(const TerrainParams& params, const std::string& shaderDi
 void TreeRenderer::apply(const TerrainChanges& changes) {
   if (changes.dropAll) {
     tiles_.clear();
+    forests_.clear();
     treesHeld_ = 0;
   }
   for (const TileKey& key : changes.evictions) {
+    if (key.level == kForestLevel) {
+      const auto f = forests_.find({0, key.x, key.z});
+      if (f == forests_.end()) continue;
+      treesHeld_ -= f->second.trees.size();
+      forests_.erase(f);
+      continue;
+    }
     const auto it = tiles_.find(key);
     if (it == tiles_.end()) continue;
     treesHeld_ -= it->second.size();
     tiles_.erase(it);
   }
   for (const auto& mesh : changes.uploads) {
+    if (mesh->key.level == kForestLevel) {
+      Forest& f = forests_[{0, mesh->key.x, mesh->key.z}];
+      treesHeld_ -= f.trees.size();
+      f.trees = mesh->trees;
+      f.origin = mesh->origin;
+      f.minHeight = mesh->minHeight;
+      f.maxHeight = mesh->maxHeight;
+      treesHeld_ += f.trees.size();
+      continue;
+    }
     if (mesh->trees.empty()) continue;
     std::vector<Tree>& held = tiles_[mesh->key];
     treesHeld_ -= held.size();
     held = mesh->trees;
     treesHeld_ += held.size();
   }
+}
+
+void TreeRenderer::add(const Tree& t, const glm::vec3& foot, float d, float meshFrom, float meshTo, float cardFrom,
+                       float cardTo, std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const {
+  const float kind = static_cast<float>(t.kind), tint = static_cast<float>(t.tint) / 255.0f;
+  if (d >= meshFrom && d < meshTo) mesh[static_cast<int>(t.kind)].push_back({foot.x, foot.y, foot.z, t.height, t.radius, t.yaw, tint, kind + 0.5f});
+  if (!cards || d < cardFrom || d >= cardTo) return;
+  // Thinning: from thinFrom the cards keep a share of the trees falling to kThinnest at the bands'
+  // end, each tree fading out at its own distance (its yaw is its draw) while the rest widen to
+  // keep the canopy's cover.
+  constexpr float kThinnest = 0.25f, kFadeShare = 0.08f;
+  const float span = std::max(bands_.cardEnd - bands_.thinFrom, 1.0f);
+  const float share = 1.0f - (1.0f - kThinnest) * std::clamp((d - bands_.thinFrom) / span, 0.0f, 1.0f);
+  const float draw = t.yaw * (1.0f / 6.28318530718f);
+  const float alpha = std::clamp((share - draw) / kFadeShare, 0.0f, 1.0f);
+  if (alpha <= 0.0f) return;
+  cards->push_back({foot.x, foot.y, foot.z, t.height, t.radius / std::sqrt(share), t.yaw, tint, kind + 0.5f * alpha});
 }
 
 void TreeRenderer::gather(const TerrainDrawList& list, const Camera& camera, float meshFrom, float meshTo, float cardFrom,
@@ -118,10 +155,32 @@ void TreeRenderer::gather(const TerrainDrawList& list, const Camera& camera, flo
       const float d = std::sqrt(across2 + eye2);  // the terrain's morph distance (terrain.vert)
       if (d >= reach) continue;
       const float k = std::clamp((d - patch.morphStart) / morphSpan, 0.0f, 1.0f);
-      const Instance in{x, oy + t.base + (t.coarseBase - t.base) * k, z, t.height,
-                        t.radius, t.yaw, static_cast<float>(t.tint) / 255.0f, static_cast<float>(t.kind)};
-      if (d >= meshFrom && d < meshTo) mesh[static_cast<int>(t.kind)].push_back(in);
-      if (cards && d >= cardFrom && d < cardTo) cards->push_back(in);
+      add(t, glm::vec3(x, oy + t.base + (t.coarseBase - t.base) * k, z), d, meshFrom, meshTo, cardFrom, cardTo, mesh, cards);
+    }
+  }
+}
+
+void TreeRenderer::gatherForests(const TerrainDrawList& view, const Camera& camera, const TreeBands& bands) {
+  // The forests' tiles where no finest patch is drawn: the same trees, on the finest level's ground.
+  drawnFinest_.clear();
+  for (const DrawPatch& p : view.patches) {
+    if (p.key.level == 0) drawnFinest_.insert(p.key);
+  }
+  const Frustum frustum(camera.projectionMatrix() * camera.rotationViewMatrix());
+  const float eye2 = view.eyeHeight * view.eyeHeight;
+  const float size = static_cast<float>(tileSize(params_, 0));
+  for (const auto& [key, f] : forests_) {
+    if (f.trees.empty() || drawnFinest_.count(key)) continue;
+    const glm::dvec3 origin = f.origin - camera.position;  // double, then float
+    const glm::vec3 at(origin);
+    if (!frustum.intersects(at + glm::vec3(0.0f, f.minHeight, 0.0f), at + glm::vec3(size, f.maxHeight, size))) continue;
+    const float nx = std::max({at.x, 0.0f, -(at.x + size)}), nz = std::max({at.z, 0.0f, -(at.z + size)});
+    if (std::sqrt(nx * nx + nz * nz + eye2) >= bands.cardEnd) continue;
+    for (const Tree& t : f.trees) {
+      const float x = at.x + t.x, z = at.z + t.z;
+      const float d = std::sqrt(x * x + z * z + eye2);
+      if (d >= bands.cardEnd) continue;
+      add(t, glm::vec3(x, at.y + t.base, z), d, 0.0f, bands.meshEnd, bands.meshFade, bands.cardEnd, viewMesh_, &cards_);
     }
   }
 }
@@ -134,6 +193,7 @@ void TreeRenderer::prepare(const TerrainDrawList& view, const std::vector<Terrai
   cards_.clear();
   if (!ready_) return;
   gather(view, camera, 0.0f, bands.meshEnd, bands.meshFade, bands.cardEnd, viewMesh_, &cards_);
+  gatherForests(view, camera, bands);
   // The casters of the first cascades: the patches each one's light sees, the near trees on them
   // (a patch two cascades share gives its trees once).
   shadowCascades_ = 0;
@@ -223,7 +283,7 @@ void TreeRenderer::draw(const Camera& camera, const Lighting& light) {
   }
   if (!cards_.empty()) {
     program_.set("uCard", 1);
-    glDisable(GL_CULL_FACE);  // seen from both sides
+    glDisable(GL_CULL_FACE);  // turned to the eye either way round
     drawInstances(cardVao_, cardVertices_, viewInstances_, first, cards_.size());
     glEnable(GL_CULL_FACE);
     ++stats_.drawCalls;

@@ -1,9 +1,10 @@
-// Draws the forests (core/terrain/forest.h): the trees the finest tiles carry, kept per tile as
-// the terrain pipeline uploads and evicts them. Each frame the trees of the finest patches in the
-// draw list are sorted by distance into the near trees (3D meshes, one instanced draw per kind)
-// and the far ones (crossed cards whose outline the fragment shader cuts, both kinds in one
-// draw); over a band where the two meet each fades into the other by a screen-space dither, and
-// the cards fade out the same way before the finest patches end, so no ring pops. The near
+// Draws the forests (core/terrain/forest.h): the trees the finest tiles carry and, beyond the finest
+// patches, the same trees from the forests' own tiles (terrain.h's kForestLevel), kept per tile as
+// the terrain pipeline uploads and evicts them. Each frame the trees in view are sorted by
+// distance into the near trees (3D meshes, one instanced draw per kind) and the far ones (cards
+// facing the eye, whose outline the fragment shader cuts, both kinds in one draw); over a band
+// where the two meet each fades into the other by a screen-space dither, and the cards fade out
+// the same way at the bands' end, so no ring pops. The near
 // trees of the first shadow cascades' casters go into those cascades (one draw per kind each).
 // The instances carry the tree's foot relative to the camera, computed in double, and on the
 // surface the terrain draws there: the foot morphs with its patch towards the coarser level.
@@ -11,6 +12,7 @@
 
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "core/math/camera.h"
@@ -23,10 +25,12 @@
 namespace sky {
 
 // Where each representation is drawn (metres from the eye, over the ground): the meshes to
-// meshEnd, fading into the cards from meshFade; the cards to cardEnd, fading out from cardFade.
+// meshEnd, fading into the cards from meshFade; the cards to cardEnd, thinning out from thinFrom
+// (the trees left wider) and all fading out from cardFade.
 struct TreeBands {
   float meshFade = 350.0f, meshEnd = 450.0f;
-  float cardFade = 800.0f, cardEnd = 1000.0f;
+  float thinFrom = 900.0f;
+  float cardFade = 1600.0f, cardEnd = 2000.0f;
   int shadowCascades = 2;  // the first cascades the near trees cast into
 };
 // --trees low or high (off: nothing drawn).
@@ -63,11 +67,17 @@ class TreeRenderer {
   // Per tree, per draw (shaders/tree.vert): aTree, aShape.
   struct Instance {
     float x, y, z, height;  // foot minus camera (metres); metres
-    float radius, yaw, tint, kind;
+    float radius, yaw, tint;
+    float kindAndAlpha;     // the kind (0 conifer, 1 broadleaf) + half its opacity (the cards' thinning)
   };
+  // One tree into the meshes and the cards whose bands `d` is in.
+  void add(const Tree& t, const glm::vec3& foot, float d, float meshFrom, float meshTo, float cardFrom, float cardTo,
+           std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const;
   void gather(const TerrainDrawList& list, const Camera& camera, float meshFrom, float meshTo, float cardFrom,
               float cardTo, std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const;
   // The lists one after the other into `buffer` (grown as needed).
+  // The far trees: the forests' tiles (terrain.h's kForestLevel) in view where no finest patch is.
+  void gatherForests(const TerrainDrawList& view, const Camera& camera, const TreeBands& bands);
   void upload(GLuint buffer, std::size_t& capacity, const std::vector<Instance>* const* lists, int count);
   void drawInstances(GLuint vao, GLsizei vertices, GLuint buffer, std::size_t first, std::size_t count);
 
@@ -80,7 +90,14 @@ class TreeRenderer {
   GLuint viewInstances_ = 0, shadowInstances_ = 0;
   std::size_t viewCapacity_ = 0, shadowCapacity_ = 0;
   bool ready_ = false;
-  std::unordered_map<TileKey, std::vector<Tree>, TileKeyHash> tiles_;
+  std::unordered_map<TileKey, std::vector<Tree>, TileKeyHash> tiles_;  // the finest tiles' trees
+  struct Forest {
+    std::vector<Tree> trees;
+    glm::dvec3 origin{0.0};
+    float minHeight = 0.0f, maxHeight = 0.0f;
+  };
+  std::unordered_map<TileKey, Forest, TileKeyHash> forests_;  // by their finest tile's key
+  std::unordered_set<TileKey, TileKeyHash> drawnFinest_;
   std::size_t treesHeld_ = 0;
   std::vector<Instance> viewMesh_[kTreeKinds], cards_, shadowMesh_[kTreeKinds], staging_;
   TreeBands bands_;

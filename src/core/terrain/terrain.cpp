@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/terrain/forest.h"
 #include "core/terrain/terrain_colour.h"
 
 namespace sky {
@@ -381,6 +382,53 @@ void Terrain::sampleGrid(double x0, double z0, double step, int columns, int row
       }
     }
   }
+}
+
+void Terrain::plantForest(const TileKey& key, TileMesh& out, TileScratch& s) const {
+  out.key = key;
+  out.vertices.clear();
+  out.trees.clear();
+  const TileKey finest{0, key.x, key.z};
+  out.origin = tileOrigin(params_, finest);
+  const int half = params_.cellsPerTile / 2;
+  if (params_.cellsPerTile % 2 != 0) return;
+  // The cells' centres: vertex (2i + 1, 2j + 1) of the finest tile, origin + index * step as a
+  // tile forms its vertices (integers in metres: the same doubles).
+  const double step = 2.0 * params_.cellSize;
+  const glm::dvec3 first = out.origin + glm::dvec3(params_.cellSize, 0.0, params_.cellSize);
+  const std::size_t count = static_cast<std::size_t>(half) * half;
+  if (params_.preset == TerrainPreset::Classic) {
+    s.value.resize(count), s.ddx.resize(count), s.ddz.resize(count), s.moisture.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const NoiseSample n = fbm_.sample(first.x + static_cast<double>(i % half) * step, first.z + static_cast<double>(i / half) * step);
+      s.value[i] = n.value, s.ddx[i] = n.ddx, s.ddz[i] = n.ddz, s.moisture[i] = 0.5f;
+    }
+  } else {
+    sampleContinentsTile(first, step, half, 0, path_, s);
+    if (params_.erosion) erodeContinentsTile(first, step, half, 0, path_, s);
+  }
+  const float cell = static_cast<float>(step);
+  float lo = INFINITY, hi = -INFINITY;
+  for (int j = 0; j < half; ++j) {
+    for (int i = 0; i < half; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * half + i;
+      ForestGround g;
+      g.height = static_cast<float>(s.value[k]);
+      g.normal = normalFromGradient(s.ddx[k], s.ddz[k]);
+      g.moisture = static_cast<float>(toByte(s.moisture[k])) / 255.0f;
+      g.coarseHeight = g.height;
+      g.coarseNormal = g.normal;
+      Tree t;
+      if (!treeOfCell(seed(), params_.preset, cell, finest.x * half + i, finest.z * half + j, g, t)) continue;
+      t.x += static_cast<float>((2 * i + 1) * params_.cellSize);
+      t.z += static_cast<float>((2 * j + 1) * params_.cellSize);
+      lo = std::min(lo, t.base);
+      hi = std::max(hi, t.base + t.height);
+      out.trees.push_back(t);
+    }
+  }
+  out.minHeight = out.trees.empty() ? 0.0f : lo;
+  out.maxHeight = out.trees.empty() ? 0.0f : hi;
 }
 
 void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdPath path) const {

@@ -44,6 +44,10 @@ struct TileKey {
   bool operator!=(const TileKey& o) const { return !(*this == o); }
 };
 
+// The level of a key that names a finest tile's forest alone (Terrain::plantForest): the trees
+// beyond the finest patches, streamed and built like tiles.
+inline constexpr int kForestLevel = -1;
+
 struct TileKeyHash {
   std::size_t operator()(const TileKey& k) const {
     std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9e3779b97f4a7c15ull;
@@ -164,6 +168,11 @@ class Terrain {
   static constexpr int kGridBlock = 65;
   void sampleGrid(double x0, double z0, double step, int columns, int rows, int level, std::vector<double>& heights,
                   TileScratch& scratch) const;
+  // The forest of a finest tile (key.level is taken as 0) without the tile: the trees plantTrees
+  // gives the finest tile, bit for bit, from its cells' centres alone (a quarter of its vertices),
+  // standing on the finest level only (coarseBase = base). out.key is the key asked for; out has
+  // no vertices, and its height range is the trees' (feet to tops).
+  void plantForest(const TileKey& key, TileMesh& out, TileScratch& scratch) const;
 
  private:
   void buildClassicTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdPath path) const;

@@ -14,7 +14,36 @@ TerrainPipeline::TerrainPipeline(std::uint32_t seed, const ViewRange& range, int
     : terrain_(std::make_shared<Terrain>(seed, params)),
       range_(range),
       streamer_(terrain_->params(), range),
+      forests_(terrain_->params(), range),
       builder_(terrain_, workers) {}
+
+WantedTiles TerrainPipeline::wantedForests(const glm::dvec3& eye, double h) const {
+  WantedTiles w;
+  if (!range_.lod || !terrain_->params().trees || !(forestReach_ > 0.0)) {
+    w.keep = [](const TileKey&) { return false; };
+    return w;
+  }
+  const TerrainParams& p = terrain_->params();
+  // Nearer than half the finest level's range every finest tile is drawn as a finest patch,
+  // which has its own trees; a tile's margin either way keeps what flickers across an edge.
+  const double inner = 0.5 * lodRange(lod_, 0), reach = forestReach_, size = tileSize(p, 0);
+  const TileKey lo = tileAt(p, eye.x - reach, eye.z - reach), hi = tileAt(p, eye.x + reach, eye.z + reach);
+  std::vector<std::pair<double, TileKey>> near;
+  for (std::int64_t z = lo.z; z <= hi.z; ++z) {
+    for (std::int64_t x = lo.x; x <= hi.x; ++x) {
+      const double d = lodDistance(p, {0, x, z}, eye, h);
+      if (d >= inner && d <= reach) near.emplace_back(d, TileKey{kForestLevel, x, z});
+    }
+  }
+  std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& n : near) w.bestFirst.push_back(n.second);
+  const TerrainParams params = p;
+  w.keep = [params, eye, h, inner, reach, size](const TileKey& k) {
+    const double d = lodDistance(params, {0, k.x, k.z}, eye, h);
+    return d >= inner - size && d <= reach + 2.0 * size;
+  };
+  return w;
+}
 
 TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3& viewDir, const TerrainBudget& budget) {
   const auto start = std::chrono::steady_clock::now();
@@ -27,9 +56,11 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   } else {
     streamer_.update(focus, viewDir);
   }
+  forests_.update(wantedForests(focus, eyeHeight(focus)));
   changes.evictions = streamer_.takeEvictions();
+  for (const TileKey& key : forests_.takeEvictions()) changes.evictions.push_back(key);
   // Built tiles that left the wanted set while waiting for the upload budget go now.
-  built_.erase(std::remove_if(built_.begin(), built_.end(), [&](const auto& m) { return !streamer_.isInFlight(m->key); }),
+  built_.erase(std::remove_if(built_.begin(), built_.end(), [&](const auto& m) { return !streamerOf(m->key).isInFlight(m->key); }),
                built_.end());
 
   // Keep the build queue short so priorities follow the flight, yet long enough that no
@@ -37,7 +68,12 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   const std::size_t target = static_cast<std::size_t>(std::max(builder_.workers(), 1)) * 32 + 16;
   const std::size_t queued = builder_.queued();
   if (queued < target) {
-    for (const TileKey& key : streamer_.takeRequests(target - queued)) builder_.submit(key);
+    // The terrain first; the forests with the room it leaves.
+    std::vector<TileKey> requests = streamer_.takeRequests(target - queued);
+    if (requests.size() < target - queued) {
+      for (const TileKey& key : forests_.takeRequests(target - queued - requests.size())) requests.push_back(key);
+    }
+    for (const TileKey& key : requests) builder_.submit(key);
   }
   if (builder_.workers() == 0) builder_.buildOnCaller(budget.buildSecondsPerFrame, budget.buildTilesPerFrame);
   for (auto& mesh : builder_.collect()) built_.push_back(std::move(mesh));
@@ -51,10 +87,17 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
     if (a->key.level != b->key.level) return a->key.level > b->key.level;
     return distance2(a) < distance2(b);
   });
+  // The forests' tiles (last in that order) hold no vertices: the budget is the terrain's.
   std::size_t taken = 0;
-  for (; taken < built_.size() && static_cast<int>(changes.uploads.size()) < budget.uploadsPerFrame; ++taken) {
+  int terrainUploads = 0;
+  for (; taken < built_.size(); ++taken) {
     std::unique_ptr<TileMesh>& mesh = built_[taken];
-    if (streamer_.accept(mesh->key, mesh->minHeight, mesh->maxHeight)) changes.uploads.push_back(std::move(mesh));
+    const bool forest = mesh->key.level == kForestLevel;
+    if (!forest && terrainUploads >= budget.uploadsPerFrame) break;
+    if (streamerOf(mesh->key).accept(mesh->key, mesh->minHeight, mesh->maxHeight)) {
+      terrainUploads += !forest;
+      changes.uploads.push_back(std::move(mesh));
+    }
   }
   built_.erase(built_.begin(), built_.begin() + static_cast<std::ptrdiff_t>(taken));
   lastUpdateMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -46,12 +46,22 @@ class TerrainPipeline {
   // instead by `cull`, in camera-relative positions: a shadow cascade's casters.
   TerrainDrawList drawList(const Camera& camera, const Frustum& cull) const;
 
+  // The forests beyond the finest patches (terrain.h's kForestLevel tiles, with TerrainParams::trees
+  // and the level of detail): finest tiles' forests alone, from where the finest patches may end
+  // (half the finest level's range) to `metres` (distance as the level of detail measures it);
+  // 0, as at the start: none. Takes effect at the next update.
+  void setForestReach(double metres) { forestReach_ = metres; }
+  std::size_t forestTiles() const { return forests_.liveCount(); }
+
   const Terrain& terrain() const { return *terrain_; }
   // For what must outlive this pipeline (the height query of a flight).
   std::shared_ptr<const Terrain> sharedTerrain() const { return terrain_; }
   std::size_t liveTiles() const { return streamer_.liveCount(); }  // handed to the render layer
   // Wanted but not drawable yet: not requested, being built, or waiting to be uploaded.
-  std::size_t pendingTiles() const { return streamer_.inFlightCount() + streamer_.wantedMissingCount(); }
+  // The forests' tiles count too: a view is not whole while its far trees are missing.
+  std::size_t pendingTiles() const {
+    return streamer_.inFlightCount() + streamer_.wantedMissingCount() + forests_.inFlightCount() + forests_.wantedMissingCount();
+  }
   bool isReady(const TileKey& key) const { return streamer_.isReady(key); }
   double lastUpdateMs() const { return lastUpdateMs_; }  // main-thread time spent in update()
   // Points not covered by a ready tile along the ground track from `focus` up to `metres`
@@ -62,11 +72,15 @@ class TerrainPipeline {
  private:
   double eyeHeight(const glm::dvec3& eye) const;  // above the ground (or sea) under it, >= 0
   LodSelection select(const glm::dvec3& eye, double heightAboveGround, const Frustum* frustum) const;
+  WantedTiles wantedForests(const glm::dvec3& eye, double heightAboveGround) const;
+  TileStreamer& streamerOf(const TileKey& key) { return key.level == kForestLevel ? forests_ : streamer_; }
 
   std::shared_ptr<const Terrain> terrain_;
   ViewRange range_;  // as asked; the streamer serves its bounded copy
   LodParams lod_;
   TileStreamer streamer_;
+  TileStreamer forests_;  // the kForestLevel tiles
+  double forestReach_ = 0.0;
   TileBuilder builder_;
   std::vector<std::unique_ptr<TileMesh>> built_;  // waiting for the upload budget
   bool first_ = true;

@@ -38,8 +38,12 @@ bool TileBuilder::buildOne(TileScratch& scratch) {
     queue_.pop_front();
   }
   auto mesh = std::make_unique<TileMesh>();
-  terrain_->buildTile(key, *mesh, scratch);
-  if (terrain_->params().trees) plantTrees(terrain_->seed(), terrain_->params(), *mesh);
+  if (key.level == kForestLevel) {
+    terrain_->plantForest(key, *mesh, scratch);
+  } else {
+    terrain_->buildTile(key, *mesh, scratch);
+    if (terrain_->params().trees) plantTrees(terrain_->seed(), terrain_->params(), *mesh);
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   done_.push_back(std::move(mesh));
   return true;

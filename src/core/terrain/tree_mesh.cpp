@@ -130,13 +130,10 @@ std::vector<TreeVertex> buildTreeMesh(TreeKind kind) {
 std::vector<TreeVertex> buildTreeCard() {
   std::vector<TreeVertex> out;
   const Colour c{255, 255, 255, 255};
-  const auto quad = [&](const glm::vec3& across, const glm::vec3& normal) {
-    const glm::vec3 a = -across, b = across, up(0.0f, 1.0f, 0.0f);
-    add(out, a, normal, c), add(out, b, normal, c), add(out, b + up, normal, c);
-    add(out, a, normal, c), add(out, b + up, normal, c), add(out, a + up, normal, c);
-  };
-  quad(glm::vec3(1, 0, 0), glm::vec3(0, 0, 1));
-  quad(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0));
+  const glm::vec3 normal(0.0f, 0.0f, 1.0f);
+  const glm::vec3 a(-1.0f, 0.0f, 0.0f), b(1.0f, 0.0f, 0.0f), up(0.0f, 1.0f, 0.0f);
+  add(out, a, normal, c), add(out, b, normal, c), add(out, b + up, normal, c);
+  add(out, a, normal, c), add(out, b + up, normal, c), add(out, a + up, normal, c);
   return out;
 }
 

@@ -22,8 +22,8 @@ static_assert(sizeof(TreeVertex) == 28, "TreeVertex is uploaded as is");
 
 // Triangles (three vertices each, counter-clockwise from outside) of a tree of `kind`.
 std::vector<TreeVertex> buildTreeMesh(TreeKind kind);
-// The far trees' card: two upright quads crossed at right angles, x (z = 0) and z (x = 0) in
-// [-1, 1], y in [0, 1], normals along the quads' own; both kinds (the shader cuts the outline).
+// The far trees' card: one upright quad, x in [-1, 1], y in [0, 1] (z = 0, normal +z), which the
+// renderer turns to face the eye; both kinds (the shader cuts the outline).
 std::vector<TreeVertex> buildTreeCard();
 
 }  // namespace sky

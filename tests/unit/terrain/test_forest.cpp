@@ -15,6 +15,8 @@
 #include "core/flight/flight_model.h"
 #include "core/terrain/forest.h"
 #include "core/terrain/terrain.h"
+#include "core/terrain/terrain_pipeline.h"
+#include "core/terrain/view_range.h"
 
 namespace sky {
 namespace {
@@ -26,6 +28,8 @@ TerrainParams forestParams(bool erosion = true) {
   p.trees = true;
   return p;
 }
+
+double terrainAt(const TerrainPipeline& p, const glm::dvec3& eye) { return std::max(p.terrain().heightAt(eye.x, eye.z), 0.0); }
 
 TileMesh planted(const Terrain& t, const TileKey& key) {
   TileMesh m;
@@ -103,6 +107,84 @@ TEST(Forest, TilesHoldTheTreesAFlightFinds) {
     EXPECT_EQ(found, m.trees.size());
     EXPECT_GT(found, 20u) << terrainPresetName(k.params.preset) << " has woods here";
   }
+}
+
+TEST(Forest, AForestAloneIsItsFinestTilesTrees) {
+  // The far trees (Terrain::plantForest: a finest tile's cells' centres alone) are the finest
+  // tile's, bit for bit but for the coarser level's ground (the finest patches morph to it), in
+  // the eroded world, the plain one and classic's hills.
+  TerrainParams classic;
+  classic.trees = true;
+  for (const TerrainParams& params : {forestParams(true), forestParams(false), classic}) {
+    const Terrain terrain(1, params);
+    const double x = params.preset == TerrainPreset::Classic ? 900.0 : kForestX;
+    std::size_t trees = 0;
+    TileScratch scratch;
+    for (int k = 0; k < 6; ++k) {
+      const TileKey key = tileAt(params, x + k * 128.0, kForestZ - k * 256.0);
+      const TileMesh tile = planted(terrain, key);
+      TileMesh forest;
+      terrain.plantForest({kForestLevel, key.x, key.z}, forest, scratch);
+      EXPECT_EQ(forest.key.level, kForestLevel);
+      EXPECT_TRUE(forest.vertices.empty());
+      EXPECT_EQ(forest.origin, tile.origin);
+      ASSERT_EQ(forest.trees.size(), tile.trees.size()) << terrainPresetName(params.preset) << ", tile " << k;
+      for (std::size_t i = 0; i < tile.trees.size(); ++i) {
+        Tree a = tile.trees[i], b = forest.trees[i];
+        EXPECT_EQ(b.coarseBase, b.base);
+        a.coarseBase = b.coarseBase = 0.0f;
+        EXPECT_EQ(0, std::memcmp(&a, &b, sizeof(Tree))) << "tree " << i;
+        EXPECT_GE(b.base, forest.minHeight);
+        EXPECT_LE(b.base + b.height, forest.maxHeight);
+      }
+      trees += tile.trees.size();
+    }
+    EXPECT_GT(trees, 100u) << terrainPresetName(params.preset);
+  }
+}
+
+TEST(Forest, ThePipelineStreamsTheForestsBeyondTheFinestPatches) {
+  // With trees and a reach, the pipeline keeps the forests' tiles from half the finest level's
+  // range to the reach (as the level of detail measures distance), and frees them as the eye
+  // moves on or the reach goes; the terrain's own tiles are not counted with them.
+  TerrainParams params = forestParams();
+  ViewRange range = viewRangeFor(params, 4096.0, 0.0, 0.0, true);
+  TerrainPipeline pipeline(1, range, 0, params);
+  pipeline.setForestReach(2000.0);
+  const glm::dvec3 eye(kForestX, 300.0, kForestZ);
+  TerrainBudget budget;
+  budget.buildSecondsPerFrame = 0.0;
+  budget.buildTilesPerFrame = 400;
+  std::size_t forests = 0, terrain = 0;
+  for (int frame = 0; frame < 400 && (frame < 2 || pipeline.pendingTiles() > 0); ++frame) {
+    TerrainChanges changes = pipeline.update(eye, glm::dvec3(1, 0, 0), budget);
+    for (const auto& m : changes.uploads) (m->key.level == kForestLevel ? forests : terrain) += 1;
+    for (const auto& m : changes.uploads) {
+      if (m->key.level != kForestLevel) continue;
+      const double d = lodDistance(params, {0, m->key.x, m->key.z}, eye, 300.0 - terrainAt(pipeline, eye));
+      EXPECT_GE(d, 512.0);
+      EXPECT_LE(d, 2000.0);
+    }
+  }
+  EXPECT_EQ(pipeline.pendingTiles(), 0u);
+  EXPECT_EQ(pipeline.forestTiles(), forests);
+  EXPECT_GT(forests, 300u) << "a ring from 0.5 to 2 km of 128 m tiles";
+  EXPECT_LT(forests, 800u);
+  EXPECT_EQ(pipeline.liveTiles(), terrain) << "the forests are not terrain tiles";
+  // Away: the old ring goes, a new one comes, as many.
+  std::size_t evicted = 0;
+  for (int frame = 0; frame < 400 && (frame < 2 || pipeline.pendingTiles() > 0); ++frame) {
+    TerrainChanges changes = pipeline.update(eye + glm::dvec3(20000.0, 0.0, 0.0), glm::dvec3(1, 0, 0), budget);
+    for (const TileKey& k : changes.evictions) evicted += k.level == kForestLevel;
+  }
+  EXPECT_EQ(evicted, forests);
+  EXPECT_NEAR(static_cast<double>(pipeline.forestTiles()), static_cast<double>(forests), 0.2 * forests);
+  pipeline.setForestReach(0.0);
+  evicted = 0;
+  TerrainChanges changes = pipeline.update(eye + glm::dvec3(20000.0, 0.0, 0.0), glm::dvec3(1, 0, 0), budget);
+  for (const TileKey& k : changes.evictions) evicted += k.level == kForestLevel;
+  EXPECT_GT(evicted, 0u);
+  EXPECT_EQ(pipeline.forestTiles(), 0u);
 }
 
 TEST(Forest, DensityFollowsMoistureSlopeAndAltitude) {
