@@ -407,7 +407,8 @@ bool App::frame() {
   const glm::ivec2 fb = window_.framebufferSize();
   if (fb.x > 0 && fb.y > 0) camera_.aspect = static_cast<float>(fb.x) / static_cast<float>(fb.y);
   if (terrainParams_.trees) treeBands_ = treeBands(treeQuality());
-  terrain_->setForestReach(terrainParams_.trees ? treeBands_.cardEnd : 0.0);  // the far trees' tiles
+  // The far trees' tiles, no farther than the terrain is drawn.
+  terrain_->setForestReach(terrainParams_.trees ? std::min<double>(treeBands_.cardEnd, range_.loadMetres) : 0.0);
   TerrainChanges changes = terrain_->update(camera_.position, camera_.front, TerrainBudget{});
   scene_.applyTerrain(changes);
   watchTerrain();

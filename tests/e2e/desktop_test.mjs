@@ -745,7 +745,7 @@ test('x. --shadows auto draws four cascades here, off and the night none, a bad 
 const FOREST = { x: -7300, ground: 202.67, z: 2100, heading: 20 };
 test('y. --trees draws the forest near and far within its budgets, none over the sea or when off; 3 m over it a tree is hit', async (t) => {
   const over = (height) => ['--pos', [FOREST.x, FOREST.ground + height, FOREST.z].join(','), '--heading', String(FOREST.heading)];
-  const view = [...SMALL, '--paused', 'on'];
+  const view = [...SMALL, '--view', '4096', '--paused', 'on'];  // the far trees reach 2 km
   const high = await runUntilLoaded(t, 'trees-auto', [...view, ...over(100)], 30);
   t.note(`auto over the forest: ${high.trees}, ${high.treeInstances.mesh} meshes + ${high.treeInstances.card} cards, ` +
     `${high.treeTriangles} tree triangles, ${high.treeDrawCalls} + ${high.treeShadowDrawCalls} shadow draw calls, ` +

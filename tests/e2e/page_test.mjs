@@ -979,6 +979,43 @@ test('x2. the page\'s auto shadows are low, ?shadows=high draws four cascades, ?
   assertNoErrors(errors);
 });
 
+// The forests in the page: auto is low here; over the densest forest of the default world it draws
+// near meshes and far cards, ?trees=high more of them, ?trees=off none; ?trees=many warns and
+// keeps auto.
+test('x3. the page\'s auto trees are low over a forest, ?trees=high draws more, off none, ?trees=many warns', async (t) => {
+  const { page, errors } = await t.open({ options: SMALL });
+  const forest = 'seed=1&terrain=continents&erosion=on&pos=-7300,302,2100&heading=20&view=2048&paused=on';
+  await page.goto(`${url}?${forest}`);
+  await expectRunning(page, timeoutMs);
+  const low = await waitForTerrain(page, timeoutMs);
+  t.note(`auto: ${low.trees}, ${low.treeInstances.mesh} meshes + ${low.treeInstances.card} cards, ` +
+    `${low.treeTriangles} tree triangles, ${low.treeDrawCalls} draw calls`);
+  assert.equal(low.trees, 'low', 'auto is not low in the page');
+  assert.ok(low.treeInstances.mesh > 100 && low.treeInstances.card > 1000, 'too few trees over the forest');
+  assert.ok(low.treeDrawCalls >= 2 && low.treeDrawCalls <= 3);
+
+  await page.goto(`${url}?${forest}&trees=high`);
+  await expectRunning(page, timeoutMs);
+  const high = await waitForTerrain(page, timeoutMs);
+  assert.equal(high.trees, 'high');
+  assert.ok(high.treeTriangles > 2 * low.treeTriangles, `high: ${high.treeTriangles} triangles against low's ${low.treeTriangles}`);
+
+  await page.goto(`${url}?${forest}&trees=off`);
+  await expectRunning(page, timeoutMs);
+  const off = await waitForTerrain(page, timeoutMs);
+  assert.equal(off.trees, 'off');
+  assert.deepEqual(off.treeInstances, { mesh: 0, card: 0 });
+
+  await page.goto(`${url}?${forest}&trees=many`);
+  await expectRunning(page, timeoutMs);
+  const banner = page.locator('#warning');
+  await banner.waitFor({ state: 'visible', timeout: timeoutMs });
+  assert.match(await banner.innerText(), /'trees'/, 'the warning does not name the trees');
+  const kept = await waitForTerrain(page, timeoutMs);
+  assert.equal(kept.trees, 'low', 'a bad value did not keep auto');
+  assertNoErrors(errors);
+});
+
 // The HUD's "Scattering air" checkbox (the last of the settings panel, in ImGui's fixed layout
 // at devicePixelRatio 1, as in test s) turns the fog on, and the choice is saved: after a reload
 // the page draws the fog.
