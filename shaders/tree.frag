@@ -11,7 +11,6 @@ in vec3 vFace;
 in float vKind;
 in float vTint;
 in float vAlpha;
-in float vLogZ;
 
 uniform bool uCard;
 uniform vec4 uMeshFade;  // metres: the meshes fade out from x to y, the cards from z to w
@@ -60,6 +59,5 @@ void main() {
     vec3 shade = mix(vec3(0.82, 0.86, 0.92), vec3(1.12, 1.1, 0.9), vTint);
     albedo = trunk ? kBark : (vKind < 0.5 ? kNeedles : kLeaves) * shade * (0.75 + 0.25 * v);
   }
-  fragColour = fogged(phong(albedo, n, vRelative, 8.0, 0.04), vRelative);
-  gl_FragDepth = logDepth(vLogZ);
+  fragColour = fogged(phong(albedo, n, vRelative, 8.0, 0.04), vRelative);  // depth: per vertex (tree.vert)
 }

@@ -12,6 +12,9 @@ layout(location = 4) in vec4 aShape;
 
 uniform mat4 uViewProjection;  // projection * rotation-only view (camera at the origin)
 uniform bool uCard;
+// 2 / log2(far + 1), as lit_surface.glsl's: the logarithmic depth, here per vertex (0: the shadow
+// pass, whose light keeps its own depth).
+uniform float uLogDepth;
 
 out vec3 vRelative;  // position relative to the camera (lighting, fog)
 out vec3 vNormal;
@@ -22,7 +25,6 @@ out vec3 vFace;
 out float vKind;
 out float vTint;
 out float vAlpha;  // 0..1: drawn in that share of its pixels
-out float vLogZ;     // 1 + clip w, for the logarithmic depth (lit_surface.glsl)
 
 vec3 turn(vec3 v, float c, float s) { return vec3(c * v.x - s * v.z, v.y, s * v.x + c * v.z); }
 
@@ -52,5 +54,9 @@ void main() {
   vAlpha = 2.0 * (aShape.w - vKind);
   vTint = aShape.z;
   gl_Position = uViewProjection * vec4(vRelative, 1.0);
-  vLogZ = 1.0 + gl_Position.w;
+  // The terrain writes its logarithmic depth per fragment, which costs early depth testing: the
+  // trees, layer on layer of small triangles, write theirs per vertex instead (exact at the
+  // vertices, interpolated within triangles a few metres across), so hidden fragments are never
+  // shaded.
+  if (uLogDepth > 0.0) gl_Position.z = (log2(1.0 + gl_Position.w) * uLogDepth - 1.0) * gl_Position.w;
 }

@@ -151,15 +151,16 @@ for (const [quality, s] of Object.entries(shadows)) {
 }
 
 // The forests (--trees): 100 m over the densest forest of the default world (seed 1, eroded
-// continents, 7 km west of the start), chase view at 1280 x 720 with the desktop's shadows (high),
-// a 4 km view: the frame's CPU cost with high, low and off (its budget: x1.5 high, x1.25 low), and
+// continents, 7 km west of the start), chase view at 960 x 540 with the desktop's shadows (high),
+// a 4 km view, 40 steady frames, two rounds (its frames are long on the software renderer): the
+// frame's CPU cost with high, low and off (its budget: x1.5 high, x1.25 low), and
 // the trees drawn as meshes and as cards, their triangles and draw calls in the view and the
 // shadow pass, and the view's draw calls in all (budget: 400 k tree triangles, 10 draw calls).
 if (section('trees')) {
-const trees = compare('trees (eroded continents, 1280x720, chase view 100 m over a forest, 4 km view, shadows high, MSAA off)',
+const trees = compare('trees (eroded continents, 960x540, chase view 100 m over a forest, 4 km view, shadows high, MSAA off)',
   'trees', ['high', 'low', 'off'], ['--pos', '-7300,302,2100', '--heading', '20'],
   ['--terrain', 'continents', '--erosion', 'on', '--seed', '1', '--shadows', 'high', '--view', '4096', '--lod', 'on',
-    '--msaa', 'off', '--width', '1280', '--height', '720'], 100, 2);
+    '--msaa', 'off', '--width', '960', '--height', '540'], 40, 2);
 for (const [quality, s] of Object.entries(trees)) {
   console.log(`${quality.padStart(14)}  trees ${s.treeInstances.mesh} meshes + ${s.treeInstances.card} cards, ` +
     `${s.treeTriangles} tree triangles, ${s.treeDrawCalls} tree draw calls + ${s.treeShadowDrawCalls} in the shadows, ` +

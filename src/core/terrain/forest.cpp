@@ -160,8 +160,10 @@ bool Forest::treeOfCell(std::int64_t cx, std::int64_t cz, WorldTree& out) const 
     // The centre as a tile's vertex has it (terrain.cpp): height and normal from the finest
     // level's sample, the moisture kept in a byte.
     ForestGround g;
-    g.height = static_cast<float>(terrain_->heightAt(x, z));
-    g.normal = terrain_->normalAt(x, z);
+    const NoiseSample ground = terrain_->sample(x, z);
+    g.height = static_cast<float>(ground.value);
+    // Terrain::normalAt's normal, from the same sample.
+    g.normal = glm::normalize(glm::vec3(static_cast<float>(-ground.ddx), 1.0f, static_cast<float>(-ground.ddz)));
     const float m = std::clamp(static_cast<float>(terrain_->moistureAt(x, z)), 0.0f, 1.0f);
     g.moisture = static_cast<float>(static_cast<std::uint8_t>(m * 255.0f + 0.5f)) / 255.0f;
     g.coarseHeight = g.height;
