@@ -35,6 +35,10 @@ export const SHOTS = [
   { name: 'range-noon-eroded', flags: { seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 12, erosion: 'on' } },
   { name: 'valley', flags: { seed: 1, pos: '-58000,1500,-19000', heading: 300, time: 17.5, erosion: 'off' } },
   { name: 'valley-eroded', flags: { seed: 1, pos: '-58000,1500,-19000', heading: 300, time: 17.5, erosion: 'on' } },
+  // The forests (--trees, on by default): low over the densest forest of the default world, 7 km
+  // west of the start, in the afternoon; and over it in the evening sun, the trees' shadows long.
+  { name: 'forest', flags: { seed: 1, pos: '-7300,232,2100', heading: 20, time: 15 } },
+  { name: 'forest-evening', flags: { seed: 1, pos: '-7300,260,2100', heading: 100, time: 16.9 } },
   // The original design's hills: the lake east of the origin, snow on the tops.
   { name: 'classic', flags: { terrain: 'classic', seed: 1, pos: '0,150,0', heading: 0, time: 15.5 } },
 ];
