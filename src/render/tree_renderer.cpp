@@ -133,7 +133,7 @@ void TreeRenderer::add(const Tree& t, const glm::vec3& foot, float d, float mesh
   const float span = std::max(bands_.cardEnd - bands_.thinFrom, 1.0f);
   const float share = 1.0f - (1.0f - kThinnest) * std::clamp((d - bands_.thinFrom) / span, 0.0f, 1.0f);
   const float draw = t.yaw * (1.0f / 6.28318530718f);
-  const float alpha = std::clamp((share - draw) / kFadeShare, 0.0f, 1.0f);
+  const float alpha = std::clamp((share * (1.0f + kFadeShare) - draw) / kFadeShare, 0.0f, 1.0f);  // all whole at share 1
   if (alpha <= 0.0f) return;
   cards->push_back({foot.x, foot.y, foot.z, t.height, t.radius / std::sqrt(share), t.yaw, tint, kind + 0.5f * alpha});
 }

@@ -49,14 +49,15 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
   const auto start = std::chrono::steady_clock::now();
   TerrainChanges changes;
   changes.dropAll = std::exchange(first_, false);
+  const double above = eyeHeight(focus);
   if (range_.lod) {
-    const LodSelection selection = select(focus, eyeHeight(focus), nullptr);  // every direction: turning shows no holes
+    const LodSelection selection = select(focus, above, nullptr);  // every direction: turning shows no holes
     auto keep = std::make_shared<std::unordered_set<TileKey, TileKeyHash>>(selection.wanted.begin(), selection.wanted.end());
     streamer_.update(WantedTiles{selection.wanted, [keep](const TileKey& k) { return keep->count(k) > 0; }});
   } else {
     streamer_.update(focus, viewDir);
   }
-  forests_.update(wantedForests(focus, eyeHeight(focus)));
+  forests_.update(wantedForests(focus, above));
   changes.evictions = streamer_.takeEvictions();
   for (const TileKey& key : forests_.takeEvictions()) changes.evictions.push_back(key);
   // Built tiles that left the wanted set while waiting for the upload budget go now.
