@@ -47,6 +47,9 @@ if(SKYSCAPE_BUILD_APP)
   endif()
 
   if(EMSCRIPTEN)
+    # The HUD is not where the page spends its time: ImGui is built for size, which leaves the
+    # page room under its download budget.
+    target_compile_options(skyscape_imgui PRIVATE $<$<CONFIG:Release>:-Os>)
     # Emscripten's built-in GLFW 3 emulation and WebGL2 (no ports are downloaded).
     target_link_options(skyscape_imgui PUBLIC -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2)
   else()

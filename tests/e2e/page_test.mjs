@@ -260,18 +260,20 @@ test('k. the fullscreen button, F11 and a double-click on the view toggle fullsc
   await expectRunning(page, timeoutMs);
   const waitFullscreen = async (on, how) => {
     try {
-      await page.waitForFunction((want) => (document.fullscreenElement === document.documentElement) === want,
+      // The element changes first; the button follows at the fullscreenchange event, a moment later.
+      await page.waitForFunction((want) => (document.fullscreenElement === document.documentElement) === want &&
+        document.getElementById('fullscreen').getAttribute('aria-pressed') === String(want),
         on, { timeout: timeoutMs, polling: 50 });
     } catch (e) {
-      throw new Error(`${how} did not ${on ? 'enter' : 'leave'} fullscreen`);
+      const now = await page.evaluate(() => ({ fullscreen: document.fullscreenElement !== null,
+        pressed: document.getElementById('fullscreen').getAttribute('aria-pressed') }));
+      throw new Error(`${how} did not ${on ? 'enter' : 'leave'} fullscreen (now ${JSON.stringify(now)})`);
     }
   };
   await page.click('#fullscreen');
   await waitFullscreen(true, 'the button');
-  assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'true');
   await page.click('#fullscreen');
   await waitFullscreen(false, 'the button');
-  assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'false');
 
   await page.evaluate(() => {
     window.f11 = [];
