@@ -13,6 +13,7 @@ mkdir -p "$deps"
 needs=(
   "cmd:cmake|cmake" "cmd:c++|g++" "cmd:make|make" "cmd:pkg-config|pkg-config"
   "cmd:em++|emscripten" "pc:glfw3|libglfw3-dev" "pc:epoxy|libepoxy-dev" "pc:libpng|libpng-dev"
+  "pc:openal|libopenal-dev"
   "file:/usr/include/glm/glm.hpp|libglm-dev" "file:/usr/include/stb/stb_image_write.h|libstb-dev"
   "file:/usr/src/googletest/CMakeLists.txt|googletest" "file:/usr/include/gtest/gtest.h|libgtest-dev"
   "cmd:Xvfb|xvfb" "cmd:node|nodejs" "cmd:npm|npm"

@@ -1,9 +1,12 @@
 # Core: no GL, no window. Built for every target, tests included.
 add_library(skyscape_core STATIC
+  core/audio/flight_sound.cpp
+  core/audio/wav.cpp
   core/config/settings.cpp
   core/input/bindings.cpp
   core/io/file_read.cpp
   core/io/file_write.cpp
+  core/io/number_text.cpp
   core/input/controls.cpp
   core/flight/aircraft_mesh.cpp
   core/flight/aerodynamics.cpp
@@ -117,13 +120,16 @@ endif()
 
 # Platform: one implementation per target behind platform/platform.h.
 if(EMSCRIPTEN)
-  add_library(skyscape_platform STATIC platform/platform_web.cpp platform/glfw_window.cpp)
+  add_library(skyscape_platform STATIC platform/platform_web.cpp platform/glfw_window.cpp platform/audio_output.cpp)
+  target_link_options(skyscape_platform PUBLIC -lopenal)  # Emscripten's OpenAL, over Web Audio
   target_compile_definitions(skyscape_platform PRIVATE
     SKYSCAPE_WEB_WORKERS=$<IF:$<BOOL:${SKYSCAPE_WEB_THREADS}>,${SKYSCAPE_WEB_WORKERS},0>)
 else()
-  add_library(skyscape_platform STATIC platform/platform_desktop.cpp platform/glfw_window.cpp platform/grey_png.cpp)
+  add_library(skyscape_platform STATIC platform/platform_desktop.cpp platform/glfw_window.cpp platform/grey_png.cpp
+                                       platform/audio_output.cpp)
   target_include_directories(skyscape_platform SYSTEM PRIVATE ${SKYSCAPE_STB_DIR})
   target_link_libraries(skyscape_platform PRIVATE PNG::PNG)  # the heightmap export (the page has none)
+  target_link_libraries(skyscape_platform PRIVATE PkgConfig::OPENAL)  # OpenAL Soft: the speakers and the loopback
 endif()
 target_link_libraries(skyscape_platform PUBLIC skyscape_core skyscape_imgui)
 
@@ -133,7 +139,13 @@ add_executable(skyscape
   app/app.cpp
   app/heightmap_export.cpp
   app/hud.cpp
-  app/outputs.cpp)
+  app/outputs.cpp
+  app/sound.cpp
+  app/air_baker.cpp
+  app/streaming_watch.cpp
+  app/report_parts.cpp
+  app/settings_keeper.cpp
+  app/shadow_pass.cpp)
 target_link_libraries(skyscape PRIVATE skyscape_platform skyscape_render skyscape_imgui skyscape_core)
 
 if(EMSCRIPTEN)
@@ -141,7 +153,7 @@ if(EMSCRIPTEN)
     -sALLOW_MEMORY_GROWTH=1
     -sINITIAL_MEMORY=64MB
     $<IF:$<BOOL:${SKYSCAPE_WEB_THREADS}>,-sENVIRONMENT=web$<COMMA>worker,-sENVIRONMENT=web>
-    -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_skyscape_stats_json,_skyscape_set_touch,_skyscape_set_keyboard,_skyscape_cycle_hud,_skyscape_run_script
+    -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_skyscape_stats_json,_skyscape_set_touch,_skyscape_set_keyboard,_skyscape_cycle_hud,_skyscape_toggle_mute,_skyscape_run_script
     -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8,abort
     -sDYNAMIC_EXECUTION=0  # no eval: the page's Content-Security-Policy forbids it
     -sFILESYSTEM=0

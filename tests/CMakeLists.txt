@@ -5,6 +5,7 @@ include(GoogleTest)
 include(${CMAKE_CURRENT_SOURCE_DIR}/benchmark.cmake)  # the reference generators and skyscape-bench
 
 add_executable(skyscape_unit_tests
+  unit/audio/test_flight_sound.cpp
   unit/config/test_settings.cpp
   unit/flight/test_aero.cpp
   unit/flight/test_aircraft_mesh.cpp
@@ -14,6 +15,7 @@ add_executable(skyscape_unit_tests
   unit/input/test_bindings.cpp
   unit/io/test_file_read.cpp
   unit/io/test_file_write.cpp
+  unit/io/test_number_text.cpp
   unit/input/test_input_script.cpp
   unit/math/test_camera.cpp
   unit/math/test_depth.cpp

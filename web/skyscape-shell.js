@@ -11,6 +11,7 @@
 //   _skyscape_set_touch(x, y, throttle, active)   exported; the touch controls act as a gamepad
 //   _skyscape_set_keyboard(toTheApp)  exported; 0 while a text field of the page has focus
 //   _skyscape_cycle_hud()         exported; the HUD button: as the H key (full, compact, hidden)
+//   _skyscape_toggle_mute()       exported; the speaker button: as the M key
 // The program pauses itself while the WebGL context is lost and rebuilds its GL objects when
 // the browser restores it; this page only says what is going on meanwhile.
 // URL parameters become program arguments: ?seed=42&demo -> ['--seed', '42', '--demo'].
@@ -45,6 +46,7 @@
     copyLink: byId('copy-link'),
     fullscreen: byId('fullscreen'),
     hudToggle: byId('hud-toggle'),
+    sound: byId('sound'),
     share: byId('share'),
     shareUrl: byId('share-url'),
     shareClose: byId('share-close'),
@@ -511,6 +513,37 @@
     if (state === 'running' && typeof Module._skyscape_cycle_hud === 'function') Module._skyscape_cycle_hud();
   });
   ui.shareClose.addEventListener('click', () => { ui.share.hidden = true; });
+
+  // ---- Sound -----------------------------------------------------------------------------------
+  // Browsers start audio only after a gesture: Emscripten's OpenAL resumes its AudioContext at
+  // the first key, mouse button or touch on the page. Until then the speaker says "waiting";
+  // the program's stats say whether it plays, is muted (M, or this button) or has none ("off":
+  // no Web Audio, with a notice from the program).
+  let gestured = false;
+  for (const type of ['keydown', 'mousedown', 'touchstart']) {
+    document.addEventListener(type, () => { gestured = true; }, { capture: true, once: true });
+  }
+  function showSound(audio) {
+    const shown = audio === 'playing' && !gestured ? 'waiting' : audio;
+    if (document.body.dataset.sound === shown) return;
+    document.body.dataset.sound = shown;
+    ui.sound.setAttribute('aria-pressed', String(shown === 'muted'));
+    ui.sound.disabled = shown === 'off';
+    ui.sound.title = {
+      waiting: 'Sound: starts at your first click or key (M mutes)',
+      playing: 'Sound on (M mutes)',
+      muted: 'Sound muted (M turns it on)',
+      off: 'No sound in this browser',
+    }[shown] || 'Sound';
+  }
+  onClick(ui.sound, () => {
+    if (state !== 'running' || typeof Module._skyscape_toggle_mute !== 'function') return;
+    // Waiting, this click is the gesture that starts the sound: it does not mute it as well.
+    if (document.body.dataset.sound !== 'waiting') Module._skyscape_toggle_mute();
+  });
+  setInterval(() => {
+    if (state === 'running') showSound(Module.skyscapeStats().audio);
+  }, 250);
   ui.shareUrl.addEventListener('keydown', (event) => {
     if (event.key === 'Escape') ui.share.hidden = true;
   });

@@ -1,46 +1,29 @@
 #include "app/app.h"
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <iterator>
 #include <utility>
 
 #include <imgui.h>
 
 #include "app/outputs.h"
-#include "core/sky/air_tables.h"
-#include "core/terrain/forest.h"
-#include "core/sky/sky_model.h"
+#include "app/report_parts.h"
 #include "core/math/units.h"
+#include "core/sky/sky_model.h"
+#include "core/terrain/forest.h"
 
 namespace sky {
 
-namespace {
-
-
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
-// The air's tables are baked for the eye's altitude; they are baked again once it has left
-// this band around it (metres).
-double airBand(double altitude) { return std::max(150.0, 0.1 * altitude); }
-
-}  // namespace
-
 App::App(Window& window, Host& host, const Settings& settings, const Settings& stored, std::vector<ScriptEvent> script)
-    : window_(window), host_(host), settings_(settings), stored_(stored), panelBase_(settings) {
+    : window_(window), host_(host), settings_(settings), keeper_(settings, stored),
+      air_(host.capabilities().backgroundBakes) {
   sim_.setPaused(settings.startPaused);
   if (!script.empty()) sim_.playScript(std::move(script));
 }
 
 App::~App() {
   scene_.release();
-  if (imgui_) {
-    window_.imguiShutdown();
-    ImGui::DestroyContext();
-  }
+  imgui_.reset();  // after the renderer, whose HUD drawing uses its context
 }
 
 bool App::init(std::string& error) {
@@ -50,16 +33,12 @@ bool App::init(std::string& error) {
   config.msaa = settings_.msaa;
   if (!window_.open(config, error)) return false;
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // the HUD's layout is fixed; no imgui.ini beside the binary
-  ImGui::StyleColorsDark();
-  window_.imguiInit();
-  imgui_ = true;
+  imgui_ = std::make_unique<HudContext>(window_);
   hud_.wireframeAvailable = SceneRenderer::wireframeSupported();
   hud_.touchScreen = host_.capabilities().touchScreen;
   hud_.topRightInset = host_.capabilities().topRightInset;
 
+  sound_.open(host_, settings_);
   newWorld();
   if (!scene_.init(terrainParams_, settings_.shaderDir, error)) return false;
   applyViewRange();  // the fog, now that the scene exists
@@ -108,25 +87,14 @@ void App::streamTerrain() {
     trees.reach = forest::kTallest;
   }
   sim_.setObstacles(std::move(trees));
-  terrainWarm_ = false;
-  loadedFrame_ = 0;
-  coveredFrame_ = 0;
-  startSeconds_ = window_.seconds();
+  streaming_.restart(window_.seconds());
 }
 
 void App::newWorld() {
   streamTerrain();
-  // Without --pos: above the origin (in the continents, the nearest land to it, since the origin
-  // may be sea; classic keeps the original design's start), lifted clear of the terrain there
-  // and ahead.
-  glm::dvec3 start(0.0);
-  if (settings_.terrain == TerrainPreset::Continents) {
-    const double heading = settings_.headingDegrees / kDegreesPerRadian;
-    const glm::dvec2 facing(std::cos(heading), std::sin(heading));
-    start = landNear(terrain_->terrain(), 0.0, 0.0, 30.0, 600.0, 500.0, 100000.0, facing) * glm::dvec3(1, 0, 1);
-  }
+  const double heading = settings_.headingDegrees / kDegreesPerRadian;
   sim_.setFlightModel(settings_.flight, settings_.assist);
-  sim_.start(settings_.startPosition.value_or(start), settings_.headingDegrees / kDegreesPerRadian, !settings_.startPosition);
+  sim_.start(settings_.startPosition.value_or(defaultStart(terrain_->terrain(), heading)), heading, !settings_.startPosition);
 }
 
 void App::applyViewRange() {
@@ -134,7 +102,9 @@ void App::applyViewRange() {
   scene_.setFog(range_);
   camera_.farPlane = static_cast<float>(range_.farPlane);
   // The aerial perspective reaches the far plane: a new view distance needs new tables.
-  if (settings_.air == AirPreset::Scattering && atmosphere_ && range_.farPlane != airReach_) bakeAir(airAltitude_);
+  if (settings_.air == AirPreset::Scattering && air_.baked() && range_.farPlane != air_.reach()) {
+    air_.bake(scene_, skyAt(settings_.timeOfDay).sunDirection, air_.altitude(), range_.farPlane);
+  }
 }
 
 void App::applyTimeOfDay() {
@@ -142,71 +112,14 @@ void App::applyTimeOfDay() {
     scene_.setSky(skyAt(settings_.timeOfDay));
     return;
   }
-  bakeAir(sim_.chase().position().y);
+  air_.bake(scene_, skyAt(settings_.timeOfDay).sunDirection, sim_.chase().position().y, range_.farPlane);
 }
 
-void App::bakeAir(double altitude) {
-  if (airInFlight_.valid()) airInFlight_.get();  // superseded by this one
-  if (!atmosphere_) {
-    const auto start = std::chrono::steady_clock::now();
-    atmosphere_ = std::make_unique<Atmosphere>();
-    clouds_ = bakeCloudCover(128);
-    airSetupMs_ = millisecondsSince(start);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const AirTables tables = bakeAirTables(*atmosphere_, skyAt(settings_.timeOfDay).sunDirection, altitude, range_.farPlane);
-  scene_.setAir(tables, bakeAirCubemap(tables, *atmosphere_, &clouds_));
-  airBakeMs_ = millisecondsSince(start);
-  airAltitude_ = altitude;
-  airReach_ = range_.farPlane;
-  ++airBakes_;
-}
-
-void App::startAirBake(double altitude) {
-  if (!atmosphere_ || !host_.capabilities().backgroundBakes) {
-    bakeAir(altitude);
-    return;
-  }
-  const Atmosphere* air = atmosphere_.get();
-  const CloudCover* clouds = &clouds_;
-  const glm::vec3 sun = skyAt(settings_.timeOfDay).sunDirection;
-  const double reach = range_.farPlane;
-  airInFlight_ = std::async(std::launch::async, [air, clouds, sun, altitude, reach] {
-    const auto start = std::chrono::steady_clock::now();
-    AirBake bake;
-    bake.tables = bakeAirTables(*air, sun, altitude, reach);
-    bake.sky = bakeAirCubemap(bake.tables, *air, clouds);
-    bake.ms = millisecondsSince(start);
-    return bake;
-  });
-  airApplyFrame_ = timer_.frames() + kAirBakeFrames;
-  airInFlightAltitude_ = altitude;
-  airInFlightReach_ = reach;
-}
-
-void App::finishAirBake() {
-  AirBake bake = airInFlight_.get();
-  scene_.setAir(bake.tables, std::move(bake.sky));
-  airBakeMs_ = bake.ms;
-  airAltitude_ = airInFlightAltitude_;
-  airReach_ = airInFlightReach_;
-  ++airBakes_;
-}
-
-// Saves what the person changed in the panel since the last save, on top of what was stored:
-// values that came from the command line or a shared link stay this run's.
 void App::saveSettings() {
-  if (!usesSavedSettings(settings_)) return;  // automation runs leave no trace
-  stored_ = withChangedSettings(panelBase_, settings_, stored_);
-  panelBase_ = settings_;
-  std::string error;
-  if (host_.storeSettings(settings_.settingsPath, serializeSettings(stored_), error)) {
-    if (message_.rfind("Settings not saved", 0) == 0) message_.clear();
-  } else if (error != saveError_) {  // a file that is no file fails every save alike: said once
-    host_.warn("settings not saved (kept for this run): " + error);
-    say("Settings not saved: " + error);
-  }
-  saveError_ = error;
+  std::string message;
+  const SettingsKeeper::Saved saved = keeper_.save(settings_, host_, message);
+  if (!message.empty()) say(message);
+  if (saved == SettingsKeeper::Saved::Saved && message_.rfind("Settings not saved", 0) == 0) message_.clear();
 }
 
 void App::applyHud(const HudActions& actions) {
@@ -228,30 +141,6 @@ TreeQuality App::treeQuality() const {
   return settings_.terrain == TerrainPreset::Classic ? TreeQuality::Off : host_.capabilities().autoTrees;
 }
 
-// This frame's shadow cascades for the camera and the sun, and the terrain each one's light sees.
-void App::castShadows() {
-  shadowQuality_ = settings_.shadows == ShadowQuality::Auto ? host_.capabilities().autoShadows : settings_.shadows;
-  const glm::dvec3 sun(skyAt(settings_.timeOfDay).sunDirection);
-  const double casterTop = std::max(kHighestGround, camera_.position.y + 50.0);  // the plane too, however high
-  shadowSetup_ = shadowCascades(camera_, sun, shadowConfig(shadowQuality_), casterTop);
-  casters_.clear();
-  for (const ShadowCascade& c : shadowSetup_.cascades) casters_.push_back(terrain_->drawList(camera_, c.casters));
-}
-
-// Evidence that streaming keeps up: once the first view has loaded, the worst main-thread
-// time spent on terrain in a frame, and the frames with a hole on the ground track ahead
-// (up to where the fog has nearly hidden the terrain).
-void App::watchTerrain() {
-  if (!terrainWarm_) {
-    terrainWarm_ = terrain_->pendingTiles() == 0;
-    if (terrainWarm_) loadedFrame_ = timer_.frames() + 1;  // this frame, drawn with every wanted tile
-    return;
-  }
-  worstTerrainMs_ = std::max(worstTerrainMs_, terrain_->lastUpdateMs());
-  const FlightState& s = sim_.flight().state();
-  holeFrames_ += terrain_->missingAhead(s.position, s.front(), range_.fogEnd * 0.8) > 0;
-}
-
 void App::act(Action action) {
   switch (action) {
     case Action::Help: hud_.showHelp = !hud_.showHelp; break;
@@ -262,6 +151,10 @@ void App::act(Action action) {
       break;
     case Action::ReleaseMouse: window_.setMouseCaptured(false); break;
     case Action::Screenshot: screenshotPending_ = true; break;  // taken after this frame is drawn
+    case Action::Mute:
+      sound_.toggleMute();
+      say(sound_.muted() ? "Sound off (M)" : "Sound on (M)");
+      break;
     default: break;
   }
 }
@@ -279,11 +172,10 @@ void App::handleEvents() {
       case InputEvent::Type::MouseButtonDown:
         if (e.button == 0 && !imguiMouse && !window_.mouseCaptured()) window_.setMouseCaptured(true);
         break;
-      case InputEvent::Type::FocusLost: sim_.releasePerson(); break;
-      case InputEvent::Type::Hidden:
+      case InputEvent::Type::Hidden:  // and its keys are let go
         hidden_ = true;
-        sim_.releasePerson();
-        break;
+        [[fallthrough]];
+      case InputEvent::Type::FocusLost: sim_.releasePerson(); break;
       case InputEvent::Type::Visible:
         hidden_ = false;
         lastTime_ = window_.seconds();  // no time jump on return
@@ -301,84 +193,34 @@ void App::say(std::string message) {
 
 void App::close() {
   if (std::exchange(pendingHud_, HudActions{}).settingsChanged) saveSettings();  // an edit in the last frame
+  if (!sound_.finish(host_)) exitCode_ = 1;
 }
 
 FrameReport App::report() const {
   FrameReport r;
-  const FlightState& s = sim_.flight().state();
+  reportTimer(r, timer_);
+  reportFlight(r, sim_, terrainParams_);
+  reportDrawing(r, drawStats_, scene_.treeStats(), shadows_.setup, shadows_.casters);
+  reportSettings(r, settings_);
+  streaming_.report(r);
+  air_.report(r);
+  sound_.report(r, settings_.volume);
   const glm::ivec2 fb = window_.framebufferSize();
-  r.frames = timer_.frames();
-  r.meanFrameMs = timer_.meanMs();
-  r.worstFrameMs = timer_.worstMs();
-  r.lastFrameMs = timer_.lastMs();
-  r.recent = timer_.recent();
-  r.frameHistoryMs = timer_.historyMs();
   r.renderer = scene_.driverName();
   r.width = fb.x;
   r.height = fb.y;
-  r.seed = settings_.seed;
   r.terrain = terrainPresetName(terrainParams_.preset);
-  r.flight = flightPresetName(sim_.flight().params().model);
   r.hudLayout = settings_.hud ? hudLayoutName(hud_.shown) : "hidden";
   r.hudRect.assign(std::begin(hud_.rect), std::end(hud_.rect));
   r.touchScreen = hud_.touchScreen;
-  if (sim_.flight().params().model == FlightPreset::Aero) {
-    r.angleOfAttackDeg = s.angleOfAttack * kDegreesPerRadian;
-    r.stalled = s.stalled && !s.crashed;
-    r.stallWarning = s.stallWarning && !s.crashed;
-  }
-  r.timeOfDay = settings_.timeOfDay;
-  r.simTime = sim_.time();
-  r.position = s.position;
-  r.speed = s.speed;
-  r.headingDeg = s.headingDegrees();
-  r.pitchDeg = s.pitch() * kDegreesPerRadian;
-  r.rollDeg = s.roll() * kDegreesPerRadian;
-  r.verticalSpeed = sim_.flight().verticalSpeed();
-  r.throttle = s.throttle;
-  r.groundHeight = surfaceHeight(sim_.ground(), s.position.x, s.position.z);
-  const TileKey tile = tileAt(terrainParams_, s.position.x, s.position.z);
-  r.tileX = tile.x;
-  r.tileZ = tile.z;
-  r.boost = s.boost;
-  r.crashed = s.crashed;
-  r.crashCause = s.crashed ? crashCauseName(s.crashCause) : "";
   r.paused = sim_.paused() || hidden_;
   r.mouseCaptured = window_.mouseCaptured();
-  r.cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
   r.cameraPosition = camera_.position;
   r.workers = host_.workerThreads();
   r.tiles = terrain_->liveTiles();
   r.pendingTiles = terrain_->pendingTiles();
-  r.worstTerrainMs = worstTerrainMs_;
-  r.holeFrames = holeFrames_;
-  r.loadedFrame = loadedFrame_;
-  r.coveredFrame = coveredFrame_;
-  r.coveredSeconds = coveredSeconds_;
-  r.drawCalls = drawStats_.drawCalls;
-  r.triangles = drawStats_.triangles;
-  r.terrainMB = drawStats_.terrainBytes / (1024.0 * 1024.0);
-  r.patchesPerLevel.assign(std::begin(drawStats_.patchesPerLevel), std::end(drawStats_.patchesPerLevel));
-  while (!r.patchesPerLevel.empty() && r.patchesPerLevel.back() == 0) r.patchesPerLevel.pop_back();
-  r.lod = settings_.lod;
-  r.detail = settings_.detail;
-  r.air = airPresetName(settings_.air);
-  r.shadows = shadowQualityName(shadowQuality_);
-  r.shadowCascades = static_cast<int>(shadowSetup_.cascades.size());
-  r.shadowDrawCalls = drawStats_.shadowDrawCalls;
-  for (const TerrainDrawList& list : casters_) r.shadowPatches.push_back(static_cast<int>(list.patches.size()));
-  const TreeDrawStats& trees = scene_.treeStats();
+  r.shadows = shadowQualityName(shadows_.quality);
   r.trees = treeQualityName(terrainParams_.trees ? treeQuality() : TreeQuality::Off);
-  r.treeMeshInstances = trees.meshInstances;
-  r.treeCardInstances = trees.cardInstances;
-  r.treeDrawCalls = trees.drawCalls;
-  r.treeShadowDrawCalls = trees.shadowDrawCalls;
-  r.treeTriangles = trees.triangles;
-  r.treeMB = trees.bytes / (1024.0 * 1024.0);
-  r.airSetupMs = airSetupMs_;
-  r.airBakeMs = airBakeMs_;
-  r.airBakes = airBakes_;
-  r.airAltitude = airAltitude_;
   r.message = window_.seconds() < messageUntil_ ? message_ : std::string();
   return r;
 }
@@ -400,6 +242,7 @@ bool App::frame() {
     act(a);
   }
   if (sim_.repairs() != repairs) say("The flight's numbers went wrong: started again above the ground");
+  sound_.hear(sim_, sim_.paused() || hidden_, settings_.volume);
   if (contextLost_) return true;  // paused until the browser restores the context
 
   camera_.position = sim_.chase().position();
@@ -411,26 +254,20 @@ bool App::frame() {
   terrain_->setForestReach(terrainParams_.trees ? std::min<double>(treeBands_.cardEnd, range_.loadMetres) : 0.0);
   TerrainChanges changes = terrain_->update(camera_.position, camera_.front, TerrainBudget{});
   scene_.applyTerrain(changes);
-  watchTerrain();
-
+  streaming_.afterUpdate(*terrain_, timer_.frames(), sim_.flight().state(), range_.fogEnd * 0.8);
   if (settings_.air == AirPreset::Scattering) {
-    if (airInFlight_.valid() && timer_.frames() >= airApplyFrame_) finishAirBake();
-    if (!airInFlight_.valid() && std::fabs(camera_.position.y - airAltitude_) > airBand(airAltitude_)) {
-      startAirBake(camera_.position.y);
-    }
+    air_.update(scene_, timer_.frames(), skyAt(settings_.timeOfDay).sunDirection, camera_.position.y, range_.farPlane);
   }
 
   const FlightState shown = sim_.shownState();
   const bool cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
   const TerrainDrawList tiles = terrain_->drawList(camera_);
-  if (coveredFrame_ == 0 && tiles.complete) {
-    coveredFrame_ = timer_.frames() + 1;  // this frame
-    coveredSeconds_ = window_.seconds() - startSeconds_;
-  }
-  castShadows();
+  streaming_.drawList(tiles.complete, timer_.frames(), window_.seconds());
+  shadows_.cast(camera_, skyAt(settings_.timeOfDay).sunDirection,
+                settings_.shadows == ShadowQuality::Auto ? host_.capabilities().autoShadows : settings_.shadows, *terrain_);
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
                                          TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe},
-                                         &shadowSetup_, &casters_, terrainParams_.trees ? &treeBands_ : nullptr});
+                                         &shadows_.setup, &shadows_.casters, terrainParams_.trees ? &treeBands_ : nullptr});
   timer_.record(realDt);
   const FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {
@@ -444,28 +281,12 @@ bool App::frame() {
   }
   if (host_.capabilities().statsExport) host_.publishStats(toJson(r));
 
-  if (!settings_.screenshotDir.empty()) {  // every frame as drawn, before it is presented
-    std::string error;
-    const std::string path = frameShotPath(settings_.screenshotDir, timer_.frames());
-    if (saveScreenshot(host_, fb, path, error).empty()) {
-      host_.fatal("cannot write screenshot '" + path + "': " + error);
-      exitCode_ = 1;
-      close();
-      return false;
-    }
-  }
-  if (screenshotPending_) {  // the frame just drawn, before it is presented
-    screenshotPending_ = false;
-    std::string error;
-    const std::string where = saveScreenshot(host_, fb, "", error);
-    say(where.empty() ? "Screenshot failed: " + error : "Screenshot: " + where);
-  }
-  // The last frame: the run's count reached, or a stop signal (Ctrl+C) came.
-  const int stop = host_.stopSignal();
-  const bool last = (settings_.frames > 0 && timer_.frames() >= settings_.frames) || stop != 0;
-  if (last) {  // reads the back buffer before it is presented
-    exitCode_ = writeRunOutputs(host_, fb, settings_.screenshotPath, settings_.statsPath, toJson(r));
-    if (stop != 0 && exitCode_ == 0) exitCode_ = 128 + stop;
+  // Read from the back buffer before it is presented.
+  const FrameOutputs out = writeFrameOutputs(host_, settings_, fb, timer_.frames(), std::exchange(screenshotPending_, false),
+                                             [&r] { return toJson(r); });
+  if (!out.message.empty()) say(out.message);
+  if (out.last) {
+    exitCode_ = out.exitCode;
     close();
   }
   window_.present();
@@ -473,7 +294,7 @@ bool App::frame() {
     firstFrameShown_ = true;
     host_.firstFrameShown();
   }
-  return !last;
+  return !out.last;
 }
 
 }  // namespace sky

@@ -3,19 +3,21 @@
 // HUD, and reports what it shows. What the HUD asks for is applied between frames.
 #pragma once
 
-#include <future>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "app/air_baker.h"
 #include "app/hud.h"
+#include "app/settings_keeper.h"
+#include "app/shadow_pass.h"
+#include "app/sound.h"
+#include "app/streaming_watch.h"
 #include "core/config/settings.h"
 #include "core/input/input_script.h"
 #include "core/math/camera.h"
 #include "core/report/frame_report.h"
 #include "core/report/stats.h"
-#include "core/sky/atmosphere.h"
-#include "core/sky/sky_cubemap.h"
 #include "core/sim/simulation.h"
 #include "core/terrain/terrain_pipeline.h"
 #include "platform/platform.h"
@@ -45,12 +47,7 @@ class App {
   void streamTerrain();   // stream the terrain again (seed, preset, view distance, lost context)
   void applyViewRange();
   void applyTimeOfDay();   // the sky and the lighting (--air scattering: bakes the air's tables)
-  void bakeAir(double altitude);       // now, on this thread (what was in flight is dropped)
-  void startAirBake(double altitude);  // on a thread of its own, applied kAirBakeFrames later
-  void finishAirBake();                // waits for the one in flight, if it is still baking, and applies it
-  void saveSettings();
-  void watchTerrain();
-  void castShadows();
+  void saveSettings();  // the panel's changes (SettingsKeeper), and what to say of them
   void onContextLost();
   void onContextRestored();
   FrameReport report() const;
@@ -59,10 +56,9 @@ class App {
   Host& host_;
   TerrainParams terrainParams_;  // the world's tiles and height function (preset: settings_.terrain, set by streamTerrain)
   Settings settings_;
-  Settings stored_;      // what the settings file holds
-  Settings panelBase_;   // settings_ as of the last save: the panel's edits since differ from it
-  std::string saveError_;  // why the last save failed ("" when it worked): the same one is said once
+  SettingsKeeper keeper_;  // saves the panel's changes
   SceneRenderer scene_;
+  AppSound sound_;
   std::unique_ptr<TerrainPipeline> terrain_;
   ViewRange range_;
   Simulation sim_;
@@ -71,42 +67,17 @@ class App {
   HudActions pendingHud_;  // asked during the last frame's HUD, applied before this one
   FrameTimer timer_;
   DrawStats drawStats_;
-  ShadowQuality shadowQuality_ = ShadowQuality::Off;  // --shadows, auto resolved for this target
   TreeQuality treeQuality() const;  // --trees, auto resolved for this world and target
   TreeBands treeBands_;             // where the trees are drawn (when they are)
-  ShadowSetup shadowSetup_;                           // this frame's cascades
-  std::vector<TerrainDrawList> casters_;              // and the terrain each one's light sees
-  std::unique_ptr<Atmosphere> atmosphere_;  // made on the first bake (--air scattering)
-  CloudCover clouds_;                       // the sky's clouds, the same in every bake
-  double airAltitude_ = 0.0, airReach_ = 0.0;  // what the air's tables were baked for, metres
-  double airSetupMs_ = 0.0, airBakeMs_ = 0.0;  // the atmosphere's own tables; the last bake (a person's clock)
-  long long airBakes_ = 0;
-  // A bake for a new altitude band, on a thread of its own where the host has them
-  // (HostCapabilities::backgroundBakes): applied a fixed number of frames after it began, so a
-  // scripted run stays frame for frame the same however fast the machine is, and the frames
-  // between keep the tables of the band before (the air changes little within 10 % of altitude).
-  // Declared after the atmosphere and the clouds it reads: destroyed (joined) before them.
-  struct AirBake {
-    AirTables tables;
-    SkyCubemap sky;
-    double ms = 0.0;  // the bake's own time, on its thread
-  };
-  static constexpr long long kAirBakeFrames = 3;
-  std::future<AirBake> airInFlight_;
-  long long airApplyFrame_ = 0;
-  double airInFlightAltitude_ = 0.0, airInFlightReach_ = 0.0;
+  ShadowPass shadows_;
+  AirBaker air_;  // --air scattering's tables
 
   double lastTime_ = -1.0;
   bool hidden_ = false, contextLost_ = false;
-  bool imgui_ = false;  // ImGui's context and window side exist
+  std::unique_ptr<HudContext> imgui_;  // once the window is open
   bool screenshotPending_ = false;
   bool firstFrameShown_ = false;
-  bool terrainWarm_ = false;  // the first view has loaded
-  double worstTerrainMs_ = 0.0;
-  long long holeFrames_ = 0;
-  long long loadedFrame_ = 0;  // the frame at which the terrain became warm
-  long long coveredFrame_ = 0;  // the first frame drawn with no hole in view, at any level
-  double coveredSeconds_ = 0.0, startSeconds_ = 0.0;  // a person's clock: since the world began
+  StreamingWatch streaming_;
   void say(std::string message);  // a line in the HUD for a few seconds
   std::string message_;
   double messageUntil_ = 0.0;  // window_.seconds() when the message goes

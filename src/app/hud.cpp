@@ -10,6 +10,19 @@
 
 namespace sky {
 
+HudContext::HudContext(Window& window) : window_(window) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::StyleColorsDark();
+  window_.imguiInit();
+}
+
+HudContext::~HudContext() {
+  window_.imguiShutdown();
+  ImGui::DestroyContext();
+}
+
 namespace {
 
 // Readable against the panel's dark background (ImGui's disabled grey is too dim for a hint).
@@ -217,6 +230,12 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     }
     ImGui::TextDisabled("trees %s: %d near, %d far, %d draw calls", r.trees.c_str(), r.treeMeshInstances, r.treeCardInstances,
                         r.treeDrawCalls);
+    const SettingRange volumeRange = settingRange(&Settings::volume);
+    // The label says when M has muted it; the id stays the slider's.
+    ImGui::SliderInt(r.audio == "muted" ? "Volume (muted: M)###volume" : "Volume###volume", &settings.volume,
+                     static_cast<int>(volumeRange.lo), static_cast<int>(volumeRange.hi), "%d", ImGuiSliderFlags_AlwaysClamp);
+    released();
+    if (r.audio == "off") ImGui::TextDisabled("no sound here");
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

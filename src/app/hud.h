@@ -6,8 +6,22 @@
 #include "core/config/settings.h"
 #include "core/flight/flight_instruments.h"
 #include "core/report/frame_report.h"
+#include "platform/platform.h"
 
 namespace sky {
+
+// ImGui's context and the window's side of it (the platform's backend), for as long as this
+// lives: the HUD's layout is fixed, so no imgui.ini is read or written.
+class HudContext {
+ public:
+  explicit HudContext(Window& window);
+  ~HudContext();
+  HudContext(const HudContext&) = delete;
+  HudContext& operator=(const HudContext&) = delete;
+
+ private:
+  Window& window_;
+};
 
 struct HudState {
   bool showHelp = false;

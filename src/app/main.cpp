@@ -1,6 +1,7 @@
 // Skyscape: open flight over an endless procedural world. Parses the settings (desktop flags
 // or the page's URL parameters, through one parser), then hands the frame loop to the platform,
 // or, for --export-heightmap, writes the heights and exits without opening a window.
+#include <algorithm>
 #include <cerrno>
 #include <cstddef>
 #include <cstdio>
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
       settings = sky::parseSettings(args, host.argumentMode(), stored).settings;
     }
   }
+  settings.volumeGiven = std::find(parsed.given.begin(), parsed.given.end(), "volume") != parsed.given.end();
   if (const std::string w = sky::viewLimitWarning(settings, host.argumentMode()); !w.empty()) warnings.push_back(w);
   for (const std::string& w : warnings) host.warn(w);
   if (!settings.exportHeightmapPath.empty()) return sky::exportHeightmap(settings, host);  // no window, no App

@@ -21,6 +21,32 @@ std::string frameShotPath(const std::string& dir, long long frame) {
   return dir + "/" + name;
 }
 
+FrameOutputs writeFrameOutputs(Host& host, const Settings& settings, const glm::ivec2& fb, long long frame,
+                               bool screenshotAsked, const std::function<std::string()>& statsJson) {
+  FrameOutputs out;
+  std::string error;
+  if (!settings.screenshotDir.empty()) {  // every frame as drawn
+    const std::string path = frameShotPath(settings.screenshotDir, frame);
+    if (saveScreenshot(host, fb, path, error).empty()) {
+      host.fatal("cannot write screenshot '" + path + "': " + error);
+      out.last = true;
+      out.exitCode = 1;
+      return out;
+    }
+  }
+  if (screenshotAsked) {
+    const std::string where = saveScreenshot(host, fb, "", error);
+    out.message = where.empty() ? "Screenshot failed: " + error : "Screenshot: " + where;
+  }
+  const int stop = host.stopSignal();
+  out.last = (settings.frames > 0 && frame >= settings.frames) || stop != 0;
+  if (out.last) {
+    out.exitCode = writeRunOutputs(host, fb, settings.screenshotPath, settings.statsPath, statsJson());
+    if (stop != 0 && out.exitCode == 0) out.exitCode = 128 + stop;
+  }
+  return out;
+}
+
 int writeRunOutputs(Host& host, const glm::ivec2& fb, const std::string& screenshotPath, const std::string& statsPath,
                     const std::string& statsJson) {
   int code = 0;

@@ -214,7 +214,7 @@ class WebHost final : public Host {
     c.runtimeScripts = true;
     c.autoShadows = ShadowQuality::Low;  // three small maps, one lookup: the page's frame budget
     c.autoTrees = TreeQuality::Low;      // fewer near meshes, nearer cards
-    c.topRightInset = 150.0f;  // web/index.html's toolbar: three 40 px buttons and their gaps
+    c.topRightInset = 190.0f;  // web/index.html's toolbar: four 36 px buttons, their gaps and margin
     c.touchScreen = EM_ASM_INT({ return matchMedia('(pointer: coarse)').matches || navigator.maxTouchPoints > 0 ? 1 : 0; }) != 0;
     return c;
   }
@@ -293,6 +293,13 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_cycle_hud() {
   if (!sky::gWindow) return;
   sky::gWindow->push({sky::InputEvent::Type::KeyDown, sky::Key::H});
   sky::gWindow->push({sky::InputEvent::Type::KeyUp, sky::Key::H});
+}
+
+// The page's speaker button: the M key, pressed and let go.
+extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_toggle_mute() {
+  if (!sky::gWindow) return;
+  sky::gWindow->push({sky::InputEvent::Type::KeyDown, sky::Key::M});
+  sky::gWindow->push({sky::InputEvent::Type::KeyUp, sky::Key::M});
 }
 
 // The page's text fields: 0 while one has focus (its keys are typing, not flying), 1 after.

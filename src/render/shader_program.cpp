@@ -1,27 +1,23 @@
 #include "render/shader_program.h"
 
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/io/file_read.h"
+
 namespace sky {
 
 std::string loadShaderSource(const std::string& name, const std::string& dir, std::string& error) {
   if (!dir.empty()) {
     const std::string path = dir + "/" + name;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      error = "cannot read shader file '" + path + "'";
-      return {};
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    constexpr std::size_t kMaxShaderBytes = std::size_t{1} << 20;  // the largest is 20 kB
+    std::string text;
+    if (!readFile(path, "shader file", kMaxShaderBytes, text, error)) return {};
+    return text;
   }
   for (const EmbeddedShader* s = kEmbeddedShaders; s->name; ++s) {
     if (name == s->name) return s->source;

@@ -15,7 +15,8 @@
 //       each SIMD path (its detail octaves in lanes: continents_kernel.h).
 // All single-threaded in one run; their ratios are what matters on a noisy machine. Then the
 // forests' placement a tile against the tile's cost, the
-// tile builder's throughput with 1, 2, ... worker threads (where the runtime has threads).
+// tile builder's throughput with 1, 2, ... worker threads (where the runtime has threads), and
+// the sound's synthesis a second of sound (core/audio/flight_sound.h).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -26,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/audio/flight_sound.h"
 #include "core/math/camera.h"
 #include "core/math/frustum.h"
 #include "core/terrain/forest.h"
@@ -136,6 +138,32 @@ void benchForests() {
   std::printf("throughput with trees: %.3f of without (budget: at least 0.8)\n", build / (build + plant));
 }
 
+// The sound's synthesis (--volume, on by default; the speakers or --audio-out): the main thread's
+// time to make a second of sound, best of 5, as a share of one core, with everything sounding
+// (engine, wind, whistle, horn) and with the engine alone; off, nothing is made.
+void benchSound() {
+  using namespace sky;
+  std::vector<float> buffer(2 * sound::kSampleRate);
+  std::printf("== sound: the flight's synthesis, one thread, 48 kHz stereo (goal: under 1 %% of a core)\n");
+  for (const bool everything : {true, false}) {
+    SoundInput in;
+    in.throttle = 0.8;
+    in.airspeed = everything ? 90.0 : 0.0;
+    in.boost = in.stallWarning = everything;
+    FlightSound s;
+    double best = 1e30;
+    for (int round = 0; round < 5; ++round) {
+      s.set(in);
+      const auto t = Clock::now();
+      s.render(buffer.data(), sound::kSampleRate);
+      best = std::min(best, secondsSince(t));
+    }
+    std::printf("%-20s: %8.2f ms a second of sound (%.2f %% of a core)\n",
+                everything ? "everything sounding" : "the engine alone", best * 1e3, best * 100.0);
+  }
+  std::printf("%-20s: %8.2f ms (nothing is made)\n", "sound off", 0.0);
+}
+
 // Throughput of the tile builder with 1, 2, ... worker threads (where this runtime has threads):
 // tiles a second from the first submit to the last collected, best of 3, for classic's cheap
 // tiles and continents' dear ones; scaling is tiles/s against N x one worker's.
@@ -180,6 +208,11 @@ int main(int argc, char** argv) {
   using namespace sky;
   // `--throughput`: only the tile builder's throughput (the threaded page's build, under Node).
   const bool throughputOnly = argc > 1 && std::string(argv[1]) == "--throughput";
+  // `--sound`: only the sound's synthesis.
+  if (argc > 1 && std::string(argv[1]) == "--sound") {
+    benchSound();
+    return 0;
+  }
   const int tiles = argc > 1 && !throughputOnly ? std::max(1, std::atoi(argv[1])) : 24;
   const Terrain terrain(42);
   const int n = terrain.params().cellsPerTile + 1;
@@ -391,6 +424,7 @@ int main(int argc, char** argv) {
                 simdPathName(paths.back()));
   }
   benchForests();
+  benchSound();
   benchLevelOfDetail(terrain.params());
   return 0;
 }

@@ -1040,6 +1040,113 @@ test('stop-signals: Ctrl+C (SIGINT) and SIGTERM end a run at its next frame with
   }
 });
 
+// ---- The sound -----------------------------------------------------------------------------------
+
+/* A 16-bit PCM WAV's format and its samples, the channels' mean, in [-1, 1). */
+function readWav(file) {
+  const b = fs.readFileSync(file);
+  assert.equal(b.toString('latin1', 0, 4), 'RIFF', `${file} is no WAV`);
+  assert.equal(b.toString('latin1', 8, 16), 'WAVEfmt ');
+  const format = { pcm: b.readUInt16LE(20), channels: b.readUInt16LE(22), rate: b.readUInt32LE(24), bits: b.readUInt16LE(34) };
+  assert.equal(b.toString('latin1', 36, 40), 'data');
+  const frames = b.readUInt32LE(40) / (2 * format.channels);
+  const mono = new Float64Array(frames);
+  let silent = true;
+  for (let i = 0; i < frames; ++i) {
+    let sum = 0;
+    for (let c = 0; c < format.channels; ++c) {
+      const v = b.readInt16LE(44 + 2 * (i * format.channels + c));
+      if (v !== 0) silent = false;
+      sum += v;
+    }
+    mono[i] = sum / format.channels / 32768;
+  }
+  return { ...format, mono, silent, bytes: b };
+}
+
+const rmsOf = (x) => Math.sqrt(x.reduce((s, v) => s + v * v, 0) / x.length);
+/* The power at `hz` (Goertzel's algorithm: one bin of a Fourier transform), per sample. */
+function powerAt(x, hz, rate) {
+  const w = 2 * Math.cos((2 * Math.PI * hz) / rate);
+  let s1 = 0, s2 = 0;
+  for (const v of x) {
+    const s0 = v + w * s1 - s2;
+    s2 = s1;
+    s1 = s0;
+  }
+  return (s1 * s1 + s2 * s2 - w * s1 * s2) / x.length;
+}
+function strongestHz(x, rate, lo, hi, step) {
+  let best = lo, bestPower = -1;
+  for (let f = lo; f <= hi; f += step) {
+    const p = powerAt(x, f, rate);
+    if (p > bestPower) [best, bestPower] = [f, p];
+  }
+  return best;
+}
+
+// --audio-out: the flight's sound rendered by OpenAL's loopback device in step with the
+// simulation. 4 s at idle then 4 s at full throttle over the sea: the second half is louder and
+// the propeller's note higher; a hard pull at idle gives the stall horn's note (1100 Hz,
+// core/audio/flight_sound.h); --volume 0 is silence; two runs give the same samples. Then the
+// speakers: with none (CI), one warning and the run goes on.
+test('sound: --audio-out writes the flight\'s sound: louder and higher with throttle, the stall horn, silence at volume 0, the same twice', async (t) => {
+  const common = ['--flight', 'aero', '--pos', '0,1500,0', '--heading', '0', '--width', '160', '--height', '90',
+    '--hud', 'off', '--msaa', 'off', '--view', '1024', '--trees', 'off', '--shadows', 'off', '--dt', String(1 / 30)];
+  const throttle = path.join(t.out, 'idle-then-full.txt');
+  fs.writeFileSync(throttle, '0.0 axis throttle -1\n4.0 axis throttle 1\n');
+  const wavs = [];
+  for (const run of ['a', 'b']) {
+    const wav = path.join(t.out, `throttle-${run}.wav`);
+    const s = await runFrames(t, `sound-throttle-${run}`, [...common, '--script', throttle, '--audio-out', wav, '--volume', '100'], 240);
+    assert.equal(s.audio, 'recording');
+    assert.ok(Math.abs(s.audioSeconds - 8) < 1e-6, `${s.audioSeconds} s of sound for 8 s of flight`);
+    wavs.push(readWav(wav));
+  }
+  const [a, b] = wavs;
+  assert.deepEqual({ pcm: a.pcm, channels: a.channels, rate: a.rate, bits: a.bits }, { pcm: 1, channels: 2, rate: 48000, bits: 16 });
+  assert.equal(a.mono.length, 8 * 48000);
+  assert.ok(a.bytes.equals(b.bytes), 'two runs of the same flight sound different');
+  const half = 4 * a.rate;
+  const idle = a.mono.subarray(0, half), full = a.mono.subarray(half);
+  const louder = 20 * Math.log10(rmsOf(full) / rmsOf(idle));
+  const lowHz = strongestHz(idle.subarray(half - a.rate), a.rate, 30, 200, 0.5);
+  const highHz = strongestHz(full.subarray(half - a.rate), a.rate, 30, 200, 0.5);
+  t.note(`idle rms ${rmsOf(idle).toFixed(4)}, full ${rmsOf(full).toFixed(4)}: ${louder.toFixed(1)} dB louder; ` +
+    `the propeller's note ${lowHz} Hz -> ${highHz} Hz`);
+  assert.ok(louder >= 3, `full throttle is only ${louder.toFixed(1)} dB louder than idle`);
+  assert.ok(highHz > 1.3 * lowHz, `the note went from ${lowHz} to ${highHz} Hz`);
+
+  const pull = path.join(t.out, 'pull.txt');
+  fs.writeFileSync(pull, '0.0 axis pitch 1.0\n0.0 axis throttle -1\n');
+  const stallWav = path.join(t.out, 'stall.wav');
+  const stall = await runFrames(t, 'sound-stall', [...common, '--script', pull, '--audio-out', stallWav, '--volume', '100'], 150);
+  assert.equal(stall.stallWarning, true, 'the pull did not reach the stall warning');
+  const horn = readWav(stallWav).mono.subarray(4 * 48000);
+  const hornHz = strongestHz(horn, 48000, 500, 3000, 5);
+  const ratio = powerAt(horn, 1100, 48000) / powerAt(idle.subarray(half - 48000), 1100, 48000);
+  t.note(`stalling: the strongest note over 500 Hz is ${hornHz} Hz, ${ratio.toFixed(0)} times idle's power at 1100 Hz`);
+  assert.ok(Math.abs(hornHz - 1100) <= 5, `no horn: the strongest note is ${hornHz} Hz`);
+  assert.ok(ratio > 100);
+
+  const quietWav = path.join(t.out, 'quiet.wav');
+  await runFrames(t, 'sound-quiet', [...common, '--script', throttle, '--audio-out', quietWav, '--volume', '0'], 30);
+  const quiet = readWav(quietWav);
+  assert.equal(quiet.mono.length, 48000);
+  assert.ok(quiet.silent, '--volume 0 is not silence');
+
+  // An automation run leaves the speakers alone unless --volume is given.
+  const automation = await t.run([...common, '--frames', '3']);
+  expectExit(automation, 0, 'an automation run');
+  assert.ok(!/sound/i.test(automation.stderr), `an automation run without --volume spoke of sound: ${automation.stderr}`);
+  // The speakers (not there on CI): the run goes on, with at most one word about it.
+  const speakers = await t.run([...common, '--frames', '3', '--volume', '50']);
+  expectExit(speakers, 0, 'with the speakers asked for');
+  const said = speakers.stderr.split('\n').filter((l) => l.startsWith('skyscape:') && /sound/i.test(l));
+  t.note(`speakers: ${said.length ? said.join('; ') : 'no warning (a device is here)'}`);
+  assert.ok(said.length <= 1, `more than one warning about the sound:\n${said.join('\n')}`);
+});
+
 // ---- Runner ------------------------------------------------------------------------------------
 
 runSuite({

@@ -1018,6 +1018,109 @@ test('x3. the page\'s auto trees are low over a forest, ?trees=high draws more, 
   assertNoErrors(errors);
 });
 
+// The sound, heard where Web Audio gets it: every AudioBuffer Emscripten's OpenAL makes from the
+// program's samples is kept, and the loudness of those made in a stretch of the program's frames
+// is their RMS. Before any gesture the audio context waits (and nothing fails); the first click
+// starts it; M and the speaker button mute it; ?volume= sets its loudness (as its square).
+// Headless Chromium lets any page play sound, so each context is suspended as it is made, as a
+// browser's autoplay policy would have it.
+const RECORD_AUDIO = () => {
+  window.audioBuffers = [];
+  window.audioContexts = [];
+  const Context = window.AudioContext;
+  window.AudioContext = class extends Context {
+    constructor(...args) {
+      super(...args);
+      this.suspend();
+      window.audioContexts.push(this);
+    }
+    createBuffer(...args) {
+      const b = super.createBuffer(...args);
+      window.audioBuffers.push(b);
+      return b;
+    }
+  };
+};
+
+async function loudness(page, frames) {
+  // The buffers made over the next `frames` frames (each filled as it is made).
+  const from = await page.evaluate(() => window.audioBuffers.length);
+  const start = (await stats(page)).frames;
+  await page.waitForFunction((end) => Module.skyscapeStats().frames >= end, start + frames, { timeout: timeoutMs, polling: 50 });
+  return page.evaluate((first) => {
+    let sum = 0, n = 0;
+    for (const b of window.audioBuffers.slice(first)) {
+      for (let c = 0; c < b.numberOfChannels; ++c) {
+        for (const v of b.getChannelData(c)) { sum += v * v; ++n; }
+      }
+    }
+    return { rms: n ? Math.sqrt(sum / n) : 0, buffers: window.audioBuffers.length - first };
+  }, from);
+}
+
+test('sound. the first click starts the sound, M and the speaker button mute it, ?volume= sets its loudness', async (t) => {
+  const heard = {};
+  for (const volume of [100, 50]) {
+    const { page, context, errors } = await t.open({ options: SMALL, initScript: RECORD_AUDIO });
+    await page.goto(`${url}?${NEAR}&volume=${volume}`);
+    await expectRunning(page, timeoutMs);
+    const before = await page.evaluate(() => ({ contexts: window.audioContexts.map((c) => c.state),
+      shown: document.body.dataset.sound }));
+    const s = await stats(page);
+    t.note(`volume ${volume}, before a gesture: contexts ${JSON.stringify(before.contexts)}, speaker "${before.shown}", stats "${s.audio}"`);
+    assert.equal(s.audio, 'playing');
+    assert.equal(s.volume, volume);
+    assert.deepEqual(before.contexts, ['suspended'], 'the audio context is not waiting for a gesture');
+    await page.waitForFunction(() => document.body.dataset.sound === 'waiting', null, { timeout: timeoutMs, polling: 50 });
+
+    await page.click('#sound');  // the gesture: it starts the sound, and does not mute it
+    await page.waitForFunction(() => window.audioContexts[0].state === 'running', null, { timeout: timeoutMs, polling: 50 });
+    await page.waitForFunction(() => document.body.dataset.sound === 'playing', null, { timeout: timeoutMs, polling: 50 });
+    const on = await loudness(page, 10);
+    heard[volume] = on.rms;
+    t.note(`playing: rms ${on.rms.toFixed(4)} over ${on.buffers} buffers`);
+    assert.ok(on.buffers > 0 && on.rms > 0.005, 'no sound reached Web Audio');
+    if (volume === 100) {
+      await page.keyboard.press('KeyM');
+      await page.waitForFunction(() => Module.skyscapeStats().audio === 'muted', null, { timeout: timeoutMs, polling: 50 });
+      await loudness(page, 4);  // what was queued before M, and the fade
+      const muted = await loudness(page, 6);
+      await page.waitForFunction(() => document.body.dataset.sound === 'muted', null, { timeout: timeoutMs, polling: 50 });
+      assert.equal(await page.getAttribute('#sound', 'aria-pressed'), 'true');
+      t.note(`after M: rms ${muted.rms} over ${muted.buffers} buffers`);
+      assert.ok(muted.buffers > 0 && muted.rms === 0, 'M did not silence the sound');
+      await page.click('#sound');
+      await page.waitForFunction(() => Module.skyscapeStats().audio === 'playing', null, { timeout: timeoutMs, polling: 50 });
+      await loudness(page, 4);
+      const again = await loudness(page, 6);
+      t.note(`the speaker button again: rms ${again.rms.toFixed(4)}`);
+      assert.ok(again.rms > 0.005, 'the speaker button did not turn the sound back on');
+    }
+    assertNoErrors(errors);
+    await context.close();  // a page left running would slow the next one down
+  }
+  const ratio = heard[50] / heard[100];
+  t.note(`volume 50 against 100: rms ratio ${ratio.toFixed(3)} (the square: 0.25)`);
+  assert.ok(ratio > 0.15 && ratio < 0.4, `volume 50 is ${ratio.toFixed(3)} of volume 100's loudness`);
+
+  // A browser without Web Audio: a notice, and the flight goes on silent.
+  const { page, errors } = await t.open({ options: SMALL, initScript: () => {
+    delete window.AudioContext;
+    delete window.webkitAudioContext;
+  } });
+  await page.goto(`${url}?${NEAR}`);
+  await expectRunning(page, timeoutMs);
+  const banner = page.locator('#warning');
+  await banner.waitFor({ state: 'visible', timeout: timeoutMs });
+  const notice = await banner.innerText();
+  t.note(`without Web Audio: ${JSON.stringify(notice)}`);
+  assert.match(notice, /no sound/i);
+  await waitForFrames(page, (await stats(page)).frames + 10, timeoutMs);
+  assert.equal((await stats(page)).audio, 'off');
+  await page.waitForFunction(() => document.body.dataset.sound === 'off', null, { timeout: timeoutMs, polling: 50 });
+  assertNoErrors(errors);
+});
+
 // The HUD's "Scattering air" checkbox (the last of the settings panel, in ImGui's fixed layout
 // at devicePixelRatio 1, as in test s) turns the fog on, and the choice is saved: after a reload
 // the page draws the fog.

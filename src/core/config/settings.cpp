@@ -1,13 +1,14 @@
 #include "core/config/settings.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <type_traits>
 #include <variant>
 
+#include "core/io/number_text.h"
 #include "core/terrain/view_range.h"  // the view distance's limits
 
 namespace sky {
@@ -116,6 +117,11 @@ const std::vector<Option>& options() {
       {"msaa", "on|off", "4x multisample anti-aliasing", &Settings::msaa, 0, 0, kPersisted},
       {"detail", "on|off", "procedural close-up detail on the ground (continents); off for slow GPUs", &Settings::detail, 0,
        0, kPersisted},
+      {"volume", "0-100", "the sound's loudness (M mutes); automation runs (--frames) are silent unless it is given",
+       &Settings::volume, 0, 100, kPersisted},
+      {"audio-out", "FILE.wav",
+       "write the flight's sound as a 16-bit 48 kHz stereo WAV, made in step with the simulation (no sound card needed)",
+       &Settings::audioOutPath, 0, 0, kDesktopOnly},
       {"hud", "on|off", "show the HUD", &Settings::hud},
       {"hud-layout", "LAYOUT", "auto (compact on small views), full, compact or hidden (H cycles)", &Settings::hudLayout, 0, 0,
        kPersisted},
@@ -159,18 +165,13 @@ std::string formatNumber(double v) {
   return buf;
 }
 
-bool parseDouble(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (errno != 0 || end != s.c_str() + s.size() || !std::isfinite(v)) return false;
-  out = v;
-  return true;
-}
+bool parseDouble(const std::string& s, double& out) { return parseNumber(s, out); }
 
+// Decimal digits after an optional sign: no spaces, no hexadecimal (the numbers' one rule, as
+// parseNumber's).
 bool parseInteger(const std::string& s, long long& out) {
-  if (s.empty()) return false;
+  const std::size_t digits = s.find_first_not_of("+-") == 1 ? 1 : 0;
+  if (s.size() <= digits || s.find_first_not_of("0123456789", digits) != std::string::npos) return false;
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(s.c_str(), &end, 10);
@@ -367,6 +368,7 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
     const std::string expected = applyValue(*opt, value, candidate, mode);
     if (expected.empty()) {
       out.settings = candidate;
+      out.given.push_back(name);
     } else {
       problem("invalid value " + quoteValue(value) + " for " + called(name) + " (expected " + expected + ")" +
               (mode == ParseMode::Lenient ? "; ignored, the setting keeps its value" : ""));
@@ -386,9 +388,12 @@ std::string serializeSettings(const Settings& s) {
 ParsedSettings parseSettingsText(const std::string& text, const Settings& base) {
   ParsedSettings out;
   out.settings = base;
-  std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);  // a UTF-8 BOM is no name
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
+  const std::string_view all = text.rfind("\xEF\xBB\xBF", 0) == 0 ? std::string_view(text).substr(3) : text;  // a UTF-8 BOM is no name
+  std::size_t at = 0;
+  for (int number = 1; at < all.size(); ++number) {
+    const std::size_t eol = std::min(all.find('\n', at), all.size());
+    std::string line(all.substr(at, eol - at));
+    at = eol + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     const std::size_t eq = line.find('=');
@@ -443,12 +448,18 @@ std::string viewLimitWarning(const Settings& s, ParseMode mode) {
          formatNumber(most) + " m";
 }
 
-SettingRange settingRange(double Settings::*field) {
+namespace {
+template <typename T>
+SettingRange rangeOf(T Settings::*field) {
   for (const Option& o : options()) {
-    if (const auto* member = std::get_if<double Settings::*>(&o.field); member && *member == field) return {o.lo, o.hi};
+    if (const auto* member = std::get_if<T Settings::*>(&o.field); member && *member == field) return {o.lo, o.hi};
   }
   return {0.0, 0.0};
 }
+}  // namespace
+
+SettingRange settingRange(double Settings::*field) { return rangeOf(field); }
+SettingRange settingRange(int Settings::*field) { return rangeOf(field); }
 
 SettingRange settingRange(double Settings::*field, const Settings& current) {
   SettingRange r = settingRange(field);
@@ -462,8 +473,7 @@ bool usesSavedSettings(const Settings& s) {
 
 std::string settingsUsage() {
   const Settings defaults;
-  std::ostringstream s;
-  s << "usage: skyscape [options]\n";
+  std::string s = "usage: skyscape [options]\n";
   for (const Option& o : options()) {
     std::string lhs = std::string("  --") + o.name + " " + o.valueHint;
     if (lhs.size() < 26) lhs.resize(26, ' ');
@@ -476,10 +486,10 @@ std::string settingsUsage() {
                std::holds_alternative<TreeQuality Settings::*>(o.field)) {
       help += " (default " + formatValue(o, defaults) + ")";
     }
-    s << lhs << " " << help << "\n";
+    s += lhs + " " + help + "\n";
   }
-  s << "  --help                   show this help\n";
-  return s.str();
+  s += "  --help                   show this help\n";
+  return s;
 }
 
 }  // namespace sky

@@ -61,6 +61,9 @@ struct Settings {
   bool msaa = true;
   bool wireframe = false;
   bool detail = true;                // procedural close-up detail on the ground (continents); off for slow GPUs
+  int volume = 80;                   // the sound's loudness, 0-100 (M mutes)
+  std::string audioOutPath;          // the flight's sound as a 16-bit 48 kHz WAV, in step with the simulation (desktop)
+  bool volumeGiven = false;          // --volume was on the command line: automation runs use the speakers only then
   bool hud = true;
   HudLayout hudLayout = HudLayout::Auto;
   bool startPaused = false;          // a still scene until P (image tests, screenshots)
@@ -77,6 +80,7 @@ struct ParsedSettings {
   std::vector<std::string> warnings;  // lenient mode: one per bad value (default kept)
   std::string error;                  // strict mode: the first problem; empty when fine
   bool helpRequested = false;
+  std::vector<std::string> given;     // the options these arguments set, by name
   bool ok() const { return error.empty(); }
 };
 
@@ -111,6 +115,7 @@ struct SettingRange {
   double lo, hi;
 };
 SettingRange settingRange(double Settings::*field);
+SettingRange settingRange(int Settings::*field);
 // The same, as `current`'s modes allow (the view distance: maxViewMetres of its --lod).
 SettingRange settingRange(double Settings::*field, const Settings& current);
 

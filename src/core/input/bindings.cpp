@@ -19,7 +19,7 @@ constexpr Binding kBindings[] = {
     {Key::Left, Action::RollLeft},    {Key::Right, Action::RollRight}, {Key::Up, Action::PitchUp},
     {Key::Down, Action::PitchDown},   {Key::Shift, Action::Boost},    {Key::R, Action::Respawn},
     {Key::C, Action::ToggleView},     {Key::P, Action::Pause},        {Key::Escape, Action::ReleaseMouse},
-    {Key::H, Action::CycleHud},       {Key::F1, Action::Help},        {Key::F12, Action::Screenshot},
+    {Key::H, Action::CycleHud},       {Key::F1, Action::Help},        {Key::F12, Action::Screenshot}, {Key::M, Action::Mute},
 };
 
 // One help row: the keys of `first` (paired with those of `second`, "Q / E"), between
@@ -42,6 +42,7 @@ const HelpLine kHelp[] = {
     {"", Action::Pause, std::nullopt, "pause"},
     {"Click / ", Action::ReleaseMouse, std::nullopt, "capture / release the mouse"},
     {"", Action::CycleHud, std::nullopt, "HUD: full, compact, hidden"},
+    {"", Action::Mute, std::nullopt, "sound off / on"},
     {"", Action::Help, std::nullopt, "this help"},
     {"", Action::Screenshot, std::nullopt, "screenshot"},
 };

@@ -1,14 +1,12 @@
 #include "core/input/input_script.h"
 
 #include "core/input/keys.h"
+#include "core/io/number_text.h"
 
 #include <algorithm>  // stable_sort
 #include <cctype>     // toupper, tolower, isspace
 #include <cmath>      // isfinite
 #include <iterator>   // begin, end
-#include <locale>     // classic: "0.5" must parse the same under any user locale
-#include <sstream>    // number parsing and printing (std::from_chars for double is
-                      // missing from the libc++ that Emscripten 3.1 ships)
 #include <utility>    // move
 
 namespace sky {
@@ -36,27 +34,6 @@ bool axisFromName(const std::string& name, ScriptAxis& axis) {
   return false;
 }
 
-bool parseNumber(std::string_view word, double& out) {
-  std::istringstream in{std::string(word)};
-  in.imbue(std::locale::classic());
-  in >> out;
-  return !in.fail() && in.peek() == std::char_traits<char>::eof() && std::isfinite(out);
-}
-
-// The shortest text that reads back as `value`: -1.0000001 is never shown as -1.
-std::string formatNumber(double value) {
-  std::string text;
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::ostringstream out;
-    out.imbue(std::locale::classic());
-    out.precision(digits);
-    out << value;
-    text = out.str();
-    double back = 0.0;
-    if (parseNumber(text, back) && back == value) break;
-  }
-  return text;
-}
 
 std::vector<std::string_view> splitWords(std::string_view line) {
   std::vector<std::string_view> words;
@@ -79,8 +56,8 @@ std::string parseEvent(const std::vector<std::string_view>& words, double previo
     return "bad time " + quoted(words[0]) + " (expected seconds >= 0)";
   }
   if (event.time < previousTime) {
-    return "time " + formatNumber(event.time) + " is earlier than the line before (" +
-           formatNumber(previousTime) + ")";
+    return "time " + shortestNumberText(event.time) + " is earlier than the line before (" +
+           shortestNumberText(previousTime) + ")";
   }
   if (words.size() < 2) return "missing command after the time";
 
@@ -100,7 +77,7 @@ std::string parseEvent(const std::vector<std::string_view>& words, double previo
     }
     if (!parseNumber(words[3], event.value)) return "bad axis value " + quoted(words[3]);
     if (event.value < -1.0 || event.value > 1.0) {
-      return "axis value " + formatNumber(event.value) + " is outside [-1, 1]";
+      return "axis value " + shortestNumberText(event.value) + " is outside [-1, 1]";
     }
     expectedWords = 4;
   } else {

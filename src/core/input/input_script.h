@@ -4,7 +4,7 @@
 //     TIME release KEY              3   release w
 //     TIME axis NAME VALUE          1.2 axis roll -0.5
 // TIME is in seconds, >= 0, never smaller than the line before. Words are case-insensitive;
-// KEY is a key name of core/input/keys.h (W A S D Q E R C P SHIFT SPACE UP DOWN LEFT RIGHT
+// KEY is a key name of core/input/keys.h (W A S D Q E R C P H M SHIFT SPACE UP DOWN LEFT RIGHT
 // ESCAPE F1 F11 F12; what each does is core/input/bindings.cpp); NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1].
 // '#' starts a comment.
 #pragma once

@@ -38,6 +38,11 @@ struct FrameReport {
   long long tileX = 0, tileZ = 0;
   bool boost = false, crashed = false, paused = false, mouseCaptured = false, cockpit = false;
   std::string crashCause;             // while crashed: terrain, sea or tree ("" otherwise)
+  // The sound: playing, muted, recording (--audio-out) or off (no device, or an automation run
+  // without --volume); the volume (0-100) and the seconds of sound made since the start.
+  std::string audio;
+  int volume = 0;
+  double audioSeconds = 0;
   glm::dvec3 cameraPosition{0.0};
 
   // Terrain and drawing.

@@ -52,6 +52,12 @@ float coarseHeightAt(const std::vector<float>& heights, int cells, int c, int r)
   return h(c, r);
 }
 
+glm::dvec3 defaultStart(const Terrain& terrain, double headingRadians) {
+  if (terrain.params().preset != TerrainPreset::Continents) return glm::dvec3(0.0);
+  const glm::dvec2 facing(std::cos(headingRadians), std::sin(headingRadians));
+  return landNear(terrain, 0.0, 0.0, 30.0, 600.0, 500.0, 100000.0, facing) * glm::dvec3(1, 0, 1);
+}
+
 glm::dvec3 landNear(const Terrain& terrain, double x, double z, double lowest, double highest, double step,
                     double radius, glm::dvec2 facing) {
   const auto land = [&](double px, double pz, glm::dvec3& out) {

@@ -128,6 +128,11 @@ class Terrain;
 glm::dvec3 landNear(const Terrain& terrain, double x, double z, double lowest = 30.0, double highest = 600.0,
                     double step = 500.0, double radius = 100000.0, glm::dvec2 facing = glm::dvec2(0.0));
 
+// The default start (no --pos) for a flight heading `headingRadians` (0 east, pi/2 south): above
+// the origin in classic (the original design's start), the nearest land to it facing land in
+// the continents. y is 0: the simulation lifts the plane clear of the ground there and ahead.
+glm::dvec3 defaultStart(const Terrain& terrain, double headingRadians);
+
 class Terrain {
  public:
   Terrain(std::uint32_t seed, const TerrainParams& params = {});

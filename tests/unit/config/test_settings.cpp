@@ -74,9 +74,44 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 // The command line docs/automation.md documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "erosion", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
                                   "stats", "script", "shader-dir", "pos", "heading", "time", "view", "lod", "air", "shadows", "trees", "fog-start",
-                                  "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "hud", "hud-layout",
+                                  "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "volume", "audio-out", "hud", "hud-layout",
                                   "paused",
                                   "settings", "export-heightmap", "export-area", "export-cell"};
+
+TEST(Settings, NumbersAreDecimalWithNoSpacesOrHexadecimal) {
+  // One rule for every number: --heading 0x10 was once 16 degrees, " 5" was 5 and "5 " an error.
+  for (const char* bad : {"0x10", " 5", "5 ", "1e", "--5", "+-5", "", "nan", "inf"}) {
+    EXPECT_FALSE(parseSettings({"--heading", bad}, ParseMode::Strict).ok()) << "heading '" << bad << "'";
+    EXPECT_FALSE(parseSettings({"--seed", bad}, ParseMode::Strict).ok()) << "seed '" << bad << "'";
+    EXPECT_FALSE(parseSettings({"--volume", bad}, ParseMode::Strict).ok()) << "volume '" << bad << "'";
+  }
+  EXPECT_EQ(parseSettings({"--heading", "-12.5"}, ParseMode::Strict).settings.headingDegrees, -12.5);
+  EXPECT_EQ(parseSettings({"--heading", "1e1"}, ParseMode::Strict).settings.headingDegrees, 10.0);
+  EXPECT_EQ(parseSettings({"--seed", "+42"}, ParseMode::Strict).settings.seed, 42u);
+  EXPECT_EQ(parseSettings({"--volume", "7"}, ParseMode::Strict).settings.volume, 7);
+}
+
+TEST(Settings, TheVolumeIsSavedWithinItsRangeAndTheWavIsADesktopFlag) {
+  const ParsedSettings p = parseSettings({"--volume", "35", "--audio-out", "flight.wav"}, ParseMode::Strict);
+  ASSERT_TRUE(p.ok()) << p.error;
+  EXPECT_EQ(p.settings.volume, 35);
+  EXPECT_EQ(p.settings.audioOutPath, "flight.wav");
+  EXPECT_EQ(p.given, (std::vector<std::string>{"volume", "audio-out"}));
+  EXPECT_EQ(Settings{}.volume, 80);
+  EXPECT_NE(serializeSettings(p.settings).find("volume=35\n"), std::string::npos);
+  EXPECT_EQ(serializeSettings(p.settings).find("audio-out"), std::string::npos);
+  EXPECT_FALSE(parseSettings({"--volume", "101"}, ParseMode::Strict).ok());
+  EXPECT_FALSE(parseSettings({"--volume", "loud"}, ParseMode::Strict).ok());
+  // The page: a bad ?volume= is a warning and the default stays; no WAV from a link.
+  const ParsedSettings page = parseSettings({"--volume=-5", "--audio-out=x.wav"}, ParseMode::Lenient);
+  EXPECT_EQ(page.settings.volume, 80);
+  EXPECT_TRUE(page.settings.audioOutPath.empty());
+  EXPECT_EQ(page.warnings.size(), 2u);
+  EXPECT_TRUE(page.given.empty());
+  const SettingRange r = settingRange(&Settings::volume);
+  EXPECT_EQ(r.lo, 0.0);
+  EXPECT_EQ(r.hi, 100.0);
+}
 
 TEST(Settings, TheHeightmapExportIsDesktopFlagsNeverSaved) {
   const ParsedSettings p = parseSettings({"--export-heightmap", "out.png", "--export-area", "1000,-2000.5,512",

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "core/sim/simulation.h"
 
@@ -147,6 +148,41 @@ TEST(Simulation, RespawnLiftsThePlaneClearAndTheCameraFollowsAtOnce) {
   const glm::dvec3 p = sim.flight().state().position;
   EXPECT_GE(p.y, 10.0 + FlightParams{}.respawnClearance - 1e-9);
   EXPECT_LT(glm::length(sim.chase().position() - p), 30.0);  // no swoop from the old spot
+}
+
+TEST(Simulation, AfterACrashAndRespawnTheHeldControlsActExactlyAsAtTheStart) {
+  // W and full down stick held from a start exactly where a respawn puts the plane (its
+  // clearance over flat ground, heading east): the dive after each respawn is the dive from the
+  // start, step for step. (Once, after a respawn, the same stick took 15 s to pitch the nose
+  // down as far as it had in 2 s.)
+  Simulation sim(kFlat);
+  sim.setFlightModel(FlightPreset::Aero, true);
+  sim.start({0.0, 10.0 + FlightParams{}.respawnClearance, 0.0}, 0.0, false);
+  ASSERT_EQ(sim.playScript("0.0 press W\n0.0 axis pitch -1.0\n"), "");
+  // Pitch and height each step, from the start and from each respawn (its state, then each step).
+  std::vector<std::vector<double>> dives{{sim.flight().state().pitch(), sim.flight().state().position.y}};
+  bool wasCrashed = false;
+  std::size_t crashes = 0;
+  for (int step = 0; step < 120 * 20 && crashes < 3; ++step) {
+    sim.advance(1.0 / 120.0, false, {});  // one fixed step each
+    const FlightState& s = sim.flight().state();
+    if (wasCrashed && !s.crashed) dives.emplace_back();
+    crashes += s.crashed && !wasCrashed;
+    wasCrashed = s.crashed;
+    if (!s.crashed) {
+      dives.back().push_back(s.pitch());
+      dives.back().push_back(s.position.y);
+    }
+  }
+  ASSERT_EQ(crashes, 3u) << "the dive did not crash three times in 20 s";
+  ASSERT_GT(dives[0].size(), 2u * 120);  // over a second of diving
+  EXPECT_LT(dives[0][2 * 120], -0.5) << "the nose is not down a second into the dive";
+  for (int d = 1; d < 3; ++d) {
+    for (std::size_t i = 0; i < std::min(dives[0].size(), dives[d].size()); ++i) {
+      ASSERT_NEAR(dives[d][i], dives[0][i], 1e-9) << "dive " << d << ", step " << i / 2 << (i % 2 ? " height" : " pitch");
+    }
+    ASSERT_EQ(dives[d].size(), dives[0].size()) << "dive " << d << " lasted another number of steps";
+  }
 }
 
 TEST(Simulation, AScriptThatFailsToParseChangesNothing) {

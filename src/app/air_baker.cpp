@@ -1,0 +1,78 @@
+#include "app/air_baker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+namespace sky {
+
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The tables are baked again once the eye has left this band around their altitude (metres).
+double band(double altitude) { return std::max(150.0, 0.1 * altitude); }
+
+}  // namespace
+
+void AirBaker::report(FrameReport& r) const {
+  r.airSetupMs = setupMs_;
+  r.airBakeMs = bakeMs_;
+  r.airBakes = bakes_;
+  r.airAltitude = altitude_;
+}
+
+AirBaker::~AirBaker() {
+  if (inFlight_.valid()) inFlight_.wait();
+}
+
+void AirBaker::bake(SceneRenderer& scene, const glm::vec3& sun, double altitude, double reach) {
+  if (inFlight_.valid()) inFlight_.get();  // superseded by this one
+  if (!atmosphere_) {
+    const auto start = std::chrono::steady_clock::now();
+    atmosphere_ = std::make_unique<Atmosphere>();
+    clouds_ = bakeCloudCover(128);
+    setupMs_ = millisecondsSince(start);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const AirTables tables = bakeAirTables(*atmosphere_, sun, altitude, reach);
+  scene.setAir(tables, bakeAirCubemap(tables, *atmosphere_, &clouds_));
+  bakeMs_ = millisecondsSince(start);
+  altitude_ = altitude;
+  reach_ = reach;
+  ++bakes_;
+}
+
+void AirBaker::update(SceneRenderer& scene, long long frame, const glm::vec3& sun, double eyeAltitude, double reach) {
+  if (inFlight_.valid() && frame >= applyFrame_) {
+    Bake done = inFlight_.get();  // waits if it is still baking
+    scene.setAir(done.tables, std::move(done.sky));
+    bakeMs_ = done.ms;
+    altitude_ = inFlightAltitude_;
+    reach_ = inFlightReach_;
+    ++bakes_;
+  }
+  if (inFlight_.valid() || std::fabs(eyeAltitude - altitude_) <= band(altitude_)) return;
+  if (!atmosphere_ || !background_) {
+    bake(scene, sun, eyeAltitude, reach);
+    return;
+  }
+  const Atmosphere* air = atmosphere_.get();
+  const CloudCover* clouds = &clouds_;
+  inFlight_ = std::async(std::launch::async, [air, clouds, sun, eyeAltitude, reach] {
+    const auto start = std::chrono::steady_clock::now();
+    Bake b;
+    b.tables = bakeAirTables(*air, sun, eyeAltitude, reach);
+    b.sky = bakeAirCubemap(b.tables, *air, clouds);
+    b.ms = millisecondsSince(start);
+    return b;
+  });
+  applyFrame_ = frame + kApplyAfterFrames;
+  inFlightAltitude_ = eyeAltitude;
+  inFlightReach_ = reach;
+}
+
+}  // namespace sky

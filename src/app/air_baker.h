@@ -1,0 +1,64 @@
+// The scattering air's tables (--air scattering: core/sky/air_tables.h) for the eye: baked now
+// at the start, on a new time of day or view distance, and again once the eye has left its
+// altitude band. A band's bake runs on a thread of its own where the host has them
+// (HostCapabilities::backgroundBakes), and is applied a fixed number of frames after it began,
+// so a scripted run stays frame for frame the same however fast the machine is; the frames
+// between keep the tables of the band before (the air changes little within 10 % of altitude).
+#pragma once
+
+#include <future>
+#include <memory>
+
+#include <glm/vec3.hpp>
+
+#include "core/report/frame_report.h"
+#include "core/sky/air_tables.h"
+#include "core/sky/atmosphere.h"
+#include "core/sky/sky_cubemap.h"
+#include "render/scene_renderer.h"
+
+namespace sky {
+
+class AirBaker {
+ public:
+  explicit AirBaker(bool background) : background_(background) {}
+  ~AirBaker();  // joins a bake in flight
+  AirBaker(const AirBaker&) = delete;
+  AirBaker& operator=(const AirBaker&) = delete;
+
+  // Now, on this thread, for the sun's direction, the eye's altitude and the far plane's
+  // distance (metres); a bake in flight is dropped.
+  void bake(SceneRenderer& scene, const glm::vec3& sun, double altitude, double reach);
+  // Once a frame (`frame`: the frames drawn so far): applies the bake in flight once its frame
+  // has come, and starts one when the eye has left the band of the tables in use.
+  void update(SceneRenderer& scene, long long frame, const glm::vec3& sun, double eyeAltitude, double reach);
+
+  bool baked() const { return atmosphere_ != nullptr; }
+  double altitude() const { return altitude_; }  // what the tables in use were baked for
+  double reach() const { return reach_; }
+  double setupMs() const { return setupMs_; }  // the atmosphere's own tables and the clouds, once
+  double bakeMs() const { return bakeMs_; }    // the last bake (a person's clock)
+  long long bakes() const { return bakes_; }
+  void report(FrameReport& r) const;  // the bakes' figures
+
+ private:
+  struct Bake {
+    AirTables tables;
+    SkyCubemap sky;
+    double ms = 0.0;  // the bake's own time, on its thread
+  };
+  static constexpr long long kApplyAfterFrames = 3;
+
+  bool background_;
+  std::unique_ptr<Atmosphere> atmosphere_;  // made on the first bake
+  CloudCover clouds_;                       // the sky's clouds, the same in every bake
+  double altitude_ = 0.0, reach_ = 0.0;
+  double setupMs_ = 0.0, bakeMs_ = 0.0;
+  long long bakes_ = 0;
+  // Declared after the atmosphere and the clouds it reads: joined (in the destructor) first.
+  std::future<Bake> inFlight_;
+  long long applyFrame_ = 0;
+  double inFlightAltitude_ = 0.0, inFlightReach_ = 0.0;
+};
+
+}  // namespace sky

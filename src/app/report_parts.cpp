@@ -1,0 +1,71 @@
+#include "app/report_parts.h"
+
+#include <iterator>
+
+#include "core/math/units.h"
+
+namespace sky {
+
+void reportTimer(FrameReport& r, const FrameTimer& timer) {
+  r.frames = timer.frames();
+  r.meanFrameMs = timer.meanMs();
+  r.worstFrameMs = timer.worstMs();
+  r.lastFrameMs = timer.lastMs();
+  r.recent = timer.recent();
+  r.frameHistoryMs = timer.historyMs();
+}
+
+void reportSettings(FrameReport& r, const Settings& settings) {
+  r.seed = settings.seed;
+  r.timeOfDay = settings.timeOfDay;
+  r.lod = settings.lod;
+  r.detail = settings.detail;
+  r.air = airPresetName(settings.air);
+}
+
+void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& params) {
+  const FlightState& s = sim.flight().state();
+  r.flight = flightPresetName(sim.flight().params().model);
+  if (sim.flight().params().model == FlightPreset::Aero) {
+    r.angleOfAttackDeg = s.angleOfAttack * kDegreesPerRadian;
+    r.stalled = s.stalled && !s.crashed;
+    r.stallWarning = s.stallWarning && !s.crashed;
+  }
+  r.simTime = sim.time();
+  r.position = s.position;
+  r.speed = s.speed;
+  r.headingDeg = s.headingDegrees();
+  r.pitchDeg = s.pitch() * kDegreesPerRadian;
+  r.rollDeg = s.roll() * kDegreesPerRadian;
+  r.verticalSpeed = sim.flight().verticalSpeed();
+  r.throttle = s.throttle;
+  r.groundHeight = surfaceHeight(sim.ground(), s.position.x, s.position.z);
+  const TileKey tile = tileAt(params, s.position.x, s.position.z);
+  r.tileX = tile.x;
+  r.tileZ = tile.z;
+  r.boost = s.boost;
+  r.crashed = s.crashed;
+  r.crashCause = s.crashed ? crashCauseName(s.crashCause) : "";
+  r.cockpit = sim.chase().viewMode() == ViewMode::Cockpit;
+}
+
+void reportDrawing(FrameReport& r, const DrawStats& drawn, const TreeDrawStats& trees, const ShadowSetup& shadows,
+                   const std::vector<TerrainDrawList>& casters) {
+  constexpr double kMiB = 1024.0 * 1024.0;
+  r.drawCalls = drawn.drawCalls;
+  r.triangles = drawn.triangles;
+  r.terrainMB = drawn.terrainBytes / kMiB;
+  r.patchesPerLevel.assign(std::begin(drawn.patchesPerLevel), std::end(drawn.patchesPerLevel));
+  while (!r.patchesPerLevel.empty() && r.patchesPerLevel.back() == 0) r.patchesPerLevel.pop_back();
+  r.shadowCascades = static_cast<int>(shadows.cascades.size());
+  r.shadowDrawCalls = drawn.shadowDrawCalls;
+  for (const TerrainDrawList& list : casters) r.shadowPatches.push_back(static_cast<int>(list.patches.size()));
+  r.treeMeshInstances = trees.meshInstances;
+  r.treeCardInstances = trees.cardInstances;
+  r.treeDrawCalls = trees.drawCalls;
+  r.treeShadowDrawCalls = trees.shadowDrawCalls;
+  r.treeTriangles = trees.triangles;
+  r.treeMB = trees.bytes / kMiB;
+}
+
+}  // namespace sky

@@ -1,0 +1,27 @@
+// The frame report's parts, each from what owns it: the frame timer, the flight, and what the
+// renderer drew. The app's report() puts them together with the settings and the HUD's.
+#pragma once
+
+#include <vector>
+
+#include "core/config/settings.h"
+#include "core/report/frame_report.h"
+#include "core/report/stats.h"
+#include "core/sim/simulation.h"
+#include "core/sky/shadow_cascades.h"
+#include "core/terrain/terrain.h"
+#include "core/terrain/terrain_pipeline.h"
+#include "render/scene_renderer.h"
+
+namespace sky {
+
+void reportTimer(FrameReport& r, const FrameTimer& timer);
+// What the settings say (the seed, the time of day, the level of detail, the ground's detail, the air).
+void reportSettings(FrameReport& r, const Settings& settings);
+// The plane, its model and view, and the ground under it (its tile counted in `params`' tiles).
+void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& params);
+// The view's and the shadow pass's draw calls, triangles and memory, terrain and trees.
+void reportDrawing(FrameReport& r, const DrawStats& drawn, const TreeDrawStats& trees, const ShadowSetup& shadows,
+                   const std::vector<TerrainDrawList>& casters);
+
+}  // namespace sky
