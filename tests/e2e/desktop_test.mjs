@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // End-to-end test of the Skyscape desktop binary under Xvfb (Mesa llvmpipe: real GL, in software).
 //
-//   node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape [--out DIR] [--timeout SECONDS] [--only a,heightmap,...]
+//   node tests/e2e/desktop_test.mjs --binary build/native/src/skyscape [--out DIR] [--timeout SECONDS] [--only scene,heightmap,...]
 //
 // Starts its own Xvfb on the first free display from :90 up, runs the binary once or more per
 // test with --frames/--dt (fixed simulated time, so every run is repeatable), checks its exit
@@ -45,7 +45,7 @@ const showStats = (s) => `pos (${s.position.map((v) => v.toFixed(1)).join(', ')}
 
 // ---- Tests -------------------------------------------------------------------------------------
 
-test('a. renders sky, ground and HUD and reports its stats', async (t) => {
+test('scene: renders sky, ground and HUD and reports its stats', async (t) => {
   const png = path.join(t.out, 'desktop.png');
   fs.rmSync(png, { force: true });
   // The picture is judged once the view's terrain is in (40 frames, or more where it is not yet).
@@ -74,7 +74,7 @@ test('a. renders sky, ground and HUD and reports its stats', async (t) => {
     `no dark HUD window at the top left: ${show(hud)} vs sky ${show(sky)}`);
 });
 
-test('b. holding W speeds the plane up along its heading, in both flight models', async (t) => {
+test('thrust: holding W speeds the plane up along its heading, in both flight models', async (t) => {
   // Over the sea around the origin (the default world, seed 1): nothing to hit at 400 m.
   // classic (the original design's thrust against drag) reacts at once; aero's W moves a throttle
   // lever that stays where it is left (at 0.5 a second), so its flight is longer.
@@ -99,7 +99,7 @@ test('b. holding W speeds the plane up along its heading, in both flight models'
   }
 });
 
-test('c. a dive into the ground crashes and stops on the surface', async (t) => {
+test('dive-crash: a dive into the ground crashes and stops on the surface', async (t) => {
   // In the default (aero) model: two seconds of full nose-down stick from 150 m above the land
   // bring the nose to about 48 degrees down, which the assist then holds; the impact comes at
   // about 4.1 s, the respawn 2 s later, so at 5 s the plane lies crashed where it hit. The land
@@ -116,7 +116,7 @@ test('c. a dive into the ground crashes and stops on the surface', async (t) => 
   assert.equal(s.crashCause, 'terrain');
 });
 
-test('d. a bad flag exits 2 naming the flag, with the usage', async (t) => {
+test('bad-flag: a bad flag exits 2 naming the flag, with the usage', async (t) => {
   for (const [args, flag] of [[['--bogus'], '--bogus'], [['--seed', 'abc'], '--seed']]) {
     const result = await t.run(args);
     t.note(`${args.join(' ')}: exit ${result.code}, "${firstLine(result.stderr)}"`);
@@ -127,7 +127,7 @@ test('d. a bad flag exits 2 naming the flag, with the usage', async (t) => {
   }
 });
 
-test('e. a broken shader fails with the driver log and its line number', async (t) => {
+test('bad-shader: a broken shader fails with the driver log and its line number', async (t) => {
   const dir = path.join(t.out, 'broken-shaders');
   fs.rmSync(dir, { recursive: true, force: true });
   fs.mkdirSync(dir);
@@ -148,7 +148,7 @@ test('e. a broken shader fails with the driver log and its line number', async (
   assert.match(result.stderr, /\b0:20\b|\(20\)/, 'the compile log does not point at line 20');
 });
 
-test('f. a missing or malformed script is reported with its file and line', async (t) => {
+test('bad-script: a missing or malformed script is reported with its file and line', async (t) => {
   const missing = '/nonexistent/skyscape-script.txt';
   const gone = await t.run(['--script', missing, '--frames', '2']);
   t.note(`missing: exit ${gone.code}, "${firstLine(gone.stderr)}"`);
@@ -162,7 +162,7 @@ test('f. a missing or malformed script is reported with its file and line', asyn
   assert.match(bad.stderr, /line 2\b/, 'stderr does not name line 2');
 });
 
-test('g. the smallest window (64x64) renders and exits cleanly', async (t) => {
+test('tiny-window: the smallest window (64x64) renders and exits cleanly', async (t) => {
   const png = path.join(t.out, 'small.png');
   fs.rmSync(png, { force: true });
   const s = await runFrames(t, 'small', ['--width', '64', '--height', '64', '--view', '1024', '--dt', '0.05',
@@ -175,7 +175,7 @@ test('g. the smallest window (64x64) renders and exits cleanly', async (t) => {
 // Camera-relative rendering: 1e8 m out nothing jitters. A still scene renders the same
 // frame twice, and in steady flight the aircraft stays on the same pixels frame after frame
 // and sits where it sits near the origin.
-test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a pixel', async (t) => {
+test('far-out: 1e8 m from the origin: still frames identical, the aircraft steady to a pixel', async (t) => {
   // 1000 m up: the default world's ground there is 478 m, the sea near the origin; the chase
   // camera then sits the same above the plane in both places.
   const far = '100000000,1000,100000000';
@@ -239,14 +239,14 @@ test('h. 1e8 m from the origin: still frames identical, the aircraft steady to a
 // judged). The main thread's time on terrain is a wall-clock figure (a busy machine stretches
 // it): it is shown, not judged. Flown in the classic model (the original design's), whose boost
 // is at full speed within seconds; aero's takes far longer to get there.
-test('i. a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
+test('boost-streaming: a straight flight at full boost never waits for terrain or shows a hole', async (t) => {
   const script = path.join(t.out, 'boost.txt');
   fs.writeFileSync(script, '0.0 press SHIFT\n');
   // In the classic world: at 1/30 s simulated a frame and about 1 ms drawn, this flight runs at
   // some 30x real time, and the continents' level-0 tiles cost 12x classic's to build, so no
   // worker keeps up with them at that pace (in real time it needs some 30 level-0 tiles a second,
   // about 25 ms of a worker's second, by the bench's 760 ns a vertex). Classic's cheap tiles
-  // keep this a test of the streaming's logistics; test p flies the default world at full boost.
+  // keep this a test of the streaming's logistics; test lod-boost flies the default world at full boost.
   const s = await runFrames(t, 'boost', ['--terrain', 'classic', '--width', '160', '--height', '90', '--view', '1024',
     '--hud', 'off', '--flight', 'classic', '--pos', '0,400,0', '--heading', '20', '--dt', String(1 / 30), '--script', script], 600);
   const travelled = Math.hypot(s.position[0], s.position[2]);
@@ -262,7 +262,7 @@ test('i. a straight flight at full boost never waits for terrain or shows a hole
 });
 
 // Outputs that cannot be written are errors, never "written": a full device, a missing folder.
-test('j. a screenshot, stats file or frame folder that cannot be written exits 1 and says which', async (t) => {
+test('unwritable: a screenshot, stats file or frame folder that cannot be written exits 1 and says which', async (t) => {
   const base = ['--width', '64', '--height', '64', '--view', '1024', '--dt', '0.05', '--frames', '2'];
   for (const [flag, target] of [['--stats', '/dev/full'], ['--screenshot', '/dev/full'],
     ['--stats', path.join(t.out, 'no-such-folder', 's.json')], ['--screenshot-dir', path.join(t.out, 'no-such-folder')]]) {
@@ -274,7 +274,7 @@ test('j. a screenshot, stats file or frame folder that cannot be written exits 1
   }
 });
 
-test('k. a folder given as the script is a usage error', async (t) => {
+test('script-folder: a folder given as the script is a usage error', async (t) => {
   const result = await t.run(['--script', DATA, '--frames', '2']);
   t.note(`exit ${result.code}, "${firstLine(result.stderr)}"`);
   expectExit(result, 2, 'a folder as --script');
@@ -283,7 +283,7 @@ test('k. a folder given as the script is a usage error', async (t) => {
 
 // --dt is simulated in full (a long step is split into fixed steps, never capped), and the same
 // script with the same flags gives the same flight bit for bit.
-test('l. --dt 1 simulates a second a frame, and a scripted run repeats exactly', async (t) => {
+test('fixed-dt: --dt 1 simulates a second a frame, and a scripted run repeats exactly', async (t) => {
   const long = await runFrames(t, 'dt-one', [...SMALL, '--hud', 'off', '--pos', '0,900,0', '--dt', '1'], 8);
   t.note(`--frames 8 --dt 1: simTime ${long.simTime} s`);
   assert.equal(long.simTime, 8);
@@ -302,7 +302,7 @@ test('l. --dt 1 simulates a second a frame, and a scripted run repeats exactly',
 });
 
 // F12 saves a dated PNG in the user's pictures folder (here a private HOME), pressed by a script.
-test('m. F12 saves the frame as a dated PNG in the pictures folder', async (t) => {
+test('f12: F12 saves the frame as a dated PNG in the pictures folder', async (t) => {
   const home = path.join(t.out, 'home');
   fs.rmSync(home, { recursive: true, force: true });
   fs.mkdirSync(path.join(home, 'Pictures'), { recursive: true });
@@ -321,8 +321,8 @@ test('m. F12 saves the frame as a dated PNG in the pictures folder', async (t) =
 
 // The far view (--lod on): from 2000 m with a 50 km view the terrain reaches the haze, and
 // below the skyline no pixel shows the sky through a hole (skyBelowSkyline in image.mjs; the
-// page's test u makes the same check).
-test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
+// page's test lod-holes makes the same check).
+test('lod-holes: with --lod on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
   const png = path.join(t.out, 'far-view.png');
   fs.rmSync(png, { force: true });
   // Over the default world's land, looking inland across its plains and hills.
@@ -368,11 +368,11 @@ test('n. with --lod on a 50 km view from 2000 m has no holes below the skyline',
 // and 12x with the height morph alone.)
 const POP_RATIO = 2;
 const POP_ORIGIN = { x: 0, z: -32768, ground: 130 };
-test('o. with --lod on a slow flight across level changes does not pop', async (t) => {
+test('lod-popping: with --lod on a slow flight across level changes does not pop', async (t) => {
   const frames = 350, judgedFrom = 100, height = 720, bands = 24;
   const rows = (band) => `rows ${(band * height) / bands}..${((band + 1) * height) / bands - 1}`;
   const script = path.join(t.out, 'popping-flight.txt');
-  fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');  // holds classic's cruise speed (50 m/s), as in test h
+  fs.writeFileSync(script, '0.0 axis throttle 0.4166667\n');  // holds classic's cruise speed (50 m/s), as in test far-out
   const source = path.join(REPO_ROOT, 'shaders');
   const shaderDir = (name, patchVertex) => {
     const dir = path.join(t.out, `popping-shaders-${name}`);
@@ -451,14 +451,14 @@ test('o. with --lod on a slow flight across level changes does not pop', async (
 // some level, coarse levels standing in while finer ones are built. Holes are counted from the
 // frame the whole view has first loaded (loadedFrame), which takes a couple of hundred frames at
 // 50 km (six uploads a frame), so the plane cruises until then and only boosts after it: every
-// boosted frame is judged. As in test i, 20 s at full boost, in the classic model.
-test('p. with --lod on and a 50 km view a flight at full boost never shows a hole', async (t) => {
+// boosted frame is judged. As in test boost-streaming, 20 s at full boost, in the classic model.
+test('lod-boost: with --lod on and a 50 km view a flight at full boost never shows a hole', async (t) => {
   const dt = 0.05, boostSeconds = 20;
   for (let cruiseFrames = 300; ; cruiseFrames *= 2) {
     const cruise = cruiseFrames * dt;
     const script = path.join(t.out, 'far-boost.txt');
     fs.writeFileSync(script, `0.0 axis throttle 0.4166667\n${cruise} press SHIFT\n`);
-    const start = overLand(450);  // over the default world's land all the way, as in test i
+    const start = overLand(450);  // over the default world's land all the way, as in test boost-streaming
     const s = await runFrames(t, 'far-boost', ['--width', '160', '--height', '90', '--lod', 'on', '--view', '50000',
       '--hud', 'off', '--msaa', 'off', '--flight', 'classic', '--pos', start.join(','), '--heading', String(LAND.heading),
       '--dt', String(dt), '--script', script], cruiseFrames + boostSeconds / dt);
@@ -530,7 +530,7 @@ function meanDifference(a, b, y0, y1) {
 // ground beyond 1800 m, where the detail has faded out (terrain.frag: gone by 1500 m), is the same
 // picture. Level flight: the row of a flat ground point D metres ahead lies (eye height / D) *
 // focal length below the horizon (the middle row), with 60 degrees of vertical view.
-test('q. --detail on gives the near ground texture and leaves the far view as it was', async (t) => {
+test('detail: --detail on gives the near ground texture and leaves the far view as it was', async (t) => {
   const at = ['--pos', '-3000,110,3000', '--heading', '180', '--trees', 'off'];  // the ground, not the woods on it
   const on = await continentsStill(t, 'detail-on', [...at, '--detail', 'on']);
   const off = await continentsStill(t, 'detail-off', [...at, '--detail', 'off']);
@@ -557,7 +557,7 @@ test('q. --detail on gives the near ground texture and leaves the far view as it
 // open sea from two places 256 m apart must differ; 4096 m apart it is the same picture, which
 // shows that the pattern runs on across patches from the double-precision origins. The view is
 // towards the sun, whose glints show the ripples.
-test('r. sea ripples do not repeat every 256 m, and repeat exactly every 4096 m', async (t) => {
+test('ripples: sea ripples do not repeat every 256 m, and repeat exactly every 4096 m', async (t) => {
   const view = (x) => continentsStill(t, `sea-${x}`, ['--pos', `${x},12,3000`, '--heading', '200'], { view: 2000 });
   const [a, b, c] = [await view(3000), await view(3256), await view(7096)];
   for (const { s } of [a, b, c]) assert.ok(s.groundHeight <= 0, `not over the sea: ${showStats(s)}`);
@@ -576,7 +576,7 @@ test('r. sea ripples do not repeat every 256 m, and repeat exactly every 4096 m'
 // and water often met the grass; drawn per fragment it is an unbroken line. Every row of the
 // lower part of the picture is scanned both ways for the first land pixel after a run of water;
 // that pixel or its neighbour must be sand in nearly all of them (0.40 with the vertex colours).
-test('s. from high up the coast has an unbroken band of sand', async (t) => {
+test('sand: from high up the coast has an unbroken band of sand', async (t) => {
   const { image } = await continentsStill(t, 'coast', ['--pos', '-3000,3000,-4000', '--heading', '90'],
     { width: 640, height: 360, view: 30000 });
   // Through 3 km of air (--air scattering) the land turns blue-green and the sand pale grey (with
@@ -608,7 +608,7 @@ test('s. from high up the coast has an unbroken band of sand', async (t) => {
 // binary, hands off at 1500 m over the sea it holds its height and speed for 20 s (no hidden
 // gravity-free path); with the stick held back and the lever closed it stalls within 5 s, the
 // stats and the HUD say so, and by 8 s the nose has dropped, still flying.
-test('t. with --flight aero the plane trims hands off, a hard pull stalls and drops the nose, the cockpit shows its instruments', async (t) => {
+test('aero: with --flight aero the plane trims hands off, a hard pull stalls and drops the nose, the cockpit shows its instruments', async (t) => {
   const common = ['--flight', 'aero', '--pos', '0,1500,0', '--heading', '0', '--width', '320', '--height', '180',
     '--hud', 'off', '--msaa', 'off', '--dt', String(1 / 30)];
   const level = await runFrames(t, 'aero-level', common, 600);
@@ -657,7 +657,7 @@ test('t. with --flight aero the plane trims hands off, a hard pull stalls and dr
 // The HUD fits the view: on a small one (640 x 360) its compact layout covers a small corner,
 // on a large one (1280 x 720) the full panel shows; H cycles full, compact, hidden, and the
 // choice is saved: the next run opens with it.
-test('u. the HUD is compact on a small view, H cycles it and the choice is kept', async (t) => {
+test('hud-layout: the HUD is compact on a small view, H cycles it and the choice is kept', async (t) => {
   const settings = path.join(t.out, 'hud-settings.ini');
   fs.rmSync(settings, { force: true });
   const run = async (name, width, height, script) => {
@@ -694,7 +694,7 @@ test('u. the HUD is compact on a small view, H cycles it and the choice is kept'
 // The air (--air, core/sky/air_preset.h): scattering, the default, bakes the atmosphere's tables
 // (at start, and again for a new time of day, altitude band or view distance) and says what they
 // cost; fog, the original design's, bakes none; a bad value is a usage error like any other.
-test('v. --air scattering bakes its tables and reports them, --air fog bakes none, a bad value exits 2', async (t) => {
+test('air: --air scattering bakes its tables and reports them, --air fog bakes none, a bad value exits 2', async (t) => {
   const at = [...SMALL, '--pos', overLand(300).join(','), '--heading', String(LAND.heading), '--time', '12'];
   const scattering = await runFrames(t, 'air-scattering', at, 3);
   t.note(`scattering: ${scattering.airBakes} bake(s), the last ${scattering.airBakeMs.toFixed(1)} ms, ` +
@@ -715,7 +715,7 @@ test('v. --air scattering bakes its tables and reports them, --air fog bakes non
 
 // The sun's shadows (--shadows): auto is high on the desktop, four cascades drawn in a shadow pass
 // of their own; off draws none; a sun below the horizon casts none; a bad value exits 2.
-test('x. --shadows auto draws four cascades here, off and the night none, a bad value exits 2', async (t) => {
+test('shadows: --shadows auto draws four cascades here, off and the night none, a bad value exits 2', async (t) => {
   const at = [...SMALL, '--pos', overLand(300).join(','), '--heading', String(LAND.heading), '--time', '15'];
   const auto = await runFrames(t, 'shadows-auto', at, 3);
   t.note(`auto: ${auto.shadows}, ${auto.shadowCascades} cascades, ${auto.shadowDrawCalls} shadow draw calls, ` +
@@ -743,7 +743,7 @@ test('x. --shadows auto draws four cascades here, off and the night none, a bad 
 // and with --trees off none; classic has none unless asked. A level flight 3 m over the forest is
 // a crash into a tree, and with --trees off it flies on. A bad value exits 2.
 const FOREST = { x: -7300, ground: 202.67, z: 2100, heading: 20 };
-test('y. --trees draws the forest near and far within its budgets, none over the sea or when off; 3 m over it a tree is hit', async (t) => {
+test('trees: --trees draws the forest near and far within its budgets, none over the sea or when off; 3 m over it a tree is hit', async (t) => {
   const over = (height) => ['--pos', [FOREST.x, FOREST.ground + height, FOREST.z].join(','), '--heading', String(FOREST.heading)];
   const view = [...SMALL, '--view', '4096', '--paused', 'on'];  // the far trees reach 2 km
   const high = await runUntilLoaded(t, 'trees-auto', [...view, ...over(100)], 30);
@@ -802,7 +802,7 @@ function clearSky(image, rows) {
 // noon, a warm horizon towards the setting sun, a dark blue one at dusk. And the tables follow
 // the eye: a climb of a few hundred metres bakes them again for the new altitude, off the main
 // thread, and the same climb twice bakes the same tables.
-test('w. the sky follows --time from noon to dusk, and a climb bakes the air again', async (t) => {
+test('sky-time: the sky follows --time from noon to dusk, and a climb bakes the air again', async (t) => {
   const still = async (name, time) => {
     const png = path.join(t.out, `${name}.png`);
     fs.rmSync(png, { force: true });

@@ -97,7 +97,7 @@ export const luminance = (p) => 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
 export const show = (p) => `rgb(${p.r}, ${p.g}, ${p.b})`;
 
 /*
- * The far view's hole check (desktop test n, page test u), for a view from high up looking at
+ * The far view's hole check (the desktop's and the page's test lod-holes), for a view from high up looking at
  * the horizon: `haze` is the sky just above the skyline (rows 36..42 %), the colour a hole in
  * the terrain shows; `near` counts the pixels below the skyline (rows 60 % down, the middle
  * third left out: the aircraft) within a colour distance of 30 of it, out of `counted`. The

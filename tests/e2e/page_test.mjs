@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // End-to-end test of the Skyscape web page in headless Chromium (SwiftShader WebGL2).
 //
-//   node tests/e2e/page_test.mjs --dist build/web/dist [--out DIR] [--timeout SECONDS] [--only a,k,...]
+//   node tests/e2e/page_test.mjs --dist build/web/dist [--out DIR] [--timeout SECONDS] [--only loads,fullscreen,...]
 //
 // Serves DIST in-process on a free 127.0.0.1 port, drives /usr/bin/chromium through
 // playwright-core, and ends with one line: "page e2e: N passed, M failed" (exit 1 if M > 0).
@@ -64,7 +64,7 @@ const isVisible = (page, selector) => page.locator(selector).isVisible();
 
 // ---- Tests -------------------------------------------------------------------------------------
 
-test('a. loads, hides the loading screen, renders sky, ground and HUD', async (t) => {
+test('loads: loads, hides the loading screen, renders sky, ground and HUD', async (t) => {
   const { page, errors } = await t.open({ initScript: recordLoadingStatus });
   await page.goto(url);
   await expectRunning(page, timeoutMs);
@@ -108,7 +108,7 @@ test('a. loads, hides the loading screen, renders sky, ground and HUD', async (t
   assertNoErrors(errors);
 });
 
-test('b. ?seed=notanumber shows a warning banner and the scene still runs', async (t) => {
+test('bad-parameter: ?seed=notanumber shows a warning banner and the scene still runs', async (t) => {
   const { page, errors } = await t.open();
   await page.goto(`${url}?seed=notanumber`);
   await expectRunning(page, timeoutMs);
@@ -127,7 +127,7 @@ test('b. ?seed=notanumber shows a warning banner and the scene still runs', asyn
   assertNoErrors(errors);
 });
 
-test('c. without WebGL2 the page says so instead of loading', async (t) => {
+test('no-webgl2: without WebGL2 the page says so instead of loading', async (t) => {
   const { page, requests } = await t.open({
     initScript: () => {
       const getContext = HTMLCanvasElement.prototype.getContext;
@@ -145,7 +145,7 @@ test('c. without WebGL2 the page says so instead of loading', async (t) => {
   assert.ok(!requests.includes('/skyscape.wasm'), 'skyscape.wasm was downloaded although WebGL2 is missing');
 });
 
-test('c2. without WebAssembly SIMD the page says so instead of loading', async (t) => {
+test('no-simd: without WebAssembly SIMD the page says so instead of loading', async (t) => {
   const { page, requests } = await t.open({
     initScript: () => {
       // A browser without SIMD validates no module that uses it (the shell's probe is one).
@@ -162,7 +162,7 @@ test('c2. without WebAssembly SIMD the page says so instead of loading', async (
   assert.ok(!requests.includes('/skyscape.wasm'), 'skyscape.wasm was downloaded although SIMD is missing');
 });
 
-test('d. a failed wasm download (network error or HTTP 404) is explained', async (t) => {
+test('failed-download: a failed wasm download (network error or HTTP 404) is explained', async (t) => {
   for (const [how, route] of [
     ['blocked', (r) => r.abort()],
     ['404', (r) => r.fulfill({ status: 404, contentType: 'text/plain', body: 'Not found' })],
@@ -178,7 +178,7 @@ test('d. a failed wasm download (network error or HTTP 404) is explained', async
   }
 });
 
-test('e. served without cross-origin isolation headers the page also runs', async (t) => {
+test('not-isolated: served without cross-origin isolation headers the page also runs', async (t) => {
   const { page, errors } = await t.open();
   await page.goto(plainUrl);
   await expectRunning(page, timeoutMs);
@@ -189,7 +189,7 @@ test('e. served without cross-origin isolation headers the page also runs', asyn
   assertNoErrors(errors);
 });
 
-test('f. URL parameters become program arguments', async (t) => {
+test('url-arguments: URL parameters become program arguments', async (t) => {
   const { page } = await t.open();
   // Only the mapping is checked; skyscape.wasm is held back so the program never starts.
   await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
@@ -199,7 +199,7 @@ test('f. URL parameters become program arguments', async (t) => {
   assert.deepEqual(args, ['--seed=7', '--demo', '--speed', '--name=a b', '--=5']);
 });
 
-test('g. arrow keys and Space do not scroll the page but still reach the program', async (t) => {
+test('no-scroll: arrow keys and Space do not scroll the page but still reach the program', async (t) => {
   const { page } = await t.open();
   await page.route(/\/skyscape(-mt)?\.wasm$/, () => {});
   await page.goto(url);
@@ -220,7 +220,7 @@ test('g. arrow keys and Space do not scroll the page but still reach the program
   ]);
 });
 
-test('h. a damaged skyscape.wasm is reported as a compile error', async (t) => {
+test('damaged-wasm: a damaged skyscape.wasm is reported as a compile error', async (t) => {
   const { page } = await t.open();
   await page.route(/\/skyscape(-mt)?\.wasm$/, (r) => r.fulfill({
     status: 200, contentType: 'application/wasm', body: Buffer.from('this is not WebAssembly'),
@@ -232,7 +232,7 @@ test('h. a damaged skyscape.wasm is reported as a compile error', async (t) => {
   assert.match(text, /could not compile skyscape(-mt)?\.wasm/i);
 });
 
-test('i. Module.skyscapeFatal shows the error overlay with its message', async (t) => {
+test('fatal: Module.skyscapeFatal shows the error overlay with its message', async (t) => {
   const { page } = await t.open();
   await page.goto(url);
   await expectRunning(page, timeoutMs);
@@ -242,7 +242,7 @@ test('i. Module.skyscapeFatal shows the error overlay with its message', async (
   assert.match(text, /Terrain shader failed to compile:\nERROR: 0:1: oops/);
 });
 
-test('j. the whole page fits in 1 MB, 400 kB gzipped', async (t) => {
+test('page-size: the whole page fits in 1 MB, 400 kB gzipped', async (t) => {
   // One download: the shared files and one build (skyscape, or skyscape-mt where it is built).
   const size = pageSize(t.options.dist);
   t.note(size.files.map((f) => `${f.name} ${kB(f.raw)} (${kB(f.gzip)} gz)`).join(', '));
@@ -254,7 +254,7 @@ test('j. the whole page fits in 1 MB, 400 kB gzipped', async (t) => {
   }
 });
 
-test('k. the fullscreen button, F11 and a double-click on the view toggle fullscreen', async (t) => {
+test('fullscreen: the fullscreen button, F11 and a double-click on the view toggle fullscreen', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}`);
   await expectRunning(page, timeoutMs);
@@ -292,7 +292,7 @@ test('k. the fullscreen button, F11 and a double-click on the view toggle fullsc
   assertNoErrors(errors);
 });
 
-test('l. "Copy link" copies a link to this place, and opening it starts there', async (t) => {
+test('copy-link: "Copy link" copies a link to this place, and opening it starts there', async (t) => {
   const { page, context, errors } = await t.open({ options: SMALL });
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
   // Not the default world, so the link must name it to open the same one.
@@ -348,7 +348,7 @@ test('l. "Copy link" copies a link to this place, and opening it starts there', 
   assertNoErrors(errors);
 });
 
-test('l2. refused fullscreen, pointer lock and clipboard are notices, and the scene flies on', async (t) => {
+test('refusals: refused fullscreen, pointer lock and clipboard are notices, and the scene flies on', async (t) => {
   // The browser refuses as headless Chromium does without a user gesture, set up before the
   // page loads. The window fills the screen (as when fullscreen), so that the program's
   // resize makes Emscripten's GLFW ask for fullscreen by itself.
@@ -447,7 +447,7 @@ test('l2. refused fullscreen, pointer lock and clipboard are notices, and the sc
   assertNoErrors(errors);  // handled refusals are warnings, not uncaught errors
 });
 
-test('m. on a touch screen a stick steers pitch and roll and a slider sets the throttle', async (t) => {
+test('touch: on a touch screen a stick steers pitch and roll and a slider sets the throttle', async (t) => {
   const { page, errors } = await t.open({
     options: { viewport: { width: 640, height: 400 }, hasTouch: true, isMobile: true },
   });
@@ -537,7 +537,7 @@ test('m. on a touch screen a stick steers pitch and roll and a slider sets the t
   assertNoErrors(errors);
 });
 
-test('n. the drawing buffer is CSS size x devicePixelRatio and follows window resizes', async (t) => {
+test('drawing-buffer: the drawing buffer is CSS size x devicePixelRatio and follows window resizes', async (t) => {
   const { page, errors } = await t.open({
     options: { viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 },
   });
@@ -563,7 +563,7 @@ test('n. the drawing buffer is CSS size x devicePixelRatio and follows window re
   assertNoErrors(errors);
 });
 
-test('o. a lost WebGL context pauses the scene with a notice, and it carries on once restored', async (t) => {
+test('context-loss: a lost WebGL context pauses the scene with a notice, and it carries on once restored', async (t) => {
   const { page, errors, log } = await t.open({ options: { viewport: { width: 800, height: 450 } } });
   await page.goto(url);
   await expectRunning(page, timeoutMs);
@@ -604,7 +604,7 @@ test('o. a lost WebGL context pauses the scene with a notice, and it carries on 
   assertNoErrors(errors);
 });
 
-test('p. a runtime abort shows the error overlay with the message', async (t) => {
+test('abort: a runtime abort shows the error overlay with the message', async (t) => {
   const { page } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}`);
   await expectRunning(page, timeoutMs);
@@ -630,7 +630,7 @@ test('p. a runtime abort shows the error overlay with the message', async (t) =>
   if (!abort) t.skip('the build exports neither Module.abort nor Module._abort: only the page\'s Module.onAbort hook was checked');
 });
 
-test('q. a real key press (W) speeds the plane up along its heading; Module.skyscapeRunScript plays a script', async (t) => {
+test('keys: a real key press (W) speeds the plane up along its heading; Module.skyscapeRunScript plays a script', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=0,400,0&heading=0`);
   await expectRunning(page, timeoutMs);
@@ -666,7 +666,7 @@ test('q. a real key press (W) speeds the plane up along its heading; Module.skys
 // Every way of changing a value in the panel persists: here a drag of the "Time of day"
 // slider, let go, survives a reload (the page keeps settings in localStorage). The HUD's layout
 // is ImGui's fixed one at devicePixelRatio 1: the header and the slider are where they are.
-test('s. a value dragged in the settings panel is saved and back after a reload', async (t) => {
+test('panel-saved: a value dragged in the settings panel is saved and back after a reload', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
   await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
   await expectRunning(page, timeoutMs);
@@ -704,7 +704,7 @@ test('s. a value dragged in the settings panel is saved and back after a reload'
 
 // Keys typed into the page's text fields are typing, not flying: Ctrl+C in the link box must
 // not switch the view; once the box is closed, C does.
-test('t. keys typed into the link box stay out of the game', async (t) => {
+test('link-box-keys: keys typed into the link box stay out of the game', async (t) => {
   const { page, errors } = await t.open({
     options: SMALL,
     initScript: () => {
@@ -740,8 +740,8 @@ test('t. keys typed into the link box stay out of the game', async (t) => {
 // Keys typed into the HUD's own text field (the seed) are typing too: with the field active,
 // C, P and W neither switch the view, nor pause, nor move the throttle lever; Enter sets the
 // seed typed; after that the keys fly again. The HUD's layout is ImGui's fixed one at
-// devicePixelRatio 1, as in test s: the "Settings" header at y 231, the seed field below it.
-test('z. keys typed into the HUD\'s seed field stay out of the game', async (t) => {
+// devicePixelRatio 1, as in test panel-saved: the "Settings" header at y 231, the seed field below it.
+test('seed-field-keys: keys typed into the HUD\'s seed field stay out of the game', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
   await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
   await expectRunning(page, timeoutMs);
@@ -786,7 +786,7 @@ test('z. keys typed into the HUD\'s seed field stay out of the game', async (t) 
   assertNoErrors(errors);
 });
 
-test('r. a scripted dive into the ground crashes the plane, which stops on the surface', async (t) => {
+test('dive-crash: a scripted dive into the ground crashes the plane, which stops on the surface', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=${LAND.x},${LAND.ground + 150},${LAND.z}&heading=${LAND.heading}`);
   await expectRunning(page, timeoutMs);
@@ -808,11 +808,11 @@ test('r. a scripted dive into the ground crashes the plane, which stops on the s
 });
 
 // The far view in the page (?lod=on): from 2000 m with a 50 km view the terrain reaches the
-// haze, and below the skyline no pixel shows the sky through a hole: the desktop's test n, with
+// haze, and below the skyline no pixel shows the sky through a hole: the desktop's test lod-holes, with
 // the same check (skyBelowSkyline in image.mjs) on the page's WebGL2 picture of a still scene.
-test('u. with lod=on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
+test('lod-holes: with lod=on a 50 km view from 2000 m has no holes below the skyline', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 480, height: 270 } } });
-  // Over the default world's land, looking inland (as the desktop's test n).
+  // Over the default world's land, looking inland (as the desktop's test lod-holes).
   await page.goto(`${url}?lod=on&view=50000&pos=${LAND.x},2000,${LAND.z}&heading=${LAND.heading}&hud=off&msaa=off&paused=on`);
   await expectRunning(page, timeoutMs);
   const s = await waitForTerrain(page, timeoutMs);
@@ -833,7 +833,7 @@ test('u. with lod=on a 50 km view from 2000 m has no holes below the skyline', a
 // On a phone-sized touch screen the HUD takes its compact layout, worded for fingers, in the
 // top-left corner clear of the page's buttons; the HUD button hides it, and a reload keeps it
 // hidden.
-test('v. on a phone the HUD is compact and clear of the buttons; its button hides it for good', async (t) => {
+test('phone-hud: on a phone the HUD is compact and clear of the buttons; its button hides it for good', async (t) => {
   const { page, errors } = await t.open({
     options: { viewport: { width: 360, height: 640 }, deviceScaleFactor: 2, hasTouch: true, isMobile: true },
   });
@@ -884,7 +884,7 @@ const watchFullscreen = () => {
     return exit.apply(this, args);
   };
 };
-test('w. a screen-sized page at devicePixelRatio 1 and 2 draws the whole scene and the HUD', async (t) => {
+test('screen-sized: a screen-sized page at devicePixelRatio 1 and 2 draws the whole scene and the HUD', async (t) => {
   for (const ratio of [1, 2]) {
     const { page, errors } = await t.open({
       initScript: watchFullscreen,
@@ -927,7 +927,7 @@ test('w. a screen-sized page at devicePixelRatio 1 and 2 draws the whole scene a
 // The air in the page (?air=, the same option as the desktop's --air): fog is the original
 // design's linear fog, which bakes no atmosphere; a bad value is a warning and the default
 // (scattering) stays, its tables baked and their cost in the stats.
-test('x. ?air=fog gives the linear fog, ?air=smog a warning and the scattering air', async (t) => {
+test('fog: ?air=fog gives the linear fog, ?air=smog a warning and the scattering air', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}&air=fog`);
   await expectRunning(page, timeoutMs);
@@ -953,7 +953,7 @@ test('x. ?air=fog gives the linear fog, ?air=smog a warning and the scattering a
 
 // The page's shadows: auto is low here (three cascades, one lookup a fragment: the frame budget
 // of a phone), ?shadows=high draws four, and a bad value is a warning that keeps auto.
-test('x2. the page\'s auto shadows are low, ?shadows=high draws four cascades, ?shadows=ultra warns', async (t) => {
+test('shadows: the page\'s auto shadows are low, ?shadows=high draws four cascades, ?shadows=ultra warns', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}`);
   await expectRunning(page, timeoutMs);
@@ -984,7 +984,7 @@ test('x2. the page\'s auto shadows are low, ?shadows=high draws four cascades, ?
 // The forests in the page: auto is low here; over the densest forest of the default world it draws
 // near meshes and far cards, ?trees=high more of them, ?trees=off none; ?trees=many warns and
 // keeps auto.
-test('x3. the page\'s auto trees are low over a forest, ?trees=high draws more, off none, ?trees=many warns', async (t) => {
+test('trees: the page\'s auto trees are low over a forest, ?trees=high draws more, off none, ?trees=many warns', async (t) => {
   const { page, errors } = await t.open({ options: SMALL });
   const forest = 'seed=1&terrain=continents&erosion=on&pos=-7300,302,2100&heading=20&view=2048&paused=on';
   await page.goto(`${url}?${forest}`);
@@ -1058,7 +1058,7 @@ async function loudness(page, frames) {
   }, from);
 }
 
-test('sound. the first click starts the sound, M and the speaker button mute it, ?volume= sets its loudness', async (t) => {
+test('sound: the first click starts the sound, M and the speaker button mute it, ?volume= sets its loudness', async (t) => {
   const heard = {};
   for (const volume of [100, 50]) {
     const { page, context, errors } = await t.open({ options: SMALL, initScript: RECORD_AUDIO });
@@ -1122,9 +1122,9 @@ test('sound. the first click starts the sound, M and the speaker button mute it,
 });
 
 // The HUD's "Scattering air" checkbox (the last of the settings panel, in ImGui's fixed layout
-// at devicePixelRatio 1, as in test s) turns the fog on, and the choice is saved: after a reload
+// at devicePixelRatio 1, as in test panel-saved) turns the fog on, and the choice is saved: after a reload
 // the page draws the fog.
-test('y. the HUD\'s air checkbox switches to the fog, and the choice is kept after a reload', async (t) => {
+test('air-checkbox: the HUD\'s air checkbox switches to the fog, and the choice is kept after a reload', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
   await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
   await expectRunning(page, timeoutMs);

@@ -147,15 +147,17 @@ export async function runProgram({ script, options: specs, main, onInterrupt = (
 
 const tests = [];
 
-/* Registers a test. Its name starts with an id ("a. ..." or "overview: ...") that --only selects. */
+/* Registers a test. Its name starts with an id that says what it judges ("overview: ..."), which
+   --only selects. */
 export function test(name, fn) {
+  if (!/^[a-z0-9-]+: /.test(name)) throw new Error(`a test's name starts with its id and a colon: "${name}"`);
   tests.push({ name, fn });
 }
 
-/* The id --only matches: the name up to its first "." or ":". */
-export const testId = (name) => name.split(/[.:]/)[0].trim();
-/* A file-name part for the test: its letter for "a. ...", else the name in lower-case words. */
-const slug = (name) => (/^\w+\./.test(name) ? name.split('.')[0] : name.toLowerCase().replace(/[^a-z0-9]+/g, '-'));
+/* The id --only matches: the name up to its colon. */
+export const testId = (name) => name.split(':')[0].trim();
+/* A file-name part for the test: its name in lower-case words (several tests may share an id). */
+const slug = (name) => name.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '');
 
 class Skip extends Error {}
 

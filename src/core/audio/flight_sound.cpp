@@ -62,7 +62,6 @@ float FlightSound::noise() {  // xorshift64*: the same samples from the same see
 }
 
 void FlightSound::set(const SoundInput& in) {
-  input_ = in;
   const bool running = !in.crashed;
   rpm_.target = running ? rpmFraction(in.throttle, in.boost, in.airspeed) : 0.0;
   engineGain_.target = running ? kEngineIdle + kEngineFull * std::pow(rpm_.target, 1.5) : 0.0;

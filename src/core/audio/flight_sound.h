@@ -46,7 +46,6 @@ class FlightSound {
   float noise();  // white, in [-1, 1)
   void updateBlock();  // the filters' coefficients, every few samples
 
-  SoundInput input_;
   bool started_ = false, wasCrashed_ = false;
   std::uint64_t rng_;
   Smoothed rpm_, engineGain_, boost_, wind_, horn_, cockpit_, master_;
