@@ -209,9 +209,9 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     }
     if (scattering) ImGui::TextDisabled("air tables: %.1f ms a bake, %lld so far", r.airBakeMs, r.airBakes);
     ImGui::TextUnformatted("Shadows");
-    for (const ShadowQuality q : kShadowQualities) {
+    for (const auto& [q, name] : kShadowQualities) {
       ImGui::SameLine();
-      if (ImGui::RadioButton(shadowQualityName(q), settings.shadows == q)) {
+      if (ImGui::RadioButton(name, settings.shadows == q)) {
         settings.shadows = q;
         actions.settingsChanged = true;
       }
@@ -220,10 +220,10 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     // Last in the panel: the rows above keep the places the page's tests find them at.
     actions.settingsChanged |= ImGui::Checkbox("Eroded land (continents: gullies and spurs)", &settings.erosion);
     ImGui::TextUnformatted("Trees");
-    for (const TreeQuality q : kTreeQualities) {
+    for (const auto& [q, name] : kTreeQualities) {
       ImGui::SameLine();
       // The same names as the shadows' buttons: their own ids.
-      if (ImGui::RadioButton((std::string(treeQualityName(q)) + "##trees").c_str(), settings.trees == q)) {
+      if (ImGui::RadioButton((std::string(name) + "##trees").c_str(), settings.trees == q)) {
         settings.trees = q;
         actions.settingsChanged = true;
       }

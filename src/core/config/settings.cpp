@@ -13,15 +13,6 @@
 
 namespace sky {
 
-const char* hudLayoutName(HudLayout layout) {
-  switch (layout) {
-    case HudLayout::Full: return "full";
-    case HudLayout::Compact: return "compact";
-    case HudLayout::Hidden: return "hidden";
-    default: return "auto";
-  }
-}
-
 HudLayout effectiveHudLayout(HudLayout chosen, float width, float height, float uiScale) {
   if (chosen != HudLayout::Auto) return chosen;
   const float scale = uiScale > 0.0f ? uiScale : 1.0f;
@@ -188,19 +179,15 @@ bool parseBool(const std::string& s, bool& out) {
 
 std::string rangeText(const Option& o) { return formatNumber(o.lo) + ".." + formatNumber(o.hi); }
 
-// The named choices (presets): each enum's list and names; parsing and the list for messages.
+// The named choices (presets): each enum's table of values and names (core/config/named.h).
 constexpr const auto& choices(TerrainPreset) { return kTerrainPresets; }
 constexpr const auto& choices(FlightPreset) { return kFlightPresets; }
 constexpr const auto& choices(HudLayout) { return kHudLayouts; }
 constexpr const auto& choices(AirPreset) { return kAirPresets; }
 constexpr const auto& choices(ShadowQuality) { return kShadowQualities; }
 constexpr const auto& choices(TreeQuality) { return kTreeQualities; }
-const char* presetName(TerrainPreset p) { return terrainPresetName(p); }
-const char* presetName(FlightPreset p) { return flightPresetName(p); }
-const char* presetName(HudLayout p) { return hudLayoutName(p); }
-const char* presetName(AirPreset p) { return airPresetName(p); }
-const char* presetName(ShadowQuality p) { return shadowQualityName(p); }
-const char* presetName(TreeQuality p) { return treeQualityName(p); }
+template <class T>
+const char* presetName(T p) { return nameIn(choices(T{}), p); }
 template <class T>
 constexpr bool kIsPreset =
     std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset> || std::is_same_v<T, HudLayout> ||
@@ -208,20 +195,12 @@ constexpr bool kIsPreset =
 
 // The choice a name means; false (and `out` unchanged) for a name that is none.
 template <class T>
-bool parsePreset(const std::string& name, T& out) {
-  for (const T p : choices(T{})) {
-    if (name == presetName(p)) {
-      out = p;
-      return true;
-    }
-  }
-  return false;
-}
+bool parsePreset(const std::string& name, T& out) { return valueIn(choices(T{}), name, out); }
 
 template <class T>
 std::string presetNames() {  // "classic or continents"
   std::string names;
-  for (const T p : choices(T{})) names += (names.empty() ? "" : " or ") + std::string(presetName(p));
+  for (const auto& choice : choices(T{})) names += (names.empty() ? "" : " or ") + std::string(choice.name);
   return names;
 }
 

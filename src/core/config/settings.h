@@ -14,6 +14,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/config/named.h"
 #include "core/flight/flight_preset.h"
 #include "core/sky/air_preset.h"
 #include "core/sky/shadow_cascades.h"
@@ -25,8 +26,9 @@ namespace sky {
 // How much the HUD shows: auto is compact on small views (under 900 x 500 interface units),
 // full elsewhere; H cycles full, compact, hidden.
 enum class HudLayout { Auto, Full, Compact, Hidden };
-inline constexpr HudLayout kHudLayouts[] = {HudLayout::Auto, HudLayout::Full, HudLayout::Compact, HudLayout::Hidden};
-const char* hudLayoutName(HudLayout layout);
+inline constexpr Named<HudLayout> kHudLayouts[] = {
+    {HudLayout::Auto, "auto"}, {HudLayout::Full, "full"}, {HudLayout::Compact, "compact"}, {HudLayout::Hidden, "hidden"}};
+inline const char* hudLayoutName(HudLayout layout) { return nameIn(kHudLayouts, layout); }
 // The layout `chosen` means in a view of `width` x `height` pixels at `uiScale`: auto is
 // compact below 900 x 500 interface units, full above.
 HudLayout effectiveHudLayout(HudLayout chosen, float width, float height, float uiScale);

@@ -27,15 +27,6 @@ double surfaceHeight(const GroundQuery& ground, double x, double z) {
   return std::isfinite(h) && h > kSeaLevel ? h : kSeaLevel;
 }
 
-const char* crashCauseName(CrashCause cause) {
-  switch (cause) {
-    case CrashCause::Terrain: return "terrain";
-    case CrashCause::Sea: return "sea";
-    case CrashCause::Tree: return "tree";
-    default: return "";
-  }
-}
-
 glm::dquat orientationFromAngles(double yaw, double pitch, double roll) {
   // Positive yaw turns the nose from +X towards +Z, i.e. about -Y.
   return glm::angleAxis(yaw, -kWorldUp) * glm::angleAxis(pitch, kBodyRight) *

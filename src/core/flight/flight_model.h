@@ -21,6 +21,7 @@
 #include <glm/glm.hpp>             // dvec3
 #include <glm/gtc/quaternion.hpp>  // dquat
 
+#include "core/config/named.h"
 #include "core/flight/aerodynamics.h"   // the aero model's parameters
 #include "core/flight/flight_preset.h"
 
@@ -41,7 +42,9 @@ struct ObstacleQuery {
 
 // What the last crash hit.
 enum class CrashCause : std::uint8_t { None, Terrain, Sea, Tree };
-const char* crashCauseName(CrashCause cause);  // "", "terrain", "sea", "tree"
+inline constexpr Named<CrashCause> kCrashCauses[] = {
+    {CrashCause::None, ""}, {CrashCause::Terrain, "terrain"}, {CrashCause::Sea, "sea"}, {CrashCause::Tree, "tree"}};
+inline const char* crashCauseName(CrashCause cause) { return nameIn(kCrashCauses, cause); }
 
 // What the plane collides with: max(ground(x, z), sea level).
 double surfaceHeight(const GroundQuery& ground, double x, double z);

@@ -3,13 +3,14 @@
 // drag and stalls (core/flight/aerodynamics.h).
 #pragma once
 
+#include "core/config/named.h"
+
 namespace sky {
 
 enum class FlightPreset { Classic, Aero };
 
-inline constexpr FlightPreset kFlightPresets[] = {FlightPreset::Classic, FlightPreset::Aero};
-
-// The preset's name in flags, URL parameters and the settings file.
-inline const char* flightPresetName(FlightPreset p) { return p == FlightPreset::Classic ? "classic" : "aero"; }
+// Every preset and its name in flags, URL parameters and the settings file.
+inline constexpr Named<FlightPreset> kFlightPresets[] = {{FlightPreset::Classic, "classic"}, {FlightPreset::Aero, "aero"}};
+inline const char* flightPresetName(FlightPreset p) { return nameIn(kFlightPresets, p); }
 
 }  // namespace sky

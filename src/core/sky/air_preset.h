@@ -3,13 +3,14 @@
 // gradient sky (sky_model.h, sky_cubemap.h), kept as it was.
 #pragma once
 
+#include "core/config/named.h"
+
 namespace sky {
 
 enum class AirPreset { Scattering, Fog };
 
-inline constexpr AirPreset kAirPresets[] = {AirPreset::Scattering, AirPreset::Fog};
-
-// The preset's name in flags, URL parameters and the settings file.
-inline const char* airPresetName(AirPreset p) { return p == AirPreset::Scattering ? "scattering" : "fog"; }
+// Every preset and its name in flags, URL parameters and the settings file.
+inline constexpr Named<AirPreset> kAirPresets[] = {{AirPreset::Scattering, "scattering"}, {AirPreset::Fog, "fog"}};
+inline const char* airPresetName(AirPreset p) { return nameIn(kAirPresets, p); }
 
 }  // namespace sky

@@ -8,16 +8,6 @@
 
 namespace sky {
 
-const char* shadowQualityName(ShadowQuality q) {
-  switch (q) {
-    case ShadowQuality::Auto: return "auto";
-    case ShadowQuality::Off: return "off";
-    case ShadowQuality::Low: return "low";
-    case ShadowQuality::High: return "high";
-  }
-  return "auto";
-}
-
 ShadowConfig shadowConfig(ShadowQuality q) {
   // Cascades, texels a side, first split and reach (metres), lookups a fragment.
   if (q == ShadowQuality::Low) return {3, 1024, 120.0, 16000.0, 1};   // the page's: 12 MB, one lookup

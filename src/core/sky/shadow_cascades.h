@@ -17,6 +17,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "core/config/named.h"
 #include "core/math/camera.h"
 #include "core/math/frustum.h"
 
@@ -24,10 +25,10 @@ namespace sky {
 
 // auto: what the target affords (high on the desktop, low in the page).
 enum class ShadowQuality { Auto, Off, Low, High };
-inline constexpr ShadowQuality kShadowQualities[] = {ShadowQuality::Auto, ShadowQuality::Off, ShadowQuality::Low,
-                                                     ShadowQuality::High};
-// The quality's name in flags, URL parameters and the settings file.
-const char* shadowQualityName(ShadowQuality q);
+// Every quality and its name in flags, URL parameters and the settings file.
+inline constexpr Named<ShadowQuality> kShadowQualities[] = {
+    {ShadowQuality::Auto, "auto"}, {ShadowQuality::Off, "off"}, {ShadowQuality::Low, "low"}, {ShadowQuality::High, "high"}};
+inline const char* shadowQualityName(ShadowQuality q) { return nameIn(kShadowQualities, q); }
 
 struct ShadowConfig {
   int cascades = 0;           // 0: no shadows

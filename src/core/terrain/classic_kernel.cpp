@@ -4,16 +4,6 @@
 
 namespace sky {
 
-const char* simdPathName(SimdPath path) {
-  switch (path) {
-    case SimdPath::Scalar: return "scalar";
-    case SimdPath::Sse2: return "SSE2";
-    case SimdPath::Avx2: return "AVX2";
-    case SimdPath::Simd128: return "SIMD128";
-  }
-  return "?";
-}
-
 bool simdPathAvailable(SimdPath path) {
   switch (path) {
     case SimdPath::Scalar: return true;

@@ -11,6 +11,8 @@
 
 #include <cstdint>
 
+#include "core/config/named.h"
+
 namespace sky {
 
 // The instruction sets the classic kernel is written for. A build has those of its target
@@ -18,7 +20,9 @@ namespace sky {
 // and SIMD128); other targets have the scalar path.
 enum class SimdPath { Scalar, Sse2, Avx2, Simd128 };
 
-const char* simdPathName(SimdPath path);
+inline constexpr Named<SimdPath> kSimdPaths[] = {
+    {SimdPath::Scalar, "scalar"}, {SimdPath::Sse2, "SSE2"}, {SimdPath::Avx2, "AVX2"}, {SimdPath::Simd128, "SIMD128"}};
+inline const char* simdPathName(SimdPath path) { return nameIn(kSimdPaths, path); }
 // Whether this build has `path` and this CPU runs it.
 bool simdPathAvailable(SimdPath path);
 // The fastest available path: what Terrain::buildTile uses unless told otherwise.

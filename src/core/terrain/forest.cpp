@@ -8,15 +8,6 @@
 
 namespace sky {
 
-const char* treeQualityName(TreeQuality q) {
-  switch (q) {
-    case TreeQuality::Off: return "off";
-    case TreeQuality::Low: return "low";
-    case TreeQuality::High: return "high";
-    default: return "auto";
-  }
-}
-
 namespace {
 
 constexpr float kTwoPi = 6.28318530718f;

@@ -3,13 +3,15 @@
 // (core/terrain/continents.h) is the world for the far view: continents, ranges, plains.
 #pragma once
 
+#include "core/config/named.h"
+
 namespace sky {
 
 enum class TerrainPreset { Classic, Continents };
 
-inline constexpr TerrainPreset kTerrainPresets[] = {TerrainPreset::Classic, TerrainPreset::Continents};
-
-// The preset's name in flags, URL parameters and the settings file.
-inline const char* terrainPresetName(TerrainPreset p) { return p == TerrainPreset::Classic ? "classic" : "continents"; }
+// Every preset and its name in flags, URL parameters and the settings file.
+inline constexpr Named<TerrainPreset> kTerrainPresets[] = {{TerrainPreset::Classic, "classic"},
+                                                           {TerrainPreset::Continents, "continents"}};
+inline const char* terrainPresetName(TerrainPreset p) { return nameIn(kTerrainPresets, p); }
 
 }  // namespace sky

@@ -3,12 +3,16 @@
 
 #include <cstdint>
 
+#include "core/config/named.h"
+
 namespace sky {
 
 // --trees: how far the forests are drawn, in what (off: not placed either). forest.cpp names them.
 enum class TreeQuality { Auto, Off, Low, High };
-inline constexpr TreeQuality kTreeQualities[] = {TreeQuality::Auto, TreeQuality::Off, TreeQuality::Low, TreeQuality::High};
-const char* treeQualityName(TreeQuality q);
+// Every quality and its name in flags, URL parameters and the settings file.
+inline constexpr Named<TreeQuality> kTreeQualities[] = {
+    {TreeQuality::Auto, "auto"}, {TreeQuality::Off, "off"}, {TreeQuality::Low, "low"}, {TreeQuality::High, "high"}};
+inline const char* treeQualityName(TreeQuality q) { return nameIn(kTreeQualities, q); }
 
 enum class TreeKind : std::uint8_t { Conifer = 0, Broadleaf = 1 };
 inline constexpr int kTreeKinds = 2;

@@ -7,13 +7,14 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/math/units.h"
 #include "core/terrain/forest.h"
 
 namespace sky {
 
 namespace {
 
-constexpr float kPi = 3.14159265359f;
+constexpr float kPiF = static_cast<float>(kPi);  // core/math/units.h
 
 struct Colour {
   std::uint8_t r, g, b, a;
@@ -36,7 +37,7 @@ Colour shaded(Colour c, float y) {
 // An upright prism of `sides` from y0 to y1 at radius r (the trunk).
 void prism(std::vector<TreeVertex>& out, int sides, float r, float y0, float y1) {
   for (int i = 0; i < sides; ++i) {
-    const float a0 = 2.0f * kPi * i / sides, a1 = 2.0f * kPi * (i + 1) / sides;
+    const float a0 = 2.0f * kPiF * i / sides, a1 = 2.0f * kPiF * (i + 1) / sides;
     const glm::vec3 d0(std::cos(a0), 0.0f, std::sin(a0)), d1(std::cos(a1), 0.0f, std::sin(a1));
     const glm::vec3 b0 = d0 * r + glm::vec3(0, y0, 0), b1 = d1 * r + glm::vec3(0, y0, 0);
     const glm::vec3 t0 = d0 * r + glm::vec3(0, y1, 0), t1 = d1 * r + glm::vec3(0, y1, 0);
@@ -51,7 +52,7 @@ void cone(std::vector<TreeVertex>& out, int sides, float r, float y0, float y1, 
   const float rise = y1 - y0;
   const glm::vec3 apex(0.0f, y1, 0.0f), centre(0.0f, y0, 0.0f);
   for (int i = 0; i < sides; ++i) {
-    const float a0 = 2.0f * kPi * i / sides, a1 = 2.0f * kPi * (i + 1) / sides, am = 0.5f * (a0 + a1);
+    const float a0 = 2.0f * kPiF * i / sides, a1 = 2.0f * kPiF * (i + 1) / sides, am = 0.5f * (a0 + a1);
     const glm::vec3 d0(std::cos(a0), 0.0f, std::sin(a0)), d1(std::cos(a1), 0.0f, std::sin(a1));
     const glm::vec3 dm(std::cos(am), 0.0f, std::sin(am));
     const glm::vec3 p0 = d0 * r + centre, p1 = d1 * r + centre;

@@ -212,7 +212,7 @@ TEST(Settings, TheAirIsScatteringByDefaultAndFogByName) {
 
 TEST(Settings, ShadowsAreAutoByDefaultAndPersistByName) {
   EXPECT_EQ(Settings{}.shadows, ShadowQuality::Auto);
-  for (const ShadowQuality q : kShadowQualities) {
+  for (const auto& [q, name] : kShadowQualities) {
     const ParsedSettings s = parseSettings({"--shadows", shadowQualityName(q)}, ParseMode::Strict);
     ASSERT_TRUE(s.ok()) << s.error;
     EXPECT_EQ(s.settings.shadows, q);
@@ -229,7 +229,7 @@ TEST(Settings, ShadowsAreAutoByDefaultAndPersistByName) {
 
 TEST(Settings, TreesAreAutoByDefaultAndPersistByName) {
   EXPECT_EQ(Settings{}.trees, TreeQuality::Auto);
-  for (const TreeQuality q : kTreeQualities) {
+  for (const auto& [q, name] : kTreeQualities) {
     const ParsedSettings s = parseSettings({"--trees", treeQualityName(q)}, ParseMode::Strict);
     ASSERT_TRUE(s.ok()) << s.error;
     EXPECT_EQ(s.settings.trees, q);
@@ -428,7 +428,7 @@ TEST(Settings, TheTerrainPresetIsAFlagAURLParameterAndPersists) {
   EXPECT_EQ(page.settings.terrain, TerrainPreset::Continents);
   EXPECT_EQ(parseSettings({"--terrain", "classic"}, ParseMode::Lenient, base).settings.terrain, TerrainPreset::Classic);
   // Saved and read back, and a panel change of it is saved like the seed's.
-  for (const TerrainPreset p : kTerrainPresets) {
+  for (const auto& [p, name] : kTerrainPresets) {
     Settings s;
     s.terrain = p;
     EXPECT_NE(serializeSettings(s).find(std::string("terrain=") + terrainPresetName(p) + "\n"), std::string::npos);
