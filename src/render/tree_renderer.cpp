@@ -9,19 +9,6 @@
 
 namespace sky {
 
-TreeBands treeBands(TreeQuality quality) {
-  TreeBands b;
-  if (quality == TreeQuality::Low) {
-    b.meshFade = 160.0f;
-    b.meshEnd = 240.0f;
-    b.thinFrom = 500.0f;
-    b.cardFade = 900.0f;
-    b.cardEnd = 1200.0f;
-    b.shadowCascades = 1;
-  }
-  return b;
-}
-
 TreeRenderer::~TreeRenderer() { release(); }
 
 void TreeRenderer::release() {

@@ -24,18 +24,6 @@
 
 namespace sky {
 
-// Where each representation is drawn (metres from the eye, over the ground): the meshes to
-// meshEnd, fading into the cards from meshFade; the cards to cardEnd, thinning out from thinFrom
-// (the trees left wider) and all fading out from cardFade.
-struct TreeBands {
-  float meshFade = 350.0f, meshEnd = 450.0f;
-  float thinFrom = 900.0f;
-  float cardFade = 1600.0f, cardEnd = 2000.0f;
-  int shadowCascades = 2;  // the first cascades the near trees cast into
-};
-// --trees low or high (off: nothing drawn).
-TreeBands treeBands(TreeQuality quality);
-
 struct TreeDrawStats {
   int meshInstances = 0, cardInstances = 0;  // drawn this frame, in the view
   int drawCalls = 0, shadowDrawCalls = 0;

@@ -44,7 +44,7 @@ enum Flags : unsigned {
 struct Option {
   const char* name;       // the flag without "--", and the settings file's key
   const char* valueHint;  // what the value looks like, for usage and errors
-  const char* help;
+  std::string help;
   Field field;
   double lo = 0.0, hi = 0.0;  // numbers: the accepted range; positions: the largest |coordinate|
   unsigned flags = 0;
@@ -61,6 +61,15 @@ constexpr double kMaxCoordinate = 1e10;
 // A start higher than this falls for minutes through air too thin to fly in, towards a ground it
 // cannot see (the air's model ends at 100 km).
 constexpr double kMaxStartHeight = 50000.0;
+
+std::string formatNumber(double v);  // below, with the values
+
+// "trees to 450 m, cards to 2000 m, shadows in 2 cascades": where --trees draws (core/terrain/tree.h's bands).
+std::string bandsText(TreeQuality q) {
+  const TreeBands b = treeBands(q);
+  return "trees to " + formatNumber(b.meshEnd) + " m, cards to " + formatNumber(b.cardEnd) + " m, shadows in " +
+         formatNumber(b.shadowCascades) + (b.shadowCascades == 1 ? " cascade" : " cascades");
+}
 
 const std::vector<Option>& options() {
   static const std::vector<Option> table = {
@@ -82,9 +91,10 @@ const std::vector<Option>& options() {
       {"pos", "X,Y,Z", "start position in metres", &Settings::startPosition, 0, kMaxCoordinate},
       {"heading", "DEG", "start heading in degrees (0 = east, 90 = south)", &Settings::headingDegrees, -360, 360},
       {"time", "HOURS", "time of day", &Settings::timeOfDay, 0, 24, kPersisted},
-      {"view", "METRES", "view distance; at most 6144 with --lod off", &Settings::viewDistance, kMinViewMetres,
+      {"view", "METRES", "view distance; at most " + formatNumber(kMaxViewMetres) + " with --lod off", &Settings::viewDistance, kMinViewMetres,
        kMaxLodViewMetres, kPersisted, viewFromTiles},
-      {"lod", "on|off", "quadtree level of detail, for views beyond 6144 m", &Settings::lod, 0, 0, kPersisted},
+      {"lod", "on|off", "quadtree level of detail, for views beyond " + formatNumber(kMaxViewMetres) + " m", &Settings::lod, 0, 0,
+       kPersisted},
       {"air", "MODEL",
        "the air: scattering (a physically based sky and aerial perspective) or fog (the original design's linear fog)",
        &Settings::air, 0, 0, kPersisted},
@@ -93,8 +103,8 @@ const std::vector<Option>& options() {
        "low in the page)",
        &Settings::shadows, 0, 0, kPersisted},
       {"trees", "QUALITY",
-       "the forests: off, low (trees to 240 m, cards to 700 m), high (trees to 450 m, cards to 1 km, shadows in two "
-       "cascades) or auto (none in classic; high on the desktop, low in the page)",
+       "the forests: off, low (" + bandsText(TreeQuality::Low) + "), high (" + bandsText(TreeQuality::High) +
+           ") or auto (none in classic; high on the desktop, low in the page)",
        &Settings::trees, 0, 0, kPersisted},
       {"fog-start", "METRES", "fog start distance (--air fog); 0 = follow the view distance", &Settings::fogStart, 0, 100000, kPersisted},
       {"fog-end", "METRES", "fog end distance (--air fog); 0 = follow the view distance", &Settings::fogEnd, 0, 100000, kPersisted},

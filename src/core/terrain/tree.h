@@ -14,6 +14,29 @@ inline constexpr Named<TreeQuality> kTreeQualities[] = {
     {TreeQuality::Auto, "auto"}, {TreeQuality::Off, "off"}, {TreeQuality::Low, "low"}, {TreeQuality::High, "high"}};
 inline const char* treeQualityName(TreeQuality q) { return nameIn(kTreeQualities, q); }
 
+// Where each of a tree's representations is drawn (metres from the eye, over the ground): the
+// meshes to meshEnd, fading into the cards from meshFade; the cards to cardEnd, thinning out
+// from thinFrom (the trees left wider) and all fading out from cardFade.
+struct TreeBands {
+  float meshFade = 350.0f, meshEnd = 450.0f;
+  float thinFrom = 900.0f;
+  float cardFade = 1600.0f, cardEnd = 2000.0f;
+  int shadowCascades = 2;  // the first cascades the near trees cast into
+};
+// --trees low or high (off: nothing drawn; auto is resolved before).
+inline TreeBands treeBands(TreeQuality quality) {
+  TreeBands b;
+  if (quality == TreeQuality::Low) {
+    b.meshFade = 160.0f;
+    b.meshEnd = 240.0f;
+    b.thinFrom = 500.0f;
+    b.cardFade = 900.0f;
+    b.cardEnd = 1200.0f;
+    b.shadowCascades = 1;
+  }
+  return b;
+}
+
 enum class TreeKind : std::uint8_t { Conifer = 0, Broadleaf = 1 };
 inline constexpr int kTreeKinds = 2;
 
