@@ -7,6 +7,7 @@ add_library(skyscape_core STATIC
   core/io/file_read.cpp
   core/io/file_write.cpp
   core/io/number_text.cpp
+  core/io/quote.cpp
   core/input/controls.cpp
   core/flight/aircraft_mesh.cpp
   core/flight/aerodynamics.cpp

@@ -16,6 +16,7 @@ add_executable(skyscape_unit_tests
   unit/io/test_file_read.cpp
   unit/io/test_file_write.cpp
   unit/io/test_number_text.cpp
+  unit/io/test_quote.cpp
   unit/input/test_input_script.cpp
   unit/math/test_camera.cpp
   unit/math/test_depth.cpp

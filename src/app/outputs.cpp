@@ -28,7 +28,7 @@ FrameOutputs writeFrameOutputs(Host& host, const Settings& settings, const glm::
   if (!settings.screenshotDir.empty()) {  // every frame as drawn
     const std::string path = frameShotPath(settings.screenshotDir, frame);
     if (saveScreenshot(host, fb, path, error).empty()) {
-      host.fatal("cannot write screenshot '" + path + "': " + error);
+      host.fatal("cannot write the frame: " + error);
       out.last = true;
       out.exitCode = 1;
       return out;
@@ -54,7 +54,7 @@ int writeRunOutputs(Host& host, const glm::ivec2& fb, const std::string& screens
   if (!screenshotPath.empty()) {
     const std::string where = saveScreenshot(host, fb, screenshotPath, error);
     if (where.empty()) {
-      host.fatal("cannot write screenshot '" + screenshotPath + "': " + error);
+      host.fatal("cannot write the screenshot: " + error);
       code = 1;
     } else {
       std::printf("skyscape: screenshot written to %s\n", where.c_str());

@@ -272,6 +272,14 @@ test('unwritable: a screenshot, stats file or frame folder that cannot be writte
     assert.ok(result.stderr.includes(target), `stderr does not name ${target}`);
     assert.ok(!/written/.test(result.stdout), `stdout claims it was written: "${result.stdout.trim()}"`);
   }
+  // A 100 kB path (an argument can hold 128 kB) is said once, cut to what a system could open
+  // (once it was printed whole, twice).
+  const long = path.join(t.out, `${'x'.repeat(100000)}.png`);
+  const result = await t.run([...base, '--screenshot', long]);
+  expectExit(result, 1, 'a 100 kB screenshot path');
+  t.note(`a 100 kB path: ${result.stderr.length} bytes of stderr`);
+  assert.ok(result.stderr.length < 6000, `${result.stderr.length} bytes of stderr for a 100 kB path`);
+  assert.match(result.stderr, /\(100\d{3} bytes\)/, 'the message does not say how long the path was');
 });
 
 test('script-folder: a folder given as the script is a usage error', async (t) => {

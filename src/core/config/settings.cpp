@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/io/number_text.h"
+#include "core/io/quote.h"
 #include "core/terrain/view_range.h"  // the view distance's limits
 
 namespace sky {
@@ -287,11 +288,6 @@ std::string formatValue(const Option& o, const Settings& s) {
 }
 
 // An offending value quoted in a message, cut short: a message never echoes a megabyte.
-std::string quoteValue(const std::string& value) {
-  constexpr std::size_t kMax = 60;
-  return "'" + (value.size() > kMax ? value.substr(0, kMax) + "...' (" + std::to_string(value.size()) + " bytes)"
-                                    : value + "'");
-}
 
 }  // namespace
 
@@ -319,7 +315,7 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       continue;
     }
     if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
-      problem("unexpected argument " + quoteValue(arg));
+      problem("unexpected argument " + quote(arg));
       continue;
     }
     std::string name = arg.substr(2), value;
@@ -331,13 +327,13 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
     }
     if (name.empty()) {
       problem(std::string(mode == ParseMode::Strict ? "a flag" : "a setting") + " with no name (its value " +
-              quoteValue(value) + ")");
+              quote(value) + ")");
       continue;
     }
     const Option* opt = findOption(name);
     if (!opt) {
-      problem(mode == ParseMode::Strict ? "unknown flag '--" + quoteValue(name).substr(1)
-                                        : "unknown setting " + quoteValue(name));
+      problem(mode == ParseMode::Strict ? "unknown flag '--" + quote(name).substr(1)
+                                        : "unknown setting " + quote(name));
       continue;
     }
     if (mode == ParseMode::Lenient && (opt->flags & kDesktopOnly)) {
@@ -359,7 +355,7 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
       out.settings = candidate;
       out.given.push_back(name);
     } else {
-      problem("invalid value " + quoteValue(value) + " for " + called(name) + " (expected " + expected + ")" +
+      problem("invalid value " + quote(value) + " for " + called(name) + " (expected " + expected + ")" +
               (mode == ParseMode::Lenient ? "; ignored, the setting keeps its value" : ""));
     }
   }
@@ -389,7 +385,7 @@ ParsedSettings parseSettingsText(const std::string& text, const Settings& base) 
     const Option* opt = eq == std::string::npos ? nullptr : findOption(line.substr(0, eq));
     const std::string where = "settings line " + std::to_string(number) + ": ";
     if (!opt || !(opt->flags & kPersisted)) {
-      out.warnings.push_back(where + "ignored " + quoteValue(line));
+      out.warnings.push_back(where + "ignored " + quote(line));
       continue;
     }
     const ParsedSettings one = parseSettings({"--" + line}, ParseMode::Lenient, out.settings);

@@ -2,6 +2,7 @@
 
 #include "core/input/keys.h"
 #include "core/io/number_text.h"
+#include "core/io/quote.h"
 
 #include <algorithm>  // stable_sort
 #include <cctype>     // toupper, tolower, isspace
@@ -47,7 +48,7 @@ std::vector<std::string_view> splitWords(std::string_view line) {
   return words;
 }
 
-std::string quoted(std::string_view word) { return "'" + std::string(word) + "'"; }
+std::string quoted(std::string_view word) { return quote(word); }
 
 // Parses one line's words into `event`; returns an error message, empty on success.
 std::string parseEvent(const std::vector<std::string_view>& words, double previousTime,

@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "core/io/quote.h"
+
 namespace sky {
 
 namespace {
@@ -30,7 +32,7 @@ std::string notAFile(const struct stat& s, std::size_t maxBytes) {
 
 bool readFile(const std::string& path, const std::string& what, std::size_t maxBytes, std::string& text,
               std::string& error) {
-  const std::string cannot = "cannot read " + what + " '" + path + "': ";
+  const std::string cannot = "cannot read " + what + " " + quote(path, kQuotedPath) + ": ";
   struct stat s {};
   // Checked before opening: opening a FIFO for reading waits for a writer.
   if (::stat(path.c_str(), &s) != 0) return error = cannot + std::strerror(errno), false;

@@ -10,12 +10,14 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/io/quote.h"
+
 namespace sky {
 
 namespace {
 
 std::string why(const std::string& path, const char* step) {
-  return "cannot write '" + path + "' (" + step + "): " + std::strerror(errno);
+  return "cannot write " + quote(path, kQuotedPath) + " (" + step + "): " + std::strerror(errno);
 }
 
 bool writeAll(int fd, std::string_view bytes) {
@@ -50,10 +52,10 @@ bool linkTarget(const std::string& path, std::string& target, std::string& error
     std::error_code ec;
     if (!fs::is_symlink(fs::symlink_status(at, ec))) return target = at.string(), true;
     const fs::path next = fs::read_symlink(at, ec);
-    if (ec) return error = "cannot write '" + path + "' (readlink): " + ec.message(), false;
+    if (ec) return error = "cannot write " + quote(path, kQuotedPath) + " (readlink): " + ec.message(), false;
     at = at.parent_path() / next;  // a relative link is read from its own folder ("/" keeps an absolute one)
   }
-  error = "cannot write '" + path + "': its symbolic links form a loop";
+  error = "cannot write " + quote(path, kQuotedPath) + ": its symbolic links form a loop";
   return false;
 }
 
@@ -71,7 +73,7 @@ bool replaceFile(const std::string& path, std::string_view bytes, std::string& e
   // Only a file is replaced: a rename over a FIFO or a device (/dev/null) would turn it into one.
   if (old.st_mode != 0 && !S_ISREG(old.st_mode)) {
     const std::string what = target == path ? "it" : "its link's target '" + target + "'";
-    error = "cannot write '" + path + "': " + what + " is not a regular file, so it is left as it is";
+    error = "cannot write " + quote(path, kQuotedPath) + ": " + what + " is not a regular file, so it is left as it is";
     return false;
   }
   const mode_t mode = old.st_mode != 0 ? (old.st_mode & 07777) : 0644;  // keep 0600 a 0600

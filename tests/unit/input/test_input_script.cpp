@@ -71,7 +71,7 @@ TEST(InputScript, ReportsEachErrorWithItsLine) {
       {"1 axis yaw left\n", 1, "line 1: bad axis value 'left'"},
       {"1 axis pitch 1.5\n", 1, "line 1: axis value 1.5 is outside [-1, 1]"},
       {"1 axis pitch -1.0000001\n", 1, "line 1: axis value -1.0000001 is outside [-1, 1]"},
-      {std::string("0 press W\0junk\n", 15), 1, std::string("line 1: unknown key 'W\0junk'", 28)},
+      {std::string("0 press W\0junk\n", 15), 1, "line 1: unknown key 'W\\x00junk'"},  // the NUL said, not printed
       {"1 axis pitch nan\n", 1, "line 1: bad axis value 'nan'"},
       {"1 press W now\n", 1, "line 1: unexpected 'now' at the end of the line"},
       {"1 axis yaw 0.5 0.6\n", 1, "line 1: unexpected '0.6' at the end of the line"},
