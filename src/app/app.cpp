@@ -14,7 +14,7 @@
 
 namespace sky {
 
-App::App(Window& window, Host& host, const Settings& settings, const Settings& stored, std::vector<ScriptEvent> script)
+App::App(Window& window, Host& host, const Settings& settings, const StoredSettings& stored, std::vector<ScriptEvent> script)
     : window_(window), host_(host), settings_(settings), keeper_(settings, stored),
       air_(host.capabilities().backgroundBakes) {
   sim_.setPaused(settings.startPaused);

@@ -29,7 +29,7 @@ class App {
  public:
   // `settings`: this run's (stored settings under the command line); `stored`: what the
   // settings file or browser storage held, which panel edits update and save.
-  App(Window& window, Host& host, const Settings& settings, const Settings& stored, std::vector<ScriptEvent> script);
+  App(Window& window, Host& host, const Settings& settings, const StoredSettings& stored, std::vector<ScriptEvent> script);
   ~App();
   App(const App&) = delete;
   App& operator=(const App&) = delete;

@@ -60,8 +60,9 @@ int main(int argc, char** argv) {
   // Saved settings sit under the command line (which wins).
   std::vector<std::string> warnings = parsed.warnings;
   sky::Settings settings = parsed.settings, stored;
+  std::string storedText;
   if (sky::usesSavedSettings(settings)) {
-    const std::string text = host.loadSettings(settings.settingsPath);
+    const std::string text = storedText = host.loadSettings(settings.settingsPath);
     if (!text.empty()) {
       const sky::ParsedSettings saved = sky::parseSettingsText(text);
       warnings.insert(warnings.end(), saved.warnings.begin(), saved.warnings.end());
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
   if (const std::string w = sky::viewLimitWarning(settings, host.argumentMode()); !w.empty()) warnings.push_back(w);
   for (const std::string& w : warnings) host.warn(w);
   if (!settings.exportHeightmapPath.empty()) return sky::exportHeightmap(settings, host);  // no window, no App
-  static sky::App app(*platform.window, host, settings, stored, std::move(script));
+  static sky::App app(*platform.window, host, settings, {stored, storedText}, std::move(script));
   if (!app.init(error)) {
     host.fatal(error);
     return 1;

@@ -7,7 +7,8 @@ SettingsKeeper::Saved SettingsKeeper::save(const Settings& current, Host& host, 
   stored_ = withChangedSettings(base_, current, stored_);
   base_ = current;
   std::string error;
-  const bool ok = host.storeSettings(current.settingsPath, serializeSettings(stored_), error);
+  text_ = updateSettingsText(text_, stored_);
+  const bool ok = host.storeSettings(current.settingsPath, text_, error);
   if (!ok && error != error_) {
     host.warn("settings not saved (kept for this run): " + error);
     message = "Settings not saved: " + error;

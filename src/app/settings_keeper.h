@@ -12,10 +12,16 @@
 
 namespace sky {
 
+// What the settings file (or the browser's storage) held: as read, and its text.
+struct StoredSettings {
+  Settings settings;
+  std::string text;
+};
+
 class SettingsKeeper {
  public:
   // `run`: this run's settings as it starts; `stored`: what the file or storage held.
-  SettingsKeeper(const Settings& run, const Settings& stored) : stored_(stored), base_(run) {}
+  SettingsKeeper(const Settings& run, const StoredSettings& stored) : stored_(stored.settings), text_(stored.text), base_(run) {}
 
   enum class Saved { Nothing, Saved, Failed };
   // Saves the changes in `current`; on a failure said for the first time, `message` is the
@@ -24,6 +30,7 @@ class SettingsKeeper {
 
  private:
   Settings stored_;    // what the settings file holds
+  std::string text_;   // and its text: its comments and unknown keys are kept
   Settings base_;      // the settings as of the last save: the panel's edits since differ from it
   std::string error_;  // why the last save failed ("" when it worked)
 };

@@ -370,6 +370,33 @@ std::string serializeSettings(const Settings& s) {
   return out;
 }
 
+std::string updateSettingsText(const std::string& text, const Settings& s) {
+  if (text.empty()) return serializeSettings(s);
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  std::vector<bool> written(options().size(), false);
+  std::string out;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t eol = std::min(text.find('\n', at), text.size());
+    std::string line = text.substr(at, eol - at);
+    at = eol + 1;
+    const bool crlf = !line.empty() && line.back() == '\r';
+    const std::string_view bom = out.empty() && line.rfind(kBom, 0) == 0 ? kBom : std::string_view();
+    const std::string body = line.substr(bom.size(), line.size() - bom.size() - (crlf ? 1 : 0));
+    const std::size_t eq = body.find('=');
+    const Option* o = eq == std::string::npos || body[0] == '#' ? nullptr : findOption(body.substr(0, eq));
+    if (o && (o->flags & kPersisted)) {  // the option's line, in its place, with its value now
+      written[static_cast<std::size_t>(o - options().data())] = true;
+      line = std::string(bom) + o->name + "=" + formatValue(*o, s) + (crlf ? "\r" : "");
+    }
+    out += line + "\n";  // comments, blank lines and keys this version does not know: as they were
+  }
+  for (std::size_t i = 0; i < options().size(); ++i) {
+    const Option& o = options()[i];
+    if ((o.flags & kPersisted) && !written[i]) out += std::string(o.name) + "=" + formatValue(o, s) + "\n";
+  }
+  return out;
+}
+
 ParsedSettings parseSettingsText(const std::string& text, const Settings& base) {
   ParsedSettings out;
   out.settings = base;

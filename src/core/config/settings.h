@@ -98,6 +98,10 @@ ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mod
 // lenient: an unknown, unreadable or out-of-range line is a warning and that setting keeps
 // its value from `base`.
 std::string serializeSettings(const Settings& s);
+// The settings file's `text` after a save of `s`: each persisted option's line keeps its place
+// with its value now, options it lacks are added at the end, and every other line (comments,
+// blank lines, keys this version does not know, such as a newer version's) stays as it was.
+std::string updateSettingsText(const std::string& text, const Settings& s);
 ParsedSettings parseSettingsText(const std::string& text, const Settings& base = {});
 
 // The persisted options whose value differs between `before` and `after`, copied from

@@ -78,6 +78,29 @@ const char* const kEveryFlag[] = {"seed", "terrain", "erosion", "width", "height
                                   "paused",
                                   "settings", "export-heightmap", "export-area", "export-cell"};
 
+TEST(Settings, ASaveKeepsCommentsUnknownKeysAndEachLinesPlace) {
+  // A newer version's keys, a person's comments and blank lines survive an older version's save.
+  const std::string file = "# my settings\r\nseed=7\r\n\nfuture-key=something\nvolume=20\n# the end";
+  Settings s = parseSettingsText(file).settings;
+  EXPECT_EQ(s.seed, 7u);
+  s.volume = 55;
+  s.timeOfDay = 9.5;
+  const std::string saved = updateSettingsText(file, s);
+  EXPECT_EQ(saved.rfind("# my settings\r\nseed=7\r\n\nfuture-key=something\nvolume=55\n# the end\n", 0), 0u) << saved;
+  EXPECT_NE(saved.find("\ntime=9.5\n"), std::string::npos) << "an option the file lacked is added";
+  const ParsedSettings back = parseSettingsText(saved);
+  EXPECT_EQ(back.settings.volume, 55);
+  EXPECT_EQ(back.settings.timeOfDay, 9.5);
+  EXPECT_EQ(back.settings.seed, 7u);
+  EXPECT_EQ(serializeSettings(back.settings).size(), serializeSettings(s).size());
+  // Saved again: the same text (nothing appended twice).
+  EXPECT_EQ(updateSettingsText(saved, s), saved);
+  // No file yet: the whole table.
+  EXPECT_EQ(updateSettingsText("", s), serializeSettings(s));
+  // A byte-order mark stays in front of the first line.
+  EXPECT_EQ(updateSettingsText("\xEF\xBB\xBFseed=3\n", s).rfind("\xEF\xBB\xBFseed=7\n", 0), 0u);
+}
+
 TEST(Settings, NumbersAreDecimalWithNoSpacesOrHexadecimal) {
   // One rule for every number: --heading 0x10 was once 16 degrees, " 5" was 5 and "5 " an error.
   for (const char* bad : {"0x10", " 5", "5 ", "1e", "--5", "+-5", "", "nan", "inf"}) {
