@@ -94,7 +94,8 @@ void App::newWorld() {
   streamTerrain();
   const double heading = settings_.headingDegrees / kDegreesPerRadian;
   sim_.setFlightModel(settings_.flight, settings_.assist);
-  sim_.start(settings_.startPosition.value_or(defaultStart(terrain_->terrain(), heading)), heading, !settings_.startPosition);
+  const glm::dvec3 start = settings_.startPosition ? *settings_.startPosition : defaultStart(terrain_->terrain(), heading);
+  sim_.start(start, heading, !settings_.startPosition);
 }
 
 void App::applyViewRange() {
@@ -232,7 +233,6 @@ bool App::frame() {
   const double now = window_.seconds();
   const double realDt = std::max(0.0, now - lastTime_);
   lastTime_ = now;
-
   const bool running = !(hidden_ || contextLost_);
   const glm::dvec2 moved = window_.mouseDelta();  // always read, so motion never piles up
   if (running && !sim_.paused() && window_.mouseCaptured()) sim_.addMouse(moved, settings_.mouseSensitivity / 1000.0, settings_.invertPitch);
