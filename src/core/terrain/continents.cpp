@@ -258,7 +258,7 @@ void Continents::lookUp(const Octave& o, ContinentsBlock& b, int count) {
   }
 }
 
-void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int kept[2], SimdPath path) const {
+void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int kept[2], SimdPath path, bool moisture) const {
   const continents_kernel::Kernel& kernel = continents_kernel::kernelFor(path);
   // Whole lanes: the padding repeats the last point (evaluated, unused).
   const int count = (b.count + kernel.lanes - 1) / kernel.lanes * kernel.lanes;
@@ -287,7 +287,8 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
   const Octave* plain[8] = {&continent_[0], &continent_[1], &continent_[2], &ranges_[0],
                             &ranges_[1],    &roughness_,    &moisture_[0],  &moisture_[1]};
   static_assert(kLargeOctaves + kMoistureOctaves == 8, "the plain octaves: continents, ranges, roughness, moisture");
-  for (int k = 0; k < 8; ++k) {
+  const int plainOctaves = moisture ? 8 : kLargeOctaves;
+  for (int k = 0; k < plainOctaves; ++k) {
     lookUpOctave(*plain[k]);
     double* const jet[6] = {b.plain[k][0], b.plain[k][1], b.plain[k][2], b.plain[k][3], b.plain[k][4], b.plain[k][5]};
     kernel.octave(terms(*plain[k]), lattice, count, jet);
@@ -309,6 +310,7 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
     b.ddx[i] = large.ddx;
     b.ddz[i] = large.ddz;
     // moistureAt: the octaves' values (perlinNoiseJet's value is perlinNoise's, bit for bit).
+    if (!moisture) continue;
     double m = 0.0;
     for (int k = 0; k < kMoistureOctaves; ++k) m += moisture_[k].amplitude * b.plain[kLargeOctaves + k][0][i];
     b.moisture[i] = moistureFrom(m);
@@ -316,7 +318,7 @@ void Continents::sampleBlock(ContinentsBlock& b, int detailOctaves, const int ke
   const continents_kernel::State state{{b.roughness[0], b.roughness[1], b.roughness[2], b.roughness[3], b.roughness[4], b.roughness[5]},
                                        b.sx, b.sz, b.cxx, b.cxz, b.czz, b.value, b.ddx, b.ddz};
   const auto keep = [&](int octaves) {
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; kept != nullptr && k < 2; ++k) {
       if (std::clamp(kept[k], 0, kDetailOctaves) != octaves) continue;
       std::copy(b.value, b.value + count, b.keptValue[k]);
       std::copy(b.ddx, b.ddx + count, b.keptDdx[k]);

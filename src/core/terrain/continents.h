@@ -61,8 +61,10 @@ class Continents {
   // finest has about two of the level's cells per wavelength (7.8 m at 4 m cells, 15.6 m at 8 m).
   // sample() and moistureAt() of the block's points in SIMD path `path` (the scalar one where this
   // build or CPU lacks it): the octaves in its lanes (continents_kernel.h), the lattice lookups, the
-  // large shapes' profiles and the ridges per point; every path gives sample()'s bits.
-  void sampleBlock(ContinentsBlock& block, int detailOctaves, const int kept[2], SimdPath path) const;
+  // large shapes' profiles and the ridges per point; every path gives sample()'s bits. With
+  // `kept` null no partials are kept, and without `moisture` the block's moisture is not computed
+  // (the erosion's corners need neither).
+  void sampleBlock(ContinentsBlock& block, int detailOctaves, const int kept[2], SimdPath path, bool moisture = true) const;
   static int detailOctavesAt(int level) { return level >= kDetailOctaves ? 0 : kDetailOctaves - (level < 0 ? 0 : level); }
   // Detail octaves the colours see (down to 125 m): the rock on steep ground and the snow line
   // follow the large shapes the same way at every level up to 3 (a 65 km view), so a patch's

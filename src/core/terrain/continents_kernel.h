@@ -72,8 +72,11 @@ struct Kernel {
   void (*addOctave)(const OctaveTerms& octave, const Lattice& lattice, int count, const State& state);
   // One erosion octave (erosion_kernel.h) at `count` points x, z.
   void (*erode)(const erosion_kernel::Terms& octave, const double* x, const double* z, int count, const erosion_kernel::Out& out);
-  // A row of `count` points blended from an erosion octave's lattice (erosion_kernel::Blend).
-  void (*blend)(const erosion_kernel::Blend& row, int count, double* value, double* ddx, double* ddz);
+  // A row of `count` points blended from an erosion octave's lattice (erosion_kernel::Blend), to
+  // the rows `to`.
+  void (*blend)(const erosion_kernel::Blend& row, int count, const erosion_kernel::Rows& to);
+  // A row of `count` lattice points' values and gradients, in order, to the rows `to`.
+  void (*onLattice)(const double* value, const double* ddx, const double* ddz, int count, const erosion_kernel::Rows& to);
 };
 
 // The kernel of `path`; the scalar one where this build or CPU lacks it (simdPathAvailable).

@@ -161,9 +161,11 @@ void lookUpLanes(const LookUpTerms& o, const double* xs, const double* zs, int c
 template <class L>
 constexpr Kernel kernelOf() {
   if constexpr (L::kLatticeInLanes) {
-    return {L::kInts, &lookUpLanes<L>, &octaveLanes<L>, &addOctaveLanes<L>, &erosion_kernel::erodeLanes<L>, &erosion_kernel::blendLanes<L>};
+    return {L::kInts, &lookUpLanes<L>, &octaveLanes<L>, &addOctaveLanes<L>, &erosion_kernel::erodeLanes<L>, &erosion_kernel::blendLanes<L>,
+            &erosion_kernel::onLatticeLanes<L>};
   } else {
-    return {L::kDoubles, nullptr, &octaveLanes<L>, &addOctaveLanes<L>, &erosion_kernel::erodeLanes<L>, &erosion_kernel::blendLanes<L>};
+    return {L::kDoubles, nullptr, &octaveLanes<L>, &addOctaveLanes<L>, &erosion_kernel::erodeLanes<L>, &erosion_kernel::blendLanes<L>,
+            &erosion_kernel::onLatticeLanes<L>};
   }
 }
 

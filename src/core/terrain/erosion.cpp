@@ -3,7 +3,6 @@
 #include <algorithm>  // std::min, std::max
 #include <cmath>      // std::floor, std::sqrt: exact or correctly rounded on every IEEE target
 #include <memory>     // std::unique_ptr
-#include <utility>    // std::pair
 
 #include "core/terrain/continents_kernel.h"
 
@@ -153,7 +152,6 @@ void Erosion::prepare(const Continents& world, const ErosionRegion* regions, int
     finer = reach[j];
   }
   const continents_kernel::Kernel& kernel = continents_kernel::kernelFor(path);
-  const int kept[2] = {0, 0};
   int pending[ContinentsBlock::kPoints];
   std::int64_t pendingI[ContinentsBlock::kPoints], pendingK[ContinentsBlock::kPoints];
   double value[ContinentsBlock::kPoints], ddx[ContinentsBlock::kPoints], ddz[ContinentsBlock::kPoints];
@@ -174,7 +172,7 @@ void Erosion::prepare(const Continents& world, const ErosionRegion* regions, int
     // coarser gullies) and how deep the gullies are (from the land's own slope).
     const auto compute = [&](int count) {
       block.count = count;
-      world.sampleBlock(block, steeringOctaves(j), kept, path);
+      world.sampleBlock(block, steeringOctaves(j), nullptr, path, false);
       const int padded = (count + kernel.lanes - 1) / kernel.lanes * kernel.lanes;  // sampleBlock padded x and z
       double gx[ContinentsBlock::kPoints], gz[ContinentsBlock::kPoints];
       for (int m = 0; m < count; ++m) {
@@ -256,25 +254,28 @@ void Erosion::prepareGrid(const Continents& world, double x0, double z0, double 
   grid.owner = identity(world);
   int keep = same ? octaves : 0;  // the coarse octaves whose lattice points are the ones before
   // Each octave's lattice points around the grid: from the cell of its first point to the one past
-  // the cell of its last (a point blends its cell's four).
+  // the cell of its last (a point blends its cell's four), or to the last's own where it lies on
+  // the lattice (t = 0: it blends nothing past it).
   const double x1 = x0 + (n - 1) * step, z1 = z0 + (n - 1) * step;  // as the points are formed below
   ErosionRegion regions[kOctaves];
   for (int j = 0; j < octaves; ++j) {
     const double h = latticeSpacing(j), perH = 1.0 / h;
     std::int64_t a0, b0, a1, b1;
-    double t;
+    double t, tx1, tz1;
     latticeAxis(x0, perH, a0, t);
     latticeAxis(z0, perH, b0, t);
-    latticeAxis(x1, perH, a1, t);
-    latticeAxis(z1, perH, b1, t);
+    latticeAxis(x1, perH, a1, tx1);
+    latticeAxis(z1, perH, b1, tz1);
+    if (tx1 != 0.0) ++a1;
+    if (tz1 != 0.0) ++b1;
     ErosionGrid::Lattice& l = grid.lattice[j];
-    const int columns = static_cast<int>(a1 - a0 + 2), rows = static_cast<int>(b1 - b0 + 2);
+    const int columns = static_cast<int>(a1 - a0 + 1), rows = static_cast<int>(b1 - b0 + 1);
     if (j < keep && (l.firstX != a0 || l.firstZ != b0 || l.columns != columns || l.rows != rows)) keep = j;
     l.firstX = a0;
     l.firstZ = b0;
     l.columns = columns;
     l.rows = rows;
-    regions[j] = {static_cast<double>(a0) * h, static_cast<double>(b0) * h, static_cast<double>(a1 + 1) * h, static_cast<double>(b1 + 1) * h};
+    regions[j] = {static_cast<double>(a0) * h, static_cast<double>(b0) * h, static_cast<double>(a1) * h, static_cast<double>(b1) * h};
   }
   prepare(world, regions, octaves, grid.windows, block, path, memo, keep);
   // The filter at every lattice point, in whole lanes (the padding repeats the last point).
@@ -285,10 +286,16 @@ void Erosion::prepareGrid(const Continents& world, double x0, double z0, double 
     const std::size_t count = static_cast<std::size_t>(l.columns) * static_cast<std::size_t>(l.rows);
     const std::size_t padded = (count + lanes - 1) / lanes * lanes;
     for (auto* v : {&l.x, &l.z, &l.value, &l.ddx, &l.ddz}) v->resize(padded);
-    for (std::size_t i = 0; i < padded; ++i) {
-      const std::size_t at = std::min(i, count - 1);
-      l.x[i] = static_cast<double>(l.firstX + static_cast<std::int64_t>(at % static_cast<std::size_t>(l.columns))) * h;
-      l.z[i] = static_cast<double>(l.firstZ + static_cast<std::int64_t>(at / static_cast<std::size_t>(l.columns))) * h;
+    std::size_t i = 0;
+    for (int r = 0; r < l.rows; ++r) {
+      for (int c = 0; c < l.columns; ++c, ++i) {
+        l.x[i] = static_cast<double>(l.firstX + c) * h;
+        l.z[i] = static_cast<double>(l.firstZ + r) * h;
+      }
+    }
+    for (; i < padded; ++i) {
+      l.x[i] = l.x[count - 1];
+      l.z[i] = l.z[count - 1];
     }
     if (j == 0) l.surroundings.resize(padded);
     filter(j, grid.windows, l.x.data(), l.z.data(), static_cast<int>(padded),
@@ -305,12 +312,14 @@ void Erosion::octaveOnGrid(int j, ErosionGrid& grid, const ErosionSum* sums, int
   const std::size_t columnCount = static_cast<std::size_t>(n), padded = (columnCount + lanes - 1) / lanes * lanes;
   // Each grid column's blend weights along x, its place t and its lattice column (the padding
   // repeats the last); then row by row: the lattice columns' terms along z, and each point's blend
-  // of its two columns, in lanes.
+  // of its two columns, in lanes, to the sums. Where every column is a lattice column in order
+  // (the grid's step is the lattice's), a row on a lattice row is those points' own terms: what
+  // the blend gives there, without it.
   grid.basis.resize(padded * 9);
   grid.cell.resize(padded);
-  grid.row.resize(padded * 3);
   erosion_kernel::Blend row{{}, grid.basis.data() + 8 * padded, grid.cell.data(), nullptr, h, perH};
   for (int k = 0; k < 8; ++k) row.weight[k] = grid.basis.data() + k * padded;
+  bool latticeColumns = true;
   for (std::size_t c = 0; c < padded; ++c) {
     std::int64_t a;
     double t;
@@ -319,11 +328,13 @@ void Erosion::octaveOnGrid(int j, ErosionGrid& grid, const ErosionSum* sums, int
     const double w[9] = {b.a0, b.a1, b.b0, b.b1, b.da0, b.da1, b.db0, b.db1, t};
     for (std::size_t k = 0; k < 9; ++k) grid.basis[k * padded + c] = w[k];
     grid.cell[c] = static_cast<std::int32_t>(a - l.firstX);
+    if (c < columnCount && (t != 0.0 || grid.cell[c] != grid.cell[0] + static_cast<std::int32_t>(c))) latticeColumns = false;
   }
-  grid.columnTerms.resize(static_cast<std::size_t>(l.columns) * 4);
+  // One column past the lattice's last, for the right column of points on the last (weight 0).
+  grid.columnTerms.resize(static_cast<std::size_t>(l.columns + 1) * 4);
+  std::fill(grid.columnTerms.end() - 4, grid.columnTerms.end(), 0.0);
   double* columns = grid.columnTerms.data();
   row.columns = columns;
-  double *rowValue = grid.row.data(), *rowDdx = rowValue + padded, *rowDdz = rowDdx + padded;
   for (int r = 0; r < n; ++r) {
     std::int64_t b;
     double t;
@@ -331,28 +342,39 @@ void Erosion::octaveOnGrid(int j, ErosionGrid& grid, const ErosionSum* sums, int
     const Basis bz = hermite(t);
     const std::size_t row0 = static_cast<std::size_t>(b - l.firstZ) * static_cast<std::size_t>(l.columns);
     const std::size_t row1 = row0 + static_cast<std::size_t>(l.columns);
-    for (int a = 0; a < l.columns; ++a) store(columnTerms(l, row0 + a, row1 + a, t, bz, h, perH), columns + 4 * a);
-    kernel.blend(row, static_cast<int>(padded), rowValue, rowDdx, rowDdz);
     const std::size_t first = static_cast<std::size_t>(r) * columnCount;
-    for (int k = 0; k < sumCount; ++k) {
-      const ErosionSum& sum = sums[k];
-      const std::pair<double*, const double*> parts[3] = {{sum.value, rowValue}, {sum.ddx, rowDdx}, {sum.ddz, rowDdz}};
-      for (const auto& [to, from] : parts) {
-        if (to == nullptr) continue;
-        double* out = to + first;
-        if (add) {
-          for (std::size_t c = 0; c < columnCount; ++c) out[c] += from[c];
-        } else {
-          std::copy(from, from + columnCount, out);
-        }
+    const bool onLattice = latticeColumns && t == 0.0;
+    if (!onLattice) {
+      for (int a = 0; a < l.columns; ++a) store(columnTerms(l, row0 + a, row1 + a, t, bz, h, perH), columns + 4 * a);
+    }
+    for (int group = 0; group < sumCount; group += erosion_kernel::Rows::kMost) {
+      erosion_kernel::Rows to{};
+      to.count = std::min(sumCount - group, erosion_kernel::Rows::kMost);
+      to.add = add;
+      for (int k = 0; k < to.count; ++k) {
+        const ErosionSum& sum = sums[group + k];
+        to.value[k] = sum.value + first;
+        to.ddx[k] = sum.ddx == nullptr ? nullptr : sum.ddx + first;
+        to.ddz[k] = sum.ddz == nullptr ? nullptr : sum.ddz + first;
+      }
+      if (onLattice) {
+        const std::size_t at = row0 + static_cast<std::size_t>(grid.cell[0]);
+        kernel.onLattice(l.value.data() + at, l.ddx.data() + at, l.ddz.data() + at, n, to);
+      } else {
+        kernel.blend(row, n, to);
       }
     }
     if (surroundings != nullptr) {
+      // The lattice's land, blended as the heights' values (0 for a neighbour past the lattice's
+      // end: its weight is 0).
       const double* s = l.surroundings.data();
+      const std::size_t rowCount = static_cast<std::size_t>(l.columns) * static_cast<std::size_t>(l.rows);
+      const auto at = [&](std::size_t k, int column) { return column < l.columns && k < rowCount ? s[k] : 0.0; };
       for (std::size_t c = 0; c < columnCount; ++c) {
-        const std::size_t left = row0 + static_cast<std::size_t>(grid.cell[c]), right = left + 1;
-        surroundings[first + c] = (s[left] * bz.a0 + s[left + l.columns] * bz.a1) * row.weight[0][c] +
-                                  (s[right] * bz.a0 + s[right + l.columns] * bz.a1) * row.weight[1][c];
+        const int column = grid.cell[c];
+        const std::size_t left = row0 + static_cast<std::size_t>(column), right = left + 1;
+        surroundings[first + c] = (s[left] * bz.a0 + at(left + l.columns, column) * bz.a1) * row.weight[0][c] +
+                                  (at(right, column + 1) * bz.a0 + at(right + l.columns, column + 1) * bz.a1) * row.weight[1][c];
       }
     }
   }

@@ -119,7 +119,6 @@ struct ErosionGrid {
   std::vector<double> basis;        // each grid column's blend weights along x and its place t: 9 arrays
   std::vector<std::int32_t> cell;   // its lattice column, from the lattice's first
   std::vector<double> columnTerms;  // a row's terms of each lattice column, 4 each
-  std::vector<double> row;          // a row's octave: heights, d/dx, d/dz (n each, padded to whole lanes)
 };
 
 // Where octaveOnGrid puts an octave's share, row-major: heights and, where not null, gradients.
@@ -172,7 +171,7 @@ class Erosion {
   // where their lattice points are the same).
   void prepareGrid(const Continents& world, double x0, double z0, double step, int n, int octaves, ErosionGrid& grid,
                    ContinentsBlock& block, SimdPath path, ErosionCorners* memo = nullptr) const;
-  // Octave j at the grid's points, added to each of `sums` (`add`) or written to the one; and where
+  // Octave j at the grid's points, added to each of `sums` (`add`) or written to them; and where
   // `surroundings` is not null, octave 0's land around each point (blended from the lattice's,
   // for the colours).
   void octaveOnGrid(int j, ErosionGrid& grid, const ErosionSum* sums, int sumCount, bool add, double* surroundings) const;

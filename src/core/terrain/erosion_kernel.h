@@ -54,4 +54,15 @@ struct Blend {
   double h, perH;
 };
 
+// Where a row of points' octave goes: to each of `count` targets, its value row and, where not
+// null, its d/dx and d/dz rows, added to what they hold (`add`) or written there.
+struct Rows {
+  static constexpr int kMost = 4;
+  double* value[kMost];
+  double* ddx[kMost];
+  double* ddz[kMost];
+  int count;
+  bool add;
+};
+
 }  // namespace sky::erosion_kernel

@@ -130,10 +130,39 @@ void erodeOctave(const Terms& o, const double* xs, const double* zs, int count, 
   }
 }
 
-// Erosion::octaveOnGrid's row: each point's two columns (a and a + 1) blended along x, or on
-// its column (t = 0) that column's terms; `count` a multiple of L::kDoubles.
+// A row's octave to its targets (Rows): lanes i.. of value, ddx and ddz, `live` of them (the
+// rest are the padding past the row's end, not written).
 template <class L>
-void blendLanes(const Blend& b, int count, double* value, double* ddx, double* ddz) {
+void putRow(const Rows& to, int i, int live, typename L::D value, typename L::D ddx, typename L::D ddz) {
+  using D = typename L::D;
+  const D parts[3] = {value, ddx, ddz};
+  double* const* rows[3] = {to.value, to.ddx, to.ddz};
+  if (live == L::kDoubles) {
+    for (int k = 0; k < to.count; ++k) {
+      for (int p = 0; p < 3; ++p) {
+        double* out = rows[p][k];
+        if (out == nullptr) continue;
+        L::store(out + i, to.add ? L::load(out + i) + parts[p] : parts[p]);
+      }
+    }
+    return;
+  }
+  double lanes[3][L::kDoubles];
+  for (int p = 0; p < 3; ++p) L::store(lanes[p], parts[p]);
+  for (int k = 0; k < to.count; ++k) {
+    for (int p = 0; p < 3; ++p) {
+      double* out = rows[p][k];
+      if (out == nullptr) continue;
+      for (int m = 0; m < live; ++m) out[i + m] = to.add ? out[i + m] + lanes[p][m] : lanes[p][m];
+    }
+  }
+}
+
+// Erosion::octaveOnGrid's row of `count` points: each point's two columns (a and a + 1) blended
+// along x, or on its column (t = 0) that column's terms, to `to`; the Blend's arrays padded to
+// whole lanes.
+template <class L>
+void blendLanes(const Blend& b, int count, const Rows& to) {
   using D = typename L::D;
   const D zero = L::set(0.0), h = L::set(b.h), perH = L::set(b.perH);
   for (int i = 0; i < count; i += L::kDoubles) {
@@ -143,9 +172,26 @@ void blendLanes(const Blend& b, int count, double* value, double* ddx, double* d
     const D a0 = L::load(b.weight[0] + i), a1 = L::load(b.weight[1] + i), b0 = L::load(b.weight[2] + i), b1 = L::load(b.weight[3] + i);
     const D da0 = L::load(b.weight[4] + i), da1 = L::load(b.weight[5] + i), db0 = L::load(b.weight[6] + i), db1 = L::load(b.weight[7] + i);
     const auto onColumn = L::equal(L::load(b.place + i), zero);
-    L::store(value + i, L::select(onColumn, lv, lv * a0 + rv * a1 + h * (lgx * b0 + rgx * b1)));
-    L::store(ddx + i, L::select(onColumn, lgx, (lv * da0 + rv * da1) * perH + (lgx * db0 + rgx * db1)));
-    L::store(ddz + i, L::select(onColumn, lvz, lvz * a0 + rvz * a1 + h * (lgxz * b0 + rgxz * b1)));
+    putRow<L>(to, i, count - i < L::kDoubles ? count - i : L::kDoubles,
+              L::select(onColumn, lv, lv * a0 + rv * a1 + h * (lgx * b0 + rgx * b1)),
+              L::select(onColumn, lgx, (lv * da0 + rv * da1) * perH + (lgx * db0 + rgx * db1)),
+              L::select(onColumn, lvz, lvz * a0 + rvz * a1 + h * (lgxz * b0 + rgxz * b1)));
+  }
+}
+
+// A row whose points are all lattice points, in order: their values and gradients to `to`.
+template <class L>
+void onLatticeLanes(const double* value, const double* ddx, const double* ddz, int count, const Rows& to) {
+  int i = 0;
+  for (; i + L::kDoubles <= count; i += L::kDoubles) putRow<L>(to, i, L::kDoubles, L::load(value + i), L::load(ddx + i), L::load(ddz + i));
+  for (; i < count; ++i) {
+    for (int k = 0; k < to.count; ++k) {
+      const double parts[3] = {value[i], ddx[i], ddz[i]};
+      double* const rows[3] = {to.value[k], to.ddx[k], to.ddz[k]};
+      for (int p = 0; p < 3; ++p) {
+        if (rows[p] != nullptr) rows[p][i] = to.add ? rows[p][i] + parts[p] : parts[p];
+      }
+    }
   }
 }
 

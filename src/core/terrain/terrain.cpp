@@ -345,18 +345,30 @@ void Terrain::erodeContinentsTile(const glm::dvec3& origin, double step, int n, 
   std::vector<double>& crease = s.erosionCrease;
   crease.assign(count, 0.0);
   if (octaves == 0) std::copy(s.tintValue.begin(), s.tintValue.begin() + static_cast<std::ptrdiff_t>(count), s.erosionSurroundings.begin());
+  // Where the next level's land is the level's (the same land octaves: level 0's), its heights
+  // are the level's after its first `coarser` erosion octaves, the same additions in the same
+  // order: copied then rather than summed again.
+  const bool coarseIsPartial = Erosion::landOctaves(detail) == Erosion::landOctaves(Continents::detailOctavesAt(level + 1));
+  const auto copyCoarse = [&] {
+    const auto n = static_cast<std::ptrdiff_t>(count);
+    std::copy(s.value.begin(), s.value.begin() + n, s.coarseValue.begin());
+    std::copy(s.ddx.begin(), s.ddx.begin() + n, s.coarseDdx.begin());
+    std::copy(s.ddz.begin(), s.ddz.begin() + n, s.coarseDdz.begin());
+  };
   // Each height gets its own level's octaves, in order (Erosion::sample).
   for (int j = 0; j < octaves; ++j) {
+    if (coarseIsPartial && j == coarser) copyCoarse();
     // Added to the level's heights, the next level's (j < coarser) and the colours' (j < tint).
     ErosionSum sums[4] = {{s.value.data(), s.ddx.data(), s.ddz.data()}};
     int sumCount = 1;
-    if (j < coarser) sums[sumCount++] = {s.coarseValue.data(), s.coarseDdx.data(), s.coarseDdz.data()};
+    if (j < coarser && !coarseIsPartial) sums[sumCount++] = {s.coarseValue.data(), s.coarseDdx.data(), s.coarseDdz.data()};
     if (j < tint) {
       sums[sumCount++] = {s.tintValue.data(), s.tintDdx.data(), s.tintDdz.data()};
       sums[sumCount++] = {crease.data(), nullptr, nullptr};
     }
     erosion_.octaveOnGrid(j, s.erosionGrid, sums, sumCount, true, j == 0 ? s.erosionSurroundings.data() : nullptr);
   }
+  if (coarseIsPartial && coarser >= octaves) copyCoarse();
   s.sediment.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
     s.crease[i] = static_cast<float>(Erosion::colourCrease(crease[i], tint));
