@@ -27,17 +27,21 @@ EM_JS(void, sky_js_first_frame, (), {
   if (Module['skyscapeFirstFrame']) Module['skyscapeFirstFrame']();
 });
 // localStorage may be missing or throw (private modes, sandboxed frames): then nothing persists.
-EM_JS(char*, sky_js_load_settings, (), {
+// The texts go with their lengths, so a NUL in them (a line the settings keep) is text, not its end.
+EM_JS(char*, sky_js_load_settings, (int* length), {
   let text = null;
   try { text = window.localStorage.getItem('skyscape.settings'); } catch (e) {}
   if (!text) return 0;
   const size = lengthBytesUTF8(text) + 1;
   const ptr = _malloc(size);
   stringToUTF8(text, ptr, size);
+  HEAP32[length >> 2] = size - 1;
   return ptr;
 });
-EM_JS(int, sky_js_store_settings, (const char* text), {
-  try { window.localStorage.setItem('skyscape.settings', UTF8ToString(text)); return 1; } catch (e) { return 0; }
+EM_JS(int, sky_js_store_settings, (const char* text, int length), {
+  // slice, not subarray: the threaded page's memory is shared, which TextDecoder does not read.
+  const s = new TextDecoder().decode(HEAPU8.slice(text, text + length));
+  try { window.localStorage.setItem('skyscape.settings', s); return 1; } catch (e) { return 0; }
 });
 EM_JS(void, sky_js_download_png, (const char* name, int width, int height, const unsigned char* rgba), {
   // Rows arrive bottom-up from glReadPixels: flip into a canvas, then download it as a PNG.
@@ -228,14 +232,15 @@ class WebHost final : public Host {
   void firstFrameShown() override { sky_js_first_frame(); }
 
   std::string loadSettings(const std::string&) override {
-    char* text = sky_js_load_settings();
+    int length = 0;
+    char* text = sky_js_load_settings(&length);
     if (!text) return {};
-    std::string out(text);
+    std::string out(text, static_cast<std::size_t>(length));
     std::free(text);
     return out;
   }
   bool storeSettings(const std::string&, const std::string& text, std::string& error) override {
-    if (sky_js_store_settings(text.c_str())) return true;
+    if (sky_js_store_settings(text.data(), static_cast<int>(text.size()))) return true;
     error = "this browser does not let the page keep settings (localStorage is unavailable or full)";
     return false;
   }

@@ -1150,6 +1150,38 @@ test('air-checkbox: the HUD\'s air checkbox switches to the fog, and the choice 
 });
 const AIR_CHECKBOX = { x: 27, y: 546 };  // its box, below "Ground detail" (the default aero flight shows its assist's line above)
 
+// A saved setting that begins with a NUL (a line the page cannot read) is named in a warning, as
+// the desktop's settings.ini's is, and kept through a save with the rest: the texts go between the
+// page and the program whole, NULs and all.
+test('saved-nul: a saved line beginning with a NUL is warned of and kept through a save', async (t) => {
+  const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await expectRunning(page, timeoutMs);
+  await page.evaluate(() => localStorage.setItem('skyscape.settings', '\u0000note\ntime=9\n'));
+  await page.reload();
+  await expectRunning(page, timeoutMs);
+  const banner = page.locator('#warning');
+  await banner.waitFor({ state: 'visible', timeout: timeoutMs });
+  const text = await banner.innerText();
+  t.note(`banner: ${JSON.stringify(text)}`);
+  assert.match(text, /settings line 1/, 'the warning does not name the line');
+  assert.match(text, /\\x00note/, 'the warning does not show the NUL');
+  const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
+  const read = await frame(2);
+  assert.equal(read.timeOfDay, 9, 'the line after the NUL was not read');
+
+  await page.mouse.click(60, 231);  // the "Settings" header opens the panel
+  await frame(3);
+  await page.mouse.click(AIR_CHECKBOX.x, AIR_CHECKBOX.y);  // a change, which saves
+  assert.equal((await frame(3)).air, 'fog', 'the checkbox did not switch the air');
+  const stored = await page.evaluate(() => localStorage.getItem('skyscape.settings'));
+  t.note(`stored: ${JSON.stringify(stored)}`);
+  assert.ok((stored ?? '').startsWith('\u0000note\n'), 'the save dropped the line with the NUL');
+  assert.match(stored ?? '', /^air=fog$/m, 'the change was not saved');
+  assert.match(stored ?? '', /^time=9$/m, 'the save dropped the time');
+  assertNoErrors(errors);
+});
+
 runSuite({
   suite: 'page',
   script: 'page_test',
