@@ -117,11 +117,13 @@ class WebWindow final : public GlfwWindow {
                                       });
     emscripten_set_webglcontextlost_callback("#canvas", nullptr, false,
                                              [](int, const void*, void*) -> EM_BOOL {
+                                               gWindow->contextLost_ = true;
                                                gWindow->push({InputEvent::Type::ContextLost});
                                                return EM_TRUE;  // preventDefault: allows a restore
                                              });
     emscripten_set_webglcontextrestored_callback("#canvas", nullptr, false,
                                                  [](int, const void*, void*) -> EM_BOOL {
+                                                   gWindow->contextLost_ = false;
                                                    gWindow->push({InputEvent::Type::ContextRestored});
                                                    return EM_FALSE;
                                                  });
@@ -143,8 +145,10 @@ class WebWindow final : public GlfwWindow {
     // GLFW's window is never resized: this Emscripten's glfwSetWindowSize asks the browser for
     // fullscreen when the size equals the screen's and leaves it otherwise, which a browser
     // refuses outside a user gesture (and which undid the page's own fullscreen). The canvas is
-    // sized here, and ImGui is told its size in imguiNewFrame.
-    if (resizePending_) {
+    // sized here, and ImGui is told its size in imguiNewFrame. Not while the context is lost:
+    // the threaded glue's resize reads the lost context's viewport (null), so it waits for the
+    // restore.
+    if (resizePending_ && !contextLost_) {
       resizePending_ = false;
       fitCanvas();
     }
@@ -203,6 +207,7 @@ class WebWindow final : public GlfwWindow {
   glm::ivec2 size_{1, 1};
   float ratio_ = 1.0f;
   bool resizePending_ = false;
+  bool contextLost_ = false;
   bool captured_ = false;
   glm::dvec2 mouse_{0.0};
   GamepadState touch_;

@@ -604,6 +604,32 @@ test('context-loss: a lost WebGL context pauses the scene with a notice, and it 
   assertNoErrors(errors);
 });
 
+// The page resized while its context is lost (the threaded build's glue read the lost context's
+// viewport and stopped the page) waits for the restore, and fits the new size then.
+test('resize-lost: a page resized while its WebGL context is lost fits its new size once restored', async (t) => {
+  const { page, errors } = await t.open({ options: { viewport: { width: 320, height: 180 } } });
+  await page.goto(`${url}?${NEAR}`);
+  await expectRunning(page, timeoutMs);
+  await waitForFrames(page, 3, timeoutMs);
+  await page.evaluate(() => {
+    window.loseContext = document.getElementById('canvas').getContext('webgl2').getExtension('WEBGL_lose_context');
+    window.loseContext.loseContext();
+  });
+  await page.locator('#context-lost').waitFor({ state: 'visible', timeout: timeoutMs });
+  await page.setViewportSize({ width: 640, height: 360 });
+  await animationFrames(page, 20);
+  assert.equal(await page.evaluate(() => document.body.dataset.state), 'running', 'a resize without a context stopped the page');
+  const frames = (await stats(page)).frames;
+  await page.evaluate(() => window.loseContext.restoreContext());
+  await page.locator('#context-lost').waitFor({ state: 'hidden', timeout: timeoutMs });
+  const after = await waitForFrames(page, frames + 5, timeoutMs);
+  const canvas = await page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
+  t.note(`restored: ${after.width}x${after.height} (canvas ${canvas[0]}x${canvas[1]}), threaded ${await page.evaluate(() => self.crossOriginIsolated)}`);
+  assert.deepEqual(canvas, [640, 360], 'the canvas does not fit the page resized while lost');
+  assert.equal(after.width, 640, 'the program draws at the old size');
+  assertNoErrors(errors);
+});
+
 test('abort: a runtime abort shows the error overlay with the message', async (t) => {
   const { page } = await t.open({ options: SMALL });
   await page.goto(`${url}?${NEAR}`);
