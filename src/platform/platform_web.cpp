@@ -283,7 +283,8 @@ Platform createPlatform() { return {std::make_unique<WebWindow>(), std::make_uni
 
 }  // namespace sky
 
-// The page's touch controls: stick (-1..1, y up = nose up), throttle slider 0..1 (< 0: not yet
+// The page's touch controls: stick (-1..1, y up = nose up; the knob where the finger is, the
+// command its stickResponse), throttle slider 0..1 (< 0: not yet
 // used, the lever stays where the keys or the start put it); active = 0 releases.
 extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stickY, float throttle, int active) {
   if (!sky::gWindow) return;
@@ -292,6 +293,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_touch(float stickX, float stic
   if (t.connected) {
     t.leftX = std::clamp(stickX, -1.0f, 1.0f);
     t.leftY = std::clamp(stickY, -1.0f, 1.0f);
+    sky::stickResponse(t.leftX, t.leftY);  // the finger's travel, dead-zoned and curved
     t.rightTrigger = std::clamp(throttle, 0.0f, 1.0f);  // classic: the slider is the thrust
     t.lever = throttle < 0.0f ? -1.0f : t.rightTrigger;  // aero: it is the lever
   }

@@ -537,6 +537,39 @@ test('touch: on a touch screen a stick steers pitch and roll and a slider sets t
   assertNoErrors(errors);
 });
 
+// The phone's repro: a modest drag (40 x 30 px down-left on a 390 x 844 screen) held for 2 s had
+// the plane inverted at 136 degrees of bank; the stick's response curve makes it a modest bank,
+// and letting go the assist rolls the wings back to level.
+test('phone-stick: a modest drag on a phone is a modest bank, and letting go levels the wings', async (t) => {
+  const { page, errors } = await t.open({
+    options: { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true },
+  });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=0,2500,0`);  // high above any ground
+  await expectRunning(page, timeoutMs);
+  await page.locator('#stick').waitFor({ state: 'visible', timeout: timeoutMs });
+  const cdp = await page.context().newCDPSession(page);
+  const stick = await page.locator('#stick').boundingBox();
+  const centre = { x: stick.x + stick.width / 2, y: stick.y + stick.height / 2 };
+  const finger = (type, x, y) => cdp.send('Input.dispatchTouchEvent',
+    { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
+  const start = await waitForSimTime(page, 0.2, timeoutMs);
+  await finger('touchStart', centre.x, centre.y);
+  await finger('touchMove', centre.x - 20, centre.y + 15);
+  await finger('touchMove', centre.x - 40, centre.y + 30);
+  const held = await waitForSimTime(page, 2.0, timeoutMs, start);
+  t.note(`after 2 s of the drag (stick ${stick.width} px): roll ${held.rollDeg.toFixed(1)}, pitch ${held.pitchDeg.toFixed(1)} deg`);
+  assert.ok(held.rollDeg < -10, `the drag did not bank the plane left: ${held.rollDeg}`);
+  // Without the curve the same drag banks it 84 degrees here (in the thinner air of 2.5 km; 136 at
+  // the default start), with it 49.
+  assert.ok(held.rollDeg > -70, `a modest drag rolled the plane past 70 degrees: ${held.rollDeg}`);
+  await finger('touchEnd');
+  const level = await waitForSimTime(page, 5.0, timeoutMs, held);
+  t.note(`5 s after letting go: roll ${level.rollDeg.toFixed(1)}, pitch ${level.pitchDeg.toFixed(1)} deg`);
+  assert.ok(Math.abs(level.rollDeg) < 10, `the assist did not level the wings: ${level.rollDeg}`);
+  assert.ok(!level.crashed, 'it crashed');
+  assertNoErrors(errors);
+});
+
 test('drawing-buffer: the drawing buffer is CSS size x devicePixelRatio and follows window resizes', async (t) => {
   const { page, errors } = await t.open({
     options: { viewport: { width: 800, height: 600 }, deviceScaleFactor: 2 },

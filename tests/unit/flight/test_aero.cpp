@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/flight/flight_model.h"
 
@@ -170,6 +171,29 @@ TEST(AeroModel, AReleasedStickLevelsTheWingsWithTheAssist) {
     } else {
       EXPECT_GT(std::abs(degrees(m.roll())), 25.0) << "without the assist the bank stays";
     }
+  }
+}
+
+// From any bank the stick left it in (the phone's repro: a held drag down-left rolled the plane
+// past inverted, nose low), letting go rolls the wings back to level with the assist.
+TEST(AeroModel, AReleasedStickLevelsTheWingsFromAnyBank) {
+  for (const double bank : {100.0, 136.0, 170.0}) {
+    FlightModel m(aero());
+    m.reset({0.0, 3000.0, 0.0}, 0.0);
+    FlightInput drag;
+    drag.roll = -0.67;
+    drag.pitch = -0.5;
+    double seconds = 0.0;
+    while (degrees(-m.roll()) < bank && seconds < 10.0) {
+      fly(m, drag, kStep);
+      seconds += kStep;
+    }
+    ASSERT_GE(degrees(-m.roll()), bank) << "the drag did not roll the plane that far";
+    fly(m, {}, 8.0);
+    std::printf("bank %.0f deg after %.2f s of the drag: 8 s after letting go roll %.1f, pitch %.1f deg\n", bank, seconds,
+                degrees(m.roll()), degrees(m.pitch()));
+    EXPECT_LT(std::abs(degrees(m.roll())), 10.0) << "from " << bank << " degrees of bank";
+    EXPECT_GT(m.state().position.y, 1000.0) << "it fell out of the sky on the way";
   }
 }
 

@@ -1,11 +1,14 @@
 // The key bindings: one table for the controls, the app and the help overlay.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "core/input/bindings.h"
 #include "core/input/controls.h"
+#include "core/input/gamepad.h"
 
 namespace sky {
 namespace {
@@ -62,6 +65,31 @@ TEST(Bindings, ControlsSteerByTheTable) {
 }
 
 // The page's throttle slider is a lever position (for aero) besides a trigger (for classic).
+// The touch stick's response: a resting thumb commands nothing, a modest drag a modest share
+// (the phone's repro, 40 x 30 px of a 68 px reach, had been 0.59 of full roll), the rim all of
+// it, the direction kept, and more travel always more command.
+TEST(Bindings, TheTouchStickIsDeadZonedAndGentleNearTheCentre) {
+  const auto shaped = [](float x, float y) {
+    stickResponse(x, y);
+    return std::pair{x, y};
+  };
+  EXPECT_EQ(shaped(0.06f, -0.05f), (std::pair{0.0f, 0.0f})) << "a resting thumb steers";
+  const auto [rx, ry] = shaped(-40.0f / 68.0f, -30.0f / 68.0f);
+  EXPECT_LT(std::abs(rx), 0.4f) << "a modest drag is most of the roll";
+  EXPECT_GT(std::abs(rx), 0.2f) << "a modest drag does too little";
+  EXPECT_NEAR(ry / rx, 30.0f / 40.0f, 1e-5f) << "the direction changed";
+  const auto [fx, fy] = shaped(0.0f, 1.0f);
+  EXPECT_FLOAT_EQ(fy, 1.0f) << "the rim is not full";
+  EXPECT_EQ(fx, 0.0f);
+  float last = 0.0f;
+  for (int i = 0; i <= 100; ++i) {
+    const float v = shaped(i / 100.0f, 0.0f).first;
+    EXPECT_GE(v, last) << "at " << i / 100.0;
+    last = v;
+  }
+  EXPECT_EQ(shaped(NAN, 0.0f), (std::pair{0.0f, 0.0f}));
+}
+
 TEST(Bindings, ASliderPutsTheLeverWhereItIs) {
   Controls c;
   GamepadState slider;
