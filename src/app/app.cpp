@@ -238,9 +238,8 @@ bool App::frame() {
   if (running && !sim_.paused() && window_.mouseCaptured()) sim_.addMouse(moved, settings_.mouseSensitivity / 1000.0, settings_.invertPitch);
   const bool realTime = settings_.fixedDt <= 0.0;
   const int repairs = sim_.repairs();
-  for (const Action a : sim_.advance(running ? (realTime ? realDt : settings_.fixedDt) : 0.0, realTime, window_.gamepad())) {
-    act(a);
-  }
+  for (const Action a : sim_.advance(running ? (realTime ? realDt : settings_.fixedDt) : 0.0, realTime, window_.gamepad())) act(a);
+  for (const ScriptEvent& set : sim_.takeSettings()) applyHud(scriptedSetting(set, settings_));  // a script's set lines
   if (sim_.repairs() != repairs) say("The flight's numbers went wrong: started again above the ground");
   sound_.hear(sim_, sim_.paused() || hidden_, settings_.volume);
   if (contextLost_) return true;  // paused until the browser restores the context

@@ -283,4 +283,17 @@ void drawCockpitInstruments(const CockpitInstruments& in, bool stallWarning, flo
   }
 }
 
+HudActions scriptedSetting(const ScriptEvent& set, Settings& settings) {
+  const ParsedSettings p = setSetting(set.option, set.text, settings);  // checked when the script was read
+  if (!p.ok()) return {};
+  const Settings& s = p.settings;
+  HudActions a;
+  a.regenerate = s.seed != settings.seed;
+  a.viewChanged = s.viewDistance != settings.viewDistance || s.lod != settings.lod;
+  a.fogChanged = s.fogStart != settings.fogStart || s.fogEnd != settings.fogEnd;
+  a.timeChanged = s.timeOfDay != settings.timeOfDay || s.air != settings.air;
+  settings = s;  // the world, the trees and the flight model the app compares for itself
+  return a;
+}
+
 }  // namespace sky

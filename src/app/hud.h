@@ -5,6 +5,7 @@
 
 #include "core/config/settings.h"
 #include "core/flight/flight_instruments.h"
+#include "core/input/input_script.h"
 #include "core/report/frame_report.h"
 #include "platform/platform.h"
 
@@ -45,6 +46,10 @@ struct HudActions {
 };
 
 HudActions drawHud(const FrameReport& report, Settings& settings, HudState& state, float uiScale);
+
+// A script's `set` line (Simulation::takeSettings) applied to `settings` as the panel's change of
+// the same option would be, and what the app must do for it; nothing is saved for it alone.
+HudActions scriptedSetting(const ScriptEvent& set, Settings& settings);
 
 // The cockpit view's horizon, pitch ladder and flight-path marker, behind the HUD's windows.
 void drawCockpitInstruments(const CockpitInstruments& instruments, bool stallWarning, float uiScale);

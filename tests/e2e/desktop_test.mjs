@@ -309,6 +309,28 @@ test('fixed-dt: --dt 1 simulates a second a frame, and a scripted run repeats ex
   assert.ok(a.speed > 56 && Math.abs(a.headingDeg - 30) > 5, 'the script did not take effect');
 });
 
+// A script's set lines change what the settings panel would, at their simulated time: a new
+// world (the seed, then the original terrain, whose trees auto turns off), the air and the hour;
+// a bad one is an error naming its line.
+test('script-set: a script\'s set lines switch the world, the air and the time mid-flight', async (t) => {
+  const script = path.join(t.out, 'set.txt');
+  fs.writeFileSync(script, '0.5 set seed 7\n0.5 set air fog\n1.0 set time 6\n1.0 set terrain classic\n1.5 set view 2048\n');
+  const args = [...SMALL, '--hud', 'off', '--pos', '0,900,0', '--dt', '0.05', '--script', script];
+  const before = await runFrames(t, 'set-before', args, 8);  // 0.4 s: none of them yet
+  const after = await runFrames(t, 'set-after', args, 40);
+  const shown = (s) => `seed ${s.seed}, ${s.terrain}, air ${s.air}, ${s.timeOfDay} h, trees ${s.trees}, ${s.tiles} tiles`;
+  t.note(`at 0.4 s: ${shown(before)}; at 2 s: ${shown(after)}`);
+  assert.deepEqual([before.seed, before.terrain, before.air, before.timeOfDay], [1, 'continents', 'scattering', 15.5]);
+  assert.deepEqual([after.seed, after.terrain, after.air, after.timeOfDay], [7, 'classic', 'fog', 6]);
+  assert.equal(after.trees, 'off', 'the original terrain kept its trees');
+  assert.ok(after.tiles > 0 && !after.crashed, 'the new world has no ground');
+  fs.writeFileSync(script, '0 set seed 7\n1 set frames 3\n');
+  const bad = await t.run([...SMALL, '--frames', '2', '--script', script]);
+  expectExit(bad, 2, 'set-bad');
+  t.note(`bad set: ${firstLine(bad.stderr)}`);
+  assert.match(bad.stderr, /line 2: unknown setting 'frames'/);
+});
+
 // F12 saves a dated PNG in the user's pictures folder (here a private HOME), pressed by a script.
 test('f12: F12 saves the frame as a dated PNG in the pictures folder', async (t) => {
   const home = path.join(t.out, 'home');

@@ -483,6 +483,20 @@ bool usesSavedSettings(const Settings& s) {
   return (s.frames == 0 && s.exportHeightmapPath.empty()) || !s.settingsPath.empty();
 }
 
+ParsedSettings setSetting(const std::string& name, const std::string& value, const Settings& base) {
+  for (const Option& o : options()) {
+    if (name == o.name && (o.flags & kPersisted) != 0) return parseSettings({"--" + name + "=" + value}, ParseMode::Strict, base);
+  }
+  ParsedSettings out;
+  out.settings = base;
+  out.error = "unknown setting " + quote(name) + " (expected one the settings panel has:";
+  for (const Option& o : options()) {
+    if ((o.flags & kPersisted) != 0) out.error += std::string(" ") + o.name;
+  }
+  out.error += ")";
+  return out;
+}
+
 std::string settingsUsage() {
   const Settings defaults;
   std::string s = "usage: skyscape [options]\n";

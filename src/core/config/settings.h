@@ -94,6 +94,10 @@ enum class ParseMode { Strict, Lenient };
 // Parses `--name value` or `--name=value` arguments (argv without the program name) over `base`.
 ParsedSettings parseSettings(const std::vector<std::string>& args, ParseMode mode, const Settings& base = {});
 
+// One of the persisted options (the panel's) set to `value` over `base`, strictly, as a script's
+// `set` asks: the error names an option that is not one of them, or what is wrong with the value.
+ParsedSettings setSetting(const std::string& name, const std::string& value, const Settings& base);
+
 // Persistence: the persisted options as `name=value` lines (the flag names). Reading is
 // lenient: an unknown, unreadable or out-of-range line is a warning and that setting keeps
 // its value from `base`.

@@ -1,5 +1,6 @@
 #include "core/input/input_script.h"
 
+#include "core/config/settings.h"
 #include "core/input/keys.h"
 #include "core/io/number_text.h"
 #include "core/io/quote.h"
@@ -81,8 +82,15 @@ std::string parseEvent(const std::vector<std::string_view>& words, double previo
       return "axis value " + shortestNumberText(event.value) + " is outside [-1, 1]";
     }
     expectedWords = 4;
+  } else if (command == "set") {
+    event.kind = ScriptEvent::Set;
+    if (words.size() < 4) return "'set' needs an option and a value";
+    event.option = lower(words[2]);
+    event.text = std::string(words[3]);
+    if (const ParsedSettings p = setSetting(event.option, event.text, Settings{}); !p.ok()) return p.error;
+    expectedWords = 4;
   } else {
-    return "unknown command " + quoted(words[1]) + " (expected press, release or axis)";
+    return "unknown command " + quoted(words[1]) + " (expected press, release, axis or set)";
   }
   if (words.size() > expectedWords) {
     return "unexpected " + quoted(words[expectedWords]) + " at the end of the line";

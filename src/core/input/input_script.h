@@ -3,6 +3,7 @@
 //     TIME press KEY          e.g.  0.5 press W
 //     TIME release KEY              3   release w
 //     TIME axis NAME VALUE          1.2 axis roll -0.5
+//     TIME set OPTION VALUE         20  set seed 7   (a settings panel's option, as its flag takes it)
 // TIME is in seconds, >= 0, never smaller than the line before. Words are case-insensitive;
 // KEY is a key name of core/input/keys.h (W A S D Q E R C P H M SHIFT SPACE UP DOWN LEFT RIGHT
 // ESCAPE F1 F11 F12; what each does is core/input/bindings.cpp); NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1].
@@ -22,12 +23,13 @@ namespace sky {
 enum class ScriptAxis { Pitch, Roll, Yaw, Throttle };
 
 struct ScriptEvent {
-  enum Kind { Press, Release, Axis };
+  enum Kind { Press, Release, Axis, Set };
   double time = 0.0;  // seconds from the start of the script
   Kind kind = Press;
   Key key = Key::Unknown;             // Press and Release
   ScriptAxis axis = ScriptAxis::Pitch;  // Axis
   double value = 0.0;                 // Axis: in [-1, 1]
+  std::string option, text;           // Set: the option's name and its value, as the flag takes it
 };
 
 struct ScriptParseResult {

@@ -83,6 +83,7 @@ std::vector<Action> Simulation::advance(double seconds, bool realTime, const Gam
         if (const Action a = press(e.key, InputSource::Script); a != Action::None) actions.push_back(a);
         break;
       case ScriptEvent::Release: release(e.key, InputSource::Script); break;
+      case ScriptEvent::Set: settings_.push_back(e); break;
     }
   };
   if (script_) script_->advanceTo(time_, deliver);  // what is due now, even with no step to run

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -72,6 +73,9 @@ class Simulation {
   // fixed step (a scripted P stops the steps there). Returns the app's actions that the script
   // pressed on the way, in order. `seconds` = 0 or paused: nothing moves.
   std::vector<Action> advance(double seconds, bool realTime, const GamepadState& pad);
+  // The settings a script's `set` lines asked for since the last call, in order (the app
+  // applies them as the settings panel's changes).
+  std::vector<ScriptEvent> takeSettings() { return std::exchange(settings_, {}); }
 
   const FlightModel& flight() const { return flight_; }
   const ChaseCamera& chase() const { return chase_; }
@@ -94,6 +98,7 @@ class Simulation {
   ChaseCamera chase_;
   std::optional<ScriptPlayer> script_;
   FlightInput scriptedAxes_;
+  std::vector<ScriptEvent> settings_;  // set lines delivered, for takeSettings
   long long steps_ = 0;
   double time_ = 0.0;
   bool paused_ = false;

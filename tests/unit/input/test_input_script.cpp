@@ -41,6 +41,24 @@ TEST(InputScript, ParsesEveryKindWithCommentsAndBlankLines) {
   EXPECT_DOUBLE_EQ(result.events[6].time, 3.0);
 }
 
+// `set` takes a settings panel's option as its flag would, and only those: not the files, not
+// the run's length.
+TEST(InputScript, SetTakesAPanelsOptionAsItsFlag) {
+  const ScriptParseResult r = parseInputScript("0 set seed 7\n2.5 SET View 4096\n3 set air fog\n");
+  ASSERT_TRUE(r.ok()) << r.error;
+  ASSERT_EQ(r.events.size(), 3u);
+  EXPECT_EQ(r.events[0].kind, ScriptEvent::Set);
+  EXPECT_EQ(r.events[0].option, "seed");
+  EXPECT_EQ(r.events[0].text, "7");
+  EXPECT_EQ(r.events[1].option, "view");
+  EXPECT_DOUBLE_EQ(r.events[1].time, 2.5);
+  for (const char* bad : {"0 set frames 10\n", "0 set screenshot x.png\n", "0 set pos 0,100,0\n"}) {
+    const ScriptParseResult b = parseInputScript(bad);
+    EXPECT_FALSE(b.ok()) << bad;
+    EXPECT_NE(b.error.find("unknown setting"), std::string::npos) << b.error;
+  }
+}
+
 TEST(InputScript, EmptyScriptIsValid) {
   EXPECT_TRUE(parseInputScript("").ok());
   const ScriptParseResult onlyComments = parseInputScript("# nothing\n\n   \n");
@@ -62,7 +80,11 @@ TEST(InputScript, ReportsEachErrorWithItsLine) {
       {"1.5x press W\n", 1, "line 1: bad time '1.5x' (expected seconds >= 0)"},
       {"2 press W\n1.5 release W\n", 2, "line 2: time 1.5 is earlier than the line before (2)"},
       {"1\n", 1, "line 1: missing command after the time"},
-      {"1 hold W\n", 1, "line 1: unknown command 'hold' (expected press, release or axis)"},
+      {"1 hold W\n", 1, "line 1: unknown command 'hold' (expected press, release, axis or set)"},
+      {"1 set seed\n", 1, "line 1: 'set' needs an option and a value"},
+      {"1 set seed -3\n", 1, "line 1: invalid value '-3' for --seed (expected an integer 0..4294967295)"},
+      {"1 set air smog\n", 1, "line 1: invalid value 'smog' for --air (expected scattering or fog)"},
+      {"1 set view 30000 now\n", 1, "line 1: unexpected 'now' at the end of the line"},
       {"\n\n1 release\n", 3, "line 3: 'release' needs a key"},
       {"1 press F13\n", 1, "line 1: unknown key 'F13'"},
       {"1 axis roll\n", 1, "line 1: 'axis' needs a name and a value"},

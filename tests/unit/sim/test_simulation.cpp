@@ -89,6 +89,24 @@ TEST(Simulation, FocusLossReleasesThePersonsKeysNotTheScripts) {
   EXPECT_NEAR(quiet.flight().state().speed, disturbed.flight().state().speed, 1e-6);
 }
 
+// A script's set lines reach the app when the simulated clock reaches them, in order, once.
+TEST(Simulation, AScriptsSetLinesAreHandedOutAtTheirTime) {
+  Simulation sim = flyingAt(800.0);
+  ASSERT_EQ(sim.playScript("0.5 set seed 7\n0.5 set view 4096\n2 set air fog\n"), "");
+  sim.advance(0.25, false, {});
+  EXPECT_TRUE(sim.takeSettings().empty()) << "before its time";
+  sim.advance(0.5, false, {});
+  const std::vector<ScriptEvent> due = sim.takeSettings();
+  ASSERT_EQ(due.size(), 2u);
+  EXPECT_EQ(due[0].option, "seed");
+  EXPECT_EQ(due[1].option, "view");
+  EXPECT_TRUE(sim.takeSettings().empty()) << "handed out twice";
+  sim.advance(2.0, false, {});
+  const std::vector<ScriptEvent> last = sim.takeSettings();
+  ASSERT_EQ(last.size(), 1u);
+  EXPECT_EQ(last[0].text, "fog");
+}
+
 TEST(Simulation, APersonReleasesAKeyAScriptHoldsAndANewScriptStartsClean) {
   Simulation sim = flyingAt(800.0);
   ASSERT_EQ(sim.playScript("0 press W\n"), "");
