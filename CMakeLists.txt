@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SKYSCAPE_BUILD_APP "Build the app (needs GLFW and GL or Emscripten)" ON)
 option(SKYSCAPE_BUILD_TESTS "Build the unit tests and benchmark" ON)
 option(SKYSCAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SKYSCAPE_TSAN "Build with ThreadSanitizer (./skyscape.sh tsan)" OFF)
 # The page comes in two builds: without threads (any static host) and with worker threads for
 # terrain (loaded when the page is cross-origin isolated). A web build makes the second one as
 # a nested build of this project with SKYSCAPE_WEB_THREADS=ON.
@@ -40,6 +41,13 @@ endif()
 if(SKYSCAPE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(SKYSCAPE_TSAN)
+  if(SKYSCAPE_SANITIZE)
+    message(FATAL_ERROR "SKYSCAPE_TSAN and SKYSCAPE_SANITIZE cannot be combined (ThreadSanitizer excludes AddressSanitizer)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 include(cmake/Dependencies.cmake)

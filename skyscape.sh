@@ -4,14 +4,16 @@
 #   ./skyscape.sh test                        install what is missing, build both targets, run every test
 #   ./skyscape.sh bench                       terrain generator (native and WebAssembly) and page size/start-up
 #   ./skyscape.sh shots [--only a,b]          render the README's pictures of the worlds into docs/worlds (both targets)
-#   ./skyscape.sh build [native|web|native-debug]
+#   ./skyscape.sh tsan                        ThreadSanitizer over the unit tests and a flight that changes the world
+#   ./skyscape.sh soak                        30 simulated minutes at a 100 km view, the memory sampled
+#   ./skyscape.sh build [native|web|native-debug|native-tsan]
 set -uo pipefail
 root=$(cd "$(dirname "$0")" && pwd)
 cd "$root"
 export NODE_PATH="/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}"  # Debian's em++ needs its node modules
 
 usage() {
-  sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
 }
 
 die() { echo "skyscape.sh: $*" >&2; exit 1; }
@@ -155,11 +157,39 @@ cmd_shots() {
     die "rendering the pictures failed"
 }
 
+# ThreadSanitizer (the native-tsan preset) over the unit tests, then over the desktop binary
+# flying tests/tsan/flight.txt: the tile workers, the air's bake thread and the sound while the
+# world, the view, the air, the shadows and the trees change under them. Any race stops it (exit
+# 66) with both stacks. Not part of 'test': its build and its flight take about 20 minutes here.
+cmd_tsan() {
+  deps
+  build native-tsan skyscape skyscape_unit_tests
+  export TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1 suppressions=$root/tests/tsan/suppressions.txt"
+  echo "== unit tests under ThreadSanitizer"
+  build/native-tsan/tests/skyscape_unit_tests --gtest_brief=1 || die "the unit tests failed under ThreadSanitizer"
+  echo "== the desktop binary's flight under ThreadSanitizer (tests/tsan/flight.txt)"
+  local out="build/native-tsan/flight"
+  mkdir -p "$out"
+  with_display build/native-tsan/src/skyscape --width 320 --height 180 --dt 0.1 --frames 400 --volume 50 \
+    --audio-out "$out/flight.wav" --script tests/tsan/flight.txt --stats "$out/stats.json" ||
+    die "the flight failed under ThreadSanitizer (exit $?)"
+  echo "tsan: no races in the unit tests or the flight ($out/stats.json)"
+}
+
+# The soak (tests/bench/soak.mjs): figures, not a test.
+cmd_soak() {
+  deps
+  build native skyscape
+  with_display node tests/bench/soak.mjs --binary build/native/src/skyscape --out build/native/soak "$@" || die "the soak failed"
+}
+
 case "${1:-}" in
   play) shift; cmd_play "$@" ;;
   test) shift; cmd_test "$@" ;;
   bench) shift; cmd_bench "$@" ;;
   shots) shift; cmd_shots "$@" ;;
+  tsan) shift; cmd_tsan "$@" ;;
+  soak) shift; cmd_soak "$@" ;;
   build) shift; deps; build "${1:-native}" ;;
   -h|--help|help) usage ;;
   *) usage >&2; exit 2 ;;
