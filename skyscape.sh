@@ -160,7 +160,7 @@ cmd_shots() {
 # ThreadSanitizer (the native-tsan preset) over the unit tests, then over the desktop binary
 # flying tests/tsan/flight.txt: the tile workers, the air's bake thread and the sound while the
 # world, the view, the air, the shadows and the trees change under them. Any race stops it (exit
-# 66) with both stacks. Not part of 'test': its build and its flight take about 20 minutes here.
+# 66) with both stacks. Not part of 'test': its build takes about 10 minutes here, its run 3.
 cmd_tsan() {
   deps
   build native-tsan skyscape skyscape_unit_tests

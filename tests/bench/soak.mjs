@@ -1,8 +1,9 @@
-// The soak (./skyscape.sh soak): the desktop binary flies 30 simulated minutes at a 100 km view,
-// climbing, diving, boosting and switching the world and the view distance every few minutes
-// (a script of `set` lines), while its resident memory (VmRSS) is sampled; at the end its stats
-// say the terrain's and the trees' memory. Prints the samples by thirds of the flight and whether,
-// after the first round, the later half stayed within the earlier half's bound. Figures only: nothing here is a test.
+// The soak (./skyscape.sh soak): the desktop binary flies 30 simulated minutes at views of 100
+// and 30 km in rounds of 5 minutes that climb, dive, boost and switch the world (a script of
+// `set` lines), while its resident memory (VmRSS) is sampled twice a second; at the end its stats
+// say the terrain's and the trees' memory. Prints the samples by round, and the later half's mean
+// and most against the earlier half's (the same flights again). Figures only: nothing here is a
+// test.
 //   node tests/bench/soak.mjs --binary build/native/src/skyscape [--out DIR] [--minutes 30] [--dt 1]
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
@@ -19,14 +20,17 @@ const minutes = Number(arg('minutes', '30'));
 const dt = Number(arg('dt', '1'));
 fs.mkdirSync(out, { recursive: true });
 
-// Five-minute rounds: a climb, a dive and a pull-out (short pulls: the assist holds each path
-// between them), then a boost; a new seed and view each round. About 20 km a round.
+// Five-minute rounds, all alike: a new world (seeds 7 and 8 in turn, so each round flies again
+// what the round two before it flew, from the world's start), the view at 100 km, a climb, a
+// dive and a pull-out (short pulls: the assist holds each path between them), a boost, and the
+// last minute at a 30 km view.
 const lines = ['0 press W'];
-const views = [100000, 30000, 100000, 8192, 100000, 50000];
+const seeds = [7, 8];
 for (let round = 0, t = 0; t < minutes * 60; ++round, t += 300) {
-  lines.push(`${t + 1} set seed ${round + 1}`, `${t + 1} set view ${views[round % views.length]}`,
+  lines.push(`${t + 1} set seed ${seeds[round % seeds.length]}`, `${t + 1} set view 100000`,
     `${t + 5} axis pitch 0.3`, `${t + 7} axis pitch 0`, `${t + 100} axis pitch -0.3`, `${t + 103} axis pitch 0`,
-    `${t + 140} axis pitch 0.3`, `${t + 143} axis pitch 0`, `${t + 200} press SHIFT`, `${t + 260} release SHIFT`);
+    `${t + 140} axis pitch 0.3`, `${t + 143} axis pitch 0`, `${t + 200} press SHIFT`, `${t + 240} set view 30000`,
+    `${t + 260} release SHIFT`);
 }
 const script = path.join(out, 'soak.txt');
 fs.writeFileSync(script, `${lines.join('\n')}\n`);
@@ -34,7 +38,7 @@ const frames = Math.round((minutes * 60) / dt);
 const stats = path.join(out, 'stats.json');
 const args = ['--width', '320', '--height', '180', '--hud', 'off', '--pos', '0,1500,0', '--dt', String(dt),
   '--view', '100000', '--script', script, '--frames', String(frames), '--stats', stats, '--settings', path.join(out, 'settings.ini')];
-console.log(`soak: ${minutes} simulated minutes in ${frames} frames of ${dt} s, the view 8-100 km, a new world every 5 minutes`);
+console.log(`soak: ${minutes} simulated minutes in ${frames} frames of ${dt} s, views of 100 and 30 km, a new world every 5 minutes`);
 
 const started = Date.now();
 const child = spawn(binary, args, { stdio: ['ignore', 'inherit', 'inherit'] });
@@ -45,7 +49,7 @@ const rss = () => {
     if (m) samples.push([(Date.now() - started) / 1000, Number(m[1]) / 1024]);
   } catch { /* it ended */ }
 };
-const timer = setInterval(rss, 2000);
+const timer = setInterval(rss, 500);
 const code = await new Promise((resolve) => child.on('exit', (c, signal) => resolve(c ?? signal)));
 clearInterval(timer);
 if (code !== 0) {
@@ -53,17 +57,24 @@ if (code !== 0) {
   process.exit(1);
 }
 const s = JSON.parse(fs.readFileSync(stats, 'utf8'));
-const thirds = [0, 1, 2].map((k) => samples.slice(Math.floor((k * samples.length) / 3), Math.floor(((k + 1) * samples.length) / 3)));
+const wall = (Date.now() - started) / 1000;
 const most = (list) => Math.max(...list.map(([, mb]) => mb));
 const mean = (list) => list.reduce((a, [, mb]) => a + mb, 0) / list.length;
-console.log(`soak: ${((Date.now() - started) / 1000).toFixed(0)} s, ${samples.length} samples of the RSS; simulated ${s.simTime.toFixed(0)} s, ` +
+console.log(`soak: ${wall.toFixed(0)} s, ${samples.length} samples of the RSS; simulated ${s.simTime.toFixed(0)} s, ` +
   `crashed ${s.crashed}, at ${s.position.map((v) => v.toFixed(0)).join(', ')}`);
-thirds.forEach((list, k) => console.log(`  third ${k + 1}: RSS mean ${mean(list).toFixed(1)} MB, most ${most(list).toFixed(1)} MB`));
+// The rounds by wall time (alike, they take about as long each).
+const rounds = Math.ceil(minutes / 5);
+for (let k = 0; k < rounds; ++k) {
+  const list = samples.slice(Math.floor((k * samples.length) / rounds), Math.floor(((k + 1) * samples.length) / rounds));
+  if (list.length === 0) continue;
+  console.log(`  round ${k + 1} (seed ${seeds[k % seeds.length]}): RSS mean ${mean(list).toFixed(1)} MB, most ${most(list).toFixed(1)} MB`);
+}
 console.log(`  at the end: terrain ${s.terrainMB.toFixed(1)} MB, trees ${s.treeMB.toFixed(1)} MB, ${s.tiles} tiles`);
-// The first round (5 simulated minutes, about that share of the samples) fills the caches; after it
-// the later half of the flight must stay within the earlier half's most.
-const rest = samples.slice(Math.ceil(samples.length * Math.min(5 / minutes, 0.5)));
-const earlier = rest.slice(0, Math.floor(rest.length / 2)), later = rest.slice(Math.floor(rest.length / 2));
-const bound = most(earlier) * 1.1 + 16;
-console.log(`soak: after the first round, the later half's most ${most(later).toFixed(1)} MB against the earlier half's ` +
-  `${most(earlier).toFixed(1)} MB (bound ${bound.toFixed(1)}: 1.1x + 16 MB): ${most(later) <= bound ? 'bounded' : 'GROWING'}`);
+// A leak takes the memory higher the longer it flies, the same flights again included: the later
+// half of the rounds against the earlier (both fly both worlds). Figures only: the samples catch
+// the peaks of a world's switch by chance, so the means say more than the mosts.
+const half = Math.floor(samples.length / 2);
+const [a, b] = [samples.slice(0, half), samples.slice(half)];
+const signed = (v) => `${v >= 0 ? '+' : ''}${v.toFixed(1)}`;
+console.log(`soak: the later half against the earlier: RSS mean ${mean(b).toFixed(1)} against ${mean(a).toFixed(1)} MB ` +
+  `(${signed(mean(b) - mean(a))}), most ${most(b).toFixed(1)} against ${most(a).toFixed(1)} MB (${signed(most(b) - most(a))})`);
