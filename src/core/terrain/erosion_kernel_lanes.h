@@ -184,15 +184,11 @@ template <class L>
 void onLatticeLanes(const double* value, const double* ddx, const double* ddz, int count, const Rows& to) {
   int i = 0;
   for (; i + L::kDoubles <= count; i += L::kDoubles) putRow<L>(to, i, L::kDoubles, L::load(value + i), L::load(ddx + i), L::load(ddz + i));
-  for (; i < count; ++i) {
-    for (int k = 0; k < to.count; ++k) {
-      const double parts[3] = {value[i], ddx[i], ddz[i]};
-      double* const rows[3] = {to.value[k], to.ddx[k], to.ddz[k]};
-      for (int p = 0; p < 3; ++p) {
-        if (rows[p] != nullptr) rows[p][i] = to.add ? rows[p][i] + parts[p] : parts[p];
-      }
-    }
-  }
+  if (i == count) return;
+  // The row's last points, fewer than a lane's: loaded from a copy (the row may end its array).
+  double rest[3][L::kDoubles] = {};
+  for (int m = 0; i + m < count; ++m) rest[0][m] = value[i + m], rest[1][m] = ddx[i + m], rest[2][m] = ddz[i + m];
+  putRow<L>(to, i, count - i, L::load(rest[0]), L::load(rest[1]), L::load(rest[2]));
 }
 
 template <class L>
