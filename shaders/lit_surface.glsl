@@ -1,7 +1,7 @@
-// Shared by every lit, fogged surface (terrain.frag, aircraft.frag), prepended to them after
-// the #version line: Phong lighting, the air between the eye and the fragment (--air scattering:
-// the aerial perspective; --air fog: distance fog towards the sky behind the fragment), and
-// logarithmic depth.
+// Shared by every lit, fogged surface (terrain.frag, aircraft.frag, and the trees' shaders, their
+// vertex stages too), prepended to them after the #version line: Phong lighting, the sun's
+// shadows, the air between the eye and the surface (--air scattering: the aerial perspective;
+// --air fog: distance fog towards the sky behind it), and logarithmic depth.
 uniform vec3 uSunDirection;  // unit, towards the sun
 uniform vec3 uSunColour;
 uniform vec3 uAmbient;
@@ -31,11 +31,16 @@ uniform mat4 uShadowMatrix[4];
 uniform vec4 uShadowSphere[4];
 uniform vec4 uShadowTexel;
 
-// Cascade i's answer: 0 in shadow, 1 in light. The lookup is pushed off the surface along its
-// normal by a texel or more (more where the light grazes), so a surface never shades itself.
-float cascadeLight(int i, vec3 relative, vec3 n, float grazing) {
+// The lookup is pushed off the surface along its normal by a texel or more (more where the light
+// grazes), so a surface never shades itself: cascade i's coordinates (x, y and the depth compared).
+vec3 shadowCoord(int i, vec3 relative, vec3 n, float grazing) {
   vec3 at = relative + n * (uShadowTexel[i] * (1.0 + 2.0 * grazing));
-  vec3 m = (uShadowMatrix[i] * vec4(at, 1.0)).xyz * 0.5 + 0.5;
+  return (uShadowMatrix[i] * vec4(at, 1.0)).xyz * 0.5 + 0.5;
+}
+
+// Cascade i's answer: 0 in shadow, 1 in light.
+float cascadeLight(int i, vec3 relative, vec3 n, float grazing) {
+  vec3 m = shadowCoord(i, relative, n, grazing);
   if (uShadowTaps <= 1) return texture(uShadowMap, vec4(m.xy, float(i), m.z));
   float h = 0.5 / uShadowResolution;  // four 2 x 2 comparisons half a texel apart: a 3 x 3 texel tent
   return 0.25 * (texture(uShadowMap, vec4(m.x - h, m.y - h, float(i), m.z)) +
@@ -71,6 +76,22 @@ float sunLight(vec3 relative, vec3 n) {
   return 1.0;
 }
 
+// The first cascade whose sphere holds `p`, -1 for none, and how much its answer counts there:
+// the shadows' strength, fading to none over the last cascade's outer sixth. For small things
+// (the trees) that take one cascade each, not sunLight's blend.
+int cascadeHolding(vec3 p, out float weight) {
+  weight = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    if (i >= uShadowCascades) break;
+    if (!inSphere(i, p)) continue;
+    float radius = uShadowSphere[i].w;
+    float edge = i + 1 >= uShadowCascades ? smoothstep(0.83 * radius, radius, length(p - uShadowSphere[i].xyz)) : 0.0;
+    weight = uShadowStrength * (1.0 - edge);
+    return i;
+  }
+  return -1;
+}
+
 // Ambient + Lambert diffuse + specular (no highlight on faces turned from the sun), the sun's
 // part in its shadows. `relative`: the fragment's position relative to the camera.
 vec3 phong(vec3 albedo, vec3 n, vec3 relative, float shininess, float specularStrength) {
@@ -88,15 +109,27 @@ const float kHalfPi = 1.5707963;
 // painted sky, darker than the sky's exposure makes a sunlit field.
 const float kLitExposure = 2.0;
 
-// The aerial perspective, looked up as core/sky/air_tables.cpp's tableAerial does (the same
-// mappings: azimuthTexel, aerialElevationTexel, aerialSliceTexel). The lit colour is brought
-// into the sky's linear space (its power uAirGamma) and taken as a radiance, dimmed by the
-// transmittance, the in-scattered light added, and the sum mapped to the display as the sky is
-// (1 - exp(-exposure L), power 1 / gamma); so a far surface, all in-scattered light, is the colour
-// of the sky along its ray. From half the view to its loaded edge (uFogStart..uFogEnd here) the
-// rest of the way to the sky behind it is blended in, so the world's end never shows.
-vec4 aerialPerspective(vec3 lit, vec3 relative) {
+struct Air {
+  vec3 through;    // the share of the surface's light that comes through (scattering)
+  vec3 inscatter;  // the light scattered in on the way, exposed (scattering)
+  vec3 sky;        // the sky behind the surface, which it fades into towards the view's end
+  float edge;      // 0..1: how far it has faded into that sky
+};
+
+// The air between the eye and a point `relative` to it: the aerial perspective (--air
+// scattering, looked up as core/sky/air_tables.cpp's tableAerial does, with the same mappings:
+// azimuthTexel, aerialElevationTexel, aerialSliceTexel), or (--air fog) linear fog from uFogStart to uFogEnd towards the sky behind it.
+// Smooth over a small object, so the trees take it per vertex (tree.vert).
+Air airTo(vec3 relative) {
+  Air air;
   float metres = length(relative);
+  air.sky = texture(uSky, relative).rgb;
+  if (!uScattering) {
+    air.through = vec3(1.0);
+    air.inscatter = vec3(0.0);
+    air.edge = 1.0 - clamp((uFogEnd - metres) / (uFogEnd - uFogStart), 0.0, 1.0);
+    return air;
+  }
   vec3 dir = relative / max(metres, 1e-3);
   vec3 size = vec3(textureSize(uAerialInscatter, 0));
   vec2 sunFlat = length(uSunDirection.xz) > 1e-6 ? normalize(uSunDirection.xz) : vec2(1.0, 0.0);
@@ -107,22 +140,29 @@ vec4 aerialPerspective(vec3 lit, vec3 relative) {
   float slice = sqrt(clamp(metres / uAerialReach, 0.0, 1.0)) * size.z - 1.0;
   float near = clamp(slice + 1.0, 0.0, 1.0);  // before the first slice the air fades in from none
   vec3 at = (vec3(azimuth * (size.x - 1.0), level * (size.y - 1.0), max(slice, 0.0)) + 0.5) / size;
-  vec3 inscatter = texture(uAerialInscatter, at).rgb * near;
-  vec3 through = mix(vec3(1.0), texture(uAerialTransmittance, at.yz).rgb, near);
-  // The lit colour as a radiance: the display mapping gives a dark colour back about twice as bright.
-  vec3 radiance = kLitExposure * pow(clamp(lit, 0.0, 1.0), vec3(uAirGamma));
-  vec3 seen = pow(1.0 - exp(-(radiance * through + uAirExposure * inscatter)), vec3(1.0 / uAirGamma));
-  float edge = smoothstep(uFogStart, uFogEnd, metres);
-  return vec4(mix(seen, texture(uSky, relative).rgb, edge), 1.0);
+  air.inscatter = uAirExposure * texture(uAerialInscatter, at).rgb * near;
+  air.through = mix(vec3(1.0), texture(uAerialTransmittance, at.yz).rgb, near);
+  air.edge = smoothstep(uFogStart, uFogEnd, metres);
+  return air;
 }
 
-// The air between the eye and a lit fragment: the aerial perspective, or (--air fog) linear fog
-// from uFogStart to uFogEnd towards the sky seen through the fragment.
-vec4 fogged(vec3 lit, vec3 relative) {
-  if (uScattering) return aerialPerspective(lit, relative);
-  float fog = clamp((uFogEnd - length(relative)) / (uFogEnd - uFogStart), 0.0, 1.0);
-  return vec4(mix(texture(uSky, relative).rgb, lit, fog), 1.0);
+// A lit colour as seen through `air`. Scattering: the colour is brought into the sky's linear
+// space (its power uAirGamma) and taken as a radiance, dimmed by the transmittance, the
+// in-scattered light added, and the sum mapped to the display as the sky is (1 - exp(-exposure
+// L), power 1 / gamma); so a far surface, all in-scattered light, is the colour of the sky along
+// its ray. From half the view to its loaded edge (uFogStart..uFogEnd here) the rest of the way to
+// the sky behind it is blended in, so the world's end never shows.
+vec3 seenThrough(vec3 lit, Air air) {
+  vec3 seen = lit;
+  if (uScattering) {
+    // The lit colour as a radiance: the display mapping gives a dark colour back about twice as bright.
+    vec3 radiance = kLitExposure * pow(clamp(lit, 0.0, 1.0), vec3(uAirGamma));
+    seen = pow(1.0 - exp(-(radiance * air.through + air.inscatter)), vec3(1.0 / uAirGamma));
+  }
+  return mix(seen, air.sky, air.edge);
 }
+
+vec4 fogged(vec3 lit, vec3 relative) { return vec4(seenThrough(lit, airTo(relative)), 1.0); }
 
 // Logarithmic depth (core/math/depth.h) from 1 + clip w: exact enough from 1 m to the far
 // plane at any altitude. WebGL2 has no glClipControl, so reversed-Z with a float depth buffer

@@ -39,6 +39,7 @@ add_executable(skyscape_unit_tests
   unit/terrain/test_terrain.cpp
   unit/terrain/test_tile_texels.cpp
   unit/terrain/test_tiles.cpp
+  unit/terrain/test_tree_mesh.cpp
   unit/terrain/test_view_range.cpp)
 target_link_libraries(skyscape_unit_tests PRIVATE skyscape_core skyscape_reference GTest::gtest_main)
 if(EMSCRIPTEN)

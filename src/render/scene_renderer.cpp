@@ -79,8 +79,10 @@ DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& vi
   lighting_.shadows.cascades.resize(static_cast<std::size_t>(cascades));
   // This frame's trees: the view's, and the first cascades' casters'.
   static const TerrainDrawList kNoPatches;
-  trees_.prepare(view.trees ? view.terrain : kNoPatches, shadows && view.trees ? view.casters : nullptr, view.camera,
-                 view.trees ? *view.trees : TreeBands{});
+  lights_.clear();
+  for (int i = 0; i < cascades; ++i) lights_.push_back(view.shadows->cascades[static_cast<std::size_t>(i)].lightViewProjection);
+  trees_.prepare(view.trees ? view.terrain : kNoPatches, shadows && view.trees ? view.casters : nullptr, lights_,
+                 view.camera, view.trees ? *view.trees : TreeBands{});
   int shadowCalls = 0;
   for (int i = 0; i < cascades && i < static_cast<int>(view.casters->size()); ++i) {
     const glm::mat4& light = view.shadows->cascades[static_cast<std::size_t>(i)].lightViewProjection;

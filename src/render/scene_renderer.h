@@ -72,6 +72,7 @@ class SceneRenderer {
  private:
   TerrainRenderer terrain_;
   TreeRenderer trees_;
+  std::vector<glm::mat4> lights_;  // this frame's cascades' light transforms (the trees' shadows)
   SkyRenderer sky_;
   AircraftRenderer aircraft_;
   AerialTextures aerial_;

@@ -84,19 +84,24 @@ ShaderProgram& ShaderProgram::operator=(ShaderProgram&& o) noexcept {
 }
 
 bool ShaderProgram::build(const std::string& vertexName, const std::string& fragmentName,
-                          const std::vector<std::string>& fragmentChunks, const std::string& dir, std::string& error) {
+                          const std::vector<std::string>& fragmentChunks, const std::string& dir, std::string& error,
+                          const std::vector<std::string>& vertexChunks) {
   const std::string vs = loadShaderSource(vertexName, dir, error);
   if (!error.empty()) return false;
   const std::string fs = loadShaderSource(fragmentName, dir, error);
   if (!error.empty()) return false;
-  std::vector<std::string> chunks;
-  for (const std::string& chunkName : fragmentChunks) {
-    chunks.push_back(loadShaderSource(chunkName, dir, error));
-    if (!error.empty()) return false;
-  }
-  const GLuint v = compile(GL_VERTEX_SHADER, vertexName, {}, {}, vs, error);
+  const auto load = [&](const std::vector<std::string>& names, std::vector<std::string>& sources) {
+    for (const std::string& name : names) {
+      sources.push_back(loadShaderSource(name, dir, error));
+      if (!error.empty()) return false;
+    }
+    return true;
+  };
+  std::vector<std::string> vertexSources, fragmentSources;
+  if (!load(vertexChunks, vertexSources) || !load(fragmentChunks, fragmentSources)) return false;
+  const GLuint v = compile(GL_VERTEX_SHADER, vertexName, vertexChunks, vertexSources, vs, error);
   if (!v) return false;
-  const GLuint f = compile(GL_FRAGMENT_SHADER, fragmentName, fragmentChunks, chunks, fs, error);
+  const GLuint f = compile(GL_FRAGMENT_SHADER, fragmentName, fragmentChunks, fragmentSources, fs, error);
   if (!f) {
     glDeleteShader(v);
     return false;

@@ -11,6 +11,7 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "render/gl.h"
@@ -35,17 +36,19 @@ class ShaderProgram {
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;
 
-  // Compiles and links; `fragmentChunks` are shared files prepended, in order, to the
-  // fragment stage. On failure returns false and `error` names the file and holds the
-  // driver's log (with the file's line numbers).
+  // Compiles and links; `fragmentChunks` and `vertexChunks` are shared files prepended, in
+  // order, to the fragment and the vertex stage. On failure returns false and `error` names the
+  // file and holds the driver's log (with the file's line numbers).
   bool build(const std::string& vertexName, const std::string& fragmentName,
-             const std::vector<std::string>& fragmentChunks, const std::string& dir, std::string& error);
+             const std::vector<std::string>& fragmentChunks, const std::string& dir, std::string& error,
+             const std::vector<std::string>& vertexChunks = {});
   void use() const { glUseProgram(id_); }
   void release();  // deletes the program (a no-op on a lost context)
 
   GLint uniform(const char* name) const;
   void set(const char* name, float v) const { glUniform1f(uniform(name), v); }
   void set(const char* name, int v) const { glUniform1i(uniform(name), v); }
+  void set(const char* name, const glm::vec2& v) const { glUniform2f(uniform(name), v.x, v.y); }
   void set(const char* name, const glm::vec3& v) const { glUniform3f(uniform(name), v.x, v.y, v.z); }
   void set(const char* name, const glm::vec4& v) const { glUniform4f(uniform(name), v.x, v.y, v.z, v.w); }
   void set(const char* name, const glm::mat4& m) const;

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/math/frustum.h"
-#include "core/terrain/tree_mesh.h"
 #include "render/lit_vertex.h"
 
 namespace sky {
@@ -12,33 +10,40 @@ namespace sky {
 TreeRenderer::~TreeRenderer() { release(); }
 
 void TreeRenderer::release() {
-  for (int k = 0; k < kTreeKinds; ++k) {
-    if (meshBuffer_[k]) glDeleteBuffers(1, &meshBuffer_[k]);
-    if (meshVao_[k]) glDeleteVertexArrays(1, &meshVao_[k]);
-    meshBuffer_[k] = meshVao_[k] = 0;
-  }
-  for (GLuint* b : {&cardBuffer_, &viewInstances_, &shadowInstances_}) {
+  for (int k = 0; k < kTreeKinds; ++k) releaseMesh(mesh_[k]), releaseMesh(shadowShape_[k]);
+  releaseMesh(card_);
+  for (GLuint* b : {&viewInstances_, &shadowInstances_}) {
     if (*b) glDeleteBuffers(1, b);
     *b = 0;
   }
-  if (cardVao_) glDeleteVertexArrays(1, &cardVao_);
-  cardVao_ = 0;
   viewCapacity_ = shadowCapacity_ = 0;
   program_.release();
+  cardProgram_.release();
   depthProgram_.release();
   ready_ = false;
 }
 
-namespace {
+std::size_t TreeRenderer::Mesh::bytes() const {
+  return static_cast<std::size_t>(vertices) * sizeof(TreeVertex) + static_cast<std::size_t>(indices) * sizeof(std::uint16_t);
+}
 
-// A vertex array of `mesh` (locations 0 - 2) with the per-tree attributes (3, 4) stepping per instance.
-GLuint meshArray(const std::vector<TreeVertex>& mesh, GLuint& buffer) {
-  GLuint vao = 0;
-  glGenVertexArrays(1, &vao);
-  glBindVertexArray(vao);
-  glGenBuffers(1, &buffer);
-  glBindBuffer(GL_ARRAY_BUFFER, buffer);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.size() * sizeof(TreeVertex)), mesh.data(), GL_STATIC_DRAW);
+// A vertex array of the triangles, each vertex once (locations 0 - 2) and three indices a
+// triangle, with the per-tree attributes (3, 4) stepping per instance.
+TreeRenderer::Mesh TreeRenderer::makeMesh(const std::vector<TreeVertex>& triangles) {
+  Mesh mesh;
+  const IndexedTreeMesh shape = indexTreeMesh(triangles);
+  const std::vector<TreeVertex>& vertices = shape.vertices;
+  glGenVertexArrays(1, &mesh.vao);
+  glBindVertexArray(mesh.vao);
+  glGenBuffers(1, &mesh.vertexBuffer);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertexBuffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(TreeVertex)), vertices.data(), GL_STATIC_DRAW);
+  mesh.vertices = static_cast<GLsizei>(vertices.size());
+  glGenBuffers(1, &mesh.indexBuffer);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indexBuffer);  // kept by the vertex array
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(shape.indices.size() * sizeof(std::uint16_t)),
+               shape.indices.data(), GL_STATIC_DRAW);
+  mesh.indices = static_cast<GLsizei>(shape.indices.size());
   setLitVertexAttributes<TreeVertex>();
   for (GLuint a = 3; a <= 4; ++a) {
     glEnableVertexAttribArray(a);
@@ -46,24 +51,31 @@ GLuint meshArray(const std::vector<TreeVertex>& mesh, GLuint& buffer) {
   }
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  return vao;
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  return mesh;
 }
 
-}  // namespace
+void TreeRenderer::releaseMesh(Mesh& mesh) {
+  for (GLuint* b : {&mesh.vertexBuffer, &mesh.indexBuffer}) {
+    if (*b) glDeleteBuffers(1, b);
+  }
+  if (mesh.vao) glDeleteVertexArrays(1, &mesh.vao);
+  mesh = Mesh{};
+}
 
 bool TreeRenderer::init(const TerrainParams& params, const std::string& shaderDir, std::string& error) {
   release();
   params_ = params;
-  if (!program_.build("tree.vert", "tree.frag", {"lit_surface.glsl"}, shaderDir, error)) return false;
-  if (!depthProgram_.build("tree.vert", "shadow_depth.frag", {}, shaderDir, error)) return false;
+  // The trees are lit per vertex, so lit_surface.glsl goes to both stages.
+  const std::vector<std::string> lit = {"lit_surface.glsl"};
+  if (!program_.build("tree.vert", "tree.frag", lit, shaderDir, error, lit)) return false;
+  if (!cardProgram_.build("tree_card.vert", "tree_card.frag", lit, shaderDir, error, lit)) return false;
+  if (!depthProgram_.build("tree.vert", "shadow_depth.frag", {}, shaderDir, error, lit)) return false;
   for (int k = 0; k < kTreeKinds; ++k) {
-    const std::vector<TreeVertex> mesh = buildTreeMesh(static_cast<TreeKind>(k));
-    meshVertices_[k] = static_cast<GLsizei>(mesh.size());
-    meshVao_[k] = meshArray(mesh, meshBuffer_[k]);
+    mesh_[k] = makeMesh(buildTreeMesh(static_cast<TreeKind>(k)));
+    shadowShape_[k] = makeMesh(buildTreeShadowMesh(static_cast<TreeKind>(k)));
   }
-  const std::vector<TreeVertex> card = buildTreeCard();
-  cardVertices_ = static_cast<GLsizei>(card.size());
-  cardVao_ = meshArray(card, cardBuffer_);
+  card_ = makeMesh(buildTreeCard());
   glGenBuffers(1, &viewInstances_);
   glGenBuffers(1, &shadowInstances_);
   ready_ = true;
@@ -125,8 +137,9 @@ void TreeRenderer::add(const Tree& t, const glm::vec3& foot, float d, float mesh
   cards->push_back({foot.x, foot.y, foot.z, t.height, t.radius / std::sqrt(share), t.yaw, tint, kind + 0.5f * alpha});
 }
 
-void TreeRenderer::gather(const TerrainDrawList& list, const Camera& camera, float meshFrom, float meshTo, float cardFrom,
-                          float cardTo, std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const {
+void TreeRenderer::gather(const TerrainDrawList& list, const Camera& camera, const Frustum& seen, float meshFrom,
+                          float meshTo, float cardFrom, float cardTo, std::vector<Instance> (&mesh)[kTreeKinds],
+                          std::vector<Instance>* cards) const {
   const float eye2 = list.eyeHeight * list.eyeHeight;
   const float reach = std::max(meshTo, cardTo);
   for (const DrawPatch& patch : list.patches) {
@@ -142,7 +155,10 @@ void TreeRenderer::gather(const TerrainDrawList& list, const Camera& camera, flo
       const float d = std::sqrt(across2 + eye2);  // the terrain's morph distance (terrain.vert)
       if (d >= reach) continue;
       const float k = std::clamp((d - patch.morphStart) / morphSpan, 0.0f, 1.0f);
-      add(t, glm::vec3(x, oy + t.base + (t.coarseBase - t.base) * k, z), d, meshFrom, meshTo, cardFrom, cardTo, mesh, cards);
+      const glm::vec3 foot(x, oy + t.base + (t.coarseBase - t.base) * k, z);
+      const float r = t.radius * 1.5f;  // the cards widen as they thin
+      if (!seen.intersects(foot - glm::vec3(r, 0.0f, r), foot + glm::vec3(r, t.height, r))) continue;
+      add(t, foot, d, meshFrom, meshTo, cardFrom, cardTo, mesh, cards);
     }
   }
 }
@@ -167,45 +183,51 @@ void TreeRenderer::gatherForests(const TerrainDrawList& view, const Camera& came
       const float x = at.x + t.x, z = at.z + t.z;
       const float d = std::sqrt(x * x + z * z + eye2);
       if (d >= bands.cardEnd) continue;
-      add(t, glm::vec3(x, at.y + t.base, z), d, 0.0f, bands.meshEnd, bands.meshFade, bands.cardEnd, viewMesh_, &cards_);
+      const glm::vec3 foot(x, at.y + t.base, z);
+      const float r = t.radius * 1.5f;  // as gather's
+      if (!frustum.intersects(foot - glm::vec3(r, 0.0f, r), foot + glm::vec3(r, t.height, r))) continue;
+      add(t, foot, d, 0.0f, bands.meshEnd, bands.meshFade, bands.cardEnd, viewMesh_, &cards_);
     }
   }
 }
 
-void TreeRenderer::prepare(const TerrainDrawList& view, const std::vector<TerrainDrawList>* casters, const Camera& camera,
-                           const TreeBands& bands) {
+void TreeRenderer::prepare(const TerrainDrawList& view, const std::vector<TerrainDrawList>* casters,
+                           const std::vector<glm::mat4>& lights, const Camera& camera, const TreeBands& bands) {
   bands_ = bands;
   stats_ = TreeDrawStats{};
-  for (int k = 0; k < kTreeKinds; ++k) viewMesh_[k].clear(), shadowMesh_[k].clear();
+  for (int k = 0; k < kTreeKinds; ++k) {
+    viewMesh_[k].clear();
+    for (auto& cascade : shadowMesh_) cascade[k].clear();
+  }
   cards_.clear();
   if (!ready_) return;
-  gather(view, camera, 0.0f, bands.meshEnd, bands.meshFade, bands.cardEnd, viewMesh_, &cards_);
+  gather(view, camera, Frustum(camera.projectionMatrix() * camera.rotationViewMatrix()), 0.0f, bands.meshEnd,
+         bands.meshFade, bands.cardEnd, viewMesh_, &cards_);
   gatherForests(view, camera, bands);
-  // The casters of the first cascades: the patches each one's light sees, the near trees on them
-  // (a patch two cascades share gives its trees once).
+  // Each of the first cascades' casters: the trees on the patches its light sees, in its box.
   shadowCascades_ = 0;
-  if (casters && !casters->empty()) {
-    shadowCascades_ = std::min(bands.shadowCascades, static_cast<int>(casters->size()));
-    TerrainDrawList merged;
-    merged.eyeHeight = view.eyeHeight;
-    for (int i = 0; i < shadowCascades_; ++i) {
-      for (const DrawPatch& p : (*casters)[static_cast<std::size_t>(i)].patches) {
-        if (p.key.level != 0) continue;
-        const bool seen = std::any_of(merged.patches.begin(), merged.patches.end(), [&](const DrawPatch& q) { return q.key == p.key; });
-        if (!seen) merged.patches.push_back(p);
-      }
-    }
-    gather(merged, camera, 0.0f, bands.meshEnd, 0.0f, 0.0f, shadowMesh_, nullptr);
+  if (casters) {
+    shadowCascades_ = std::min({bands.shadowCascades, static_cast<int>(casters->size()), static_cast<int>(lights.size()),
+                                kMaxShadowCascades});
   }
-  // The view's instances: the conifers, the broadleaves, then the cards; the shadows' likewise.
+  for (int i = 0; i < shadowCascades_; ++i) {
+    gather((*casters)[static_cast<std::size_t>(i)], camera, Frustum(lights[static_cast<std::size_t>(i)]), 0.0f,
+           bands.meshEnd, 0.0f, 0.0f, shadowMesh_[i], nullptr);
+  }
+  // The view's instances: the conifers, the broadleaves, then the cards; the shadows' cascade by
+  // cascade likewise.
   const std::vector<Instance>* seen[3] = {&viewMesh_[0], &viewMesh_[1], &cards_};
   upload(viewInstances_, viewCapacity_, seen, 3);
-  const std::vector<Instance>* shadow[2] = {&shadowMesh_[0], &shadowMesh_[1]};
-  upload(shadowInstances_, shadowCapacity_, shadow, 2);
+  std::vector<const std::vector<Instance>*> shadow;
+  for (int i = 0; i < shadowCascades_; ++i) {
+    for (int k = 0; k < kTreeKinds; ++k) shadow.push_back(&shadowMesh_[i][k]);
+  }
+  upload(shadowInstances_, shadowCapacity_, shadow.data(), static_cast<int>(shadow.size()));
   stats_.meshInstances = static_cast<int>(viewMesh_[0].size() + viewMesh_[1].size());
   stats_.cardInstances = static_cast<int>(cards_.size());
-  stats_.bytes = static_cast<double>(treesHeld_ * sizeof(Tree) + viewCapacity_ + shadowCapacity_) +
-                 static_cast<double>(meshVertices_[0] + meshVertices_[1] + cardVertices_) * sizeof(TreeVertex);
+  std::size_t shapes = card_.bytes();
+  for (int k = 0; k < kTreeKinds; ++k) shapes += mesh_[k].bytes() + shadowShape_[k].bytes();
+  stats_.bytes = static_cast<double>(treesHeld_ * sizeof(Tree) + viewCapacity_ + shadowCapacity_ + shapes);
 }
 
 void TreeRenderer::upload(GLuint buffer, std::size_t& capacity, const std::vector<Instance>* const* lists, int count) {
@@ -222,14 +244,14 @@ void TreeRenderer::upload(GLuint buffer, std::size_t& capacity, const std::vecto
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void TreeRenderer::drawInstances(GLuint vao, GLsizei vertices, GLuint buffer, std::size_t first, std::size_t count) {
-  glBindVertexArray(vao);
+void TreeRenderer::drawInstances(const Mesh& mesh, GLuint buffer, std::size_t first, std::size_t count) {
+  glBindVertexArray(mesh.vao);
   glBindBuffer(GL_ARRAY_BUFFER, buffer);
   const GLsizei stride = sizeof(Instance);
   const std::size_t at = first * sizeof(Instance);
   glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(at));
   glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(at + 4 * sizeof(float)));
-  glDrawArraysInstanced(GL_TRIANGLES, 0, vertices, static_cast<GLsizei>(count));
+  glDrawElementsInstanced(GL_TRIANGLES, mesh.indices, GL_UNSIGNED_SHORT, nullptr, static_cast<GLsizei>(count));
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glBindVertexArray(0);
 }
@@ -237,16 +259,19 @@ void TreeRenderer::drawInstances(GLuint vao, GLsizei vertices, GLuint buffer, st
 int TreeRenderer::drawDepth(int cascade, const glm::mat4& lightViewProjection) {
   if (!ready_ || cascade >= shadowCascades_) return 0;
   depthProgram_.use();
-  depthProgram_.set("uViewProjection", lightViewProjection);
-  depthProgram_.set("uCard", 0);
+  depthProgram_.set("uViewProjection", lightViewProjection);  // uLogDepth stays 0: the light's depth
   int calls = 0;
   std::size_t first = 0;
+  for (int i = 0; i < cascade; ++i) {
+    for (int k = 0; k < kTreeKinds; ++k) first += shadowMesh_[i][k].size();
+  }
   for (int k = 0; k < kTreeKinds; ++k) {
-    if (!shadowMesh_[k].empty()) {
-      drawInstances(meshVao_[k], meshVertices_[k], shadowInstances_, first, shadowMesh_[k].size());
+    const std::vector<Instance>& trees = shadowMesh_[cascade][k];
+    if (!trees.empty()) {
+      drawInstances(shadowShape_[k], shadowInstances_, first, trees.size());
       ++calls;
     }
-    first += shadowMesh_[k].size();
+    first += trees.size();
   }
   stats_.shadowDrawCalls += calls;
   return calls;
@@ -254,27 +279,30 @@ int TreeRenderer::drawDepth(int cascade, const glm::mat4& lightViewProjection) {
 
 void TreeRenderer::draw(const Camera& camera, const Lighting& light) {
   if (!ready_) return;
+  const glm::mat4 viewProjection = camera.projectionMatrix() * camera.rotationViewMatrix();
   program_.use();
-  program_.set("uViewProjection", camera.projectionMatrix() * camera.rotationViewMatrix());
+  program_.set("uViewProjection", viewProjection);
   setLightingUniforms(program_, light, camera.farPlane);
-  program_.set("uMeshFade", glm::vec4(bands_.meshFade, bands_.meshEnd, bands_.cardFade, bands_.cardEnd));
-  program_.set("uCard", 0);
+  program_.set("uMeshFade", glm::vec2(bands_.meshFade, bands_.meshEnd));
   std::size_t first = 0;
   for (int k = 0; k < kTreeKinds; ++k) {
     if (!viewMesh_[k].empty()) {
-      drawInstances(meshVao_[k], meshVertices_[k], viewInstances_, first, viewMesh_[k].size());
+      drawInstances(mesh_[k], viewInstances_, first, viewMesh_[k].size());
       ++stats_.drawCalls;
-      stats_.triangles += static_cast<long long>(meshVertices_[k] / 3) * static_cast<long long>(viewMesh_[k].size());
+      stats_.triangles += static_cast<long long>(mesh_[k].triangles()) * static_cast<long long>(viewMesh_[k].size());
     }
     first += viewMesh_[k].size();
   }
   if (!cards_.empty()) {
-    program_.set("uCard", 1);
+    cardProgram_.use();
+    cardProgram_.set("uViewProjection", viewProjection);
+    setLightingUniforms(cardProgram_, light, camera.farPlane);
+    cardProgram_.set("uMeshFade", glm::vec4(bands_.meshFade, bands_.meshEnd, bands_.cardFade, bands_.cardEnd));
     glDisable(GL_CULL_FACE);  // turned to the eye either way round
-    drawInstances(cardVao_, cardVertices_, viewInstances_, first, cards_.size());
+    drawInstances(card_, viewInstances_, first, cards_.size());
     glEnable(GL_CULL_FACE);
     ++stats_.drawCalls;
-    stats_.triangles += static_cast<long long>(cardVertices_ / 3) * static_cast<long long>(cards_.size());
+    stats_.triangles += static_cast<long long>(card_.triangles()) * static_cast<long long>(cards_.size());
   }
 }
 

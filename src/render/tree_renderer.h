@@ -1,11 +1,12 @@
 // Draws the forests (core/terrain/forest.h): the trees the finest tiles carry and, beyond the finest
 // patches, the same trees from the forests' own tiles (terrain.h's kForestLevel), kept per tile as
-// the terrain pipeline uploads and evicts them. Each frame the trees in view are sorted by
-// distance into the near trees (3D meshes, one instanced draw per kind) and the far ones (cards
-// facing the eye, whose outline the fragment shader cuts, both kinds in one draw); over a band
-// where the two meet each fades into the other by a screen-space dither, and the cards fade out
-// the same way at the bands' end, so no ring pops. The near
-// trees of the first shadow cascades' casters go into those cascades (one draw per kind each).
+// the terrain pipeline uploads and evicts them. Each frame the trees in the view's frustum are
+// parted by distance into the near trees (3D meshes, one instanced draw per kind) and the far ones
+// (cards facing the eye, whose outline the fragment shader cuts, both kinds in one draw); over a
+// band where the two meet each fades into the other by a screen-space dither, and the cards fade
+// out the same way at the bands' end, so no ring pops. Both are lit per vertex (tree.vert,
+// tree_card.vert). The near trees of each of the first shadow cascades' casters in its light's box
+// go into it as coarse trees of the same outline (one draw per kind each).
 // The instances carry the tree's foot relative to the camera, computed in double, and on the
 // surface the terrain draws there: the foot morphs with its patch towards the coarser level.
 #pragma once
@@ -16,8 +17,10 @@
 #include <vector>
 
 #include "core/math/camera.h"
+#include "core/math/frustum.h"
 #include "core/terrain/forest.h"
 #include "core/terrain/terrain_changes.h"
+#include "core/terrain/tree_mesh.h"
 #include "render/gl.h"
 #include "render/lighting.h"
 #include "render/shader_program.h"
@@ -43,9 +46,11 @@ class TreeRenderer {
   // The trees of the tiles the pipeline uploads and evicts this frame (before the terrain
   // renderer takes the uploads).
   void apply(const TerrainChanges& changes);
-  // This frame's instances: the view's from `view`, the shadows' from the first cascades' casters.
-  void prepare(const TerrainDrawList& view, const std::vector<TerrainDrawList>* casters, const Camera& camera,
-               const TreeBands& bands);
+  // This frame's instances: the view's from `view`, each tree in the view's frustum; each of the
+  // first cascades' from its casters, each tree in its light's box (`lights`: the cascades'
+  // transforms, camera-relative, as `casters`).
+  void prepare(const TerrainDrawList& view, const std::vector<TerrainDrawList>* casters, const std::vector<glm::mat4>& lights,
+               const Camera& camera, const TreeBands& bands);
   // The near trees' depth into one cascade (after prepare). Returns the draw calls.
   int drawDepth(int cascade, const glm::mat4& lightViewProjection);
   void draw(const Camera& camera, const Lighting& light);
@@ -61,20 +66,27 @@ class TreeRenderer {
   // One tree into the meshes and the cards whose bands `d` is in.
   void add(const Tree& t, const glm::vec3& foot, float d, float meshFrom, float meshTo, float cardFrom, float cardTo,
            std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const;
-  void gather(const TerrainDrawList& list, const Camera& camera, float meshFrom, float meshTo, float cardFrom,
-              float cardTo, std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const;
+  // The trees of the list's finest patches in the bands, those whose bounds meet `seen`.
+  void gather(const TerrainDrawList& list, const Camera& camera, const Frustum& seen, float meshFrom, float meshTo,
+              float cardFrom, float cardTo, std::vector<Instance> (&mesh)[kTreeKinds], std::vector<Instance>* cards) const;
   // The lists one after the other into `buffer` (grown as needed).
   // The far trees: the forests' tiles (terrain.h's kForestLevel) in view where no finest patch is.
   void gatherForests(const TerrainDrawList& view, const Camera& camera, const TreeBands& bands);
   void upload(GLuint buffer, std::size_t& capacity, const std::vector<Instance>* const* lists, int count);
-  void drawInstances(GLuint vao, GLsizei vertices, GLuint buffer, std::size_t first, std::size_t count);
+  // A tree's shape on the GPU: its vertices, and three indices a triangle.
+  struct Mesh {
+    GLuint vao = 0, vertexBuffer = 0, indexBuffer = 0;
+    GLsizei vertices = 0, indices = 0;
+    GLsizei triangles() const { return indices / 3; }
+    std::size_t bytes() const;
+  };
+  static Mesh makeMesh(const std::vector<TreeVertex>& triangles);
+  static void releaseMesh(Mesh& mesh);
+  void drawInstances(const Mesh& mesh, GLuint buffer, std::size_t first, std::size_t count);
 
   TerrainParams params_;
-  ShaderProgram program_, depthProgram_;
-  GLuint meshVao_[kTreeKinds] = {}, meshBuffer_[kTreeKinds] = {};
-  GLsizei meshVertices_[kTreeKinds] = {};
-  GLuint cardVao_ = 0, cardBuffer_ = 0;
-  GLsizei cardVertices_ = 0;
+  ShaderProgram program_, cardProgram_, depthProgram_;
+  Mesh mesh_[kTreeKinds], shadowShape_[kTreeKinds], card_;  // the view's, the shadow pass's, the far trees'
   GLuint viewInstances_ = 0, shadowInstances_ = 0;
   std::size_t viewCapacity_ = 0, shadowCapacity_ = 0;
   bool ready_ = false;
@@ -87,7 +99,7 @@ class TreeRenderer {
   std::unordered_map<TileKey, Forest, TileKeyHash> forests_;  // by their finest tile's key
   std::unordered_set<TileKey, TileKeyHash> drawnFinest_;
   std::size_t treesHeld_ = 0;
-  std::vector<Instance> viewMesh_[kTreeKinds], cards_, shadowMesh_[kTreeKinds], staging_;
+  std::vector<Instance> viewMesh_[kTreeKinds], cards_, shadowMesh_[kMaxShadowCascades][kTreeKinds], staging_;
   TreeBands bands_;
   int shadowCascades_ = 0;
   TreeDrawStats stats_;

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <map>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -47,17 +49,18 @@ void prism(std::vector<TreeVertex>& out, int sides, float r, float y0, float y1)
   }
 }
 
-// A cone of `sides` from its foot (radius r at y0) to its apex at y1, and the disc under it.
-void cone(std::vector<TreeVertex>& out, int sides, float r, float y0, float y1, Colour c) {
+// A cone of `sides` from its foot (radius r at y0) to its apex at y1 (one vertex, facing up: the
+// tip catches the light), and (`base`) the disc under it.
+void cone(std::vector<TreeVertex>& out, int sides, float r, float y0, float y1, Colour c, bool base = true) {
   const float rise = y1 - y0;
   const glm::vec3 apex(0.0f, y1, 0.0f), centre(0.0f, y0, 0.0f);
   for (int i = 0; i < sides; ++i) {
-    const float a0 = 2.0f * kPiF * i / sides, a1 = 2.0f * kPiF * (i + 1) / sides, am = 0.5f * (a0 + a1);
+    const float a0 = 2.0f * kPiF * i / sides, a1 = 2.0f * kPiF * (i + 1) / sides;
     const glm::vec3 d0(std::cos(a0), 0.0f, std::sin(a0)), d1(std::cos(a1), 0.0f, std::sin(a1));
-    const glm::vec3 dm(std::cos(am), 0.0f, std::sin(am));
     const glm::vec3 p0 = d0 * r + centre, p1 = d1 * r + centre;
     const auto side = [&](const glm::vec3& d) { return d * rise + glm::vec3(0.0f, r, 0.0f); };  // outward in (radial, y)
-    add(out, p0, side(d0), shaded(c, y0)), add(out, apex, side(dm), shaded(c, 1.0f)), add(out, p1, side(d1), shaded(c, y0));
+    add(out, p0, side(d0), shaded(c, y0)), add(out, apex, glm::vec3(0, 1, 0), shaded(c, 1.0f)), add(out, p1, side(d1), shaded(c, y0));
+    if (!base) continue;
     add(out, p0, glm::vec3(0, -1, 0), shaded(c, 0.0f)), add(out, p1, glm::vec3(0, -1, 0), shaded(c, 0.0f)),
         add(out, centre, glm::vec3(0, -1, 0), shaded(c, 0.0f));
   }
@@ -126,6 +129,32 @@ std::vector<TreeVertex> buildTreeMesh(TreeKind kind) {
   blob(out, 0, glm::vec3(0.42f, cy - 0.06f, 0.18f), 0.5f, half * 0.55f, kLeaves);
   blob(out, 0, glm::vec3(-0.3f, cy + 0.05f, -0.4f), 0.5f, half * 0.55f, kLeaves);
   return out;
+}
+
+std::vector<TreeVertex> buildTreeShadowMesh(TreeKind kind) {
+  std::vector<TreeVertex> out;
+  if (kind == TreeKind::Conifer) {
+    prism(out, 3, forest::kTrunkRadius / 0.24f, 0.0f, forest::kConiferCrownFoot);
+    cone(out, 6, 1.0f, forest::kConiferCrownFoot, 1.0f, kNeedles, false);
+    return out;
+  }
+  const float cy = forest::kBroadleafCrownCentre, half = forest::kBroadleafCrownHalf;
+  prism(out, 3, forest::kTrunkRadius / 0.38f, 0.0f, cy - half);
+  blob(out, 0, glm::vec3(0.0f, cy, 0.0f), 0.92f, half * 0.9f, kLeaves);
+  return out;
+}
+
+IndexedTreeMesh indexTreeMesh(const std::vector<TreeVertex>& triangles) {
+  IndexedTreeMesh mesh;
+  std::map<std::array<unsigned char, sizeof(TreeVertex)>, std::uint16_t> seen;
+  for (const TreeVertex& v : triangles) {
+    std::array<unsigned char, sizeof(TreeVertex)> bytes;
+    std::memcpy(bytes.data(), &v, sizeof v);
+    const auto [it, added] = seen.emplace(bytes, static_cast<std::uint16_t>(mesh.vertices.size()));
+    if (added) mesh.vertices.push_back(v);
+    mesh.indices.push_back(it->second);
+  }
+  return mesh;
 }
 
 std::vector<TreeVertex> buildTreeCard() {

@@ -22,6 +22,17 @@ static_assert(sizeof(TreeVertex) == 28, "TreeVertex is uploaded as is");
 
 // Triangles (three vertices each, counter-clockwise from outside) of a tree of `kind`.
 std::vector<TreeVertex> buildTreeMesh(TreeKind kind);
+// The shadow pass's tree of `kind`: the same outline in far fewer triangles (a conifer's crown one
+// cone, a broadleaf's one coarse ellipsoid, thin trunks), none facing down, for the sun sees none.
+std::vector<TreeVertex> buildTreeShadowMesh(TreeKind kind);
+
+// A triangle list as vertices, each once, and three indices a triangle (the same triangles).
+struct IndexedTreeMesh {
+  std::vector<TreeVertex> vertices;
+  std::vector<std::uint16_t> indices;
+};
+IndexedTreeMesh indexTreeMesh(const std::vector<TreeVertex>& triangles);
+
 // The far trees' card: one upright quad, x in [-1, 1], y in [0, 1] (z = 0, normal +z), which the
 // renderer turns to face the eye; both kinds (the shader cuts the outline).
 std::vector<TreeVertex> buildTreeCard();
