@@ -23,6 +23,19 @@ void TreeRenderer::release() {
   ready_ = false;
 }
 
+namespace {
+
+// The cards' thinning keeps at least this share of the trees, drawn 1 / sqrt(share) wider.
+constexpr float kThinnest = 0.25f;
+
+// Whether the tree standing at `foot`, as wide as its widest card, may show in `seen`.
+bool mayShow(const Frustum& seen, const Tree& t, const glm::vec3& foot) {
+  const float r = t.radius / std::sqrt(kThinnest);
+  return seen.intersects(foot - glm::vec3(r, 0.0f, r), foot + glm::vec3(r, t.height, r));
+}
+
+}  // namespace
+
 std::size_t TreeRenderer::Mesh::bytes() const {
   return static_cast<std::size_t>(vertices) * sizeof(TreeVertex) + static_cast<std::size_t>(indices) * sizeof(std::uint16_t);
 }
@@ -128,7 +141,7 @@ void TreeRenderer::add(const Tree& t, const glm::vec3& foot, float d, float mesh
   // Thinning: from thinFrom the cards keep a share of the trees falling to kThinnest at the bands'
   // end, each tree fading out at its own distance (its yaw is its draw) while the rest widen to
   // keep the canopy's cover.
-  constexpr float kThinnest = 0.25f, kFadeShare = 0.08f;
+  constexpr float kFadeShare = 0.08f;
   const float span = std::max(bands_.cardEnd - bands_.thinFrom, 1.0f);
   const float share = 1.0f - (1.0f - kThinnest) * std::clamp((d - bands_.thinFrom) / span, 0.0f, 1.0f);
   const float draw = t.yaw * (1.0f / 6.28318530718f);
@@ -156,8 +169,7 @@ void TreeRenderer::gather(const TerrainDrawList& list, const Camera& camera, con
       if (d >= reach) continue;
       const float k = std::clamp((d - patch.morphStart) / morphSpan, 0.0f, 1.0f);
       const glm::vec3 foot(x, oy + t.base + (t.coarseBase - t.base) * k, z);
-      const float r = t.radius * 1.5f;  // the cards widen as they thin
-      if (!seen.intersects(foot - glm::vec3(r, 0.0f, r), foot + glm::vec3(r, t.height, r))) continue;
+      if (!mayShow(seen, t, foot)) continue;
       add(t, foot, d, meshFrom, meshTo, cardFrom, cardTo, mesh, cards);
     }
   }
@@ -184,8 +196,7 @@ void TreeRenderer::gatherForests(const TerrainDrawList& view, const Camera& came
       const float d = std::sqrt(x * x + z * z + eye2);
       if (d >= bands.cardEnd) continue;
       const glm::vec3 foot(x, at.y + t.base, z);
-      const float r = t.radius * 1.5f;  // as gather's
-      if (!frustum.intersects(foot - glm::vec3(r, 0.0f, r), foot + glm::vec3(r, t.height, r))) continue;
+      if (!mayShow(frustum, t, foot)) continue;
       add(t, foot, d, 0.0f, bands.meshEnd, bands.meshFade, bands.cardEnd, viewMesh_, &cards_);
     }
   }
