@@ -39,6 +39,9 @@ export const SHOTS = [
   // west of the start, in the afternoon; and over it in the evening sun, the trees' shadows long.
   { name: 'forest', flags: { seed: 1, pos: '-7300,232,2100', heading: 20, time: 15 } },
   { name: 'forest-evening', flags: { seed: 1, pos: '-7300,260,2100', heading: 100, time: 16.9 } },
+  // A valley at sunset 62 km west of the start: woods and meadows on the slope of a hill to the
+  // left, the trees' shadows on the meadow, the valley's forest ahead and the range behind it.
+  { name: 'valley-sunset', flags: { seed: 1, pos: '-61600,470,-22500', heading: 40, time: 17.7, erosion: 'on' } },
   // The original design's hills: the lake east of the origin, snow on the tops.
   { name: 'classic', flags: { terrain: 'classic', seed: 1, pos: '0,150,0', heading: 0, time: 15.5 } },
 ];
