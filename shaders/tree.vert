@@ -1,7 +1,8 @@
 // The forests' near trees, instanced (render/tree_renderer.h): a mesh in the trees' unit space
 // (core/terrain/tree_mesh.h: y from foot to top, x and z in crown radii) scaled by each tree's
 // height and crown, turned by its yaw and put at its foot, relative to the camera. Also the
-// shadow pass's vertex shader (uLogDepth 0: the light keeps its own depth, nothing is lit).
+// shadow pass's vertex shader (TREE_DEPTH_PASS, tree_depth.glsl: the light keeps its own depth,
+// nothing is lit, no sampler is declared).
 // A tree is a few metres across, so its light and its air are taken here, per vertex (Gouraud):
 // its fragments only look its shadow up and pick between the shaded and the sunlit colour.
 layout(location = 0) in vec3 aPosition;
@@ -13,6 +14,7 @@ layout(location = 3) in vec4 aTree;    // foot minus camera (metres, computed in
 layout(location = 4) in vec4 aShape;
 
 uniform mat4 uViewProjection;  // projection * rotation-only view (camera at the origin)
+#ifndef TREE_DEPTH_PASS
 uniform vec2 uMeshFade;        // metres from the eye: the meshes dissolve into the cards from x to y
 
 out vec3 vShaded;   // the colour seen where the sun is shadowed, and where it shines
@@ -21,6 +23,7 @@ out vec3 vShadow;   // the shadow map's coordinates in the tree's cascade (lit_s
 flat out float vCascade;      // that cascade, -1 for none
 flat out float vShadowWeight; // how much its answer counts (the shadows' strength, the last one's edge)
 flat out float vFade;         // 0..1: the share of the tree's pixels left to its card
+#endif
 
 vec3 turn(vec3 v, float c, float s) { return vec3(c * v.x - s * v.z, v.y, s * v.x + c * v.z); }
 
@@ -29,7 +32,7 @@ void main() {
   vec3 scale = vec3(aShape.x, aTree.w, aShape.x);
   vec3 relative = aTree.xyz + turn(aPosition * scale, c, s);
   gl_Position = uViewProjection * vec4(relative, 1.0);
-  if (uLogDepth == 0.0) return;  // the shadow pass
+#ifndef TREE_DEPTH_PASS
   // The terrain writes its logarithmic depth per fragment, which costs early depth testing: the
   // trees, layer on layer of small triangles, write theirs per vertex instead (exact at the
   // vertices, interpolated within triangles a few metres across), so hidden fragments are never
@@ -55,4 +58,5 @@ void main() {
   vShadowWeight = weight;
   vShadow = cascade >= 0 ? shadowCoord(cascade, relative, n, 1.0 - clamp(dot(n, l), 0.0, 1.0)) : vec3(0.0);
   vFade = clamp((length(aTree.xyz) - uMeshFade.x) / (uMeshFade.y - uMeshFade.x), 0.0, 1.0);
+#endif
 }

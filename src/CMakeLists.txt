@@ -91,7 +91,8 @@ set(SKYSCAPE_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/tree.vert
   ${PROJECT_SOURCE_DIR}/shaders/tree.frag
   ${PROJECT_SOURCE_DIR}/shaders/tree_card.vert
-  ${PROJECT_SOURCE_DIR}/shaders/tree_card.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/tree_card.frag
+  ${PROJECT_SOURCE_DIR}/shaders/tree_depth.glsl)
 set(SKYSCAPE_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp)
 string(REPLACE ";" "|" SKYSCAPE_SHADER_LIST "${SKYSCAPE_SHADERS}")  # one argument on the command line
 add_custom_command(

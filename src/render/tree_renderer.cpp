@@ -83,7 +83,7 @@ bool TreeRenderer::init(const TerrainParams& params, const std::string& shaderDi
   const std::vector<std::string> lit = {"lit_surface.glsl"};
   if (!program_.build("tree.vert", "tree.frag", lit, shaderDir, error, lit)) return false;
   if (!cardProgram_.build("tree_card.vert", "tree_card.frag", lit, shaderDir, error, lit)) return false;
-  if (!depthProgram_.build("tree.vert", "shadow_depth.frag", {}, shaderDir, error, lit)) return false;
+  if (!depthProgram_.build("tree.vert", "shadow_depth.frag", {}, shaderDir, error, {"tree_depth.glsl"})) return false;
   for (int k = 0; k < kTreeKinds; ++k) {
     mesh_[k] = makeMesh(buildTreeMesh(static_cast<TreeKind>(k)));
     shadowShape_[k] = makeMesh(buildTreeShadowMesh(static_cast<TreeKind>(k)));
@@ -270,7 +270,7 @@ void TreeRenderer::drawInstances(const Mesh& mesh, GLuint buffer, std::size_t fi
 int TreeRenderer::drawDepth(int cascade, const glm::mat4& lightViewProjection) {
   if (!ready_ || cascade >= shadowCascades_) return 0;
   depthProgram_.use();
-  depthProgram_.set("uViewProjection", lightViewProjection);  // uLogDepth stays 0: the light's depth
+  depthProgram_.set("uViewProjection", lightViewProjection);
   int calls = 0;
   std::size_t first = 0;
   for (int i = 0; i < cascade; ++i) {
