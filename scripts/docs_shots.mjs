@@ -43,6 +43,10 @@ export const SHOTS = [
   // left, the trees' shadows on the meadow, the valley's forest ahead and the range behind it.
   { name: 'valley-sunset', flags: { seed: 1, pos: '-61600,470,-22500', heading: 40, time: 17.7, erosion: 'on' } },
   // The original design's hills: the lake east of the origin, snow on the tops.
+  // The night (docs/air.md#the-night), over the coast near the start: at 19:00 the dusk's glow
+  // in the west; at midnight under a half moon, low in the west-south-west, the moonlit land.
+  { name: 'coast-dusk', flags: { seed: 1, pos: '-1500,180,6500', heading: 190, time: 19, moon: 10 } },
+  { name: 'coast-night', flags: { seed: 1, pos: '-1500,180,6500', heading: 200, time: 0, moon: 7.4 } },
   { name: 'classic', flags: { terrain: 'classic', seed: 1, pos: '0,150,0', heading: 0, time: 15.5 } },
 ];
 const COMMON = { hud: 'off', paused: 'on' };

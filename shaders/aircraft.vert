@@ -11,12 +11,14 @@ uniform mat3 uNormalMatrix;    // transpose(inverse(mat3(uModel))), computed on 
 out vec3 vRelative;  // position relative to the camera (lighting, fog)
 out vec3 vNormal;
 out vec3 vColour;
+out float vLamp;     // 1 on a navigation lamp (its own light), 0 on the painted plane
 out float vLogZ;     // 1 + clip w, for the logarithmic depth (lit_surface.glsl)
 
 void main() {
   vRelative = (uModel * vec4(aPosition, 1.0)).xyz;
   vNormal = uNormalMatrix * aNormal;
   vColour = aColour.rgb;
+  vLamp = 1.0 - aColour.a;
   gl_Position = uViewProjection * vec4(vRelative, 1.0);
   vLogZ = 1.0 + gl_Position.w;
 }

@@ -18,6 +18,10 @@ uniform highp sampler2D uAerialTransmittance;
 uniform float uAerialReach;  // metres: the tables' last slice
 uniform float uAirExposure;
 uniform float uAirGamma;
+// The plane's landing light, after sunset (render/lighting.h): where it is, relative to the
+// camera (w: 1 on, 0 off), and where it points (unit).
+uniform vec4 uLampPosition;
+uniform vec3 uLampDirection;
 
 // The sun's shadows (core/sky/shadow_cascades.h, render/shadow_maps.h): per cascade its light
 // clip transform of camera-relative positions, its sphere (centre relative to the camera, radius)
@@ -92,6 +96,17 @@ int cascadeHolding(vec3 p, out float weight) {
   return -1;
 }
 
+// The landing light's on a surface: a cone of 14 degrees (full to 8), fading over a few hundred metres.
+vec3 landingLight(vec3 n, vec3 relative) {
+  if (uLampPosition.w <= 0.0) return vec3(0.0);
+  vec3 to = relative - uLampPosition.xyz;
+  float metres = max(length(to), 1e-3);
+  vec3 l = to / metres;
+  float cone = smoothstep(0.970, 0.990, dot(l, uLampDirection));
+  float reach = 1.0 / (1.0 + metres * metres / (150.0 * 150.0));
+  return vec3(1.0, 0.95, 0.82) * (1.0 * cone * reach * max(dot(n, -l), 0.0));
+}
+
 // Ambient + Lambert diffuse + specular (no highlight on faces turned from the sun), the sun's
 // part in its shadows. `relative`: the fragment's position relative to the camera.
 vec3 phong(vec3 albedo, vec3 n, vec3 relative, float shininess, float specularStrength) {
@@ -101,7 +116,7 @@ vec3 phong(vec3 albedo, vec3 n, vec3 relative, float shininess, float specularSt
   vec3 r = reflect(-l, n);
   float specular = specularStrength * pow(max(dot(v, r), 0.0), shininess) * step(0.0, dot(n, l));
   float sun = diffuse > 0.0 ? sunLight(relative, n) : 1.0;
-  return albedo * (uAmbient + sun * diffuse * uSunColour) + sun * specular * uSunColour;
+  return albedo * (uAmbient + sun * diffuse * uSunColour + landingLight(n, relative)) + sun * specular * uSunColour;
 }
 
 const float kHalfPi = 1.5707963;

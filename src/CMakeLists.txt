@@ -24,6 +24,7 @@ add_library(skyscape_core STATIC
   core/sim/simulation.cpp
   core/sky/air_tables.cpp
   core/sky/atmosphere.cpp
+  core/sky/night.cpp
   core/sky/shadow_cascades.cpp
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp

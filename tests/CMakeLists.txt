@@ -25,6 +25,7 @@ add_executable(skyscape_unit_tests
   unit/report/test_stats.cpp
   unit/sim/test_simulation.cpp
   unit/sky/test_atmosphere.cpp
+  unit/sky/test_night.cpp
   unit/sky/test_shadow_cascades.cpp
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp

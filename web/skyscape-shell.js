@@ -474,6 +474,7 @@
       `heading=${roundTo(heading, 1) === '360' ? '0' : roundTo(heading, 1)}`,
     ];
     if (typeof s.timeOfDay === 'number') query.push(`time=${roundTo(s.timeOfDay, 2)}`);
+    if (typeof s.moonAge === 'number') query.push(`moon=${roundTo(s.moonAge, 1)}`);  // the same night sky
     if (typeof s.terrain === 'string') query.push(`terrain=${encodeURIComponent(s.terrain)}`);  // the same world
     return `${location.href.split(/[?#]/)[0]}?${query.join('&')}`;
   }

@@ -39,7 +39,8 @@ void AirBaker::bake(SceneRenderer& scene, const glm::vec3& sun, double altitude,
   }
   const auto start = std::chrono::steady_clock::now();
   const AirTables tables = bakeAirTables(*atmosphere_, sun, altitude, reach);
-  scene.setAir(tables, bakeAirCubemap(tables, *atmosphere_, &clouds_));
+  const SkyState clouds = cloudLight(tables.state, moon_);
+  scene.setAir(tables, bakeAirCubemap(tables, *atmosphere_, &clouds_, 128, kDefaultCloudOpacity, &clouds));
   bakeMs_ = millisecondsSince(start);
   altitude_ = altitude;
   reach_ = reach;
@@ -62,11 +63,12 @@ void AirBaker::update(SceneRenderer& scene, long long frame, const glm::vec3& su
   }
   const Atmosphere* air = atmosphere_.get();
   const CloudCover* clouds = &clouds_;
-  inFlight_ = std::async(std::launch::async, [air, clouds, sun, eyeAltitude, reach] {
+  inFlight_ = std::async(std::launch::async, [air, clouds, sun, eyeAltitude, reach, moon = moon_] {
     const auto start = std::chrono::steady_clock::now();
     Bake b;
     b.tables = bakeAirTables(*air, sun, eyeAltitude, reach);
-    b.sky = bakeAirCubemap(b.tables, *air, clouds);
+    const SkyState lit = cloudLight(b.tables.state, moon);
+    b.sky = bakeAirCubemap(b.tables, *air, clouds, 128, kDefaultCloudOpacity, &lit);
     b.ms = millisecondsSince(start);
     return b;
   });

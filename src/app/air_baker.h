@@ -14,6 +14,7 @@
 #include "core/report/frame_report.h"
 #include "core/sky/air_tables.h"
 #include "core/sky/atmosphere.h"
+#include "core/sky/night.h"
 #include "core/sky/sky_cubemap.h"
 #include "render/scene_renderer.h"
 
@@ -32,6 +33,9 @@ class AirBaker {
   // Once a frame (`frame`: the frames drawn so far): applies the bake in flight once its frame
   // has come, and starts one when the eye has left the band of the tables in use.
   void update(SceneRenderer& scene, long long frame, const glm::vec3& sun, double eyeAltitude, double reach);
+
+  // The moon, which lights the clouds at night (core/sky/night.h): for the bakes from now on.
+  void setMoon(const Moon& moon) { moon_ = moon; }
 
   bool baked() const { return atmosphere_ != nullptr; }
   double altitude() const { return altitude_; }  // what the tables in use were baked for
@@ -52,6 +56,7 @@ class AirBaker {
   bool background_;
   std::unique_ptr<Atmosphere> atmosphere_;  // made on the first bake
   CloudCover clouds_;                       // the sky's clouds, the same in every bake
+  Moon moon_;
   double altitude_ = 0.0, reach_ = 0.0;
   double setupMs_ = 0.0, bakeMs_ = 0.0;
   long long bakes_ = 0;

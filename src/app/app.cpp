@@ -109,6 +109,9 @@ void App::applyViewRange() {
 }
 
 void App::applyTimeOfDay() {
+  const Moon moon = moonAt(settings_.timeOfDay, settings_.moonAge);
+  scene_.setNight(moon, settings_.timeOfDay);
+  air_.setMoon(moon);
   if (settings_.air == AirPreset::Fog) {
     scene_.setSky(skyAt(settings_.timeOfDay));
     return;
@@ -211,6 +214,7 @@ FrameReport App::report() const {
   r.width = fb.x;
   r.height = fb.y;
   r.terrain = terrainPresetName(terrainParams_.preset);
+  r.light = scene_.litByMoon() ? "moon" : "sun";
   r.hudLayout = settings_.hud ? hudLayoutName(hud_.shown) : "hidden";
   r.hudRect.assign(std::begin(hud_.rect), std::end(hud_.rect));
   r.touchScreen = hud_.touchScreen;
@@ -262,11 +266,12 @@ bool App::frame() {
   const bool cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
   const TerrainDrawList tiles = terrain_->drawList(camera_);
   streaming_.drawList(tiles.complete, timer_.frames(), window_.seconds());
-  shadows_.cast(camera_, skyAt(settings_.timeOfDay).sunDirection,
+  shadows_.cast(camera_, scene_.lightDirection(),  // the sun's, or the moon's at night
                 settings_.shadows == ShadowQuality::Auto ? host_.capabilities().autoShadows : settings_.shadows, *terrain_);
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
                                          TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe},
-                                         &shadows_.setup, &shadows_.casters, terrainParams_.trees ? &treeBands_ : nullptr});
+                                         &shadows_.setup, &shadows_.casters, terrainParams_.trees ? &treeBands_ : nullptr,
+                                         skyAt(settings_.timeOfDay).sunDirection.y < 0.0f ? &shown : nullptr});
   timer_.record(realDt);
   const FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {

@@ -236,6 +236,8 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
                      static_cast<int>(volumeRange.lo), static_cast<int>(volumeRange.hi), "%d", ImGuiSliderFlags_AlwaysClamp);
     released();
     if (r.audio == "off") ImGui::TextDisabled("no sound here");
+    actions.timeChanged |= sliderSetting("Moon's age", settings, &Settings::moonAge, "%.1f days");  // the night's light
+    released();
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
@@ -291,7 +293,7 @@ HudActions scriptedSetting(const ScriptEvent& set, Settings& settings) {
   a.regenerate = s.seed != settings.seed;
   a.viewChanged = s.viewDistance != settings.viewDistance || s.lod != settings.lod;
   a.fogChanged = s.fogStart != settings.fogStart || s.fogEnd != settings.fogEnd;
-  a.timeChanged = s.timeOfDay != settings.timeOfDay || s.air != settings.air;
+  a.timeChanged = s.timeOfDay != settings.timeOfDay || s.moonAge != settings.moonAge || s.air != settings.air;
   settings = s;  // the world, the trees and the flight model the app compares for itself
   return a;
 }

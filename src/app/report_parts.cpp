@@ -18,6 +18,7 @@ void reportTimer(FrameReport& r, const FrameTimer& timer) {
 void reportSettings(FrameReport& r, const Settings& settings) {
   r.seed = settings.seed;
   r.timeOfDay = settings.timeOfDay;
+  r.moonAge = settings.moonAge;
   r.lod = settings.lod;
   r.detail = settings.detail;
   r.air = airPresetName(settings.air);

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "core/math/depth.h"
-#include "core/sky/atmosphere.h"  // the display mapping's constants
 
 namespace sky {
 
@@ -23,8 +22,10 @@ void setLightingUniforms(const ShaderProgram& program, const Lighting& light, fl
   program.set("uAerialInscatter", 2);
   program.set("uAerialTransmittance", 3);
   program.set("uAerialReach", light.aerialReach);
-  program.set("uAirExposure", static_cast<float>(kAirExposure));
+  program.set("uAirExposure", light.airExposure);
   program.set("uAirGamma", static_cast<float>(kAirGamma));
+  program.set("uLampPosition", glm::vec4(light.lampPosition, light.landingLight ? 1.0f : 0.0f));
+  program.set("uLampDirection", light.lampDirection);
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_3D, light.aerialInscatter);
   glActiveTexture(GL_TEXTURE3);

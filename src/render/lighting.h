@@ -3,6 +3,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/sky/atmosphere.h"  // the display mapping's exposure
 #include "core/sky/shadow_cascades.h"
 #include "render/gl.h"  // GLuint
 #include "render/shader_program.h"
@@ -10,6 +11,7 @@
 namespace sky {
 
 struct Lighting {
+  // The light the land is lit by: the sun, or at night the moon (core/sky/night.h's keyLight).
   glm::vec3 sunDirection{0.4f, 0.6f, 0.2f};  // unit vector towards the sun
   glm::vec3 sunColour{1.0f, 0.97f, 0.9f};
   glm::vec3 ambient{0.28f, 0.32f, 0.38f};    // faint blue-grey sky light
@@ -24,10 +26,16 @@ struct Lighting {
   bool scattering = false;
   GLuint aerialInscatter = 0, aerialTransmittance = 0;
   float aerialReach = 1.0f;  // metres: the distance of the tables' last slice
+  // The display mapping's exposure (scattering), with the eye's adaptation to the dark in it.
+  float airExposure = static_cast<float>(kAirExposure);
   // The sun's shadows (render/shadow_maps.h): the maps' depth texture array, and this frame's
   // cascades (none: every surface is lit).
   GLuint shadowTexture = 0;
   ShadowSetup shadows;
+  // The plane's landing light (after sunset): its position relative to the camera and its unit
+  // direction; off when `landingLight` is false.
+  bool landingLight = false;
+  glm::vec3 lampPosition{0.0f}, lampDirection{1.0f, 0.0f, 0.0f};
 };
 // The most cascades the shaders take (shaders/lit_surface.glsl).
 inline constexpr int kMaxShadowCascades = 4;

@@ -41,25 +41,40 @@ void SceneRenderer::release() {
 }
 
 void SceneRenderer::setSky(const SkyState& sky) {
-  lighting_.sunDirection = sky.sunDirection;
-  lighting_.sunColour = sky.sunColour;
-  lighting_.ambient = sky.ambient;
+  sun_ = sky;
   lighting_.fogColour = sky.horizonColour;
   lighting_.scattering = false;
+  lighting_.airExposure = static_cast<float>(kAirExposure);
   sky_.setSky(sky);  // bakes the cube map: its horizon is this fog colour
+  light();
   setFog(range_);
 }
 
 void SceneRenderer::setAir(const AirTables& tables, SkyCubemap sky) {
-  lighting_.sunDirection = tables.state.sunDirection;
-  lighting_.sunColour = tables.state.sunColour;
-  lighting_.ambient = tables.state.ambient;
+  sun_ = tables.state;
   lighting_.fogColour = tables.state.horizonColour;
   lighting_.scattering = true;
   lighting_.aerialReach = static_cast<float>(tables.distance);
+  lighting_.airExposure = static_cast<float>(kAirExposure * tables.exposure);
   aerial_.set(tables);
   sky_.setCubemap(std::move(sky));
+  light();
   setFog(range_);
+}
+
+void SceneRenderer::setNight(const Moon& moon, double hours) {
+  moon_ = moon;
+  sky_.setNight(moon, worldToStars(hours));
+  light();
+}
+
+void SceneRenderer::light() {
+  const KeyLight key = keyLight(sun_, moon_);
+  lighting_.sunDirection = key.direction;
+  lighting_.sunColour = key.colour;
+  lighting_.ambient = key.ambient;
+  litByMoon_ = key.moon;
+  sky_.setSun(sun_.sunDirection);
 }
 
 void SceneRenderer::setFog(const ViewRange& range) {
@@ -95,6 +110,13 @@ DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& vi
     }
     shadows_.end();
   }
+  lighting_.landingLight = view.landingLight != nullptr;
+  if (view.landingLight) {
+    // Under the nose, pointing along it and 5 degrees down.
+    const glm::dquat body = view.landingLight->orientation;
+    lighting_.lampPosition = view.camera.relative(view.landingLight->position + body * glm::dvec3(3.0, -0.4, 0.0));
+    lighting_.lampDirection = glm::vec3(glm::normalize(body * glm::dvec3(1.0, -0.087, 0.0)));
+  }
   beginFrame(framebuffer, lighting_.fogColour);
   DrawStats stats = terrain_.draw(view.terrain, view.camera, lighting_, view.seconds, view.terrainStyle);
   stats.shadowDrawCalls = shadowCalls;
@@ -106,7 +128,7 @@ DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& vi
     stats.drawCalls += 1;
     stats.triangles += aircraft_.triangleCount();
   }
-  sky_.draw(view.camera);  // last: fills only what the terrain and the plane left empty
+  sky_.draw(view.camera, framebuffer.y);  // last: fills only what the terrain and the plane left empty
   return stats;
 }
 

@@ -9,6 +9,7 @@
 #include "core/flight/flight_model.h"
 #include "core/math/camera.h"
 #include "core/sky/air_tables.h"
+#include "core/sky/night.h"
 #include "core/sky/sky_model.h"
 #include "core/terrain/terrain_changes.h"
 #include "core/terrain/view_range.h"
@@ -35,6 +36,8 @@ struct SceneView {
   const std::vector<TerrainDrawList>* casters = nullptr;
   // The forests' bands (--trees low or high); null: no trees drawn.
   const TreeBands* trees = nullptr;
+  // The plane whose landing light shines (after sunset, in either view); null: none.
+  const FlightState* landingLight = nullptr;
 };
 
 class SceneRenderer {
@@ -52,6 +55,12 @@ class SceneRenderer {
   // --air scattering: the lighting, the sky cube map and the aerial perspective, all from the
   // atmosphere's tables.
   void setAir(const AirTables& tables, SkyCubemap sky);
+  // The moon and the stars at `hours`: the moon lights the land once the sun is down
+  // (core/sky/night.h's keyLight), with either sky.
+  void setNight(const Moon& moon, double hours);
+  // The light the land is lit and shadowed by now: the sun's direction, or the moon's at night.
+  const glm::vec3& lightDirection() const { return lighting_.sunDirection; }
+  bool litByMoon() const { return litByMoon_; }
   void setFog(const ViewRange& range);  // the fog's distances, or the world's edge band
   void applyTerrain(TerrainChanges& changes) {
     trees_.apply(changes);  // copies the trees before the terrain takes the tiles
@@ -77,7 +86,12 @@ class SceneRenderer {
   AircraftRenderer aircraft_;
   AerialTextures aerial_;
   ShadowMaps shadows_;
+  void light();  // lighting_'s light from sun_ and moon_
+
   Lighting lighting_;
+  SkyState sun_ = skyAt(15.5);  // the sky's last state: the sun's direction and colour, the ambient
+  Moon moon_;
+  bool litByMoon_ = false;
   ViewRange range_;
   std::string driver_;
   bool hud_ = false;

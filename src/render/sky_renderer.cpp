@@ -1,5 +1,6 @@
 #include "render/sky_renderer.h"
 
+#include <algorithm>
 #include <utility>
 
 #include <glm/matrix.hpp>  // inverse
@@ -70,10 +71,15 @@ void SkyRenderer::upload() {
   glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
 }
 
-void SkyRenderer::draw(const Camera& camera) {
+void SkyRenderer::draw(const Camera& camera, int heightPixels) {
   program_.use();
   program_.set("uInverseViewProjection", glm::inverse(camera.projectionMatrix() * camera.rotationViewMatrix()));
   program_.set("uSky", 0);
+  program_.set("uSunDirection", sunDirection_);
+  program_.set("uMoonDirection", moon_.direction);
+  program_.set("uWorldToStars", worldToStars_);
+  program_.set("uStars", starVisibility(sunDirection_));
+  program_.set("uPixelAngle", camera.fovY / static_cast<float>(std::max(heightPixels, 1)));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_CUBE_MAP, texture_);
   glDepthFunc(GL_LEQUAL);  // equal to the cleared 1.0: only where nothing was drawn

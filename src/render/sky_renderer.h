@@ -7,6 +7,7 @@
 
 #include "core/math/camera.h"
 #include "core/sky/sky_cubemap.h"
+#include "core/sky/night.h"
 #include "core/sky/sky_model.h"
 #include "render/gl.h"
 #include "render/shader_program.h"
@@ -29,8 +30,15 @@ class SkyRenderer {
   void setSky(const SkyState& sky);
   // Uploads a sky baked elsewhere (--air scattering: core/sky/air_tables.h).
   void setCubemap(SkyCubemap cubemap);
-  // Last in the frame (before the HUD): fills the pixels nothing else covered.
-  void draw(const Camera& camera);
+  // The moon and the stars' frame (core/sky/night.h), and the sun's direction (the moon's phase).
+  void setNight(const Moon& moon, const glm::mat3& worldToStars) {
+    moon_ = moon;
+    worldToStars_ = worldToStars;
+  }
+  void setSun(const glm::vec3& sunDirection) { sunDirection_ = sunDirection; }
+  // Last in the frame (before the HUD): fills the pixels nothing else covered; the stars and the
+  // moon over the baked sky. `heightPixels`: the framebuffer's (a star is a pixel or two).
+  void draw(const Camera& camera, int heightPixels);
   GLuint texture() const { return texture_; }  // the cube map, for the fog (render/lighting.h)
 
  private:
@@ -39,6 +47,9 @@ class SkyRenderer {
   ShaderProgram program_;
   GLuint vao_ = 0, vbo_ = 0, texture_ = 0;
   SkyCubemap cubemap_;
+  Moon moon_;
+  glm::mat3 worldToStars_{1.0f};
+  glm::vec3 sunDirection_{0.0f, 1.0f, 0.0f};
 };
 
 }  // namespace sky

@@ -744,8 +744,9 @@ test('air: --air scattering bakes its tables and reports them, --air fog bakes n
 });
 
 // The sun's shadows (--shadows): auto is high on the desktop, four cascades drawn in a shadow pass
-// of their own; off draws none; a sun below the horizon casts none; a bad value exits 2.
-test('shadows: --shadows auto draws four cascades here, off and the night none, a bad value exits 2', async (t) => {
+// of their own; off draws none; a sun below the horizon casts none, but the moon, once it leads
+// the light at night (core/sky/night.h), casts its own; a bad value exits 2.
+test('shadows: --shadows auto draws four cascades here, off and a moonless night none, the moon its own, a bad value exits 2', async (t) => {
   const at = [...SMALL, '--pos', overLand(300).join(','), '--heading', String(LAND.heading), '--time', '15'];
   const auto = await runFrames(t, 'shadows-auto', at, 3);
   t.note(`auto: ${auto.shadows}, ${auto.shadowCascades} cascades, ${auto.shadowDrawCalls} shadow draw calls, ` +
@@ -757,9 +758,14 @@ test('shadows: --shadows auto draws four cascades here, off and the night none, 
   assert.equal(off.shadows, 'off');
   assert.equal(off.shadowCascades, 0);
   assert.equal(off.shadowDrawCalls, 0, '--shadows off drew a shadow pass');
-  const low = await runFrames(t, 'shadows-low-night', [...at, '--shadows', 'low', '--time', '1'], 3);
+  const low = await runFrames(t, 'shadows-low-night', [...at, '--shadows', 'low', '--time', '1', '--moon', '0'], 3);
   assert.equal(low.shadows, 'low');
+  assert.equal(low.light, 'sun', 'a new moon led the light');
   assert.equal(low.shadowCascades, 0, 'the sun below the horizon cast shadows');
+  const moonlit = await runFrames(t, 'shadows-low-moon', [...at, '--shadows', 'low', '--time', '1', '--moon', '10'], 3);
+  t.note(`1:00 under a moon 10 days old: lit by the ${moonlit.light}, ${moonlit.shadowCascades} cascades`);
+  assert.equal(moonlit.light, 'moon', 'the moon, up at 1:00, does not lead the light');
+  assert.equal(moonlit.shadowCascades, 3, 'the moon casts no shadows');
 
   const result = await t.run(['--shadows', 'ultra']);
   t.note(`--shadows ultra: exit ${result.code}, "${firstLine(result.stderr)}"`);
@@ -829,7 +835,8 @@ function clearSky(image, rows) {
 }
 
 // The sky follows the time of day (the model's, not a painted gradient): a blue sky overhead at
-// noon, a warm horizon towards the setting sun, a dark blue one at dusk. And the tables follow
+// noon, a warm horizon towards the setting sun, a dark blue one at dusk (a moonless one: the
+// moon would light the clouds grey). And the tables follow
 // the eye: a climb of a few hundred metres bakes them again for the new altitude, off the main
 // thread, and the same climb twice bakes the same tables.
 test('sky-time: the sky follows --time from noon to dusk, and a climb bakes the air again', async (t) => {
@@ -837,7 +844,7 @@ test('sky-time: the sky follows --time from noon to dusk, and a climb bakes the 
     const png = path.join(t.out, `${name}.png`);
     fs.rmSync(png, { force: true });
     const s = await runFrames(t, name, [...SMALL, '--pos', overLand(300).join(','), '--heading', '180', '--time', String(time),
-      '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--screenshot', png], 3);
+      '--moon', '0', '--hud', 'off', '--msaa', 'off', '--paused', 'on', '--screenshot', png], 3);
     const image = decodePng(fs.readFileSync(png));
     const top = clearSky(image, 0.1);
     const horizon = meanColour(image, { x0: 0, y0: 0.42, x1: 1, y1: 0.48 });

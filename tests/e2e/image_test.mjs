@@ -55,6 +55,11 @@ const SCENES = [
   // stand against the sky. The same view with trees off is the reference (checkForest).
   { name: 'forest', flags: { ...FOREST, trees: 'high' }, check: checkSkyAndGround },
   { name: 'forest-off', flags: { ...FOREST, trees: 'off' }, check: checkSkyAndGround },
+  // The night (core/sky/night.h), looking west from over the hills: at 19:00 the dusk's glow
+  // where the sun went down; at midnight under a half moon (low in the west-south-west), the
+  // moon's disc, the stars and the moonlit land.
+  { name: 'dusk', flags: { seed: 1, pos: '0,150,0', heading: 180, time: 19, moon: 10 }, check: checkDusk },
+  { name: 'night', flags: { seed: 1, pos: '0,150,0', heading: 200, time: 0, moon: 7.4 }, check: checkNight },
 ];
 
 // ---- What a person sees -----------------------------------------------------------------------
@@ -195,6 +200,51 @@ function checkAirSunset(image, t) {
   t.note(`sky overhead ${show(high)}`);
   assert.ok(edge.r > edge.b + 40, `the horizon below the setting sun is not red-orange: ${show(edge)}`);
   assert.ok(high.b > high.r && luminance(high) < luminance(edge), `the sky overhead is not a darker blue: ${show(high)}`);
+}
+
+// The night's pictures. Measured here, the same on both targets: at 19:00 the sky over the
+// horizon rgb(46, 28, 29) under an overhead rgb(8, 8, 17), the land 81 (luminance); at midnight
+// the land 18.7 (it was 6 before the moon and the eye's adaptation), 28 stars, the moon's disc
+// 15 pixels.
+const NIGHT_SKY = region(0.0, 0.0, 1.0, 0.45);
+const BELOW_PAGE_BUTTONS = region(0.0, 0.15, 1.0, 0.45);  // the page's buttons are white, top right
+
+/* Stars: pixels of the sky brighter than the pixels around them, not the moon. */
+function countStars(image) {
+  let stars = 0;
+  for (let y = 1; y < Math.floor(image.height * NIGHT_SKY.y1); ++y) {
+    for (let x = 2; x < image.width - 1; ++x) {
+      const l = luminance(pixel(image, x, y));
+      if (l <= 35 || l >= 170) continue;
+      const around = Math.max(luminance(pixel(image, x - 1, y)), luminance(pixel(image, x + 1, y)),
+        luminance(pixel(image, x, y - 1)), luminance(pixel(image, x, y + 1)));
+      stars += l >= around && l > luminance(pixel(image, x - 2, y)) + 12;
+    }
+  }
+  return stars;
+}
+
+function checkDusk(image, t) {
+  const mid = image.height / 2;
+  const glow = rowsMean(image, mid - 30, mid - 6), overhead = meanColour(image, region(0.0, 0.0, 1.0, 0.08));
+  const land = luminance(meanColour(image, region(0.0, 0.75, 1.0, 1.0)));
+  t.note(`sky over the western horizon ${show(glow)}, overhead ${show(overhead)}, land ${land.toFixed(1)}, ` +
+         `${countStars(image)} stars`);
+  assert.ok(glow.r > glow.b + 15 && luminance(glow) > luminance(overhead) + 8,
+    `no dusk glow over the horizon where the sun set: ${show(glow)} under ${show(overhead)}`);
+  assert.ok(luminance(overhead) > 3 && luminance(overhead) < 50, `the dusk's sky overhead is not dark: ${show(overhead)}`);
+  assert.ok(land > 12, `the land at dusk is black (${land.toFixed(1)})`);
+}
+
+function checkNight(image, t) {
+  const sky = meanColour(image, region(0.0, 0.0, 1.0, 0.08));
+  const land = luminance(meanColour(image, region(0.0, 0.6, 1.0, 1.0)));
+  const moon = countPixels(image, BELOW_PAGE_BUTTONS, (p) => luminance(p) >= 170), stars = countStars(image);
+  t.note(`night sky ${show(sky)}, land ${land.toFixed(1)}, the moon ${moon} pixels, ${stars} stars`);
+  assert.ok(sky.b > sky.r && luminance(sky) > 3 && luminance(sky) < 40, `the night sky is not a dark blue: ${show(sky)}`);
+  assert.ok(land > 12, `the moonlit land is too dark to read (${land.toFixed(1)}; 6 without the moon)`);
+  assert.ok(moon >= 6 && moon < 200, `no moon's disc in the sky (${moon} bright pixels)`);
+  assert.ok(stars >= 10, `too few stars (${stars})`);
 }
 
 /* Mean absolute difference per channel, and the fraction of pixels far apart. */

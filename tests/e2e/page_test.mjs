@@ -296,7 +296,7 @@ test('copy-link: "Copy link" copies a link to this place, and opening it starts 
   const { page, context, errors } = await t.open({ options: SMALL });
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(url).origin });
   // Not the default world, so the link must name it to open the same one.
-  await page.goto(`${url}?seed=42&terrain=continents&pos=100,300,-50&heading=90&time=18.5&${NEAR}`);
+  await page.goto(`${url}?seed=42&terrain=continents&pos=100,300,-50&heading=90&time=18.5&moon=12.5&${NEAR}`);
   await expectRunning(page, timeoutMs);
   // Paused (P), the program stays where the link says, so the two can be compared exactly.
   await page.keyboard.press('KeyP');
@@ -309,7 +309,8 @@ test('copy-link: "Copy link" copies a link to this place, and opening it starts 
 
   const copied = new URL(link);
   assert.equal(`${copied.origin}${copied.pathname}`, url, 'the link is not to this page');
-  const keys = ['seed', 'pos', 'heading', ...(typeof s.timeOfDay === 'number' ? ['time'] : []), 'terrain'];
+  const keys = ['seed', 'pos', 'heading', ...(typeof s.timeOfDay === 'number' ? ['time'] : []),
+    ...(typeof s.moonAge === 'number' ? ['moon'] : []), 'terrain'];
   assert.deepEqual([...copied.searchParams.keys()], keys);
   assert.equal(copied.searchParams.get('seed'), '42');
   assert.equal(copied.searchParams.get('terrain'), 'continents');
@@ -317,6 +318,8 @@ test('copy-link: "Copy link" copies a link to this place, and opening it starts 
   assert.equal(Number(copied.searchParams.get('heading')), Number(s.headingDeg.toFixed(1)));
   if (typeof s.timeOfDay === 'number') assert.equal(Number(copied.searchParams.get('time')), Number(s.timeOfDay.toFixed(2)));
   else t.note('stats have no timeOfDay: the link has no time');
+  assert.equal(s.moonAge, 12.5, 'the moon\'s age in the address');
+  assert.equal(Number(copied.searchParams.get('moon')), 12.5, 'the link keeps the night\'s moon');
 
   // Without the clipboard (refused, or an insecure origin) the link is shown, selected.
   await page.evaluate(() => {

@@ -17,6 +17,7 @@
 #include "core/config/named.h"
 #include "core/flight/flight_preset.h"
 #include "core/sky/air_preset.h"
+#include "core/sky/night.h"
 #include "core/sky/shadow_cascades.h"
 #include "core/terrain/terrain_preset.h"
 #include "core/terrain/tree.h"
@@ -50,6 +51,7 @@ struct Settings {
   std::optional<glm::dvec3> startPosition;  // metres; default: above the terrain at the origin
   double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)
   double timeOfDay = 15.5;           // hours, 0-24
+  double moonAge = kDefaultMoonAge;  // days since the new moon (core/sky/night.h)
   double viewDistance = 30000.0;     // metres of terrain around the viewer (core/terrain/view_range.h)
   bool lod = true;                   // quadtree level of detail: views up to 100 km (off: the design's circle of tiles, 6 km)
   AirPreset air = AirPreset::Scattering;  // scattering: the physically based sky and haze; fog: the design's linear fog

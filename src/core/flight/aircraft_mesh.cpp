@@ -27,7 +27,8 @@ class MeshBuilder {
  public:
   // Adds a flat triangle wound counter-clockwise seen from outside the part that `inside`
   // lies in (the parts are convex in each segment, so that decides the outside).
-  void triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, const glm::vec3& inside, const glm::vec3& colour) {
+  void triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, const glm::vec3& inside, const glm::vec3& colour,
+                std::uint8_t alpha = 255) {
     glm::vec3 n = glm::cross(b - a, c - a);
     if (glm::dot(n, (a + b + c) / 3.0f - inside) < 0.0f) {
       std::swap(b, c);
@@ -36,7 +37,7 @@ class MeshBuilder {
     n = glm::normalize(n);
     for (const glm::vec3& p : {a, b, c}) {
       vertices_.push_back({p.x, p.y, p.z, n.x, n.y, n.z, channel(colour.r), channel(colour.g),
-                           channel(colour.b), 255});
+                           channel(colour.b), alpha});
     }
   }
 
@@ -124,6 +125,18 @@ void addLiftingSurface(MeshBuilder& mesh, const Aerofoil& root, const Aerofoil& 
   }
 }
 
+// A navigation lamp: a small octahedron of `radius` at `centre`, its colour its own light (alpha 0).
+void addLamp(MeshBuilder& mesh, const glm::vec3& centre, float radius, const glm::vec3& colour) {
+  const glm::vec3 axes[3] = {{radius, 0.0f, 0.0f}, {0.0f, radius, 0.0f}, {0.0f, 0.0f, radius}};
+  for (const float sx : {1.0f, -1.0f}) {
+    for (const float sy : {1.0f, -1.0f}) {
+      for (const float sz : {1.0f, -1.0f}) {
+        mesh.triangle(centre + sx * axes[0], centre + sy * axes[1], centre + sz * axes[2], centre, colour, 0);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<AircraftVertex> buildAircraftMesh() {
@@ -162,6 +175,11 @@ std::vector<AircraftVertex> buildAircraftMesh() {
   mesh.loft({aerofoilSection(finRoot, glm::vec3(0.0f, 0.3f, 0.0f), across),
              aerofoilSection(finTip, glm::vec3(0.0f, 2.1f, 0.0f), across)},
             {kAccent});
+
+  // Navigation lamps: red on the left wing's tip, green on the right's, white at the tail.
+  addLamp(mesh, glm::vec3(0.25f, 0.10f, 5.0f), 0.12f, glm::vec3(0.1f, 1.0f, 0.35f));
+  addLamp(mesh, glm::vec3(0.25f, 0.10f, -5.0f), 0.12f, glm::vec3(1.0f, 0.12f, 0.08f));
+  addLamp(mesh, glm::vec3(-5.0f, 0.35f, 0.0f), 0.10f, glm::vec3(1.0f, 1.0f, 1.0f));
 
   return mesh.take();
 }

@@ -1,5 +1,6 @@
 // The player's plane as a procedural low-poly mesh (no model files): a lofted fuselage with a
-// canopy, wings with dihedral, horizontal tailplanes and a tail fin, about 250 triangles.
+// canopy, wings with dihedral, horizontal tailplanes and a tail fin, its navigation lamps,
+// about 280 triangles.
 //
 // Body axes as in flight_model.h: +X the nose, +Y the top, +Z the right wing; metres, centred
 // near the wing so the plane turns about a sensible point. About 10 m long and 10 m in span.
@@ -13,7 +14,9 @@
 namespace sky {
 
 // One vertex as uploaded to the GPU (TerrainVertex's layout without its coarse height):
-// position, unit normal, display-RGB colour. 28 bytes.
+// position, unit normal, display-RGB colour; alpha 255 for the painted plane, 0 for the
+// navigation lamps (red on the left wing's tip, green on the right's, white at the tail), which
+// shine with their own colour, unlit. 28 bytes.
 struct AircraftVertex {
   float px, py, pz;
   float nx, ny, nz;

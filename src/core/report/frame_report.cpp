@@ -18,6 +18,8 @@ std::string toJson(const FrameReport& r) {
       .addArray("hudRect", r.hudRect)
       .add("touchScreen", r.touchScreen)
       .add("timeOfDay", r.timeOfDay)
+      .add("moonAge", r.moonAge)
+      .add("light", r.light)
       .add("simTime", r.simTime)
       .addArray("position", {r.position.x, r.position.y, r.position.z})
       .add("speed", r.speed)

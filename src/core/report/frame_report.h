@@ -32,6 +32,8 @@ struct FrameReport {
   double angleOfAttackDeg = 0;        // aero
   bool stalled = false, stallWarning = false;  // aero: past the stall, or close to it
   double timeOfDay = 0, simTime = 0;  // hours; seconds simulated
+  double moonAge = 0;                 // days since the new moon
+  std::string light;                  // what lights the land: sun or moon (core/sky/night.h)
   glm::dvec3 position{0.0};           // the plane, metres
   double speed = 0, headingDeg = 0, pitchDeg = 0, rollDeg = 0, verticalSpeed = 0, throttle = 0;
   double groundHeight = 0;            // the surface under the plane (terrain or sea)

@@ -14,8 +14,13 @@ namespace sky {
 namespace {
 
 constexpr int kSkySteps = 24;
-// A faint night sky (starlight and airglow), linear radiance: the sky never goes pure black.
-const glm::dvec3 kNightRadiance(0.0003, 0.0004, 0.0009);
+// A faint night sky (starlight and airglow), linear radiance: a millionth of the day's, which
+// the eye's adaptation (below) shows as a dark blue.
+const glm::dvec3 kNightRadiance(0.6e-6, 0.9e-6, 2.4e-6);
+// The eye's adaptation to the dark: as the horizon's light falls below its light at sunset the
+// sky, the air and the ambient are shown brighter, by (sunset's light / the light) to this power
+// (the eye follows the dusk only part of the way down), at most kMaxAdaptation times.
+constexpr double kSunsetHorizon = 1.0e-2, kAdaptationPower = 0.7, kMaxAdaptation = 400.0;
 // The ambient light is the sky's irradiance plus what the terrain round about bounces back up:
 // this fraction of the light (sun and sky) on level ground.
 constexpr double kAmbientBounce = 0.15;
@@ -163,8 +168,14 @@ AirTables bakeAirTables(const Atmosphere& air, const glm::vec3& sunDirection, do
   SkyState& state = t.state;
   state.sunDirection = t.sunDirection;
   state.sunColour = displayGamma(air.transmittanceToSpace(t.altitude, sun.y));
-  glm::dvec3 irradiance(0.0);
+  glm::dvec3 horizonSky(0.0);
   constexpr int kAround = 16, kUp = 8;
+  for (int a = 0; a < kAround; ++a) {
+    horizonSky += tableSkyRadiance(t, air, glm::vec3(directionAt(t.sunDirection, (a + 0.5) / kAround * 2.0 * kPi, 0.01)));
+  }
+  horizonSky /= static_cast<double>(kAround);
+  t.exposure = darkAdaptation((horizonSky.r + horizonSky.g + horizonSky.b) / 3.0);
+  glm::dvec3 irradiance(0.0);
   for (int a = 0; a < kAround; ++a) {
     for (int e = 0; e < kUp; ++e) {
       const double elevation = (e + 0.5) / kUp * 0.5 * kPi, azimuth = (a + 0.5) / kAround * 2.0 * kPi;
@@ -173,14 +184,14 @@ AirTables bakeAirTables(const Atmosphere& air, const glm::vec3& sunDirection, do
     }
   }
   const glm::dvec3 onGround = irradiance + air.transmittanceToSpace(t.altitude, sun.y) * std::max(sun.y, 0.0);
-  state.ambient = displayGamma(irradiance + kAmbientBounce * onGround);
-  glm::dvec3 horizonSky(0.0);
-  for (int a = 0; a < kAround; ++a) {
-    horizonSky += tableSkyRadiance(t, air, glm::vec3(directionAt(t.sunDirection, (a + 0.5) / kAround * 2.0 * kPi, 0.01)));
-  }
-  state.horizonColour = displayColour(horizonSky / static_cast<double>(kAround));
-  state.zenithColour = displayColour(tableSkyRadiance(t, air, glm::vec3(0.0f, 1.0f, 0.0f)));
+  state.ambient = displayGamma(t.exposure * (irradiance + kAmbientBounce * onGround));
+  state.horizonColour = displayColour(t.exposure * horizonSky);
+  state.zenithColour = displayColour(t.exposure * tableSkyRadiance(t, air, glm::vec3(0.0f, 1.0f, 0.0f)));
   return t;
+}
+
+double darkAdaptation(double horizonRadiance) {
+  return std::clamp(std::pow(kSunsetHorizon / std::max(horizonRadiance, 1e-12), kAdaptationPower), 1.0, kMaxAdaptation);
 }
 
 glm::dvec3 tableSkyRadiance(const AirTables& t, const Atmosphere& air, const glm::vec3& direction) {
@@ -208,7 +219,9 @@ PathLight tableAerial(const AirTables& t, const glm::vec3& direction, double dis
   return p;
 }
 
-SkyCubemap bakeAirCubemap(const AirTables& t, const Atmosphere& air, const CloudCover* clouds, int size, float cloudOpacity) {
+SkyCubemap bakeAirCubemap(const AirTables& t, const Atmosphere& air, const CloudCover* clouds, int size, float cloudOpacity,
+                          const SkyState* cloudsLitBy) {
+  const SkyState& lit = cloudsLitBy ? *cloudsLitBy : t.state;
   // The sky view once more in display colours, the haze's phase applied at each texel: the cube
   // map's texels then interpolate it (its texels are about as coarse as the cube's near the
   // horizon, finer than the halo round the sun).
@@ -220,8 +233,8 @@ SkyCubemap bakeAirCubemap(const AirTables& t, const Atmosphere& air, const Cloud
       const std::size_t k = static_cast<std::size_t>(j) * sw + i;
       const glm::dvec3 dir = directionAt(t.sunDirection, kPi * i / (sw - 1), elevation);
       const double c = glm::dot(dir, glm::dvec3(t.sunDirection));
-      display[k] = displayColour(glm::dvec3(t.skyRayleigh[k]) + glm::dvec3(t.skyMie[k]) * miePhase(c, air.params().mieG) +
-                                 kNightRadiance);
+      display[k] = displayColour(t.exposure * (glm::dvec3(t.skyRayleigh[k]) +
+                                               glm::dvec3(t.skyMie[k]) * miePhase(c, air.params().mieG) + kNightRadiance));
     }
   }
   return bakeSkyCubemap(
@@ -229,9 +242,9 @@ SkyCubemap bakeAirCubemap(const AirTables& t, const Atmosphere& air, const Cloud
         const double x = azimuthTexel(d, t.sunDirection, sw);
         const double y = texelFromElevation(std::asin(std::clamp(static_cast<double>(d.y), -1.0, 1.0))) * (sh - 1);
         const glm::vec3 clear(bilinear(display, sw, sh, x, y));
-        return d.y > 0.0f ? withCloudsAndSun(t.state, d, clear, cover, cloudOpacity, 0.0f) : clear;
+        return d.y > 0.0f ? withCloudsAndSun(lit, d, clear, cover, cloudOpacity, 0.0f) : clear;
       },
-      size, clouds);
+      size, clouds, cloudOpacity);
 }
 
 }  // namespace sky

@@ -41,8 +41,16 @@ struct AirTables {
   // kAerialElevations x kAerialSlices.
   std::vector<float> aerialInscatter, aerialTransmittance;
 
+  // The eye's adaptation to the dark (darkAdaptation): 1 while the sun is up, more in the dusk
+  // and at night. The sky's, the ambient's and the aerial perspective's radiance is shown this
+  // many times brighter (the shader's exposure too: render/lighting.h).
+  double exposure = 1.0;
   SkyState state;  // sun colour, ambient, horizon and zenith colours (display RGB) from the model
 };
+
+// The adaptation for a horizon of this mean radiance (per unit sun irradiance): 1 down to the
+// sunset's light, then rising as the dusk darkens, to at most 400 at night.
+double darkAdaptation(double horizonRadiance);
 
 // Bakes the tables; `distance` is the view's reach in metres (the far plane).
 AirTables bakeAirTables(const Atmosphere& atmosphere, const glm::vec3& sunDirection, double altitude, double distance);
@@ -55,8 +63,10 @@ PathLight tableAerial(const AirTables& tables, const glm::vec3& direction, doubl
 
 // The sky cube map: the clear sky in display colours, clouds lit by the model's sun and ambient,
 // the sun's disc. `clouds` (bakeCloudCover, kept between bakes) saves most of the cost.
+// `cloudsLitBy`, when given, lights the clouds instead of the tables' sun (the moon at night:
+// core/sky/night.h's cloudLight).
 SkyCubemap bakeAirCubemap(const AirTables& tables, const Atmosphere& atmosphere, const CloudCover* clouds = nullptr,
-                          int size = 128, float cloudOpacity = kDefaultCloudOpacity);
+                          int size = 128, float cloudOpacity = kDefaultCloudOpacity, const SkyState* cloudsLitBy = nullptr);
 
 // The tables' mappings, texel coordinates (0 .. n - 1) along each axis.
 // Azimuth from the sun: 0 towards it, n - 1 away from it (the sky is symmetric about the sun's

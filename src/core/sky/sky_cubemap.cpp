@@ -106,7 +106,7 @@ glm::vec3 skyColour(const SkyState& sky, const glm::vec3& d, float cloudOpacity)
 }
 
 SkyCubemap bakeSkyCubemap(const std::function<glm::vec3(const glm::vec3&, float)>& colourAlong, int size,
-                          const CloudCover* clouds) {
+                          const CloudCover* clouds, float cloudOpacity) {
   SkyCubemap map;
   map.size = size;
   for (int face = 0; face < kCubeFaces; ++face) {
@@ -123,7 +123,7 @@ SkyCubemap bakeSkyCubemap(const std::function<glm::vec3(const glm::vec3&, float)
         out[0] = static_cast<std::uint8_t>(std::lround(c.r * 255.0f));
         out[1] = static_cast<std::uint8_t>(std::lround(c.g * 255.0f));
         out[2] = static_cast<std::uint8_t>(std::lround(c.b * 255.0f));
-        out[3] = 255;
+        out[3] = static_cast<std::uint8_t>(std::lround(glm::clamp(cover * cloudOpacity, 0.0f, 1.0f) * 255.0f));  // for the stars
         out += 4;
       }
     }
@@ -136,7 +136,7 @@ SkyCubemap bakeSkyCubemap(const SkyState& sky, int size, float cloudOpacity) {
       [&](const glm::vec3& d, float cover) {
         return d.y <= 0.0f ? gradientSky(sky, d) : withCloudsAndSun(sky, d, gradientSky(sky, d), cover, cloudOpacity, 1.0f);
       },
-      size);
+      size, nullptr, cloudOpacity);
 }
 
 CloudCover bakeCloudCover(int size) {

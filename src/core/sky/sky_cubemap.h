@@ -25,7 +25,8 @@ constexpr int kCubeFaces = 6;
 
 struct SkyCubemap {
   int size = 0;  // texels along a face's edge
-  // Per face size * size RGBA8 texels, row t = 0 first, as glTexImage2D reads them.
+  // Per face size * size RGBA8 texels, row t = 0 first, as glTexImage2D reads them; alpha holds
+  // how opaque the clouds are (0..1), which hides the stars and the moon (shaders/sky.frag).
   std::array<std::vector<std::uint8_t>, kCubeFaces> faces;
 };
 
@@ -66,8 +67,8 @@ struct CloudCover {
 CloudCover bakeCloudCover(int size);
 
 // The same from any sky: `colourAlong(unit direction, cloud cover)` in display RGB; the cover
-// from `clouds` when given (and of this size), else computed.
+// from `clouds` when given (and of this size), else computed; alpha the cover times `cloudOpacity`.
 SkyCubemap bakeSkyCubemap(const std::function<glm::vec3(const glm::vec3&, float)>& colourAlong, int size,
-                          const CloudCover* clouds = nullptr);
+                          const CloudCover* clouds = nullptr, float cloudOpacity = kDefaultCloudOpacity);
 
 }  // namespace sky

@@ -10,16 +10,25 @@ namespace sky {
 
 namespace {
 
+constexpr double kTilt = 0.85;  // the noon sun stands about 62 degrees high
+// The path's two axes: towards sunrise (east), and the direction the sun stands in at noon
+// (south and up; not unit, so the sun climbs fast in the morning and lingers at noon).
+const glm::dvec3 kSunrise(1.0, 0.0, 0.0);
+const glm::dvec3 kNoon(0.0, std::sin(kTilt), std::cos(kTilt) * 0.6);
 
 }  // namespace
 
-SkyState skyAt(double hours) {
+glm::vec3 sunPath(double hours) {
   const double h = std::fmod(std::fmod(hours, 24.0) + 24.0, 24.0);
   const double angle = (h - 6.0) / 12.0 * kPi;  // 0 at sunrise, pi at sunset
-  constexpr double kTilt = 0.85;                // the noon sun stands about 62 degrees high
-  const glm::dvec3 dir(std::cos(angle), std::sin(angle) * std::sin(kTilt), std::sin(angle) * std::cos(kTilt) * 0.6);
+  return glm::vec3(glm::normalize(std::cos(angle) * kSunrise + std::sin(angle) * kNoon));
+}
+
+glm::vec3 celestialPole() { return glm::vec3(glm::normalize(glm::cross(kNoon, kSunrise))); }
+
+SkyState skyAt(double hours) {
   SkyState s;
-  s.sunDirection = glm::vec3(glm::normalize(dir));
+  s.sunDirection = sunPath(hours);
   const float elevation = s.sunDirection.y;            // -1..1
   const float day = glm::smoothstep(-0.10f, 0.15f, elevation);  // 0 night, 1 day
   const float low = 1.0f - glm::smoothstep(0.0f, 0.35f, elevation);  // 1 near the horizon

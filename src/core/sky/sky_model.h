@@ -18,4 +18,12 @@ struct SkyState {
 // and passes to the south (+z) at noon.
 SkyState skyAt(double hours);
 
+// The sun's path alone: the unit direction towards it at `hours` (skyAt's sunDirection). Its
+// path is the celestial equator of a mid-latitude place at the equinox (the date every time of
+// day is taken at): a great circle through east and west, 62 degrees high at noon.
+glm::vec3 sunPath(double hours);
+// The north celestial pole the sky turns about (unit, 28 degrees up in the north): normal to the
+// sun's path. Things on the sky (the moon, the stars) turn about it once a day, as the sun does.
+glm::vec3 celestialPole();
+
 }  // namespace sky
