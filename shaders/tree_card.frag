@@ -8,14 +8,11 @@ flat in float vKind;
 flat in vec2 vDrawn;
 in vec3 vShaded;
 in vec3 vSunlit;
+flat in vec3 vBark;
 
 out vec4 fragColour;
 
 float dither() { return fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715)))); }
-
-const vec3 kBark = vec3(0.30, 0.22, 0.15);
-const vec3 kNeedles = vec3(0.086, 0.19, 0.094);
-const vec3 kLeaves = vec3(0.13, 0.24, 0.094);
 
 void main() {
   float t = dither();
@@ -43,6 +40,6 @@ void main() {
   float r2 = min(dot(around, around), 1.0);
   vec3 n = normalize(across * around.x + vec3(0.0, 0.35 + 0.5 * around.y, 0.0) + face * sqrt(1.0 - r2));
   vec3 seen = mix(vShaded, vSunlit, max(dot(n, normalize(uSunDirection)), 0.0));
-  seen *= trunk ? kBark / (vKind < 0.5 ? kNeedles : kLeaves) : vec3(0.75 + 0.25 * v);
+  seen *= trunk ? vBark : vec3(0.75 + 0.25 * v);
   fragColour = vec4(seen, 1.0);  // depth: per vertex
 }

@@ -18,7 +18,9 @@ flat out float vKind;
 flat out vec2 vDrawn;   // the dither's thresholds [x, y) at which the card is drawn
 out vec3 vShaded;  // the foliage facing away from the sun, and facing it (in the shadow found here)
 out vec3 vSunlit;
+flat out vec3 vBark;  // the trunk's colour over the foliage's (before the tint), for the fragments
 
+const vec3 kBark = vec3(0.30, 0.22, 0.15);
 const vec3 kNeedles = vec3(0.086, 0.19, 0.094);
 const vec3 kLeaves = vec3(0.13, 0.24, 0.094);
 
@@ -36,7 +38,9 @@ void main() {
   vKind = floor(aShape.w);
   // The foliage's colour, tinted (darker and bluer to lighter and yellower).
   vec3 shade = mix(vec3(0.82, 0.86, 0.92), vec3(1.12, 1.1, 0.9), aShape.z);
-  vec3 albedo = (vKind < 0.5 ? kNeedles : kLeaves) * shade;
+  vec3 foliage = vKind < 0.5 ? kNeedles : kLeaves;
+  vec3 albedo = foliage * shade;
+  vBark = kBark / foliage;
   float d = length(aTree.xyz);
   float meshOut = clamp((d - uMeshFade.x) / (uMeshFade.y - uMeshFade.x), 0.0, 1.0);
   float cardOut = clamp((d - uMeshFade.z) / (uMeshFade.w - uMeshFade.z), 0.0, 1.0);
