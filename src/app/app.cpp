@@ -239,6 +239,7 @@ bool App::frame() {
   lastTime_ = now;
   const bool running = !(hidden_ || contextLost_);
   const glm::dvec2 moved = window_.mouseDelta();  // always read, so motion never piles up
+  sim_.setInvertPitch(settings_.invertPitch);
   if (running && !sim_.paused() && window_.mouseCaptured()) sim_.addMouse(moved, settings_.mouseSensitivity / 1000.0, settings_.invertPitch);
   const bool realTime = settings_.fixedDt <= 0.0;
   const int repairs = sim_.repairs();

@@ -16,8 +16,9 @@ struct Binding {
 constexpr Binding kBindings[] = {
     {Key::W, Action::ThrottleUp},     {Key::S, Action::ThrottleDown}, {Key::A, Action::YawLeft},
     {Key::D, Action::YawRight},       {Key::Q, Action::RollLeft},     {Key::E, Action::RollRight},
-    {Key::Left, Action::RollLeft},    {Key::Right, Action::RollRight}, {Key::Up, Action::PitchUp},
-    {Key::Down, Action::PitchDown},   {Key::Shift, Action::Boost},    {Key::R, Action::Respawn},
+    // The arrows as a flight simulator's stick: Up pushes the nose down, Down pulls it up.
+    {Key::Left, Action::RollLeft},    {Key::Right, Action::RollRight}, {Key::Down, Action::PitchUp},
+    {Key::Up, Action::PitchDown},     {Key::Shift, Action::Boost},    {Key::R, Action::Respawn},
     {Key::C, Action::ToggleView},     {Key::P, Action::Pause},        {Key::Escape, Action::ReleaseMouse},
     {Key::H, Action::CycleHud},       {Key::F1, Action::Help},        {Key::F12, Action::Screenshot}, {Key::M, Action::Mute},
 };
@@ -35,7 +36,7 @@ const HelpLine kHelp[] = {
     {"", Action::ThrottleUp, Action::ThrottleDown, "throttle up / down (at idle: air brake)"},
     {"", Action::YawLeft, Action::YawRight, "yaw left / right"},
     {"Mouse X, ", Action::RollLeft, Action::RollRight, "roll"},
-    {"Mouse Y, ", Action::PitchUp, Action::PitchDown, "pitch (nose up / down)"},
+    {"Mouse Y, ", Action::PitchUp, Action::PitchDown, "pitch (nose up / down: Up pushes it down, as a stick)"},
     {"", Action::Boost, std::nullopt, "boost (x2)"},
     {"", Action::Respawn, std::nullopt, "respawn"},
     {"", Action::ToggleView, std::nullopt, "chase / cockpit view"},

@@ -38,7 +38,7 @@ FlightInput Controls::combine(const GamepadState& pad, const FlightInput& script
   in.throttle = clamp1(axis(Action::ThrottleUp, Action::ThrottleDown) + (pad.rightTrigger - pad.leftTrigger) +
                        scripted.throttle);
   in.yaw = clamp1(axis(Action::YawRight, Action::YawLeft) + pad.rightX + scripted.yaw);
-  in.pitch = clamp1(axis(Action::PitchUp, Action::PitchDown) + pad.leftY + scripted.pitch);
+  in.pitch = clamp1((invertPitch_ ? -1.0 : 1.0) * axis(Action::PitchUp, Action::PitchDown) + pad.leftY + scripted.pitch);
   in.roll = clamp1(axis(Action::RollRight, Action::RollLeft) + pad.leftX + scripted.roll);
   in.boost = isDown(Action::Boost) || pad.boost || scripted.boost;
   in.lever = pad.lever >= 0.0f ? std::clamp(static_cast<double>(pad.lever), 0.0, 1.0) : scripted.lever;

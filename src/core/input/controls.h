@@ -36,6 +36,9 @@ class Controls {
 
   // Keys, gamepad and scripted axes (clamped to [-1, 1]).
   FlightInput combine(const GamepadState& pad, const FlightInput& scripted) const;
+  // The pitch keys' sense: false (the default) as a flight simulator's stick (Up, forward, lowers
+  // the nose); true the other way, as --invert-pitch turns the mouse.
+  void setInvertPitch(bool invert) { invertPitch_ = invert; }
   // Mouse motion (pixels, while captured) to be turned; sensitivity in radians per pixel,
   // invertPitch: mouse forward raises the nose.
   void addMouse(const glm::dvec2& pixels, double radiansPerPixel, bool invertPitch, const FlightParams& params);
@@ -47,6 +50,7 @@ class Controls {
   KeySet& held(InputSource s) { return s == InputSource::Person ? person_ : script_; }
   KeySet person_{}, script_{};
   glm::dvec2 pendingMouse_{0.0};  // radians of pitch (x) and roll (y) still to turn
+  bool invertPitch_ = false;
 };
 
 }  // namespace sky

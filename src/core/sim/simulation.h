@@ -49,6 +49,7 @@ class Simulation {
     }
   }
   void releasePerson() { controls_.releasePerson(); }  // focus lost, page hidden
+  void setInvertPitch(bool invert) { controls_.setInvertPitch(invert); }  // the pitch keys' sense
   void addMouse(const glm::dvec2& pixels, double radiansPerPixel, bool invertPitch) {
     controls_.addMouse(pixels, radiansPerPixel, invertPitch, flight_.params());
   }

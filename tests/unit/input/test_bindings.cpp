@@ -46,6 +46,22 @@ TEST(Bindings, EveryBoundKeyIsInTheHelp) {
   EXPECT_NE(help.find("W / S | throttle"), std::string::npos) << help;
 }
 
+TEST(Bindings, TheArrowsAreAStickUpPushesTheNoseDown) {
+  EXPECT_EQ(actionFor(Key::Up), Action::PitchDown);
+  EXPECT_EQ(actionFor(Key::Down), Action::PitchUp);
+  Controls c;
+  c.setKey(Key::Up, true, InputSource::Person);
+  EXPECT_EQ(c.combine({}, {}).pitch, -1.0);
+  c.setInvertPitch(true);  // --invert-pitch turns the keys as it turns the mouse
+  EXPECT_EQ(c.combine({}, {}).pitch, 1.0);
+  c.setKey(Key::Up, false, InputSource::Person);
+  c.setKey(Key::Down, true, InputSource::Person);
+  EXPECT_EQ(c.combine({}, {}).pitch, -1.0);
+  bool listed = false;
+  for (const HelpRow& row : controlsHelp()) listed |= row.keys == "Mouse Y, Down / Up" && row.does.find("Up pushes") != std::string::npos;
+  EXPECT_TRUE(listed);
+}
+
 TEST(Bindings, ControlsSteerByTheTable) {
   Controls c;
   c.setKey(Key::Right, true, InputSource::Person);
