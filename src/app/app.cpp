@@ -280,7 +280,11 @@ bool App::frame() {
     window_.imguiNewFrame();
     ImGui::NewFrame();
     pendingHud_ = drawHud(r, settings_, hud_, window_.uiScale());
-    if (cockpit) drawCockpitInstruments(cockpitInstruments(camera_, sim_.flight().velocity()), r.stallWarning, window_.uiScale());
+    if (cockpit) {
+      drawCockpitInstruments(cockpitInstruments(camera_, sim_.flight().velocity()), r.stallWarning, window_.uiScale());
+      drawCockpitPanel(panelDials(r.speed, r.position.y, r.verticalSpeed, r.headingDeg, r.pitchDeg, r.rollDeg), r,
+                       window_.uiScale());
+    }
     ImGui::Render();
     scene_.drawHud();
   }

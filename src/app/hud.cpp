@@ -1,8 +1,11 @@
 #include "app/hud.h"
 
-#include <algorithm>  // fill, max
+#include <algorithm>  // fill, max, sort
+#include <cmath>
+#include <cstdio>
 #include <iterator>   // begin, end
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
@@ -283,6 +286,145 @@ void drawCockpitInstruments(const CockpitInstruments& in, bool stallWarning, flo
     draw->AddLine(ImVec2(c.x + r, c.y), ImVec2(c.x + 3.0f * r, c.y), colour, thick);
     draw->AddLine(ImVec2(c.x, c.y - r), ImVec2(c.x, c.y - 2.0f * r), colour, thick);
   }
+}
+
+namespace {
+
+constexpr float kTau = 6.2831853f;
+
+// A point at `angle` (radians clockwise from up) and `radius` from `c`, on the screen (y down).
+ImVec2 onDial(const ImVec2& c, float angle, float radius) {
+  return ImVec2(c.x + radius * std::sin(angle), c.y - radius * std::cos(angle));
+}
+
+// A round dial's face, its rim and `marks` ticks over `sweep` radians from the top.
+void dialFace(ImDrawList* draw, const ImVec2& c, float radius, int marks, float sweep, float uiScale) {
+  draw->AddCircleFilled(c, radius, IM_COL32(18, 19, 22, 255), 40);
+  draw->AddCircle(c, radius, IM_COL32(150, 152, 158, 255), 40, 1.5f * uiScale);
+  for (int i = 0; i < marks; ++i) {
+    const float a = sweep * static_cast<float>(i) / static_cast<float>(sweep >= kTau - 1e-3f ? marks : marks - 1);
+    draw->AddLine(onDial(c, a, radius * 0.80f), onDial(c, a, radius * 0.94f), IM_COL32(225, 225, 225, 255), 1.2f * uiScale);
+  }
+}
+
+void needle(ImDrawList* draw, const ImVec2& c, float angle, float length, float width, ImU32 colour) {
+  draw->AddLine(onDial(c, angle + kTau / 2.0f, length * 0.15f), onDial(c, angle, length), colour, width);
+}
+
+void centredText(ImDrawList* draw, const ImVec2& at, ImU32 colour, const char* text) {
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  draw->AddText(ImVec2(at.x - size.x * 0.5f, at.y - size.y * 0.5f), colour, text);
+}
+
+// The attitude ball: sky over ground, their line turned with the bank and moved by the pitch,
+// under a fixed aircraft symbol.
+void attitudeBall(ImDrawList* draw, const ImVec2& c, float radius, const PanelDials& d, float uiScale) {
+  draw->AddCircleFilled(c, radius, IM_COL32(52, 110, 190, 255), 40);
+  // The horizon: along (cos r, -sin r) on the screen (its right end up in a right bank), through
+  // c moved `drop` of the radius towards the ground.
+  const float r = static_cast<float>(d.horizonRoll), drop = static_cast<float>(d.horizonDrop) * radius;
+  const ImVec2 skyward(-std::sin(r), -std::cos(r));
+  // The ground: the arc of the rim below the line, closed by the line itself.
+  std::vector<ImVec2> ground;
+  constexpr int kSteps = 48;
+  for (int i = 0; i <= kSteps; ++i) {
+    const float a = kTau * static_cast<float>(i) / kSteps;
+    const ImVec2 p(c.x + radius * std::cos(a), c.y + radius * std::sin(a));
+    const float above = (p.x - c.x) * skyward.x + (p.y - c.y) * skyward.y + drop;  // > 0: the sky's side
+    if (above <= 0.0f) ground.push_back(p);
+  }
+  if (ground.size() >= 3) {
+    // Sorted round the ground's own centre, so the arc and its chord make one convex polygon.
+    ImVec2 mid(0.0f, 0.0f);
+    for (const ImVec2& p : ground) mid = ImVec2(mid.x + p.x / ground.size(), mid.y + p.y / ground.size());
+    std::sort(ground.begin(), ground.end(), [&](const ImVec2& a, const ImVec2& b) {
+      return std::atan2(a.y - mid.y, a.x - mid.x) < std::atan2(b.y - mid.y, b.x - mid.x);
+    });
+    draw->AddConvexPolyFilled(ground.data(), static_cast<int>(ground.size()), IM_COL32(128, 86, 48, 255));
+  }
+  const ImVec2 along(std::cos(r), -std::sin(r));
+  const ImVec2 at(c.x - skyward.x * drop, c.y - skyward.y * drop);
+  const float half = std::sqrt(std::max(radius * radius - drop * drop, 0.0f));
+  draw->AddLine(ImVec2(at.x - along.x * half, at.y - along.y * half), ImVec2(at.x + along.x * half, at.y + along.y * half),
+                IM_COL32(240, 240, 240, 255), 1.5f * uiScale);
+  const ImU32 amber = IM_COL32(255, 190, 60, 255);  // the aircraft, fixed to the panel
+  draw->AddLine(ImVec2(c.x - radius * 0.55f, c.y), ImVec2(c.x - radius * 0.18f, c.y), amber, 2.5f * uiScale);
+  draw->AddLine(ImVec2(c.x + radius * 0.18f, c.y), ImVec2(c.x + radius * 0.55f, c.y), amber, 2.5f * uiScale);
+  draw->AddCircleFilled(c, 2.5f * uiScale, amber);
+  draw->AddCircle(c, radius, IM_COL32(150, 152, 158, 255), 40, 1.5f * uiScale);
+}
+
+}  // namespace
+
+void drawCockpitPanel(const PanelDials& d, const FrameReport& r, float uiScale) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const float top = size.y * 0.76f;
+  const ImU32 frame = IM_COL32(34, 36, 40, 255);
+  // The canopy's frame: a post either side, leaning in, and the panel's coaming.
+  const float post = std::max(6.0f * uiScale, size.x * 0.012f);
+  draw->AddQuadFilled(ImVec2(0.0f, top), ImVec2(post, top), ImVec2(size.x * 0.06f + post, 0.0f), ImVec2(size.x * 0.06f, 0.0f), frame);
+  draw->AddQuadFilled(ImVec2(size.x - post, top), ImVec2(size.x, top), ImVec2(size.x * 0.94f, 0.0f),
+                      ImVec2(size.x * 0.94f - post, 0.0f), frame);
+  draw->AddRectFilled(ImVec2(0.0f, top), size, IM_COL32(44, 46, 50, 255));
+  draw->AddLine(ImVec2(0.0f, top), ImVec2(size.x, top), IM_COL32(70, 72, 78, 255), 3.0f * uiScale);
+  const float radius = std::min((size.y - top) * 0.36f, size.x / 13.0f);
+  const float labelY = top + (size.y - top) * 0.88f, centreY = top + (size.y - top) * 0.45f;
+  const ImU32 white = IM_COL32(235, 235, 235, 255), label = IM_COL32(170, 172, 178, 255);
+  const float width = 2.0f * uiScale;
+  char text[32];
+  const auto centreOf = [&](int i) { return ImVec2(size.x * (0.5f + 0.17f * static_cast<float>(i - 2)), centreY); };
+  // A dial's name under it, where it fits between its neighbours (not on a phone held upright).
+  const auto caption = [&](const ImVec2& c, const char* name) {
+    if (ImGui::CalcTextSize(name).x < 0.16f * size.x) centredText(draw, ImVec2(c.x, labelY), label, name);
+  };
+
+  ImVec2 c = centreOf(0);  // airspeed
+  dialFace(draw, c, radius, 11, 300.0f / 360.0f * kTau, uiScale);
+  needle(draw, c, static_cast<float>(d.airspeed), radius * 0.85f, width, white);
+  std::snprintf(text, sizeof text, "%.0f", r.speed);
+  centredText(draw, ImVec2(c.x, c.y + radius * 0.45f), white, text);
+  caption(c, "AIRSPEED m/s");
+
+  c = centreOf(1);  // attitude
+  attitudeBall(draw, c, radius, d, uiScale);
+  caption(c, "ATTITUDE");
+
+  c = centreOf(2);  // altimeter
+  dialFace(draw, c, radius, 10, kTau, uiScale);
+  needle(draw, c, static_cast<float>(d.altitudeThousands), radius * 0.55f, 1.8f * width, white);
+  needle(draw, c, static_cast<float>(d.altitudeHundreds), radius * 0.88f, width, white);
+  std::snprintf(text, sizeof text, "%.0f", r.position.y);
+  centredText(draw, ImVec2(c.x, c.y + radius * 0.45f), white, text);
+  caption(c, "ALTITUDE m");
+
+  c = centreOf(3);  // heading: the card turns under a fixed mark at the top
+  dialFace(draw, c, radius, 0, kTau, uiScale);
+  static constexpr const char* kCardinal[4] = {"N", "E", "S", "W"};
+  for (int i = 0; i < 12; ++i) {
+    const float a = (static_cast<float>(i) * 30.0f - static_cast<float>(d.compassDegrees)) / 360.0f * kTau;
+    if (i % 3 == 0) {
+      centredText(draw, onDial(c, a, radius * 0.70f), i == 0 ? IM_COL32(255, 190, 60, 255) : white, kCardinal[i / 3]);
+    } else {
+      draw->AddLine(onDial(c, a, radius * 0.78f), onDial(c, a, radius * 0.94f), white, 1.2f * uiScale);
+    }
+  }
+  draw->AddTriangleFilled(onDial(c, 0.0f, radius * 0.98f), onDial(c, -0.12f, radius * 0.80f), onDial(c, 0.12f, radius * 0.80f),
+                          IM_COL32(255, 190, 60, 255));
+  std::snprintf(text, sizeof text, "%03.0f", d.compassDegrees);
+  centredText(draw, c, white, text);
+  caption(c, "HEADING");
+
+  c = centreOf(4);  // vertical speed: level at 9 o'clock
+  dialFace(draw, c, radius, 0, kTau, uiScale);
+  for (int v = -10; v <= 10; v += 5) {
+    const float a = (-90.0f + 17.0f * static_cast<float>(v)) / 360.0f * kTau;
+    draw->AddLine(onDial(c, a, radius * 0.78f), onDial(c, a, radius * 0.94f), white, 1.2f * uiScale);
+  }
+  needle(draw, c, static_cast<float>(d.verticalSpeed), radius * 0.85f, width, white);
+  std::snprintf(text, sizeof text, "%+.1f", r.verticalSpeed);
+  centredText(draw, ImVec2(c.x + radius * 0.3f, c.y + radius * 0.45f), white, text);
+  caption(c, "VERT SPEED m/s");
 }
 
 HudActions scriptedSetting(const ScriptEvent& set, Settings& settings) {

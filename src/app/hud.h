@@ -53,5 +53,8 @@ HudActions scriptedSetting(const ScriptEvent& set, Settings& settings);
 
 // The cockpit view's horizon, pitch ladder and flight-path marker, behind the HUD's windows.
 void drawCockpitInstruments(const CockpitInstruments& instruments, bool stallWarning, float uiScale);
+// The cockpit's panel across the bottom quarter of the view and the canopy's frame: airspeed,
+// attitude, altimeter, heading and vertical speed dials, drawn under the HUD's windows.
+void drawCockpitPanel(const PanelDials& dials, const FrameReport& report, float uiScale);
 
 }  // namespace sky

@@ -661,7 +661,8 @@ test('aero: with --flight aero the plane trims hands off, a hard pull stalls and
   assert.equal(at8.crashed, false);
 
   // The cockpit view (C) draws its horizon, pitch ladder and flight-path marker in the
-  // instruments' green; the chase view has none of it.
+  // instruments' green, and its panel across the bottom quarter (its grey, and the dials' white
+  // needles and figures); the chase view has none of it.
   const instrumentPixels = async (name, scriptText) => {
     const file = path.join(t.out, `${name}.txt`);
     fs.writeFileSync(file, scriptText);
@@ -670,18 +671,26 @@ test('aero: with --flight aero the plane trims hands off, a hard pull stalls and
     await runFrames(t, name, ['--flight', 'aero', '--pos', '0,1500,0', '--width', '960', '--height', '540', '--msaa', 'off',
       '--dt', String(1 / 30), '--script', file, '--screenshot', png], 20);
     const image = decodePng(fs.readFileSync(png));
-    let green = 0;
+    let green = 0, panel = 0, white = 0;
+    const panelFrom = Math.ceil(image.height * 0.78) * image.width * image.channels;
     for (let i = 0; i < image.pixels.length; i += image.channels) {
       const [r, g, b] = [image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]];
       green += g > 200 && r > 90 && r < 170 && b > 100 && b < 180 && g - r > 70;
+      if (i < panelFrom) continue;
+      panel += r === 44 && g === 46 && b === 50;
+      white += r > 200 && g > 200 && b > 200;
     }
-    return green;
+    return { green, panel: panel / (image.width * (image.height - Math.ceil(image.height * 0.78))), white };
   };
   const cockpit = await instrumentPixels('aero-cockpit', '0.0 press C\n0.1 release C\n');
   const chase = await instrumentPixels('aero-chase', '');
-  t.note(`instrument-green pixels: cockpit ${cockpit}, chase ${chase}`);
-  assert.ok(cockpit > 400, `the cockpit view shows no instruments (${cockpit} green pixels)`);
-  assert.ok(chase < cockpit / 10, `the chase view shows the instruments' green too (${chase})`);
+  t.note(`instrument-green pixels: cockpit ${cockpit.green}, chase ${chase.green}; the bottom fifth: panel grey ` +
+    `${(100 * cockpit.panel).toFixed(0)} % and ${cockpit.white} white pixels in the cockpit, ${(100 * chase.panel).toFixed(0)} % ` +
+    `in the chase view`);
+  assert.ok(cockpit.green > 400, `the cockpit view shows no instruments (${cockpit.green} green pixels)`);
+  assert.ok(chase.green < cockpit.green / 10, `the chase view shows the instruments' green too (${chase.green})`);
+  assert.ok(cockpit.panel > 0.3 && cockpit.white > 150, 'the cockpit view has no panel of dials across its bottom');
+  assert.ok(chase.panel < 0.01, 'the chase view shows the cockpit\'s panel');
 });
 
 // The HUD fits the view: on a small one (640 x 360) its compact layout covers a small corner,

@@ -1,5 +1,6 @@
 #include "core/flight/flight_instruments.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -16,6 +17,20 @@ glm::dvec3 directionAt(double elevation, double azimuth) {
 }
 
 }  // namespace
+
+PanelDials panelDials(double speed, double altitude, double verticalSpeed, double headingDeg, double pitchDeg, double rollDeg) {
+  constexpr double kTurn = 2.0 * kPi;
+  PanelDials d;
+  d.airspeed = std::clamp(speed / kPanelTopSpeed, 0.0, 1.0) * (300.0 * kRadiansPerDegree);
+  const double metres = std::max(altitude, 0.0);
+  d.altitudeHundreds = std::fmod(metres / 1000.0, 1.0) * kTurn;
+  d.altitudeThousands = std::fmod(metres / 10000.0, 1.0) * kTurn;
+  d.verticalSpeed = (-90.0 + 170.0 * std::clamp(verticalSpeed / 10.0, -1.0, 1.0)) * kRadiansPerDegree;
+  d.compassDegrees = std::fmod(std::fmod(headingDeg + 90.0, 360.0) + 360.0, 360.0);
+  d.horizonRoll = rollDeg * kRadiansPerDegree;
+  d.horizonDrop = std::clamp(pitchDeg / 40.0, -0.9, 0.9);  // 40 degrees of pitch to the rim
+  return d;
+}
 
 std::optional<glm::dvec2> projectDirection(const Camera& camera, const glm::dvec3& direction) {
   const double z = glm::dot(direction, camera.front);

@@ -1,12 +1,14 @@
 // The cockpit's instruments in view fractions: level, the horizon runs through the middle and
 // the flight-path marker sits on the nose; pitched up, the horizon drops by tan(pitch) of the
-// half view; banked, it tilts by the bank; the marker follows the velocity.
+// half view; banked, it tilts by the bank; the marker follows the velocity. The panel's dials
+// read the flight's figures.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/flight/flight_instruments.h"
 #include "core/flight/flight_model.h"  // orientationFromAngles
+#include "core/math/units.h"
 
 namespace sky {
 namespace {
@@ -75,6 +77,34 @@ TEST(CockpitInstruments, NothingBehindTheCamera) {
   EXPECT_FALSE(in.flightPath) << "sliding backwards: no marker";
   const CockpitInstruments still = cockpitInstruments(c, glm::dvec3(0.0));
   EXPECT_FALSE(still.flightPath);
+}
+
+}  // namespace
+}  // namespace sky
+
+namespace sky {
+namespace {
+
+TEST(CockpitPanel, TheDialsReadTheFlightsFigures) {
+  const PanelDials idle = panelDials(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+  EXPECT_EQ(idle.airspeed, 0.0);
+  EXPECT_NEAR(idle.verticalSpeed, -90.0 * kDeg, 1e-12);  // level: 9 o'clock
+  EXPECT_EQ(idle.compassDegrees, 90.0);                  // the view's heading 0 is east
+  const PanelDials d = panelDials(50.0, 1250.0, 10.0, 90.0, 20.0, 30.0);
+  EXPECT_NEAR(d.airspeed, 150.0 * kDeg, 1e-12);          // half of the 300 degrees at 100 m/s
+  EXPECT_NEAR(d.altitudeHundreds, 0.25 * 2.0 * kPi, 1e-9);  // 250 m past the thousand: a quarter turn
+  EXPECT_NEAR(d.altitudeThousands, 0.125 * 2.0 * kPi, 1e-9);
+  EXPECT_NEAR(d.verticalSpeed, 80.0 * kDeg, 1e-12);      // climbing turns it up and over
+  EXPECT_EQ(d.compassDegrees, 180.0);                    // south
+  EXPECT_NEAR(d.horizonRoll, 30.0 * kDeg, 1e-12);
+  EXPECT_NEAR(d.horizonDrop, 0.5, 1e-12);                // nose up: the horizon below the centre
+  // Off the dials' ends they stop at the last mark.
+  const PanelDials wild = panelDials(400.0, -50.0, -30.0, -90.0, -80.0, 0.0);
+  EXPECT_NEAR(wild.airspeed, 300.0 * kDeg, 1e-12);
+  EXPECT_EQ(wild.altitudeHundreds, 0.0);
+  EXPECT_NEAR(wild.verticalSpeed, -260.0 * kDeg, 1e-12);
+  EXPECT_EQ(wild.compassDegrees, 0.0);                   // north
+  EXPECT_EQ(wild.horizonDrop, -0.9);
 }
 
 }  // namespace
