@@ -20,6 +20,7 @@ add_library(skyscape_core STATIC
   core/math/frustum.cpp
   core/math/noise.cpp
   core/report/frame_report.cpp
+  core/report/heap.cpp
   core/report/stats.cpp
   core/sim/simulation.cpp
   core/sky/air_tables.cpp

@@ -22,6 +22,7 @@ add_executable(skyscape_unit_tests
   unit/math/test_depth.cpp
   unit/math/test_jet.cpp
   unit/math/test_noise.cpp
+  unit/report/test_heap.cpp
   unit/report/test_stats.cpp
   unit/sim/test_simulation.cpp
   unit/sky/test_atmosphere.cpp

@@ -9,6 +9,7 @@
 #include "app/outputs.h"
 #include "app/report_parts.h"
 #include "core/math/units.h"
+#include "core/report/heap.h"
 #include "core/sky/sky_model.h"
 #include "core/terrain/forest.h"
 
@@ -200,6 +201,16 @@ void App::close() {
   if (!sound_.finish(host_)) exitCode_ = 1;
 }
 
+void App::sampleHeap() {
+  // The first frame at or past each simulated minute: a scripted run samples the same points
+  // however fast the machine is.
+  const auto minute = static_cast<std::size_t>(sim_.time() / 60.0);
+  if (minute <= heapMBByMinute_.size()) return;
+  const long long bytes = heapInUseBytes();
+  if (bytes < 0) return;  // the allocator tells nothing
+  while (heapMBByMinute_.size() < minute) heapMBByMinute_.push_back(static_cast<double>(bytes) / (1024.0 * 1024.0));
+}
+
 FrameReport App::report() const {
   FrameReport r;
   reportTimer(r, timer_);
@@ -215,6 +226,7 @@ FrameReport App::report() const {
   r.height = fb.y;
   r.terrain = terrainPresetName(terrainParams_.preset);
   r.light = scene_.litByMoon() ? "moon" : "sun";
+  r.heapMBByMinute = heapMBByMinute_;
   r.hudLayout = settings_.hud ? hudLayoutName(hud_.shown) : "hidden";
   r.hudRect.assign(std::begin(hud_.rect), std::end(hud_.rect));
   r.touchScreen = hud_.touchScreen;
@@ -247,6 +259,7 @@ bool App::frame() {
   for (const ScriptEvent& set : sim_.takeSettings()) applyHud(scriptedSetting(set, settings_));  // a script's set lines
   if (sim_.repairs() != repairs) say("The flight's numbers went wrong: started again above the ground");
   sound_.hear(sim_, sim_.paused() || hidden_, settings_.volume);
+  sampleHeap();
   if (contextLost_) return true;  // paused until the browser restores the context
 
   camera_.position = sim_.chase().position();

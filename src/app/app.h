@@ -51,6 +51,7 @@ class App {
   void onContextLost();
   void onContextRestored();
   FrameReport report() const;
+  void sampleHeap();  // the heap in use at each simulated minute (the stats' heapMBByMinute)
 
   Window& window_;
   Host& host_;
@@ -66,6 +67,7 @@ class App {
   HudState hud_;
   HudActions pendingHud_;  // asked during the last frame's HUD, applied before this one
   FrameTimer timer_;
+  std::vector<double> heapMBByMinute_;
   DrawStats drawStats_;
   TreeQuality treeQuality() const;  // --trees, auto resolved for this world and target
   TreeBands treeBands_;             // where the trees are drawn (when they are)

@@ -1,9 +1,11 @@
 // The soak (./skyscape.sh soak): the desktop binary flies 30 simulated minutes at views of 100
 // and 30 km in rounds of 5 minutes that climb, dive, boost and switch the world (a script of
 // `set` lines), while its resident memory (VmRSS) is sampled twice a second; at the end its stats
-// say the terrain's and the trees' memory. Prints the samples by round, and the later half's mean
-// and most against the earlier half's (the same flights again). Figures only: nothing here is a
-// test.
+// say the terrain's and the trees' memory, and the allocator's heap in use the binary sampled
+// itself at each simulated minute (heapMBByMinute). Prints the samples by round, the later half's
+// mean and most against the earlier half's (the same flights again), and the heap at each round's
+// end, a minute after its last change: a leak grows it from one flight of a world to the next.
+// Figures only: nothing here is a test.
 //   node tests/bench/soak.mjs --binary build/native/src/skyscape [--out DIR] [--minutes 30] [--dt 1]
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
@@ -73,6 +75,22 @@ console.log(`  at the end: terrain ${s.terrainMB.toFixed(1)} MB, trees ${s.treeM
 // A leak takes the memory higher the longer it flies, the same flights again included: the later
 // half of the rounds against the earlier (both fly both worlds). Figures only: the samples catch
 // the peaks of a world's switch by chance, so the means say more than the mosts.
+// The heap at each round's end (its fifth minute, steady at the 30 km view), round against the
+// round two before it: the same world, the same flight. Within HEAP_NOISE_MB of each other: no
+// growth the flights would show.
+const HEAP_NOISE_MB = 2;
+const heap = s.heapMBByMinute ?? [];
+const ends = [];
+for (let k = 0; k < rounds && 5 * (k + 1) <= heap.length; ++k) ends.push(heap[5 * (k + 1) - 1]);
+if (ends.length >= 3) {
+  const growth = ends.slice(2).map((mb, k) => mb - ends[k]);
+  const worst = growth.reduce((w, g) => (Math.abs(g) > Math.abs(w) ? g : w), 0);
+  console.log(`soak: the heap in use at each round's end: ${ends.map((mb) => mb.toFixed(1)).join(', ')} MB; against the ` +
+    `round before with the same world ${growth.map((g) => (g >= 0 ? '+' : '') + g.toFixed(2)).join(', ')} MB: ` +
+    `${Math.abs(worst) <= HEAP_NOISE_MB ? 'no growth' : 'GROWS'} (bound ${HEAP_NOISE_MB} MB)`);
+} else {
+  console.log(`soak: the heap in use: ${heap.length} minutes sampled, too few rounds to compare`);
+}
 const half = Math.floor(samples.length / 2);
 const [a, b] = [samples.slice(0, half), samples.slice(half)];
 const signed = (v) => `${v >= 0 ? '+' : ''}${v.toFixed(1)}`;

@@ -752,6 +752,15 @@ test('air: --air scattering bakes its tables and reports them, --air fog bakes n
   assert.match(lines[1] ?? '', /^usage:/, `no usage after the error: "${lines[1]}"`);
 });
 
+// The binary's own figure of its heap (core/report/heap.h), which the soak compares round by
+// round: sampled at the first frame of each simulated minute, so a run of 150 s has two.
+test('heap: the stats give the allocator\'s heap in use at each simulated minute', async (t) => {
+  const s = await runFrames(t, 'heap', [...SMALL, '--dt', '1'], 150);
+  t.note(`simulated ${s.simTime} s: heap ${JSON.stringify(s.heapMBByMinute)} MB`);
+  assert.equal(s.heapMBByMinute.length, 2, 'not one sample a simulated minute');
+  for (const mb of s.heapMBByMinute) assert.ok(mb > 1 && mb < 4096, `an unlikely heap: ${mb} MB`);
+});
+
 // The sun's shadows (--shadows): auto is high on the desktop, four cascades drawn in a shadow pass
 // of their own; off draws none; a sun below the horizon casts none, but the moon, once it leads
 // the light at night (core/sky/night.h), casts its own; a bad value exits 2.

@@ -19,6 +19,7 @@ std::string toJson(const FrameReport& r) {
       .add("touchScreen", r.touchScreen)
       .add("timeOfDay", r.timeOfDay)
       .add("moonAge", r.moonAge)
+      .addArray("heapMBByMinute", r.heapMBByMinute)
       .add("light", r.light)
       .add("simTime", r.simTime)
       .addArray("position", {r.position.x, r.position.y, r.position.z})

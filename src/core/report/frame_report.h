@@ -33,6 +33,9 @@ struct FrameReport {
   bool stalled = false, stallWarning = false;  // aero: past the stall, or close to it
   double timeOfDay = 0, simTime = 0;  // hours; seconds simulated
   double moonAge = 0;                 // days since the new moon
+  // The allocator's heap in use (MB, core/report/heap.h) at the first frame of each simulated
+  // minute from the start (minute 1, 2, ...); empty where the allocator tells nothing (the page).
+  std::vector<double> heapMBByMinute;
   std::string light;                  // what lights the land: sun or moon (core/sky/night.h)
   glm::dvec3 position{0.0};           // the plane, metres
   double speed = 0, headingDeg = 0, pitchDeg = 0, rollDeg = 0, verticalSpeed = 0, throttle = 0;
