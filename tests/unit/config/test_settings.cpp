@@ -37,6 +37,8 @@ TEST(Settings, StrictModeNamesTheBadFlag) {
   EXPECT_NE(parseSettings({"--width", "10"}, ParseMode::Strict).error.find("64..16384"), std::string::npos);
   EXPECT_NE(parseSettings({"--pos", "1,2"}, ParseMode::Strict).error.find("X,Y,Z"), std::string::npos);
   EXPECT_NE(parseSettings({"--time", "nan"}, ParseMode::Strict).error.find("--time"), std::string::npos);
+  EXPECT_NE(parseSettings({"--moon", "30"}, ParseMode::Strict).error.find("--moon (expected a number 0..29.5)"), std::string::npos);
+  EXPECT_EQ(parseSettings({"--moon", "7.4"}, ParseMode::Strict).settings.moonAge, 7.4);
   EXPECT_NE(parseSettings({"stray"}, ParseMode::Strict).error.find("stray"), std::string::npos);
 }
 
