@@ -36,8 +36,8 @@ Moon moonAt(double hours, double ageDays) {
   Moon m;
   m.direction = glm::vec3(glm::normalize(direction));
   m.illuminated = static_cast<float>(0.5 * (1.0 - std::cos(elongation)));
-  // Dimmer and gone as it sinks through the thick air near the horizon.
-  // A half moon looks more than half as bright as the full one to the eye.
+  // A half moon looks more than half as bright as the full one to the eye; low, it dims through
+  // the thick air near the horizon, and is gone below it.
   m.light = kFullMoonLight * std::pow(m.illuminated, 0.7f) * glm::smoothstep(-0.02f, 0.15f, m.direction.y);
   return m;
 }
