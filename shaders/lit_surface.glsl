@@ -104,7 +104,7 @@ vec3 landingLight(vec3 n, vec3 relative) {
   vec3 l = to / metres;
   float cone = smoothstep(0.970, 0.990, dot(l, uLampDirection));
   float reach = 1.0 / (1.0 + metres * metres / (150.0 * 150.0));
-  return vec3(1.0, 0.95, 0.82) * (1.0 * cone * reach * max(dot(n, -l), 0.0));
+  return vec3(1.0, 0.95, 0.82) * (cone * reach * max(dot(n, -l), 0.0));
 }
 
 // Ambient + Lambert diffuse + specular (no highlight on faces turned from the sun), the sun's

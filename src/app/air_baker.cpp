@@ -16,6 +16,12 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 // The tables are baked again once the eye has left this band around their altitude (metres).
 double band(double altitude) { return std::max(150.0, 0.1 * altitude); }
 
+// The sky cube map of `tables`, its clouds lit by the light that leads (the moon at night).
+SkyCubemap skyOf(const AirTables& tables, const Atmosphere& air, const CloudCover* clouds, const Moon& moon) {
+  const SkyState lit = cloudLight(tables.state, moon);
+  return bakeAirCubemap(tables, air, clouds, 128, kDefaultCloudOpacity, &lit);
+}
+
 }  // namespace
 
 void AirBaker::report(FrameReport& r) const {
@@ -39,8 +45,7 @@ void AirBaker::bake(SceneRenderer& scene, const glm::vec3& sun, double altitude,
   }
   const auto start = std::chrono::steady_clock::now();
   const AirTables tables = bakeAirTables(*atmosphere_, sun, altitude, reach);
-  const SkyState clouds = cloudLight(tables.state, moon_);
-  scene.setAir(tables, bakeAirCubemap(tables, *atmosphere_, &clouds_, 128, kDefaultCloudOpacity, &clouds));
+  scene.setAir(tables, skyOf(tables, *atmosphere_, &clouds_, moon_));
   bakeMs_ = millisecondsSince(start);
   altitude_ = altitude;
   reach_ = reach;
@@ -67,8 +72,7 @@ void AirBaker::update(SceneRenderer& scene, long long frame, const glm::vec3& su
     const auto start = std::chrono::steady_clock::now();
     Bake b;
     b.tables = bakeAirTables(*air, sun, eyeAltitude, reach);
-    const SkyState lit = cloudLight(b.tables.state, moon);
-    b.sky = bakeAirCubemap(b.tables, *air, clouds, 128, kDefaultCloudOpacity, &lit);
+    b.sky = skyOf(b.tables, *air, clouds, moon);
     b.ms = millisecondsSince(start);
     return b;
   });

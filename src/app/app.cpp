@@ -285,7 +285,7 @@ bool App::frame() {
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
                                          TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe},
                                          &shadows_.setup, &shadows_.casters, terrainParams_.trees ? &treeBands_ : nullptr,
-                                         skyAt(settings_.timeOfDay).sunDirection.y < 0.0f ? &shown : nullptr});
+                                         sunPath(settings_.timeOfDay).y < 0.0f ? &shown : nullptr});
   timer_.record(realDt);
   const FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {

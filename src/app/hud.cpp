@@ -1,11 +1,10 @@
 #include "app/hud.h"
 
-#include <algorithm>  // fill, max, sort
+#include <algorithm>  // clamp, fill, max
 #include <cmath>
 #include <cstdio>
 #include <iterator>   // begin, end
 #include <string>
-#include <vector>
 
 #include <imgui.h>
 
@@ -324,24 +323,16 @@ void attitudeBall(ImDrawList* draw, const ImVec2& c, float radius, const PanelDi
   // c moved `drop` of the radius towards the ground.
   const float r = static_cast<float>(d.horizonRoll), drop = static_cast<float>(d.horizonDrop) * radius;
   const ImVec2 skyward(-std::sin(r), -std::cos(r));
-  // The ground: the arc of the rim below the line, closed by the line itself.
-  std::vector<ImVec2> ground;
-  constexpr int kSteps = 48;
+  // The ground: the arc of the rim on the ground's side of the line, from one end of the line to
+  // the other (half its angle round the ground's direction), which its chord closes: convex.
+  constexpr int kSteps = 32;
+  ImVec2 ground[kSteps + 1];
+  const float towards = std::atan2(-skyward.y, -skyward.x), spread = std::acos(std::clamp(drop / radius, -1.0f, 1.0f));
   for (int i = 0; i <= kSteps; ++i) {
-    const float a = kTau * static_cast<float>(i) / kSteps;
-    const ImVec2 p(c.x + radius * std::cos(a), c.y + radius * std::sin(a));
-    const float above = (p.x - c.x) * skyward.x + (p.y - c.y) * skyward.y + drop;  // > 0: the sky's side
-    if (above <= 0.0f) ground.push_back(p);
+    const float a = towards - spread + 2.0f * spread * static_cast<float>(i) / kSteps;
+    ground[i] = ImVec2(c.x + radius * std::cos(a), c.y + radius * std::sin(a));
   }
-  if (ground.size() >= 3) {
-    // Sorted round the ground's own centre, so the arc and its chord make one convex polygon.
-    ImVec2 mid(0.0f, 0.0f);
-    for (const ImVec2& p : ground) mid = ImVec2(mid.x + p.x / ground.size(), mid.y + p.y / ground.size());
-    std::sort(ground.begin(), ground.end(), [&](const ImVec2& a, const ImVec2& b) {
-      return std::atan2(a.y - mid.y, a.x - mid.x) < std::atan2(b.y - mid.y, b.x - mid.x);
-    });
-    draw->AddConvexPolyFilled(ground.data(), static_cast<int>(ground.size()), IM_COL32(128, 86, 48, 255));
-  }
+  draw->AddConvexPolyFilled(ground, kSteps + 1, IM_COL32(128, 86, 48, 255));
   const ImVec2 along(std::cos(r), -std::sin(r));
   const ImVec2 at(c.x - skyward.x * drop, c.y - skyward.y * drop);
   const float half = std::sqrt(std::max(radius * radius - drop * drop, 0.0f));
@@ -418,7 +409,7 @@ void drawCockpitPanel(const PanelDials& d, const FrameReport& r, float uiScale) 
   c = centreOf(4);  // vertical speed: level at 9 o'clock
   dialFace(draw, c, radius, 0, kTau, uiScale);
   for (int v = -10; v <= 10; v += 5) {
-    const float a = (-90.0f + 17.0f * static_cast<float>(v)) / 360.0f * kTau;
+    const float a = static_cast<float>(verticalSpeedAngle(v));
     draw->AddLine(onDial(c, a, radius * 0.78f), onDial(c, a, radius * 0.94f), white, 1.2f * uiScale);
   }
   needle(draw, c, static_cast<float>(d.verticalSpeed), radius * 0.85f, width, white);

@@ -18,6 +18,10 @@ glm::dvec3 directionAt(double elevation, double azimuth) {
 
 }  // namespace
 
+double verticalSpeedAngle(double metresPerSecond) {
+  return (-90.0 + 170.0 * std::clamp(metresPerSecond / 10.0, -1.0, 1.0)) * kRadiansPerDegree;
+}
+
 PanelDials panelDials(double speed, double altitude, double verticalSpeed, double headingDeg, double pitchDeg, double rollDeg) {
   constexpr double kTurn = 2.0 * kPi;
   PanelDials d;
@@ -25,7 +29,7 @@ PanelDials panelDials(double speed, double altitude, double verticalSpeed, doubl
   const double metres = std::max(altitude, 0.0);
   d.altitudeHundreds = std::fmod(metres / 1000.0, 1.0) * kTurn;
   d.altitudeThousands = std::fmod(metres / 10000.0, 1.0) * kTurn;
-  d.verticalSpeed = (-90.0 + 170.0 * std::clamp(verticalSpeed / 10.0, -1.0, 1.0)) * kRadiansPerDegree;
+  d.verticalSpeed = verticalSpeedAngle(verticalSpeed);
   d.compassDegrees = std::fmod(std::fmod(headingDeg + 90.0, 360.0) + 360.0, 360.0);
   d.horizonRoll = rollDeg * kRadiansPerDegree;
   d.horizonDrop = std::clamp(pitchDeg / 40.0, -0.9, 0.9);  // 40 degrees of pitch to the rim

@@ -41,6 +41,8 @@ struct PanelDials {
   double horizonDrop = 0;             // and moved down by the pitch: a fraction of the dial's radius (+-0.9 at most)
 };
 inline constexpr double kPanelTopSpeed = 100.0;  // m/s: the airspeed dial's last mark
+// Where the vertical speed dial points for `metresPerSecond` (its needle and its marks).
+double verticalSpeedAngle(double metresPerSecond);
 PanelDials panelDials(double speed, double altitude, double verticalSpeed, double headingDeg, double pitchDeg, double rollDeg);
 
 // Where a world direction falls in the view (fractions as above); none behind the camera.
