@@ -17,6 +17,10 @@ uniform vec3 uSand;
 uniform vec3 uWetSand;
 uniform bool uContinents;    // the preset (core/terrain/terrain_preset.h): its beach
 uniform bool uDetail;        // close-up detail on the ground (continents, --detail on)
+// The nearest airfields' runways (core/terrain/airfields.h; TerrainRenderer::kRunways of them).
+uniform int uRunways;         // how many of the entries below are in use
+uniform vec4 uRunway[4];      // xy: the runway's centre from the camera (x, z), metres; zw: the unit (x, z) along it
+uniform vec2 uRunwaySize[4];  // half its length and half its width, metres
 
 out vec4 fragColour;
 
@@ -35,6 +39,37 @@ float beach(float h, float steepness, float moisture) {
 
 vec3 sand(float h) {
   return uContinents ? mix(uWetSand, uSand, smoothstep(-1.0, 0.5, h)) : mix(uShallowWater, uSand, smoothstep(-0.5, 0.5, h));
+}
+
+// How much of a pixel `aa` metres across, centred at x, lies in [lo, hi] (a box filter in one axis).
+float band(float x, float lo, float hi, float aa) {
+  return clamp((min(x + 0.5 * aa, hi) - max(x - 0.5 * aa, lo)) / aa, 0.0, 1.0);
+}
+
+// The runway under a fragment (`rel`: its (x, z) from the camera, `relDx` and `relDy` its change
+// to the next pixel): how much of it is asphalt (x) and how much white paint (y): the edge lines,
+// the centre line's dashes, at each end the threshold's stripes and, further in, the aiming
+// point's bars, each filtered over the metres a pixel covers along and across the runway.
+vec2 runwayCover(vec2 rel, vec2 relDx, vec2 relDy) {
+  for (int i = 0; i < 4; ++i) {
+    if (i >= uRunways) break;
+    vec2 d = rel - uRunway[i].xy, along = uRunway[i].zw, side = vec2(-along.y, along.x);
+    float u = dot(d, along), v = dot(d, side);
+    float aaU = max(abs(dot(relDx, along)) + abs(dot(relDy, along)), 0.01);
+    float aaV = max(abs(dot(relDx, side)) + abs(dot(relDy, side)), 0.01);
+    float halfLength = uRunwaySize[i].x, halfWidth = uRunwaySize[i].y;
+    float asphalt = band(u, -halfLength, halfLength, aaU) * band(v, -halfWidth, halfWidth, aaV);
+    if (asphalt <= 0.0) continue;
+    float across = abs(v), fromEnd = halfLength - abs(u);  // metres from the nearer threshold
+    float paint = band(across, halfWidth - 1.8, halfWidth - 0.9, aaV);
+    paint = max(paint, band(across, 0.0, 0.45, aaV) * band(mod(u, 50.0), 0.0, 30.0, aaU) * band(fromEnd, 60.0, 1e5, aaU));
+    float stripes = band(mod(across - 1.5, 3.6), 0.0, 1.8, aaV) * band(across, 1.5, halfWidth - 3.0, aaV);
+    paint = max(paint, band(fromEnd, 6.0, 36.0, aaU) * stripes);
+    float aim = halfLength > 500.0 ? 300.0 : 150.0;
+    paint = max(paint, band(fromEnd, aim, aim + 45.0, aaU) * band(across, 0.27 * halfWidth, 0.65 * halfWidth, aaV));
+    return vec2(asphalt, asphalt * paint);
+  }
+  return vec2(0.0);
 }
 
 // Five octaves of noise over the ground, cells from 8 m down to 0.3 m, each faded out as its
@@ -104,6 +139,7 @@ void main() {
   // Pixel footprints, here where every fragment of the quad takes part (derivatives).
   float footprint = max(length(dFdx(vWave)), length(dFdy(vWave)));  // metres across, the longer way
   float heightFootprint = fwidth(vHeight);                            // metres of height
+  vec2 relativeDx = dFdx(vRelative.xz), relativeDy = dFdy(vRelative.xz);  // metres to the next pixel
   vec3 n = normalize(vNormal);
   vec3 albedo;
   float shininess = 2.0;  // matte land
@@ -122,6 +158,7 @@ void main() {
     // than a pixel, the coast still shows an unbroken line of sand.
     float steepness = 1.0 - n.y, sandy = beach(vHeight - heightFootprint, steepness, vMoisture);
     albedo = mix(vColour, sand(vHeight), sandy);
+    vec2 runway = runwayCover(vRelative.xz, relativeDx, relativeDy);
     if (uDetail) {
       // What the ground is decides its detail: plants mottle, rock shows strata and is rough,
       // sand has a fine grain, snow barely any.
@@ -156,9 +193,15 @@ void main() {
       float stones = smoothstep(0.3 - clumpEdge, 0.3 + clumpEdge, d.clump);
       float crack = 1.0 - smoothstep(0.5 * grainEdge, 0.08 + grainEdge, abs(d.grain));
       albedo *= 1.0 + rock * (0.18 * d.clumpWeight * stones - 0.4 * d.grainWeight * crack);
-      float bump = 0.12 * plants + 0.35 * rock + 0.06 * sandy + 0.05 * snow;
+      float bump = (0.12 * plants + 0.35 * rock + 0.06 * sandy + 0.05 * snow) * (1.0 - runway.x);
       n = normalize(n - bump * vec3(d.slope.x, 0.0, d.slope.y));
+      albedo = mix(albedo, vec3(0.11, 0.11, 0.115) * (1.0 + 0.25 * d.coarse + 0.2 * d.fine), runway.x);
+    } else {
+      albedo = mix(albedo, vec3(0.11, 0.11, 0.115), runway.x);
     }
+    albedo = mix(albedo, vec3(0.78, 0.78, 0.76), runway.y);
+    specularStrength = mix(specularStrength, 0.06, runway.x);
+    shininess = mix(shininess, 8.0, runway.x);
   }
   fragColour = fogged(phong(albedo, n, vRelative, shininess, specularStrength), vRelative);
   gl_FragDepth = logDepth(vLogZ);

@@ -29,6 +29,7 @@ add_library(skyscape_core STATIC
   core/sky/shadow_cascades.cpp
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp
+  core/terrain/airfields.cpp
   core/terrain/classic_kernel.cpp
   core/terrain/classic_kernel_scalar.cpp
   core/terrain/continents.cpp

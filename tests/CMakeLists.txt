@@ -30,6 +30,7 @@ add_executable(skyscape_unit_tests
   unit/sky/test_shadow_cascades.cpp
   unit/sky/test_sky.cpp
   unit/sky/test_sky_cubemap.cpp
+  unit/terrain/test_airfields.cpp
   unit/terrain/test_continents.cpp
   unit/terrain/test_design_terrain.cpp
   unit/terrain/test_erosion.cpp

@@ -77,6 +77,7 @@ void App::streamTerrain() {
   terrain_.reset();  // joins the old workers before the new terrain starts
   terrainParams_.preset = settings_.terrain;
   terrainParams_.erosion = settings_.erosion;
+  terrainParams_.airfields = settings_.airfields;
   terrainParams_.trees = treeQuality() != TreeQuality::Off;
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
   sim_.setGround([t = terrain_->sharedTerrain()](double x, double z) { return t->heightAt(x, z); });
@@ -131,7 +132,8 @@ void App::applyHud(const HudActions& actions) {
   settings_ = clampSettings(settings_);  // typed values obey the flags' limits
   if (actions.settingsChanged) saveSettings();
   sim_.setFlightModel(settings_.flight, settings_.assist);  // from the panel; nothing when unchanged
-  if (actions.regenerate || settings_.terrain != terrainParams_.preset || settings_.erosion != terrainParams_.erosion) {
+  if (actions.regenerate || settings_.terrain != terrainParams_.preset || settings_.erosion != terrainParams_.erosion ||
+      settings_.airfields != terrainParams_.airfields) {
     newWorld();
   } else if (actions.viewChanged || (treeQuality() != TreeQuality::Off) != terrainParams_.trees) {
     streamTerrain();
@@ -233,6 +235,7 @@ FrameReport App::report() const {
   r.paused = sim_.paused() || hidden_;
   r.mouseCaptured = window_.mouseCaptured();
   r.cameraPosition = camera_.position;
+  reportAirfield(r, airfields_, settings_.seed);
   r.workers = host_.workerThreads();
   r.tiles = terrain_->liveTiles();
   r.pendingTiles = terrain_->pendingTiles();
@@ -279,11 +282,15 @@ bool App::frame() {
   const FlightState shown = sim_.shownState();
   const bool cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
   const TerrainDrawList tiles = terrain_->drawList(camera_);
+  // The airfields whose runways may be in view (terrain.frag paints the nearest).
+  constexpr double kRunwaysSeen = 30000.0;
+  terrain_->terrain().airfieldsNear(camera_.position.x - kRunwaysSeen, camera_.position.z - kRunwaysSeen,
+                                    camera_.position.x + kRunwaysSeen, camera_.position.z + kRunwaysSeen, airfields_);
   streaming_.drawList(tiles.complete, timer_.frames(), window_.seconds());
   shadows_.cast(camera_, scene_.lightDirection(),  // the sun's, or the moon's at night
                 settings_.shadows == ShadowQuality::Auto ? host_.capabilities().autoShadows : settings_.shadows, *terrain_);
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
-                                         TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe},
+                                         TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe, &airfields_},
                                          &shadows_.setup, &shadows_.casters, terrainParams_.trees ? &treeBands_ : nullptr,
                                          sunPath(settings_.timeOfDay).y < 0.0f ? &shown : nullptr});
   timer_.record(realDt);

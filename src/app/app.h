@@ -71,6 +71,7 @@ class App {
   DrawStats drawStats_;
   TreeQuality treeQuality() const;  // --trees, auto resolved for this world and target
   TreeBands treeBands_;             // where the trees are drawn (when they are)
+  std::vector<Airfield> airfields_;  // near the camera this frame: their runways are painted
   ShadowPass shadows_;
   AirBaker air_;  // --air scattering's tables
 

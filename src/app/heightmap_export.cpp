@@ -23,6 +23,7 @@ int exportHeightmap(const Settings& s, Host& host) {
   TerrainParams params;
   params.preset = s.terrain;
   params.erosion = s.erosion;
+  params.airfields = s.airfields;
   const Terrain terrain(s.seed, params);
   const int n = heightmapSamples(area);
   std::string error;
@@ -42,7 +43,8 @@ int exportHeightmap(const Settings& s, Host& host) {
   JsonObject json;
   json.add("x", area.x).add("z", area.z).add("size", area.size).add("cell", area.cell);
   json.add("min", range.min).add("max", range.max);  // metres that 0 and 65535 stand for
-  json.add("seed", static_cast<long long>(s.seed)).add("terrain", terrainPresetName(s.terrain)).add("erosion", s.erosion);
+  json.add("seed", static_cast<long long>(s.seed)).add("terrain", terrainPresetName(s.terrain)).add("erosion", s.erosion)
+      .add("airfields", s.airfields);
   const std::string jsonPath = heightmapJsonPath(s.exportHeightmapPath);
   if (!writeFile(jsonPath, json.str() + "\n", error)) return writeError();
   std::printf("skyscape: wrote %s (%d x %d samples, %.1f .. %.1f m) and %s\n", s.exportHeightmapPath.c_str(), n, n,

@@ -87,6 +87,10 @@ void fullReadout(const FrameReport& r, float uiScale) {
   ImGui::Text("Altitude %6.1f m ASL  %6.1f m AGL", r.position.y, r.heightAboveGround());
   ImGui::Text("Vertical %+6.1f m/s   Throttle %+4.0f%%%s", r.verticalSpeed, r.throttle * 100.0, r.boost ? "  BOOST" : "");
   ImGui::Text("Position %.0f, %.0f, %.0f  tile %lld, %lld", r.position.x, r.position.y, r.position.z, r.tileX, r.tileZ);
+  if (!r.airfield.empty()) {
+    ImGui::Text("Airfield %s  %.1f km, bearing %03.0f  at %.0f m", r.airfield.c_str(), r.airfieldDistance / 1000.0,
+                r.airfieldBearingDeg, r.airfieldElevation);
+  }
   ImGui::Separator();
   ImGui::Text("%.0f FPS  worst %.1f ms (last second)", r.recent.fps, r.recent.worstMs);
   ImGui::PlotLines("frame ms", r.frameHistoryMs.data(), static_cast<int>(r.frameHistoryMs.size()), 0, nullptr, 0.0f,
@@ -240,6 +244,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     if (r.audio == "off") ImGui::TextDisabled("no sound here");
     actions.timeChanged |= sliderSetting("Moon's age", settings, &Settings::moonAge, "%.1f days");  // the night's light
     released();
+    actions.settingsChanged |= ImGui::Checkbox("Airfields (continents: runways on levelled ground)", &settings.airfields);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();

@@ -1,6 +1,10 @@
 #include "app/report_parts.h"
 
+#include <algorithm>
+#include <cmath>
 #include <iterator>
+
+#include <glm/geometric.hpp>
 
 #include "core/math/units.h"
 
@@ -48,6 +52,22 @@ void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& pa
   r.crashed = s.crashed;
   r.crashCause = s.crashed ? crashCauseName(s.crashCause) : "";
   r.cockpit = sim.chase().viewMode() == ViewMode::Cockpit;
+}
+
+void reportAirfield(FrameReport& r, const std::vector<Airfield>& near, std::uint32_t seed) {
+  r.runways = std::min(static_cast<int>(near.size()), TerrainRenderer::kRunways);
+  const glm::dvec2 plane(r.position.x, r.position.z);
+  const Airfield* nearest = nullptr;
+  for (const Airfield& f : near) {
+    if (!nearest || glm::length(f.centre - plane) < glm::length(nearest->centre - plane)) nearest = &f;
+  }
+  if (!nearest) return;
+  const glm::dvec2 to = nearest->centre - plane;
+  r.airfield = airfieldName(seed, *nearest) + " " + nearest->runwayName();
+  r.airfieldDistance = glm::length(to);
+  // Compass: north is -z, east +x.
+  r.airfieldBearingDeg = std::fmod(std::atan2(to.x, -to.y) * kDegreesPerRadian + 360.0, 360.0);
+  r.airfieldElevation = nearest->elevation;
 }
 
 void reportDrawing(FrameReport& r, const DrawStats& drawn, const TreeDrawStats& trees, const ShadowSetup& shadows,

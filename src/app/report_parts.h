@@ -20,6 +20,8 @@ void reportTimer(FrameReport& r, const FrameTimer& timer);
 void reportSettings(FrameReport& r, const Settings& settings);
 // The plane, its model and view, and the ground under it (its tile counted in `params`' tiles).
 void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& params);
+// The nearest of the airfields `near` the plane (after reportFlight), and the runways painted.
+void reportAirfield(FrameReport& r, const std::vector<Airfield>& near, std::uint32_t seed);
 // The view's and the shadow pass's draw calls, triangles and memory, terrain and trees.
 void reportDrawing(FrameReport& r, const DrawStats& drawn, const TreeDrawStats& trees, const ShadowSetup& shadows,
                    const std::vector<TerrainDrawList>& casters);

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "core/terrain/terrain_colour.h"
 
@@ -210,6 +213,26 @@ void TerrainRenderer::drawPages(const ShaderProgram& program, DrawStats& stats) 
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
+void TerrainRenderer::setRunways(const std::vector<Airfield>* airfields, const Camera& camera) {
+  // The nearest first; their centres from the camera in double, then as floats (no jitter far out).
+  std::vector<const Airfield*> nearest;
+  if (airfields) {
+    for (const Airfield& f : *airfields) nearest.push_back(&f);
+  }
+  const glm::dvec2 eye(camera.position.x, camera.position.z);
+  const auto distance = [&](const Airfield* f) { return glm::length(f->centre - eye); };
+  std::sort(nearest.begin(), nearest.end(), [&](const Airfield* a, const Airfield* b) { return distance(a) < distance(b); });
+  const int count = std::min(static_cast<int>(nearest.size()), kRunways);
+  program_.set("uRunways", count);
+  for (int i = 0; i < count; ++i) {
+    const Airfield& f = *nearest[static_cast<std::size_t>(i)];
+    const std::string at = "[" + std::to_string(i) + "]";
+    const glm::dvec2 centre = f.centre - eye;
+    program_.set(("uRunway" + at).c_str(), glm::vec4(centre.x, centre.y, f.along.x, f.along.y));
+    program_.set(("uRunwaySize" + at).c_str(), glm::vec2(f.length / 2, f.width / 2));
+  }
+}
+
 DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camera, const Lighting& light,
                                 double seconds, const TerrainStyle& style) {
   DrawStats stats = collect(list, camera);
@@ -227,6 +250,7 @@ DrawStats TerrainRenderer::draw(const TerrainDrawList& list, const Camera& camer
   program_.set("uDetail", continents && style.detail ? 1 : 0);  // classic keeps the original design's look
   program_.set("uEyeHeight", list.eyeHeight);
   program_.set("uCameraY", static_cast<float>(camera.position.y));  // tiles' origins lie at y = 0
+  setRunways(style.airfields, camera);
 #if SKY_GL_HAS_POLYGON_MODE
   if (style.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
 #else

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/math/camera.h"
+#include "core/terrain/airfields.h"
 #include "core/terrain/terrain_changes.h"
 #include "core/terrain/terrain_preset.h"
 #include "core/terrain/tile_texels.h"
@@ -28,6 +29,7 @@ struct TerrainStyle {
   TerrainPreset preset = TerrainPreset::Classic;  // the world's: its beach, and close-up detail (continents)
   bool detail = true;                             // procedural close-up detail on the ground (--detail)
   bool wireframe = false;
+  const std::vector<Airfield>* airfields = nullptr;  // near the camera: their runways are painted (the nearest kRunways)
 };
 
 struct DrawStats {
@@ -41,6 +43,7 @@ struct DrawStats {
 
 class TerrainRenderer {
  public:
+  static constexpr int kRunways = 4;  // runways painted at once: terrain.frag's uRunway[]
   TerrainRenderer() = default;
   ~TerrainRenderer();
   TerrainRenderer(const TerrainRenderer&) = delete;
@@ -62,6 +65,8 @@ class TerrainRenderer {
   static bool wireframeSupported() { return SKY_GL_HAS_POLYGON_MODE != 0; }
 
  private:
+  // terrain.frag's runways: the nearest kRunways of `airfields` (none: null).
+  void setRunways(const std::vector<Airfield>* airfields, const Camera& camera);
   struct Slot {
     int page = 0, layer = 0;
     glm::dvec3 origin{0.0};

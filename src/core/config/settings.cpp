@@ -79,6 +79,8 @@ const std::vector<Option>& options() {
        &Settings::terrain, 0, 0, kPersisted},
       {"erosion", "on|off", "continents: gullies and spurs carved by water into every slope (the erosion filter)",
        &Settings::erosion, 0, 0, kPersisted},
+      {"airfields", "on|off", "continents: runways on levelled ground, some tens of kilometres apart", &Settings::airfields, 0, 0,
+       kPersisted},
       {"width", "W", "window width", &Settings::width, 64, 16384},
       {"height", "H", "window height", &Settings::height, 64, 16384},
       {"frames", "N", "render N frames, then exit; 0 = until closed", &Settings::frames, 0, 100000000, kDesktopOnly},

@@ -40,6 +40,7 @@ struct Settings {
   std::uint32_t seed = 1;
   TerrainPreset terrain = TerrainPreset::Continents;  // the world's height function and colours (classic: the original design's)
   bool erosion = true;               // continents: the erosion filter's gullies and spurs (core/terrain/erosion.h)
+  bool airfields = true;             // continents: runways on levelled ground (core/terrain/airfields.h)
   int width = 1280, height = 720;    // window size in screen units (desktop)
   int frames = 0;                    // render this many frames then exit; 0 = until closed
   double fixedDt = 0.0;              // seconds simulated per frame, in full; 0 = real time

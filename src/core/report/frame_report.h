@@ -49,6 +49,12 @@ struct FrameReport {
   int volume = 0;
   double audioSeconds = 0;
   glm::dvec3 cameraPosition{0.0};
+  // The nearest airfield within 30 km (core/terrain/airfields.h): its name and runway
+  // ("Lindunis 18/36"; "" when none), the metres to its runway's centre and the compass bearing
+  // there from the plane, and how many runways the terrain paints this frame.
+  std::string airfield;
+  double airfieldDistance = 0, airfieldBearingDeg = 0, airfieldElevation = 0;
+  int runways = 0;
 
   // Terrain and drawing.
   int workers = 0;

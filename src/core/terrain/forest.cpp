@@ -6,6 +6,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "core/math/cell_hash.h"
+
 namespace sky {
 
 namespace {
@@ -16,24 +18,6 @@ float smooth(float from, float to, float v) {
   const float t = std::clamp((v - from) / (to - from), 0.0f, 1.0f);
   return t * t * (3.0f - 2.0f * t);
 }
-
-// A cell's random numbers: splitmix64 over the seed and the cell, one word per draw.
-class CellHash {
- public:
-  CellHash(std::uint32_t seed, std::int64_t cx, std::int64_t cz)
-      : state_(static_cast<std::uint64_t>(seed) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(cx) * 0xbf58476d1ce4e5b9ull ^
-               static_cast<std::uint64_t>(cz) * 0x94d049bb133111ebull) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  float unit() { return static_cast<float>(next() >> 40) * (1.0f / 16777216.0f); }  // [0, 1), exact
-
- private:
-  std::uint64_t state_;
-};
 
 // Height of the plane through the centre with normal n, at (dx, dz) from it.
 float onPlane(float height, const glm::vec3& n, float dx, float dz) {

@@ -86,7 +86,9 @@ glm::dvec3 landNear(const Terrain& terrain, double x, double z, double lowest, d
 }
 
 Terrain::Terrain(std::uint32_t seed, const TerrainParams& params)
-    : params_(params), fbm_(seed, params.fbm), continents_(seed), erosion_(seed) {}
+    : params_(params), fbm_(seed, params.fbm), continents_(seed), erosion_(seed), airfields_(seed) {
+  if (params_.preset == TerrainPreset::Classic) params_.airfields = false;
+}
 
 namespace {
 
@@ -113,15 +115,79 @@ glm::vec3 Terrain::normalAt(double x, double z) const {
   return normalFromGradient(s.ddx, s.ddz);
 }
 
-NoiseSample Terrain::sampleAtLevel(double x, double z, int level) const {
+NoiseSample Terrain::landAtLevel(double x, double z, int level) const {
   if (params_.preset == TerrainPreset::Classic) return fbm_.sample(x, z);
   const int octaves = Continents::detailOctavesAt(level);
   return params_.erosion ? erosion_.sample(continents_, x, z, octaves, nullptr, nullptr, Continents::kColourOctaves, path_)
                          : continents_.sample(x, z, octaves);
 }
 
+NoiseSample Terrain::sampleAtLevel(double x, double z, int level) const {
+  NoiseSample s = landAtLevel(x, z, level);
+  if (!params_.airfields) return s;
+  thread_local std::vector<Airfield> fields;
+  airfieldsNear(x, z, x, z, fields);
+  for (const Airfield& f : fields) s = levelGround(f, x, z, s);
+  return s;
+}
+
 double Terrain::moistureAt(double x, double z) const {
-  return params_.preset == TerrainPreset::Classic ? 0.5 : continents_.moistureAt(x, z);
+  if (params_.preset == TerrainPreset::Classic) return 0.5;
+  if (params_.airfields) {
+    thread_local std::vector<Airfield> fields;
+    airfieldsNear(x, z, x, z, fields);
+    for (const Airfield& f : fields) {
+      if (inClearing(f, x, z)) return 0.0;
+    }
+  }
+  return continents_.moistureAt(x, z);
+}
+
+namespace {
+
+// The level whose heights the airfields are placed on: coarse enough to be cheap (the flat hides
+// the finer octaves under it).
+constexpr int kAirfieldLandLevel = 3;
+
+}  // namespace
+
+void Terrain::airfieldsNear(double minX, double minZ, double maxX, double maxZ, std::vector<Airfield>& out) const {
+  out.clear();
+  if (!params_.airfields) return;
+  airfields_.near([this](double x, double z) { return landAtLevel(x, z, kAirfieldLandLevel).value; }, minX, minZ, maxX, maxZ,
+                  out);
+}
+
+void Terrain::levelAirfields(const glm::dvec3& origin, double step, int n, TileScratch& s) const {
+  const std::size_t count = static_cast<std::size_t>(n) * n;
+  s.clearing.assign(count, 0);
+  if (!params_.airfields) return;
+  const double far = (n - 1) * step;
+  airfieldsNear(origin.x, origin.z, origin.x + far, origin.z + far, s.airfields);
+  for (const Airfield& f : s.airfields) {
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c) {
+        // World coordinates exactly as heightAt() is asked for them: origin + index * step.
+        const double x = origin.x + c * step, z = origin.z + r * step;
+        const std::size_t i = static_cast<std::size_t>(r) * n + c;
+        if (inClearing(f, x, z)) s.clearing[i] = 1;
+        const FlatWeight w = flatWeight(f, x, z);
+        if (w.weight == 0.0) continue;
+        const auto level = [&](std::vector<double>& value, std::vector<double>& ddx, std::vector<double>& ddz) {
+          const NoiseSample l = levelGround(w, f.elevation, {value[i], ddx[i], ddz[i]});
+          value[i] = l.value, ddx[i] = l.ddx, ddz[i] = l.ddz;
+        };
+        level(s.value, s.ddx, s.ddz);
+        level(s.coarseValue, s.coarseDdx, s.coarseDdz);
+        level(s.tintValue, s.tintDdx, s.tintDdz);
+        if (params_.erosion) {
+          const float keep = static_cast<float>(1.0 - w.weight);
+          s.crease[i] *= keep;
+          s.sediment[i] *= keep;
+        }
+      }
+    }
+  }
 }
 
 namespace {
@@ -393,6 +459,7 @@ void Terrain::sampleGrid(double x0, double z0, double step, int columns, int row
       const glm::dvec3 origin(x0 + bc * step, 0.0, z0 + br * step);
       sampleContinentsTile(origin, step, kBlock, level, path_, s);
       if (params_.erosion) erodeContinentsTile(origin, step, kBlock, level, path_, s);
+      levelAirfields(origin, step, kBlock, s);
       for (int r = br; r < std::min(rows, br + kBlock); ++r) {
         for (int c = bc; c < std::min(columns, bc + kBlock); ++c) {
           heights[static_cast<std::size_t>(r) * columns + c] = s.value[static_cast<std::size_t>(r - br) * kBlock + (c - bc)];
@@ -424,6 +491,7 @@ void Terrain::plantForest(const TileKey& key, TileMesh& out, TileScratch& s) con
   } else {
     sampleContinentsTile(first, step, half, 0, path_, s);
     if (params_.erosion) erodeContinentsTile(first, step, half, 0, path_, s);
+    levelAirfields(first, step, half, s);
   }
   const float cell = static_cast<float>(step);
   float lo = INFINITY, hi = -INFINITY;
@@ -433,7 +501,7 @@ void Terrain::plantForest(const TileKey& key, TileMesh& out, TileScratch& s) con
       ForestGround g;
       g.height = static_cast<float>(s.value[k]);
       g.normal = normalFromGradient(s.ddx[k], s.ddz[k]);
-      g.moisture = static_cast<float>(toByte(s.moisture[k])) / 255.0f;
+      g.moisture = params_.preset == TerrainPreset::Classic || s.clearing[k] == 0 ? static_cast<float>(toByte(s.moisture[k])) / 255.0f : 0.0f;
       g.coarseHeight = g.height;
       g.coarseNormal = g.normal;
       Tree t;
@@ -461,6 +529,7 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdP
   const glm::dvec3 origin = tileOrigin(params_, key);
   sampleContinentsTile(origin, step, n, key.level, path, s);
   if (params_.erosion) erodeContinentsTile(origin, step, n, key.level, path, s);
+  levelAirfields(origin, step, n, s);
   s.coarseHeights.resize(count);
   for (std::size_t i = 0; i < count; ++i) s.coarseHeights[i] = static_cast<float>(s.coarseValue[i]);
 
@@ -473,12 +542,14 @@ void Terrain::buildTile(const TileKey& key, TileMesh& out, TileScratch& s, SimdP
       const std::size_t i = static_cast<std::size_t>(r) * n + c;
       const float h = static_cast<float>(s.value[i]);
       const glm::vec3 nrm = normalFromGradient(s.ddx[i], s.ddz[i]);
-      // The land under the beach, which terrain.frag draws per fragment; alpha: the moisture.
+      // The land under the beach, which terrain.frag draws per fragment; alpha: the moisture
+      // (none in an airfield's clearing: no forest there).
       const glm::vec3 col = continentsTint(s, i, params_.erosion);
       // The next level's normal, from one octave fewer.
       const glm::vec3 coarseNrm = normalFromGradient(s.coarseDdx[i], s.coarseDdz[i]);
       out.vertices[i] = {static_cast<float>(c * step), h, static_cast<float>(r * step),
-                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b), toByte(s.moisture[i]), h,
+                         nrm.x, nrm.y, nrm.z, toByte(col.r), toByte(col.g), toByte(col.b),
+                         s.clearing[i] ? std::uint8_t{0} : toByte(s.moisture[i]), h,
                          coarseNrm.x, coarseNrm.z};
       minH = std::min(minH, h);
       maxH = std::max(maxH, h);

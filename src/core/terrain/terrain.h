@@ -15,6 +15,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/math/noise.h"
+#include "core/terrain/airfields.h"
 #include "core/terrain/classic_kernel.h"
 #include "core/terrain/continents.h"
 #include "core/terrain/erosion.h"
@@ -30,6 +31,7 @@ struct TerrainParams {
   FbmParams fbm;  // classic's octaves
   bool erosion = false;  // continents: the erosion filter's gullies and spurs (erosion.h); classic has none
   bool trees = false;    // the finest tiles carry their forest (forest.h's plantTrees)
+  bool airfields = false;  // continents: runways on levelled ground (airfields.h); classic has none
   // Cells along each side of a tile (vertices: cellsPerTile + 1): 128 m tiles at level 0, small
   // enough that the level of detail's patches hug the view (lod_selection.h).
   int cellsPerTile = 32;
@@ -116,6 +118,8 @@ struct TileScratch {
   // Eroded continents: the land around each vertex (octave 0's), the crease's sum.
   std::vector<double> erosionSurroundings, erosionCrease;
   std::vector<ContinentsBlock> continentsBlock;  // one: the points in flight (Continents::sampleBlock)
+  std::vector<Airfield> airfields;    // the airfields near the tile (Terrain::levelAirfields)
+  std::vector<std::uint8_t> clearing;  // 1 where an airfield's clearing keeps the forest out
 };
 
 class Terrain;
@@ -150,8 +154,12 @@ class Terrain {
   // a coarse tile costs less, and so do the erosion's (Erosion::octavesFor); classic evaluates all
   // its octaves at every level. Level 0 is sample().
   NoiseSample sampleAtLevel(double x, double z, int level) const;
-  // The continents' moisture in [0, 1] (terrain_colour.h); classic has none (0.5).
+  // The continents' moisture in [0, 1] (terrain_colour.h); classic has none (0.5). An airfield's
+  // clearing is 0, so no forest grows there.
   double moistureAt(double x, double z) const;
+  // The airfields whose ground or clearing reaches into [minX, maxX] x [minZ, maxZ] (none
+  // without params().airfields).
+  void airfieldsNear(double minX, double minZ, double maxX, double maxZ, std::vector<Airfield>& out) const;
 
   // Builds the mesh of one tile. Heights equal sampleAtLevel(key.level) bit for bit at every
   // vertex, the coarse heights the next level's (terrain.h's coarseHeightAt). Classic computes
@@ -186,11 +194,17 @@ class Terrain {
   // A square of n x n points from `origin`, `step` metres apart, as a tile of `level` samples them.
   void sampleContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path, TileScratch& s) const;
   void erodeContinentsTile(const glm::dvec3& origin, double step, int n, int level, SimdPath path, TileScratch& s) const;
+  // The same square levelled under the airfields near it (the heights, the next level's and the
+  // colours', the erosion's crease and sediment faded on the flat), and s.clearing marked.
+  void levelAirfields(const glm::dvec3& origin, double step, int n, TileScratch& s) const;
+  // The height function without the airfields: what they are placed on.
+  NoiseSample landAtLevel(double x, double z, int level) const;
 
   TerrainParams params_;
   Fbm fbm_;
   Continents continents_;
   Erosion erosion_;
+  Airfields airfields_;
   SimdPath path_ = bestSimdPath();
 };
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/terrain/terrain.h"
+#include "support/fnv.h"
 #include "support/gradient_check.h"
 #include "support/mesh_surface.h"
 
@@ -31,15 +32,6 @@ TileMesh build(const Terrain& t, const TileKey& key) {
   TileScratch s;
   t.buildTile(key, m, s);
   return m;
-}
-
-std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ull;
-  }
-  return h;
 }
 
 // Heights and gradients on a 24 x 24 grid 200 km across, a few points 1e8 m out, and two tiles'

@@ -17,6 +17,7 @@
 #include "core/terrain/terrain.h"
 #include "core/terrain/terrain_pipeline.h"
 #include "core/terrain/view_range.h"
+#include "support/fnv.h"
 
 namespace sky {
 namespace {
@@ -41,15 +42,6 @@ TileMesh planted(const Terrain& t, const TileKey& key) {
 
 // A dense forest at 200 m in seed 1's world, 7 km west of the start: 240 of a tile's 256 cells.
 constexpr double kForestX = -7100.0, kForestZ = 2100.0;
-
-std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 TEST(Forest, GoldenHashIsIdenticalOnEveryTarget) {
   // The trees of 3 x 3 tiles of the forest, eroded: every field of every tree, bit for bit.

@@ -1,0 +1,228 @@
+// The airfields (core/terrain/airfields.h): a golden hash of the placement (the same natively and
+// in WebAssembly), every one on land flat enough and none overlapping another, the ground under
+// the runway levelled by the height function at every level, joining the land without a step,
+// the tiles agreeing with it, and no tree in the clearing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "core/terrain/airfields.h"
+#include "core/terrain/forest.h"
+#include "core/terrain/terrain.h"
+#include "support/fnv.h"
+
+namespace sky {
+namespace {
+
+TerrainParams fieldParams(bool airfields = true) {
+  TerrainParams p;
+  p.preset = TerrainPreset::Continents;
+  p.erosion = true;
+  p.airfields = airfields;
+  p.trees = true;
+  return p;
+}
+
+// The airfields of seed 1 in the 200 km square about the origin (100 cells).
+std::vector<Airfield> fieldsAround(const Terrain& t, double half = 100000.0) {
+  std::vector<Airfield> out;
+  t.airfieldsNear(-half, -half, half, half, out);
+  return out;
+}
+
+// The world point `u` metres along the runway and `v` across it from its centre.
+glm::dvec2 onRunway(const Airfield& f, double u, double v) { return f.centre + u * f.along + v * f.across(); }
+
+TEST(Airfields, GoldenHashIsIdenticalOnEveryTarget) {
+  const Terrain terrain(1, fieldParams());
+  const std::vector<Airfield> fields = fieldsAround(terrain);
+  std::uint64_t h = kFnvStart;
+  for (const Airfield& f : fields) {
+    const std::string name = airfieldName(terrain.seed(), f) + " " + f.runwayName();
+    h = fnv(h, name.data(), name.size());
+    for (const double v : {f.centre.x, f.centre.y, f.along.x, f.along.y, f.length, f.width, f.elevation}) h = fnv(h, &v, sizeof v);
+  }
+  std::printf("airfields: %zu in 100 cells, hash %016llx\n", fields.size(), static_cast<unsigned long long>(h));
+  EXPECT_EQ(fields.size(), 28u);
+  EXPECT_EQ(h, 0xfb4ec83a5790e9abull);
+}
+
+TEST(Airfields, StandOnFlatLandAndNeverOverlap) {
+  const Terrain levelled(1, fieldParams()), land(1, fieldParams(false));
+  const std::vector<Airfield> fields = fieldsAround(levelled);
+  ASSERT_GT(fields.size(), 10u);
+  for (const Airfield& f : fields) {
+    SCOPED_TRACE(airfieldName(1, f));
+    EXPECT_GE(f.length, airfield::kShortest);
+    EXPECT_LE(f.length, airfield::kLongest);
+    // The land as it was, at the finest level, every 25 m over the runway and its shoulders.
+    double lo = INFINITY, hi = -INFINITY;
+    const double a = f.length / 2 + airfield::kShoulder, b = f.width / 2 + airfield::kShoulder;
+    for (double u = -a; u <= a; u += 25.0) {
+      for (double v = -b; v <= b; v += 25.0) {
+        const glm::dvec2 p = onRunway(f, u, v);
+        const double h = land.heightAt(p.x, p.y);
+        lo = std::min(lo, h);
+        hi = std::max(hi, h);
+      }
+    }
+    EXPECT_GT(lo, 3.0) << "over the sea or the beach";
+    EXPECT_LT(hi - lo, airfield::kRoughest + 12.0) << "land too rough";
+    EXPECT_NEAR(f.elevation, 0.5 * (lo + hi), airfield::kRoughest);
+    // In its cell, kMargin from the edges.
+    EXPECT_GE(f.centre.x - f.cellX * airfield::kCell, airfield::kMargin);
+    EXPECT_LE(f.centre.x - f.cellX * airfield::kCell, airfield::kCell - airfield::kMargin);
+    for (const Airfield& g : fields) {
+      if (&g == &f) continue;
+      EXPECT_GT(glm::length(g.centre - f.centre), 2.0 * airfield::kReach) << "overlaps " << airfieldName(1, g);
+    }
+  }
+  // Classic has none, whatever the flag says.
+  TerrainParams classic = fieldParams();
+  classic.preset = TerrainPreset::Classic;
+  EXPECT_TRUE(fieldsAround(Terrain(1, classic), 30000.0).empty());
+}
+
+TEST(Airfields, TheGroundIsLevelledAtEveryLevelAndUntouchedBeyond) {
+  const Terrain levelled(1, fieldParams()), land(1, fieldParams(false));
+  const std::vector<Airfield> fields = fieldsAround(levelled, 30000.0);
+  ASSERT_FALSE(fields.empty());
+  for (const Airfield& f : fields) {
+    SCOPED_TRACE(airfieldName(1, f));
+    const double a = f.length / 2 + airfield::kShoulder, b = f.width / 2 + airfield::kShoulder;
+    for (int level = 0; level <= 8; level += 2) {
+      for (const double u : {-0.999 * a, -0.3 * a, 0.0, 0.77 * a, 0.999 * a}) {
+        for (const double v : {-0.99 * b, 0.0, 0.5 * b, 0.99 * b}) {
+          const glm::dvec2 p = onRunway(f, u, v);
+          const NoiseSample s = levelled.sampleAtLevel(p.x, p.y, level);
+          EXPECT_NEAR(s.value, f.elevation, 1e-9);
+          EXPECT_EQ(s.ddx, 0.0);
+          EXPECT_EQ(s.ddz, 0.0);
+        }
+      }
+    }
+    // Past the blend the land is as it was, bit for bit.
+    for (const double d : {airfield::kBlend + 1.0, 900.0}) {
+      for (const glm::dvec2 p : {onRunway(f, a + d, 0.0), onRunway(f, 0.0, -b - d), onRunway(f, -a - d, b + d)}) {
+        EXPECT_EQ(levelled.heightAt(p.x, p.y), land.heightAt(p.x, p.y));
+      }
+    }
+  }
+}
+
+TEST(Airfields, TheFlatJoinsTheLandWithoutAStep) {
+  const Terrain levelled(1, fieldParams());
+  const std::vector<Airfield> fields = fieldsAround(levelled, 30000.0);
+  ASSERT_FALSE(fields.empty());
+  double worstGradient = 0.0, steepest = 0.0;
+  for (const Airfield& f : fields) {
+    const double a = f.length / 2 + airfield::kShoulder, b = f.width / 2 + airfield::kShoulder;
+    // Out from the flat's ends, sides and corner across the blend, 5 m at a time: the analytic
+    // gradient is the heights' (C1: no crease, no step), and the slope stays gentle.
+    for (double d = 0.0; d <= airfield::kBlend + 10.0; d += 5.0) {
+      for (const glm::dvec2 p : {onRunway(f, a + d, 0.3 * b), onRunway(f, -0.5 * a, -b - d), onRunway(f, -a - 0.7 * d, b + 0.7 * d)}) {
+        const double e = 1e-3;
+        const NoiseSample s = levelled.sample(p.x, p.y);
+        const double gx = (levelled.heightAt(p.x + e, p.y) - levelled.heightAt(p.x - e, p.y)) / (2 * e);
+        const double gz = (levelled.heightAt(p.x, p.y + e) - levelled.heightAt(p.x, p.y - e)) / (2 * e);
+        worstGradient = std::max({worstGradient, std::fabs(gx - s.ddx), std::fabs(gz - s.ddz)});
+        steepest = std::max(steepest, std::hypot(s.ddx, s.ddz));
+      }
+    }
+  }
+  std::printf("blend: gradient within %.2g of the heights', steepest %.2f\n", worstGradient, steepest);
+  EXPECT_LT(worstGradient, 2e-3);
+  EXPECT_LT(steepest, 0.6);
+}
+
+TEST(Airfields, TilesAndGridsAgreeWithTheHeightFunction) {
+  const Terrain t(1, fieldParams());
+  const std::vector<Airfield> fields = fieldsAround(t, 30000.0);
+  ASSERT_FALSE(fields.empty());
+  const Airfield& f = fields.front();
+  const int n = t.params().cellsPerTile + 1;
+  TileScratch scratch;
+  for (const int level : {0, 1, 3, 5}) {
+    SCOPED_TRACE(level);
+    // The tile under the runway's threshold: it holds the flat, the blend and the land.
+    const glm::dvec2 end = onRunway(f, f.length / 2, 0.0);
+    const TileKey key = tileAt(t.params(), end.x, end.y, level);
+    TileMesh m;
+    t.buildTile(key, m, scratch);
+    const double step = tileSize(t.params(), level) / t.params().cellsPerTile;
+    int flat = 0;
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c) {
+        const TerrainVertex& v = m.vertices[static_cast<std::size_t>(r) * n + c];
+        const double x = m.origin.x + c * step, z = m.origin.z + r * step;
+        ASSERT_EQ(v.py, static_cast<float>(t.sampleAtLevel(x, z, level).value)) << c << "," << r;
+        if (c % 2 == 0 && r % 2 == 0) {
+          ASSERT_EQ(v.coarseHeight, static_cast<float>(t.sampleAtLevel(x, z, level + 1).value));
+        }
+        flat += v.py == static_cast<float>(f.elevation);
+      }
+    }
+    EXPECT_GT(flat, 0);
+    // A grid over the same tile has its heights too.
+    std::vector<double> grid;
+    t.sampleGrid(m.origin.x, m.origin.z, step, n, n, level, grid, scratch);
+    for (std::size_t i = 0; i < grid.size(); ++i) ASSERT_EQ(static_cast<float>(grid[i]), m.vertices[i].py) << i;
+  }
+}
+
+TEST(Airfields, NoTreeGrowsInTheClearing) {
+  const auto t = std::make_shared<const Terrain>(1, fieldParams());
+  const std::vector<Airfield> fields = fieldsAround(*t, 30000.0);
+  ASSERT_FALSE(fields.empty());
+  const Forest forest(t);
+  for (const Airfield& f : fields) {
+    SCOPED_TRACE(airfieldName(1, f));
+    // The finest tiles along the runway, and a flight's queries there.
+    TileScratch scratch;
+    for (double u = -f.length / 2; u <= f.length / 2; u += 100.0) {
+      const glm::dvec2 p = onRunway(f, u, 0.0);
+      TileMesh m;
+      t->buildTile(tileAt(t->params(), p.x, p.y), m, scratch);
+      plantTrees(t->seed(), t->params(), m);
+      for (const Tree& tree : m.trees) {
+        EXPECT_FALSE(inClearing(f, m.origin.x + tree.x, m.origin.z + tree.z)) << "a tree on the airfield";
+      }
+      std::vector<WorldTree> near;
+      forest.treesNear(p.x, p.y, 60.0, near);
+      EXPECT_TRUE(near.empty());
+    }
+    EXPECT_EQ(t->moistureAt(f.centre.x, f.centre.y), 0.0);
+  }
+}
+
+TEST(Airfields, RunwaysAreNamedByTheirHeadings) {
+  Airfield f;
+  f.headingDegrees = 92;
+  EXPECT_EQ(f.runwayName(), "09/27");
+  f.headingDegrees = 3;  // nearly north: the other end faces 180
+  EXPECT_EQ(f.runwayName(), "18/36");
+  f.headingDegrees = 176;
+  EXPECT_EQ(f.runwayName(), "18/36");
+  f.headingDegrees = 44;
+  EXPECT_EQ(f.runwayName(), "04/22");
+  const Terrain t(1, fieldParams());
+  for (const Airfield& g : fieldsAround(t, 30000.0)) {
+    const std::string name = airfieldName(1, g);
+    EXPECT_GE(name.size(), 4u);
+    EXPECT_TRUE(name[0] >= 'A' && name[0] <= 'Z') << name;
+    // The runway points along its heading: north is -z, east +x.
+    const double heading = std::atan2(g.along.x, -g.along.y) * 180.0 / 3.14159265358979;
+    EXPECT_NEAR(heading, g.headingDegrees, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace sky
