@@ -39,6 +39,7 @@ add_library(skyscape_core STATIC
   core/terrain/forest.cpp
   core/terrain/heightmap.cpp
   core/terrain/lod_selection.cpp
+  core/terrain/runway_lights.cpp
   core/terrain/terrain.cpp
   core/terrain/terrain_colour.cpp
   core/terrain/terrain_pipeline.cpp
@@ -85,6 +86,8 @@ set(SKYSCAPE_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/aircraft.vert
   ${PROJECT_SOURCE_DIR}/shaders/aircraft.frag
   ${PROJECT_SOURCE_DIR}/shaders/lit_surface.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/runway_lights.vert
+  ${PROJECT_SOURCE_DIR}/shaders/runway_lights.frag
   ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.frag
   ${PROJECT_SOURCE_DIR}/shaders/sky.vert
   ${PROJECT_SOURCE_DIR}/shaders/sky.frag
@@ -113,6 +116,7 @@ add_library(skyscape_render STATIC
   render/frame.cpp
   render/imgui_renderer.cpp
   render/lighting.cpp
+  render/runway_light_renderer.cpp
   render/scene_renderer.cpp
   render/shader_program.cpp
   render/shadow_maps.cpp

@@ -12,6 +12,7 @@ add_executable(skyscape_unit_tests
   unit/flight/test_chase_camera.cpp
   unit/flight/test_flight.cpp
   unit/flight/test_instruments.cpp
+  unit/flight/test_landing.cpp
   unit/input/test_bindings.cpp
   unit/io/test_file_read.cpp
   unit/io/test_file_write.cpp

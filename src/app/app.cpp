@@ -1,6 +1,8 @@
 #include "app/app.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <utility>
 
@@ -89,6 +91,18 @@ void App::streamTerrain() {
     trees.reach = forest::kTallest;
   }
   sim_.setObstacles(std::move(trees));
+  // The runways the wheels may land on: the levelled ground of the airfield there.
+  sim_.setRunways([t = terrain_->sharedTerrain()](double x, double z, RunwayContact& out) {
+    thread_local std::vector<Airfield> fields;
+    t->airfieldsNear(x, z, x, z, fields);
+    for (const Airfield& f : fields) {
+      const RunwayPlace place = runwayPlace(f, x, z);
+      if (!place.flat) continue;
+      out = {f.centre, std::abs(place.across), place.paved};
+      return true;
+    }
+    return false;
+  });
   streaming_.restart(window_.seconds());
 }
 
@@ -203,6 +217,41 @@ void App::close() {
   if (!sound_.finish(host_)) exitCode_ = 1;
 }
 
+std::string App::runwayName(const glm::dvec2& centre) const {
+  std::vector<Airfield> fields;
+  terrain_->terrain().airfieldsNear(centre.x, centre.y, centre.x, centre.y, fields);
+  for (const Airfield& f : fields) {
+    if (f.centre == centre) return airfieldName(settings_.seed, f) + " " + f.runwayName();
+  }
+  return "";
+}
+
+void App::noteTouchdown() {
+  const FlightState& s = sim_.flight().state();
+  const Touchdown& t = s.touchdown;
+  if (t.time == toldTouchdown_ || !t.onRunway) return;  // nothing new, or a crash off the runways (the HUD says so)
+  toldTouchdown_ = t.time;
+  char figures[160];
+  std::snprintf(figures, sizeof figures, "%.1f m/s, %.1f degrees, centreline %.0f m", t.sinkRate, t.bank * kDegreesPerRadian,
+                t.centreline);
+  const std::string where = runwayName(t.runway);
+  if (!t.landed) {
+    const FlightParams& p = sim_.flight().params();
+    const char* why = t.sinkRate > p.maxSinkRate               ? "too hard"
+                      : t.bank > p.maxTouchdownBank             ? "banked"
+                      : t.pitch < p.minTouchdownPitch           ? "nose first"
+                      : t.pitch > p.maxTouchdownPitch           ? "tail first"
+                                                                : "too fast";
+    say("Crashed landing at " + where + " (" + why + "): " + figures);
+    return;
+  }
+  say("Landed at " + where + ": " + figures);
+  if (bestSinkRate_ < 0.0 || t.sinkRate < bestSinkRate_) {
+    bestSinkRate_ = t.sinkRate;
+    bestLanding_ = where;
+  }
+}
+
 void App::sampleHeap() {
   // The first frame at or past each simulated minute: a scripted run samples the same points
   // however fast the machine is.
@@ -236,6 +285,10 @@ FrameReport App::report() const {
   r.mouseCaptured = window_.mouseCaptured();
   r.cameraPosition = camera_.position;
   reportAirfield(r, airfields_, settings_.seed);
+  const Touchdown& touchdown = sim_.flight().state().touchdown;
+  if (touchdown.onRunway) r.touchdownAt = runwayName(touchdown.runway);
+  r.bestSinkRate = bestSinkRate_;
+  r.bestLanding = bestLanding_;
   r.workers = host_.workerThreads();
   r.tiles = terrain_->liveTiles();
   r.pendingTiles = terrain_->pendingTiles();
@@ -263,6 +316,7 @@ bool App::frame() {
   if (sim_.repairs() != repairs) say("The flight's numbers went wrong: started again above the ground");
   sound_.hear(sim_, sim_.paused() || hidden_, settings_.volume);
   sampleHeap();
+  noteTouchdown();
   if (contextLost_) return true;  // paused until the browser restores the context
 
   camera_.position = sim_.chase().position();
@@ -292,7 +346,8 @@ bool App::frame() {
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
                                          TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe, &airfields_},
                                          &shadows_.setup, &shadows_.casters, terrainParams_.trees ? &treeBands_ : nullptr,
-                                         sunPath(settings_.timeOfDay).y < 0.0f ? &shown : nullptr});
+                                         sunPath(settings_.timeOfDay).y < 0.0f ? &shown : nullptr,
+                                         &runwayLights_.of(airfields_, terrain_->terrain())});
   timer_.record(realDt);
   const FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {

@@ -19,6 +19,7 @@
 #include "core/report/frame_report.h"
 #include "core/report/stats.h"
 #include "core/sim/simulation.h"
+#include "core/terrain/runway_lights.h"
 #include "core/terrain/terrain_pipeline.h"
 #include "platform/platform.h"
 #include "render/scene_renderer.h"
@@ -51,7 +52,12 @@ class App {
   void onContextLost();
   void onContextRestored();
   FrameReport report() const;
-  void sampleHeap();  // the heap in use at each simulated minute (the stats' heapMBByMinute)
+  void sampleHeap();
+  void noteTouchdown();  // says how a touchdown went, and keeps the softest landing
+  std::string runwayName(const glm::dvec2& centre) const;  // "Lindunis 18/36" ("" for none)
+  double toldTouchdown_ = 0.0;  // the flight model's time of the last touchdown told
+  double bestSinkRate_ = -1.0;  // m/s: the softest landing's (< 0: none yet)
+  std::string bestLanding_;     // where it was  // the heap in use at each simulated minute (the stats' heapMBByMinute)
 
   Window& window_;
   Host& host_;
@@ -71,7 +77,8 @@ class App {
   DrawStats drawStats_;
   TreeQuality treeQuality() const;  // --trees, auto resolved for this world and target
   TreeBands treeBands_;             // where the trees are drawn (when they are)
-  std::vector<Airfield> airfields_;  // near the camera this frame: their runways are painted
+  std::vector<Airfield> airfields_;  // near the camera this frame: their runways are painted and lit
+  RunwayLights runwayLights_;        // their lights, made again when they change
   ShadowPass shadows_;
   AirBaker air_;  // --air scattering's tables
 

@@ -70,10 +70,14 @@ namespace {
 // Crashed, paused, stalled: shown in every layout, hidden included.
 void warnings(const FrameReport& r) {
   if (r.crashed) {
-    const char* into = r.crashCause == "tree" ? " INTO A TREE" : r.crashCause == "sea" ? " INTO THE SEA" : "";
+    const char* into = r.crashCause == "tree"      ? " INTO A TREE"
+                       : r.crashCause == "sea"     ? " INTO THE SEA"
+                       : r.crashCause == "landing" ? " LANDING"
+                                                   : "";
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED%s - respawning (R)", into);
   }
   if (r.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
+  if (r.onGround) ImGui::TextColored(ImVec4(0.5f, 1.0f, 0.5f, 1.0f), "ON THE GROUND - B brakes, A / D steer, W to take off");
   if (r.stalled) {
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "STALL - lower the nose");
   } else if (r.stallWarning) {
@@ -91,6 +95,7 @@ void fullReadout(const FrameReport& r, float uiScale) {
     ImGui::Text("Airfield %s  %.1f km, bearing %03.0f  at %.0f m", r.airfield.c_str(), r.airfieldDistance / 1000.0,
                 r.airfieldBearingDeg, r.airfieldElevation);
   }
+  if (r.bestSinkRate >= 0.0) ImGui::Text("Softest landing %.1f m/s at %s (%d landed)", r.bestSinkRate, r.bestLanding.c_str(), r.landings);
   ImGui::Separator();
   ImGui::Text("%.0f FPS  worst %.1f ms (last second)", r.recent.fps, r.recent.worstMs);
   ImGui::PlotLines("frame ms", r.frameHistoryMs.data(), static_cast<int>(r.frameHistoryMs.size()), 0, nullptr, 0.0f,

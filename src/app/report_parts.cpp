@@ -51,6 +51,13 @@ void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& pa
   r.boost = s.boost;
   r.crashed = s.crashed;
   r.crashCause = s.crashed ? crashCauseName(s.crashCause) : "";
+  r.onGround = s.onGround;
+  r.landings = s.landings;
+  r.landed = s.touchdown.landed;
+  r.touchdownSinkRate = s.touchdown.sinkRate;
+  r.touchdownBankDeg = s.touchdown.bank * kDegreesPerRadian;
+  r.touchdownSpeed = s.touchdown.speed;
+  r.touchdownCentreline = s.touchdown.centreline;
   r.cockpit = sim.chase().viewMode() == ViewMode::Cockpit;
 }
 
@@ -74,6 +81,7 @@ void reportDrawing(FrameReport& r, const DrawStats& drawn, const TreeDrawStats& 
                    const std::vector<TerrainDrawList>& casters) {
   constexpr double kMiB = 1024.0 * 1024.0;
   r.drawCalls = drawn.drawCalls;
+  r.runwayLights = drawn.runwayLights;
   r.triangles = drawn.triangles;
   r.terrainMB = drawn.terrainBytes / kMiB;
   r.patchesPerLevel.assign(std::begin(drawn.patchesPerLevel), std::end(drawn.patchesPerLevel));

@@ -19,6 +19,7 @@ Key keyFromGlfw(int key) {
     case GLFW_KEY_P: return Key::P;
     case GLFW_KEY_H: return Key::H;
     case GLFW_KEY_M: return Key::M;
+    case GLFW_KEY_B: return Key::B;
     case GLFW_KEY_LEFT_SHIFT:
     case GLFW_KEY_RIGHT_SHIFT: return Key::Shift;
     case GLFW_KEY_SPACE: return Key::Space;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include <glm/common.hpp>  // smoothstep
+
 #include "render/frame.h"
 #include "render/imgui_renderer.h"
 
@@ -20,6 +22,7 @@ bool SceneRenderer::init(const TerrainParams& terrain, const std::string& shader
   lighting_.aerialInscatter = aerial_.inscatter();
   lighting_.aerialTransmittance = aerial_.transmittance();
   if (!aircraft_.init(shaderDir, error)) return false;
+  if (!runwayLights_.init(shaderDir, error)) return false;
   driver_ = glRendererName();
   hud_ = imguiRendererInit();
   if (!hud_) {
@@ -38,6 +41,7 @@ void SceneRenderer::release() {
   aerial_.release();
   shadows_.release();
   aircraft_.release();
+  runwayLights_.release();
 }
 
 void SceneRenderer::setSky(const SkyState& sky) {
@@ -128,7 +132,13 @@ DrawStats SceneRenderer::draw(const glm::ivec2& framebuffer, const SceneView& vi
     stats.drawCalls += 1;
     stats.triangles += aircraft_.triangleCount();
   }
-  sky_.draw(view.camera, framebuffer.y);  // last: fills only what the terrain and the plane left empty
+  sky_.draw(view.camera, framebuffer.y);  // fills only what the terrain and the plane left empty
+  if (view.runwayLights) {
+    // After the sky, added to the view: on from a little before sunset, full once the sun is down.
+    const float brightness = 1.0f - glm::smoothstep(-0.03f, 0.08f, sun_.sunDirection.y);
+    stats.runwayLights = runwayLights_.draw(*view.runwayLights, view.camera, framebuffer.y, brightness, view.seconds);
+    stats.drawCalls += stats.runwayLights > 0;
+  }
   return stats;
 }
 

@@ -16,6 +16,7 @@
 #include "render/aerial_textures.h"
 #include "render/aircraft_renderer.h"
 #include "render/lighting.h"
+#include "render/runway_light_renderer.h"
 #include "render/shadow_maps.h"
 #include "render/sky_renderer.h"
 #include "render/terrain_renderer.h"
@@ -38,6 +39,8 @@ struct SceneView {
   const TreeBands* trees = nullptr;
   // The plane whose landing light shines (after sunset, in either view); null: none.
   const FlightState* landingLight = nullptr;
+  // The runways' lights near the camera (drawn once the sun is low); null: none.
+  const std::vector<RunwayLight>* runwayLights = nullptr;
 };
 
 class SceneRenderer {
@@ -84,6 +87,7 @@ class SceneRenderer {
   std::vector<glm::mat4> lights_;  // this frame's cascades' light transforms (the trees' shadows)
   SkyRenderer sky_;
   AircraftRenderer aircraft_;
+  RunwayLightRenderer runwayLights_;
   AerialTextures aerial_;
   ShadowMaps shadows_;
   void light();  // lighting_'s light from sun_ and moon_

@@ -39,6 +39,7 @@ struct DrawStats {
   static constexpr int kLevels = 12;
   int patchesPerLevel[kLevels] = {};  // the last counts that level and coarser ones
   double terrainBytes = 0.0;          // GPU memory the terrain holds: pages, grid, instances
+  int runwayLights = 0;               // the runways' lights drawn (render/runway_light_renderer.h): one draw call
 };
 
 class TerrainRenderer {

@@ -895,6 +895,83 @@ test('sky-time: the sky follows --time from noon to dusk, and a climb bakes the 
   assert.equal(again.airAltitude, climb.airAltitude, 'the second run\'s tables are for another altitude');
 });
 
+// Landing (docs/flight.md#landing): the aero model flown by a script down a 3-degree path onto
+// Lindunis's runway 18 (from 2.4 km north of its centre, lever closed, the assist holding the
+// path) touches down on its wheels and the brakes (B) stop it on the runway; the same plane pushed
+// into a dive onto the runway crashes, the stats saying why.
+test('landing: a scripted approach lands on Lindunis\'s runway and the brakes stop it; a dive onto it crashes', async (t) => {
+  const approach = path.join(t.out, 'approach.txt'), dive = path.join(t.out, 'dive.txt');
+  fs.writeFileSync(approach, '0 axis pitch -0.3\n0 press S\n0.5 release S\n0.6 axis pitch 0\n46 press B\n');
+  fs.writeFileSync(dive, '0 axis pitch -1\n1 axis pitch 0\n');
+  // From a point on the extended centre line (the runway heads 179 degrees: x drifts 0.0175 m a metre).
+  const flyIn = (name, script, [north, height], frames) => runFrames(t, name, [...SMALL, '--flight', 'aero', '--dt', '0.1',
+    '--script', script, '--pos', `${LINDUNIS.x - 0.0175 * north},${height},${LINDUNIS.z - north}`, '--heading', '89'], frames);
+  const landed = await flyIn('landing', approach, [2400, 254], 600);
+  t.note(`landed: ${landed.landed} at ${landed.touchdownAt}: ${landed.touchdownSinkRate.toFixed(2)} m/s down, ` +
+    `${landed.touchdownBankDeg.toFixed(2)} degrees of bank, ${landed.touchdownSpeed.toFixed(1)} m/s, centreline ` +
+    `${landed.touchdownCentreline.toFixed(1)} m; after the brakes ${landed.speed.toFixed(2)} m/s at ${showStats(landed)}`);
+  assert.equal(landed.crashed, false, `the approach crashed: ${landed.crashCause}`);
+  assert.equal(landed.landed, true);
+  assert.equal(landed.landings, 1);
+  assert.equal(landed.touchdownAt, 'Lindunis 18/36');
+  assert.ok(landed.touchdownSinkRate > 0.3 && landed.touchdownSinkRate < 3, 'not a gentle touchdown');
+  assert.ok(landed.touchdownCentreline < 10, 'far off the centre line');
+  assert.equal(landed.onGround, true, 'not on its wheels');
+  assert.ok(landed.speed < 0.5, 'the brakes did not stop it');
+  assert.ok(Math.abs(landed.position[1] - 1.2 - LINDUNIS.elevation) < 0.1, 'not on the runway\'s level');
+  assert.ok(landed.position[2] < LINDUNIS.z + 900, 'it ran off the runway\'s end');
+  const crashed = await flyIn('landing-dive', dive, [1030, 260], 60);  // it hits after 5 s, respawns 2 s later
+  t.note(`dive: crashed ${crashed.crashed} (${crashed.crashCause}) at ${crashed.touchdownSinkRate.toFixed(1)} m/s down`);
+  assert.equal(crashed.crashed, true, 'the dive onto the runway did not crash');
+  assert.equal(crashed.crashCause, 'landing');
+  assert.ok(crashed.touchdownSinkRate > 3);
+  assert.equal(crashed.landings, 0);
+});
+
+// The airfields (docs/airfields.md): 10 km north of Lindunis, the nearest to the origin, at 900 m
+// looking south from the cockpit at 22:00 under a half moon, its lights brighten pixels ahead,
+// below the horizon, that are dark in the same view with --airfields off. By day none are drawn;
+// the stats name the airfield, its distance and its bearing.
+const LINDUNIS = { x: -5169, z: 3529, elevation: 158.6 };
+test('runway-lights: a runway\'s lights show from 10 km at night, none by day or with --airfields off', async (t) => {
+  const script = path.join(t.out, 'cockpit.txt');
+  fs.writeFileSync(script, '0 press C\n0.05 release C\n');
+  const look = async (name, extra) => {
+    const png = path.join(t.out, `${name}.png`);
+    fs.rmSync(png, { force: true });
+    const s = await runFrames(t, name, ['--width', '320', '--height', '180', '--view', '12000', '--dt', '0.01', '--script', script,
+      '--pos', `${LINDUNIS.x - 130},900,${LINDUNIS.z - 10000}`, '--heading', '90', '--hud', 'off', '--screenshot', png, ...extra], 10);
+    return { s, image: decodePng(fs.readFileSync(png)) };
+  };
+  const night = await look('runway-lights-night', ['--time', '22', '--moon', '7.4']);
+  const off = await look('runway-lights-off', ['--time', '22', '--moon', '7.4', '--airfields', 'off']);
+  const day = await look('runway-lights-day', ['--time', '12']);
+  // The pixels the lights brighten: where the night with airfields is much brighter than without.
+  const at = (image, x, y) => {
+    const i = (y * image.width + x) * image.channels;
+    return luminance({ r: image.pixels[i], g: image.pixels[i + 1], b: image.pixels[i + 2] });
+  };
+  const lit = [];
+  for (let y = 0; y < night.image.height; y++) {
+    for (let x = 0; x < night.image.width; x++) if (at(night.image, x, y) - at(off.image, x, y) > 80) lit.push({ x, y });
+  }
+  const mean = (key) => lit.reduce((sum, p) => sum + p[key], 0) / Math.max(lit.length, 1);
+  t.note(`22:00: ${night.s.airfield} ${(night.s.airfieldDistance / 1000).toFixed(1)} km at bearing ` +
+    `${night.s.airfieldBearingDeg.toFixed(0)}, ${night.s.runwayLights} lights drawn, ${lit.length} pixels lit by them about ` +
+    `(${mean('x').toFixed(0)}, ${mean('y').toFixed(0)}) of 320 x 180; noon ${day.s.runwayLights} lights drawn`);
+  assert.equal(night.s.airfield, 'Lindunis 18/36');
+  assert.ok(Math.abs(night.s.airfieldDistance - 10000) < 100, `the airfield is ${night.s.airfieldDistance} m away`);
+  assert.ok(Math.abs(night.s.airfieldBearingDeg - 180) < 2, `the airfield bears ${night.s.airfieldBearingDeg}`);
+  assert.ok(night.s.runwayLights > 500, 'too few runway lights drawn');
+  assert.ok(lit.length >= 4, `the runway's lights do not show from 10 km: ${lit.length} pixels lit`);
+  // Ahead and below the horizon: 740 m down at 10 km is 4 degrees, 12 of 180 pixels under the middle.
+  assert.ok(Math.abs(mean('x') - 160) < 30 && mean('y') > 95 && mean('y') < 150, 'the lights are not where the runway is');
+  assert.equal(off.s.airfield, '', '--airfields off still has an airfield');
+  assert.equal(off.s.runwayLights, 0);
+  assert.equal(day.s.runwayLights, 0, 'runway lights drawn at noon');
+  assert.equal(day.s.airfield, 'Lindunis 18/36');
+});
+
 // The heights as a file: no display at all (so no window could open), the PNG's header and its
 // samples decoded (the lowest 0, the highest 65535), the JSON beside it, a part of the square
 // exported alone the same as the whole there; bad areas are usage errors.
@@ -919,7 +996,7 @@ test('heightmap: --export-heightmap writes the area as a 16-bit PNG and its JSON
   const meta = readJson(json);
   t.note(`${json}: ${JSON.stringify(meta)}`);
   const { min, max, ...settings } = meta;
-  assert.deepEqual(settings, { x: 1000, z: 2000, size: 512, cell: 8, seed: 3, terrain: 'continents', erosion: true });
+  assert.deepEqual(settings, { x: 1000, z: 2000, size: 512, cell: 8, seed: 3, terrain: 'continents', erosion: true, airfields: true });
   assert.ok(Number.isFinite(min) && max > min, `no height range: ${min} .. ${max} m`);
   let lowest = 65535, highest = 0;
   for (const v of image.samples) {

@@ -35,6 +35,8 @@ const MAX_FAR_OFF_PIXELS = 0.05;  // fraction of pixels differing by more than 9
 
 const RANGE = { terrain: 'continents', seed: 1, pos: '-60000,2200,-16000', heading: 287, time: 17.4, view: 30000 };
 const FOREST = { terrain: 'continents', erosion: 'on', seed: 1, pos: '-7300,222,2100', heading: 20, time: 15, view: 4096 };
+const RUNWAY_NIGHT = { terrain: 'continents', erosion: 'on', seed: 1, pos: '-2669,900,-6471', heading: 90, time: 22, moon: 7.4,
+  view: 12000, shadows: 'off' };
 const SCENES = [
   // Over the coast east of the origin: a lake ahead, snow on the peaks behind it, afternoon sun.
   { name: 'overview', flags: { seed: 1, pos: '0,150,0', heading: 0, time: 15.5 }, check: checkOverview },
@@ -60,6 +62,11 @@ const SCENES = [
   // moon's disc, the stars and the moonlit land.
   { name: 'dusk', flags: { seed: 1, pos: '0,150,0', heading: 180, time: 19, moon: 10 }, check: checkDusk },
   { name: 'night', flags: { seed: 1, pos: '0,150,0', heading: 200, time: 0, moon: 7.4 }, check: checkNight },
+  // The airfield nearest the origin (Lindunis, docs/airfields.md) from 10 km north at 900 m, at
+  // 22:00 under a half moon, off to the right of the plane: its runway's lights, and the same
+  // view with --airfields off as the reference (checkRunwayLights).
+  { name: 'runway-night', flags: RUNWAY_NIGHT, check: (image, t) => checkRunwayLights(image, null, t) },
+  { name: 'runway-night-off', flags: { ...RUNWAY_NIGHT, airfields: 'off' }, check: checkNoRunwayLights },
 ];
 
 // ---- What a person sees -----------------------------------------------------------------------
@@ -394,6 +401,38 @@ for (const target of ['desktop', 'page']) {
     const on = rendered.get(`forest ${target}`), off = rendered.get(`forest-off ${target}`);
     assert.ok(on && off, 'a picture was not rendered');
     checkForest(on, off, t);
+  });
+}
+
+// The runway's lights from 10 km: 2.5 km west of the line of flight, 14 degrees right of the nose
+// and 4 degrees under the horizon, where the same view with --airfields off has nothing bright.
+const RUNWAY_AHEAD = region(0.55, 0.5, 0.85, 0.7);
+const bright = (p) => luminance(p) > 120;
+
+function checkNoRunwayLights(image, t) {
+  const lit = countPixels(image, RUNWAY_AHEAD, bright);
+  t.note(`${lit} bright pixels where the runway would be`);
+  assert.equal(lit, 0, 'something bright where there is no airfield');
+}
+
+function checkRunwayLights(on, off, t) {
+  const lit = countPixels(on, RUNWAY_AHEAD, bright);
+  let brighter = 0;
+  if (off) {
+    for (let y = 0; y < on.height; ++y) {
+      for (let x = 0; x < on.width; ++x) brighter += luminance(pixel(on, x, y)) > luminance(pixel(off, x, y)) + 80;
+    }
+  }
+  t.note(`${lit} bright pixels where the runway is` + (off ? `, ${brighter} pixels lit against --airfields off` : ''));
+  assert.ok(lit >= 6, `the runway's lights do not show from 10 km (${lit} bright pixels)`);
+  if (off) assert.ok(brighter >= 6 && brighter < 400, `${brighter} pixels differ from the view without airfields`);
+}
+
+for (const target of ['desktop', 'page']) {
+  test(`runway-night: its lights against no airfield (${target})`, (t) => {
+    const on = rendered.get(`runway-night ${target}`), off = rendered.get(`runway-night-off ${target}`);
+    assert.ok(on && off, 'a picture was not rendered');
+    checkRunwayLights(on, off, t);
   });
 }
 

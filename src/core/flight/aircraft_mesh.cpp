@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include "core/flight/flight_model.h"  // kGearHeight
 #include "core/math/units.h"
 
 namespace sky {
@@ -137,6 +138,26 @@ void addLamp(MeshBuilder& mesh, const glm::vec3& centre, float radius, const glm
   }
 }
 
+// A box from `lo` to `hi` (body axes), as a part of its own.
+void addBox(MeshBuilder& mesh, const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& colour) {
+  const auto face = [&](float x) { return Ring{{x, lo.y, lo.z}, {x, hi.y, lo.z}, {x, hi.y, hi.z}, {x, lo.y, hi.z}}; };
+  mesh.loft({face(lo.x), face(hi.x)}, {colour});
+}
+
+// The fixed gear: a nose wheel and two main wheels on legs, their bottoms kGearHeight under the
+// origin, where the flight model's wheels meet the ground.
+void addGear(MeshBuilder& mesh) {
+  const glm::vec3 kLeg(0.35f, 0.36f, 0.38f), kTyre(0.08f, 0.08f, 0.08f);
+  const float bottom = -static_cast<float>(kGearHeight), axle = bottom + 0.25f;
+  for (const float side : {1.0f, -1.0f}) {  // the main legs, from under the wings
+    const float z = side * 1.3f;
+    addBox(mesh, {0.15f, axle, z - 0.05f}, {0.3f, -0.3f, z + 0.05f}, kLeg);
+    addBox(mesh, {-0.03f, bottom, z - 0.09f + 0.14f * side}, {0.48f, bottom + 0.5f, z + 0.09f + 0.14f * side}, kTyre);
+  }
+  addBox(mesh, {3.2f, axle, -0.04f}, {3.32f, -0.2f, 0.04f}, kLeg);  // the nose leg, under the cowling
+  addBox(mesh, {3.05f, bottom, -0.07f}, {3.47f, bottom + 0.42f, 0.07f}, kTyre);
+}
+
 }  // namespace
 
 std::vector<AircraftVertex> buildAircraftMesh() {
@@ -175,6 +196,8 @@ std::vector<AircraftVertex> buildAircraftMesh() {
   mesh.loft({aerofoilSection(finRoot, glm::vec3(0.0f, 0.3f, 0.0f), across),
              aerofoilSection(finTip, glm::vec3(0.0f, 2.1f, 0.0f), across)},
             {kAccent});
+
+  addGear(mesh);
 
   // Navigation lamps: red on the left wing's tip, green on the right's, white at the tail.
   addLamp(mesh, glm::vec3(0.25f, 0.10f, 5.0f), 0.12f, glm::vec3(0.1f, 1.0f, 0.35f));

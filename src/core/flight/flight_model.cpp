@@ -64,6 +64,14 @@ void FlightModel::reset(glm::dvec3 position, double headingRadians) {
   cruise();
 }
 
+void FlightModel::park(glm::dvec3 wheels, double headingRadians) {
+  state_ = FlightState{};
+  state_.position = wheels + glm::dvec3(0.0, params_.gearHeight, 0.0);
+  state_.orientation = orientationFromAngles(headingRadians, 0.0, 0.0);
+  state_.onGround = params_.model == FlightPreset::Aero;
+  if (!state_.onGround) cruise();  // the arcade model cannot stand still: it flies off at cruise speed
+}
+
 void FlightModel::setParams(const FlightParams& params) {
   const bool otherModel = params.model != params_.model;
   params_ = params;
@@ -107,8 +115,9 @@ void FlightModel::step(const FlightInput& input, double dt, const GroundQuery& g
   }
   const double lever = std::isfinite(input.lever) && input.lever >= 0.0 ? std::min(input.lever, 1.0) : -1.0;
   const FlightInput clean{cleanAxis(input.throttle), cleanAxis(input.yaw), cleanAxis(input.pitch),
-                          cleanAxis(input.roll), input.boost, lever};
+                          cleanAxis(input.roll), input.boost, lever, input.brakes};
   dt = std::min(dt, kMaxStep);
+  time_ += dt;
   const int substeps = static_cast<int>(std::ceil(dt / kMaxSubstep));
   for (int i = 0; i < substeps && !state_.crashed; ++i) {
     flySubstep(clean, dt / substeps, ground);
@@ -117,6 +126,10 @@ void FlightModel::step(const FlightInput& input, double dt, const GroundQuery& g
 
 void FlightModel::flySubstep(const FlightInput& input, double dt, const GroundQuery& ground) {
   if (params_.model == FlightPreset::Aero) {
+    if (state_.onGround) {
+      rollSubstep(input, dt, ground);
+      return;
+    }
     const glm::dvec3 moved = aeroSubstep(state_, input, dt, params_.aero, params_.pitchRate, params_.rollRate,
                                          params_.yawRate, params_.levelAssist);
     moveTo(state_.position + moved, ground);
@@ -156,14 +169,21 @@ void FlightModel::flySubstep(const FlightInput& input, double dt, const GroundQu
 
 void FlightModel::moveTo(const glm::dvec3& to, const GroundQuery& ground) {
   // Sweep the path so a fast plane cannot step over a ridge between two checks.
+  // The aero model meets the ground with its wheels, the arcade one with its clearance.
+  const bool wheels = params_.model == FlightPreset::Aero;
+  const double bottom = wheels ? params_.gearHeight : params_.crashClearance;
   const glm::dvec3 from = state_.position;
   const double distance = glm::length(to - from);
   const int checks = std::max(1, static_cast<int>(std::ceil(distance / params_.sweepSpacing)));
   for (int i = 1; i <= checks; ++i) {
     const glm::dvec3 p = glm::mix(from, to, static_cast<double>(i) / checks);
     const double surface = surfaceHeight(ground, p.x, p.z);
-    if (p.y < surface + params_.crashClearance) {
-      crashAt(p, surface, surface > kSeaLevel ? CrashCause::Terrain : CrashCause::Sea);
+    if (p.y < surface + bottom) {
+      if (wheels && surface > kSeaLevel) {
+        touchDown(p, surface);
+      } else {
+        crashAt(p, surface, surface > kSeaLevel ? CrashCause::Terrain : CrashCause::Sea);
+      }
       return;
     }
     if (obstacles_.hit && p.y < surface + obstacles_.reach + params_.crashClearance &&
@@ -183,8 +203,80 @@ void FlightModel::crashAt(glm::dvec3 contact, double surface, CrashCause cause) 
   state_.throttle = 0.0;
   state_.boost = false;
   state_.crashed = true;
+  state_.onGround = false;
   state_.timeSinceCrash = 0.0;
   state_.crashCause = cause;
+}
+
+void FlightModel::touchDown(const glm::dvec3& contact, double surface) {
+  Touchdown t;
+  t.sinkRate = std::max(-state_.velocity.y, 0.0);
+  t.bank = std::abs(state_.roll());
+  t.pitch = state_.pitch();
+  t.speed = glm::length(state_.velocity);
+  t.time = time_;
+  RunwayContact runway;
+  t.onRunway = runways_ && runways_(contact.x, contact.z, runway) && runway.paved;
+  t.runway = runway.centre;
+  t.centreline = runway.centreline;
+  t.landed = t.onRunway && t.sinkRate <= params_.maxSinkRate && t.bank <= params_.maxTouchdownBank &&
+             t.pitch >= params_.minTouchdownPitch && t.pitch <= params_.maxTouchdownPitch && t.speed <= params_.maxTouchdownSpeed;
+  state_.touchdown = t;
+  if (!t.landed) {
+    crashAt(contact, surface, t.onRunway ? CrashCause::Landing : CrashCause::Terrain);
+    return;
+  }
+  ++state_.landings;
+  state_.onGround = true;
+  state_.position = glm::dvec3(contact.x, surface + params_.gearHeight, contact.z);
+  // On the wheels: the wings level, the nose on the ground or above it, rolling along it.
+  const double yaw = state_.yaw();
+  state_.orientation = orientationFromAngles(yaw, std::clamp(state_.pitch(), 0.0, params_.maxGroundPitch), 0.0);
+  state_.bodyRate = glm::dvec3(0.0);
+  const glm::dvec3 heading(std::cos(yaw), 0.0, std::sin(yaw));
+  state_.velocity = std::max(glm::dot(state_.velocity, heading), 0.0) * heading;
+  state_.speed = glm::length(state_.velocity);
+}
+
+void FlightModel::rollSubstep(const FlightInput& input, double dt, const GroundQuery& ground) {
+  // The air's forces as in flight, without the assist (which would pull the nose up to hold a
+  // level path), then the wheels': no sinking, no sliding sideways, friction along the roll.
+  const glm::dvec3 before = state_.velocity;
+  const double pitchBefore = state_.pitch();
+  aeroSubstep(state_, input, dt, params_.aero, params_.pitchRate, params_.rollRate, params_.yawRate, false);
+  const double lifted = state_.velocity.y;  // what lift, thrust and weight did to a plane not sinking
+  double yaw = state_.yaw();
+  double along = glm::dot(state_.velocity, glm::dvec3(std::cos(yaw), 0.0, std::sin(yaw)));
+  yaw += params_.steeringRate * input.yaw * std::clamp(std::abs(along) / 5.0, 0.0, 1.0) * dt;  // the nose wheel
+  const glm::dvec3 heading(std::cos(yaw), 0.0, std::sin(yaw));
+  const double friction = (params_.rollingFriction + (input.brakes ? params_.brakeFriction : 0.0)) * params_.aero.gravity * dt;
+  along = along > 0.0 ? std::max(along - friction, 0.0) : std::min(along + friction, 0.0);
+  // The stick back raises the nose as the air lets it; released, the nose settles onto its wheel.
+  const double pitch = input.pitch > 0.0 ? state_.pitch() : pitchBefore - params_.noseSettleRate * dt;
+  const double held = std::clamp(pitch, 0.0, params_.maxGroundPitch);
+  state_.orientation = orientationFromAngles(yaw, held, 0.0);
+  state_.bodyRate = glm::dvec3(0.0, 0.0, held == pitch ? state_.bodyRate.z : 0.0);
+  state_.velocity = along * heading + glm::dvec3(0.0, std::max(lifted, 0.0), 0.0);
+  state_.speed = glm::length(state_.velocity);
+  state_.angleOfAttack = angleOfAttack(state_);
+  const glm::dvec3 to = state_.position + (before + state_.velocity) * (0.5 * dt);
+  if (lifted > 0.0) {
+    state_.onGround = false;  // the lift carries it: flying again
+    moveTo(to, ground);
+    return;
+  }
+  const double surface = surfaceHeight(ground, to.x, to.z);
+  if (surface <= kSeaLevel) {
+    crashAt(to, kSeaLevel, CrashCause::Sea);
+    return;
+  }
+  RunwayContact runway;
+  if (!(runways_ && runways_(to.x, to.z, runway)) && std::abs(along) > params_.runwayExcursionSpeed) {
+    crashAt(to, surface, CrashCause::Terrain);  // off the levelled ground at speed
+    return;
+  }
+  state_.position = glm::dvec3(to.x, surface + params_.gearHeight, to.z);
+  if (obstacles_.hit && obstacles_.hit(state_.position, params_.crashClearance)) crashAt(state_.position, surface, CrashCause::Tree);
 }
 
 void FlightModel::respawn(const GroundQuery& ground) {
@@ -199,7 +291,11 @@ void FlightModel::respawn(const GroundQuery& ground) {
     highest = std::max(highest, surfaceHeight(ground, p.x, p.z));
   }
 
+  const int landings = state_.landings;
+  const Touchdown touchdown = state_.touchdown;
   state_ = FlightState{};
+  state_.landings = landings;  // the flight's record goes on
+  state_.touchdown = touchdown;
   state_.position = glm::dvec3(here.x, highest + params_.respawnClearance, here.z);
   state_.orientation = orientationFromAngles(yaw, 0.0, 0.0);
   cruise();

@@ -31,6 +31,8 @@ namespace sky {
 using GroundQuery = std::function<double(double x, double z)>;
 
 constexpr double kSeaLevel = 0.0;  // metres; water is as solid as rock for the plane
+// Metres from the plane's origin down to the bottom of its wheels (aircraft_mesh.h draws them there).
+constexpr double kGearHeight = 1.2;
 
 // What the plane collides with besides the surface (the forests' trees): true when the point is
 // inside something, grown by `margin` metres. `reach` is how far above the surface anything can
@@ -40,10 +42,25 @@ struct ObstacleQuery {
   double reach = 0.0;
 };
 
-// What the last crash hit.
-enum class CrashCause : std::uint8_t { None, Terrain, Sea, Tree };
-inline constexpr Named<CrashCause> kCrashCauses[] = {
-    {CrashCause::None, ""}, {CrashCause::Terrain, "terrain"}, {CrashCause::Sea, "sea"}, {CrashCause::Tree, "tree"}};
+// Where the aero model's wheels may touch down (the airfields' runways): the runway under
+// (x, z), if there is one, as the centre of its paved strip (which names it), the metres from its
+// centre line and whether (x, z) is on the paved strip or only on the levelled ground around it.
+// An empty query: nowhere, so every touchdown is a crash.
+struct RunwayContact {
+  glm::dvec2 centre{0.0};
+  double centreline = 0.0;  // metres from the centre line
+  bool paved = false;
+};
+using RunwayQuery = std::function<bool(double x, double z, RunwayContact& out)>;
+
+// What the last crash hit: `landing` is a touchdown on a runway too hard, too fast, banked or
+// nose first (FlightState::touchdown says which).
+enum class CrashCause : std::uint8_t { None, Terrain, Sea, Tree, Landing };
+inline constexpr Named<CrashCause> kCrashCauses[] = {{CrashCause::None, ""},
+                                                     {CrashCause::Terrain, "terrain"},
+                                                     {CrashCause::Sea, "sea"},
+                                                     {CrashCause::Tree, "tree"},
+                                                     {CrashCause::Landing, "landing"}};
 inline const char* crashCauseName(CrashCause cause) { return nameIn(kCrashCauses, cause); }
 
 // What the plane collides with: max(ground(x, z), sea level).
@@ -62,6 +79,7 @@ struct FlightInput {
   double roll = 0.0;      // +1 lowers the right wing
   bool boost = false;     // afterburner: full throttle at boostMultiplier times the thrust
   double lever = -1.0;    // aero: puts the throttle lever here (0..1, a slider); < 0: W / S move it
+  bool brakes = false;    // aero, on the ground: the wheel brakes (B)
 };
 
 struct FlightParams {
@@ -97,6 +115,39 @@ struct FlightParams {
   FlightPreset model = FlightPreset::Classic;
   AeroParams aero;
   bool levelAssist = true;  // aero: released controls level the wings and hold the flight path
+
+  // Aero: the landing gear. The wheels are gearHeight below the plane's origin. They touch down
+  // as a landing on a runway's paved strip sinking at most maxSinkRate, banked at most
+  // maxTouchdownBank, the nose no lower than minTouchdownPitch nor higher than maxTouchdownPitch
+  // (the tail), no faster than maxTouchdownSpeed; any other touch of the ground is a crash. On
+  // the ground the plane rolls on its wheels along its nose, the nose wheel steered by the
+  // rudder (A / D), slowed by rolling friction and the brakes (B, shares of the weight), and
+  // leaves the ground when its lift carries it.
+  double gearHeight = kGearHeight;                       // m
+  double maxSinkRate = 3.0;                              // m/s
+  double maxTouchdownBank = glm::radians(8.0);
+  double minTouchdownPitch = glm::radians(-3.0);
+  double maxTouchdownPitch = glm::radians(15.0);
+  double maxTouchdownSpeed = 50.0;                       // m/s
+  double rollingFriction = 0.03;
+  double brakeFriction = 0.35;
+  double steeringRate = glm::radians(25.0);              // rad/s at full rudder, above 5 m/s
+  double maxGroundPitch = glm::radians(12.0);            // the tail touches beyond this
+  double noseSettleRate = glm::radians(3.0);             // rad/s the nose comes down with the stick released
+  double runwayExcursionSpeed = 10.0;                    // m/s: rolling off the levelled ground faster is a crash
+};
+
+// The last time the wheels met the ground, as the landing's figures.
+struct Touchdown {
+  bool landed = false;       // a landing (false: it was a crash, or there was none yet)
+  bool onRunway = false;     // on a runway's paved strip
+  glm::dvec2 runway{0.0};    // that runway's centre (RunwayContact::centre)
+  double sinkRate = 0.0;     // m/s, down
+  double bank = 0.0;         // radians, either way
+  double pitch = 0.0;        // radians, nose up
+  double speed = 0.0;        // m/s
+  double centreline = 0.0;   // metres from the centre line
+  double time = 0.0;         // seconds flown (FlightModel's clock) when it happened
 };
 
 struct FlightState {
@@ -116,6 +167,9 @@ struct FlightState {
   double heldPath = 0.0;       // radians: the climb angle the assist holds once the pitch input is released
   bool stalled = false;        // past either stall angle
   bool stallWarning = false;   // stalled, or close to the stall
+  bool onGround = false;       // rolling on its wheels (after a landing)
+  int landings = 0;            // since the flight began
+  Touchdown touchdown;         // the last
 
   glm::dvec3 front() const;
   glm::dvec3 up() const;
@@ -132,6 +186,8 @@ class FlightModel {
 
   // Level flight at cruise speed; heading in radians (same as yaw).
   void reset(glm::dvec3 position, double headingRadians);
+  // Aero: standing on its wheels at `wheels` (a point on the ground), the lever closed.
+  void park(glm::dvec3 wheels, double headingRadians);
 
   // Advances dt seconds (non-positive or non-finite dt does nothing; flight beyond 1 s per
   // call is dropped, as a stalled app should not fly blind). dt is split into sub-steps of
@@ -160,16 +216,25 @@ class FlightModel {
   bool crashed() const { return state_.crashed; }
   // From the next step, the plane also crashes into these (the trees).
   void setObstacles(ObstacleQuery obstacles) { obstacles_ = std::move(obstacles); }
+  // From the next step, the aero model's wheels may land here (the runways).
+  void setRunways(RunwayQuery runways) { runways_ = std::move(runways); }
+  double time() const { return time_; }  // seconds stepped since the start
 
  private:
   void flySubstep(const FlightInput& input, double dt, const GroundQuery& ground);
   void moveTo(const glm::dvec3& to, const GroundQuery& ground);  // straight there, unless the surface is in the way
   void crashAt(glm::dvec3 contact, double surface, CrashCause cause);
   void cruise();
+  // Aero: the wheels meet the ground at `contact`: a landing (on the ground from now) or a crash.
+  void touchDown(const glm::dvec3& contact, double surface);
+  // Aero: a sub-step on the wheels.
+  void rollSubstep(const FlightInput& input, double dt, const GroundQuery& ground);
 
   FlightParams params_;
   FlightState state_;
   ObstacleQuery obstacles_;
+  RunwayQuery runways_;
+  double time_ = 0.0;
 };
 
 }  // namespace sky

@@ -18,7 +18,8 @@ constexpr Binding kBindings[] = {
     {Key::D, Action::YawRight},       {Key::Q, Action::RollLeft},     {Key::E, Action::RollRight},
     // The arrows as a flight simulator's stick: Up pushes the nose down, Down pulls it up.
     {Key::Left, Action::RollLeft},    {Key::Right, Action::RollRight}, {Key::Down, Action::PitchUp},
-    {Key::Up, Action::PitchDown},     {Key::Shift, Action::Boost},    {Key::R, Action::Respawn},
+    {Key::Up, Action::PitchDown},     {Key::B, Action::Brakes},       {Key::Shift, Action::Boost},
+    {Key::R, Action::Respawn},
     {Key::C, Action::ToggleView},     {Key::P, Action::Pause},        {Key::Escape, Action::ReleaseMouse},
     {Key::H, Action::CycleHud},       {Key::F1, Action::Help},        {Key::F12, Action::Screenshot}, {Key::M, Action::Mute},
 };
@@ -38,6 +39,7 @@ const HelpLine kHelp[] = {
     {"Mouse X, ", Action::RollLeft, Action::RollRight, "roll"},
     {"Mouse Y, ", Action::PitchUp, Action::PitchDown, "pitch (nose up / down: Up pushes it down, as a stick)"},
     {"", Action::Boost, std::nullopt, "boost (x2)"},
+    {"", Action::Brakes, std::nullopt, "wheel brakes (aero, on the ground; A / D steer)"},
     {"", Action::Respawn, std::nullopt, "respawn"},
     {"", Action::ToggleView, std::nullopt, "chase / cockpit view"},
     {"", Action::Pause, std::nullopt, "pause"},

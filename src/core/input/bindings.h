@@ -12,7 +12,7 @@ namespace sky {
 enum class Action {
   None,
   // Held: steering.
-  ThrottleUp, ThrottleDown, YawLeft, YawRight, PitchUp, PitchDown, RollLeft, RollRight, Boost,
+  ThrottleUp, ThrottleDown, YawLeft, YawRight, PitchUp, PitchDown, RollLeft, RollRight, Brakes, Boost,
   // Once, by the simulation.
   Respawn, ToggleView,
   // Once, by the app.

@@ -41,6 +41,7 @@ FlightInput Controls::combine(const GamepadState& pad, const FlightInput& script
   in.pitch = clamp1((invertPitch_ ? -1.0 : 1.0) * axis(Action::PitchUp, Action::PitchDown) + pad.leftY + scripted.pitch);
   in.roll = clamp1(axis(Action::RollRight, Action::RollLeft) + pad.leftX + scripted.roll);
   in.boost = isDown(Action::Boost) || pad.boost || scripted.boost;
+  in.brakes = isDown(Action::Brakes) || scripted.brakes;
   in.lever = pad.lever >= 0.0f ? std::clamp(static_cast<double>(pad.lever), 0.0, 1.0) : scripted.lever;
   return in;
 }

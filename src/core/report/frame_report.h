@@ -42,7 +42,18 @@ struct FrameReport {
   double groundHeight = 0;            // the surface under the plane (terrain or sea)
   long long tileX = 0, tileZ = 0;
   bool boost = false, crashed = false, paused = false, mouseCaptured = false, cockpit = false;
-  std::string crashCause;             // while crashed: terrain, sea or tree ("" otherwise)
+  std::string crashCause;             // while crashed: terrain, sea, tree or landing ("" otherwise)
+  // The aero model's wheels (core/flight/flight_model.h): rolling on them, the landings since the
+  // start, and the last touchdown: a landing or not, where ("Lindunis 18/36"; "" off the
+  // runways), sinking how fast (m/s), banked how far (degrees), how fast (m/s), how far off the
+  // centre line (m); the softest landing so far (m/s; < 0: none) and where.
+  bool onGround = false;
+  int landings = 0;
+  bool landed = false;
+  std::string touchdownAt;
+  double touchdownSinkRate = 0, touchdownBankDeg = 0, touchdownSpeed = 0, touchdownCentreline = 0;
+  double bestSinkRate = -1;
+  std::string bestLanding;
   // The sound: playing, muted, recording (--audio-out) or off (no device, or an automation run
   // without --volume); the volume (0-100) and the seconds of sound made since the start.
   std::string audio;
@@ -55,6 +66,7 @@ struct FrameReport {
   std::string airfield;
   double airfieldDistance = 0, airfieldBearingDeg = 0, airfieldElevation = 0;
   int runways = 0;
+  int runwayLights = 0;  // the runways' lights drawn this frame (none by day)
 
   // Terrain and drawing.
   int workers = 0;

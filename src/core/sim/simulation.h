@@ -32,6 +32,7 @@ class Simulation {
   void setGround(GroundQuery ground) { ground_ = std::move(ground); }
   // What stands on it (the trees): the plane crashes into these too.
   void setObstacles(ObstacleQuery obstacles) { flight_.setObstacles(std::move(obstacles)); }
+  void setRunways(RunwayQuery runways) { flight_.setRunways(std::move(runways)); }
   // Level flight from `position`; with `clearOfTerrain`, lifted clear of the terrain there
   // and ahead. The camera jumps to the plane.
   void start(const glm::dvec3& position, double headingRadians, bool clearOfTerrain);

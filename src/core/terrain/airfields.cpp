@@ -127,6 +127,17 @@ FlatWeight flatWeight(const Airfield& f, double x, double z) {
   return {1.0 - t * t * (3.0 - 2.0 * t), slope * (gu * f.along.x + gv * across.x), slope * (gu * f.along.y + gv * across.y)};
 }
 
+RunwayPlace runwayPlace(const Airfield& f, double x, double z) {
+  const double dx = x - f.centre.x, dz = z - f.centre.y;
+  const glm::dvec2 across = f.across();
+  RunwayPlace p;
+  p.along = dx * f.along.x + dz * f.along.y;
+  p.across = dx * across.x + dz * across.y;
+  p.paved = std::abs(p.along) <= f.length / 2 && std::abs(p.across) <= f.width / 2;
+  p.flat = std::abs(p.along) <= f.length / 2 + kShoulder && std::abs(p.across) <= f.width / 2 + kShoulder;
+  return p;
+}
+
 bool inClearing(const Airfield& f, double x, double z) {
   const double dx = x - f.centre.x, dz = z - f.centre.y;
   const glm::dvec2 across = f.across();

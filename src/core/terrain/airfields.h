@@ -64,6 +64,13 @@ struct FlatWeight {
   double weight = 0.0, ddx = 0.0, ddz = 0.0;
 };
 FlatWeight flatWeight(const Airfield& field, double x, double z);
+// Where (x, z) lies on the field: metres along the runway from its centre and across it from the
+// centre line; paved on the runway's strip, flat on the levelled ground (runway and shoulders).
+struct RunwayPlace {
+  double along = 0.0, across = 0.0;
+  bool paved = false, flat = false;
+};
+RunwayPlace runwayPlace(const Airfield& field, double x, double z);
 // True inside the clearing no tree grows in.
 bool inClearing(const Airfield& field, double x, double z);
 // The ground at (x, z) levelled towards the field: height and gradient of `land` blended to the

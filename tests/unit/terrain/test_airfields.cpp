@@ -1,7 +1,8 @@
 // The airfields (core/terrain/airfields.h): a golden hash of the placement (the same natively and
 // in WebAssembly), every one on land flat enough and none overlapping another, the ground under
 // the runway levelled by the height function at every level, joining the land without a step,
-// the tiles agreeing with it, and no tree in the clearing.
+// the tiles agreeing with it, no tree in the clearing, and the runways' lights where a night
+// approach looks for them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 
 #include "core/terrain/airfields.h"
 #include "core/terrain/forest.h"
+#include "core/terrain/runway_lights.h"
 #include "core/terrain/terrain.h"
 #include "support/fnv.h"
 
@@ -222,6 +224,53 @@ TEST(Airfields, RunwaysAreNamedByTheirHeadings) {
     const double heading = std::atan2(g.along.x, -g.along.y) * 180.0 / 3.14159265358979;
     EXPECT_NEAR(heading, g.headingDegrees, 1e-6);
   }
+}
+
+TEST(Airfields, LightsLineTheRunwayAndLeadToItsEnds) {
+  const Terrain t(1, fieldParams());
+  const std::vector<Airfield> fields = fieldsAround(t, 30000.0);
+  ASSERT_FALSE(fields.empty());
+  const Airfield& f = fields.front();
+  std::vector<RunwayLight> lights;
+  runwayLights(f, t, lights);
+  int edge = 0, threshold = 0, approach = 0, flashing = 0;
+  const double halfLength = f.length / 2, halfWidth = f.width / 2;
+  for (const RunwayLight& l : lights) {
+    const glm::dvec2 d = glm::dvec2(l.position.x, l.position.z) - f.centre;
+    const double u = glm::dot(d, f.along), v = glm::dot(d, f.across());
+    // Every light stands on or above the ground, none on the runway's asphalt.
+    EXPECT_GE(l.position.y, t.heightAt(l.position.x, l.position.z) + 0.3);
+    EXPECT_FALSE(std::abs(u) < halfLength && std::abs(v) < halfWidth) << u << ", " << v;
+    if (l.flash >= 0.0f) ++flashing;
+    if (std::abs(u) <= halfLength + 1e-6) {
+      ++edge;
+      EXPECT_NEAR(std::abs(v), halfWidth + runway_light::kEdgeOutside, 1e-6);
+      EXPECT_NEAR(l.position.y, f.elevation + runway_light::kHeight, 1e-9);
+    } else if (std::abs(u) <= halfLength + 2.0) {
+      ++threshold;
+      EXPECT_GT(l.colour.g, l.colour.r) << "thresholds are green";
+    } else {
+      ++approach;
+      EXPECT_LE(std::abs(u), halfLength + runway_light::kApproachLength + 1e-6);
+      EXPECT_LE(std::abs(v), 7 * 2.5 + 1e-6);
+    }
+  }
+  // Both edges every 60 m or less, both ends, 15 bars at each end.
+  EXPECT_GE(edge, 2 * static_cast<int>(f.length / runway_light::kEdgeSpacing));
+  EXPECT_GE(threshold, 2 * static_cast<int>(f.width / runway_light::kThresholdSpacing));
+  EXPECT_EQ(flashing, 2 * 15);
+  EXPECT_GT(approach, 2 * 15 * 5);
+  // The set near the camera is made again only when its airfields change.
+  RunwayLights set;
+  EXPECT_EQ(set.of(fields, t).size(), [&] {
+    std::vector<RunwayLight> all;
+    for (const Airfield& g : fields) runwayLights(g, t, all);
+    return all.size();
+  }());
+  set.of(fields, t);
+  EXPECT_EQ(set.builds(), 1);
+  EXPECT_TRUE(set.of({}, t).empty());
+  EXPECT_EQ(set.builds(), 2);
 }
 
 }  // namespace
