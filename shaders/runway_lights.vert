@@ -15,7 +15,9 @@ out vec3 vColour;
 
 void main() {
   float d = max(length(aRelative), 1.0);
-  gl_Position = uViewProjection * vec4(aRelative, 1.0);
+  // Drawn a thousandth of the way nearer: a coarse far patch's surface may rise a little above
+  // the runway's level between its vertices.
+  gl_Position = uViewProjection * vec4(aRelative * (1.0 - 0.001), 1.0);
   gl_Position.z = (log2(1.0 + gl_Position.w) * uLogDepth - 1.0) * gl_Position.w;  // as tree.vert's
   float glow = 2.5 * uPixelsPerRadian / d;  // pixels
   float light = 1.6 * uBrightness * pow(clamp(glow / 3.0, 0.0, 1.0), 0.3) * exp(-d / 35000.0);

@@ -65,7 +65,7 @@ vec2 runwayCover(vec2 rel, vec2 relDx, vec2 relDy) {
     paint = max(paint, band(across, 0.0, 0.45, aaV) * band(mod(u, 50.0), 0.0, 30.0, aaU) * band(fromEnd, 60.0, 1e5, aaU));
     float stripes = band(mod(across - 1.5, 3.6), 0.0, 1.8, aaV) * band(across, 1.5, halfWidth - 3.0, aaV);
     paint = max(paint, band(fromEnd, 6.0, 36.0, aaU) * stripes);
-    float aim = halfLength > 500.0 ? 300.0 : 150.0;
+    float aim = halfLength >= 500.0 ? 300.0 : 150.0;
     paint = max(paint, band(fromEnd, aim, aim + 45.0, aaU) * band(across, 0.27 * halfWidth, 0.65 * halfWidth, aaV));
     return vec2(asphalt, asphalt * paint);
   }

@@ -6,6 +6,7 @@
 #include <iterator>
 #include <utility>
 
+#include <glm/geometric.hpp>
 #include <imgui.h>
 
 #include "app/outputs.h"
@@ -229,8 +230,9 @@ std::string App::runwayName(const glm::dvec2& centre) const {
 void App::noteTouchdown() {
   const FlightState& s = sim_.flight().state();
   const Touchdown& t = s.touchdown;
-  if (t.time == toldTouchdown_ || !t.onRunway) return;  // nothing new, or a crash off the runways (the HUD says so)
-  toldTouchdown_ = t.time;
+  if (s.touchdowns == toldTouchdowns_) return;
+  toldTouchdowns_ = s.touchdowns;
+  if (!t.onRunway) return;  // a crash off the runways: the HUD says so
   char figures[160];
   std::snprintf(figures, sizeof figures, "%.1f m/s, %.1f degrees, centreline %.0f m", t.sinkRate, t.bank * kDegreesPerRadian,
                 t.centreline);
@@ -340,6 +342,10 @@ bool App::frame() {
   constexpr double kRunwaysSeen = 30000.0;
   terrain_->terrain().airfieldsNear(camera_.position.x - kRunwaysSeen, camera_.position.z - kRunwaysSeen,
                                     camera_.position.x + kRunwaysSeen, camera_.position.z + kRunwaysSeen, airfields_);
+  const glm::dvec2 eye(camera_.position.x, camera_.position.z);
+  airfields_.erase(std::remove_if(airfields_.begin(), airfields_.end(),
+                                  [&](const Airfield& f) { return glm::length(f.centre - eye) > kRunwaysSeen; }),
+                   airfields_.end());
   streaming_.drawList(tiles.complete, timer_.frames(), window_.seconds());
   shadows_.cast(camera_, scene_.lightDirection(),  // the sun's, or the moon's at night
                 settings_.shadows == ShadowQuality::Auto ? host_.capabilities().autoShadows : settings_.shadows, *terrain_);

@@ -55,7 +55,7 @@ class App {
   void sampleHeap();
   void noteTouchdown();  // says how a touchdown went, and keeps the softest landing
   std::string runwayName(const glm::dvec2& centre) const;  // "Lindunis 18/36" ("" for none)
-  double toldTouchdown_ = 0.0;  // the flight model's time of the last touchdown told
+  int toldTouchdowns_ = 0;      // the flight model's touchdowns told so far
   double bestSinkRate_ = -1.0;  // m/s: the softest landing's (< 0: none yet)
   std::string bestLanding_;     // where it was  // the heap in use at each simulated minute (the stats' heapMBByMinute)
 

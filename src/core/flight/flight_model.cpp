@@ -75,6 +75,7 @@ void FlightModel::park(glm::dvec3 wheels, double headingRadians) {
 void FlightModel::setParams(const FlightParams& params) {
   const bool otherModel = params.model != params_.model;
   params_ = params;
+  if (otherModel) state_.onGround = false;  // the arcade model has no wheels; aero flies on from here
   if (otherModel && !state_.crashed) {
     state_.orientation = orientationFromAngles(state_.yaw(), 0.0, 0.0);
     cruise();
@@ -222,6 +223,7 @@ void FlightModel::touchDown(const glm::dvec3& contact, double surface) {
   t.landed = t.onRunway && t.sinkRate <= params_.maxSinkRate && t.bank <= params_.maxTouchdownBank &&
              t.pitch >= params_.minTouchdownPitch && t.pitch <= params_.maxTouchdownPitch && t.speed <= params_.maxTouchdownSpeed;
   state_.touchdown = t;
+  ++state_.touchdowns;
   if (!t.landed) {
     crashAt(contact, surface, t.onRunway ? CrashCause::Landing : CrashCause::Terrain);
     return;
@@ -291,10 +293,11 @@ void FlightModel::respawn(const GroundQuery& ground) {
     highest = std::max(highest, surfaceHeight(ground, p.x, p.z));
   }
 
-  const int landings = state_.landings;
+  const int landings = state_.landings, touchdowns = state_.touchdowns;
   const Touchdown touchdown = state_.touchdown;
   state_ = FlightState{};
   state_.landings = landings;  // the flight's record goes on
+  state_.touchdowns = touchdowns;
   state_.touchdown = touchdown;
   state_.position = glm::dvec3(here.x, highest + params_.respawnClearance, here.z);
   state_.orientation = orientationFromAngles(yaw, 0.0, 0.0);

@@ -127,7 +127,7 @@ struct FlightParams {
   double maxSinkRate = 3.0;                              // m/s
   double maxTouchdownBank = glm::radians(8.0);
   double minTouchdownPitch = glm::radians(-3.0);
-  double maxTouchdownPitch = glm::radians(15.0);
+  double maxTouchdownPitch = glm::radians(12.0);         // the tail touches beyond maxGroundPitch
   double maxTouchdownSpeed = 50.0;                       // m/s
   double rollingFriction = 0.03;
   double brakeFriction = 0.35;
@@ -169,6 +169,7 @@ struct FlightState {
   bool stallWarning = false;   // stalled, or close to the stall
   bool onGround = false;       // rolling on its wheels (after a landing)
   int landings = 0;            // since the flight began
+  int touchdowns = 0;          // the wheels' touches of the ground since then, landings or not
   Touchdown touchdown;         // the last
 
   glm::dvec3 front() const;

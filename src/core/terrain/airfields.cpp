@@ -220,6 +220,10 @@ bool Airfields::inCell(const Land& land, std::int64_t cx, std::int64_t cz, Airfi
 
 void Airfields::near(const Land& land, double minX, double minZ, double maxX, double maxZ, std::vector<Airfield>& out) const {
   out.clear();
+  // Beyond 1e15 m (or not a number) there is no world to place anything in: the cells' indices would overflow.
+  for (const double v : {minX, minZ, maxX, maxZ}) {
+    if (!(std::abs(v) <= 1e15)) return;
+  }
   // A centre keeps kMargin from its cell's edges: only cells within kReach - kMargin of the rectangle can reach it.
   const double pad = std::max(kReach - kMargin, 0.0);
   const auto cellOf = [](double v) { return static_cast<std::int64_t>(std::floor(v / kCell)); };

@@ -19,13 +19,13 @@ void runwayLights(const Airfield& f, const Terrain& terrain, std::vector<RunwayL
   const glm::vec3 white(1.0f, 0.93f, 0.78f), green(0.35f, 1.0f, 0.45f);
   const double runway = f.elevation + kHeight;
   // Edge lights from end to end, the ends included.
-  const int edges = static_cast<int>(std::floor(f.length / kEdgeSpacing));
+  const int edges = static_cast<int>(std::ceil(f.length / kEdgeSpacing));
   for (int i = 0; i <= edges; ++i) {
     const double u = -halfLength + f.length * i / edges;
     for (const double side : {-1.0, 1.0}) out.push_back({at(u, side * (halfWidth + kEdgeOutside), runway), white});
   }
   // The thresholds: a row across each end.
-  const int thresholdLights = static_cast<int>(std::floor(f.width / kThresholdSpacing));
+  const int thresholdLights = static_cast<int>(std::ceil(f.width / kThresholdSpacing));
   for (const double end : {-1.0, 1.0}) {
     for (int i = 0; i <= thresholdLights; ++i) out.push_back({at(end * (halfLength + 1.0), -halfWidth + f.width * i / thresholdLights, runway), green});
   }
@@ -51,11 +51,12 @@ void runwayLights(const Airfield& f, const Terrain& terrain, std::vector<RunwayL
 }
 
 const std::vector<RunwayLight>& RunwayLights::of(const std::vector<Airfield>& fields, const Terrain& terrain) {
-  std::vector<std::pair<std::int64_t, std::int64_t>> cells;
-  cells.reserve(fields.size());
-  for (const Airfield& f : fields) cells.emplace_back(f.cellX, f.cellZ);
-  if (cells == cells_ && builds_ > 0) return lights_;
-  cells_ = std::move(cells);
+  // The same airfields: the same cells, centres and levels (a new world may keep a cell's airfield elsewhere).
+  const auto same = [](const Airfield& a, const Airfield& b) {
+    return a.cellX == b.cellX && a.cellZ == b.cellZ && a.centre == b.centre && a.elevation == b.elevation;
+  };
+  if (builds_ > 0 && std::equal(fields.begin(), fields.end(), fields_.begin(), fields_.end(), same)) return lights_;
+  fields_ = fields;
   lights_.clear();
   for (const Airfield& f : fields) runwayLights(f, terrain, lights_);
   ++builds_;

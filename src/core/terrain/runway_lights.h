@@ -6,7 +6,6 @@
 #pragma once
 
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -44,7 +43,7 @@ class RunwayLights {
   int builds() const { return builds_; }  // how many times the lights were made (for the tests)
 
  private:
-  std::vector<std::pair<std::int64_t, std::int64_t>> cells_;
+  std::vector<Airfield> fields_;
   std::vector<RunwayLight> lights_;
   int builds_ = 0;
 };

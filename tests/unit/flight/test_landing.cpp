@@ -189,6 +189,20 @@ TEST(Landing, TheRudderSteersOnTheGround) {
   EXPECT_NEAR(degrees(m.state().yaw() - before), degrees(m.params().steeringRate), 1.0) << "not the full rate above 5 m/s";
 }
 
+TEST(Landing, SwitchingToTheArcadeModelOnTheGroundFliesOn) {
+  FlightModel m = aeroModel();
+  m.park({-900.0, kField, 0.0}, 0.0);
+  FlightParams p = m.params();
+  p.model = FlightPreset::Classic;
+  m.setParams(p);
+  EXPECT_FALSE(m.state().onGround) << "the arcade model has no wheels";
+  p.model = FlightPreset::Aero;
+  m.setParams(p);
+  EXPECT_FALSE(m.state().onGround);
+  for (int i = 0; i < 120; ++i) m.step({}, kStep, kGround);
+  EXPECT_FALSE(m.crashed());
+}
+
 TEST(Landing, TheArcadeModelKeepsItsCrash) {
   FlightParams p;
   FlightModel m(p);

@@ -255,9 +255,9 @@ TEST(Airfields, LightsLineTheRunwayAndLeadToItsEnds) {
       EXPECT_LE(std::abs(v), 7 * 2.5 + 1e-6);
     }
   }
-  // Both edges every 60 m or less, both ends, 15 bars at each end.
-  EXPECT_GE(edge, 2 * static_cast<int>(f.length / runway_light::kEdgeSpacing));
-  EXPECT_GE(threshold, 2 * static_cast<int>(f.width / runway_light::kThresholdSpacing));
+  // Both edges every 60 m or less, both ends every 3 m or less, 15 bars at each end.
+  EXPECT_GE(edge, 2 * static_cast<int>(std::ceil(f.length / runway_light::kEdgeSpacing) + 1));
+  EXPECT_GE(threshold, 2 * static_cast<int>(std::ceil(f.width / runway_light::kThresholdSpacing) + 1));
   EXPECT_EQ(flashing, 2 * 15);
   EXPECT_GT(approach, 2 * 15 * 5);
   // The set near the camera is made again only when its airfields change.
@@ -269,8 +269,13 @@ TEST(Airfields, LightsLineTheRunwayAndLeadToItsEnds) {
   }());
   set.of(fields, t);
   EXPECT_EQ(set.builds(), 1);
-  EXPECT_TRUE(set.of({}, t).empty());
+  // A cell's airfield moved (another world): made again.
+  std::vector<Airfield> moved = fields;
+  moved.front().centre.x += 10.0;
+  set.of(moved, t);
   EXPECT_EQ(set.builds(), 2);
+  EXPECT_TRUE(set.of({}, t).empty());
+  EXPECT_EQ(set.builds(), 3);
 }
 
 }  // namespace
