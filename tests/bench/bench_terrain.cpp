@@ -31,6 +31,7 @@
 #include "core/math/camera.h"
 #include "core/math/frustum.h"
 #include "core/terrain/forest.h"
+#include "core/terrain/runway_lights.h"
 #include "core/terrain/lod_selection.h"
 #include "core/terrain/tile_builder.h"
 #include "core/terrain/tile_texels.h"
@@ -136,6 +137,63 @@ void benchForests() {
   std::printf("tile, trees off     : %8.1f us\n", build / tiles * 1e6);
   std::printf("placement a tile    : %8.1f us (x%.3f the tile's cost)\n", plant / tiles * 1e6, plant / build);
   std::printf("throughput with trees: %.3f of without (budget: at least 0.8)\n", build / (build + plant));
+}
+
+// The airfields (--airfields, on by default in the continents): deciding the 100 cells of 20 km
+// around the origin from a new world (what a 100 km view asks for at the start, on the builder's
+// threads), and the finest tiles over and around the airfield nearest the origin (its runway,
+// the blend and the land past it, 16 x 32 tiles of 128 m), built with airfields on and off, best
+// of 5 interleaved rounds once the cells are decided; the lights the nearest has; the GPU's share
+// is the terrain shader's loop over at most TerrainRenderer::kRunways runways a land fragment and
+// one draw call of points at night.
+void benchAirfields() {
+  using namespace sky;
+  TerrainParams params;
+  params.preset = TerrainPreset::Continents;
+  params.erosion = true;
+  params.airfields = true;
+  const Terrain on(1, params);
+  auto t = Clock::now();
+  std::vector<Airfield> fields;
+  on.airfieldsNear(-100000.0, -100000.0, 100000.0, 100000.0, fields);
+  const double place = secondsSince(t);
+  const std::size_t placed = fields.size();
+  on.airfieldsNear(-20000.0, -20000.0, 20000.0, 20000.0, fields);
+  const Airfield* nearest = nullptr;
+  for (const Airfield& f : fields) {
+    if (!nearest || glm::length(f.centre) < glm::length(nearest->centre)) nearest = &f;
+  }
+  if (!nearest) return;
+  params.airfields = false;
+  const Terrain off(1, params);
+  // The tiles across the field: 2 km wide, 4 km along z (the nearest's runway runs north-south).
+  const TileKey corner = tileAt(params, nearest->centre.x - 1024.0, nearest->centre.y - 2048.0);
+  constexpr int kAcross = 16, kAlong = 32;
+  TileMesh mesh;
+  TileScratch scratch;
+  double withFields = 1e30, without = 1e30;
+  for (int round = 0; round < 5; ++round) {
+    for (const Terrain* terrain : {&on, &off}) {
+      t = Clock::now();
+      for (int i = 0; i < kAcross * kAlong; ++i) terrain->buildTile({0, corner.x + i % kAcross, corner.z + i / kAcross}, mesh, scratch);
+      (terrain == &on ? withFields : without) = std::min(terrain == &on ? withFields : without, secondsSince(t));
+    }
+  }
+  std::vector<RunwayLight> lights;
+  runwayLights(*nearest, on, lights);
+  const double tiles = kAcross * kAlong;
+  std::printf("== airfields (--airfields), eroded continents, one thread\n");
+  std::printf("placement           : %8.1f ms for the 100 cells around the origin (%zu airfields)\n", place * 1000.0, placed);
+  std::printf("tile, airfields off : %8.1f us (over and around %s, %.0f x %.0f m)\n", without / tiles * 1e6,
+              (airfieldName(1, *nearest) + " " + nearest->runwayName()).c_str(), nearest->length, nearest->width);
+  std::printf("tile, airfields on  : %8.1f us (x%.3f; budget: at most x1.10 over an airfield)\n", withFields / tiles * 1e6,
+              withFields / without);
+  // Only the tiles within an airfield's reach level anything; the rest look up a cell or two.
+  const double reached = static_cast<double>(placed) * std::pow(2.0 * airfield::kReach + 128.0, 2.0) / 4e10;
+  std::printf("tiles in reach      : %8.2f %% of the 200 km square (all of the world's extra cost: x%.4f)\n", 100.0 * reached,
+              1.0 + reached * (withFields / without - 1.0));
+  std::printf("lights              : %8zu at %s (one draw call of points for all within 30 km)\n", lights.size(),
+              airfieldName(1, *nearest).c_str());
 }
 
 // The sound's synthesis (--volume, on by default; the speakers or --audio-out): the main thread's
@@ -424,6 +482,7 @@ int main(int argc, char** argv) {
                 simdPathName(paths.back()));
   }
   benchForests();
+  benchAirfields();
   benchSound();
   benchLevelOfDetail(terrain.params());
   return 0;

@@ -166,9 +166,12 @@ void Terrain::levelAirfields(const glm::dvec3& origin, double step, int n, TileS
   airfieldsNear(origin.x, origin.z, origin.x + far, origin.z + far, s.airfields);
   for (const Airfield& f : s.airfields) {
     for (int r = 0; r < n; ++r) {
+      // World coordinates exactly as heightAt() is asked for them: origin + index * step.
+      const double z = origin.z + r * step;
+      if (std::abs(z - f.centre.y) > airfield::kReach) continue;  // beyond the field's ground and clearing
       for (int c = 0; c < n; ++c) {
-        // World coordinates exactly as heightAt() is asked for them: origin + index * step.
-        const double x = origin.x + c * step, z = origin.z + r * step;
+        const double x = origin.x + c * step;
+        if (std::abs(x - f.centre.x) > airfield::kReach) continue;
         const std::size_t i = static_cast<std::size_t>(r) * n + c;
         if (inClearing(f, x, z)) s.clearing[i] = 1;
         const FlatWeight w = flatWeight(f, x, z);
