@@ -91,11 +91,6 @@ void fullReadout(const FrameReport& r, float uiScale) {
   ImGui::Text("Altitude %6.1f m ASL  %6.1f m AGL", r.position.y, r.heightAboveGround());
   ImGui::Text("Vertical %+6.1f m/s   Throttle %+4.0f%%%s", r.verticalSpeed, r.throttle * 100.0, r.boost ? "  BOOST" : "");
   ImGui::Text("Position %.0f, %.0f, %.0f  tile %lld, %lld", r.position.x, r.position.y, r.position.z, r.tileX, r.tileZ);
-  if (!r.airfield.empty()) {
-    ImGui::Text("Airfield %s  %.1f km, bearing %03.0f  at %.0f m", r.airfield.c_str(), r.airfieldDistance / 1000.0,
-                r.airfieldBearingDeg, r.airfieldElevation);
-  }
-  if (r.bestSinkRate >= 0.0) ImGui::Text("Softest landing %.1f m/s at %s (%d landed)", r.bestSinkRate, r.bestLanding.c_str(), r.landings);
   ImGui::Separator();
   ImGui::Text("%.0f FPS  worst %.1f ms (last second)", r.recent.fps, r.recent.worstMs);
   ImGui::PlotLines("frame ms", r.frameHistoryMs.data(), static_cast<int>(r.frameHistoryMs.size()), 0, nullptr, 0.0f,
@@ -109,6 +104,16 @@ void fullReadout(const FrameReport& r, float uiScale) {
   } else {
     ImGui::TextUnformatted("LOD off: one level of tiles (at most 6 km)");
   }
+}
+
+// The full layout's last lines, under the settings (so the rows above keep their places): the
+// nearest airfield, and the flight's softest landing.
+void fieldReadout(const FrameReport& r) {
+  if (!r.airfield.empty()) {
+    ImGui::Text("Airfield %s  %.1f km, bearing %03.0f  at %.0f m", r.airfield.c_str(), r.airfieldDistance / 1000.0,
+                r.airfieldBearingDeg, r.airfieldElevation);
+  }
+  if (r.bestSinkRate >= 0.0) ImGui::Text("Softest landing %.1f m/s at %s (%d landed)", r.bestSinkRate, r.bestLanding.c_str(), r.landings);
 }
 
 }  // namespace
@@ -252,6 +257,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     actions.settingsChanged |= ImGui::Checkbox("Airfields (continents: runways on levelled ground)", &settings.airfields);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
+  if (!compact) fieldReadout(r);
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   state.rect[0] = at.x;
   state.rect[1] = at.y;
