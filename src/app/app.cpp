@@ -230,13 +230,18 @@ std::string App::runwayName(const glm::dvec2& centre) const {
 void App::noteTouchdown() {
   const FlightState& s = sim_.flight().state();
   const Touchdown& t = s.touchdown;
+  if (s.touchdowns < toldTouchdowns_) {  // a new flight (a new world, a start elsewhere): nothing told yet
+    toldTouchdowns_ = 0;
+    touchdownAt_.clear();
+  }
   if (s.touchdowns == toldTouchdowns_) return;
   toldTouchdowns_ = s.touchdowns;
+  touchdownAt_ = t.onRunway ? runwayName(t.runway) : "";
   if (!t.onRunway) return;  // a crash off the runways: the HUD says so
   char figures[160];
   std::snprintf(figures, sizeof figures, "%.1f m/s, %.1f degrees, centreline %.0f m", t.sinkRate, t.bank * kDegreesPerRadian,
                 t.centreline);
-  const std::string where = runwayName(t.runway);
+  const std::string& where = touchdownAt_;
   if (!t.landed) {
     const FlightParams& p = sim_.flight().params();
     const char* why = t.sinkRate > p.maxSinkRate               ? "too hard"
@@ -287,8 +292,7 @@ FrameReport App::report() const {
   r.mouseCaptured = window_.mouseCaptured();
   r.cameraPosition = camera_.position;
   reportAirfield(r, airfields_, settings_.seed);
-  const Touchdown& touchdown = sim_.flight().state().touchdown;
-  if (touchdown.onRunway) r.touchdownAt = runwayName(touchdown.runway);
+  r.touchdownAt = touchdownAt_;
   r.bestSinkRate = bestSinkRate_;
   r.bestLanding = bestLanding_;
   r.workers = host_.workerThreads();

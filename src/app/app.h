@@ -56,6 +56,7 @@ class App {
   void noteTouchdown();  // says how a touchdown went, and keeps the softest landing
   std::string runwayName(const glm::dvec2& centre) const;  // "Lindunis 18/36" ("" for none)
   int toldTouchdowns_ = 0;      // the flight model's touchdowns told so far
+  std::string touchdownAt_;     // the last one's runway, named once when told ("" off the runways)
   double bestSinkRate_ = -1.0;  // m/s: the softest landing's (< 0: none yet)
   std::string bestLanding_;     // where it was  // the heap in use at each simulated minute (the stats' heapMBByMinute)
 
