@@ -47,7 +47,8 @@ add_library(skyscape_core STATIC
   core/terrain/tile_streamer.cpp
   core/terrain/tile_texels.cpp
   core/terrain/tree_mesh.cpp
-  core/terrain/view_range.cpp)
+  core/terrain/view_range.cpp
+  core/terrain/world_map.cpp)
 target_include_directories(skyscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The tile kernels per instruction set (core/terrain/classic_kernel.h, continents_kernel.h). x86-64: SSE2 (the
 # baseline) and AVX2, which only its own files are compiled for (no -mfma: no fused multiply-add)
@@ -115,6 +116,7 @@ add_library(skyscape_render STATIC
   render/aircraft_renderer.cpp
   render/frame.cpp
   render/imgui_renderer.cpp
+  render/map_texture.cpp
   render/lighting.cpp
   render/runway_light_renderer.cpp
   render/scene_renderer.cpp
@@ -150,6 +152,8 @@ add_executable(skyscape
   app/app.cpp
   app/heightmap_export.cpp
   app/hud.cpp
+  app/map_window.cpp
+  app/flight_map.cpp
   app/outputs.cpp
   app/sound.cpp
   app/air_baker.cpp

@@ -44,7 +44,8 @@ add_executable(skyscape_unit_tests
   unit/terrain/test_tile_texels.cpp
   unit/terrain/test_tiles.cpp
   unit/terrain/test_tree_mesh.cpp
-  unit/terrain/test_view_range.cpp)
+  unit/terrain/test_view_range.cpp
+  unit/terrain/test_world_map.cpp)
 target_link_libraries(skyscape_unit_tests PRIVATE skyscape_core skyscape_reference GTest::gtest_main)
 if(EMSCRIPTEN)
   target_link_options(skyscape_unit_tests PRIVATE -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1)

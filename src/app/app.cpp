@@ -111,8 +111,32 @@ void App::newWorld() {
   streamTerrain();
   const double heading = settings_.headingDegrees / kDegreesPerRadian;
   sim_.setFlightModel(settings_.flight, settings_.assist);
+  map_.newWorld();
+  startRunway_.clear();
   const glm::dvec3 start = settings_.startPosition ? *settings_.startPosition : defaultStart(terrain_->terrain(), heading);
   sim_.start(start, heading, !settings_.startPosition);
+}
+
+void App::toggleMap() {
+  map_.toggle();
+  if (map_.open()) window_.setMouseCaptured(false);  // the pointer picks the airfields
+}
+
+void App::lineUpOn(const MapPick& pick) {
+  const RunwayStart start = lineUp(pick.field);
+  if (settings_.flight == FlightPreset::Aero) {
+    sim_.park(start.wheels, start.headingRadians);
+  } else {  // the arcade model cannot stand: over the threshold, flying along the runway
+    constexpr double kArcadeHeight = 60.0;
+    sim_.start(start.wheels + glm::dvec3(0.0, kArcadeHeight, 0.0), start.headingRadians, false);
+  }
+  map_.newFlight();
+  startRunway_ = pick.name;
+  char number[8];
+  std::snprintf(number, sizeof number, "%02d", pick.field.lowNumber());  // the end it leaves from
+  const std::string runway = airfieldName(settings_.seed, pick.field) + " runway " + number;
+  say(settings_.flight == FlightPreset::Aero ? "Lined up on " + runway + ": full throttle (W), pull up (Down) at 30 m/s"
+                                              : "Over " + runway + " (the arcade model has no wheels)");
 }
 
 void App::applyViewRange() {
@@ -156,6 +180,7 @@ void App::applyHud(const HudActions& actions) {
     applyViewRange();
   }
   if (actions.timeChanged) applyTimeOfDay();
+  if (actions.toggleMap) toggleMap();
 }
 
 TreeQuality App::treeQuality() const {
@@ -173,6 +198,7 @@ void App::act(Action action) {
       break;
     case Action::ReleaseMouse: window_.setMouseCaptured(false); break;
     case Action::Screenshot: screenshotPending_ = true; break;  // taken after this frame is drawn
+    case Action::Map: toggleMap(); break;
     case Action::Mute:
       sound_.toggleMute();
       say(sound_.muted() ? "Sound off (M)" : "Sound on (M)");
@@ -301,11 +327,13 @@ FrameReport App::report() const {
   r.shadows = shadowQualityName(shadows_.quality);
   r.trees = treeQualityName(terrainParams_.trees ? treeQuality() : TreeQuality::Off);
   r.message = window_.seconds() < messageUntil_ ? message_ : std::string();
+  r.startRunway = startRunway_;
   return r;
 }
 
 bool App::frame() {
   applyHud(std::exchange(pendingHud_, HudActions{}));  // between frames, never while drawing
+  if (const std::optional<MapPick> pick = map_.apply()) lineUpOn(*pick);
   handleEvents();
   // After the events: coming back from a hidden tab or a lost context restarts the clock.
   const double now = window_.seconds();
@@ -323,6 +351,7 @@ bool App::frame() {
   sound_.hear(sim_, sim_.paused() || hidden_, settings_.volume);
   sampleHeap();
   noteTouchdown();
+  map_.record(sim_.time(), sim_.flight().state().position);
   if (contextLost_) return true;  // paused until the browser restores the context
 
   camera_.position = sim_.chase().position();
@@ -359,12 +388,15 @@ bool App::frame() {
                                          sunPath(settings_.timeOfDay).y < 0.0f ? &shown : nullptr,
                                          &runwayLights_.of(airfields_, terrain_->terrain())});
   timer_.record(realDt);
-  const FrameReport r = report();
+  const glm::dvec2 plane(shown.position.x, shown.position.z);
+  if (map_.open()) map_.update(terrain_->terrain(), settings_.seed, plane);
+  FrameReport r = report();
   if (settings_.hud && fb.x > 0 && fb.y > 0) {
     scene_.beginHud();
     window_.imguiNewFrame();
     ImGui::NewFrame();
     pendingHud_ = drawHud(r, settings_, hud_, window_.uiScale());
+    map_.draw(map_.open() ? scene_.mapPicture(map_.picture()) : 0, plane, shown.yaw(), window_.uiScale(), hud_.topRightInset);
     if (cockpit) {
       drawCockpitInstruments(cockpitInstruments(camera_, sim_.flight().velocity()), r.stallWarning, window_.uiScale());
       drawCockpitPanel(panelDials(r.speed, r.position.y, r.verticalSpeed, r.headingDeg, r.pitchDeg, r.rollDeg), r,
@@ -373,6 +405,7 @@ bool App::frame() {
     ImGui::Render();
     scene_.drawHud();
   }
+  map_.report(r, settings_.hud);  // where this frame's map drew the airfields, with the picture it says is ready
   if (host_.capabilities().statsExport) host_.publishStats(toJson(r));
 
   // Read from the back buffer before it is presented.

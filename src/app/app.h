@@ -9,6 +9,7 @@
 
 #include "app/air_baker.h"
 #include "app/hud.h"
+#include "app/flight_map.h"
 #include "app/settings_keeper.h"
 #include "app/shadow_pass.h"
 #include "app/sound.h"
@@ -58,7 +59,12 @@ class App {
   int toldTouchdowns_ = 0;      // the flight model's touchdowns told so far
   std::string touchdownAt_;     // the last one's runway, named once when told ("" off the runways)
   double bestSinkRate_ = -1.0;  // m/s: the softest landing's (< 0: none yet)
-  std::string bestLanding_;     // where it was  // the heap in use at each simulated minute (the stats' heapMBByMinute)
+  std::string bestLanding_;     // where it was
+
+  void toggleMap();
+  void lineUpOn(const MapPick& pick);  // a new flight from the airfield's runway
+  FlightMap map_;            // N
+  std::string startRunway_;  // the runway the flight started lined up on ("" elsewhere)
 
   Window& window_;
   Host& host_;
@@ -74,7 +80,7 @@ class App {
   HudState hud_;
   HudActions pendingHud_;  // asked during the last frame's HUD, applied before this one
   FrameTimer timer_;
-  std::vector<double> heapMBByMinute_;
+  std::vector<double> heapMBByMinute_;  // the heap in use at each simulated minute (the stats' heapMBByMinute)
   DrawStats drawStats_;
   TreeQuality treeQuality() const;  // --trees, auto resolved for this world and target
   TreeBands treeBands_;             // where the trees are drawn (when they are)

@@ -258,6 +258,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
   if (!compact) fieldReadout(r);
+  actions.toggleMap = ImGui::SmallButton(state.touchScreen ? "Map" : "Map (N)");  // last: the rows above keep their places
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   state.rect[0] = at.x;
   state.rect[1] = at.y;

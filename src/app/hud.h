@@ -43,6 +43,7 @@ struct HudActions {
   bool fogChanged = false;
   bool timeChanged = false;
   bool settingsChanged = false;  // an edit finished: save the settings
+  bool toggleMap = false;        // the Map button
 };
 
 HudActions drawHud(const FrameReport& report, Settings& settings, HudState& state, float uiScale);

@@ -6,6 +6,15 @@ namespace sky {
 
 namespace {
 
+// This Emscripten's GLFW hands the scroll callback the browser's wheel deltas as they come
+// (pixels, positive when scrolling down: a known, kept difference); GLFW's own are steps, positive
+// up. Chromium scrolls 100 pixels a step.
+#if defined(__EMSCRIPTEN__)
+constexpr double kScrollStepsPerOffset = -0.01;
+#else
+constexpr double kScrollStepsPerOffset = 1.0;
+#endif
+
 Key keyFromGlfw(int key) {
   switch (key) {
     case GLFW_KEY_W: return Key::W;
@@ -20,6 +29,7 @@ Key keyFromGlfw(int key) {
     case GLFW_KEY_H: return Key::H;
     case GLFW_KEY_M: return Key::M;
     case GLFW_KEY_B: return Key::B;
+    case GLFW_KEY_N: return Key::N;
     case GLFW_KEY_LEFT_SHIFT:
     case GLFW_KEY_RIGHT_SHIFT: return Key::Shift;
     case GLFW_KEY_SPACE: return Key::Space;
@@ -91,7 +101,13 @@ GamepadState GlfwWindow::gamepad() const {
   return g;
 }
 
-void GlfwWindow::imguiInit() { ImGui_ImplGlfw_InitForOpenGL(window_, true); }
+void GlfwWindow::imguiInit() {
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  // In place of the backend's own (its shutdown puts back the one before it: none): the wheel in GLFW's steps.
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double x, double y) {
+    ImGui_ImplGlfw_ScrollCallback(w, x * kScrollStepsPerOffset, y * kScrollStepsPerOffset);
+  });
+}
 void GlfwWindow::imguiNewFrame() { ImGui_ImplGlfw_NewFrame(); }
 void GlfwWindow::imguiShutdown() { ImGui_ImplGlfw_Shutdown(); }
 

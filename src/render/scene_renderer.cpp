@@ -42,6 +42,7 @@ void SceneRenderer::release() {
   shadows_.release();
   aircraft_.release();
   runwayLights_.release();
+  map_.release();
 }
 
 void SceneRenderer::setSky(const SkyState& sky) {

@@ -16,6 +16,7 @@
 #include "render/aerial_textures.h"
 #include "render/aircraft_renderer.h"
 #include "render/lighting.h"
+#include "render/map_texture.h"
 #include "render/runway_light_renderer.h"
 #include "render/shadow_maps.h"
 #include "render/sky_renderer.h"
@@ -77,6 +78,8 @@ class SceneRenderer {
   // The HUD's GL side, around ImGui's frame.
   void beginHud();
   void drawHud();
+  // The map window's picture as a texture for ImGui (0 while the map has none).
+  GLuint mapPicture(const WorldMap& map) { return map_.of(map); }
 
   const std::string& driverName() const { return driver_; }  // "renderer / version"
   static bool wireframeSupported() { return TerrainRenderer::wireframeSupported(); }
@@ -88,6 +91,7 @@ class SceneRenderer {
   SkyRenderer sky_;
   AircraftRenderer aircraft_;
   RunwayLightRenderer runwayLights_;
+  MapTexture map_;
   AerialTextures aerial_;
   ShadowMaps shadows_;
   void light();  // lighting_'s light from sun_ and moon_

@@ -35,6 +35,7 @@
 #include "core/terrain/lod_selection.h"
 #include "core/terrain/tile_builder.h"
 #include "core/terrain/tile_texels.h"
+#include "core/terrain/world_map.h"
 #include "support/design_terrain.h"
 #include "support/reference_terrain.h"
 
@@ -194,6 +195,39 @@ void benchAirfields() {
               1.0 + reached * (withFields / without - 1.0));
   std::printf("lights              : %8zu at %s (one draw call of points for all within 30 km)\n", lights.size(),
               airfieldName(1, *nearest).c_str());
+}
+
+// The map (N, core/terrain/world_map.h): a picture of the default 80 km square drawn a block a
+// frame: the worst step's time (what a frame pays while the map draws: a block of heights, or a
+// band of rows coloured) and the picture's whole, against a frame at 60 fps; closed, it costs nothing.
+void benchMap() {
+  using namespace sky;
+  TerrainParams params;
+  params.preset = TerrainPreset::Continents;
+  params.erosion = params.airfields = true;
+  const Terrain terrain(1, params);
+  WorldMap map;
+  double worstBlock = 0.0, worstBand = 0.0, whole = 1e30;
+  int steps = 0;
+  for (int round = 0; round < 3; ++round) {  // the first places the airfields too
+    map.begin(MapView{glm::dvec2(-4000.0 * round, 0.0), 80000.0});
+    double sum = 0.0;
+    steps = 0;
+    for (bool done = false; !done; ++steps) {
+      const auto t = Clock::now();
+      done = map.step(terrain);
+      const double s = secondsSince(t);
+      sum += s;
+      double& worst = steps < kMapBlocks * kMapBlocks ? worstBlock : worstBand;
+      if (round > 0) worst = std::max(worst, s);
+    }
+    whole = std::min(whole, sum);
+  }
+  std::printf("== map (N): an 80 km square, %d x %d pixels in %d steps (one a frame), eroded continents\n", kMapPixels, kMapPixels,
+              steps);
+  std::printf("a block of heights  : %8.2f ms at worst (%.0f %% of a 60 fps frame)\n", worstBlock * 1e3, worstBlock * 6000.0);
+  std::printf("a band coloured     : %8.2f ms at worst (%.0f %% of a 60 fps frame)\n", worstBand * 1e3, worstBand * 6000.0);
+  std::printf("the whole picture   : %8.1f ms over %d frames; closed: nothing\n", whole * 1e3, steps);
 }
 
 // The sound's synthesis (--volume, on by default; the speakers or --audio-out): the main thread's
@@ -483,6 +517,7 @@ int main(int argc, char** argv) {
   }
   benchForests();
   benchAirfields();
+  benchMap();
   benchSound();
   benchLevelOfDetail(terrain.params());
   return 0;

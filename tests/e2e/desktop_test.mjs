@@ -972,6 +972,48 @@ test('runway-lights: a runway\'s lights show from 10 km at night, none by day or
   assert.equal(day.s.airfield, 'Lindunis 18/36');
 });
 
+// The map (N; docs/airfields.md#the-map): from over the coast the map shows the world about the
+// plane, the sea at the origin blue and the land inland not, with Lindunis and its neighbours
+// marked; N again closes it. (The page's test clicks an airfield to start on its runway.)
+test('map: N shows the world around the plane with its airfields, and N again closes it', async (t) => {
+  const start = [-1000, 600, 2000];
+  const open = async (name, script) => {
+    const file = path.join(t.out, `${name}.txt`), png = path.join(t.out, `${name}.png`);
+    fs.writeFileSync(file, script);
+    fs.rmSync(png, { force: true });
+    const s = await runFrames(t, name, ['--width', '640', '--height', '360', '--view', '1024', '--msaa', 'off', '--dt', '0.05',
+      '--pos', start.join(','), '--heading', '0', '--script', file, '--screenshot', png], 40);
+    return { s, image: decodePng(fs.readFileSync(png)) };
+  };
+  const { s, image } = await open('map', '0.1 press N\n0.15 release N\n');
+  const [left, top, side] = s.mapPicture;
+  // Where a world point is in the screenshot: the picture is centred where the plane was when it was drawn.
+  const colourAt = (x, z) => {
+    const px = Math.round(left + side / 2 + ((x - start[0]) / s.mapSpan) * side);
+    const py = Math.round(top + side / 2 + ((z - start[2]) / s.mapSpan) * side);
+    return meanColour(image, { x0: (px - 2) / image.width, y0: (py - 2) / image.height, x1: (px + 3) / image.width, y1: (py + 3) / image.height });
+  };
+  const sea = colourAt(4000, 0), land = colourAt(LAND.x - 8000, LAND.z);
+  t.note(`map ${s.mapSpan / 1000} km, picture ${side} px at ${left},${top}; ${Object.keys(s.mapFields).length} airfields ` +
+    `(${Object.keys(s.mapFields).join(', ')}); the sea east of the origin ${show(sea)}, the land west ${show(land)}`);
+  assert.equal(s.mapShown, true, 'N did not open the map');
+  assert.equal(s.mapReady, true, 'the map was not drawn in 2 s of frames');
+  assert.equal(s.mapSpan, 80000);
+  assert.ok(side >= 200 && left >= 0 && top >= 0 && left + side <= 640 && top + side <= 360, `the picture ${s.mapPicture} does not fit the view`);
+  const lindunis = s.mapFields['Lindunis 18/36'];
+  assert.ok(lindunis, 'Lindunis is not on the map');
+  // 4.2 km west and 1.5 km south of the plane.
+  assert.ok(Math.abs(lindunis[0] - (left + side / 2 + ((LINDUNIS.x - start[0]) / s.mapSpan) * side)) < 2 &&
+            Math.abs(lindunis[1] - (top + side / 2 + ((LINDUNIS.z - start[2]) / s.mapSpan) * side)) < 2, `Lindunis is drawn at ${lindunis}`);
+  assert.ok(Object.keys(s.mapFields).length >= 4, 'an 80 km map of the default world has fewer than four airfields');
+  assert.ok(sea.b > sea.r + 40, `the sea is not blue on the map: ${show(sea)}`);
+  assert.ok(land.b < land.g, `the land is as blue as the sea: ${show(land)}`);
+  assert.ok(s.mapTrack >= 1, 'no track recorded');
+  const closed = await open('map-closed', '0.1 press N\n0.15 release N\n1 press N\n1.05 release N\n');
+  assert.equal(closed.s.mapShown, false, 'N again did not close the map');
+  assert.deepEqual(closed.s.mapFields, {});
+});
+
 // The heights as a file: no display at all (so no window could open), the PNG's header and its
 // samples decoded (the lowest 0, the highest 65535), the JSON beside it, a part of the square
 // exported alone the same as the whole there; bad areas are usage errors.

@@ -725,6 +725,60 @@ test('keys: a real key press (W) speeds the plane up along its heading; Module.s
   assertNoErrors(errors);
 });
 
+// The map (N, or the HUD's Map button; docs/airfields.md#the-map): a real N shows the world around
+// the plane from above with its airfields; the wheel over it zooms in and the airfields move out
+// from the plane; a click on one starts a flight standing on its runway, facing along it, and
+// closes the map.
+test('map: N shows the map with its airfields, the wheel zooms, a click on one lines the plane up on its runway', async (t) => {
+  const { page, errors } = await t.open({ options: SMALL });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&pos=0,400,0&heading=0`);
+  await expectRunning(page, timeoutMs);
+  await waitForSimTime(page, 0.2, timeoutMs);
+  const mapWith = (span) => waitForStats(page, (want) => {
+    const s = Module.skyscapeStats();
+    return s.mapShown && s.mapReady && s.mapSpan === want && Object.keys(s.mapFields).length > 0 ? s : null;
+  }, span, timeoutMs, `no map ${span / 1000} km across with airfields on it`);
+  await page.keyboard.press('KeyN');
+  const wide = await mapWith(80000);
+  const png = path.join(t.out, 'map.png');
+  const image = decodePng(await page.screenshot({ path: png }));
+  const middle = meanColour(image, { x0: 0.3, y0: 0.2, x1: 0.7, y1: 0.8 });
+  t.note(`80 km: ${JSON.stringify(wide.mapFields)}; the map's middle ${show(middle)}`);
+  // The picture is centred on the plane; the airfield nearest it stays on the map zoomed in.
+  const pictureMiddle = (s) => [s.mapPicture[0] + s.mapPicture[2] / 2, s.mapPicture[1] + s.mapPicture[2] / 2];
+  const fromPlane = (s, [x, y]) => Math.hypot(x - pictureMiddle(s)[0], y - pictureMiddle(s)[1]);
+  const [name, at] = Object.entries(wide.mapFields).sort(([, a], [, b]) => fromPlane(wide, a) - fromPlane(wide, b))[0];
+  await page.mouse.move(...pictureMiddle(wide));
+  await page.mouse.wheel(0, -120);
+  const close = await mapWith(40000);
+  const nearer = close.mapFields[name];
+  t.note(`40 km: ${name} at ${nearer?.map((v) => v.toFixed(0))}, ${fromPlane(close, nearer).toFixed(1)} px from the plane ` +
+         `(80 km: ${at.map((v) => v.toFixed(0))}, ${fromPlane(wide, at).toFixed(1)} px; pictures ${wide.mapPicture}, ${close.mapPicture})`);
+  assert.ok(nearer, `${name} left the map when it zoomed in`);
+  // Zoomed in about the plane, each airfield twice as far from it on the screen.
+  assert.ok(Math.abs(fromPlane(close, nearer) - 2 * fromPlane(wide, at)) < 8, 'the wheel did not zoom in twofold');
+  await page.mouse.move(nearer[0], nearer[1]);
+  await waitForFrames(page, (await stats(page)).frames + 2, timeoutMs);
+  await page.mouse.click(nearer[0], nearer[1]);
+  const lined = await waitForStats(page, (want) => {
+    const s = Module.skyscapeStats();
+    return s.startRunway === want ? s : null;
+  }, name, timeoutMs, `the click did not start a flight on ${name}`);
+  const s = await waitForSimTime(page, 1.0, timeoutMs, lined);
+  await page.screenshot({ path: path.join(t.out, 'map-lined-up.png') });
+  t.note(`lined up on ${s.startRunway}: heading ${s.headingDeg.toFixed(1)}, on the ground ${s.onGround}, ${s.speed.toFixed(2)} m/s, ` +
+         `at ${s.position.map((v) => v.toFixed(0))}, ${(s.position[1] - s.groundHeight).toFixed(2)} m over the ground`);
+  assert.equal(s.mapShown, false, 'the map stayed open');
+  assert.equal(s.onGround, true, 'the plane is not on its wheels');
+  assert.ok(s.speed < 1, 'the plane is not standing');
+  assert.equal(s.crashed, false);
+  // The runway's number is its heading in tens of degrees (compass: 0 north); the flight's heading is 0 along +x.
+  const compass = (s.headingDeg + 90) % 360;
+  const number = Number(name.split(' ').at(-1).split('/')[0]);
+  assert.ok(Math.abs(((compass - number * 10 + 540) % 360) - 180) <= 5, `heading ${compass} (compass) is not along runway ${number}`);
+  assertNoErrors(errors);
+});
+
 // Every way of changing a value in the panel persists: here a drag of the "Time of day"
 // slider, let go, survives a reload (the page keeps settings in localStorage). The HUD's layout
 // is ImGui's fixed one at devicePixelRatio 1: the header and the slider are where they are.

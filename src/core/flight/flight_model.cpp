@@ -261,6 +261,8 @@ void FlightModel::rollSubstep(const FlightInput& input, double dt, const GroundQ
   state_.velocity = along * heading + glm::dvec3(0.0, std::max(lifted, 0.0), 0.0);
   state_.speed = glm::length(state_.velocity);
   state_.angleOfAttack = angleOfAttack(state_);
+  // On its wheels the air over the wing is no warning (a weight-on-wheels switch silences the horn).
+  state_.stalled = state_.stallWarning = false;
   const glm::dvec3 to = state_.position + (before + state_.velocity) * (0.5 * dt);
   if (lifted > 0.0) {
     state_.onGround = false;  // the lift carries it: flying again

@@ -22,6 +22,7 @@ constexpr Binding kBindings[] = {
     {Key::R, Action::Respawn},
     {Key::C, Action::ToggleView},     {Key::P, Action::Pause},        {Key::Escape, Action::ReleaseMouse},
     {Key::H, Action::CycleHud},       {Key::F1, Action::Help},        {Key::F12, Action::Screenshot}, {Key::M, Action::Mute},
+    {Key::N, Action::Map},
 };
 
 // One help row: the keys of `first` (paired with those of `second`, "Q / E"), between
@@ -46,6 +47,7 @@ const HelpLine kHelp[] = {
     {"Click / ", Action::ReleaseMouse, std::nullopt, "capture / release the mouse"},
     {"", Action::CycleHud, std::nullopt, "HUD: full, compact, hidden"},
     {"", Action::Mute, std::nullopt, "sound off / on"},
+    {"", Action::Map, std::nullopt, "map: the airfields and your track (click one to start there)"},
     {"", Action::Help, std::nullopt, "this help"},
     {"", Action::Screenshot, std::nullopt, "screenshot"},
 };

@@ -16,7 +16,7 @@ enum class Action {
   // Once, by the simulation.
   Respawn, ToggleView,
   // Once, by the app.
-  Pause, Help, ReleaseMouse, Screenshot, CycleHud, Mute,
+  Pause, Help, ReleaseMouse, Screenshot, CycleHud, Mute, Map,
 };
 
 // The action bound to `key` (Action::None for a key with none).

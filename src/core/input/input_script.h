@@ -5,7 +5,7 @@
 //     TIME axis NAME VALUE          1.2 axis roll -0.5
 //     TIME set OPTION VALUE         20  set seed 7   (a settings panel's option, as its flag takes it)
 // TIME is in seconds, >= 0, never smaller than the line before. Words are case-insensitive;
-// KEY is a key name of core/input/keys.h (W A S D Q E R C P H M B SHIFT SPACE UP DOWN LEFT RIGHT
+// KEY is a key name of core/input/keys.h (W A S D Q E R C P H M B N SHIFT SPACE UP DOWN LEFT RIGHT
 // ESCAPE F1 F11 F12; what each does is core/input/bindings.cpp); NAME is pitch, roll, yaw or throttle and VALUE is in [-1, 1].
 // '#' starts a comment.
 #pragma once

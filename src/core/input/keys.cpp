@@ -14,6 +14,7 @@ constexpr KeyName kNames[] = {
     {Key::D, "D", "D"},           {Key::Q, "Q", "Q"},          {Key::E, "E", "E"},
     {Key::R, "R", "R"},           {Key::C, "C", "C"},          {Key::P, "P", "P"},
     {Key::H, "H", "H"},           {Key::M, "M", "M"},          {Key::B, "B", "B"},
+    {Key::N, "N", "N"},
     {Key::Shift, "SHIFT", "Shift"}, {Key::Space, "SPACE", "Space"}, {Key::Up, "UP", "Up"},
     {Key::Down, "DOWN", "Down"},  {Key::Left, "LEFT", "Left"}, {Key::Right, "RIGHT", "Right"},
     {Key::Escape, "ESCAPE", "Esc"}, {Key::F1, "F1", "F1"},     {Key::F11, "F11", "F11"},

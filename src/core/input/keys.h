@@ -8,7 +8,7 @@
 namespace sky {
 
 enum class Key {
-  Unknown, W, A, S, D, Q, E, R, C, P, H, M, B, Shift, Space, Up, Down, Left, Right, Escape, F1, F11, F12
+  Unknown, W, A, S, D, Q, E, R, C, P, H, M, B, N, Shift, Space, Up, Down, Left, Right, Escape, F1, F11, F12
 };
 inline constexpr int kKeyCount = static_cast<int>(Key::F12) + 1;
 

@@ -3,6 +3,8 @@
 namespace sky {
 
 std::string toJson(const FrameReport& r) {
+  JsonObject mapFields;
+  for (const auto& [name, at] : r.mapFields) mapFields.addArray(name, {at.x, at.y});
   JsonObject o;
   o.add("frames", r.frames)
       .add("meanFrameMs", r.meanFrameMs)
@@ -36,6 +38,13 @@ std::string toJson(const FrameReport& r) {
       .add("airfieldElevation", r.airfieldElevation)
       .add("runways", r.runways)
       .add("runwayLights", r.runwayLights)
+      .add("mapShown", r.mapShown)
+      .add("mapReady", r.mapReady)
+      .add("mapSpan", r.mapSpan)
+      .addObject("mapFields", mapFields)
+      .addArray("mapPicture", r.mapPicture)
+      .add("mapTrack", r.mapTrack)
+      .add("startRunway", r.startRunway)
       .add("angleOfAttackDeg", r.angleOfAttackDeg)
       .add("stalled", r.stalled)
       .add("stallWarning", r.stallWarning)

@@ -5,8 +5,10 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/report/stats.h"
@@ -67,6 +69,15 @@ struct FrameReport {
   double airfieldDistance = 0, airfieldBearingDeg = 0, airfieldElevation = 0;
   int runways = 0;
   int runwayLights = 0;  // the runways' lights drawn this frame (none by day)
+  // The map (N, app/map_window.h): shown or not, its picture whole and of the span asked for
+  // (metres across), the airfields it drew and where (HUD pixels: the middle of each runway),
+  // the picture's left, top and side (HUD pixels), the track's points; and the runway the flight started lined up on ("" for none).
+  bool mapShown = false, mapReady = false;
+  double mapSpan = 0;
+  std::vector<std::pair<std::string, glm::dvec2>> mapFields;
+  std::vector<double> mapPicture;
+  int mapTrack = 0;
+  std::string startRunway;
 
   // Terrain and drawing.
   int workers = 0;

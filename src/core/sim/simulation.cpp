@@ -27,6 +27,11 @@ void Simulation::start(const glm::dvec3& position, double headingRadians, bool c
   snapToPlane();
 }
 
+void Simulation::park(const glm::dvec3& wheels, double headingRadians) {
+  flight_.park(wheels, headingRadians);
+  snapToPlane();
+}
+
 void Simulation::respawn() {
   flight_.respawn(ground_);
   snapToPlane();

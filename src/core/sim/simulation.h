@@ -37,6 +37,9 @@ class Simulation {
   // and ahead. The camera jumps to the plane.
   void start(const glm::dvec3& position, double headingRadians, bool clearOfTerrain);
   void respawn();
+  // Aero: standing on its wheels at `wheels` (the ground's point), the lever closed; the arcade
+  // model, which cannot stand, flies off from there (FlightModel::park). The camera jumps to it.
+  void park(const glm::dvec3& wheels, double headingRadians);
 
   // A key going down or up, from a person or a script. Returns the action the app must take
   // (help, screenshot, mouse release); Action::None when the simulation handled it (steering,

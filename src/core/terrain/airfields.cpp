@@ -98,6 +98,11 @@ std::string Airfield::runwayName() const {
   return two(low) + "/" + two(high);
 }
 
+RunwayStart lineUp(const Airfield& field) {
+  const glm::dvec2 at = field.centre - field.along * (0.5 * field.length - kLineUpInset);
+  return {glm::dvec3(at.x, field.elevation, at.y), std::atan2(field.along.y, field.along.x)};
+}
+
 std::string airfieldName(std::uint32_t seed, const Airfield& field) {
   static const char* const kSyllables[] = {"al",  "an",  "bar", "bel", "cor", "dal", "dun", "el",  "fal",
                                            "gar", "hel", "is",  "kel", "lin", "mar", "nor", "or",  "pen",

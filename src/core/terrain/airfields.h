@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "core/math/noise.h"
 
@@ -54,6 +55,17 @@ struct Airfield {
   int lowNumber() const;  // 1..18
   std::string runwayName() const;
 };
+
+// Where a flight lined up on the field's runway starts (the map's click): its wheels on the
+// centre line kLineUpInset metres past the threshold of the end `along` leaves from, at the
+// field's elevation, facing along it (the runway lowNumber()); the heading in the flight model's
+// radians (0 along +x, pi/2 along +z).
+inline constexpr double kLineUpInset = 30.0;
+struct RunwayStart {
+  glm::dvec3 wheels{0.0};
+  double headingRadians = 0.0;
+};
+RunwayStart lineUp(const Airfield& field);
 
 // The airfield's name (a place name made of two or three syllables from the seed and its cell).
 std::string airfieldName(std::uint32_t seed, const Airfield& field);

@@ -15,6 +15,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/flight/flight_model.h"
 #include "core/terrain/airfields.h"
 #include "core/terrain/forest.h"
 #include "core/terrain/runway_lights.h"
@@ -223,6 +224,52 @@ TEST(Airfields, RunwaysAreNamedByTheirHeadings) {
     // The runway points along its heading: north is -z, east +x.
     const double heading = std::atan2(g.along.x, -g.along.y) * 180.0 / 3.14159265358979;
     EXPECT_NEAR(heading, g.headingDegrees, 1e-6);
+  }
+}
+
+// The map's start (lineUp): on the centre line just past a threshold, on the levelled ground,
+// facing along the runway; from there the aero model stands still without a stall warning, and
+// on full power with the stick back from 30 m/s it takes off before the runway ends.
+TEST(Airfields, ALinedUpStartTakesOffAlongTheRunway) {
+  const Terrain t(1, fieldParams());
+  const std::vector<Airfield> fields = fieldsAround(t, 30000.0);
+  ASSERT_FALSE(fields.empty());
+  for (const Airfield& f : fields) {
+    const RunwayStart s = lineUp(f);
+    const RunwayPlace place = runwayPlace(f, s.wheels.x, s.wheels.z);
+    EXPECT_TRUE(place.paved);
+    EXPECT_NEAR(place.across, 0.0, 1e-9);
+    EXPECT_NEAR(place.along, -(0.5 * f.length - kLineUpInset), 1e-6);
+    EXPECT_NEAR(t.heightAt(s.wheels.x, s.wheels.z), f.elevation, 1e-6) << "not on the levelled ground";
+    EXPECT_NEAR(std::cos(s.headingRadians), f.along.x, 1e-12);
+    EXPECT_NEAR(std::sin(s.headingRadians), f.along.y, 1e-12);
+
+    FlightParams params;
+    params.model = FlightPreset::Aero;
+    FlightModel m(params);
+    m.setRunways([&f](double x, double z, RunwayContact& out) {
+      const RunwayPlace p = runwayPlace(f, x, z);
+      out = {f.centre, std::abs(p.across), p.paved};
+      return p.flat;
+    });
+    const GroundQuery ground = [&t](double x, double z) { return t.heightAt(x, z); };
+    m.park(s.wheels, s.headingRadians);
+    for (int i = 0; i < 120; ++i) m.step(FlightInput{}, 1.0 / 120.0, ground);
+    EXPECT_TRUE(m.state().onGround);
+    EXPECT_LT(m.state().speed, 0.01);
+    EXPECT_FALSE(m.state().stallWarning) << "the horn sounds standing on the runway";
+    double rolled = -1.0;
+    for (int i = 0; i < 120 * 60 && rolled < 0.0; ++i) {
+      FlightInput in;
+      in.lever = 1.0;
+      in.pitch = m.state().speed > 30.0 ? 0.4 : 0.0;
+      m.step(in, 1.0 / 120.0, ground);
+      if (m.state().onGround) EXPECT_FALSE(m.state().stallWarning);
+      if (!m.state().onGround) rolled = glm::dot(glm::dvec2(m.state().position.x, m.state().position.z) - f.centre, f.along);
+    }
+    EXPECT_FALSE(m.crashed()) << airfieldName(1, f);
+    EXPECT_GT(rolled, -0.5 * f.length) << "no take-off";
+    EXPECT_LT(rolled, 0.5 * f.length) << airfieldName(1, f) << ": it needed more than the runway";
   }
 }
 
