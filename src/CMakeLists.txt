@@ -116,8 +116,8 @@ add_library(skyscape_render STATIC
   render/aircraft_renderer.cpp
   render/frame.cpp
   render/imgui_renderer.cpp
-  render/map_texture.cpp
   render/lighting.cpp
+  render/map_texture.cpp
   render/runway_light_renderer.cpp
   render/scene_renderer.cpp
   render/shader_program.cpp
@@ -174,7 +174,15 @@ if(EMSCRIPTEN)
     -sFILESYSTEM=0
     -sEXIT_RUNTIME=0
     -sDISABLE_EXCEPTION_CATCHING=1
-    $<$<CONFIG:Release>:-O3>
+    # For the page's download budget: emmalloc (a quarter of dlmalloc's code), and no glue for
+    # what the program never uses (GL error tracking in JS, longjmp, errno from JS calls).
+    -sMALLOC=emmalloc
+    -sGL_TRACK_ERRORS=0
+    -sSUPPORT_LONGJMP=0
+    -sSUPPORT_ERRNO=0
+    # Binaryen's link-time pass for size (the code is compiled with -O3): 6 kB gzipped off, and
+    # the WebAssembly benchmark's tiles no slower (docs/performance.md#the-page).
+    $<$<CONFIG:Release>:-Os>
     --closure=0)
   set(SKYSCAPE_DIST ${CMAKE_BINARY_DIR}/dist CACHE PATH "Where the page is assembled")
   if(SKYSCAPE_WEB_THREADS)

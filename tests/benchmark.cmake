@@ -10,6 +10,10 @@ target_link_libraries(skyscape_reference PUBLIC skyscape_core)
 
 add_executable(skyscape-bench ${SKYSCAPE_TESTS_DIR}/bench/bench_terrain.cpp)
 target_link_libraries(skyscape-bench PRIVATE skyscape_core skyscape_reference)
+if(EMSCRIPTEN)
+  # Binaryen's link-time pass for size, as the page is linked (src/CMakeLists.txt).
+  target_link_options(skyscape-bench PRIVATE $<$<CONFIG:Release>:-Os>)
+endif()
 if(EMSCRIPTEN AND SKYSCAPE_WEB_THREADS)
   # Worker threads as the threaded page has them: a pool of its workers' count, made at start.
   target_link_options(skyscape-bench PRIVATE -sENVIRONMENT=node,worker -sPTHREAD_POOL_SIZE=${SKYSCAPE_WEB_WORKERS}

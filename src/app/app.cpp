@@ -113,6 +113,19 @@ void App::newWorld() {
   sim_.setFlightModel(settings_.flight, settings_.assist);
   map_.newWorld();
   startRunway_.clear();
+  if (!settings_.startPosition && settings_.runwayStart) {
+    // The airfield nearest the origin, within a cell or so of it.
+    std::vector<Airfield> fields;
+    const double reach = airfield::kCell;
+    terrain_->terrain().airfieldsNear(-reach, -reach, reach, reach, fields);
+    const auto nearest = std::min_element(fields.begin(), fields.end(), [](const Airfield& a, const Airfield& b) {
+      return glm::length(a.centre) < glm::length(b.centre);
+    });
+    if (nearest != fields.end()) {
+      lineUpOn({airfieldName(settings_.seed, *nearest) + " " + nearest->runwayName(), *nearest});
+      return;
+    }
+  }
   const glm::dvec3 start = settings_.startPosition ? *settings_.startPosition : defaultStart(terrain_->terrain(), heading);
   sim_.start(start, heading, !settings_.startPosition);
 }

@@ -24,7 +24,7 @@ void FlightMap::record(double simTime, const glm::dvec3& position) {
   if (trackTime_ >= 0.0 && simTime < trackTime_ + kEvery) return;
   trackTime_ = simTime;
   track_.emplace_back(position.x, position.z);
-  if (track_.size() > kPoints) track_.pop_front();
+  if (track_.size() > kPoints) track_.erase(track_.begin());  // once a second: cheaper than a deque's code in the page
 }
 
 void FlightMap::update(const Terrain& terrain, std::uint32_t seed, const glm::dvec2& plane) {
@@ -45,7 +45,7 @@ void FlightMap::update(const Terrain& terrain, std::uint32_t seed, const glm::dv
 void FlightMap::draw(unsigned picture, const glm::dvec2& plane, double headingRadians, float uiScale, float topRightInset) {
   shown_ = MapShown{};
   if (!open_) return;
-  const MapScene scene{picture, map_.shown(), map_.drawing(), kMapSpans[span_], fields_, plane, headingRadians, &track_, topRightInset};
+  const MapScene scene{picture, map_.shown(), map_.drawing(), kMapSpans[span_], &fields_, plane, headingRadians, &track_, topRightInset};
   asked_ = drawMap(scene, uiScale, shown_);
 }
 

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <string>
 #include <utility>
@@ -51,7 +50,7 @@ class FlightMap {
   int span_ = kDefaultMapSpan;  // index in kMapSpans
   WorldMap map_;
   std::vector<std::pair<std::string, Airfield>> fields_;  // on the picture shown
-  std::deque<glm::dvec2> track_;
+  std::vector<glm::dvec2> track_;
   double trackTime_ = -1.0;  // the simulated second of the track's last point
   MapShown shown_;           // where the last window drew the airfields
   MapActions asked_;         // what it asked for

@@ -68,7 +68,7 @@ bool sliderSetting(const char* label, Settings& settings, double Settings::*fiel
 namespace {
 
 // Crashed, paused, stalled: shown in every layout, hidden included.
-void warnings(const FrameReport& r) {
+void warnings(const FrameReport& r, bool compact = false) {
   if (r.crashed) {
     const char* into = r.crashCause == "tree"      ? " INTO A TREE"
                        : r.crashCause == "sea"     ? " INTO THE SEA"
@@ -77,7 +77,10 @@ void warnings(const FrameReport& r) {
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED%s - respawning (R)", into);
   }
   if (r.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
-  if (r.onGround) ImGui::TextColored(ImVec4(0.5f, 1.0f, 0.5f, 1.0f), "ON THE GROUND - B brakes, A / D steer, W to take off");
+  if (r.onGround) {
+    ImGui::TextColored(ImVec4(0.5f, 1.0f, 0.5f, 1.0f), compact ? "ON THE GROUND - throttle up to take off"
+                                                               : "ON THE GROUND - B brakes, A / D steer, W to take off");
+  }
   if (r.stalled) {
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "STALL - lower the nose");
   } else if (r.stallWarning) {
@@ -144,14 +147,21 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
                                                                  std::max(io.DisplaySize.y - 2.0f * margin, 60.0f * uiScale)));
   ImGui::SetNextWindowBgAlpha(compact ? 0.45f : 0.6f);
   ImGui::Begin("Skyscape", nullptr, ImGuiWindowFlags_AlwaysAutoResize | (compact ? ImGuiWindowFlags_NoTitleBar : 0));
-  warnings(r);
+  // The compact panel's lines wrap (a phone's is narrow).
+  if (compact) ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 190.0f * uiScale);
+  warnings(r, compact);
+  if (compact) ImGui::PopTextWrapPos();
   if (compact) {
     ImGui::Text("%.0f m/s  %.0f m  hdg %.0f", r.speed, r.position.y, r.headingDeg);
     ImGui::Text("vs %+.1f  thr %.0f%%%s  %.0f fps", r.verticalSpeed, r.throttle * 100.0, r.boost ? " BOOST" : "", r.recent.fps);
   } else {
     fullReadout(r, uiScale);
   }
-  if (!r.message.empty()) ImGui::TextUnformatted(r.message.c_str());
+  if (!r.message.empty()) {
+    if (compact) ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 190.0f * uiScale);
+    ImGui::TextUnformatted(r.message.c_str());
+    if (compact) ImGui::PopTextWrapPos();
+  }
   // Hints wrap in the compact panel (a phone's is narrow).
   const auto hint = [&](const char* text) {
     ImGui::PushStyleColor(ImGuiCol_Text, kHintColour);

@@ -84,8 +84,9 @@ MapActions drawMap(const MapScene& scene, float uiScale, MapShown& shown) {
 
   const float reach = 14.0f * uiScale;  // how near the pointer picks an airfield
   const ImVec2 mouse = io.MousePos;
-  for (std::size_t i = 0; scene.picture != 0 && i < scene.fields.size(); ++i) {
-    const auto& [name, field] = scene.fields[i];
+  const std::vector<std::pair<std::string, Airfield>>& fields = *scene.fields;
+  for (std::size_t i = 0; scene.picture != 0 && i < fields.size(); ++i) {
+    const auto& [name, field] = fields[i];
     const glm::dvec2 c = screen(field.centre);
     // The runway to scale, but never shorter than a mark can be seen.
     const double half = std::max(0.5 * field.length / metresPerPoint, 5.0 * uiScale);
@@ -134,7 +135,7 @@ MapActions drawMap(const MapScene& scene, float uiScale, MapShown& shown) {
   ImGui::Text("%.0f km%s", scene.span / 1000.0, scene.drawing ? ", drawing..." : "");
   // The hint wraps at the picture's width, so the window is as wide as the picture.
   ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + side);
-  ImGui::TextDisabled(scene.fields.empty() ? "No airfields here." : "Click an airfield to start there.");
+  ImGui::TextDisabled(fields.empty() ? "No airfields here." : "Click an airfield to start there.");
   ImGui::PopTextWrapPos();
   ImGui::End();
   return actions;

@@ -4,7 +4,6 @@
 // the - / + buttons zoom. Drawn with ImGui over the view, as the HUD is.
 #pragma once
 
-#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,10 +25,10 @@ struct MapScene {
   MapView view;          // what it shows
   bool drawing = false;  // a newer picture is on its way
   double span = 0.0;     // metres across asked for
-  std::vector<std::pair<std::string, Airfield>> fields;  // "Lindunis 18/36" and the airfield
+  const std::vector<std::pair<std::string, Airfield>>* fields = nullptr;  // "Lindunis 18/36" and the airfield
   glm::dvec2 plane{0.0};
   double headingRadians = 0.0;                 // the flight model's: 0 along +x, pi/2 along +z
-  const std::deque<glm::dvec2>* track = nullptr;  // where the plane has been, oldest first
+  const std::vector<glm::dvec2>* track = nullptr;  // where the plane has been, oldest first
   float topRightInset = 0.0f;  // interface units kept clear at the top right (the page's buttons)
 };
 

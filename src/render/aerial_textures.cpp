@@ -1,20 +1,8 @@
 #include "render/aerial_textures.h"
 
+#include "render/texture_sampling.h"  // the tables' edges are the first and last texels' centres
+
 namespace sky {
-
-namespace {
-
-// Linear filtering, clamped: the tables' edges are the first and last texels' centres.
-void setFiltering(GLenum target) {
-  glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(target, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-  glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
-}
-
-}  // namespace
 
 AerialTextures::~AerialTextures() { release(); }
 
@@ -28,10 +16,10 @@ void AerialTextures::init() {
   release();
   glGenTextures(1, &inscatter_);
   glBindTexture(GL_TEXTURE_3D, inscatter_);
-  setFiltering(GL_TEXTURE_3D);
+  sampleLinearClamped(GL_TEXTURE_3D);
   glGenTextures(1, &transmittance_);
   glBindTexture(GL_TEXTURE_2D, transmittance_);
-  setFiltering(GL_TEXTURE_2D);
+  sampleLinearClamped(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, 0);
   glBindTexture(GL_TEXTURE_3D, 0);
   if (!inscatterTexels_.empty()) upload();

@@ -1,5 +1,7 @@
 #include "render/map_texture.h"
 
+#include "render/texture_sampling.h"
+
 namespace sky {
 
 GLuint MapTexture::of(const WorldMap& map) {
@@ -8,10 +10,7 @@ GLuint MapTexture::of(const WorldMap& map) {
   if (texture_ == 0) {
     glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D, texture_);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    sampleLinearClamped(GL_TEXTURE_2D);
   } else {
     glBindTexture(GL_TEXTURE_2D, texture_);
   }

@@ -5,6 +5,8 @@
 
 #include <glm/matrix.hpp>  // inverse
 
+#include "render/texture_sampling.h"
+
 namespace sky {
 
 namespace {
@@ -38,11 +40,7 @@ bool SkyRenderer::init(const std::string& shaderDir, std::string& error) {
 
   glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_CUBE_MAP, texture_);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  sampleLinearClamped(GL_TEXTURE_CUBE_MAP);
 #if SKY_GL_NEEDS_SEAMLESS_CUBEMAP_ENABLE
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 #endif

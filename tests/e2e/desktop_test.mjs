@@ -700,7 +700,9 @@ test('hud-layout: the HUD is compact on a small view, H cycles it and the choice
   const settings = path.join(t.out, 'hud-settings.ini');
   fs.rmSync(settings, { force: true });
   const run = async (name, width, height, script) => {
-    const args = ['--width', String(width), '--height', String(height), '--msaa', 'off', '--settings', settings, '--dt', String(1 / 30)];
+    // In flight: on the runway an "on the ground" line and the start's message head the panel.
+    const args = ['--width', String(width), '--height', String(height), '--msaa', 'off', '--settings', settings, '--dt', String(1 / 30),
+      '--runway-start', 'off'];
     if (script) {
       const file = path.join(t.out, `${name}.txt`);
       fs.writeFileSync(file, script);
@@ -970,6 +972,33 @@ test('runway-lights: a runway\'s lights show from 10 km at night, none by day or
   assert.equal(off.s.runwayLights, 0);
   assert.equal(day.s.runwayLights, 0, 'runway lights drawn at noon');
   assert.equal(day.s.airfield, 'Lindunis 18/36');
+});
+
+// --runway-start on (docs/airfields.md#the-map): with no --pos the flight starts standing on the
+// runway of the airfield nearest the origin, Lindunis's 18, lined up 30 m past its threshold;
+// the lever forward rolls it down the runway. --pos still says where a flight starts.
+test('runway-start: --runway-start on starts standing on Lindunis\'s runway 18, and the throttle rolls it along', async (t) => {
+  const script = path.join(t.out, 'roll.txt');
+  fs.writeFileSync(script, '0 press W\n2 release W\n');
+  const stood = await runFrames(t, 'runway-start', [...SMALL, '--runway-start', 'on', '--dt', '0.1'], 5);
+  const rolled = await runFrames(t, 'runway-roll', [...SMALL, '--runway-start', 'on', '--dt', '0.1', '--script', script], 100);
+  const air = await runFrames(t, 'runway-start-pos', [...SMALL, '--runway-start', 'on', '--pos', overLand(300).join(','), '--dt', '0.1'], 5);
+  // Lindunis's runway, 1800 m, heads 179 degrees (south: +z): its threshold 870 m north of its middle.
+  const threshold = [LINDUNIS.x - 0.0175 * 870, LINDUNIS.z - 0.9998 * 870];
+  t.note(`stood at ${stood.position.map((v) => v.toFixed(1))} on ${stood.startRunway}, heading ${stood.headingDeg.toFixed(1)}, ` +
+    `${stood.speed.toFixed(2)} m/s; 10 s later ${rolled.speed.toFixed(1)} m/s at ${rolled.position.map((v) => v.toFixed(0))}; ` +
+    `with --pos at ${air.position.map((v) => v.toFixed(0))} "${air.startRunway}"`);
+  assert.equal(stood.startRunway, 'Lindunis 18/36');
+  assert.equal(stood.onGround, true);
+  assert.ok(stood.speed < 0.1, 'not standing');
+  assert.ok(Math.hypot(stood.position[0] - threshold[0], stood.position[2] - threshold[1]) < 2, 'not at the threshold');
+  assert.ok(Math.abs(stood.position[1] - 1.2 - LINDUNIS.elevation) < 0.1, 'not on the runway\'s level');
+  assert.ok(Math.abs(stood.headingDeg - 89) < 0.6, `heading ${stood.headingDeg}, not along the runway`);
+  assert.equal(rolled.crashed, false);
+  assert.ok(rolled.speed > 8, 'the throttle did not roll it');
+  assert.ok(rolled.position[2] - stood.position[2] > 40 && Math.abs(rolled.position[0] - threshold[0]) < 5, 'it did not roll down the runway');
+  assert.equal(air.startRunway, '', '--pos did not win');
+  assert.ok(Math.abs(air.position[1] - 300) < 10, 'not where --pos says');
 });
 
 // The map (N; docs/airfields.md#the-map): from over the coast the map shows the world about the

@@ -30,6 +30,9 @@ const NEAR = 'view=512';
 // Tests that judge motion fix the simulated time per frame, so that a slow frame (a busy
 // machine) simulates no more than a quick one: the same flight, only slower to watch.
 const FIXED_DT = 'dt=0.04';
+// The tests that click the HUD's rows at fixed pixels start in the air (the default start stands
+// on a runway, where an "ON THE GROUND" line heads the HUD and moves the rows below it).
+const IN_FLIGHT = 'runway-start=off';
 // The default world (continents, seed 1) has sea around the origin; the tests that need ground
 // fly from here (the land nearest the origin), on a plain that rises gently towards heading 200
 // (as in the desktop tests).
@@ -454,7 +457,8 @@ test('touch: on a touch screen a stick steers pitch and roll and a slider sets t
   const { page, errors } = await t.open({
     options: { viewport: { width: 640, height: 400 }, hasTouch: true, isMobile: true },
   });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  // In the air: on the runway the stick has no air to steer with.
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
   await expectRunning(page, timeoutMs);
   await page.locator('#stick').waitFor({ state: 'visible', timeout: timeoutMs });
   assert.ok(await isVisible(page, '#throttle'), 'no throttle slider');
@@ -784,7 +788,7 @@ test('map: N shows the map with its airfields, the wheel zooms, a click on one l
 // is ImGui's fixed one at devicePixelRatio 1: the header and the slider are where they are.
 test('panel-saved: a value dragged in the settings panel is saved and back after a reload', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
   await expectRunning(page, timeoutMs);
   const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
   await frame(2);
@@ -859,7 +863,7 @@ test('link-box-keys: keys typed into the link box stay out of the game', async (
 // devicePixelRatio 1, as in test panel-saved: the "Settings" header at y 231, the seed field below it.
 test('seed-field-keys: keys typed into the HUD\'s seed field stay out of the game', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
   await expectRunning(page, timeoutMs);
   const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
   await frame(2);
@@ -1242,7 +1246,7 @@ test('sound: the first click starts the sound, M and the speaker button mute it,
 // the page draws the fog.
 test('air-checkbox: the HUD\'s air checkbox switches to the fog, and the choice is kept after a reload', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
   await expectRunning(page, timeoutMs);
   const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
   await frame(2);
@@ -1271,7 +1275,7 @@ const AIR_CHECKBOX = { x: 27, y: 546 };  // its box, below "Ground detail" (the 
 // page and the program whole, NULs and all.
 test('saved-nul: a saved line beginning with a NUL is warned of and kept through a save', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
   await expectRunning(page, timeoutMs);
   await page.evaluate(() => localStorage.setItem('skyscape.settings', '\u0000note\ntime=9\n'));
   await page.reload();

@@ -93,6 +93,8 @@ const std::vector<Option>& options() {
       {"shader-dir", "DIR", "load shaders from DIR instead of the built-in copies", &Settings::shaderDir, 0, 0, kDesktopOnly},
       {"pos", "X,Y,Z", "start position in metres", &Settings::startPosition, 0, kMaxCoordinate},
       {"heading", "DEG", "start heading in degrees (0 = east, 90 = south)", &Settings::headingDegrees, -360, 360},
+      {"runway-start", "on|off", "without --pos: start lined up on the runway of the airfield nearest the origin (as the map's click does); off: in the air",
+       &Settings::runwayStart},
       {"time", "HOURS", "time of day (the sun sets at 18, the dusk lasts to 19:40)", &Settings::timeOfDay, 0, 24, kPersisted},
       {"moon", "DAYS", "the moon's age: days since the new moon (7.4 a half moon, 14.8 full)", &Settings::moonAge, 0, 29.5,
        kPersisted},

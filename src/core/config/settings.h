@@ -51,6 +51,7 @@ struct Settings {
   std::string shaderDir;             // read shaders from here instead of the embedded copies
   std::optional<glm::dvec3> startPosition;  // metres; default: above the terrain at the origin
   double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)
+  bool runwayStart = true;           // without startPosition: standing on the runway nearest the origin (airfields)
   double timeOfDay = 15.5;           // hours, 0-24
   double moonAge = kDefaultMoonAge;  // days since the new moon (core/sky/night.h)
   double viewDistance = 30000.0;     // metres of terrain around the viewer (core/terrain/view_range.h)
