@@ -122,7 +122,7 @@ void App::newWorld() {
       return glm::length(a.centre) < glm::length(b.centre);
     });
     if (nearest != fields.end()) {
-      lineUpOn({airfieldName(settings_.seed, *nearest) + " " + nearest->runwayName(), *nearest});
+      lineUpOn({runwayLabel(settings_.seed, *nearest), *nearest});
       return;
     }
   }
@@ -261,7 +261,7 @@ std::string App::runwayName(const glm::dvec2& centre) const {
   std::vector<Airfield> fields;
   terrain_->terrain().airfieldsNear(centre.x, centre.y, centre.x, centre.y, fields);
   for (const Airfield& f : fields) {
-    if (f.centre == centre) return airfieldName(settings_.seed, f) + " " + f.runwayName();
+    if (f.centre == centre) return runwayLabel(settings_.seed, f);
   }
   return "";
 }

@@ -39,7 +39,7 @@ void FlightMap::update(const Terrain& terrain, std::uint32_t seed, const glm::dv
   const MapView& v = map_.shown();
   std::vector<Airfield> fields;
   terrain.airfieldsNear(v.centre.x - v.span / 2, v.centre.y - v.span / 2, v.centre.x + v.span / 2, v.centre.y + v.span / 2, fields);
-  for (const Airfield& f : fields) fields_.emplace_back(airfieldName(seed, f) + " " + f.runwayName(), f);
+  for (const Airfield& f : fields) fields_.emplace_back(runwayLabel(seed, f), f);
 }
 
 void FlightMap::draw(unsigned picture, const glm::dvec2& plane, double headingRadians, float uiScale, float topRightInset) {

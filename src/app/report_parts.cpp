@@ -70,7 +70,7 @@ void reportAirfield(FrameReport& r, const std::vector<Airfield>& near, std::uint
   }
   if (!nearest) return;
   const glm::dvec2 to = nearest->centre - plane;
-  r.airfield = airfieldName(seed, *nearest) + " " + nearest->runwayName();
+  r.airfield = runwayLabel(seed, *nearest);
   r.airfieldDistance = glm::length(to);
   // Compass: north is -z, east +x.
   r.airfieldBearingDeg = std::fmod(std::atan2(to.x, -to.y) * kDegreesPerRadian + 360.0, 360.0);

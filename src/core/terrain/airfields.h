@@ -69,6 +69,8 @@ RunwayStart lineUp(const Airfield& field);
 
 // The airfield's name (a place name made of two or three syllables from the seed and its cell).
 std::string airfieldName(std::uint32_t seed, const Airfield& field);
+// Its name and runway, as the HUD, the map and the stats write them: "Lindunis 18/36".
+inline std::string runwayLabel(std::uint32_t seed, const Airfield& field) { return airfieldName(seed, field) + " " + field.runwayName(); }
 
 // How much of the airfield's flat there is at (x, z): 1 on the runway and its shoulders, falling
 // smoothly to 0 kBlend beyond, with its gradient (per metre).
