@@ -1,6 +1,6 @@
 // The forests' far trees' cards (tree_card.vert): the outline cut, and a rounded normal that
 // takes between the corners' shaded and sunlit colours by how it faces the sun, darker towards
-// the foot; the trunk in the bark's share of that. They dissolve in from the meshes and away at
+// the foot; the trunk in the bark's share of that; then the air to the corner over it. They dissolve in from the meshes and away at
 // the bands' end by tree.frag's dither.
 in vec2 vCard;
 flat in vec2 vFace;
@@ -8,6 +8,10 @@ flat in float vKind;
 flat in vec2 vDrawn;
 in vec3 vShaded;
 in vec3 vSunlit;
+in vec3 vThrough;
+in vec3 vInscatter;
+in vec3 vSky;
+in float vEdge;
 flat in vec3 vBark;
 
 out vec4 fragColour;
@@ -39,7 +43,7 @@ void main() {
   vec3 face = vec3(vFace.x, 0.0, vFace.y), across = vec3(vFace.y, 0.0, -vFace.x);
   float r2 = min(dot(around, around), 1.0);
   vec3 n = normalize(across * around.x + vec3(0.0, 0.35 + 0.5 * around.y, 0.0) + face * sqrt(1.0 - r2));
-  vec3 seen = mix(vShaded, vSunlit, max(dot(n, normalize(uSunDirection)), 0.0));
-  seen *= trunk ? vBark : vec3(0.75 + 0.25 * v);
-  fragColour = vec4(seen, 1.0);  // depth: per vertex
+  vec3 lit = mix(vShaded, vSunlit, max(dot(n, normalize(uSunDirection)), 0.0));
+  lit *= trunk ? vBark : vec3(0.75 + 0.25 * v);
+  fragColour = vec4(seenThrough(lit, Air(vThrough, vInscatter, vSky, vEdge)), 1.0);  // depth: per vertex
 }

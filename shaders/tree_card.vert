@@ -1,8 +1,9 @@
 // The forests' far trees (render/tree_renderer.h): one upright card a tree, turned to face the
 // eye, whose outline tree_card.frag cuts; the instances are tree.vert's. From 350 m on a tree is
-// a few pixels tall, so its shadow and its air are taken here, once a corner, giving the colours
-// of its foliage facing away from the sun and facing it, seen through the air; the fragments
-// take between the two by the rounded normal the outline gives.
+// a few pixels tall, so its shadow and its air are taken here, once a corner: the colours of its
+// foliage facing away from the sun and facing it, and the air to it; the fragments take between
+// the two by the rounded normal the outline gives, shade the foot and the trunk, and only then
+// look through the air (shading what the air scattered in would tint the haze itself).
 layout(location = 0) in vec3 aPosition;  // the card: x in [-1, 1], y in [0, 1]
 layout(location = 3) in vec4 aTree;      // foot minus camera (metres, computed in double), height
 // Crown radius, yaw (radians), tint 0..1, and the kind (0 conifer, 1 broadleaf) plus half the
@@ -16,8 +17,12 @@ out vec2 vCard;   // across (-1..1) and up (0..1) the card
 flat out vec2 vFace;    // the card's normal (horizontal, towards the eye), x and z
 flat out float vKind;
 flat out vec2 vDrawn;   // the dither's thresholds [x, y) at which the card is drawn
-out vec3 vShaded;  // the foliage facing away from the sun, and facing it (in the shadow found here)
+out vec3 vShaded;  // the foliage facing away from the sun, and facing it (in the shadow found here), lit
 out vec3 vSunlit;
+out vec3 vThrough;    // the air to the corner: lit_surface.glsl's Air
+out vec3 vInscatter;
+out vec3 vSky;
+out float vEdge;
 flat out vec3 vBark;  // the trunk's colour over the foliage's (before the tint), for the fragments
 
 const vec3 kBark = vec3(0.30, 0.22, 0.15);
@@ -53,6 +58,10 @@ void main() {
     sun = mix(1.0, texture(uShadowMap, vec4(m.xy, float(cascade), m.z)), weight);
   }
   Air air = airTo(relative);
-  vShaded = seenThrough(albedo * uAmbient, air);
-  vSunlit = seenThrough(albedo * (uAmbient + sun * uSunColour), air);
+  vThrough = air.through;
+  vInscatter = air.inscatter;
+  vSky = air.sky;
+  vEdge = air.edge;
+  vShaded = albedo * uAmbient;
+  vSunlit = albedo * (uAmbient + sun * uSunColour);
 }
