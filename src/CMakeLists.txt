@@ -21,6 +21,7 @@ add_library(skyscape_core STATIC
   core/math/noise.cpp
   core/report/frame_report.cpp
   core/report/heap.cpp
+  core/report/landing_records.cpp
   core/report/stats.cpp
   core/sim/simulation.cpp
   core/sky/air_tables.cpp
@@ -30,6 +31,7 @@ add_library(skyscape_core STATIC
   core/sky/sky_cubemap.cpp
   core/sky/sky_model.cpp
   core/terrain/airfields.cpp
+  core/terrain/approach.cpp
   core/terrain/classic_kernel.cpp
   core/terrain/classic_kernel_scalar.cpp
   core/terrain/continents.cpp
@@ -160,15 +162,27 @@ add_executable(skyscape
   app/streaming_watch.cpp
   app/report_parts.cpp
   app/settings_keeper.cpp
-  app/shadow_pass.cpp)
+  app/shadow_pass.cpp
+  app/landing_log.cpp
+  app/start_panel.cpp)
 target_link_libraries(skyscape PRIVATE skyscape_platform skyscape_render skyscape_imgui skyscape_core)
+if(EMSCRIPTEN)
+  # For the page's download budget, as ImGui's: the app's wiring, its HUD and windows, and the
+  # core's settings, input and reports run once a frame or once a run, not once a vertex or a
+  # sample: built for size (the terrain, the sky and the flight stay -O3).
+  target_compile_options(skyscape PRIVATE $<$<CONFIG:Release>:-Os>)
+  set_source_files_properties(core/config/settings.cpp core/input/bindings.cpp core/input/input_script.cpp
+                              core/report/frame_report.cpp core/report/stats.cpp core/report/landing_records.cpp
+                              core/io/quote.cpp core/io/number_text.cpp
+                              PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-Os>)
+endif()
 
 if(EMSCRIPTEN)
   target_link_options(skyscape PRIVATE
     -sALLOW_MEMORY_GROWTH=1
     -sINITIAL_MEMORY=64MB
     $<IF:$<BOOL:${SKYSCAPE_WEB_THREADS}>,-sENVIRONMENT=web$<COMMA>worker,-sENVIRONMENT=web>
-    -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_skyscape_stats_json,_skyscape_set_touch,_skyscape_set_keyboard,_skyscape_cycle_hud,_skyscape_toggle_mute,_skyscape_run_script
+    -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_skyscape_stats_json,_skyscape_set_touch,_skyscape_set_keyboard,_skyscape_cycle_hud,_skyscape_toggle_mute,_skyscape_set_brakes,_skyscape_run_script
     -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8,abort
     -sDYNAMIC_EXECUTION=0  # no eval: the page's Content-Security-Policy forbids it
     -sFILESYSTEM=0

@@ -24,6 +24,7 @@ add_executable(skyscape_unit_tests
   unit/math/test_jet.cpp
   unit/math/test_noise.cpp
   unit/report/test_heap.cpp
+  unit/report/test_landing_records.cpp
   unit/report/test_stats.cpp
   unit/sim/test_simulation.cpp
   unit/sky/test_atmosphere.cpp
@@ -45,7 +46,8 @@ add_executable(skyscape_unit_tests
   unit/terrain/test_tiles.cpp
   unit/terrain/test_tree_mesh.cpp
   unit/terrain/test_view_range.cpp
-  unit/terrain/test_world_map.cpp)
+  unit/terrain/test_world_map.cpp
+  unit/terrain/test_approach.cpp)
 target_link_libraries(skyscape_unit_tests PRIVATE skyscape_core skyscape_reference GTest::gtest_main)
 if(EMSCRIPTEN)
   target_link_options(skyscape_unit_tests PRIVATE -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1)

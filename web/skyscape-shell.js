@@ -10,8 +10,9 @@
 //   _skyscape_stats_json()        exported; returns a pointer to a UTF-8 JSON string
 //   _skyscape_set_touch(x, y, throttle, active)   exported; the touch controls act as a gamepad
 //   _skyscape_set_keyboard(toTheApp)  exported; 0 while a text field of the page has focus
-//   _skyscape_cycle_hud()         exported; the HUD button: as the H key (full, compact, hidden)
+//   _skyscape_cycle_hud()         exported; the HUD button: as the H key (pilot, full, compact, hidden)
 //   _skyscape_toggle_mute()       exported; the speaker button: as the M key
+//   _skyscape_set_brakes(held)    exported; the touch brake button: the B key held (1) or let go (0)
 // The program pauses itself while the WebGL context is lost and rebuilds its GL objects when
 // the browser restores it; this page only says what is going on meanwhile.
 // URL parameters become program arguments: ?seed=42&demo -> ['--seed', '42', '--demo'].
@@ -54,6 +55,7 @@
     touchControls: byId('touch-controls'),
     stick: byId('stick'),
     throttle: byId('throttle'),
+    brakes: byId('brakes'),
   };
 
   // The page's state, also on <body data-state> for styling and tests:
@@ -630,6 +632,16 @@
     showThrottle(touch.throttle);
     sendTouch();
   }, () => {});
+
+  // The wheel brakes (B), held while pressed: on the ground after a landing, or before take-off.
+  let braking = false;
+  const brake = (held) => {
+    if (held === braking || state !== 'running' || typeof Module._skyscape_set_brakes !== 'function') return;
+    braking = held;
+    ui.brakes.classList.toggle('held', held);
+    Module._skyscape_set_brakes(held ? 1 : 0);
+  };
+  followPointer(ui.brakes, () => brake(true), () => brake(false));
 
   window.addEventListener('touchstart', showTouchControls, { once: true, passive: true });
   window.addEventListener('pointerdown', (event) => {

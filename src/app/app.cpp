@@ -43,7 +43,11 @@ bool App::init(std::string& error) {
   hud_.topRightInset = host_.capabilities().topRightInset;
 
   sound_.open(host_, settings_);
+  landings_.open(host_, settings_.settingsPath, usesSavedSettings(settings_));
   newWorld();
+  if (showsStartPanel(settings_)) {
+    start_.show(startRunway_, settings_.flight == FlightPreset::Aero, settings_.seed, sim_.flight().params().rotateSpeed);
+  }
   if (!scene_.init(terrainParams_, settings_.shaderDir, error)) return false;
   applyViewRange();  // the fog, now that the scene exists
   applyTimeOfDay();
@@ -130,6 +134,13 @@ void App::newWorld() {
   sim_.start(start, heading, !settings_.startPosition);
 }
 
+void App::applyStart(StartChoice choice) {
+  if (choice == StartChoice::None) return;
+  start_.dismiss();
+  if (choice == StartChoice::PickPlace && !map_.open()) toggleMap();
+  hud_.openSettings = choice == StartChoice::Settings;
+}
+
 void App::toggleMap() {
   map_.toggle();
   if (map_.open()) window_.setMouseCaptured(false);  // the pointer picks the airfields
@@ -148,7 +159,9 @@ void App::lineUpOn(const MapPick& pick) {
   char number[8];
   std::snprintf(number, sizeof number, "%02d", pick.field.lowNumber());  // the end it leaves from
   const std::string runway = airfieldName(settings_.seed, pick.field) + " runway " + number;
-  say(settings_.flight == FlightPreset::Aero ? "Lined up on " + runway + ": full throttle (W), pull up (Down) at 30 m/s"
+  char rotate[48];
+  std::snprintf(rotate, sizeof rotate, ": full throttle (W), pull up (Down) at %.0f m/s", sim_.flight().params().rotateSpeed);
+  say(settings_.flight == FlightPreset::Aero ? "Lined up on " + runway + rotate
                                               : "Over " + runway + " (the arcade model has no wheels)");
 }
 
@@ -227,11 +240,14 @@ void App::handleEvents() {
     switch (e.type) {
       case InputEvent::Type::KeyDown:
         if (imguiKeyboard && !window_.mouseCaptured()) break;
+        start_.dismiss();  // and the key does what it does
         act(sim_.press(e.key, InputSource::Person));
         break;
       case InputEvent::Type::KeyUp: sim_.release(e.key, InputSource::Person); break;
       case InputEvent::Type::MouseButtonDown:
-        if (e.button == 0 && !imguiMouse && !window_.mouseCaptured()) window_.setMouseCaptured(true);
+        if (imguiMouse) break;  // the HUD's, the map's or the start panel's buttons
+        start_.clickedView();
+        if (e.button == 0 && !window_.mouseCaptured()) window_.setMouseCaptured(true);
         break;
       case InputEvent::Type::Hidden:  // and its keys are let go
         hidden_ = true;
@@ -255,47 +271,6 @@ void App::say(std::string message) {
 void App::close() {
   if (std::exchange(pendingHud_, HudActions{}).settingsChanged) saveSettings();  // an edit in the last frame
   if (!sound_.finish(host_)) exitCode_ = 1;
-}
-
-std::string App::runwayName(const glm::dvec2& centre) const {
-  std::vector<Airfield> fields;
-  terrain_->terrain().airfieldsNear(centre.x, centre.y, centre.x, centre.y, fields);
-  for (const Airfield& f : fields) {
-    if (f.centre == centre) return runwayLabel(settings_.seed, f);
-  }
-  return "";
-}
-
-void App::noteTouchdown() {
-  const FlightState& s = sim_.flight().state();
-  const Touchdown& t = s.touchdown;
-  if (s.touchdowns < toldTouchdowns_) {  // a new flight (a new world, a start elsewhere): nothing told yet
-    toldTouchdowns_ = 0;
-    touchdownAt_.clear();
-  }
-  if (s.touchdowns == toldTouchdowns_) return;
-  toldTouchdowns_ = s.touchdowns;
-  touchdownAt_ = t.onRunway ? runwayName(t.runway) : "";
-  if (!t.onRunway) return;  // a crash off the runways: the HUD says so
-  char figures[160];
-  std::snprintf(figures, sizeof figures, "%.1f m/s, %.1f degrees, centreline %.0f m", t.sinkRate, t.bank * kDegreesPerRadian,
-                t.centreline);
-  const std::string& where = touchdownAt_;
-  if (!t.landed) {
-    const FlightParams& p = sim_.flight().params();
-    const char* why = t.sinkRate > p.maxSinkRate               ? "too hard"
-                      : t.bank > p.maxTouchdownBank             ? "banked"
-                      : t.pitch < p.minTouchdownPitch           ? "nose first"
-                      : t.pitch > p.maxTouchdownPitch           ? "tail first"
-                                                                : "too fast";
-    say("Crashed landing at " + where + " (" + why + "): " + figures);
-    return;
-  }
-  say("Landed at " + where + ": " + figures);
-  if (bestSinkRate_ < 0.0 || t.sinkRate < bestSinkRate_) {
-    bestSinkRate_ = t.sinkRate;
-    bestLanding_ = where;
-  }
 }
 
 void App::sampleHeap() {
@@ -331,9 +306,7 @@ FrameReport App::report() const {
   r.mouseCaptured = window_.mouseCaptured();
   r.cameraPosition = camera_.position;
   reportAirfield(r, airfields_, settings_.seed);
-  r.touchdownAt = touchdownAt_;
-  r.bestSinkRate = bestSinkRate_;
-  r.bestLanding = bestLanding_;
+  landings_.report(r, settings_.seed);  // after the airfield: its runway's record
   r.workers = host_.workerThreads();
   r.tiles = terrain_->liveTiles();
   r.pendingTiles = terrain_->pendingTiles();
@@ -363,7 +336,7 @@ bool App::frame() {
   if (sim_.repairs() != repairs) say("The flight's numbers went wrong: started again above the ground");
   sound_.hear(sim_, sim_.paused() || hidden_, settings_.volume);
   sampleHeap();
-  noteTouchdown();
+  if (std::string told = landings_.update(sim_.flight(), terrain_->terrain(), settings_.seed, host_); !told.empty()) say(std::move(told));
   map_.record(sim_.time(), sim_.flight().state().position);
   if (contextLost_) return true;  // paused until the browser restores the context
 
@@ -409,7 +382,9 @@ bool App::frame() {
     window_.imguiNewFrame();
     ImGui::NewFrame();
     pendingHud_ = drawHud(r, settings_, hud_, window_.uiScale());
-    map_.draw(map_.open() ? scene_.mapPicture(map_.picture()) : 0, plane, shown.yaw(), window_.uiScale(), hud_.topRightInset);
+    applyStart(start_.draw(window_.uiScale(), hud_.touchScreen, hud_.shown != HudLayout::Hidden, hud_.rect));
+    map_.draw(map_.open() ? scene_.mapPicture(map_.picture()) : 0, plane, shown.yaw(), window_.uiScale(), hud_.topRightInset,
+              hud_.rect[0] + hud_.rect[2]);
     if (cockpit) {
       drawCockpitInstruments(cockpitInstruments(camera_, sim_.flight().velocity()), r.stallWarning, window_.uiScale());
       drawCockpitPanel(panelDials(r.speed, r.position.y, r.verticalSpeed, r.headingDeg, r.pitchDeg, r.rollDeg), r,
@@ -419,6 +394,7 @@ bool App::frame() {
     scene_.drawHud();
   }
   map_.report(r, settings_.hud);  // where this frame's map drew the airfields, with the picture it says is ready
+  start_.report(r);
   if (host_.capabilities().statsExport) host_.publishStats(toJson(r));
 
   // Read from the back buffer before it is presented.

@@ -9,9 +9,11 @@
 
 #include "app/air_baker.h"
 #include "app/hud.h"
+#include "app/landing_log.h"
 #include "app/flight_map.h"
 #include "app/settings_keeper.h"
 #include "app/shadow_pass.h"
+#include "app/start_panel.h"
 #include "app/sound.h"
 #include "app/streaming_watch.h"
 #include "core/config/settings.h"
@@ -54,17 +56,14 @@ class App {
   void onContextRestored();
   FrameReport report() const;
   void sampleHeap();
-  void noteTouchdown();  // says how a touchdown went, and keeps the softest landing
-  std::string runwayName(const glm::dvec2& centre) const;  // "Lindunis 18/36" ("" for none)
-  int toldTouchdowns_ = 0;      // the flight model's touchdowns told so far
-  std::string touchdownAt_;     // the last one's runway, named once when told ("" off the runways)
-  double bestSinkRate_ = -1.0;  // m/s: the softest landing's (< 0: none yet)
-  std::string bestLanding_;     // where it was
+  LandingLog landings_;  // the touchdowns told, the softest landings kept
 
   void toggleMap();
   void lineUpOn(const MapPick& pick);  // a new flight from the airfield's runway
   FlightMap map_;            // N
   std::string startRunway_;  // the runway the flight started lined up on ("" elsewhere)
+  StartPanel start_;         // the run's first flight, when no place was asked for
+  void applyStart(StartChoice choice);
 
   Window& window_;
   Host& host_;

@@ -10,6 +10,7 @@ namespace sky {
 void FlightMap::newWorld() {
   map_.clear();
   fields_.clear();
+  fieldsRevision_ = -1;
   newFlight();
 }
 
@@ -34,18 +35,25 @@ void FlightMap::update(const Terrain& terrain, std::uint32_t seed, const glm::dv
     map_.begin(MapView{plane, span});
   }
   map_.step(terrain);
+  if (!map_.hasPicture()) {
+    fields_.clear();
+    fieldsRevision_ = -1;
+    return;
+  }
+  if (map_.revision() == fieldsRevision_) return;  // named once a picture
+  fieldsRevision_ = map_.revision();
   fields_.clear();
-  if (!map_.hasPicture()) return;
   const MapView& v = map_.shown();
   std::vector<Airfield> fields;
   terrain.airfieldsNear(v.centre.x - v.span / 2, v.centre.y - v.span / 2, v.centre.x + v.span / 2, v.centre.y + v.span / 2, fields);
   for (const Airfield& f : fields) fields_.emplace_back(runwayLabel(seed, f), f);
 }
 
-void FlightMap::draw(unsigned picture, const glm::dvec2& plane, double headingRadians, float uiScale, float topRightInset) {
+void FlightMap::draw(unsigned picture, const glm::dvec2& plane, double headingRadians, float uiScale, float topRightInset,
+                     float hudRight) {
   shown_ = MapShown{};
   if (!open_) return;
-  const MapScene scene{picture, map_.shown(), map_.drawing(), kMapSpans[span_], &fields_, plane, headingRadians, &track_, topRightInset};
+  const MapScene scene{picture, map_.shown(), map_.drawing(), kMapSpans[span_], &fields_, plane, headingRadians, &track_, topRightInset, hudRight};
   asked_ = drawMap(scene, uiScale, shown_);
 }
 

@@ -37,7 +37,7 @@ class FlightMap {
   // none, the zoom changed or the plane is a quarter of the span from its middle), its airfields.
   void update(const Terrain& terrain, std::uint32_t seed, const glm::dvec2& plane);
   // The window, in ImGui's frame; `picture` is the texture of picture().
-  void draw(unsigned picture, const glm::dvec2& plane, double headingRadians, float uiScale, float topRightInset);
+  void draw(unsigned picture, const glm::dvec2& plane, double headingRadians, float uiScale, float topRightInset, float hudRight);
   // Between frames: what the last window asked for (zoom, close); the airfield clicked, if any
   // (the map closes for it).
   std::optional<MapPick> apply();
@@ -50,6 +50,7 @@ class FlightMap {
   int span_ = kDefaultMapSpan;  // index in kMapSpans
   WorldMap map_;
   std::vector<std::pair<std::string, Airfield>> fields_;  // on the picture shown
+  int fieldsRevision_ = -1;  // the picture (WorldMap::revision) they were named for
   std::vector<glm::dvec2> track_;
   double trackTime_ = -1.0;  // the simulated second of the track's last point
   MapShown shown_;           // where the last window drew the airfields

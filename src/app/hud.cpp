@@ -29,6 +29,7 @@ namespace {
 
 // Readable against the panel's dark background (ImGui's disabled grey is too dim for a hint).
 const ImVec4 kHintColour(0.82f, 0.86f, 0.92f, 1.0f);
+const ImVec4 kGoodColour(0.5f, 1.0f, 0.5f, 1.0f);  // on the ground, on the approach's line
 
 void helpOverlay() {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -77,9 +78,15 @@ void warnings(const FrameReport& r, bool compact = false) {
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED%s - respawning (R)", into);
   }
   if (r.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
-  if (r.onGround) {
-    ImGui::TextColored(ImVec4(0.5f, 1.0f, 0.5f, 1.0f), compact ? "ON THE GROUND - throttle up to take off"
-                                                               : "ON THE GROUND - B brakes, A / D steer, W to take off");
+  if (r.onGround) {  // the take-off roll, step by step: the throttle, the speed, then the pull
+    if (r.rotateSpeed > 0.0 && r.speed >= r.rotateSpeed) {
+      ImGui::TextColored(kGoodColour, "%.0f m/s: PULL UP NOW (Down, or the stick back)", r.speed);
+    } else if (r.throttle > 0.9) {
+      ImGui::TextColored(kGoodColour, "TAKE-OFF ROLL - %.0f of %.0f m/s, then pull up", r.speed, r.rotateSpeed);
+    } else {
+      ImGui::TextColored(kGoodColour, compact ? "ON THE GROUND - full throttle to take off"
+                                        : "ON THE GROUND - W: full throttle to take off; B brakes, A / D steer");
+    }
   }
   if (r.stalled) {
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "STALL - lower the nose");
@@ -88,9 +95,46 @@ void warnings(const FrameReport& r, bool compact = false) {
   }
 }
 
+// The pilot's layout's readout: the flight's figures and the throttle's lever.
+void pilotReadout(const FrameReport& r, float uiScale) {
+  const float column = 150.0f * uiScale;
+  ImGui::Text("Speed %5.0f m/s", r.speed);
+  ImGui::SameLine(column);
+  ImGui::Text("Heading %03.0f", compassHeading(r.headingDeg));
+  ImGui::Text("Altitude %5.0f m", r.position.y);
+  ImGui::SameLine(column);
+  ImGui::Text("Climb %+5.1f m/s", r.verticalSpeed);
+  ImGui::Text("Ground %7.0f m below", r.heightAboveGround());
+  char lever[48];
+  std::snprintf(lever, sizeof lever, "Throttle %.0f%%%s", r.throttle * 100.0, r.boost ? "  BOOST" : "");
+  ImGui::ProgressBar(static_cast<float>(std::clamp(r.throttle, 0.0, 1.0)), ImVec2(2.0f * column, 0.0f), lever);
+}
+
+// Near a runway, in the air: the end to land on and how the plane stands against its approach.
+// On course and on the glide path it shows green.
+void approachHint(const FrameReport& r) {
+  if (r.approachRunway.empty() || r.onGround || r.crashed) return;
+  const double turn = r.approachTurnDeg, above = r.approachAboveGlidePath;
+  constexpr double kOnCourseDeg = 3.0, kOnPathMetres = 20.0;
+  char course[32], path[32];
+  if (std::abs(turn) < kOnCourseDeg) {
+    std::snprintf(course, sizeof course, "on course");
+  } else {
+    std::snprintf(course, sizeof course, "turn %s %.0f deg", turn > 0.0 ? "right" : "left", std::abs(turn));
+  }
+  if (std::abs(above) < kOnPathMetres) {
+    std::snprintf(path, sizeof path, "on the glide path");
+  } else {
+    std::snprintf(path, sizeof path, "%.0f m %s", std::abs(above), above > 0.0 ? "high" : "low");
+  }
+  const bool good = std::abs(turn) < kOnCourseDeg && std::abs(above) < kOnPathMetres;
+  ImGui::TextColored(good ? kGoodColour : kHintColour, "Land %s: %.1f km, %s, %s", r.approachRunway.c_str(),
+                     r.approachDistance / 1000.0, course, path);
+}
+
 // The full layout's readout: flight, position, frame times, terrain and level of detail.
 void fullReadout(const FrameReport& r, float uiScale) {
-  ImGui::Text("Airspeed %6.1f m/s   Heading %5.1f deg", r.speed, r.headingDeg);
+  ImGui::Text("Airspeed %6.1f m/s   Heading %03.0f", r.speed, compassHeading(r.headingDeg));
   ImGui::Text("Altitude %6.1f m ASL  %6.1f m AGL", r.position.y, r.heightAboveGround());
   ImGui::Text("Vertical %+6.1f m/s   Throttle %+4.0f%%%s", r.verticalSpeed, r.throttle * 100.0, r.boost ? "  BOOST" : "");
   ImGui::Text("Position %.0f, %.0f, %.0f  tile %lld, %lld", r.position.x, r.position.y, r.position.z, r.tileX, r.tileZ);
@@ -109,6 +153,12 @@ void fullReadout(const FrameReport& r, float uiScale) {
   }
 }
 
+// The run's softest landing, and the softest of every run on the nearest runway.
+void softestLanding(const FrameReport& r) {
+  if (r.bestSinkRate >= 0.0) ImGui::Text("Softest landing %.1f m/s at %s (%d landed)", r.bestSinkRate, r.bestLanding.c_str(), r.landings);
+  if (r.landingRecord >= 0.0) ImGui::Text("Your softest at %s: %.1f m/s", r.airfield.c_str(), r.landingRecord);
+}
+
 // The full layout's last lines, under the settings (so the rows above keep their places): the
 // nearest airfield, and the flight's softest landing.
 void fieldReadout(const FrameReport& r) {
@@ -116,7 +166,8 @@ void fieldReadout(const FrameReport& r) {
     ImGui::Text("Airfield %s  %.1f km, bearing %03.0f  at %.0f m", r.airfield.c_str(), r.airfieldDistance / 1000.0,
                 r.airfieldBearingDeg, r.airfieldElevation);
   }
-  if (r.bestSinkRate >= 0.0) ImGui::Text("Softest landing %.1f m/s at %s (%d landed)", r.bestSinkRate, r.bestLanding.c_str(), r.landings);
+  approachHint(r);
+  softestLanding(r);
 }
 
 }  // namespace
@@ -143,22 +194,31 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   const bool compact = layout == HudLayout::Compact;
   ImGui::SetNextWindowPos(ImVec2(margin, margin), ImGuiCond_Once);
   // Never wider than the view less the page's buttons, never taller than the view: it scrolls.
-  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(std::max(io.DisplaySize.x - 2.0f * margin - state.topRightInset * uiScale, 160.0f * uiScale),
+  const float widest = std::max(io.DisplaySize.x - 2.0f * margin - state.topRightInset * uiScale, 160.0f * uiScale);
+  // The compact panel's lines wrap (a phone's is narrow), inside the widest it may be.
+  const float wrap = std::min(190.0f * uiScale, widest - 2.0f * ImGui::GetStyle().WindowPadding.x);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(widest,
                                                                  std::max(io.DisplaySize.y - 2.0f * margin, 60.0f * uiScale)));
   ImGui::SetNextWindowBgAlpha(compact ? 0.45f : 0.6f);
   ImGui::Begin("Skyscape", nullptr, ImGuiWindowFlags_AlwaysAutoResize | (compact ? ImGuiWindowFlags_NoTitleBar : 0));
   // The compact panel's lines wrap (a phone's is narrow).
-  if (compact) ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 190.0f * uiScale);
+  if (compact) ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
   warnings(r, compact);
   if (compact) ImGui::PopTextWrapPos();
-  if (compact) {
-    ImGui::Text("%.0f m/s  %.0f m  hdg %.0f", r.speed, r.position.y, r.headingDeg);
+  if (layout == HudLayout::Pilot) {
+    pilotReadout(r, uiScale);
+    approachHint(r);
+  } else if (compact) {
+    ImGui::Text("%.0f m/s  %.0f m  hdg %03.0f", r.speed, r.position.y, compassHeading(r.headingDeg));
     ImGui::Text("vs %+.1f  thr %.0f%%%s  %.0f fps", r.verticalSpeed, r.throttle * 100.0, r.boost ? " BOOST" : "", r.recent.fps);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
+    approachHint(r);
+    ImGui::PopTextWrapPos();
   } else {
     fullReadout(r, uiScale);
   }
   if (!r.message.empty()) {
-    if (compact) ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 190.0f * uiScale);
+    if (compact) ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
     ImGui::TextUnformatted(r.message.c_str());
     if (compact) ImGui::PopTextWrapPos();
   }
@@ -166,7 +226,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   const auto hint = [&](const char* text) {
     ImGui::PushStyleColor(ImGuiCol_Text, kHintColour);
     if (compact) {
-      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 190.0f * uiScale);
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
       ImGui::TextWrapped("%s", text);
       ImGui::PopTextWrapPos();
     } else {
@@ -180,6 +240,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     hint(compact ? "Click: mouse steers. H: HUD. F1: help" : "Click the view to steer with the mouse; H for the HUD, F1 for help");
   }
 
+  if (std::exchange(state.openSettings, false)) ImGui::SetNextItemOpen(true);
   if (ImGui::CollapsingHeader("Settings")) {
     // Sliders act while dragged where that is cheap, and are saved once let go.
     const auto released = [&] { actions.settingsChanged |= ImGui::IsItemDeactivatedAfterEdit(); };
@@ -267,7 +328,8 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
     actions.settingsChanged |= ImGui::Checkbox("Airfields (continents: runways on levelled ground)", &settings.airfields);
     ImGui::TextDisabled("%s", r.renderer.c_str());
   }
-  if (!compact) fieldReadout(r);
+  if (layout == HudLayout::Full) fieldReadout(r);
+  if (layout == HudLayout::Pilot) softestLanding(r);
   actions.toggleMap = ImGui::SmallButton(state.touchScreen ? "Map" : "Map (N)");  // last: the rows above keep their places
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   state.rect[0] = at.x;

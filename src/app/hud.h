@@ -29,9 +29,10 @@ struct HudState {
   bool wireframeAvailable = true;
   bool touchScreen = false;  // hints for fingers, not the mouse
   float topRightInset = 0.0f;  // interface units kept clear at the top right (the page's buttons)
+  bool openSettings = false;   // the next frame opens the panel's settings (the start panel's button)
   // What the last frame drew (the stats report them): its layout, and the HUD window's corner
   // and size in pixels (zero when hidden).
-  HudLayout shown = HudLayout::Full;
+  HudLayout shown = HudLayout::Pilot;
   float rect[4] = {0, 0, 0, 0};
 };
 

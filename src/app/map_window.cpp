@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <imgui.h>
@@ -51,7 +52,11 @@ MapActions drawMap(const MapScene& scene, float uiScale, MapShown& shown) {
   const bool beside = fits(io.DisplaySize.x - inset, io.DisplaySize.y) >= fits(io.DisplaySize.x, io.DisplaySize.y - band);
   const ImVec2 area = beside ? ImVec2(io.DisplaySize.x - inset, io.DisplaySize.y) : ImVec2(io.DisplaySize.x, io.DisplaySize.y - band);
   const float side = std::floor(std::max(120.0f * uiScale, fits(area.x, area.y)));
-  ImGui::SetNextWindowPos(ImVec2(area.x * 0.5f, (beside ? 0.0f : band) + area.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  // Centred in its area, or right of the HUD's panel where it would cover it and there is room.
+  const float half = 0.5f * side + style.WindowPadding.x, clear = scene.hudRight + 10.0f * uiScale;
+  float x = area.x * 0.5f;
+  if (scene.hudRight > 0.0f && x - half < clear) x = std::max(x, std::min(clear + half, area.x - half));
+  ImGui::SetNextWindowPos(ImVec2(x, (beside ? 0.0f : band) + area.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.92f);
   bool open = true;
   ImGui::Begin("Map (N)###map", &open,
@@ -84,6 +89,27 @@ MapActions drawMap(const MapScene& scene, float uiScale, MapShown& shown) {
 
   const float reach = 14.0f * uiScale;  // how near the pointer picks an airfield
   const ImVec2 mouse = io.MousePos;
+  // Each name beside its runway, to the right, left, above or below where it covers no name put
+  // down before; where none is free it is left out (hovering still names the airfield).
+  std::vector<ImVec4> labels;
+  const auto labelAt = [&](const glm::dvec2& c, const char* text, ImVec2& at) {
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const float gap = reach * 0.8f, x = static_cast<float>(c.x), y = static_cast<float>(c.y);
+    const ImVec2 tries[] = {{x + gap, y - 0.5f * size.y}, {x - gap - size.x, y - 0.5f * size.y},
+                            {x - 0.5f * size.x, y - gap - size.y}, {x - 0.5f * size.x, y + gap}};
+    for (const ImVec2& t : tries) {
+      const ImVec4 box(t.x, t.y, t.x + size.x, t.y + size.y);
+      const bool free = std::none_of(labels.begin(), labels.end(), [&](const ImVec4& o) {
+        return box.x < o.z && o.x < box.z && box.y < o.w && o.y < box.w;
+      });
+      if (free) {
+        labels.push_back(box);
+        at = t;
+        return true;
+      }
+    }
+    return false;
+  };
   const std::vector<std::pair<std::string, Airfield>>& fields = *scene.fields;
   for (std::size_t i = 0; scene.picture != 0 && i < fields.size(); ++i) {
     const auto& [name, field] = fields[i];
@@ -95,8 +121,7 @@ MapActions drawMap(const MapScene& scene, float uiScale, MapShown& shown) {
     draw->AddLine(a, b, kShadow, 6.0f * uiScale);
     draw->AddLine(a, b, hovered ? kPicked : kRunway, 3.0f * uiScale);
     if (hovered) draw->AddCircle(v(c), reach, kPicked, 24, 2.0f * uiScale);
-    shadowedText(draw, ImVec2(static_cast<float>(c.x) + reach * 0.8f, static_cast<float>(c.y) - 7.0f * uiScale), hovered ? kPicked : kRunway,
-                 name.c_str());
+    if (ImVec2 at; labelAt(c, name.c_str(), at)) shadowedText(draw, at, hovered ? kPicked : kRunway, name.c_str());
     if (c.x >= corner.x && c.y >= corner.y && c.x < corner.x + side && c.y < corner.y + side) shown.fields.emplace_back(name, c);
     if (hovered) {
       ImGui::SetTooltip("Start lined up on %s (%.0f m, at %.0f m)", name.c_str(), field.length, field.elevation);
@@ -135,7 +160,7 @@ MapActions drawMap(const MapScene& scene, float uiScale, MapShown& shown) {
   ImGui::Text("%.0f km%s", scene.span / 1000.0, scene.drawing ? ", drawing..." : "");
   // The hint wraps at the picture's width, so the window is as wide as the picture.
   ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + side);
-  ImGui::TextDisabled(fields.empty() ? "No airfields here." : "Click an airfield to start there.");
+  ImGui::TextDisabled(scene.picture == 0 ? "" : fields.empty() ? "No airfields here." : "Click an airfield to start there.");
   ImGui::PopTextWrapPos();
   ImGui::End();
   return actions;

@@ -30,6 +30,7 @@ struct MapScene {
   double headingRadians = 0.0;                 // the flight model's: 0 along +x, pi/2 along +z
   const std::vector<glm::dvec2>* track = nullptr;  // where the plane has been, oldest first
   float topRightInset = 0.0f;  // interface units kept clear at the top right (the page's buttons)
+  float hudRight = 0.0f;       // pixels: the HUD panel's right edge (0: none), kept clear where there is room
 };
 
 struct MapActions {

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 
 #include <glm/geometric.hpp>
 
 #include "core/math/units.h"
+#include "core/flight/flight_instruments.h"
+#include "core/terrain/approach.h"
 
 namespace sky {
 
@@ -33,6 +36,7 @@ void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& pa
   r.flight = flightPresetName(sim.flight().params().model);
   if (sim.flight().params().model == FlightPreset::Aero) {
     r.angleOfAttackDeg = s.angleOfAttack * kDegreesPerRadian;
+    r.rotateSpeed = sim.flight().params().rotateSpeed;
     r.stalled = s.stalled && !s.crashed;
     r.stallWarning = s.stallWarning && !s.crashed;
   }
@@ -44,6 +48,7 @@ void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& pa
   r.rollDeg = s.roll() * kDegreesPerRadian;
   r.verticalSpeed = sim.flight().verticalSpeed();
   r.throttle = s.throttle;
+  r.brakes = sim.lastInput().brakes;
   r.groundHeight = surfaceHeight(sim.ground(), s.position.x, s.position.z);
   const TileKey tile = tileAt(params, s.position.x, s.position.z);
   r.tileX = tile.x;
@@ -75,6 +80,15 @@ void reportAirfield(FrameReport& r, const std::vector<Airfield>& near, std::uint
   // Compass: north is -z, east +x.
   r.airfieldBearingDeg = std::fmod(std::atan2(to.x, -to.y) * kDegreesPerRadian + 360.0, 360.0);
   r.airfieldElevation = nearest->elevation;
+  const Approach a = approachTo(*nearest, r.position, compassHeading(r.headingDeg));
+  if (a.distance > kApproachHintReach || a.toThreshold <= 0.0) return;  // on the approach, not over or past the runway
+  char number[8];
+  std::snprintf(number, sizeof number, " %02d", a.runwayNumber);
+  r.approachRunway = airfieldName(seed, *nearest) + number;
+  r.approachDistance = a.distance;
+  r.approachAboveGlidePath = a.aboveGlidePath;
+  r.approachOffCentreline = a.offCentreline;
+  r.approachTurnDeg = a.turnDegrees;
 }
 
 void reportDrawing(FrameReport& r, const DrawStats& drawn, const TreeDrawStats& trees, const ShadowSetup& shadows,

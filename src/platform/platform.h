@@ -104,6 +104,11 @@ class Host {
   virtual std::string loadSettings(const std::string& path) = 0;
   // False, with `error` set and the stored settings left as they were, when it failed.
   virtual bool storeSettings(const std::string& path, const std::string& text, std::string& error) = 0;
+  // The landings kept between runs (core/report/landing_records.h), beside the settings: on the
+  // desktop the file landings.txt in the settings' folder (NAME-landings.txt beside a --settings
+  // NAME.ini), in the page its own localStorage entry. The same contract as the settings'.
+  virtual std::string loadLandings(const std::string& settingsPath) = 0;
+  virtual bool storeLandings(const std::string& settingsPath, const std::string& text, std::string& error) = 0;
   // Saves an RGBA image (rows bottom-up, as GL reads them); returns where it went, or "" and
   // `error` set.
   virtual std::string saveImage(const std::string& suggestedName, int width, int height,

@@ -136,18 +136,24 @@ class DesktopHost final : public Host {
 
   // None saved yet is no news; one that cannot be read (a FIFO, a device, too large) is a
   // warning, and the defaults are used, as for a malformed one.
-  std::string loadSettings(const std::string& path) override {
-    constexpr std::size_t kMaxSettingsBytes = std::size_t{1} << 20;  // a few hundred bytes is usual
-    const std::filesystem::path file = settingsFile(path);
+  std::string loadSettings(const std::string& path) override { return load(settingsFile(path), "settings file", "using the defaults"); }
+  bool storeSettings(const std::string& path, const std::string& text, std::string& error) override {
+    return store(settingsFile(path), text, error);
+  }
+  std::string loadLandings(const std::string& path) override { return load(landingsFile(path), "landings file", "starting afresh"); }
+  bool storeLandings(const std::string& path, const std::string& text, std::string& error) override {
+    return store(landingsFile(path), text, error);
+  }
+
+  std::string load(const std::filesystem::path& file, const char* what, const char* instead) {
+    constexpr std::size_t kMaxBytes = std::size_t{1} << 20;  // a few kilobytes is usual
     std::error_code ec;
     if (!std::filesystem::exists(file, ec) && !ec) return {};  // a dangling link too: the save creates its target
     std::string text, error;
-    if (!readFile(file.string(), "settings file", kMaxSettingsBytes, text, error)) warn(error + "; using the defaults");
+    if (!readFile(file.string(), what, kMaxBytes, text, error)) warn(error + "; " + instead);
     return text;
   }
-
-  bool storeSettings(const std::string& path, const std::string& text, std::string& error) override {
-    const std::filesystem::path file = settingsFile(path);
+  static bool store(const std::filesystem::path& file, const std::string& text, std::string& error) {
     std::error_code ec;
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
     return replaceFile(file.string(), text, error);
@@ -201,6 +207,12 @@ class DesktopHost final : public Host {
     if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "skyscape" / "settings.ini";
     if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".config" / "skyscape" / "settings.ini";
     return "skyscape-settings.ini";
+  }
+  // landings.txt beside the default settings file, NAME-landings.txt beside --settings NAME.ini.
+  static std::filesystem::path landingsFile(const std::string& path) {
+    const std::filesystem::path settings = settingsFile(path);
+    if (path.empty() && settings.filename() == "settings.ini") return settings.parent_path() / "landings.txt";
+    return settings.parent_path() / (settings.stem().string() + "-landings.txt");
   }
 };
 

@@ -28,9 +28,10 @@ EM_JS(void, sky_js_first_frame, (), {
 });
 // localStorage may be missing or throw (private modes, sandboxed frames): then nothing persists.
 // The texts go with their lengths, so a NUL in them (a line the settings keep) is text, not its end.
-EM_JS(char*, sky_js_load_settings, (int* length), {
+// The page's stored texts: localStorage entries ('skyscape.settings', 'skyscape.landings').
+EM_JS(char*, sky_js_load_item, (const char* key, int* length), {
   let text = null;
-  try { text = window.localStorage.getItem('skyscape.settings'); } catch (e) {}
+  try { text = window.localStorage.getItem(UTF8ToString(key)); } catch (e) {}
   if (!text) return 0;
   const size = lengthBytesUTF8(text) + 1;
   const ptr = _malloc(size);
@@ -38,10 +39,10 @@ EM_JS(char*, sky_js_load_settings, (int* length), {
   HEAP32[length >> 2] = size - 1;
   return ptr;
 });
-EM_JS(int, sky_js_store_settings, (const char* text, int length), {
+EM_JS(int, sky_js_store_item, (const char* key, const char* text, int length), {
   // slice, not subarray: the threaded page's memory is shared, which TextDecoder does not read.
   const s = new TextDecoder().decode(HEAPU8.slice(text, text + length));
-  try { window.localStorage.setItem('skyscape.settings', s); return 1; } catch (e) { return 0; }
+  try { window.localStorage.setItem(UTF8ToString(key), s); return 1; } catch (e) { return 0; }
 });
 EM_JS(void, sky_js_download_png, (const char* name, int width, int height, const unsigned char* rgba), {
   // Rows arrive bottom-up from glReadPixels: flip into a canvas, then download it as a PNG.
@@ -236,17 +237,25 @@ class WebHost final : public Host {
   void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }
   void firstFrameShown() override { sky_js_first_frame(); }
 
-  std::string loadSettings(const std::string&) override {
+  std::string loadSettings(const std::string&) override { return loadItem("skyscape.settings"); }
+  bool storeSettings(const std::string&, const std::string& text, std::string& error) override {
+    return storeItem("skyscape.settings", text, "settings", error);
+  }
+  std::string loadLandings(const std::string&) override { return loadItem("skyscape.landings"); }
+  bool storeLandings(const std::string&, const std::string& text, std::string& error) override {
+    return storeItem("skyscape.landings", text, "landings", error);
+  }
+  static std::string loadItem(const char* key) {
     int length = 0;
-    char* text = sky_js_load_settings(&length);
+    char* text = sky_js_load_item(key, &length);
     if (!text) return {};
     std::string out(text, static_cast<std::size_t>(length));
     std::free(text);
     return out;
   }
-  bool storeSettings(const std::string&, const std::string& text, std::string& error) override {
-    if (sky_js_store_settings(text.data(), static_cast<int>(text.size()))) return true;
-    error = "this browser does not let the page keep settings (localStorage is unavailable or full)";
+  static bool storeItem(const char* key, const std::string& text, const char* what, std::string& error) {
+    if (sky_js_store_item(key, text.data(), static_cast<int>(text.size()))) return true;
+    error = std::string("this browser does not let the page keep ") + what + " (localStorage is unavailable or full)";
     return false;
   }
 
@@ -305,6 +314,12 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_cycle_hud() {
   if (!sky::gWindow) return;
   sky::gWindow->push({sky::InputEvent::Type::KeyDown, sky::Key::H});
   sky::gWindow->push({sky::InputEvent::Type::KeyUp, sky::Key::H});
+}
+
+// The page's touch brake button: the B key, held (1) or let go (0).
+extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_brakes(int held) {
+  if (!sky::gWindow) return;
+  sky::gWindow->push({held ? sky::InputEvent::Type::KeyDown : sky::InputEvent::Type::KeyUp, sky::Key::B});
 }
 
 // The page's speaker button: the M key, pressed and let go.

@@ -694,8 +694,8 @@ test('aero: with --flight aero the plane trims hands off, a hard pull stalls and
 });
 
 // The HUD fits the view: on a small one (640 x 360) its compact layout covers a small corner,
-// on a large one (1280 x 720) the full panel shows; H cycles full, compact, hidden, and the
-// choice is saved: the next run opens with it.
+// on a large one (1280 x 720) the pilot's panel shows; H cycles pilot, full (the developer's
+// figures), compact, hidden, and the choice is saved: the next run opens with it.
 test('hud-layout: the HUD is compact on a small view, H cycles it and the choice is kept', async (t) => {
   const settings = path.join(t.out, 'hud-settings.ini');
   fs.rmSync(settings, { force: true });
@@ -719,8 +719,8 @@ test('hud-layout: the HUD is compact on a small view, H cycles it and the choice
   assert.ok(w * h < 0.15 * 640 * 360, `the compact HUD covers ${w}x${h} of 640x360`);
   assert.ok(x >= 0 && y >= 0 && x + w <= 640 && y + h <= 360, 'the compact HUD leaves the view');
   const large = await run('hud-large', 1280, 720);
-  assert.equal(large.hudLayout, 'full');
-  assert.ok(large.hudRect[3] > 2 * h, 'the full panel is no taller than the compact one');
+  assert.equal(large.hudLayout, 'pilot', 'a large view does not show the pilot\'s HUD');
+  assert.ok(large.hudRect[3] > h, 'the pilot\'s panel is no taller than the compact one');
 
   const hidden = await run('hud-hide', 640, 360, '0.3 press H\n0.4 release H\n');
   assert.equal(hidden.hudLayout, 'hidden', 'H on the compact HUD hides it');
@@ -729,7 +729,11 @@ test('hud-layout: the HUD is compact on a small view, H cycles it and the choice
   const kept = await run('hud-kept', 1280, 720);
   assert.equal(kept.hudLayout, 'hidden', 'the next run forgot the hidden HUD');
   const back = await run('hud-back', 1280, 720, '0.3 press H\n0.4 release H\n');
-  assert.equal(back.hudLayout, 'full', 'H on the hidden HUD brings the full one');
+  assert.equal(back.hudLayout, 'pilot', 'H on the hidden HUD does not bring the pilot\'s one');
+  const full = await run('hud-full', 1280, 720, '0.3 press H\n0.4 release H\n');
+  assert.equal(full.hudLayout, 'full', 'H on the pilot\'s HUD does not bring the full one');
+  assert.ok(full.hudRect[3] > large.hudRect[3] + 80, 'the full panel (the developer\'s figures) is no taller than the pilot\'s');
+
 });
 
 // The air (--air, core/sky/air_preset.h): scattering, the default, bakes the atmosphere's tables
@@ -906,9 +910,12 @@ test('landing: a scripted approach lands on Lindunis\'s runway and the brakes st
   fs.writeFileSync(approach, '0 axis pitch -0.3\n0 press S\n0.5 release S\n0.6 axis pitch 0\n46 press B\n');
   fs.writeFileSync(dive, '0 axis pitch -1\n1 axis pitch 0\n');
   // From a point on the extended centre line (the runway heads 179 degrees: x drifts 0.0175 m a metre).
-  const flyIn = (name, script, [north, height], frames) => runFrames(t, name, [...SMALL, '--flight', 'aero', '--dt', '0.1',
-    '--script', script, '--pos', `${LINDUNIS.x - 0.0175 * north},${height},${LINDUNIS.z - north}`, '--heading', '89'], frames);
-  const landed = await flyIn('landing', approach, [2400, 254], 600);
+  const flyIn = (name, script, [north, height], frames, extra = []) => runFrames(t, name, [...SMALL, '--flight', 'aero', '--dt', '0.1',
+    '--script', script, '--pos', `${LINDUNIS.x - 0.0175 * north},${height},${LINDUNIS.z - north}`, '--heading', '89', ...extra], frames);
+  // With a settings file the run keeps its softest landings beside it, for the next run.
+  const settings = path.join(t.out, 'landing-settings.ini'), kept = path.join(t.out, 'landing-settings-landings.txt');
+  fs.rmSync(kept, { force: true });
+  const landed = await flyIn('landing', approach, [2400, 254], 600, ['--settings', settings]);
   t.note(`landed: ${landed.landed} at ${landed.touchdownAt}: ${landed.touchdownSinkRate.toFixed(2)} m/s down, ` +
     `${landed.touchdownBankDeg.toFixed(2)} degrees of bank, ${landed.touchdownSpeed.toFixed(1)} m/s, centreline ` +
     `${landed.touchdownCentreline.toFixed(1)} m; after the brakes ${landed.speed.toFixed(2)} m/s at ${showStats(landed)}`);
@@ -922,6 +929,12 @@ test('landing: a scripted approach lands on Lindunis\'s runway and the brakes st
   assert.ok(landed.speed < 0.5, 'the brakes did not stop it');
   assert.ok(Math.abs(landed.position[1] - 1.2 - LINDUNIS.elevation) < 0.1, 'not on the runway\'s level');
   assert.ok(landed.position[2] < LINDUNIS.z + 900, 'it ran off the runway\'s end');
+  const file = fs.readFileSync(kept, 'utf8');
+  const next = await flyIn('landing-next', dive, [2400, 254], 3, ['--settings', settings]);
+  t.note(`kept: ${JSON.stringify(file)}; the next run's record there ${next.landingRecord}`);
+  assert.match(file, /^1 [0-9.e-]+ Lindunis 18\/36\n$/, 'the landing was not kept');
+  assert.ok(Math.abs(Number(file.split(' ')[1]) - landed.touchdownSinkRate) < 1e-9, 'the kept sink rate is not the landing\'s');
+  assert.ok(Math.abs(next.landingRecord - landed.touchdownSinkRate) < 1e-9, 'the next run does not know the record');
   const crashed = await flyIn('landing-dive', dive, [1030, 260], 60);  // it hits after 5 s, respawns 2 s later
   t.note(`dive: crashed ${crashed.crashed} (${crashed.crashCause}) at ${crashed.touchdownSinkRate.toFixed(1)} m/s down`);
   assert.equal(crashed.crashed, true, 'the dive onto the runway did not crash');
@@ -972,6 +985,43 @@ test('runway-lights: a runway\'s lights show from 10 km at night, none by day or
   assert.equal(off.s.runwayLights, 0);
   assert.equal(day.s.runwayLights, 0, 'runway lights drawn at noon');
   assert.equal(day.s.airfield, 'Lindunis 18/36');
+});
+
+// The first minute (docs/flight.md#the-first-minute): a run that starts where no --pos says opens
+// on the start panel (auto: not in a --frames run; --start-panel on shows it there), clear of
+// the HUD's panel, with its three buttons; --pos flies at once. Near a runway the pilot's HUD
+// hints the approach: on the extended centre line of Lindunis 18, 5 km out on the 3 degree glide
+// path, it says so.
+test('start-panel: the start panel opens a run with no --pos; the pilot HUD hints the approach near a runway', async (t) => {
+  const small = ['--width', '640', '--height', '360', '--view', '1024', '--dt', '0.05'];
+  const shown = await runFrames(t, 'start-panel', [...small, '--start-panel', 'on', '--screenshot', path.join(t.out, 'start-panel.png')], 5);
+  const auto = await runFrames(t, 'start-panel-auto', small, 5);
+  const placed = await runFrames(t, 'start-panel-pos', [...small, '--start-panel', 'on', '--pos', overLand(300).join(',')], 5);
+  t.note(`panel: ${shown.startPanel} (buttons ${JSON.stringify(shown.startButtons)}, HUD ${shown.hudLayout} ${shown.hudRect}); ` +
+    `auto in --frames: ${auto.startPanel}; with --pos: ${placed.startPanel}`);
+  assert.equal(shown.startPanel, true, '--start-panel on shows no panel');
+  assert.deepEqual(Object.keys(shown.startButtons).sort(), ['fly', 'place', 'settings']);
+  const [hx, hy, hw, hh] = shown.hudRect;
+  for (const [name, [x, y]] of Object.entries(shown.startButtons)) {
+    assert.ok(x > 0 && x < 640 && y > 0 && y < 360, `the ${name} button is off the view`);
+    assert.ok(!(x > hx && x < hx + hw && y > hy && y < hy + hh), `the ${name} button lies over the HUD's panel`);
+  }
+  assert.equal(auto.startPanel, false, 'a --frames run opens on the start panel (auto)');
+  assert.equal(placed.startPanel, false, '--pos opens on the start panel');
+
+  // Lindunis 18's threshold is 900 m north of the runway's middle along its heading, 179 degrees.
+  const along = [Math.sin((179 * Math.PI) / 180), -Math.cos((179 * Math.PI) / 180)];
+  const out = 5000 + 900;
+  const pos = [LINDUNIS.x - along[0] * out, LINDUNIS.elevation + 5000 * Math.tan((3 * Math.PI) / 180), LINDUNIS.z - along[1] * out];
+  const approach = await runFrames(t, 'pilot-approach', ['--width', '1280', '--height', '720', '--view', '4096', '--dt', '0.02',
+    '--pos', pos.map((v) => v.toFixed(1)).join(','), '--heading', '89', '--screenshot', path.join(t.out, 'pilot-approach.png')], 3);
+  t.note(`approach: ${approach.hudLayout}, "${approach.approachRunway}" ${approach.approachDistance.toFixed(0)} m, ` +
+    `${approach.approachAboveGlidePath.toFixed(1)} m above the path, ${approach.approachOffCentreline.toFixed(1)} m right, turn ${approach.approachTurnDeg.toFixed(1)} deg`);
+  assert.equal(approach.hudLayout, 'pilot');
+  assert.equal(approach.approachRunway, 'Lindunis 18');
+  assert.ok(Math.abs(approach.approachDistance - 5000) < 30, 'not 5 km from the threshold');
+  assert.ok(Math.abs(approach.approachAboveGlidePath) < 10, 'not on the glide path');
+  assert.ok(Math.abs(approach.approachOffCentreline) < 10 && Math.abs(approach.approachTurnDeg) < 2, 'not on the centre line');
 });
 
 // --runway-start on (docs/airfields.md#the-map): with no --pos the flight starts standing on the

@@ -30,9 +30,12 @@ const NEAR = 'view=512';
 // Tests that judge motion fix the simulated time per frame, so that a slow frame (a busy
 // machine) simulates no more than a quick one: the same flight, only slower to watch.
 const FIXED_DT = 'dt=0.04';
-// The tests that click the HUD's rows at fixed pixels start in the air (the default start stands
-// on a runway, where an "ON THE GROUND" line heads the HUD and moves the rows below it).
+// In the air: the default start stands on a runway, where there is no air to steer with.
 const IN_FLIGHT = 'runway-start=off';
+// The tests that click the HUD's rows at fixed pixels: in the air (on the runway an "ON THE
+// GROUND" line heads the HUD and moves the rows below it), in the full layout the pixels were
+// measured in, and without the start panel over the view.
+const HUD_ROWS = `${IN_FLIGHT}&start-panel=off&hud-layout=full`;
 // The default world (continents, seed 1) has sea around the origin; the tests that need ground
 // fly from here (the land nearest the origin), on a plain that rises gently towards heading 200
 // (as in the desktop tests).
@@ -453,7 +456,7 @@ test('refusals: refused fullscreen, pointer lock and clipboard are notices, and 
   assertNoErrors(errors);  // handled refusals are warnings, not uncaught errors
 });
 
-test('touch: on a touch screen a stick steers pitch and roll and a slider sets the throttle', async (t) => {
+test('touch: on a touch screen a stick steers pitch and roll, a slider sets the throttle and a button holds the brakes', async (t) => {
   const { page, errors } = await t.open({
     options: { viewport: { width: 640, height: 400 }, hasTouch: true, isMobile: true },
   });
@@ -541,6 +544,13 @@ test('touch: on a touch screen a stick steers pitch and roll and a slider sets t
   t.note(`full throttle: lever ${s5.throttle.toFixed(2)} -> ${s6.throttle.toFixed(2)}, ${s5.speed.toFixed(1)} -> ${s6.speed.toFixed(1)} m/s`);
   assert.equal(s6.flight, 'aero');
   assert.ok(s5.throttle < 0.5 && s6.throttle > 0.95, `the slider's top did not open the lever: ${s5.throttle} -> ${s6.throttle}`);
+
+  // The brake button holds the wheel brakes (B) while a finger is on it, and lets go with it.
+  const brakes = await page.locator('#brakes').boundingBox();
+  await finger('touchStart', brakes.x + brakes.width / 2, brakes.y + brakes.height / 2);
+  await waitForStats(page, () => (Module.skyscapeStats().brakes ? true : null), null, timeoutMs, 'the brake button held no brakes');
+  await finger('touchEnd');
+  await waitForStats(page, () => (Module.skyscapeStats().brakes ? null : true), null, timeoutMs, 'the brakes stayed on after the finger lifted');
   assertNoErrors(errors);
 });
 
@@ -783,12 +793,81 @@ test('map: N shows the map with its airfields, the wheel zooms, a click on one l
   assertNoErrors(errors);
 });
 
+// The first minute (docs/flight.md#the-first-minute): with no place asked for, the page opens on
+// the start panel over the pilot's HUD, standing on a runway (whose softest landing the browser
+// kept is its record); a key flies (and does what it does: W opens the throttle), the panel's
+// "Pick a place" opens the map, and on a phone a tap on the view flies.
+test('start-panel: the page opens on the start panel and the pilot HUD; a key, its button or a tap dismisses it', async (t) => {
+  const panelUp = (page) => waitForStats(page, () => {
+    const s = Module.skyscapeStats();
+    return s.startPanel && s.startButtons.place ? s : null;
+  }, null, timeoutMs, 'no start panel with its buttons');
+  // A landing kept from an earlier visit (app/landing_log.h), and a line that is none.
+  const { page, errors } = await t.open({
+    options: { viewport: { width: 1280, height: 720 } },
+    initScript: () => localStorage.setItem('skyscape.landings', 'not a landing\n1 0.75 Lindunis 18/36\n'),
+  });
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await expectRunning(page, timeoutMs);
+  const opened = await panelUp(page);
+  assert.equal(opened.landingRecord, 0.75, 'the landing kept in the browser\'s storage is not Lindunis\'s record');
+  const shot = decodePng(await page.screenshot({ path: path.join(t.out, 'start-panel.png') }));
+  // The far trees' cards seen through the haze: once their trunks tinted the air itself pink
+  // (the bark's share of the foliage applied after the air), a thousand pixels of this view.
+  let pink = 0;
+  for (let i = 0; i < shot.pixels.length; i += shot.channels) {
+    const [r, g, b] = [shot.pixels[i], shot.pixels[i + 1], shot.pixels[i + 2]];
+    if (r > 200 && b > 140 && g < r - 50 && b > g + 20) ++pink;
+  }
+  t.note(`pink pixels (haze tinted by the cards' trunks): ${pink}`);
+  assert.ok(pink < 10, `${pink} pink pixels: the far trees tint the haze`);
+  t.note(`opened: HUD ${opened.hudLayout} ${opened.hudRect}, buttons ${JSON.stringify(opened.startButtons)}, on ${opened.startRunway}`);
+  assert.equal(opened.hudLayout, 'pilot', 'a large view does not open on the pilot\'s HUD');
+  assert.ok(opened.onGround && opened.startRunway, 'the first flight does not stand on a runway');
+  assert.deepEqual(Object.keys(opened.startButtons).sort(), ['fly', 'place', 'settings']);
+
+  await page.keyboard.down('KeyW');
+  const rolling = await waitForStats(page, () => {
+    const s = Module.skyscapeStats();
+    return !s.startPanel && s.throttle > 0.2 ? s : null;
+  }, null, timeoutMs, 'W did not dismiss the panel and open the throttle');
+  await page.keyboard.up('KeyW');
+  t.note(`after W: panel ${rolling.startPanel}, throttle ${rolling.throttle.toFixed(2)}`);
+
+  await page.reload();
+  await expectRunning(page, timeoutMs);
+  const again = await panelUp(page);
+  await page.mouse.move(...again.startButtons.place);  // as a hand does: over the button, then a click
+  await waitForFrames(page, again.frames + 2, timeoutMs);
+  await page.mouse.click(...again.startButtons.place);
+  await waitForStats(page, () => {
+    const s = Module.skyscapeStats();
+    return !s.startPanel && s.mapShown ? s : null;
+  }, null, timeoutMs, '"Pick a place" did not open the map');
+  assert.equal(await page.evaluate(() => document.pointerLockElement), null, 'the pointer is locked under the map');
+  assertNoErrors(errors);
+
+  const phone = await t.open({ options: { viewport: { width: 360, height: 640 }, deviceScaleFactor: 2, hasTouch: true, isMobile: true } });
+  await phone.page.goto(`${url}?${NEAR}&${FIXED_DT}`);
+  await expectRunning(phone.page, timeoutMs);
+  const onPhone = await panelUp(phone.page);
+  await phone.page.screenshot({ path: path.join(t.out, 'start-panel-phone.png') });
+  t.note(`phone: HUD ${onPhone.hudLayout} ${onPhone.hudRect}, buttons ${JSON.stringify(onPhone.startButtons)}`);
+  assert.equal(onPhone.hudLayout, 'compact');
+  // The middle of the screen, where a thumb goes first: on the panel's text (60 device pixels
+  // above its buttons), which flies too.
+  await phone.page.touchscreen.tap(180, (onPhone.startButtons.fly[1] - 60) / 2);
+  await waitForStats(phone.page, () => (Module.skyscapeStats().startPanel ? null : true), null, timeoutMs,
+    'a tap on the middle of the screen did not dismiss the start panel');
+  assertNoErrors(phone.errors);
+});
+
 // Every way of changing a value in the panel persists: here a drag of the "Time of day"
 // slider, let go, survives a reload (the page keeps settings in localStorage). The HUD's layout
 // is ImGui's fixed one at devicePixelRatio 1: the header and the slider are where they are.
 test('panel-saved: a value dragged in the settings panel is saved and back after a reload', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${HUD_ROWS}`);
   await expectRunning(page, timeoutMs);
   const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
   await frame(2);
@@ -863,7 +942,7 @@ test('link-box-keys: keys typed into the link box stay out of the game', async (
 // devicePixelRatio 1, as in test panel-saved: the "Settings" header at y 231, the seed field below it.
 test('seed-field-keys: keys typed into the HUD\'s seed field stay out of the game', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${HUD_ROWS}`);
   await expectRunning(page, timeoutMs);
   const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
   await frame(2);
@@ -1246,7 +1325,7 @@ test('sound: the first click starts the sound, M and the speaker button mute it,
 // the page draws the fog.
 test('air-checkbox: the HUD\'s air checkbox switches to the fog, and the choice is kept after a reload', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${HUD_ROWS}`);
   await expectRunning(page, timeoutMs);
   const frame = async (n = 1) => waitForFrames(page, (await stats(page)).frames + n, timeoutMs);
   await frame(2);
@@ -1275,7 +1354,7 @@ const AIR_CHECKBOX = { x: 27, y: 546 };  // its box, below "Ground detail" (the 
 // page and the program whole, NULs and all.
 test('saved-nul: a saved line beginning with a NUL is warned of and kept through a save', async (t) => {
   const { page, errors } = await t.open({ options: { viewport: { width: 960, height: 600 } } });
-  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${IN_FLIGHT}`);
+  await page.goto(`${url}?${NEAR}&${FIXED_DT}&${HUD_ROWS}`);
   await expectRunning(page, timeoutMs);
   await page.evaluate(() => localStorage.setItem('skyscape.settings', '\u0000note\ntime=9\n'));
   await page.reload();

@@ -17,14 +17,15 @@ namespace sky {
 HudLayout effectiveHudLayout(HudLayout chosen, float width, float height, float uiScale) {
   if (chosen != HudLayout::Auto) return chosen;
   const float scale = uiScale > 0.0f ? uiScale : 1.0f;
-  return width / scale < 900.0f || height / scale < 500.0f ? HudLayout::Compact : HudLayout::Full;
+  return width / scale < 900.0f || height / scale < 500.0f ? HudLayout::Compact : HudLayout::Pilot;
 }
 
 HudLayout nextHudLayout(HudLayout shown) {
   switch (shown) {
+    case HudLayout::Pilot: return HudLayout::Full;
     case HudLayout::Full: return HudLayout::Compact;
     case HudLayout::Compact: return HudLayout::Hidden;
-    default: return HudLayout::Full;
+    default: return HudLayout::Pilot;
   }
 }
 
@@ -35,7 +36,7 @@ namespace {
 using Field = std::variant<std::uint32_t Settings::*, int Settings::*, double Settings::*, bool Settings::*,
                            std::string Settings::*, std::optional<glm::dvec3> Settings::*, TerrainPreset Settings::*,
                            FlightPreset Settings::*, HudLayout Settings::*, AirPreset Settings::*,
-                           ShadowQuality Settings::*, TreeQuality Settings::*>;
+                           ShadowQuality Settings::*, TreeQuality Settings::*, StartPanelMode Settings::*>;
 
 enum Flags : unsigned {
   kPersisted = 1u << 0,    // saved by the panel, read back from the settings file
@@ -95,6 +96,10 @@ const std::vector<Option>& options() {
       {"heading", "DEG", "start heading in degrees (0 = east, 90 = south)", &Settings::headingDegrees, -360, 360},
       {"runway-start", "on|off", "without --pos: start lined up on the runway of the airfield nearest the origin (as the map's click does); off: in the air",
        &Settings::runwayStart},
+      {"start-panel", "auto|on|off",
+       "without --pos: open on the start panel (fly, pick a place on the map, settings), which any key or a click on the view "
+       "dismisses; auto: not in a --frames run",
+       &Settings::startPanel},
       {"time", "HOURS", "time of day (the sun sets at 18, the dusk lasts to 19:40)", &Settings::timeOfDay, 0, 24, kPersisted},
       {"moon", "DAYS", "the moon's age: days since the new moon (7.4 a half moon, 14.8 full)", &Settings::moonAge, 0, 29.5,
        kPersisted},
@@ -132,7 +137,7 @@ const std::vector<Option>& options() {
        "write the flight's sound as a 16-bit 48 kHz stereo WAV, made in step with the simulation (no sound card needed)",
        &Settings::audioOutPath, 0, 0, kDesktopOnly},
       {"hud", "on|off", "show the HUD", &Settings::hud},
-      {"hud-layout", "LAYOUT", "auto (compact on small views), full, compact or hidden (H cycles)", &Settings::hudLayout, 0, 0,
+      {"hud-layout", "LAYOUT", "auto (compact on small views, pilot elsewhere), pilot, full (with the developer's figures), compact or hidden (H cycles)", &Settings::hudLayout, 0, 0,
        kPersisted},
       {"paused", "on|off", "start paused (P resumes)", &Settings::startPaused},
       {"settings", "FILE", "read and save settings in FILE (default: the user's config folder)", &Settings::settingsPath,
@@ -204,12 +209,14 @@ constexpr const auto& choices(HudLayout) { return kHudLayouts; }
 constexpr const auto& choices(AirPreset) { return kAirPresets; }
 constexpr const auto& choices(ShadowQuality) { return kShadowQualities; }
 constexpr const auto& choices(TreeQuality) { return kTreeQualities; }
+constexpr const auto& choices(StartPanelMode) { return kStartPanelModes; }
 template <class T>
 const char* presetName(T p) { return nameIn(choices(T{}), p); }
 template <class T>
 constexpr bool kIsPreset =
     std::is_same_v<T, TerrainPreset> || std::is_same_v<T, FlightPreset> || std::is_same_v<T, HudLayout> ||
-    std::is_same_v<T, AirPreset> || std::is_same_v<T, ShadowQuality> || std::is_same_v<T, TreeQuality>;
+    std::is_same_v<T, AirPreset> || std::is_same_v<T, ShadowQuality> || std::is_same_v<T, TreeQuality> ||
+    std::is_same_v<T, StartPanelMode>;
 
 // The choice a name means; false (and `out` unchanged) for a name that is none.
 template <class T>
@@ -486,6 +493,11 @@ SettingRange settingRange(double Settings::*field, const Settings& current) {
   return r;
 }
 
+bool showsStartPanel(const Settings& s) {
+  if (s.startPanel == StartPanelMode::Off || !s.hud || s.startPosition) return false;
+  return s.startPanel == StartPanelMode::On || s.frames == 0;
+}
+
 bool usesSavedSettings(const Settings& s) {
   return (s.frames == 0 && s.exportHeightmapPath.empty()) || !s.settingsPath.empty();
 }
@@ -516,7 +528,7 @@ std::string settingsUsage() {
     } else if (std::holds_alternative<bool Settings::*>(o.field) || std::holds_alternative<TerrainPreset Settings::*>(o.field) ||
                std::holds_alternative<FlightPreset Settings::*>(o.field) || std::holds_alternative<HudLayout Settings::*>(o.field) ||
                std::holds_alternative<AirPreset Settings::*>(o.field) || std::holds_alternative<ShadowQuality Settings::*>(o.field) ||
-               std::holds_alternative<TreeQuality Settings::*>(o.field)) {
+               std::holds_alternative<TreeQuality Settings::*>(o.field) || std::holds_alternative<StartPanelMode Settings::*>(o.field)) {
       help += " (default " + formatValue(o, defaults) + ")";
     }
     s += lhs + " " + help + "\n";

@@ -24,11 +24,23 @@
 
 namespace sky {
 
-// How much the HUD shows: auto is compact on small views (under 900 x 500 interface units),
-// full elsewhere; H cycles full, compact, hidden.
-enum class HudLayout { Auto, Full, Compact, Hidden };
-inline constexpr Named<HudLayout> kHudLayouts[] = {
-    {HudLayout::Auto, "auto"}, {HudLayout::Full, "full"}, {HudLayout::Compact, "compact"}, {HudLayout::Hidden, "hidden"}};
+// The start panel (fly / pick a place / settings) of a run that starts where no --pos says: auto
+// shows it to a person (not to a --frames run), on in every run (its tests), off never.
+enum class StartPanelMode { Auto, On, Off };
+inline constexpr Named<StartPanelMode> kStartPanelModes[] = {
+    {StartPanelMode::Auto, "auto"}, {StartPanelMode::On, "on"}, {StartPanelMode::Off, "off"}};
+
+// How much the HUD shows: the pilot's (speed, altitude, heading, climb, throttle and a landing
+// hint near a runway), the full one (the pilot's figures and the developer's: frame times,
+// tiles, draws, level of detail), a compact one for small views, or none. Auto is compact on
+// small views (under 900 x 500 interface units), the pilot's elsewhere; H cycles pilot, full,
+// compact, hidden.
+enum class HudLayout { Auto, Pilot, Full, Compact, Hidden };
+inline constexpr Named<HudLayout> kHudLayouts[] = {{HudLayout::Auto, "auto"},
+                                                   {HudLayout::Pilot, "pilot"},
+                                                   {HudLayout::Full, "full"},
+                                                   {HudLayout::Compact, "compact"},
+                                                   {HudLayout::Hidden, "hidden"}};
 inline const char* hudLayoutName(HudLayout layout) { return nameIn(kHudLayouts, layout); }
 // The layout `chosen` means in a view of `width` x `height` pixels at `uiScale`: auto is
 // compact below 900 x 500 interface units, full above.
@@ -52,6 +64,7 @@ struct Settings {
   std::optional<glm::dvec3> startPosition;  // metres; default: above the terrain at the origin
   double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)
   bool runwayStart = true;           // without startPosition: standing on the runway nearest the origin (airfields)
+  StartPanelMode startPanel = StartPanelMode::Auto;  // without startPosition: the start panel first
   double timeOfDay = 15.5;           // hours, 0-24
   double moonAge = kDefaultMoonAge;  // days since the new moon (core/sky/night.h)
   double viewDistance = 30000.0;     // metres of terrain around the viewer (core/terrain/view_range.h)
@@ -137,6 +150,8 @@ SettingRange settingRange(double Settings::*field, const Settings& current);
 // --export-heightmap) only when --settings names a file, so automation behaves the same on
 // every machine.
 bool usesSavedSettings(const Settings& s);
+// Whether the run opens on the start panel (StartPanelMode; never with the HUD off).
+bool showsStartPanel(const Settings& s);
 
 std::string settingsUsage();
 

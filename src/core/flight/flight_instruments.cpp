@@ -22,6 +22,8 @@ double verticalSpeedAngle(double metresPerSecond) {
   return (-90.0 + 170.0 * std::clamp(metresPerSecond / 10.0, -1.0, 1.0)) * kRadiansPerDegree;
 }
 
+double compassHeading(double headingDeg) { return std::fmod(std::fmod(headingDeg + 90.0, 360.0) + 360.0, 360.0); }
+
 PanelDials panelDials(double speed, double altitude, double verticalSpeed, double headingDeg, double pitchDeg, double rollDeg) {
   constexpr double kTurn = 2.0 * kPi;
   PanelDials d;
@@ -30,7 +32,7 @@ PanelDials panelDials(double speed, double altitude, double verticalSpeed, doubl
   d.altitudeHundreds = std::fmod(metres / 1000.0, 1.0) * kTurn;
   d.altitudeThousands = std::fmod(metres / 10000.0, 1.0) * kTurn;
   d.verticalSpeed = verticalSpeedAngle(verticalSpeed);
-  d.compassDegrees = std::fmod(std::fmod(headingDeg + 90.0, 360.0) + 360.0, 360.0);
+  d.compassDegrees = compassHeading(headingDeg);
   d.horizonRoll = rollDeg * kRadiansPerDegree;
   d.horizonDrop = std::clamp(pitchDeg / 40.0, -0.9, 0.9);  // 40 degrees of pitch to the rim
   return d;

@@ -43,6 +43,8 @@ struct PanelDials {
 inline constexpr double kPanelTopSpeed = 100.0;  // m/s: the airspeed dial's last mark
 // Where the vertical speed dial points for `metresPerSecond` (its needle and its marks).
 double verticalSpeedAngle(double metresPerSecond);
+// The compass heading (0 north, 90 east, 0..360) of the flight's heading in degrees (0 east, 90 south).
+double compassHeading(double headingDeg);
 PanelDials panelDials(double speed, double altitude, double verticalSpeed, double headingDeg, double pitchDeg, double rollDeg);
 
 // Where a world direction falls in the view (fractions as above); none behind the camera.

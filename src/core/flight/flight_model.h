@@ -135,6 +135,7 @@ struct FlightParams {
   double maxGroundPitch = glm::radians(12.0);            // the tail touches beyond this
   double noseSettleRate = glm::radians(3.0);             // rad/s the nose comes down with the stick released
   double runwayExcursionSpeed = 10.0;                    // m/s: rolling off the levelled ground faster is a crash
+  double rotateSpeed = 30.0;  // m/s: where the HUD says to pull up on the take-off roll (it lifts off at about 33)
 };
 
 // The last time the wheels met the ground, as the landing's figures.

@@ -45,7 +45,7 @@ const HelpLine kHelp[] = {
     {"", Action::ToggleView, std::nullopt, "chase / cockpit view"},
     {"", Action::Pause, std::nullopt, "pause"},
     {"Click / ", Action::ReleaseMouse, std::nullopt, "capture / release the mouse"},
-    {"", Action::CycleHud, std::nullopt, "HUD: full, compact, hidden"},
+    {"", Action::CycleHud, std::nullopt, "HUD: pilot, full (the developer's figures), compact, hidden"},
     {"", Action::Mute, std::nullopt, "sound off / on"},
     {"", Action::Map, std::nullopt, "map: the airfields and your track (click one to start there)"},
     {"", Action::Help, std::nullopt, "this help"},

@@ -5,6 +5,8 @@ namespace sky {
 std::string toJson(const FrameReport& r) {
   JsonObject mapFields;
   for (const auto& [name, at] : r.mapFields) mapFields.addArray(name, {at.x, at.y});
+  JsonObject startButtons;
+  for (const auto& [name, at] : r.startButtons) startButtons.addArray(name, {at.x, at.y});
   JsonObject o;
   o.add("frames", r.frames)
       .add("meanFrameMs", r.meanFrameMs)
@@ -36,8 +38,15 @@ std::string toJson(const FrameReport& r) {
       .add("airfieldDistance", r.airfieldDistance)
       .add("airfieldBearingDeg", r.airfieldBearingDeg)
       .add("airfieldElevation", r.airfieldElevation)
+      .add("approachRunway", r.approachRunway)
+      .add("approachDistance", r.approachDistance)
+      .add("approachAboveGlidePath", r.approachAboveGlidePath)
+      .add("approachOffCentreline", r.approachOffCentreline)
+      .add("approachTurnDeg", r.approachTurnDeg)
       .add("runways", r.runways)
       .add("runwayLights", r.runwayLights)
+      .add("startPanel", r.startPanel)
+      .addObject("startButtons", startButtons)
       .add("mapShown", r.mapShown)
       .add("mapReady", r.mapReady)
       .add("mapSpan", r.mapSpan)
@@ -58,7 +67,9 @@ std::string toJson(const FrameReport& r) {
       .add("touchdownBankDeg", r.touchdownBankDeg)
       .add("touchdownSpeed", r.touchdownSpeed)
       .add("touchdownCentreline", r.touchdownCentreline)
+      .add("brakes", r.brakes)
       .add("bestSinkRate", r.bestSinkRate)
+      .add("landingRecord", r.landingRecord)
       .add("bestLanding", r.bestLanding)
       .add("paused", r.paused)
       .add("view", r.cockpit ? "cockpit" : "chase")

@@ -32,6 +32,7 @@ struct FrameReport {
   std::vector<double> hudRect;        // its panel's left, top, width, height in pixels (zeros: hidden)
   bool touchScreen = false;           // the HUD's hints are for fingers
   double angleOfAttackDeg = 0;        // aero
+  double rotateSpeed = 0;             // aero: m/s at which a take-off roll pulls up (FlightParams)
   bool stalled = false, stallWarning = false;  // aero: past the stall, or close to it
   double timeOfDay = 0, simTime = 0;  // hours; seconds simulated
   double moonAge = 0;                 // days since the new moon
@@ -51,11 +52,13 @@ struct FrameReport {
   // centre line (m); the softest landing so far (m/s; < 0: none) and where.
   bool onGround = false;
   int landings = 0;
+  bool brakes = false;  // held in the last step (B, the page's touch button, a script)
   bool landed = false;
   std::string touchdownAt;
   double touchdownSinkRate = 0, touchdownBankDeg = 0, touchdownSpeed = 0, touchdownCentreline = 0;
   double bestSinkRate = -1;
   std::string bestLanding;
+  double landingRecord = -1;  // the softest landing of every run on `airfield`'s runway (m/s; < 0: none)
   // The sound: playing, muted, recording (--audio-out) or off (no device, or an automation run
   // without --volume); the volume (0-100) and the seconds of sound made since the start.
   std::string audio;
@@ -67,12 +70,20 @@ struct FrameReport {
   // there from the plane, and how many runways the terrain paints this frame.
   std::string airfield;
   double airfieldDistance = 0, airfieldBearingDeg = 0, airfieldElevation = 0;
+  // Its landing hint (core/terrain/approach.h), within kApproachHintReach of the threshold: the
+  // end to land on ("Lindunis 18"; "" when none), metres to its threshold, above the glide
+  // path and right of the centre line, and the turn onto the line (degrees, + right).
+  std::string approachRunway;
+  double approachDistance = 0, approachAboveGlidePath = 0, approachOffCentreline = 0, approachTurnDeg = 0;
   int runways = 0;
   int runwayLights = 0;  // the runways' lights drawn this frame (none by day)
   // The map (N, app/map_window.h): shown or not, its picture whole and of the span asked for
   // (metres across), the airfields it drew and where (HUD pixels: the middle of each runway),
   // the picture's left, top and side (HUD pixels), the track's points; and the runway the flight started lined up on ("" for none).
   bool mapShown = false, mapReady = false;
+  // The start panel (app/start_panel.h): up or not, and the middles of its buttons (HUD pixels).
+  bool startPanel = false;
+  std::vector<std::pair<std::string, glm::dvec2>> startButtons;
   double mapSpan = 0;
   std::vector<std::pair<std::string, glm::dvec2>> mapFields;
   std::vector<double> mapPicture;

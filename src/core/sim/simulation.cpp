@@ -97,7 +97,7 @@ std::vector<Action> Simulation::advance(double seconds, bool realTime, const Gam
     // A script acts at its own times, whatever the frame length.
     if (script_) script_->advanceTo(time_, deliver);
     if (paused_) break;  // a scripted P: not one step more
-    const FlightInput input = controls_.combine(pad, scriptedAxes_);
+    const FlightInput input = lastInput_ = controls_.combine(pad, scriptedAxes_);
     previous_ = flight_.state();
     flight_.step(controls_.forStep(input, stepper_.step(), flight_.params()), stepper_.step(), ground_);
     if (!finite(flight_.state())) {

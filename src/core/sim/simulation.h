@@ -83,6 +83,7 @@ class Simulation {
   std::vector<ScriptEvent> takeSettings() { return std::exchange(settings_, {}); }
 
   const FlightModel& flight() const { return flight_; }
+  const FlightInput& lastInput() const { return lastInput_; }  // the last step's, combined (keys, pad, script)
   const ChaseCamera& chase() const { return chase_; }
   FlightState shownState() const;  // interpolated between the last two fixed steps
   double time() const { return time_; }  // seconds simulated, counted in whole steps
@@ -103,6 +104,7 @@ class Simulation {
   ChaseCamera chase_;
   std::optional<ScriptPlayer> script_;
   FlightInput scriptedAxes_;
+  FlightInput lastInput_;
   std::vector<ScriptEvent> settings_;  // set lines delivered, for takeSettings
   long long steps_ = 0;
   double time_ = 0.0;

@@ -75,7 +75,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 
 // The command line docs/automation.md documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "erosion", "airfields", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
-                                  "stats", "script", "shader-dir", "pos", "heading", "runway-start", "time", "moon", "view", "lod", "air", "shadows", "trees", "fog-start",
+                                  "stats", "script", "shader-dir", "pos", "heading", "runway-start", "start-panel", "time", "moon", "view", "lod", "air", "shadows", "trees", "fog-start",
                                   "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "volume", "audio-out", "hud", "hud-layout",
                                   "paused",
                                   "settings", "export-heightmap", "export-area", "export-cell"};
@@ -252,6 +252,24 @@ TEST(Settings, ShadowsAreAutoByDefaultAndPersistByName) {
   EXPECT_NE(settingsUsage().find("--shadows QUALITY"), std::string::npos);
 }
 
+TEST(Settings, TheStartPanelShowsToAPersonWhereNoPlaceWasAsked) {
+  const auto shows = [](std::vector<std::string> args) {
+    const ParsedSettings p = parseSettings(args, ParseMode::Strict);
+    EXPECT_TRUE(p.ok()) << p.error;
+    return showsStartPanel(p.settings);
+  };
+  EXPECT_TRUE(shows({}));
+  EXPECT_FALSE(shows({"--pos", "0,300,0"})) << "a place asked for is flown at once";
+  EXPECT_FALSE(shows({"--frames", "10"})) << "auto: automation opens without it";
+  EXPECT_TRUE(shows({"--frames", "10", "--start-panel", "on"}));
+  EXPECT_FALSE(shows({"--start-panel", "off"}));
+  EXPECT_FALSE(shows({"--hud", "off"})) << "no HUD, no panel";
+  const Settings off = parseSettings({"--start-panel", "off"}, ParseMode::Strict).settings;
+  EXPECT_EQ(parseSettingsText(serializeSettings(off)).settings.startPanel, StartPanelMode::Auto) << "a run's choice, not saved";
+  EXPECT_EQ(parseSettings({"--start-panel", "maybe"}, ParseMode::Strict).error,
+            "invalid value 'maybe' for --start-panel (expected auto or on or off)");
+}
+
 TEST(Settings, TreesAreAutoByDefaultAndPersistByName) {
   EXPECT_EQ(Settings{}.trees, TreeQuality::Auto);
   for (const auto& [q, name] : kTreeQualities) {
@@ -274,16 +292,18 @@ TEST(Settings, HudLayoutIsChosenByNameOrByTheViewsSize) {
   ASSERT_TRUE(hidden.ok()) << hidden.error;
   EXPECT_EQ(hidden.settings.hudLayout, HudLayout::Hidden);
   const ParsedSettings bad = parseSettings({"--hud-layout", "tiny"}, ParseMode::Strict);
-  EXPECT_NE(bad.error.find("auto or full or compact or hidden"), std::string::npos) << bad.error;
-  // Auto: compact under 900 x 500 interface units, so a 1800 x 900 phone page at ratio 2 is compact.
+  EXPECT_NE(bad.error.find("auto or pilot or full or compact or hidden"), std::string::npos) << bad.error;
+  // Auto: compact under 900 x 500 interface units, so a 1800 x 900 phone page at ratio 2 is
+  // compact; the pilot's elsewhere (the developer's figures are the full layout's, behind H).
   EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 640, 360, 1.0f), HudLayout::Compact);
-  EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 1280, 720, 1.0f), HudLayout::Full);
+  EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 1280, 720, 1.0f), HudLayout::Pilot);
   EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 1280, 720, 2.0f), HudLayout::Compact);
   EXPECT_EQ(effectiveHudLayout(HudLayout::Auto, 1280, 480, 1.0f), HudLayout::Compact);
   EXPECT_EQ(effectiveHudLayout(HudLayout::Full, 320, 200, 1.0f), HudLayout::Full) << "a choice is a choice";
+  EXPECT_EQ(nextHudLayout(HudLayout::Pilot), HudLayout::Full);
   EXPECT_EQ(nextHudLayout(HudLayout::Full), HudLayout::Compact);
   EXPECT_EQ(nextHudLayout(HudLayout::Compact), HudLayout::Hidden);
-  EXPECT_EQ(nextHudLayout(HudLayout::Hidden), HudLayout::Full);
+  EXPECT_EQ(nextHudLayout(HudLayout::Hidden), HudLayout::Pilot);
 }
 
 TEST(Settings, UsageListsEveryFlagAndNothingElse) {
