@@ -156,6 +156,7 @@ add_executable(skyscape
   app/hud.cpp
   app/map_window.cpp
   app/flight_map.cpp
+  app/flight_world.cpp
   app/outputs.cpp
   app/sound.cpp
   app/air_baker.cpp

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/sky/sky_model.h"
+
 namespace sky {
 
 namespace {
@@ -33,6 +35,22 @@ void AirBaker::report(FrameReport& r) const {
 
 AirBaker::~AirBaker() {
   if (inFlight_.valid()) inFlight_.wait();
+}
+
+void AirBaker::setTime(SceneRenderer& scene, const Settings& settings, double eyeAltitude, double reach) {
+  moon_ = moonAt(settings.timeOfDay, settings.moonAge);
+  scene.setNight(moon_, settings.timeOfDay);
+  if (settings.air == AirPreset::Fog) {
+    scene.setSky(skyAt(settings.timeOfDay));
+    return;
+  }
+  bake(scene, skyAt(settings.timeOfDay).sunDirection, eyeAltitude, reach);
+}
+
+void AirBaker::setReach(SceneRenderer& scene, const Settings& settings, double reach) {
+  if (settings.air == AirPreset::Scattering && baked() && reach != reach_) {
+    bake(scene, skyAt(settings.timeOfDay).sunDirection, altitude_, reach);
+  }
 }
 
 void AirBaker::bake(SceneRenderer& scene, const glm::vec3& sun, double altitude, double reach) {

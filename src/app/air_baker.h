@@ -11,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/config/settings.h"
 #include "core/report/frame_report.h"
 #include "core/sky/air_tables.h"
 #include "core/sky/atmosphere.h"
@@ -34,8 +35,12 @@ class AirBaker {
   // has come, and starts one when the eye has left the band of the tables in use.
   void update(SceneRenderer& scene, long long frame, const glm::vec3& sun, double eyeAltitude, double reach);
 
-  // The moon, which lights the clouds at night (core/sky/night.h): for the bakes from now on.
-  void setMoon(const Moon& moon) { moon_ = moon; }
+  // The sky and the light for the settings' time of day and moon age: the night's moon (which
+  // also lights the clouds of the bakes from now on), and the fog's sky (--air fog) or the
+  // scattering air's tables baked now for the eye's altitude and the far plane's distance.
+  void setTime(SceneRenderer& scene, const Settings& settings, double eyeAltitude, double reach);
+  // A new far plane: the aerial perspective reaches it, so tables baked for another are baked again.
+  void setReach(SceneRenderer& scene, const Settings& settings, double reach);
 
   bool baked() const { return atmosphere_ != nullptr; }
   double altitude() const { return altitude_; }  // what the tables in use were baked for

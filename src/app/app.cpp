@@ -1,20 +1,15 @@
 #include "app/app.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <iterator>
 #include <utility>
 
-#include <glm/geometric.hpp>
 #include <imgui.h>
 
+#include "app/flight_world.h"
 #include "app/outputs.h"
 #include "app/report_parts.h"
-#include "core/math/units.h"
 #include "core/report/heap.h"
 #include "core/sky/sky_model.h"
-#include "core/terrain/forest.h"
 
 namespace sky {
 
@@ -31,10 +26,7 @@ App::~App() {
 }
 
 bool App::init(std::string& error) {
-  WindowConfig config;
-  config.width = settings_.width;
-  config.height = settings_.height;
-  config.msaa = settings_.msaa;
+  const WindowConfig config{settings_.width, settings_.height, settings_.msaa};
   if (!window_.open(config, error)) return false;
 
   imgui_ = std::make_unique<HudContext>(window_);
@@ -45,12 +37,10 @@ bool App::init(std::string& error) {
   sound_.open(host_, settings_);
   landings_.open(host_, settings_.settingsPath, usesSavedSettings(settings_));
   newWorld();
-  if (showsStartPanel(settings_)) {
-    start_.show(startRunway_, settings_.flight == FlightPreset::Aero, settings_.seed, sim_.flight().params().rotateSpeed);
-  }
+  if (showsStartPanel(settings_)) start_.show(startRunway_, settings_.flight, settings_.seed, sim_.flight().params().rotateSpeed);
   if (!scene_.init(terrainParams_, settings_.shaderDir, error)) return false;
   applyViewRange();  // the fog, now that the scene exists
-  applyTimeOfDay();
+  air_.setTime(scene_, settings_, sim_.chase().position().y, range_.farPlane);
   if (host_.capabilities().runtimeScripts) {
     host_.setScriptHandler([this](const std::string& text) { return sim_.playScript(text); });
   }
@@ -87,51 +77,15 @@ void App::streamTerrain() {
   terrainParams_.airfields = settings_.airfields;
   terrainParams_.trees = treeQuality() != TreeQuality::Off;
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
-  sim_.setGround([t = terrain_->sharedTerrain()](double x, double z) { return t->heightAt(x, z); });
-  ObstacleQuery trees;  // the tiles' trees, from the height function: the plane crashes into them
-  if (terrainParams_.trees) {
-    trees.hit = [f = std::make_shared<const Forest>(terrain_->sharedTerrain())](const glm::dvec3& p, double margin) {
-      return f->hit(p, margin);
-    };
-    trees.reach = forest::kTallest;
-  }
-  sim_.setObstacles(std::move(trees));
-  // The runways the wheels may land on: the levelled ground of the airfield there.
-  sim_.setRunways([t = terrain_->sharedTerrain()](double x, double z, RunwayContact& out) {
-    thread_local std::vector<Airfield> fields;
-    t->airfieldsNear(x, z, x, z, fields);
-    for (const Airfield& f : fields) {
-      const RunwayPlace place = runwayPlace(f, x, z);
-      if (!place.flat) continue;
-      out = {f.centre, std::abs(place.across), place.paved};
-      return true;
-    }
-    return false;
-  });
+  connectWorld(sim_, terrain_->sharedTerrain(), terrainParams_.trees);
   streaming_.restart(window_.seconds());
 }
 
 void App::newWorld() {
   streamTerrain();
-  const double heading = settings_.headingDegrees / kDegreesPerRadian;
   sim_.setFlightModel(settings_.flight, settings_.assist);
   map_.newWorld();
-  startRunway_.clear();
-  if (!settings_.startPosition && settings_.runwayStart) {
-    // The airfield nearest the origin, within a cell or so of it.
-    std::vector<Airfield> fields;
-    const double reach = airfield::kCell;
-    terrain_->terrain().airfieldsNear(-reach, -reach, reach, reach, fields);
-    const auto nearest = std::min_element(fields.begin(), fields.end(), [](const Airfield& a, const Airfield& b) {
-      return glm::length(a.centre) < glm::length(b.centre);
-    });
-    if (nearest != fields.end()) {
-      lineUpOn({runwayLabel(settings_.seed, *nearest), *nearest});
-      return;
-    }
-  }
-  const glm::dvec3 start = settings_.startPosition ? *settings_.startPosition : defaultStart(terrain_->terrain(), heading);
-  sim_.start(start, heading, !settings_.startPosition);
+  if (std::string told = startFlight(sim_, terrain_->terrain(), settings_, startRunway_); !told.empty()) say(std::move(told));
 }
 
 void App::applyStart(StartChoice choice) {
@@ -147,50 +101,23 @@ void App::toggleMap() {
 }
 
 void App::lineUpOn(const MapPick& pick) {
-  const RunwayStart start = lineUp(pick.field);
-  if (settings_.flight == FlightPreset::Aero) {
-    sim_.park(start.wheels, start.headingRadians);
-  } else {  // the arcade model cannot stand: over the threshold, flying along the runway
-    constexpr double kArcadeHeight = 60.0;
-    sim_.start(start.wheels + glm::dvec3(0.0, kArcadeHeight, 0.0), start.headingRadians, false);
-  }
+  say(lineUpFlight(sim_, pick, settings_.flight, settings_.seed));
   map_.newFlight();
   startRunway_ = pick.name;
-  char number[8];
-  std::snprintf(number, sizeof number, "%02d", pick.field.lowNumber());  // the end it leaves from
-  const std::string runway = airfieldName(settings_.seed, pick.field) + " runway " + number;
-  char rotate[48];
-  std::snprintf(rotate, sizeof rotate, ": full throttle (W), pull up (Down) at %.0f m/s", sim_.flight().params().rotateSpeed);
-  say(settings_.flight == FlightPreset::Aero ? "Lined up on " + runway + rotate
-                                              : "Over " + runway + " (the arcade model has no wheels)");
 }
 
 void App::applyViewRange() {
   range_ = viewRangeFor(terrainParams_, settings_.viewDistance, settings_.fogStart, settings_.fogEnd, settings_.lod);
   scene_.setFog(range_);
   camera_.farPlane = static_cast<float>(range_.farPlane);
-  // The aerial perspective reaches the far plane: a new view distance needs new tables.
-  if (settings_.air == AirPreset::Scattering && air_.baked() && range_.farPlane != air_.reach()) {
-    air_.bake(scene_, skyAt(settings_.timeOfDay).sunDirection, air_.altitude(), range_.farPlane);
-  }
-}
-
-void App::applyTimeOfDay() {
-  const Moon moon = moonAt(settings_.timeOfDay, settings_.moonAge);
-  scene_.setNight(moon, settings_.timeOfDay);
-  air_.setMoon(moon);
-  if (settings_.air == AirPreset::Fog) {
-    scene_.setSky(skyAt(settings_.timeOfDay));
-    return;
-  }
-  air_.bake(scene_, skyAt(settings_.timeOfDay).sunDirection, sim_.chase().position().y, range_.farPlane);
+  air_.setReach(scene_, settings_, range_.farPlane);
 }
 
 void App::saveSettings() {
   std::string message;
   const SettingsKeeper::Saved saved = keeper_.save(settings_, host_, message);
   if (!message.empty()) say(message);
-  if (saved == SettingsKeeper::Saved::Saved && message_.rfind("Settings not saved", 0) == 0) message_.clear();
+  if (saved == SettingsKeeper::Saved::Saved) message_.clearIf("Settings not saved");
 }
 
 void App::applyHud(const HudActions& actions) {
@@ -205,13 +132,8 @@ void App::applyHud(const HudActions& actions) {
   } else if (actions.fogChanged) {
     applyViewRange();
   }
-  if (actions.timeChanged) applyTimeOfDay();
+  if (actions.timeChanged) air_.setTime(scene_, settings_, sim_.chase().position().y, range_.farPlane);
   if (actions.toggleMap) toggleMap();
-}
-
-TreeQuality App::treeQuality() const {
-  if (settings_.trees != TreeQuality::Auto) return settings_.trees;
-  return settings_.terrain == TerrainPreset::Classic ? TreeQuality::Off : host_.capabilities().autoTrees;
 }
 
 void App::act(Action action) {
@@ -234,18 +156,17 @@ void App::act(Action action) {
 }
 
 void App::handleEvents() {
-  const bool imguiKeyboard = ImGui::GetIO().WantCaptureKeyboard;
-  const bool imguiMouse = ImGui::GetIO().WantCaptureMouse;
+  const ImGuiIO& imgui = ImGui::GetIO();  // what the HUD's windows take
   for (const InputEvent& e : window_.pollEvents()) {
     switch (e.type) {
       case InputEvent::Type::KeyDown:
-        if (imguiKeyboard && !window_.mouseCaptured()) break;
+        if (imgui.WantCaptureKeyboard && !window_.mouseCaptured()) break;
         start_.dismiss();  // and the key does what it does
         act(sim_.press(e.key, InputSource::Person));
         break;
       case InputEvent::Type::KeyUp: sim_.release(e.key, InputSource::Person); break;
       case InputEvent::Type::MouseButtonDown:
-        if (imguiMouse) break;  // the HUD's, the map's or the start panel's buttons
+        if (imgui.WantCaptureMouse) break;  // the HUD's, the map's or the start panel's buttons
         start_.clickedView();
         if (e.button == 0 && !window_.mouseCaptured()) window_.setMouseCaptured(true);
         break;
@@ -263,56 +184,31 @@ void App::handleEvents() {
   }
 }
 
-void App::say(std::string message) {
-  message_ = std::move(message);
-  messageUntil_ = window_.seconds() + 6.0;  // long enough to read a path; a person's clock, not the simulation's
-}
-
 void App::close() {
   if (std::exchange(pendingHud_, HudActions{}).settingsChanged) saveSettings();  // an edit in the last frame
   if (!sound_.finish(host_)) exitCode_ = 1;
-}
-
-void App::sampleHeap() {
-  // The first frame at or past each simulated minute: a scripted run samples the same points
-  // however fast the machine is.
-  const auto minute = static_cast<std::size_t>(sim_.time() / 60.0);
-  if (minute <= heapMBByMinute_.size()) return;
-  const long long bytes = heapInUseBytes();
-  if (bytes < 0) return;  // the allocator tells nothing
-  while (heapMBByMinute_.size() < minute) heapMBByMinute_.push_back(static_cast<double>(bytes) / (1024.0 * 1024.0));
 }
 
 FrameReport App::report() const {
   FrameReport r;
   reportTimer(r, timer_);
   reportFlight(r, sim_, terrainParams_);
-  reportDrawing(r, drawStats_, scene_.treeStats(), shadows_.setup, shadows_.casters);
+  reportDrawing(r, drawStats_, scene_, shadows_);
   reportSettings(r, settings_);
   streaming_.report(r);
   air_.report(r);
   sound_.report(r, settings_.volume);
-  const glm::ivec2 fb = window_.framebufferSize();
-  r.renderer = scene_.driverName();
-  r.width = fb.x;
-  r.height = fb.y;
+  reportHud(r, hud_, settings_, window_);
   r.terrain = terrainPresetName(terrainParams_.preset);
-  r.light = scene_.litByMoon() ? "moon" : "sun";
-  r.heapMBByMinute = heapMBByMinute_;
-  r.hudLayout = settings_.hud ? hudLayoutName(hud_.shown) : "hidden";
-  r.hudRect.assign(std::begin(hud_.rect), std::end(hud_.rect));
-  r.touchScreen = hud_.touchScreen;
+  r.heapMBByMinute = heap_.megabytes();
   r.paused = sim_.paused() || hidden_;
-  r.mouseCaptured = window_.mouseCaptured();
   r.cameraPosition = camera_.position;
   reportAirfield(r, airfields_, settings_.seed);
   landings_.report(r, settings_.seed);  // after the airfield: its runway's record
   r.workers = host_.workerThreads();
-  r.tiles = terrain_->liveTiles();
-  r.pendingTiles = terrain_->pendingTiles();
-  r.shadows = shadowQualityName(shadows_.quality);
+  reportTiles(r, *terrain_);
   r.trees = treeQualityName(terrainParams_.trees ? treeQuality() : TreeQuality::Off);
-  r.message = window_.seconds() < messageUntil_ ? message_ : std::string();
+  r.message = message_.shown(window_.seconds());
   r.startRunway = startRunway_;
   return r;
 }
@@ -335,7 +231,7 @@ bool App::frame() {
   for (const ScriptEvent& set : sim_.takeSettings()) applyHud(scriptedSetting(set, settings_));  // a script's set lines
   if (sim_.repairs() != repairs) say("The flight's numbers went wrong: started again above the ground");
   sound_.hear(sim_, sim_.paused() || hidden_, settings_.volume);
-  sampleHeap();
+  heap_.sample(sim_.time());
   if (std::string told = landings_.update(sim_.flight(), terrain_->terrain(), settings_.seed, host_); !told.empty()) say(std::move(told));
   map_.record(sim_.time(), sim_.flight().state().position);
   if (contextLost_) return true;  // paused until the browser restores the context
@@ -357,17 +253,11 @@ bool App::frame() {
   const FlightState shown = sim_.shownState();
   const bool cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
   const TerrainDrawList tiles = terrain_->drawList(camera_);
-  // The airfields whose runways may be in view (terrain.frag paints the nearest).
-  constexpr double kRunwaysSeen = 30000.0;
-  terrain_->terrain().airfieldsNear(camera_.position.x - kRunwaysSeen, camera_.position.z - kRunwaysSeen,
-                                    camera_.position.x + kRunwaysSeen, camera_.position.z + kRunwaysSeen, airfields_);
-  const glm::dvec2 eye(camera_.position.x, camera_.position.z);
-  airfields_.erase(std::remove_if(airfields_.begin(), airfields_.end(),
-                                  [&](const Airfield& f) { return glm::length(f.centre - eye) > kRunwaysSeen; }),
-                   airfields_.end());
+  constexpr double kRunwaysSeen = 30000.0;  // the airfields whose runways may be in view (terrain.frag paints the nearest)
+  airfieldsWithin(terrain_->terrain(), glm::dvec2(camera_.position.x, camera_.position.z), kRunwaysSeen, airfields_);
   streaming_.drawList(tiles.complete, timer_.frames(), window_.seconds());
   shadows_.cast(camera_, scene_.lightDirection(),  // the sun's, or the moon's at night
-                settings_.shadows == ShadowQuality::Auto ? host_.capabilities().autoShadows : settings_.shadows, *terrain_);
+                resolvedShadows(settings_, host_.capabilities().autoShadows), *terrain_);
   drawStats_ = scene_.draw(fb, SceneView{camera_, tiles, cockpit ? nullptr : &shown, sim_.time(),
                                          TerrainStyle{terrainParams_.preset, settings_.detail, settings_.wireframe, &airfields_},
                                          &shadows_.setup, &shadows_.casters, terrainParams_.trees ? &treeBands_ : nullptr,
@@ -385,11 +275,7 @@ bool App::frame() {
     applyStart(start_.draw(window_.uiScale(), hud_.touchScreen, hud_.shown != HudLayout::Hidden, hud_.rect));
     map_.draw(map_.open() ? scene_.mapPicture(map_.picture()) : 0, plane, shown.yaw(), window_.uiScale(), hud_.topRightInset,
               hud_.rect[0] + hud_.rect[2]);
-    if (cockpit) {
-      drawCockpitInstruments(cockpitInstruments(camera_, sim_.flight().velocity()), r.stallWarning, window_.uiScale());
-      drawCockpitPanel(panelDials(r.speed, r.position.y, r.verticalSpeed, r.headingDeg, r.pitchDeg, r.rollDeg), r,
-                       window_.uiScale());
-    }
+    if (cockpit) drawCockpit(camera_, sim_.flight().velocity(), r, window_.uiScale());
     ImGui::Render();
     scene_.drawHud();
   }
@@ -406,10 +292,7 @@ bool App::frame() {
     close();
   }
   window_.present();
-  if (!firstFrameShown_) {
-    firstFrameShown_ = true;
-    host_.firstFrameShown();
-  }
+  if (!std::exchange(firstFrameShown_, true)) host_.firstFrameShown();
   return !out.last;
 }
 

@@ -20,6 +20,7 @@
 #include "core/input/input_script.h"
 #include "core/math/camera.h"
 #include "core/report/frame_report.h"
+#include "core/report/heap.h"
 #include "core/report/stats.h"
 #include "core/sim/simulation.h"
 #include "core/terrain/runway_lights.h"
@@ -50,12 +51,10 @@ class App {
   void newWorld();        // new seed or terrain preset: terrain and the plane's start
   void streamTerrain();   // stream the terrain again (seed, preset, view distance, lost context)
   void applyViewRange();
-  void applyTimeOfDay();   // the sky and the lighting (--air scattering: bakes the air's tables)
   void saveSettings();  // the panel's changes (SettingsKeeper), and what to say of them
   void onContextLost();
   void onContextRestored();
   FrameReport report() const;
-  void sampleHeap();
   LandingLog landings_;  // the touchdowns told, the softest landings kept
 
   void toggleMap();
@@ -79,9 +78,9 @@ class App {
   HudState hud_;
   HudActions pendingHud_;  // asked during the last frame's HUD, applied before this one
   FrameTimer timer_;
-  std::vector<double> heapMBByMinute_;  // the heap in use at each simulated minute (the stats' heapMBByMinute)
+  HeapByMinute heap_;
   DrawStats drawStats_;
-  TreeQuality treeQuality() const;  // --trees, auto resolved for this world and target
+  TreeQuality treeQuality() const { return resolvedTrees(settings_, host_.capabilities().autoTrees); }
   TreeBands treeBands_;             // where the trees are drawn (when they are)
   std::vector<Airfield> airfields_;  // near the camera this frame: their runways are painted and lit
   RunwayLights runwayLights_;        // their lights, made again when they change
@@ -94,9 +93,8 @@ class App {
   bool screenshotPending_ = false;
   bool firstFrameShown_ = false;
   StreamingWatch streaming_;
-  void say(std::string message);  // a line in the HUD for a few seconds
-  std::string message_;
-  double messageUntil_ = 0.0;  // window_.seconds() when the message goes
+  void say(std::string message) { message_.say(std::move(message), window_.seconds()); }
+  HudMessage message_;
   int exitCode_ = 0;
 };
 

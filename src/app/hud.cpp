@@ -436,6 +436,11 @@ void attitudeBall(ImDrawList* draw, const ImVec2& c, float radius, const PanelDi
 
 }  // namespace
 
+void drawCockpit(const Camera& camera, const glm::dvec3& velocity, const FrameReport& r, float uiScale) {
+  drawCockpitInstruments(cockpitInstruments(camera, velocity), r.stallWarning, uiScale);
+  drawCockpitPanel(panelDials(r.speed, r.position.y, r.verticalSpeed, r.headingDeg, r.pitchDeg, r.rollDeg), r, uiScale);
+}
+
 void drawCockpitPanel(const PanelDials& d, const FrameReport& r, float uiScale) {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const ImVec2 size = ImGui::GetIO().DisplaySize;

@@ -3,6 +3,10 @@
 // actions, which the app applies between frames.
 #pragma once
 
+#include <string>
+#include <string_view>
+#include <utility>
+
 #include "core/config/settings.h"
 #include "core/flight/flight_instruments.h"
 #include "core/input/input_script.h"
@@ -37,6 +41,25 @@ struct HudState {
 };
 
 
+// A line the HUD shows for a few seconds of the person's clock (Window::seconds, not the
+// simulation's): long enough to read a path.
+class HudMessage {
+ public:
+  void say(std::string text, double now) {
+    text_ = std::move(text);
+    until_ = now + kSeconds;
+  }
+  std::string shown(double now) const { return now < until_ ? text_ : std::string(); }
+  void clearIf(std::string_view prefix) {
+    if (text_.rfind(prefix, 0) == 0) text_.clear();
+  }
+
+ private:
+  static constexpr double kSeconds = 6.0;
+  std::string text_;
+  double until_ = 0.0;
+};
+
 // What the person asked for this frame.
 struct HudActions {
   bool regenerate = false;   // seed changed
@@ -58,5 +81,7 @@ void drawCockpitInstruments(const CockpitInstruments& instruments, bool stallWar
 // The cockpit's panel across the bottom quarter of the view and the canopy's frame: airspeed,
 // attitude, altimeter, heading and vertical speed dials, drawn under the HUD's windows.
 void drawCockpitPanel(const PanelDials& dials, const FrameReport& report, float uiScale);
+// Both, for the camera in the cockpit and the plane's velocity.
+void drawCockpit(const Camera& camera, const glm::dvec3& velocity, const FrameReport& report, float uiScale);
 
 }  // namespace sky

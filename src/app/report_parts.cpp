@@ -91,24 +91,42 @@ void reportAirfield(FrameReport& r, const std::vector<Airfield>& near, std::uint
   r.approachTurnDeg = a.turnDegrees;
 }
 
-void reportDrawing(FrameReport& r, const DrawStats& drawn, const TreeDrawStats& trees, const ShadowSetup& shadows,
-                   const std::vector<TerrainDrawList>& casters) {
+void reportDrawing(FrameReport& r, const DrawStats& drawn, const SceneRenderer& scene, const ShadowPass& shadows) {
   constexpr double kMiB = 1024.0 * 1024.0;
+  const TreeDrawStats& trees = scene.treeStats();
+  r.renderer = scene.driverName();
+  r.light = scene.litByMoon() ? "moon" : "sun";
+  r.shadows = shadowQualityName(shadows.quality);
   r.drawCalls = drawn.drawCalls;
   r.runwayLights = drawn.runwayLights;
   r.triangles = drawn.triangles;
   r.terrainMB = drawn.terrainBytes / kMiB;
   r.patchesPerLevel.assign(std::begin(drawn.patchesPerLevel), std::end(drawn.patchesPerLevel));
   while (!r.patchesPerLevel.empty() && r.patchesPerLevel.back() == 0) r.patchesPerLevel.pop_back();
-  r.shadowCascades = static_cast<int>(shadows.cascades.size());
+  r.shadowCascades = static_cast<int>(shadows.setup.cascades.size());
   r.shadowDrawCalls = drawn.shadowDrawCalls;
-  for (const TerrainDrawList& list : casters) r.shadowPatches.push_back(static_cast<int>(list.patches.size()));
+  for (const TerrainDrawList& list : shadows.casters) r.shadowPatches.push_back(static_cast<int>(list.patches.size()));
   r.treeMeshInstances = trees.meshInstances;
   r.treeCardInstances = trees.cardInstances;
   r.treeDrawCalls = trees.drawCalls;
   r.treeShadowDrawCalls = trees.shadowDrawCalls;
   r.treeTriangles = trees.triangles;
   r.treeMB = trees.bytes / kMiB;
+}
+
+void reportTiles(FrameReport& r, const TerrainPipeline& terrain) {
+  r.tiles = terrain.liveTiles();
+  r.pendingTiles = terrain.pendingTiles();
+}
+
+void reportHud(FrameReport& r, const HudState& hud, const Settings& settings, const Window& window) {
+  const glm::ivec2 fb = window.framebufferSize();
+  r.width = fb.x;
+  r.height = fb.y;
+  r.mouseCaptured = window.mouseCaptured();
+  r.touchScreen = hud.touchScreen;
+  r.hudLayout = settings.hud ? hudLayoutName(hud.shown) : "hidden";
+  r.hudRect.assign(std::begin(hud.rect), std::end(hud.rect));
 }
 
 }  // namespace sky

@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "app/hud.h"
+#include "app/shadow_pass.h"
 #include "core/config/settings.h"
 #include "core/report/frame_report.h"
 #include "core/report/stats.h"
@@ -22,8 +24,13 @@ void reportSettings(FrameReport& r, const Settings& settings);
 void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& params);
 // The nearest of the airfields `near` the plane (after reportFlight), and the runways painted.
 void reportAirfield(FrameReport& r, const std::vector<Airfield>& near, std::uint32_t seed);
-// The view's and the shadow pass's draw calls, triangles and memory, terrain and trees.
-void reportDrawing(FrameReport& r, const DrawStats& drawn, const TreeDrawStats& trees, const ShadowSetup& shadows,
-                   const std::vector<TerrainDrawList>& casters);
+// The view's and the shadow pass's draw calls, triangles and memory, terrain and trees, the
+// renderer, the light and the shadows' quality.
+void reportDrawing(FrameReport& r, const DrawStats& drawn, const SceneRenderer& scene, const ShadowPass& shadows);
+
+// The terrain's tiles live and waiting.
+void reportTiles(FrameReport& r, const TerrainPipeline& terrain);
+// The window's size and pointer, and what the HUD showed where (its layout, its rectangle).
+void reportHud(FrameReport& r, const HudState& hud, const Settings& settings, const Window& window);
 
 }  // namespace sky

@@ -7,12 +7,12 @@
 
 namespace sky {
 
-void StartPanel::show(const std::string& runway, bool aero, std::uint32_t seed, double rotateSpeed) {
+void StartPanel::show(const std::string& runway, FlightPreset flight, std::uint32_t seed, double rotateSpeed) {
   shown_ = true;
   rotateSpeed_ = rotateSpeed;
-  aero_ = aero && !runway.empty();  // the take-off's hint
+  aero_ = flight == FlightPreset::Aero && !runway.empty();  // the take-off's hint
   where_ = runway.empty() ? "In the air over the world of seed " + std::to_string(seed) + "."
-           : aero         ? "On the runway of " + runway + ", lined up to take off."
+           : aero_        ? "On the runway of " + runway + ", lined up to take off."
                           : "Over the runway of " + runway + " (the arcade model has no wheels).";
 }
 

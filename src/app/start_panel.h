@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 
+#include "core/config/settings.h"
 #include "core/report/frame_report.h"
 
 namespace sky {
@@ -20,7 +21,7 @@ class StartPanel {
   // `runway`: the one the flight starts lined up on ("Lindunis 18/36"; "" in the air); `aero`:
   // the model with wheels (on a runway, the take-off's hint: pull up at `rotateSpeed` m/s), not
   // the arcade one.
-  void show(const std::string& runway, bool aero, std::uint32_t seed, double rotateSpeed);
+  void show(const std::string& runway, FlightPreset flight, std::uint32_t seed, double rotateSpeed);
   void dismiss() { shown_ = false; }
   // A click or tap the HUD did not want as the last frame ended: the next draw() dismisses the
   // panel unless it lands on ImGui's windows now (the pointer may have moved there since).

@@ -36,9 +36,9 @@ struct InputEvent {
 };
 
 struct WindowConfig {
-  std::string title = "Skyscape";
   int width = 1280, height = 720;  // desktop window size (the page fills its browser window)
   bool msaa = true;
+  std::string title = "Skyscape";
 };
 
 class Window {

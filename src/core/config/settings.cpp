@@ -498,6 +498,15 @@ bool showsStartPanel(const Settings& s) {
   return s.startPanel == StartPanelMode::On || s.frames == 0;
 }
 
+TreeQuality resolvedTrees(const Settings& s, TreeQuality hostAuto) {
+  if (s.trees != TreeQuality::Auto) return s.trees;
+  return s.terrain == TerrainPreset::Classic ? TreeQuality::Off : hostAuto;
+}
+
+ShadowQuality resolvedShadows(const Settings& s, ShadowQuality hostAuto) {
+  return s.shadows == ShadowQuality::Auto ? hostAuto : s.shadows;
+}
+
 bool usesSavedSettings(const Settings& s) {
   return (s.frames == 0 && s.exportHeightmapPath.empty()) || !s.settingsPath.empty();
 }

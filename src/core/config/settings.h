@@ -152,6 +152,10 @@ SettingRange settingRange(double Settings::*field, const Settings& current);
 bool usesSavedSettings(const Settings& s);
 // Whether the run opens on the start panel (StartPanelMode; never with the HUD off).
 bool showsStartPanel(const Settings& s);
+// --trees and --shadows with auto resolved by what the host picks (HostCapabilities' autoTrees
+// and autoShadows): `classic` has no trees unless they are asked for.
+TreeQuality resolvedTrees(const Settings& s, TreeQuality hostAuto);
+ShadowQuality resolvedShadows(const Settings& s, ShadowQuality hostAuto);
 
 std::string settingsUsage();
 

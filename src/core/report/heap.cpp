@@ -1,5 +1,6 @@
 #include "core/report/heap.h"
 
+#include <cstddef>
 #include <cstdlib>  // glibc's version macros
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -26,6 +27,14 @@ long long heapInUseBytes() {
   const long long used = 0;
 #endif
   return used > 0 ? used : -1;
+}
+
+void HeapByMinute::sample(double simSeconds) {
+  const auto minute = static_cast<std::size_t>(simSeconds / 60.0);
+  if (minute <= megabytes_.size()) return;
+  const long long bytes = heapInUseBytes();
+  if (bytes < 0) return;  // the allocator tells nothing
+  while (megabytes_.size() < minute) megabytes_.push_back(static_cast<double>(bytes) / (1024.0 * 1024.0));
 }
 
 }  // namespace sky

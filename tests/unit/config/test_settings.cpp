@@ -252,6 +252,20 @@ TEST(Settings, ShadowsAreAutoByDefaultAndPersistByName) {
   EXPECT_NE(settingsUsage().find("--shadows QUALITY"), std::string::npos);
 }
 
+TEST(Settings, AutoTreesAndShadowsAreWhatTheHostPicksAndClassicHasNoTreesUnlessAsked) {
+  const auto parsed = [](std::vector<std::string> args) {
+    const ParsedSettings p = parseSettings(args, ParseMode::Strict);
+    EXPECT_TRUE(p.ok()) << p.error;
+    return p.settings;
+  };
+  EXPECT_EQ(resolvedTrees(parsed({"--terrain", "continents"}), TreeQuality::Low), TreeQuality::Low);
+  EXPECT_EQ(resolvedTrees(parsed({"--terrain", "classic"}), TreeQuality::High), TreeQuality::Off);
+  EXPECT_EQ(resolvedTrees(parsed({"--terrain", "classic", "--trees", "high"}), TreeQuality::Low), TreeQuality::High);
+  EXPECT_EQ(resolvedTrees(parsed({"--trees", "off"}), TreeQuality::High), TreeQuality::Off);
+  EXPECT_EQ(resolvedShadows(parsed({}), ShadowQuality::Low), ShadowQuality::Low);
+  EXPECT_EQ(resolvedShadows(parsed({"--shadows", "off"}), ShadowQuality::High), ShadowQuality::Off);
+}
+
 TEST(Settings, TheStartPanelShowsToAPersonWhereNoPlaceWasAsked) {
   const auto shows = [](std::vector<std::string> args) {
     const ParsedSettings p = parseSettings(args, ParseMode::Strict);

@@ -24,5 +24,19 @@ TEST(Heap, GrowsByWhatIsAllocatedAndComesBackWhenFreed) {
   EXPECT_LT(after - before, 1ll << 20) << "freed, the heap kept " << (after - before) << " bytes";
 }
 
+TEST(Heap, IsSampledOnceAtEachSimulatedMinute) {
+  if (heapInUseBytes() < 0) GTEST_SKIP() << "this allocator tells nothing of its heap (WebAssembly's, a sanitizer's)";
+  HeapByMinute heap;
+  heap.sample(0.0);
+  heap.sample(59.9);
+  EXPECT_TRUE(heap.megabytes().empty()) << "a figure before the first minute";
+  heap.sample(60.0);
+  heap.sample(61.0);
+  ASSERT_EQ(heap.megabytes().size(), 1u) << "one figure for the first minute";
+  EXPECT_GT(heap.megabytes()[0], 0.0);
+  heap.sample(185.0);  // a frame that jumps past minutes two and three
+  EXPECT_EQ(heap.megabytes().size(), 3u);
+}
+
 }  // namespace
 }  // namespace sky

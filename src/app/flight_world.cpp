@@ -1,0 +1,77 @@
+#include "app/flight_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include <glm/geometric.hpp>
+
+#include "core/math/units.h"
+#include "core/terrain/forest.h"
+
+namespace sky {
+
+void connectWorld(Simulation& sim, const std::shared_ptr<const Terrain>& terrain, bool trees) {
+  sim.setGround([terrain](double x, double z) { return terrain->heightAt(x, z); });
+  ObstacleQuery obstacles;
+  if (trees) {
+    obstacles.hit = [f = std::make_shared<const Forest>(terrain)](const glm::dvec3& p, double margin) { return f->hit(p, margin); };
+    obstacles.reach = forest::kTallest;
+  }
+  sim.setObstacles(std::move(obstacles));
+  sim.setRunways([terrain](double x, double z, RunwayContact& out) {
+    thread_local std::vector<Airfield> fields;
+    terrain->airfieldsNear(x, z, x, z, fields);
+    for (const Airfield& f : fields) {
+      const RunwayPlace place = runwayPlace(f, x, z);
+      if (!place.flat) continue;
+      out = {f.centre, std::abs(place.across), place.paved};
+      return true;
+    }
+    return false;
+  });
+}
+
+std::string lineUpFlight(Simulation& sim, const MapPick& pick, FlightPreset flight, std::uint32_t seed) {
+  const RunwayStart start = lineUp(pick.field);
+  char number[8];
+  std::snprintf(number, sizeof number, "%02d", pick.field.lowNumber());  // the end it leaves from
+  const std::string runway = airfieldName(seed, pick.field) + " runway " + number;
+  if (flight != FlightPreset::Aero) {
+    constexpr double kArcadeHeight = 60.0;
+    sim.start(start.wheels + glm::dvec3(0.0, kArcadeHeight, 0.0), start.headingRadians, false);
+    return "Over " + runway + " (the arcade model has no wheels)";
+  }
+  sim.park(start.wheels, start.headingRadians);
+  char rotate[48];
+  std::snprintf(rotate, sizeof rotate, ": full throttle (W), pull up (Down) at %.0f m/s", sim.flight().params().rotateSpeed);
+  return "Lined up on " + runway + rotate;
+}
+
+std::string startFlight(Simulation& sim, const Terrain& terrain, const Settings& settings, std::string& runway) {
+  runway.clear();
+  if (!settings.startPosition && settings.runwayStart) {
+    std::vector<Airfield> fields;  // within a cell or so of the origin
+    const double reach = airfield::kCell;
+    terrain.airfieldsNear(-reach, -reach, reach, reach, fields);
+    const auto nearest = std::min_element(fields.begin(), fields.end(), [](const Airfield& a, const Airfield& b) {
+      return glm::length(a.centre) < glm::length(b.centre);
+    });
+    if (nearest != fields.end()) {
+      runway = runwayLabel(settings.seed, *nearest);
+      return lineUpFlight(sim, {runway, *nearest}, settings.flight, settings.seed);
+    }
+  }
+  const double heading = settings.headingDegrees / kDegreesPerRadian;
+  sim.start(settings.startPosition ? *settings.startPosition : defaultStart(terrain, heading), heading, !settings.startPosition);
+  return {};
+}
+
+void airfieldsWithin(const Terrain& terrain, const glm::dvec2& eye, double radius, std::vector<Airfield>& out) {
+  terrain.airfieldsNear(eye.x - radius, eye.y - radius, eye.x + radius, eye.y + radius, out);
+  out.erase(std::remove_if(out.begin(), out.end(), [&](const Airfield& f) { return glm::length(f.centre - eye) > radius; }),
+            out.end());
+}
+
+}  // namespace sky

@@ -1,0 +1,37 @@
+// The flight's ties to the world it flies in: what it touches (the ground, the trees, the
+// runways' levelled ground), where a flight starts (the flags' place, the nearest runway, or
+// the default start over open ground), and the airfields near enough to be painted and lit.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "app/flight_map.h"
+#include "core/config/settings.h"
+#include "core/sim/simulation.h"
+#include "core/terrain/terrain.h"
+
+namespace sky {
+
+// The simulation's ground from the height function (never from what is streamed), the trees'
+// trunks and crowns when `trees` (a crash into one is a crash), and the runways the wheels may
+// land on.
+void connectWorld(Simulation& sim, const std::shared_ptr<const Terrain>& terrain, bool trees);
+
+// A new flight on the picked runway: standing on it, lined up (the aero model), or over its
+// threshold flying along it (the arcade model, which has no wheels). Returns what to say of it.
+std::string lineUpFlight(Simulation& sim, const MapPick& pick, FlightPreset flight, std::uint32_t seed);
+
+// The first flight of a world: where --pos says, else lined up on the airfield nearest the
+// origin (--runway-start on, and one within a cell of it), else over open ground along
+// --heading. `runway` is the runway lined up on ("" elsewhere); returns what to say of it.
+std::string startFlight(Simulation& sim, const Terrain& terrain, const Settings& settings, std::string& runway);
+
+// The airfields whose centres are within `radius` of `eye` (x, z).
+void airfieldsWithin(const Terrain& terrain, const glm::dvec2& eye, double radius, std::vector<Airfield>& out);
+
+}  // namespace sky
