@@ -144,7 +144,7 @@ cmd_bench() {
   echo "== far view frames, desktop (--lod on; the software renderer where there is no GPU)"
   with_display node tests/bench/lod_frames.mjs --binary build/native/src/skyscape || die "far view benchmark failed"
   echo "== page"
-  node tests/e2e/page_bench.mjs --dist build/web/dist || die "page benchmark failed"
+  with_display node tests/e2e/page_bench.mjs --dist build/web/dist --binary build/native/src/skyscape || die "page benchmark failed"
 }
 
 # The README's pictures (scripts/docs_shots.mjs): the same places from the desktop binary, on a

@@ -21,6 +21,7 @@ add_library(skyscape_core STATIC
   core/math/noise.cpp
   core/report/frame_report.cpp
   core/report/heap.cpp
+  core/report/startup_log.cpp
   core/report/landing_records.cpp
   core/report/stats.cpp
   core/sim/simulation.cpp
@@ -201,10 +202,12 @@ if(EMSCRIPTEN)
     --closure=0)
   set(SKYSCAPE_DIST ${CMAKE_BINARY_DIR}/dist CACHE PATH "Where the page is assembled")
   if(SKYSCAPE_WEB_THREADS)
-    # Terrain workers: a pool made at start-up, so threads start without waiting for the
-    # browser's event loop. Loaded by the page only when it is cross-origin isolated.
+    # Terrain workers and one for the air's bakes (app/air_baker.h): a pool made at start-up, so
+    # threads start without waiting for the browser's event loop. Loaded by the page only when
+    # it is cross-origin isolated.
     set_target_properties(skyscape PROPERTIES OUTPUT_NAME skyscape-mt)
-    target_link_options(skyscape PRIVATE -sPTHREAD_POOL_SIZE=${SKYSCAPE_WEB_WORKERS} -sMAXIMUM_MEMORY=1GB)
+    math(EXPR SKYSCAPE_WEB_POOL "${SKYSCAPE_WEB_WORKERS} + 1")
+    target_link_options(skyscape PRIVATE -sPTHREAD_POOL_SIZE=${SKYSCAPE_WEB_POOL} -sMAXIMUM_MEMORY=1GB)
     add_custom_command(TARGET skyscape POST_BUILD
       COMMAND ${CMAKE_COMMAND} -E make_directory ${SKYSCAPE_DIST}
       COMMAND ${CMAKE_COMMAND} -E copy skyscape-mt.js skyscape-mt.wasm ${SKYSCAPE_DIST}

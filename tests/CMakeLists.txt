@@ -24,6 +24,7 @@ add_executable(skyscape_unit_tests
   unit/math/test_jet.cpp
   unit/math/test_noise.cpp
   unit/report/test_heap.cpp
+  unit/report/test_startup_log.cpp
   unit/report/test_landing_records.cpp
   unit/report/test_stats.cpp
   unit/sim/test_simulation.cpp

@@ -1,5 +1,6 @@
-// Skyscape page shell: checks the browser, downloads skyscape.wasm with a progress bar, hands it
-// to the Emscripten glue (skyscape.js) through the global Module object, shows what the C++ side
+// Skyscape page shell: checks the browser, downloads skyscape.wasm with a progress bar and
+// compiles it meanwhile (streaming), loads the Emscripten glue (skyscape.js) beside the download
+// and hands it the compiled module (Module.instantiateWasm), shows what the C++ side
 // reports (first frame, warnings, fatal errors, a lost graphics context), and adds the page's own
 // controls: fullscreen, a link to the current place, and on-screen touch controls.
 //
@@ -204,67 +205,80 @@
     return bytes < 1e6 ? `${Math.round(bytes / 1e3)} kB` : `${(bytes / 1e6).toFixed(1)} MB`;
   }
 
-  /* Streams url into one Uint8Array, reporting progress as bytes received / Content-Length. */
-  async function download(url) {
+  /* The response to url, or a LoadError naming what failed (the request, or the server's answer). */
+  async function request(url) {
     const name = url.split('/').pop();
-    const title = `Could not download ${name}`;
-    const hint = location.protocol === 'file:'
-      ? 'The page was opened as a file; serve it over HTTP instead, e.g. with: node web/serve.mjs'
-      : 'Check the network connection and reload the page.';
-
     showProgress(`Downloading ${name}…`, 0);
     let response;
     try {
       response = await fetch(url);
     } catch (e) {
-      throw new LoadError(title, `The request failed (${describe(e)}).`, hint);
+      throw new LoadError(`Could not download ${name}`, `The request failed (${describe(e)}).`, downloadHint());
     }
     if (!response.ok) {
       const status = `${response.status} ${response.statusText}`.trim();
-      const error = new LoadError(title, `The server answered ${status}.`,
+      const error = new LoadError(`Could not download ${name}`, `The server answered ${status}.`,
         'Check that the page is served from the folder the build wrote, next to skyscape.js.');
       error.status = response.status;
       throw error;
     }
+    return response;
+  }
 
+  function downloadHint() {
+    return location.protocol === 'file:'
+      ? 'The page was opened as a file; serve it over HTTP instead, e.g. with: node web/serve.mjs'
+      : 'Check the network connection and reload the page.';
+  }
+
+  /*
+   * Compiles the WebAssembly of `response` while it downloads (streaming compilation), showing
+   * the bytes received against Content-Length. Resolves to the compiled module once both the
+   * download and the compilation are done; a broken download is a LoadError, a file that is no
+   * WebAssembly the CompileError itself.
+   */
+  async function downloadAndCompile(response, url) {
+    const name = url.split('/').pop();
     // With Content-Encoding, Content-Length counts compressed bytes, not the bytes we read.
     const encoded = (response.headers.get('Content-Encoding') || 'identity') !== 'identity';
     const total = encoded ? 0 : Number(response.headers.get('Content-Length')) || 0;
-    if (!response.body) {
+    const brokeOff = (received, e) => new LoadError(`Could not download ${name}`,
+      `The download broke off${received > 0 ? ` after ${size(received)}` : ''} (${describe(e)}).`, downloadHint());
+    if (!response.body || typeof WebAssembly.compileStreaming !== 'function') {
+      let bytes;
       try {
-        return new Uint8Array(await response.arrayBuffer());
+        bytes = await response.arrayBuffer();
       } catch (e) {
-        throw new LoadError(title, `The download broke off (${describe(e)}).`, hint);
+        throw brokeOff(0, e);
       }
+      performance.mark('skyscape:wasm-downloaded');
+      phase = 'compiling';
+      showProgress(`Compiling ${name}…`, null);
+      return WebAssembly.compile(bytes);
     }
-
-    const chunks = [];
+    const [toCompiler, toCount] = response.body.tee();
+    const compiled = WebAssembly.compileStreaming(new Response(toCompiler, { headers: { 'Content-Type': 'application/wasm' } }));
+    compiled.catch(() => {});  // awaited below, once the download's own failure has had its say
     let received = 0;
     try {
-      const reader = response.body.getReader();
+      const reader = toCount.getReader();
       for (;;) {
         const { done, value } = await reader.read();
         if (done) break;
-        chunks.push(value);
         received += value.length;
         if (total > 0) {
-          showProgress(`Downloading ${name}: ${size(received)} of ${size(total)}`,
-            Math.min(received / total, 1));
+          showProgress(`Downloading ${name}: ${size(received)} of ${size(total)}`, Math.min(received / total, 1));
         } else {
           showProgress(`Downloading ${name}: ${size(received)}`, null);
         }
       }
     } catch (e) {
-      throw new LoadError(title, `The download broke off after ${size(received)} (${describe(e)}).`, hint);
+      throw brokeOff(received, e);
     }
-
-    const bytes = new Uint8Array(received);
-    let offset = 0;
-    for (const chunk of chunks) {
-      bytes.set(chunk, offset);
-      offset += chunk.length;
-    }
-    return bytes;
+    performance.mark('skyscape:wasm-downloaded');
+    phase = 'compiling';
+    showProgress(`Compiling ${name}…`, null);
+    return compiled;
   }
 
   /* ?seed=42&demo -> ['--seed=42', '--demo']: one argument a parameter, so a nameless one
@@ -290,16 +304,26 @@
     arguments: argumentsFromQuery(location.search),
     print: (text) => console.log(text),
     printErr: (text) => {
-      rememberError(text);
+      // The threaded glue's advice, once, when the main thread waits on a worker (the air's first
+      // bake, which never needs the main thread): no error of the program's, so not one an abort
+      // message should quote.
+      if (!String(text).startsWith('Blocking on the main thread is very dangerous')) rememberError(text);
       console.warn(text);
     },
     // While compiling, abort() carries the CompileError or LinkError, which showCrash explains;
     // afterwards it means the program stopped itself (abort(), a failed assertion).
     onAbort: (what) => (phase === 'compiling' ? showCrash(what) : showAbort(what)),
+    // The glue loads beside the download and asks here for its instance: made from the module
+    // compiled while downloading, once that is done (never, after a failed download).
+    instantiateWasm: (imports, receiveInstance) => {
+      wasmModule.then((module) => WebAssembly.instantiate(module, imports)
+        .then((instance) => receiveInstance(instance, module), showCrash), () => {});  // start() tells a failed download
+      return {};
+    },
     onRuntimeInitialized: () => {
       phase = 'starting';
       performance.mark('skyscape:runtime-initialized');
-      showProgress('Starting…', 1);
+      showProgress('Starting: the world, its scene and its first frame…', 1);
     },
 
     skyscapeFirstFrame: () => {
@@ -527,7 +551,8 @@
     document.addEventListener(type, () => { gestured = true; }, { capture: true, once: true });
   }
   function showSound(audio) {
-    const shown = audio === 'playing' && !gestured ? 'waiting' : audio;
+    // 'starting': the program opens its speakers at its second frame.
+    const shown = (audio === 'playing' && !gestured) || audio === 'starting' ? 'waiting' : audio;
     if (document.body.dataset.sound === shown) return;
     document.body.dataset.sound = shown;
     ui.sound.setAttribute('aria-pressed', String(shown === 'muted'));
@@ -677,33 +702,47 @@
 
   // ---- Start -----------------------------------------------------------------------------
 
+  // The compiled program (start() settles it); instantiateWasm waits for it.
+  let settleWasm;
+  const wasmModule = new Promise((resolve, reject) => { settleWasm = { resolve, reject }; });
+
   async function start() {
     const missing = missingFeature();
     if (missing) {
       showFatal(missing.title, '', missing.hint);
       return;
     }
+    performance.mark('skyscape:checked');
     phase = 'downloading';
+    let response;
     try {
       try {
-        Module.wasmBinary = await download(WASM_URL);
+        response = await request(WASM_URL);
       } catch (e) {
         // A build made without the threaded variant: fall back to the single-thread page.
         if (!(THREADED && e instanceof LoadError && e.status === 404)) throw e;
         console.info(`${WASM_URL} is not there; loading the single-thread build`);
         WASM_URL = 'skyscape.wasm';
         GLUE_URL = 'skyscape.js';
-        Module.wasmBinary = await download(WASM_URL);
+        response = await request(WASM_URL);
       }
-      performance.mark('skyscape:wasm-downloaded');
     } catch (e) {
-      if (e instanceof LoadError) showFatal(e.title, e.message, e.hint);
-      else showFatal(`Could not download ${WASM_URL}`, describe(e), 'Reload the page to try again.');
+      showLoadFailure(e);
       return;
     }
-    phase = 'compiling';
-    showProgress(`Compiling ${WASM_URL}…`, null);
-    loadGlue();
+    loadGlue();  // beside the download: its own download and start overlap the compilation
+    try {
+      settleWasm.resolve(await downloadAndCompile(response, WASM_URL));
+    } catch (e) {
+      settleWasm.reject(e);
+      if (e instanceof LoadError) showLoadFailure(e);
+      else showCrash(e);  // phase 'compiling': the file is no WebAssembly, or a policy forbids it
+    }
+  }
+
+  function showLoadFailure(e) {
+    if (e instanceof LoadError) showFatal(e.title, e.message, e.hint);
+    else showFatal(`Could not download ${WASM_URL}`, describe(e), 'Reload the page to try again.');
   }
 
   start().catch(showCrash);

@@ -37,6 +37,37 @@ AirBaker::~AirBaker() {
   if (inFlight_.valid()) inFlight_.wait();
 }
 
+void AirBaker::start(const Settings& settings, double eyeAltitude, double reach) {
+  if (!background_ || settings.air != AirPreset::Scattering || atmosphere_ || inFlight_.valid()) return;
+  moon_ = moonAt(settings.timeOfDay, settings.moonAge);
+  inFlight_ = std::async(std::launch::async, [sun = skyAt(settings.timeOfDay).sunDirection, eyeAltitude, reach, moon = moon_] {
+    auto start = std::chrono::steady_clock::now();
+    Bake b;
+    b.atmosphere = std::make_unique<Atmosphere>();
+    b.clouds = bakeCloudCover(128);
+    b.setupMs = millisecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    b.tables = bakeAirTables(*b.atmosphere, sun, eyeAltitude, reach);
+    b.sky = skyOf(b.tables, *b.atmosphere, &b.clouds, moon);
+    b.ms = millisecondsSince(start);
+    return b;
+  });
+  applyFrame_ = 0;  // the first update, before the first frame is drawn
+  startedFor_ = {settings.timeOfDay, settings.moonAge, reach};
+  inFlightAltitude_ = eyeAltitude;
+  inFlightReach_ = reach;
+}
+
+AirBaker::Bake AirBaker::takeInFlight() {
+  Bake b = inFlight_.get();  // waits if it is still baking
+  if (b.atmosphere) {
+    atmosphere_ = std::move(b.atmosphere);
+    clouds_ = std::move(b.clouds);
+    setupMs_ = b.setupMs;
+  }
+  return b;
+}
+
 void AirBaker::setTime(SceneRenderer& scene, const Settings& settings, double eyeAltitude, double reach) {
   moon_ = moonAt(settings.timeOfDay, settings.moonAge);
   scene.setNight(moon_, settings.timeOfDay);
@@ -44,17 +75,20 @@ void AirBaker::setTime(SceneRenderer& scene, const Settings& settings, double ey
     scene.setSky(skyAt(settings.timeOfDay));
     return;
   }
+  if (inFlight_.valid() && !atmosphere_ && startedFor_ == std::array<double, 3>{settings.timeOfDay, settings.moonAge, reach}) {
+    return;  // start()'s first bake is for this very time: update() applies it
+  }
   bake(scene, skyAt(settings.timeOfDay).sunDirection, eyeAltitude, reach);
 }
 
 void AirBaker::setReach(SceneRenderer& scene, const Settings& settings, double reach) {
-  if (settings.air == AirPreset::Scattering && baked() && reach != reach_) {
+  if (settings.air == AirPreset::Scattering && baked() && reach != (inFlight_.valid() ? inFlightReach_ : reach_)) {
     bake(scene, skyAt(settings.timeOfDay).sunDirection, altitude_, reach);
   }
 }
 
 void AirBaker::bake(SceneRenderer& scene, const glm::vec3& sun, double altitude, double reach) {
-  if (inFlight_.valid()) inFlight_.get();  // superseded by this one
+  if (inFlight_.valid()) takeInFlight();  // superseded by this one
   if (!atmosphere_) {
     const auto start = std::chrono::steady_clock::now();
     atmosphere_ = std::make_unique<Atmosphere>();
@@ -72,7 +106,7 @@ void AirBaker::bake(SceneRenderer& scene, const glm::vec3& sun, double altitude,
 
 void AirBaker::update(SceneRenderer& scene, long long frame, const glm::vec3& sun, double eyeAltitude, double reach) {
   if (inFlight_.valid() && frame >= applyFrame_) {
-    Bake done = inFlight_.get();  // waits if it is still baking
+    Bake done = takeInFlight();
     scene.setAir(done.tables, std::move(done.sky));
     bakeMs_ = done.ms;
     altitude_ = inFlightAltitude_;

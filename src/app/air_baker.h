@@ -6,6 +6,7 @@
 // between keep the tables of the band before (the air changes little within 10 % of altitude).
 #pragma once
 
+#include <array>
 #include <future>
 #include <memory>
 
@@ -28,6 +29,12 @@ class AirBaker {
   AirBaker(const AirBaker&) = delete;
   AirBaker& operator=(const AirBaker&) = delete;
 
+  // The run's first bake, begun before the scene exists where the host has threads for bakes:
+  // the atmosphere's own tables, the clouds and the first tables for the settings' time, on a
+  // thread of their own while the world and the scene are made, applied by the first update()
+  // (before the first frame is drawn, waiting for it if need be). Elsewhere, or with --air fog,
+  // nothing: setTime() bakes them then.
+  void start(const Settings& settings, double eyeAltitude, double reach);
   // Now, on this thread, for the sun's direction, the eye's altitude and the far plane's
   // distance (metres); a bake in flight is dropped.
   void bake(SceneRenderer& scene, const glm::vec3& sun, double altitude, double reach);
@@ -39,10 +46,11 @@ class AirBaker {
   // also lights the clouds of the bakes from now on), and the fog's sky (--air fog) or the
   // scattering air's tables baked now for the eye's altitude and the far plane's distance.
   void setTime(SceneRenderer& scene, const Settings& settings, double eyeAltitude, double reach);
-  // A new far plane: the aerial perspective reaches it, so tables baked for another are baked again.
+  // A new far plane: the aerial perspective reaches it, so tables baked (or baking) for another
+  // are baked again.
   void setReach(SceneRenderer& scene, const Settings& settings, double reach);
 
-  bool baked() const { return atmosphere_ != nullptr; }
+  bool baked() const { return atmosphere_ != nullptr || inFlight_.valid(); }  // or baking
   double altitude() const { return altitude_; }  // what the tables in use were baked for
   double reach() const { return reach_; }
   double setupMs() const { return setupMs_; }  // the atmosphere's own tables and the clouds, once
@@ -55,7 +63,11 @@ class AirBaker {
     AirTables tables;
     SkyCubemap sky;
     double ms = 0.0;  // the bake's own time, on its thread
+    std::unique_ptr<Atmosphere> atmosphere;  // the first bake's (start()), with the clouds
+    CloudCover clouds;
+    double setupMs = 0.0;
   };
+  Bake takeInFlight();  // joins the bake in flight; the first one's atmosphere is kept
   static constexpr long long kApplyAfterFrames = 3;
 
   bool background_;
@@ -69,6 +81,7 @@ class AirBaker {
   std::future<Bake> inFlight_;
   long long applyFrame_ = 0;
   double inFlightAltitude_ = 0.0, inFlightReach_ = 0.0;
+  std::array<double, 3> startedFor_{};  // start()'s time of day, moon age and reach
 };
 
 }  // namespace sky

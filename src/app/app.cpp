@@ -26,6 +26,7 @@ App::~App() {
 }
 
 bool App::init(std::string& error) {
+  startupStep("settings");
   const WindowConfig config{settings_.width, settings_.height, settings_.msaa};
   if (!window_.open(config, error)) return false;
 
@@ -33,17 +34,19 @@ bool App::init(std::string& error) {
   hud_.wireframeAvailable = SceneRenderer::wireframeSupported();
   hud_.touchScreen = host_.capabilities().touchScreen;
   hud_.topRightInset = host_.capabilities().topRightInset;
+  startupStep("window");
 
   sound_.open(host_, settings_);
   landings_.open(host_, settings_.settingsPath, usesSavedSettings(settings_));
   newWorld();
+  air_.start(settings_, sim_.chase().position().y, range_.farPlane);  // meanwhile, where it can
   if (showsStartPanel(settings_)) start_.show(startRunway_, settings_.flight, settings_.seed, sim_.flight().params().rotateSpeed);
   if (!scene_.init(terrainParams_, settings_.shaderDir, error)) return false;
+  startupStep("scene");
   applyViewRange();  // the fog, now that the scene exists
   air_.setTime(scene_, settings_, sim_.chase().position().y, range_.farPlane);
-  if (host_.capabilities().runtimeScripts) {
-    host_.setScriptHandler([this](const std::string& text) { return sim_.playScript(text); });
-  }
+  startupStep("air");
+  if (host_.capabilities().runtimeScripts) host_.setScriptHandler([this](const std::string& text) { return sim_.playScript(text); });
   lastTime_ = window_.seconds();
   return true;
 }
@@ -72,10 +75,7 @@ void App::onContextRestored() {
 void App::streamTerrain() {
   applyViewRange();
   terrain_.reset();  // joins the old workers before the new terrain starts
-  terrainParams_.preset = settings_.terrain;
-  terrainParams_.erosion = settings_.erosion;
-  terrainParams_.airfields = settings_.airfields;
-  terrainParams_.trees = treeQuality() != TreeQuality::Off;
+  terrainParams_ = worldParams(terrainParams_, settings_, treeQuality() != TreeQuality::Off);
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
   connectWorld(sim_, terrain_->sharedTerrain(), terrainParams_.trees);
   streaming_.restart(window_.seconds());
@@ -83,9 +83,11 @@ void App::streamTerrain() {
 
 void App::newWorld() {
   streamTerrain();
+  startupStep("world");
   sim_.setFlightModel(settings_.flight, settings_.assist);
   map_.newWorld();
   if (std::string told = startFlight(sim_, terrain_->terrain(), settings_, startRunway_); !told.empty()) say(std::move(told));
+  startupStep("start");
 }
 
 void App::applyStart(StartChoice choice) {
@@ -148,8 +150,7 @@ void App::act(Action action) {
     case Action::Screenshot: screenshotPending_ = true; break;  // taken after this frame is drawn
     case Action::Map: toggleMap(); break;
     case Action::Mute:
-      sound_.toggleMute();
-      say(sound_.muted() ? "Sound off (M)" : "Sound on (M)");
+      say(sound_.toggleMute());
       break;
     default: break;
   }
@@ -205,11 +206,11 @@ FrameReport App::report() const {
   r.cameraPosition = camera_.position;
   reportAirfield(r, airfields_, settings_.seed);
   landings_.report(r, settings_.seed);  // after the airfield: its runway's record
-  r.workers = host_.workerThreads();
-  reportTiles(r, *terrain_);
+  reportTiles(r, *terrain_, host_.workerThreads());
   r.trees = treeQualityName(terrainParams_.trees ? treeQuality() : TreeQuality::Off);
   r.message = message_.shown(window_.seconds());
   r.startRunway = startRunway_;
+  r.startupMs = startup_.steps();
   return r;
 }
 
@@ -236,15 +237,14 @@ bool App::frame() {
   map_.record(sim_.time(), sim_.flight().state().position);
   if (contextLost_) return true;  // paused until the browser restores the context
 
-  camera_.position = sim_.chase().position();
-  camera_.lookAlong(sim_.chase().front(), sim_.chase().up());
   const glm::ivec2 fb = window_.framebufferSize();
-  if (fb.x > 0 && fb.y > 0) camera_.aspect = static_cast<float>(fb.x) / static_cast<float>(fb.y);
+  viewFromChase(camera_, sim_.chase(), fb);
   if (terrainParams_.trees) treeBands_ = treeBands(treeQuality());
   // The far trees' tiles, no farther than the terrain is drawn.
   terrain_->setForestReach(terrainParams_.trees ? std::min<double>(treeBands_.cardEnd, range_.loadMetres) : 0.0);
-  TerrainChanges changes = terrain_->update(camera_.position, camera_.front, TerrainBudget{});
+  TerrainChanges changes = terrain_->update(camera_.position, camera_.front, terrainBudgetAfter(realDt, !streaming_.covered()));
   scene_.applyTerrain(changes);
+  startupStep("terrain");
   streaming_.afterUpdate(*terrain_, timer_.frames(), sim_.flight().state(), range_.fogEnd * 0.8);
   if (settings_.air == AirPreset::Scattering) {
     air_.update(scene_, timer_.frames(), skyAt(settings_.timeOfDay).sunDirection, camera_.position.y, range_.farPlane);
@@ -264,6 +264,7 @@ bool App::frame() {
                                          sunPath(settings_.timeOfDay).y < 0.0f ? &shown : nullptr,
                                          &runwayLights_.of(airfields_, terrain_->terrain())});
   timer_.record(realDt);
+  startupStep("draw");
   const glm::dvec2 plane(shown.position.x, shown.position.z);
   if (map_.open()) map_.update(terrain_->terrain(), settings_.seed, plane);
   FrameReport r = report();
@@ -292,7 +293,7 @@ bool App::frame() {
     close();
   }
   window_.present();
-  if (!std::exchange(firstFrameShown_, true)) host_.firstFrameShown();
+  if (startup_.frameShown(window_.seconds(), streaming_.covered())) host_.firstFrameShown();
   return !out.last;
 }
 

@@ -21,6 +21,7 @@
 #include "core/math/camera.h"
 #include "core/report/frame_report.h"
 #include "core/report/heap.h"
+#include "core/report/startup_log.h"
 #include "core/report/stats.h"
 #include "core/sim/simulation.h"
 #include "core/terrain/runway_lights.h"
@@ -91,8 +92,9 @@ class App {
   bool hidden_ = false, contextLost_ = false;
   std::unique_ptr<HudContext> imgui_;  // once the window is open
   bool screenshotPending_ = false;
-  bool firstFrameShown_ = false;
   StreamingWatch streaming_;
+  StartupLog startup_;  // the run's start, step by step
+  void startupStep(const char* name) { startup_.step(name, window_.seconds()); }
   void say(std::string message) { message_.say(std::move(message), window_.seconds()); }
   HudMessage message_;
   int exitCode_ = 0;

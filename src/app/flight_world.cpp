@@ -68,6 +68,20 @@ std::string startFlight(Simulation& sim, const Terrain& terrain, const Settings&
   return {};
 }
 
+TerrainParams worldParams(TerrainParams params, const Settings& settings, bool trees) {
+  params.preset = settings.terrain;
+  params.erosion = settings.erosion;
+  params.airfields = settings.airfields;
+  params.trees = trees;
+  return params;
+}
+
+void viewFromChase(Camera& camera, const ChaseCamera& chase, const glm::ivec2& fb) {
+  camera.position = chase.position();
+  camera.lookAlong(chase.front(), chase.up());
+  if (fb.x > 0 && fb.y > 0) camera.aspect = static_cast<float>(fb.x) / static_cast<float>(fb.y);
+}
+
 void airfieldsWithin(const Terrain& terrain, const glm::dvec2& eye, double radius, std::vector<Airfield>& out) {
   terrain.airfieldsNear(eye.x - radius, eye.y - radius, eye.x + radius, eye.y + radius, out);
   out.erase(std::remove_if(out.begin(), out.end(), [&](const Airfield& f) { return glm::length(f.centre - eye) > radius; }),

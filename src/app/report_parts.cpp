@@ -114,7 +114,8 @@ void reportDrawing(FrameReport& r, const DrawStats& drawn, const SceneRenderer& 
   r.treeMB = trees.bytes / kMiB;
 }
 
-void reportTiles(FrameReport& r, const TerrainPipeline& terrain) {
+void reportTiles(FrameReport& r, const TerrainPipeline& terrain, int workers) {
+  r.workers = workers;
   r.tiles = terrain.liveTiles();
   r.pendingTiles = terrain.pendingTiles();
 }

@@ -28,8 +28,8 @@ void reportAirfield(FrameReport& r, const std::vector<Airfield>& near, std::uint
 // renderer, the light and the shadows' quality.
 void reportDrawing(FrameReport& r, const DrawStats& drawn, const SceneRenderer& scene, const ShadowPass& shadows);
 
-// The terrain's tiles live and waiting.
-void reportTiles(FrameReport& r, const TerrainPipeline& terrain);
+// The terrain's tiles live and waiting, and the workers building them.
+void reportTiles(FrameReport& r, const TerrainPipeline& terrain, int workers);
 // The window's size and pointer, and what the HUD showed where (its layout, its rectangle).
 void reportHud(FrameReport& r, const HudState& hud, const Settings& settings, const Window& window);
 

@@ -22,12 +22,11 @@ void AppSound::open(Host& host, const Settings& settings) {
     if (!out_) host.warn("no sound in " + wavPath_ + ": " + error);
     return;
   }
-  if (settings.frames > 0 && !settings.volumeGiven) return;  // automation: silent unless asked
-  out_ = AudioOutput::openSpeakers(error);
-  if (!out_) host.warn("no sound: " + error);
+  speakersWanted_ = settings.frames == 0 || settings.volumeGiven;  // automation: silent unless asked
 }
 
 const char* AppSound::state() const {
+  if (speakersWanted_) return "starting";  // until the second frame
   if (!out_) return "off";
   if (out_->loopback()) return "recording";
   return muted_ ? "muted" : "playing";
@@ -50,6 +49,12 @@ void AppSound::make(int frames, const SoundInput& heard) {
 }
 
 void AppSound::hear(const Simulation& sim, bool silent, int volume) {
+  if (speakersWanted_ && ++framesHeard_ >= 2) {
+    speakersWanted_ = false;
+    std::string error;
+    out_ = AudioOutput::openSpeakers(error);
+    if (!out_) host_->warn("no sound: " + error);
+  }
   if (!out_) return;
   const FlightState& s = sim.flight().state();
   SoundInput heard;

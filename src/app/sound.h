@@ -19,13 +19,19 @@ namespace sky {
 
 class AppSound {
  public:
-  // Opens what `settings` ask for: the loopback for --audio-out; otherwise the speakers,
-  // except in automation runs (--frames) without --volume.
+  // Opens what `settings` ask for: the loopback for --audio-out now; otherwise the speakers,
+  // except in automation runs (--frames) without --volume, at the second frame heard: their
+  // start (the page's AudioContext: about 0.1 - 0.2 s) stays out of the first frame's way.
   void open(Host& host, const Settings& settings);
 
-  void toggleMute() { muted_ = !muted_; }
+  // M: mutes or unmutes, and says which.
+  const char* toggleMute() {
+    muted_ = !muted_;
+    return muted_ ? "Sound off (M)" : "Sound on (M)";
+  }
   bool muted() const { return muted_; }
-  // "playing", "muted", "recording" (--audio-out) or "off" (no device, or none wanted).
+  // "playing", "muted", "recording" (--audio-out), "starting" (the first frame: the speakers
+  // open at the second) or "off" (no device, or none wanted).
   const char* state() const;
   long long framesMade() const { return made_; }
   void report(FrameReport& r, int volume) const;  // what it does, at what volume, how much it made
@@ -45,6 +51,8 @@ class AppSound {
   std::unique_ptr<AudioOutput> out_;
   std::string wavPath_;
   bool muted_ = false, warned_ = false, written_ = false;
+  bool speakersWanted_ = false;  // and not open yet
+  long long framesHeard_ = 0;
   long long made_ = 0;  // frames made since the start
   std::vector<float> mix_;
   std::vector<std::int16_t> pcm_;

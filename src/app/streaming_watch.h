@@ -20,6 +20,7 @@ class StreamingWatch {
   // The frame's draw list: `complete` when it has no hole at any level.
   void drawList(bool complete, long long framesDrawn, double seconds);
   void report(FrameReport& r) const;
+  bool covered() const { return coveredFrame_ != 0; }  // the view has been whole since the restart
 
  private:
   bool warm_ = false;  // the first view has loaded

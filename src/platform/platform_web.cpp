@@ -222,6 +222,7 @@ class WebHost final : public Host {
     HostCapabilities c;
     c.statsExport = true;
     c.runtimeScripts = true;
+    c.backgroundBakes = SKYSCAPE_WEB_WORKERS > 0;  // the threaded page's pool has a worker for them
     c.autoShadows = ShadowQuality::Low;  // three small maps, one lookup: the page's frame budget
     c.autoTrees = TreeQuality::Low;      // fewer near meshes, nearer cards
     c.topRightInset = 190.0f;  // web/index.html's toolbar: four 36 px buttons, their gaps and margin

@@ -2,14 +2,19 @@
 // What the Skyscape page costs a visitor: its download size against the budget, and the time
 // from navigation to the first drawn frame in headless Chromium (SwiftShader) on 127.0.0.1.
 //
-//   node tests/e2e/page_bench.mjs --dist build/web/dist [--loads 3] [--timeout SECONDS]
+//   node tests/e2e/page_bench.mjs --dist build/web/dist [--binary FILE] [--loads 3] [--only start,erosion,shadows,trees]
+//                                 [--timeout SECONDS]
 //
 // Sizes: every file in DIST, as stored and gzip-compressed (level 9). A DIST may hold more than
 // one build of the program (skyscape.js + .wasm, and skyscape-mt.js + .wasm + .worker.js for
 // cross-origin isolated pages); a visitor downloads the shared files and one of them, so that
 // sum, for each build, is held against the budget of 1 MB / 400 kB (1 kB = 1024 bytes here). Times: the page's own performance marks
-// (skyscape:wasm-downloaded, skyscape:runtime-initialized, skyscape:first-frame), each measured
-// from navigation start in a fresh browser context (nothing cached), median of the loads.
+// (skyscape:checked, skyscape:wasm-downloaded, skyscape:runtime-initialized) and the program's start,
+// step by step (the stats' startupMs: settings, window, sound, world, start, scene, air, terrain,
+// draw, first-frame, view-whole), each measured from navigation start in a fresh browser (nothing
+// cached, no earlier page's work still under way), median of the loads, for the threaded page and
+// the single-thread one; with --binary the desktop binary's own steps (from the window system's
+// start) beside them.
 // Figures only: the times are not checked (software WebGL on a shared machine), and the size
 // line says OVER BUDGET rather than failing. Exit 1 only if a load did not reach a first frame
 // (within --timeout, default 300 s x SKYSCAPE_E2E_TIMEOUT_SCALE: a safety net). Then the frame's
@@ -20,7 +25,9 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import zlib from 'node:zlib';
-import { folderWith, runProgram, timeoutOption } from './runner.mjs';
+import { execFile } from 'node:child_process';
+import os from 'node:os';
+import { executableOption, folderWith, runProgram, timeoutOption } from './runner.mjs';
 
 export const PAGE_BUDGET = { raw: 1024 * 1024, gzip: 400 * 1024 };
 
@@ -57,13 +64,21 @@ export const fitsBudget = (d) => d.raw <= PAGE_BUDGET.raw && d.gzip <= PAGE_BUDG
 export const kB = (bytes) => `${(bytes / 1024).toFixed(1)} kB`;
 
 const VIEWPORT = { width: 1280, height: 720 };
-const MARKS = ['skyscape:wasm-downloaded', 'skyscape:runtime-initialized', 'skyscape:first-frame'];
+const MARKS = ['skyscape:checked', 'skyscape:wasm-downloaded', 'skyscape:runtime-initialized', 'skyscape:first-frame'];
+// The goals for a visitor: the first frame, and the default view whole, this many ms after navigation.
+const GOAL = { firstFrame: 1000, viewWhole: 1500 };
+
+// What the bench measures after the sizes, in this order (--only picks some).
+const SECTIONS = ['start', 'erosion', 'shadows', 'trees'];
 
 const OPTIONS = [
   folderWith('dist', ['index.html']),
+  { ...executableOption('binary', 'the desktop binary, for its start beside the page\'s'), required: false },
   { name: 'loads', kind: 'number', value: 'N', default: 3, check: (n) => Number.isInteger(n) && n > 0,
     message: '--loads expects a whole number > 0' },
   timeoutOption(300, 'each load'),
+  { name: 'only', kind: 'list', value: 'SECTION,...', check: (list) => list.every((x) => SECTIONS.includes(x)),
+    message: `--only expects sections of ${SECTIONS.join(', ')}` },
 ];
 
 const median = (values) => {
@@ -72,8 +87,9 @@ const median = (values) => {
   return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
 };
 
-/* One cold load: the performance marks' times in ms from navigation start. */
-async function timeLoad(browser, url, timeoutMs, query = '') {
+/* One cold load in a browser of its own: the performance marks' and the start's steps in ms from navigation start. */
+async function timeLoad(launch, url, timeoutMs, query = '') {
+  const browser = await launch();
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
   context.setDefaultTimeout(timeoutMs);  // navigation included, instead of Playwright's 30 s
   try {
@@ -91,13 +107,28 @@ async function timeLoad(browser, url, timeoutMs, query = '') {
       return { ...times, wasm: wasm.join(', ') };
     }, MARKS);
     // Then the default view whole, coarse patches standing in where finer ones are not built yet.
-    await page.waitForFunction(() => Module.skyscapeStats().coveredFrame > 0, null, { timeout: timeoutMs, polling: 50 });
+    await page.waitForFunction(() => Module.skyscapeStats().startupMs['view-whole'] !== undefined, null, { timeout: timeoutMs, polling: 50 });
     const s = await page.evaluate(() => Module.skyscapeStats());
-    return { ...marks, coveredSeconds: s.coveredSeconds, coveredFrame: s.coveredFrame };
+    return { ...marks, steps: s.startupMs, coveredSeconds: s.coveredSeconds, coveredFrame: s.coveredFrame };
   } finally {
-    await context.close();
+    await browser.close();
   }
 }
+
+/* The desktop binary's start: its steps (ms from the window system's start), from a short run's stats. */
+async function timeDesktop(binary, timeoutMs) {
+  const stats = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'skyscape-bench-')), 'stats.json');
+  await new Promise((resolve, reject) => {
+    execFile(binary, ['--frames', '60', '--stats', stats, '--width', String(VIEWPORT.width), '--height', String(VIEWPORT.height)],
+      { timeout: timeoutMs }, (error) => (error ? reject(error) : resolve()));
+  });
+  const s = JSON.parse(fs.readFileSync(stats, 'utf8'));
+  fs.rmSync(path.dirname(stats), { recursive: true, force: true });
+  return s.startupMs;
+}
+
+/* "window 352, world 353, ..." for the steps of one start. */
+const stepLine = (steps) => Object.entries(steps).map(([name, ms]) => `${name} ${ms.toFixed(0)}`).join(', ');
 
 // The sun's shadows in the page: the range 60 km west of the origin with the sun low behind it
 // (the image test's scene), paused, at 1280 x 720, the page's frame time (about the last second,
@@ -148,60 +179,77 @@ async function main(options, signal, rig) {
   const { closePageRig, startPageRig } = await import('./browser.mjs');
   let rc = 0;
   try {
-    await startPageRig(options.dist, {}, rig);
-    const loads = [];
-    for (let i = 0; i < options.loads && !signal.interrupted; ++i) {
-      const marks = await timeLoad(rig.browser, rig.isolated.url, options.timeout * 1000);
-      loads.push(marks);
-      console.log(`load ${i + 1}: first frame at ${marks['skyscape:first-frame'].toFixed(0)} ms ` +
-        `(wasm downloaded at ${marks['skyscape:wasm-downloaded'].toFixed(0)} ms, ` +
-        `runtime initialised at ${marks['skyscape:runtime-initialized'].toFixed(0)} ms; loaded ${marks.wasm}); ` +
-        `the whole view, at some level, ${(marks.coveredSeconds * 1000).toFixed(0)} ms after the world began (frame ${marks.coveredFrame})`);
+    await startPageRig(options.dist, { plain: true }, rig);
+    const want = (section) => !options.only || options.only.includes(section);
+    const launch = () => import('./browser.mjs').then((b) => b.launchChromium());
+    const pages = { threaded: rig.isolated.url, 'single-thread': rig.plain.url };
+    const loads = { threaded: [], 'single-thread': [] };
+    for (let i = 0; i < options.loads && !signal.interrupted && want('start'); ++i) {
+      for (const [kind, url] of Object.entries(pages)) {
+        const marks = await timeLoad(launch, url, options.timeout * 1000);
+        loads[kind].push(marks);
+        console.log(`load ${i + 1}, ${kind} page (${marks.wasm}), ms after navigation: checked ${marks['skyscape:checked'].toFixed(0)}, ` +
+          `wasm downloaded ${marks['skyscape:wasm-downloaded'].toFixed(0)}, runtime ${marks['skyscape:runtime-initialized'].toFixed(0)}, ` +
+          `${stepLine(marks.steps)} (the view whole at frame ${marks.coveredFrame})`);
+      }
     }
-    const med = (mark) => median(loads.map((l) => l[mark])).toFixed(0);
-    console.log(`time to first frame: median ${med('skyscape:first-frame')} ms of ${loads.length} loads ` +
-      `(wasm downloaded at ${med('skyscape:wasm-downloaded')} ms, runtime initialised at ${med('skyscape:runtime-initialized')} ms; ` +
-      `the default view whole ${(median(loads.map((l) => l.coveredSeconds)) * 1000).toFixed(0)} ms after the world began) ` +
-      `in headless Chromium ${rig.browser.version()}, software WebGL (SwiftShader), ${VIEWPORT.width}x${VIEWPORT.height}, 127.0.0.1`);
+    for (const [kind, list] of Object.entries(loads).filter(([, l]) => l.length > 0)) {
+      const med = (f) => median(list.map(f));
+      const steps = Object.fromEntries(Object.keys(list[0]?.steps ?? {}).map((name) => [name, med((l) => l.steps[name] ?? NaN)]));
+      const first = med((l) => l['skyscape:first-frame']);
+      const whole = steps['view-whole'];
+      console.log(`${kind} page, medians of ${list.length} loads, ms after navigation: checked ${med((l) => l['skyscape:checked']).toFixed(0)}, ` +
+        `wasm downloaded ${med((l) => l['skyscape:wasm-downloaded']).toFixed(0)}, runtime ${med((l) => l['skyscape:runtime-initialized']).toFixed(0)}, ` +
+        `${stepLine(steps)}`);
+      console.log(`time to first frame (${kind} page): median ${first.toFixed(0)} ms (goal ${GOAL.firstFrame}: ${first <= GOAL.firstFrame ? 'met' : 'MISSED'}), ` +
+        `the default view whole ${whole.toFixed(0)} ms (goal ${GOAL.viewWhole}: ${whole <= GOAL.viewWhole ? 'met' : 'MISSED'}) after navigation, ` +
+        `in headless Chromium ${rig.browser.version()}, software WebGL (SwiftShader), ${VIEWPORT.width}x${VIEWPORT.height}, 127.0.0.1`);
+    }
+    if (options.binary && want('start')) {
+      const runs = [];
+      for (let i = 0; i < options.loads && !signal.interrupted; ++i) runs.push(await timeDesktop(options.binary, options.timeout * 1000));
+      const steps = Object.fromEntries(Object.keys(runs[0] ?? {}).map((name) => [name, median(runs.map((r) => r[name] ?? NaN))]));
+      console.log(`desktop binary, medians of ${runs.length} runs, ms after the window system's start: ${stepLine(steps)}`);
+    }
 
     // The erosion filter's cost to the first view: the default view whole with ?erosion=off and
     // on, interleaved loads, the medians and their ratio.
     const covered = { off: [], on: [] };
-    for (let i = 0; i < options.loads && !signal.interrupted; ++i) {
+    for (let i = 0; i < options.loads && !signal.interrupted && want('erosion'); ++i) {
       for (const e of ['off', 'on']) {
-        covered[e].push((await timeLoad(rig.browser, rig.isolated.url, options.timeout * 1000, `?erosion=${e}`)).coveredSeconds);
+        covered[e].push((await timeLoad(launch, rig.isolated.url, options.timeout * 1000, `?erosion=${e}`)).coveredSeconds);
       }
     }
     const coveredMs = (e) => median(covered[e]) * 1000;
-    console.log(`erosion and the first view: the default view whole ${coveredMs('off').toFixed(0)} ms after the world began ` +
+    if (want('erosion')) console.log(`erosion and the first view: the default view whole ${coveredMs('off').toFixed(0)} ms after the world began ` +
       `with ?erosion=off, ${coveredMs('on').toFixed(0)} ms with ?erosion=on (x${(coveredMs('on') / coveredMs('off')).toFixed(2)}; ` +
       `medians of ${covered.off.length} loads each: off ${covered.off.map((s) => (s * 1000).toFixed(0)).join(' ')}, ` +
       `on ${covered.on.map((s) => (s * 1000).toFixed(0)).join(' ')})`);
 
     const frames = Object.fromEntries(SHADOW_QUALITIES.map((q) => [q, []]));
     const last = {};
-    for (let round = 0; round < 2 && !signal.interrupted; ++round) {
+    for (let round = 0; round < 2 && !signal.interrupted && want('shadows'); ++round) {
       for (const q of SHADOW_QUALITIES) {
         last[q] = await sceneFrame(rig.browser, rig.isolated.url, `${SHADOW_SCENE}&shadows=${q}`, options.timeout * 1000);
         frames[q].push(last[q].recentFrameMs);
       }
     }
     const base = median(frames.off);
-    console.log(`shadows in the page (the range, sun low, 30 km view, ${VIEWPORT.width}x${VIEWPORT.height}, paused): frame ms ` +
+    if (want('shadows')) console.log(`shadows in the page (the range, sun low, 30 km view, ${VIEWPORT.width}x${VIEWPORT.height}, paused): frame ms ` +
       SHADOW_QUALITIES.map((q) => `${q} ${frames[q].map((x) => x.toFixed(1)).join(' ')} (median ${median(frames[q]).toFixed(1)}, ` +
         `x${(median(frames[q]) / base).toFixed(2)}; ${last[q].shadowCascades} cascades, ${last[q].shadowDrawCalls} shadow draw calls)`)
         .join(', '));
 
     const treeFrames = Object.fromEntries(TREE_QUALITIES.map((q) => [q, []]));
     const lastTrees = {};
-    for (let round = 0; round < 2 && !signal.interrupted; ++round) {
+    for (let round = 0; round < 2 && !signal.interrupted && want('trees'); ++round) {
       for (const q of TREE_QUALITIES) {
         lastTrees[q] = await sceneFrame(rig.browser, rig.isolated.url, `${FOREST_SCENE}&trees=${q}`, options.timeout * 1000);
         treeFrames[q].push(lastTrees[q].recentFrameMs);
       }
     }
     const treeBase = median(treeFrames.off);
-    console.log(`trees in the page (100 m over a forest, 4 km view, ${VIEWPORT.width}x${VIEWPORT.height}, paused): frame ms ` +
+    if (want('trees')) console.log(`trees in the page (100 m over a forest, 4 km view, ${VIEWPORT.width}x${VIEWPORT.height}, paused): frame ms ` +
       TREE_QUALITIES.map((q) => `${q} ${treeFrames[q].map((x) => x.toFixed(1)).join(' ')} (median ${median(treeFrames[q]).toFixed(1)}, ` +
         `x${(median(treeFrames[q]) / treeBase).toFixed(2)}; ${lastTrees[q].treeInstances.mesh} meshes, ` +
         `${lastTrees[q].treeInstances.card} cards, ${lastTrees[q].treeTriangles} tree triangles, ${lastTrees[q].drawCalls} draw calls)`)

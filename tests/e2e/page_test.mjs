@@ -1263,6 +1263,8 @@ test('sound: the first click starts the sound, M and the speaker button mute it,
     const { page, context, errors } = await t.open({ options: SMALL, initScript: RECORD_AUDIO });
     await page.goto(`${url}?${NEAR}&volume=${volume}`);
     await expectRunning(page, timeoutMs);
+    // The speakers open at the second frame, out of the first one's way.
+    await page.waitForFunction(() => Module.skyscapeStats().audio !== 'starting', null, { timeout: timeoutMs, polling: 50 });
     const before = await page.evaluate(() => ({ contexts: window.audioContexts.map((c) => c.state),
       shown: document.body.dataset.sound }));
     const s = await stats(page);

@@ -7,6 +7,8 @@ std::string toJson(const FrameReport& r) {
   for (const auto& [name, at] : r.mapFields) mapFields.addArray(name, {at.x, at.y});
   JsonObject startButtons;
   for (const auto& [name, at] : r.startButtons) startButtons.addArray(name, {at.x, at.y});
+  JsonObject startup;
+  for (const auto& [name, ms] : r.startupMs) startup.add(name, ms);
   JsonObject o;
   o.add("frames", r.frames)
       .add("meanFrameMs", r.meanFrameMs)
@@ -100,6 +102,7 @@ std::string toJson(const FrameReport& r) {
       .add("treeShadowDrawCalls", r.treeShadowDrawCalls)
       .add("treeTriangles", r.treeTriangles)
       .add("treeMB", r.treeMB)
+      .addObject("startupMs", startup)
       .add("airSetupMs", r.airSetupMs)
       .add("airBakeMs", r.airBakeMs)
       .add("airBakes", r.airBakes)

@@ -123,6 +123,8 @@ struct FrameReport {
   // sky, the aerial perspective and the sky cube map (at start, on a new time of day, altitude
   // band or view distance), and how many bakes there were.
   double airSetupMs = 0, airBakeMs = 0;
+  // The run's start (core/report/startup_log.h): each step's name and when it ended (ms).
+  std::vector<std::pair<std::string, double>> startupMs;
   long long airBakes = 0;
   double airAltitude = 0;  // metres: the eye's altitude the air's tables in use were baked for
   std::vector<int> patchesPerLevel;  // terrain patches drawn, by level (finest first)

@@ -65,8 +65,15 @@ TerrainChanges TerrainPipeline::update(const glm::dvec3& focus, const glm::dvec3
                built_.end());
 
   // Keep the build queue short so priorities follow the flight, yet long enough that no
-  // builder waits within a frame (a worker builds a tile of 33 x 33 vertices in about 0.1 ms).
-  const std::size_t target = static_cast<std::size_t>(std::max(builder_.workers(), 1)) * 32 + 16;
+  // builder waits within a frame (a worker builds a tile of 33 x 33 vertices in about 0.1 ms),
+  // or, while the first view fills, a first view's worth (a few hundred tiles: a fraction of a
+  // second, with the coarsest first). Built on this thread: as many as the frame's budget may
+  // build (a tile in about 0.5 ms at worst).
+  constexpr std::size_t kFillingQueue = 512;
+  const std::size_t target =
+      builder_.workers() > 0
+          ? static_cast<std::size_t>(builder_.workers()) * 32 + 16 + (budget.filling ? kFillingQueue : 0)
+          : 48 + static_cast<std::size_t>(std::max(budget.buildSecondsPerFrame * 2000.0, static_cast<double>(budget.buildTilesPerFrame)));
   const std::size_t queued = builder_.queued();
   if (queued < target) {
     // The terrain first; the forests with the room it leaves.
@@ -161,6 +168,15 @@ int TerrainPipeline::missingAhead(const glm::dvec3& focus, const glm::dvec3& dir
     missing += !covered;
   }
   return missing;
+}
+
+TerrainBudget terrainBudgetAfter(double lastFrameSeconds, bool filling) {
+  TerrainBudget b;
+  const double share = std::clamp((filling ? 1.0 : 0.2) * lastFrameSeconds, b.buildSecondsPerFrame, 0.25);
+  b.buildSecondsPerFrame = std::isfinite(share) ? share : b.buildSecondsPerFrame;
+  if (filling) b.uploadsPerFrame = 1 << 20;
+  b.filling = filling;
+  return b;
 }
 
 }  // namespace sky

@@ -28,7 +28,18 @@ struct TerrainBudget {
   double buildSecondsPerFrame = 0.004;
   int buildTilesPerFrame = 1;
   int uploadsPerFrame = 64;  // tiles of 33 x 33 vertices (17 KB of texels each): about 1 MB a frame
+  // The view has not been whole yet: the workers are given a first view's worth at once (in the
+  // order of its priority), not a frame's, so slow frames do not hold them back.
+  bool filling = false;
 };
+
+// The budget for a frame after one that took `lastFrameSeconds` (a person's clock): where frames
+// are slow (a software renderer draws one in half a second) 4 ms of building a frame would take
+// a minute to fill the view, so time-sliced building takes a share of the last frame's time:
+// as long again until the view has first been whole (`filling`: the start, a new world), with
+// the uploads unbounded and the workers' queue long, then a fifth; never less than the default, never
+// more than a quarter of a second.
+TerrainBudget terrainBudgetAfter(double lastFrameSeconds, bool filling);
 
 class TerrainPipeline {
  public:

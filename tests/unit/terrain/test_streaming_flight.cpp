@@ -82,6 +82,48 @@ TEST(StreamingFlight, DrawListHoldsOnlyReadyTilesInView) {
   }
 }
 
+// The page without worker threads on a slow renderer: a frame's budget of as many tiles as it
+// allows fills the far view's first picture in a few frames (the build queue follows the budget),
+// where the old fixed queue of 48 tiles a frame took many.
+TEST(StreamingFlight, TimeSlicedBuildingFillsTheFarViewInAFewFramesWhenTheBudgetAllows) {
+  const TerrainParams params;
+  const ViewRange range = viewRangeFor(params, 30000.0, 0.0, 0.0, true);
+  const glm::dvec3 pos(0.0, 400.0, 0.0), dir(1.0, 0.0, 0.0);
+  Camera camera;
+  camera.position = pos;
+  camera.lookAlong(dir, {0.0, 1.0, 0.0});
+  camera.farPlane = static_cast<float>(range.farPlane);
+  const auto framesToFill = [&](int tilesPerFrame) {
+    TerrainPipeline pipeline(5, range, 0, params);
+    TerrainBudget budget;
+    budget.buildSecondsPerFrame = 0.0;  // exactly buildTilesPerFrame, however fast the machine
+    budget.buildTilesPerFrame = tilesPerFrame;
+    budget.uploadsPerFrame = 1 << 20;
+    for (int frame = 1; frame <= 200; ++frame) {
+      (void)pipeline.update(pos, dir, budget);
+      if (pipeline.drawList(camera).complete) return frame;
+    }
+    return 1000;
+  };
+  const int slow = framesToFill(48), fast = framesToFill(2000);
+  EXPECT_LE(fast, 4) << "frames to fill the view with 2000 tiles a frame";
+  EXPECT_GT(slow, 2 * fast) << "with 48 tiles a frame it took " << slow;
+}
+
+TEST(StreamingFlight, TheBudgetFollowsSlowFramesFillingMoreUntilTheViewIsWhole) {
+  const TerrainBudget idle;
+  const TerrainBudget filling = terrainBudgetAfter(0.5, true), flying = terrainBudgetAfter(0.5, false);
+  EXPECT_DOUBLE_EQ(filling.buildSecondsPerFrame, 0.25);  // as long again, at most a quarter of a second
+  EXPECT_DOUBLE_EQ(flying.buildSecondsPerFrame, 0.1);    // a fifth
+  EXPECT_GT(filling.uploadsPerFrame, 100000);
+  EXPECT_TRUE(filling.filling);
+  EXPECT_FALSE(flying.filling);
+  EXPECT_EQ(flying.uploadsPerFrame, idle.uploadsPerFrame);
+  EXPECT_DOUBLE_EQ(terrainBudgetAfter(1.0 / 60.0, false).buildSecondsPerFrame, idle.buildSecondsPerFrame);  // fast frames: 4 ms
+  EXPECT_DOUBLE_EQ(terrainBudgetAfter(std::nan(""), true).buildSecondsPerFrame, idle.buildSecondsPerFrame);
+  EXPECT_DOUBLE_EQ(terrainBudgetAfter(-1.0, true).buildSecondsPerFrame, idle.buildSecondsPerFrame);
+}
+
 TEST(StreamingFlight, DistanceLoopsAreBoundedWhateverTheInput) {
   const TerrainParams params;
   const double nan = std::nan("");
