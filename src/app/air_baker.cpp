@@ -37,19 +37,43 @@ AirBaker::~AirBaker() {
   if (inFlight_.valid()) inFlight_.wait();
 }
 
+void AirBaker::setUp(Bake& b) {
+  const auto start = std::chrono::steady_clock::now();
+  b.atmosphere = std::make_unique<Atmosphere>();
+  b.clouds = bakeCloudCover(128);
+  b.setupMs = millisecondsSince(start);
+}
+
+void AirBaker::bakeInto(Bake& b, const Atmosphere& air, const CloudCover& clouds, const glm::vec3& sun, double altitude,
+                        double reach, const Moon& moon) {
+  const auto start = std::chrono::steady_clock::now();
+  b.tables = bakeAirTables(air, sun, altitude, reach);
+  b.sky = skyOf(b.tables, air, &clouds, moon);
+  b.ms = millisecondsSince(start);
+}
+
+void AirBaker::adopt(Bake& b) {
+  if (!b.atmosphere) return;
+  atmosphere_ = std::move(b.atmosphere);
+  clouds_ = std::move(b.clouds);
+  setupMs_ = b.setupMs;
+}
+
+void AirBaker::apply(SceneRenderer& scene, Bake& b, double altitude, double reach) {
+  scene.setAir(b.tables, std::move(b.sky));
+  bakeMs_ = b.ms;
+  altitude_ = altitude;
+  reach_ = reach;
+  ++bakes_;
+}
+
 void AirBaker::start(const Settings& settings, double eyeAltitude, double reach) {
   if (!background_ || settings.air != AirPreset::Scattering || atmosphere_ || inFlight_.valid()) return;
   moon_ = moonAt(settings.timeOfDay, settings.moonAge);
   inFlight_ = std::async(std::launch::async, [sun = skyAt(settings.timeOfDay).sunDirection, eyeAltitude, reach, moon = moon_] {
-    auto start = std::chrono::steady_clock::now();
     Bake b;
-    b.atmosphere = std::make_unique<Atmosphere>();
-    b.clouds = bakeCloudCover(128);
-    b.setupMs = millisecondsSince(start);
-    start = std::chrono::steady_clock::now();
-    b.tables = bakeAirTables(*b.atmosphere, sun, eyeAltitude, reach);
-    b.sky = skyOf(b.tables, *b.atmosphere, &b.clouds, moon);
-    b.ms = millisecondsSince(start);
+    setUp(b);
+    bakeInto(b, *b.atmosphere, b.clouds, sun, eyeAltitude, reach, moon);
     return b;
   });
   applyFrame_ = 0;  // the first update, before the first frame is drawn
@@ -60,11 +84,7 @@ void AirBaker::start(const Settings& settings, double eyeAltitude, double reach)
 
 AirBaker::Bake AirBaker::takeInFlight() {
   Bake b = inFlight_.get();  // waits if it is still baking
-  if (b.atmosphere) {
-    atmosphere_ = std::move(b.atmosphere);
-    clouds_ = std::move(b.clouds);
-    setupMs_ = b.setupMs;
-  }
+  adopt(b);
   return b;
 }
 
@@ -89,29 +109,19 @@ void AirBaker::setReach(SceneRenderer& scene, const Settings& settings, double r
 
 void AirBaker::bake(SceneRenderer& scene, const glm::vec3& sun, double altitude, double reach) {
   if (inFlight_.valid()) takeInFlight();  // superseded by this one
+  Bake b;
   if (!atmosphere_) {
-    const auto start = std::chrono::steady_clock::now();
-    atmosphere_ = std::make_unique<Atmosphere>();
-    clouds_ = bakeCloudCover(128);
-    setupMs_ = millisecondsSince(start);
+    setUp(b);
+    adopt(b);
   }
-  const auto start = std::chrono::steady_clock::now();
-  const AirTables tables = bakeAirTables(*atmosphere_, sun, altitude, reach);
-  scene.setAir(tables, skyOf(tables, *atmosphere_, &clouds_, moon_));
-  bakeMs_ = millisecondsSince(start);
-  altitude_ = altitude;
-  reach_ = reach;
-  ++bakes_;
+  bakeInto(b, *atmosphere_, clouds_, sun, altitude, reach, moon_);
+  apply(scene, b, altitude, reach);
 }
 
 void AirBaker::update(SceneRenderer& scene, long long frame, const glm::vec3& sun, double eyeAltitude, double reach) {
   if (inFlight_.valid() && frame >= applyFrame_) {
     Bake done = takeInFlight();
-    scene.setAir(done.tables, std::move(done.sky));
-    bakeMs_ = done.ms;
-    altitude_ = inFlightAltitude_;
-    reach_ = inFlightReach_;
-    ++bakes_;
+    apply(scene, done, inFlightAltitude_, inFlightReach_);
   }
   if (inFlight_.valid() || std::fabs(eyeAltitude - altitude_) <= band(altitude_)) return;
   if (!atmosphere_ || !background_) {
@@ -121,11 +131,8 @@ void AirBaker::update(SceneRenderer& scene, long long frame, const glm::vec3& su
   const Atmosphere* air = atmosphere_.get();
   const CloudCover* clouds = &clouds_;
   inFlight_ = std::async(std::launch::async, [air, clouds, sun, eyeAltitude, reach, moon = moon_] {
-    const auto start = std::chrono::steady_clock::now();
     Bake b;
-    b.tables = bakeAirTables(*air, sun, eyeAltitude, reach);
-    b.sky = skyOf(b.tables, *air, clouds, moon);
-    b.ms = millisecondsSince(start);
+    bakeInto(b, *air, *clouds, sun, eyeAltitude, reach, moon);
     return b;
   });
   applyFrame_ = frame + kApplyAfterFrames;

@@ -68,6 +68,13 @@ class AirBaker {
     double setupMs = 0.0;
   };
   Bake takeInFlight();  // joins the bake in flight; the first one's atmosphere is kept
+  // On any thread: the atmosphere's own tables and the clouds, once (atmosphere, clouds,
+  // setupMs); the tables and the sky cube map for one eye (tables, sky, ms).
+  static void setUp(Bake& b);
+  static void bakeInto(Bake& b, const Atmosphere& air, const CloudCover& clouds, const glm::vec3& sun, double altitude,
+                       double reach, const Moon& moon);
+  void adopt(Bake& b);  // a first bake's atmosphere and clouds, kept for the bakes after it
+  void apply(SceneRenderer& scene, Bake& b, double altitude, double reach);  // the tables in use from now on
   static constexpr long long kApplyAfterFrames = 3;
 
   bool background_;
