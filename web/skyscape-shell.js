@@ -5,6 +5,8 @@
 // controls: fullscreen, a link to the current place, and on-screen touch controls.
 //
 // Contract with the C++ build:
+//   Module.skyscapeStartingStep(text, done)  the program's start: the step about to run, and the
+//                                 share of the start done (the program runs a step a frame)
 //   Module.skyscapeFirstFrame()   called once the first frame is drawn: hide the loading screen
 //   Module.skyscapeWarn(text)     show a dismissable warning banner (e.g. a bad URL parameter)
 //   Module.skyscapeFatal(text)    show the error overlay (e.g. a shader that failed to compile)
@@ -320,10 +322,17 @@
         .then((instance) => receiveInstance(instance, module), showCrash), () => {});  // start() tells a failed download
       return {};
     },
+    // The program's main runs once the loading screen has been painted saying so (after the next
+    // animation frame): its settings and the WebGL context take a while of the main thread.
+    noInitialRun: true,
     onRuntimeInitialized: () => {
       phase = 'starting';
       performance.mark('skyscape:runtime-initialized');
-      showProgress('Starting: the world, its scene and its first frame…', 1);
+      showProgress('Starting the program: its settings and its WebGL context…', 0);
+      requestAnimationFrame(() => setTimeout(() => Module.callMain(Module.arguments)));
+    },
+    skyscapeStartingStep: (text, done) => {
+      if (state === 'loading') showProgress(String(text), done);
     },
 
     skyscapeFirstFrame: () => {

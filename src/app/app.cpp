@@ -14,8 +14,7 @@
 namespace sky {
 
 App::App(Window& window, Host& host, const Settings& settings, const StoredSettings& stored, std::vector<ScriptEvent> script)
-    : window_(window), host_(host), settings_(settings), keeper_(settings, stored),
-      air_(host.capabilities().backgroundBakes) {
+    : window_(window), host_(host), settings_(settings), keeper_(settings, stored), air_(host.capabilities().backgroundBakes) {
   sim_.setPaused(settings.startPaused);
   if (!script.empty()) sim_.playScript(std::move(script));
 }
@@ -35,19 +34,32 @@ bool App::init(std::string& error) {
   hud_.touchScreen = host_.capabilities().touchScreen;
   hud_.topRightInset = host_.capabilities().topRightInset;
   startupStep("window");
+  return startNext();  // the next step's name: it and the rest run a step a frame, before the first frame's own
+}
 
-  sound_.open(host_, settings_);
-  landings_.open(host_, settings_.settingsPath, usesSavedSettings(settings_));
-  newWorld();
-  air_.start(settings_, sim_.chase().position().y, range_.farPlane);  // meanwhile, where it can
-  if (showsStartPanel(settings_)) start_.show(startRunway_, settings_.flight, settings_.seed, sim_.flight().params().rotateSpeed);
-  if (!scene_.init(terrainParams_, settings_.shaderDir, error)) return false;
-  startupStep("scene");
-  applyViewRange();  // the fog, now that the scene exists
-  air_.setTime(scene_, settings_, sim_.chase().position().y, range_.farPlane);
-  startupStep("air");
-  if (host_.capabilities().runtimeScripts) host_.setScriptHandler([this](const std::string& text) { return sim_.playScript(text); });
-  lastTime_ = window_.seconds();
+// The start after the window, a step at a time (kStartingSteps), each named by the host first:
+// a browser shows its loading screen's text only between frames.
+bool App::startNext() {
+  switch (starting_++) {  // 0: only the first step's name
+    case 1:
+      sound_.open(host_, settings_);
+      landings_.open(host_, settings_.settingsPath, usesSavedSettings(settings_));
+      newWorld();
+      air_.start(settings_, sim_.chase().position().y, range_.farPlane);  // meanwhile, where it can
+      if (showsStartPanel(settings_)) start_.show(startRunway_, settings_.flight, settings_.seed, sim_.flight().params().rotateSpeed);
+      break;
+    case 2:
+      if (std::string error; !scene_.init(terrainParams_, settings_.shaderDir, error)) return failed(error);
+      startupStep("scene");
+      applyViewRange();  // the fog, now that the scene exists
+      break;
+    case 3:
+      air_.setTime(scene_, settings_, sim_.chase().position().y, range_.farPlane);
+      startupStep("air");
+      if (host_.capabilities().runtimeScripts) host_.setScriptHandler([this](const std::string& text) { return sim_.playScript(text); });
+      lastTime_ = window_.seconds();
+  }
+  host_.startingStep(kStartingSteps[starting_ - 1], static_cast<float>(starting_ - 1) / kStartingStepCount);
   return true;
 }
 
@@ -97,17 +109,6 @@ void App::applyStart(StartChoice choice) {
   hud_.openSettings = choice == StartChoice::Settings;
 }
 
-void App::toggleMap() {
-  map_.toggle();
-  if (map_.open()) window_.setMouseCaptured(false);  // the pointer picks the airfields
-}
-
-void App::lineUpOn(const MapPick& pick) {
-  say(lineUpFlight(sim_, pick, settings_.flight, settings_.seed));
-  map_.newFlight();
-  startRunway_ = pick.name;
-}
-
 void App::applyViewRange() {
   range_ = viewRangeFor(terrainParams_, settings_.viewDistance, settings_.fogStart, settings_.fogEnd, settings_.lod);
   scene_.setFog(range_);
@@ -126,8 +127,7 @@ void App::applyHud(const HudActions& actions) {
   settings_ = clampSettings(settings_);  // typed values obey the flags' limits
   if (actions.settingsChanged) saveSettings();
   sim_.setFlightModel(settings_.flight, settings_.assist);  // from the panel; nothing when unchanged
-  if (actions.regenerate || settings_.terrain != terrainParams_.preset || settings_.erosion != terrainParams_.erosion ||
-      settings_.airfields != terrainParams_.airfields) {
+  if (actions.regenerate || !sameWorld(terrainParams_, settings_)) {
     newWorld();
   } else if (actions.viewChanged || (treeQuality() != TreeQuality::Off) != terrainParams_.trees) {
     streamTerrain();
@@ -149,9 +149,7 @@ void App::act(Action action) {
     case Action::ReleaseMouse: window_.setMouseCaptured(false); break;
     case Action::Screenshot: screenshotPending_ = true; break;  // taken after this frame is drawn
     case Action::Map: toggleMap(); break;
-    case Action::Mute:
-      say(sound_.toggleMute());
-      break;
+    case Action::Mute: say(sound_.toggleMute()); break;
     default: break;
   }
 }
@@ -200,14 +198,13 @@ FrameReport App::report() const {
   air_.report(r);
   sound_.report(r, settings_.volume);
   reportHud(r, hud_, settings_, window_);
-  r.terrain = terrainPresetName(terrainParams_.preset);
   r.heapMBByMinute = heap_.megabytes();
   r.paused = sim_.paused() || hidden_;
   r.cameraPosition = camera_.position;
   reportAirfield(r, airfields_, settings_.seed);
   landings_.report(r, settings_.seed);  // after the airfield: its runway's record
   reportTiles(r, *terrain_, host_.workerThreads());
-  r.trees = treeQualityName(terrainParams_.trees ? treeQuality() : TreeQuality::Off);
+  reportWorld(r, terrainParams_, treeQuality());
   r.message = message_.shown(window_.seconds());
   r.startRunway = startRunway_;
   r.startupMs = startup_.steps();
@@ -215,8 +212,12 @@ FrameReport App::report() const {
 }
 
 bool App::frame() {
+  if (starting_ < kStartingStepCount) return startNext();
   applyHud(std::exchange(pendingHud_, HudActions{}));  // between frames, never while drawing
-  if (const std::optional<MapPick> pick = map_.apply()) lineUpOn(*pick);
+  if (const std::optional<MapPick> pick = map_.apply()) {  // a new flight from the airfield's runway
+    say(lineUpFlight(sim_, *pick, settings_.flight, settings_.seed));
+    startRunway_ = pick->name;
+  }
   handleEvents();
   // After the events: coming back from a hidden tab or a lost context restarts the clock.
   const double now = window_.seconds();
@@ -253,7 +254,6 @@ bool App::frame() {
   const FlightState shown = sim_.shownState();
   const bool cockpit = sim_.chase().viewMode() == ViewMode::Cockpit;
   const TerrainDrawList tiles = terrain_->drawList(camera_);
-  constexpr double kRunwaysSeen = 30000.0;  // the airfields whose runways may be in view (terrain.frag paints the nearest)
   airfieldsWithin(terrain_->terrain(), glm::dvec2(camera_.position.x, camera_.position.z), kRunwaysSeen, airfields_);
   streaming_.drawList(tiles.complete, timer_.frames(), window_.seconds());
   shadows_.cast(camera_, scene_.lightDirection(),  // the sun's, or the moon's at night

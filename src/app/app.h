@@ -58,8 +58,7 @@ class App {
   FrameReport report() const;
   LandingLog landings_;  // the touchdowns told, the softest landings kept
 
-  void toggleMap();
-  void lineUpOn(const MapPick& pick);  // a new flight from the airfield's runway
+  void toggleMap() { if (map_.toggle()) window_.setMouseCaptured(false); }  // the pointer picks the airfields
   FlightMap map_;            // N
   std::string startRunway_;  // the runway the flight started lined up on ("" elsewhere)
   StartPanel start_;         // the run's first flight, when no place was asked for
@@ -95,6 +94,9 @@ class App {
   StreamingWatch streaming_;
   StartupLog startup_;  // the run's start, step by step
   void startupStep(const char* name) { startup_.step(name, window_.seconds()); }
+  int starting_ = 0;  // the start's steps begun (kStartingSteps)
+  bool startNext();  // false: it failed, and the host was told (failed)
+  bool failed(const std::string& error) { host_.fatal(error); exitCode_ = 1; return false; }
   void say(std::string message) { message_.say(std::move(message), window_.seconds()); }
   HudMessage message_;
   int exitCode_ = 0;

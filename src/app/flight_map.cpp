@@ -63,8 +63,9 @@ std::optional<MapPick> FlightMap::apply() {
   if (asked.close) open_ = false;
   if (asked.lineUp < 0 || asked.lineUp >= static_cast<int>(fields_.size())) return std::nullopt;
   open_ = false;
-  const auto& [name, field] = fields_[static_cast<std::size_t>(asked.lineUp)];
-  return MapPick{name, field};
+  MapPick pick{fields_[static_cast<std::size_t>(asked.lineUp)].first, fields_[static_cast<std::size_t>(asked.lineUp)].second};
+  newFlight();  // a flight from the runway picked: its track starts there
+  return pick;
 }
 
 void FlightMap::report(FrameReport& r, bool shown) const {

@@ -27,7 +27,7 @@ struct MapPick {  // an airfield clicked: a flight lined up on it is wanted
 class FlightMap {
  public:
   bool open() const { return open_; }
-  void toggle() { open_ = !open_; }
+  bool toggle() { return open_ = !open_; }  // open now
   void newWorld();   // no picture (the next world's is drawn when open), no track
   void newFlight();  // no track
 
@@ -39,7 +39,7 @@ class FlightMap {
   // The window, in ImGui's frame; `picture` is the texture of picture().
   void draw(unsigned picture, const glm::dvec2& plane, double headingRadians, float uiScale, float topRightInset, float hudRight);
   // Between frames: what the last window asked for (zoom, close); the airfield clicked, if any
-  // (the map closes for it).
+  // (the map closes for it, and its track starts again).
   std::optional<MapPick> apply();
 
   const WorldMap& picture() const { return map_; }

@@ -76,6 +76,10 @@ TerrainParams worldParams(TerrainParams params, const Settings& settings, bool t
   return params;
 }
 
+bool sameWorld(const TerrainParams& params, const Settings& settings) {
+  return params.preset == settings.terrain && params.erosion == settings.erosion && params.airfields == settings.airfields;
+}
+
 void viewFromChase(Camera& camera, const ChaseCamera& chase, const glm::ivec2& fb) {
   camera.position = chase.position();
   camera.lookAlong(chase.front(), chase.up());

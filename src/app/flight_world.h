@@ -38,11 +38,15 @@ std::string startFlight(Simulation& sim, const Terrain& terrain, const Settings&
 // The terrain's parameters for this world's settings: its preset, erosion and airfields, and
 // the trees where they are drawn (`trees`); the rest as they were.
 TerrainParams worldParams(TerrainParams params, const Settings& settings, bool trees);
+// Whether `params` are the world `settings` ask for (its preset, erosion and airfields).
+bool sameWorld(const TerrainParams& params, const Settings& settings);
 
 // The view from the chase camera, and its aspect for a framebuffer of `fb` (kept for an empty one).
 void viewFromChase(Camera& camera, const ChaseCamera& chase, const glm::ivec2& fb);
 
-// The airfields whose centres are within `radius` of `eye` (x, z).
+// The airfields whose centres are within `radius` of `eye` (x, z). kRunwaysSeen: the reach of
+// those whose runways may be in view (terrain.frag paints the nearest).
+inline constexpr double kRunwaysSeen = 30000.0;
 void airfieldsWithin(const Terrain& terrain, const glm::dvec2& eye, double radius, std::vector<Airfield>& out);
 
 }  // namespace sky

@@ -22,6 +22,11 @@ void reportTimer(FrameReport& r, const FrameTimer& timer) {
   r.frameHistoryMs = timer.historyMs();
 }
 
+void reportWorld(FrameReport& r, const TerrainParams& world, TreeQuality quality) {
+  r.terrain = terrainPresetName(world.preset);
+  r.trees = treeQualityName(world.trees ? quality : TreeQuality::Off);
+}
+
 void reportSettings(FrameReport& r, const Settings& settings) {
   r.seed = settings.seed;
   r.timeOfDay = settings.timeOfDay;

@@ -20,6 +20,8 @@ namespace sky {
 void reportTimer(FrameReport& r, const FrameTimer& timer);
 // What the settings say (the seed, the time of day, the level of detail, the ground's detail, the air).
 void reportSettings(FrameReport& r, const Settings& settings);
+// The world's terrain preset, and its trees (`quality` where the world has them, else off).
+void reportWorld(FrameReport& r, const TerrainParams& world, TreeQuality quality);
 // The plane, its model and view, and the ground under it (its tile counted in `params`' tiles).
 void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& params);
 // The nearest of the airfields `near` the plane (after reportFlight), and the runways painted.

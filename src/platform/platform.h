@@ -98,6 +98,9 @@ class Host {
   virtual void warn(const std::string& message) = 0;   // seen by the person, and logged
   virtual void fatal(const std::string& message) = 0;  // shown before the app stops
   virtual void firstFrameShown() = 0;                  // the page hides its loading screen
+  // The step of the start about to run, in words (the app runs one a frame), and the share of
+  // the start done before it: the page's loading screen shows them.
+  virtual void startingStep(const char* /*running*/, float /*done*/) {}
 
   // Persisted settings text: a file (`path`, or the user's config folder when empty) on the
   // desktop, the browser's localStorage in the page. Empty when there is none.

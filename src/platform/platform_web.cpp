@@ -23,6 +23,9 @@ EM_JS(void, sky_js_fatal, (const char* text), {
   const s = UTF8ToString(text);
   if (Module['skyscapeFatal']) Module['skyscapeFatal'](s); else console.error(s);
 });
+EM_JS(void, sky_js_starting_step, (const char* text, float done), {
+  if (Module['skyscapeStartingStep']) Module['skyscapeStartingStep'](UTF8ToString(text), done);
+});
 EM_JS(void, sky_js_first_frame, (), {
   if (Module['skyscapeFirstFrame']) Module['skyscapeFirstFrame']();
 });
@@ -237,6 +240,7 @@ class WebHost final : public Host {
   void warn(const std::string& message) override { sky_js_warn(message.c_str()); }
   void fatal(const std::string& message) override { sky_js_fatal(message.c_str()); }
   void firstFrameShown() override { sky_js_first_frame(); }
+  void startingStep(const char* running, float done) override { sky_js_starting_step(running, done); }
 
   std::string loadSettings(const std::string&) override { return loadItem("skyscape.settings"); }
   bool storeSettings(const std::string&, const std::string& text, std::string& error) override {

@@ -44,9 +44,18 @@ const LAND = { x: -3000, ground: 41.1, z: 3000, heading: 200 };
 // Set up once for all tests (setup, below): the page's addresses and the timeout of each wait.
 let url, plainUrl, timeoutMs;
 
-/* Init script: keeps every text (and bar value) the loading screen shows, in window.loadingStatuses. */
+/* Init script: keeps every text (and bar value) the loading screen shows, in window.loadingStatuses,
+   and the texts it had when the browser was about to paint (at each animation frame), in
+   window.paintedStatuses. */
 function recordLoadingStatus() {
   window.loadingStatuses = [];
+  window.paintedStatuses = [];
+  const painted = () => {
+    const status = document.getElementById('loading-status');
+    if (status && window.paintedStatuses.at(-1) !== status.textContent) window.paintedStatuses.push(status.textContent);
+    if (document.body?.dataset.state !== 'running') requestAnimationFrame(painted);
+  };
+  requestAnimationFrame(painted);
   new MutationObserver(() => {
     const status = document.getElementById('loading-status');
     const bar = document.getElementById('loading-progress');
@@ -80,6 +89,17 @@ test('loads: loads, hides the loading screen, renders sky, ground and HUD', asyn
     'the loading screen never showed the finished download as bytes received of Content-Length');
   assert.ok(statuses.some((s) => s.startsWith('Compiling skyscape-mt.wasm')),
     'no "Compiling" step was shown for the worker-thread build');
+  // The program's own steps (core/report/startup_log.h), each on the screen while it ran: the
+  // browser painted each, in order.
+  const painted = await page.evaluate(() => window.paintedStatuses);
+  t.note(`painted: ${painted.join(' | ')}`);
+  const steps = [/^Starting the program/, /^Making the world/, /^Compiling the shaders/, /^Baking the air/, /^Building the terrain in view/];
+  let at = -1;
+  for (const step of steps) {
+    const found = painted.findIndex((s, i) => i > at && step.test(s));
+    assert.ok(found > at, `the loading screen was never painted saying ${step} after "${painted[at] ?? 'nothing'}"`);
+    at = found;
+  }
   assert.equal(await page.evaluate(() => self.crossOriginIsolated), true,
     'the page is not cross-origin isolated although the server sent COOP/COEP');
 

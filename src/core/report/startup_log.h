@@ -11,6 +11,14 @@
 
 namespace sky {
 
+// The start's steps after the window, as a loading screen names them while each runs (in the
+// page the app runs one a frame, so that each is seen): the world and the start point, the
+// scene's shaders and buffers, the air's first tables, the first frame's terrain and drawing.
+inline constexpr const char* kStartingSteps[] = {
+    "Making the world and finding where the flight starts…", "Compiling the shaders…", "Baking the air's first tables…",
+    "Building the terrain in view and drawing the first frame…"};
+inline constexpr int kStartingStepCount = static_cast<int>(sizeof kStartingSteps / sizeof kStartingSteps[0]);
+
 class StartupLog {
  public:
   // The step `name` ended at `seconds`; nothing once the first frame was shown.
