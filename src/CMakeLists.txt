@@ -19,6 +19,7 @@ add_library(skyscape_core STATIC
   core/math/camera.cpp
   core/math/frustum.cpp
   core/math/noise.cpp
+  core/math/portable.cpp
   core/report/frame_report.cpp
   core/report/heap.cpp
   core/report/startup_log.cpp

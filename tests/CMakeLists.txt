@@ -23,6 +23,7 @@ add_executable(skyscape_unit_tests
   unit/math/test_depth.cpp
   unit/math/test_jet.cpp
   unit/math/test_noise.cpp
+  unit/math/test_portable.cpp
   unit/report/test_heap.cpp
   unit/report/test_startup_log.cpp
   unit/report/test_landing_records.cpp

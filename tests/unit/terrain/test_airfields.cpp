@@ -20,7 +20,7 @@
 #include "core/terrain/forest.h"
 #include "core/terrain/runway_lights.h"
 #include "core/terrain/terrain.h"
-#include "support/fnv.h"
+#include "core/math/fnv.h"
 
 namespace sky {
 namespace {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/terrain/terrain.h"
-#include "support/fnv.h"
+#include "core/math/fnv.h"
 #include "support/gradient_check.h"
 #include "support/mesh_surface.h"
 

@@ -17,7 +17,7 @@
 #include "core/terrain/terrain.h"
 #include "core/terrain/terrain_pipeline.h"
 #include "core/terrain/view_range.h"
-#include "support/fnv.h"
+#include "core/math/fnv.h"
 
 namespace sky {
 namespace {

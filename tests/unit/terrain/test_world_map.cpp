@@ -13,7 +13,7 @@
 #include "core/terrain/terrain.h"
 #include "core/terrain/terrain_colour.h"
 #include "core/terrain/world_map.h"
-#include "support/fnv.h"
+#include "core/math/fnv.h"
 
 namespace sky {
 namespace {

@@ -1,4 +1,5 @@
-// For the golden tests: FNV-1a over bytes, the hash the placement and tile goldens are kept as.
+// FNV-1a over bytes: the hash the golden tests keep the placements and tiles as, and the
+// flight state's `stateHash` (core/sim/replay.h).
 #pragma once
 
 #include <cstddef>
