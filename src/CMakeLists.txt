@@ -25,7 +25,9 @@ add_library(skyscape_core STATIC
   core/report/startup_log.cpp
   core/report/landing_records.cpp
   core/report/stats.cpp
+  core/sim/replay.cpp
   core/sim/simulation.cpp
+  core/sim/world_ties.cpp
   core/sky/air_tables.cpp
   core/sky/atmosphere.cpp
   core/sky/night.cpp

@@ -28,6 +28,7 @@ add_executable(skyscape_unit_tests
   unit/report/test_startup_log.cpp
   unit/report/test_landing_records.cpp
   unit/report/test_stats.cpp
+  unit/sim/test_replay.cpp
   unit/sim/test_simulation.cpp
   unit/sky/test_atmosphere.cpp
   unit/sky/test_night.cpp

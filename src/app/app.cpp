@@ -89,7 +89,7 @@ void App::streamTerrain() {
   terrain_.reset();  // joins the old workers before the new terrain starts
   terrainParams_ = worldParams(terrainParams_, settings_, treeQuality() != TreeQuality::Off);
   terrain_ = std::make_unique<TerrainPipeline>(settings_.seed, range_, host_.workerThreads(), terrainParams_);
-  connectWorld(sim_, terrain_->sharedTerrain(), terrainParams_.trees);
+  connectWorld(sim_, terrain_->sharedTerrain(), terrainParams_.trees, settings_.timeOfDay);
   streaming_.restart(window_.seconds());
 }
 

@@ -17,14 +17,10 @@
 #include "core/flight/chase_camera.h"
 #include "core/math/camera.h"
 #include "core/sim/simulation.h"
+#include "core/sim/world_ties.h"  // connectWorld
 #include "core/terrain/terrain.h"
 
 namespace sky {
-
-// The simulation's ground from the height function (never from what is streamed), the trees'
-// trunks and crowns when `trees` (a crash into one is a crash), and the runways the wheels may
-// land on.
-void connectWorld(Simulation& sim, const std::shared_ptr<const Terrain>& terrain, bool trees);
 
 // A new flight on the picked runway: standing on it, lined up (the aero model), or over its
 // threshold flying along it (the arcade model, which has no wheels). Returns what to say of it.

@@ -1,9 +1,10 @@
 #include "core/flight/aerodynamics.h"
 
 #include <algorithm>  // clamp, max, min
-#include <cmath>      // atan2, exp, sqrt
+#include <cmath>      // sqrt
 
 #include "core/flight/flight_model.h"  // FlightInput, FlightState
+#include "core/math/portable.h"        // the same bits on every target (flight_model.cpp)
 
 namespace sky {
 
@@ -31,7 +32,7 @@ double referencePressure(const AeroParams& p) { return 0.5 * p.seaLevelDensity *
 }  // namespace
 
 double airDensity(const AeroParams& p, double altitude) {
-  return p.seaLevelDensity * std::exp(-std::max(altitude, 0.0) / p.densityScaleHeight);
+  return p.seaLevelDensity * portable::exp(-std::max(altitude, 0.0) / p.densityScaleHeight);
 }
 
 double liftCoefficient(const AeroParams& p, double alpha) {
@@ -47,13 +48,13 @@ double liftCoefficient(const AeroParams& p, double alpha) {
 
 double angleOfAttack(const FlightState& s) {
   const glm::dvec3 b = bodyVelocity(s);
-  return b.x * b.x + b.y * b.y > 1e-12 ? std::atan2(-b.y, b.x) : 0.0;
+  return b.x * b.x + b.y * b.y > 1e-12 ? portable::atan2(-b.y, b.x) : 0.0;
 }
 
 double sideslip(const FlightState& s) {
   const glm::dvec3 b = bodyVelocity(s);
   const double along = std::sqrt(b.x * b.x + b.y * b.y);
-  return along > 1e-6 || b.z != 0.0 ? std::atan2(b.z, along) : 0.0;
+  return along > 1e-6 || b.z != 0.0 ? portable::atan2(b.z, along) : 0.0;
 }
 
 LevelTrim levelFlightTrim(const AeroParams& p, double speed, double altitude) {
@@ -66,9 +67,9 @@ LevelTrim levelFlightTrim(const AeroParams& p, double speed, double altitude) {
   // In air too thin to hold the plane up (tens of km high) no angle short of the stall does:
   // the trim stops at the stall, and the plane sinks until the air carries it.
   for (int i = 0; i < 8; ++i) {
-    const double cl = std::min((weight - thrust * std::sin(t.alpha)) / qs, liftCoefficient(p, p.stallAngle));
+    const double cl = std::min((weight - thrust * portable::sin(t.alpha)) / qs, liftCoefficient(p, p.stallAngle));
     t.alpha = std::clamp((cl - p.liftAtZero) / p.liftSlope, p.negativeStallAngle, p.stallAngle);
-    thrust = qs * (p.parasiticDrag + p.inducedDrag * cl * cl) / std::cos(t.alpha);
+    thrust = qs * (p.parasiticDrag + p.inducedDrag * cl * cl) / portable::cos(t.alpha);
   }
   t.lever = std::clamp(thrust / p.maxThrust, 0.0, 1.0);
   return t;
@@ -122,13 +123,13 @@ glm::dvec3 aeroSubstep(FlightState& s, const FlightInput& input, double dt, cons
   // Either way short of the stall (the trim's angle grows with altitude as the air thins).
   double pull = std::min(levelFlightTrim(p, p.referenceSpeed, s.position.y).alpha, p.stallAngle - p.stallWarningMargin);
   const double bankCosine = s.up().y / std::max(std::sqrt(1.0 - front.y * front.y), 1e-6);  // cos(roll)
-  const double path = speed > 1e-6 ? std::asin(std::clamp(before.y / speed, -1.0, 1.0)) : 0.0;  // climb angle
+  const double path = speed > 1e-6 ? portable::asin(std::clamp(before.y / speed, -1.0, 1.0)) : 0.0;  // climb angle
   const bool holding = levelAssist && std::abs(input.pitch) < kAssistDeadZone && speed > 1.0 && bankCosine > 0.2;
   if (!holding) s.heldPath = path;  // the path to hold is the one the stick left
   if (holding) {
     // Lift for the path's share of the weight, less the thrust's, plus what turns the path back
     // to the held one at kPathReturn per second per radian.
-    const double lift = p.mass * p.gravity * std::cos(path) - thrust * std::sin(alpha) +
+    const double lift = p.mass * p.gravity * portable::cos(path) - thrust * portable::sin(alpha) +
                         p.mass * speed * kPathReturn * (s.heldPath - path);
     const double needed = lift / (q * p.wingArea * std::max(bankCosine, 0.5));
     pull = std::clamp((needed - p.liftAtZero) / p.liftSlope, p.negativeStallAngle + p.stallWarningMargin,
@@ -137,9 +138,9 @@ glm::dvec3 aeroSubstep(FlightState& s, const FlightInput& input, double dt, cons
   const double pitch = pitchRate * input.pitch * authority - p.pitchStability * stability * (alpha - pull);
   const double yaw = yawRate * input.yaw * authority + p.yawStability * stability * beta;  // right is positive
   const glm::dvec3 target(roll, -yaw, pitch);  // about nose, top, right wing
-  s.bodyRate += (target - s.bodyRate) * (1.0 - std::exp(-dt / p.rateResponse));
+  s.bodyRate += (target - s.bodyRate) * (1.0 - portable::exp(-dt / p.rateResponse));
   const double rate = glm::length(s.bodyRate);
-  if (rate > 0.0) s.orientation = glm::normalize(s.orientation * glm::angleAxis(rate * dt, s.bodyRate / rate));
+  if (rate > 0.0) s.orientation = glm::normalize(s.orientation * portable::angleAxis(rate * dt, s.bodyRate / rate));
 
   s.speed = glm::length(s.velocity);
   s.angleOfAttack = angleOfAttack(s);

@@ -1,7 +1,11 @@
 #include "core/flight/flight_model.h"
 
 #include <algorithm>  // clamp, max
-#include <cmath>      // exp, ceil, atan2, asin, fmod, isfinite
+#include <cmath>      // ceil, fmod, isfinite
+
+// The flight's path uses no libm function whose last bit may differ between targets: a recorded
+// flight replays to the same bits on the desktop and in the page.
+#include "core/math/portable.h"
 
 namespace sky {
 
@@ -29,8 +33,8 @@ double surfaceHeight(const GroundQuery& ground, double x, double z) {
 
 glm::dquat orientationFromAngles(double yaw, double pitch, double roll) {
   // Positive yaw turns the nose from +X towards +Z, i.e. about -Y.
-  return glm::angleAxis(yaw, -kWorldUp) * glm::angleAxis(pitch, kBodyRight) *
-         glm::angleAxis(roll, kBodyFront);
+  return portable::angleAxis(yaw, -kWorldUp) * portable::angleAxis(pitch, kBodyRight) *
+         portable::angleAxis(roll, kBodyFront);
 }
 
 glm::dvec3 FlightState::front() const { return orientation * kBodyFront; }
@@ -39,14 +43,14 @@ glm::dvec3 FlightState::right() const { return orientation * kBodyRight; }
 
 double FlightState::yaw() const {
   const glm::dvec3 f = front();
-  return std::atan2(f.z, f.x);
+  return portable::atan2(f.z, f.x);
 }
 
-double FlightState::pitch() const { return std::asin(std::clamp(front().y, -1.0, 1.0)); }
+double FlightState::pitch() const { return portable::asin(std::clamp(front().y, -1.0, 1.0)); }
 
 double FlightState::roll() const {
   // right.y = -sin(roll) cos(pitch), up.y = cos(roll) cos(pitch).
-  return std::atan2(-right().y, up().y);
+  return portable::atan2(-right().y, up().y);
 }
 
 double FlightState::headingDegrees() const {
@@ -90,7 +94,7 @@ void FlightModel::cruise() {
   const LevelTrim trim = levelFlightTrim(params_.aero, params_.cruiseSpeed, state_.position.y);
   const double yaw = state_.yaw();
   state_.orientation = orientationFromAngles(yaw, trim.alpha, 0.0);  // the nose up by the angle of attack
-  state_.velocity = params_.cruiseSpeed * glm::dvec3(std::cos(yaw), 0.0, std::sin(yaw));
+  state_.velocity = params_.cruiseSpeed * glm::dvec3(portable::cos(yaw), 0.0, portable::sin(yaw));
   state_.bodyRate = glm::dvec3(0.0);
   state_.lever = trim.lever;
   state_.throttle = trim.lever;
@@ -143,12 +147,12 @@ void FlightModel::flySubstep(const FlightInput& input, double dt, const GroundQu
                             params_.pitchRate * input.pitch);
   const double rate = glm::length(bodyRate);
   if (rate > 0.0) {
-    state_.orientation = state_.orientation * glm::angleAxis(rate * dt, bodyRate / rate);
+    state_.orientation = state_.orientation * portable::angleAxis(rate * dt, bodyRate / rate);
   }
   // Bank-to-turn: lift tilts with the wings, so the heading follows the bank.
   const double bankSine = -right().y;
   state_.orientation =
-      glm::angleAxis(params_.bankTurnRate * bankSine * dt, -kWorldUp) * state_.orientation;
+      portable::angleAxis(params_.bankTurnRate * bankSine * dt, -kWorldUp) * state_.orientation;
   state_.orientation = glm::normalize(state_.orientation);
 
   // dv/dt = a - k v solved exactly over dt; the distance is its integral.
@@ -158,7 +162,7 @@ void FlightModel::flySubstep(const FlightInput& input, double dt, const GroundQu
       params_.thrustAccel * state_.throttle * (input.boost ? params_.boostMultiplier : 1.0);
   const double drag = params_.dragPerSecond();
   const double settled = accel / drag;
-  const double decay = std::exp(-drag * dt);
+  const double decay = portable::exp(-drag * dt);
   const double v0 = state_.speed;
   state_.speed = std::max(settled + (v0 - settled) * decay, params_.minSpeed);
   const double distance =
@@ -235,7 +239,7 @@ void FlightModel::touchDown(const glm::dvec3& contact, double surface) {
   const double yaw = state_.yaw();
   state_.orientation = orientationFromAngles(yaw, std::clamp(state_.pitch(), 0.0, params_.maxGroundPitch), 0.0);
   state_.bodyRate = glm::dvec3(0.0);
-  const glm::dvec3 heading(std::cos(yaw), 0.0, std::sin(yaw));
+  const glm::dvec3 heading(portable::cos(yaw), 0.0, portable::sin(yaw));
   state_.velocity = std::max(glm::dot(state_.velocity, heading), 0.0) * heading;
   state_.speed = glm::length(state_.velocity);
 }
@@ -248,9 +252,9 @@ void FlightModel::rollSubstep(const FlightInput& input, double dt, const GroundQ
   aeroSubstep(state_, input, dt, params_.aero, params_.pitchRate, params_.rollRate, params_.yawRate, false);
   const double lifted = state_.velocity.y;  // what lift, thrust and weight did to a plane not sinking
   double yaw = state_.yaw();
-  double along = glm::dot(state_.velocity, glm::dvec3(std::cos(yaw), 0.0, std::sin(yaw)));
+  double along = glm::dot(state_.velocity, glm::dvec3(portable::cos(yaw), 0.0, portable::sin(yaw)));
   yaw += params_.steeringRate * input.yaw * std::clamp(std::abs(along) / 5.0, 0.0, 1.0) * dt;  // the nose wheel
-  const glm::dvec3 heading(std::cos(yaw), 0.0, std::sin(yaw));
+  const glm::dvec3 heading(portable::cos(yaw), 0.0, portable::sin(yaw));
   const double friction = (params_.rollingFriction + (input.brakes ? params_.brakeFriction : 0.0)) * params_.aero.gravity * dt;
   along = along > 0.0 ? std::max(along - friction, 0.0) : std::min(along + friction, 0.0);
   // The stick back raises the nose as the air lets it; released, the nose settles onto its wheel.
@@ -285,7 +289,7 @@ void FlightModel::rollSubstep(const FlightInput& input, double dt, const GroundQ
 
 void FlightModel::respawn(const GroundQuery& ground) {
   const double yaw = state_.yaw();
-  const glm::dvec3 heading(std::cos(yaw), 0.0, std::sin(yaw));
+  const glm::dvec3 heading(portable::cos(yaw), 0.0, portable::sin(yaw));
   const glm::dvec3 here = state_.position;
 
   double highest = surfaceHeight(ground, here.x, here.z);

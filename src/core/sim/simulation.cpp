@@ -22,19 +22,82 @@ Simulation::Simulation(GroundQuery ground)
     : ground_(std::move(ground)) {}
 
 void Simulation::start(const glm::dvec3& position, double headingRadians, bool clearOfTerrain) {
+  stopReplay();
+  RecordedEvent e;
+  e.kind = RecordedEvent::Kind::Start;
+  e.position = position;
+  e.heading = headingRadians;
+  e.clearOfTerrain = clearOfTerrain;
+  record(e);
   flight_.reset(position, headingRadians);
   if (clearOfTerrain) flight_.respawn(ground_);
   snapToPlane();
 }
 
 void Simulation::park(const glm::dvec3& wheels, double headingRadians) {
+  stopReplay();
+  RecordedEvent e;
+  e.kind = RecordedEvent::Kind::Park;
+  e.position = wheels;
+  e.heading = headingRadians;
+  record(e);
   flight_.park(wheels, headingRadians);
   snapToPlane();
 }
 
 void Simulation::respawn() {
+  RecordedEvent e;
+  e.kind = RecordedEvent::Kind::Respawn;
+  record(e);
   flight_.respawn(ground_);
   snapToPlane();
+}
+
+void Simulation::setFlightModel(FlightPreset model, bool assist) {
+  if (model == flight_.params().model && assist == flight_.params().levelAssist) return;
+  RecordedEvent e;
+  e.kind = RecordedEvent::Kind::Model;
+  e.flight = model;
+  e.assist = assist;
+  record(e);
+  FlightParams p = flight_.params();
+  p.model = model;
+  p.levelAssist = assist;
+  flight_.setParams(p);
+  previous_ = flight_.state();
+}
+
+void Simulation::record(RecordedEvent e) {
+  e.step = recordedSteps();
+  recorder_.add(e);
+}
+
+void Simulation::beginRecording(RecordedWorld world) {
+  world.flight = flight_.params().model;
+  world.assist = flight_.params().levelAssist;
+  recorder_.begin(world);
+  recordingStart_ = steps_;
+}
+
+void Simulation::replay(Recording recording) {
+  player_.reset();
+  setFlightModel(recording.world.flight, recording.world.assist);
+  beginRecording(recording.world);
+  replayInput_ = FlightInput{};
+  player_.emplace(std::move(recording));
+  player_->applyDue([this](const RecordedEvent& e) { applyRecorded(e); });  // its first start, now
+}
+
+void Simulation::applyRecorded(const RecordedEvent& e) {
+  applying_ = true;
+  switch (e.kind) {
+    case RecordedEvent::Kind::Input: replayInput_ = e.input; break;
+    case RecordedEvent::Kind::Start: start(e.position, e.heading, e.clearOfTerrain); break;
+    case RecordedEvent::Kind::Park: park(e.position, e.heading); break;
+    case RecordedEvent::Kind::Respawn: respawn(); break;
+    case RecordedEvent::Kind::Model: setFlightModel(e.flight, e.assist); break;
+  }
+  applying_ = false;
 }
 
 // No interpolation from, and no camera swoop from, where the plane was before a jump.
@@ -45,7 +108,9 @@ void Simulation::snapToPlane() {
 
 Action Simulation::act(Action action) {
   switch (action) {
-    case Action::Respawn: respawn(); return Action::None;
+    case Action::Respawn:
+      if (!player_) respawn();  // a replay flies as it was recorded
+      return Action::None;
     case Action::ToggleView:
       chase_.setViewMode(chase_.viewMode() == ViewMode::Chase ? ViewMode::Cockpit : ViewMode::Chase);
       return Action::None;
@@ -97,20 +162,36 @@ std::vector<Action> Simulation::advance(double seconds, bool realTime, const Gam
     // A script acts at its own times, whatever the frame length.
     if (script_) script_->advanceTo(time_, deliver);
     if (paused_) break;  // a scripted P: not one step more
-    const FlightInput input = lastInput_ = controls_.combine(pad, scriptedAxes_);
+    // The step's controls: the replay's, or the person's and the script's, on the recording's
+    // grid either way (so that the recording flies the same numbers).
+    FlightInput input;
+    if (player_) {
+      player_->applyDue([this](const RecordedEvent& e) { applyRecorded(e); });
+      input = lastInput_ = replayInput_;
+    } else {
+      lastInput_ = controls_.combine(pad, scriptedAxes_);
+      input = quantized(controls_.forStep(lastInput_, stepper_.step(), flight_.params()));
+    }
+    recorder_.input(recordedSteps(), input);
     previous_ = flight_.state();
-    flight_.step(controls_.forStep(input, stepper_.step(), flight_.params()), stepper_.step(), ground_);
+    flight_.step(input, stepper_.step(), ground_);
     if (!finite(flight_.state())) {
       // A state that is not a number would poison the camera, the air's tables and the terrain's
-      // streaming: start again above the ground instead, and say so.
+      // streaming: start again above the ground instead, and say so (the same in a replay, so
+      // not recorded).
       const bool good = finite(previous_);
       flight_.reset(good ? previous_.position : glm::dvec3(0.0), good ? previous_.yaw() : 0.0);
-      respawn();
+      flight_.respawn(ground_);
+      snapToPlane();
       ++repairs_;
     }
     if (previous_.crashed && !flight_.crashed()) snapToPlane();  // respawned after the delay
     ++steps_;
     time_ = static_cast<double>(steps_) * stepper_.step();  // no drift from summing steps
+    if (player_) {
+      player_->stepped();
+      if (player_->done()) player_.reset();  // the person's controls from the next step
+    }
   }
   const FlightState shown = shownState();
   chase_.update(shown.position, shown.front(), shown.up(), paused_ ? 0.0 : std::min(seconds, kMaxRealFrameSeconds),

@@ -17,6 +17,7 @@
 #include "core/flight/flight_model.h"
 #include "core/input/controls.h"
 #include "core/input/input_script.h"
+#include "core/sim/replay.h"
 
 namespace sky {
 
@@ -36,7 +37,7 @@ class Simulation {
   // Level flight from `position`; with `clearOfTerrain`, lifted clear of the terrain there
   // and ahead. The camera jumps to the plane.
   void start(const glm::dvec3& position, double headingRadians, bool clearOfTerrain);
-  void respawn();
+  void respawn();  // asked for (R): recorded
   // Aero: standing on its wheels at `wheels` (the ground's point), the lever closed; the arcade
   // model, which cannot stand, flies off from there (FlightModel::park). The camera jumps to it.
   void park(const glm::dvec3& wheels, double headingRadians);
@@ -58,14 +59,21 @@ class Simulation {
     controls_.addMouse(pixels, radiansPerPixel, invertPitch, flight_.params());
   }
   // Which flight model flies (flight_preset.h) and, for aero, whether the assist is on.
-  void setFlightModel(FlightPreset model, bool assist) {
-    if (model == flight_.params().model && assist == flight_.params().levelAssist) return;
-    FlightParams p = flight_.params();
-    p.model = model;
-    p.levelAssist = assist;
-    flight_.setParams(p);
-    previous_ = flight_.state();
-  }
+  void setFlightModel(FlightPreset model, bool assist);
+
+  // Every flight is recorded (replay.h): a new world begins a new recording, with the world's
+  // seed, terrain and trees from the caller (the flight model is this simulation's). Its starts,
+  // respawns, model changes and each step's controls follow.
+  void beginRecording(RecordedWorld world);
+  const Recorder& recorder() const { return recorder_; }
+  std::int64_t recordedSteps() const { return steps_ - recordingStart_; }
+  std::vector<std::uint8_t> recordingFile() const { return recorder_.file(recordedSteps()); }
+  // Flies `recording` (in its world: the caller made it so, with the ground, trees and runways
+  // it names) from its first start, step by step, to the same state bits as when it was
+  // recorded, and records it again; the person's flight controls wait until it ends (view,
+  // pause and the app's keys work meanwhile). A start from elsewhere (the map) ends it.
+  void replay(Recording recording);
+  const RecordingPlayer* replaying() const { return player_ ? &*player_ : nullptr; }
   bool paused() const { return paused_; }  // P: nothing moves until P again
   void setPaused(bool paused) { paused_ = paused; }
   // Plays a script from now on (its times count from the current simulated time), in place of
@@ -95,6 +103,9 @@ class Simulation {
  private:
   void snapToPlane();
   Action act(Action action);  // the simulation's own actions; the others are returned
+  void record(RecordedEvent e);  // at this step
+  void applyRecorded(const RecordedEvent& e);
+  void stopReplay() { if (!applying_) player_.reset(); }
 
   GroundQuery ground_;
   Controls controls_;
@@ -110,6 +121,11 @@ class Simulation {
   double time_ = 0.0;
   bool paused_ = false;
   int repairs_ = 0;
+  Recorder recorder_;
+  long long recordingStart_ = 0;  // steps_ when it began
+  std::optional<RecordingPlayer> player_;
+  FlightInput replayInput_;  // the replay's controls, from its last change
+  bool applying_ = false;    // a replayed change is being applied
 };
 
 // Every number of the state is finite.
