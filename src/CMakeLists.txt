@@ -165,6 +165,7 @@ add_executable(skyscape
   app/sound.cpp
   app/air_baker.cpp
   app/streaming_watch.cpp
+  app/replays.cpp
   app/report_parts.cpp
   app/settings_keeper.cpp
   app/shadow_pass.cpp

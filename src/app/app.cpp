@@ -7,14 +7,17 @@
 
 #include "app/flight_world.h"
 #include "app/outputs.h"
+#include "app/replays.h"
 #include "app/report_parts.h"
 #include "core/report/heap.h"
 #include "core/sky/sky_model.h"
 
 namespace sky {
 
-App::App(Window& window, Host& host, const Settings& settings, const StoredSettings& stored, std::vector<ScriptEvent> script)
-    : window_(window), host_(host), settings_(settings), keeper_(settings, stored), air_(host.capabilities().backgroundBakes) {
+App::App(Window& window, Host& host, const Settings& settings, const StoredSettings& stored, std::vector<ScriptEvent> script,
+         std::optional<Recording> replay)
+    : window_(window), host_(host), settings_(settings), keeper_(settings, stored), air_(host.capabilities().backgroundBakes),
+      replay_(std::move(replay)) {
   sim_.setPaused(settings.startPaused);
   if (!script.empty()) sim_.playScript(std::move(script));
 }
@@ -30,9 +33,7 @@ bool App::init(std::string& error) {
   if (!window_.open(config, error)) return false;
 
   imgui_ = std::make_unique<HudContext>(window_);
-  hud_.wireframeAvailable = SceneRenderer::wireframeSupported();
-  hud_.touchScreen = host_.capabilities().touchScreen;
-  hud_.topRightInset = host_.capabilities().topRightInset;
+  hud_.fit(host_.capabilities(), SceneRenderer::wireframeSupported());
   startupStep("window");
   return startNext();  // the next step's name: it and the rest run a step a frame, before the first frame's own
 }
@@ -45,6 +46,7 @@ bool App::startNext() {
       sound_.open(host_, settings_);
       landings_.open(host_, settings_.settingsPath, usesSavedSettings(settings_));
       newWorld();
+      if (replay_) say(startReplay(sim_, *std::exchange(replay_, std::nullopt)));
       air_.start(settings_, sim_.chase().position().y, range_.farPlane);  // meanwhile, where it can
       if (showsStartPanel(settings_)) start_.show(startRunway_, settings_.flight, settings_.seed, sim_.flight().params().rotateSpeed);
       break;
@@ -94,9 +96,9 @@ void App::streamTerrain() {
 }
 
 void App::newWorld() {
+  sim_.chooseFlightModel(settings_.flight, settings_.assist);  // first: the world's recording begins with it
   streamTerrain();
   startupStep("world");
-  sim_.setFlightModel(settings_.flight, settings_.assist);
   map_.newWorld();
   if (std::string told = startFlight(sim_, terrain_->terrain(), settings_, startRunway_); !told.empty()) say(std::move(told));
   startupStep("start");
@@ -126,7 +128,7 @@ void App::saveSettings() {
 void App::applyHud(const HudActions& actions) {
   settings_ = clampSettings(settings_);  // typed values obey the flags' limits
   if (actions.settingsChanged) saveSettings();
-  sim_.setFlightModel(settings_.flight, settings_.assist);  // from the panel; nothing when unchanged
+  sim_.chooseFlightModel(settings_.flight, settings_.assist);  // from the panel; nothing when unchanged
   if (actions.regenerate || !sameWorld(terrainParams_, settings_)) {
     newWorld();
   } else if (actions.viewChanged || (treeQuality() != TreeQuality::Off) != terrainParams_.trees) {
@@ -136,6 +138,7 @@ void App::applyHud(const HudActions& actions) {
   }
   if (actions.timeChanged) air_.setTime(scene_, settings_, sim_.chase().position().y, range_.farPlane);
   if (actions.toggleMap) toggleMap();
+  if (actions.saveFlight) say(saveFlight(sim_, host_));
 }
 
 void App::act(Action action) {
@@ -186,6 +189,7 @@ void App::handleEvents() {
 void App::close() {
   if (std::exchange(pendingHud_, HudActions{}).settingsChanged) saveSettings();  // an edit in the last frame
   if (!sound_.finish(host_)) exitCode_ = 1;
+  if (!settings_.recordPath.empty() && !writeRecording(sim_, settings_.recordPath, host_)) exitCode_ = 1;
 }
 
 FrameReport App::report() const {
@@ -214,15 +218,11 @@ FrameReport App::report() const {
 bool App::frame() {
   if (starting_ < kStartingStepCount) return startNext();
   applyHud(std::exchange(pendingHud_, HudActions{}));  // between frames, never while drawing
-  if (const std::optional<MapPick> pick = map_.apply()) {  // a new flight from the airfield's runway
-    say(lineUpFlight(sim_, *pick, settings_.flight, settings_.seed));
-    startRunway_ = pick->name;
-  }
+  if (const std::optional<MapPick> pick = map_.apply()) say(lineUpFlight(sim_, *pick, settings_.flight, settings_.seed, startRunway_));
   handleEvents();
   // After the events: coming back from a hidden tab or a lost context restarts the clock.
-  const double now = window_.seconds();
-  const double realDt = std::max(0.0, now - lastTime_);
-  lastTime_ = now;
+  const double realDt = std::max(0.0, window_.seconds() - lastTime_);
+  lastTime_ += realDt;  // the clock never runs backwards
   const bool running = !(hidden_ || contextLost_);
   const glm::dvec2 moved = window_.mouseDelta();  // always read, so motion never piles up
   sim_.setInvertPitch(settings_.invertPitch);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,9 @@ class App {
  public:
   // `settings`: this run's (stored settings under the command line); `stored`: what the
   // settings file or browser storage held, which panel edits update and save.
-  App(Window& window, Host& host, const Settings& settings, const StoredSettings& stored, std::vector<ScriptEvent> script);
+  // `replay`: a recording to fly, whose world `settings` are (settingsForReplay).
+  App(Window& window, Host& host, const Settings& settings, const StoredSettings& stored, std::vector<ScriptEvent> script,
+      std::optional<Recording> replay = std::nullopt);
   ~App();
   App(const App&) = delete;
   App& operator=(const App&) = delete;
@@ -99,6 +102,7 @@ class App {
   bool failed(const std::string& error) { host_.fatal(error); exitCode_ = 1; return false; }
   void say(std::string message) { message_.say(std::move(message), window_.seconds()); }
   HudMessage message_;
+  std::optional<Recording> replay_;  // until the start flies it
   int exitCode_ = 0;
 };
 

@@ -11,20 +11,21 @@
 
 namespace sky {
 
-std::string lineUpFlight(Simulation& sim, const MapPick& pick, FlightPreset flight, std::uint32_t seed) {
+std::string lineUpFlight(Simulation& sim, const MapPick& pick, FlightPreset flight, std::uint32_t seed, std::string& runway) {
+  runway = pick.name;
   const RunwayStart start = lineUp(pick.field);
   char number[8];
   std::snprintf(number, sizeof number, "%02d", pick.field.lowNumber());  // the end it leaves from
-  const std::string runway = airfieldName(seed, pick.field) + " runway " + number;
+  const std::string end = airfieldName(seed, pick.field) + " runway " + number;
   if (flight != FlightPreset::Aero) {
     constexpr double kArcadeHeight = 60.0;
     sim.start(start.wheels + glm::dvec3(0.0, kArcadeHeight, 0.0), start.headingRadians, false);
-    return "Over " + runway + " (the arcade model has no wheels)";
+    return "Over " + end + " (the arcade model has no wheels)";
   }
   sim.park(start.wheels, start.headingRadians);
   char rotate[48];
   std::snprintf(rotate, sizeof rotate, ": full throttle (W), pull up (Down) at %.0f m/s", sim.flight().params().rotateSpeed);
-  return "Lined up on " + runway + rotate;
+  return "Lined up on " + end + rotate;
 }
 
 std::string startFlight(Simulation& sim, const Terrain& terrain, const Settings& settings, std::string& runway) {
@@ -37,8 +38,7 @@ std::string startFlight(Simulation& sim, const Terrain& terrain, const Settings&
       return glm::length(a.centre) < glm::length(b.centre);
     });
     if (nearest != fields.end()) {
-      runway = runwayLabel(settings.seed, *nearest);
-      return lineUpFlight(sim, {runway, *nearest}, settings.flight, settings.seed);
+      return lineUpFlight(sim, {runwayLabel(settings.seed, *nearest), *nearest}, settings.flight, settings.seed, runway);
     }
   }
   const double heading = settings.headingDegrees / kDegreesPerRadian;

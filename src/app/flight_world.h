@@ -23,8 +23,9 @@
 namespace sky {
 
 // A new flight on the picked runway: standing on it, lined up (the aero model), or over its
-// threshold flying along it (the arcade model, which has no wheels). Returns what to say of it.
-std::string lineUpFlight(Simulation& sim, const MapPick& pick, FlightPreset flight, std::uint32_t seed);
+// threshold flying along it (the arcade model, which has no wheels); `runway` becomes its name.
+// Returns what to say of it.
+std::string lineUpFlight(Simulation& sim, const MapPick& pick, FlightPreset flight, std::uint32_t seed, std::string& runway);
 
 // The first flight of a world: where --pos says, else lined up on the airfield nearest the
 // origin (--runway-start on, and one within a cell of it), else over open ground along

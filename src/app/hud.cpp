@@ -69,6 +69,8 @@ bool sliderSetting(const char* label, Settings& settings, double Settings::*fiel
 namespace {
 
 // Crashed, paused, stalled: shown in every layout, hidden included.
+const ImVec4 kReplayColour(0.45f, 0.85f, 1.0f, 1.0f);
+
 void warnings(const FrameReport& r, bool compact = false) {
   if (r.crashed) {
     const char* into = r.crashCause == "tree"      ? " INTO A TREE"
@@ -76,6 +78,12 @@ void warnings(const FrameReport& r, bool compact = false) {
                        : r.crashCause == "landing" ? " LANDING"
                                                    : "";
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED%s - respawning (R)", into);
+  }
+  if (r.replayStep >= 0) {
+    const long long at = r.replayStep / 120, of = r.replaySteps / 120;  // the fixed steps' 120 Hz
+    ImGui::TextColored(kReplayColour, "REPLAY %lld:%02lld of %lld:%02lld", at / 60, at % 60, of / 60, of % 60);
+  } else if (r.replayEnded) {
+    ImGui::TextColored(kReplayColour, compact ? "REPLAY OVER - P flies on" : "REPLAY OVER - P flies on from here, recorded");
   }
   if (r.paused) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "PAUSED (P)");
   if (r.onGround) {  // the take-off roll, step by step: the throttle, the speed, then the pull
@@ -181,7 +189,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   const float margin = 10.0f * uiScale;
   if (layout == HudLayout::Hidden) {  // the warnings alone, without a panel
     std::fill(std::begin(state.rect), std::end(state.rect), 0.0f);
-    if (r.crashed || r.paused || r.stallWarning) {
+    if (r.crashed || r.paused || r.stallWarning || r.replayStep >= 0) {
       ImGui::SetNextWindowPos(ImVec2(margin, margin), ImGuiCond_Always);
       ImGui::SetNextWindowBgAlpha(0.0f);
       ImGui::Begin("Warnings", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoInputs);
@@ -331,6 +339,8 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   if (layout == HudLayout::Full) fieldReadout(r);
   if (layout == HudLayout::Pilot) softestLanding(r);
   actions.toggleMap = ImGui::SmallButton(state.touchScreen ? "Map" : "Map (N)");  // last: the rows above keep their places
+  ImGui::SameLine();
+  actions.saveFlight = ImGui::SmallButton(r.replayStep >= 0 ? "Save flight (replaying)" : "Save flight");
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   state.rect[0] = at.x;
   state.rect[1] = at.y;

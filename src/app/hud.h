@@ -38,6 +38,12 @@ struct HudState {
   // and size in pixels (zero when hidden).
   HudLayout shown = HudLayout::Pilot;
   float rect[4] = {0, 0, 0, 0};
+  // What the host and the renderer offer: touch hints, the corner the page's buttons take, the wireframe.
+  void fit(const HostCapabilities& host, bool wireframe) {
+    touchScreen = host.touchScreen;
+    topRightInset = host.topRightInset;
+    wireframeAvailable = wireframe;
+  }
 };
 
 
@@ -68,6 +74,7 @@ struct HudActions {
   bool timeChanged = false;
   bool settingsChanged = false;  // an edit finished: save the settings
   bool toggleMap = false;        // the Map button
+  bool saveFlight = false;       // the Save flight button
 };
 
 HudActions drawHud(const FrameReport& report, Settings& settings, HudState& state, float uiScale);

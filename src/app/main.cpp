@@ -5,11 +5,13 @@
 #include <cerrno>
 #include <cstddef>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/app.h"
 #include "app/heightmap_export.h"
+#include "app/replays.h"
 #include "core/config/settings.h"
 #include "core/input/input_script.h"
 #include "core/io/file_read.h"
@@ -72,9 +74,24 @@ int main(int argc, char** argv) {
   }
   settings.volumeGiven = std::find(parsed.given.begin(), parsed.given.end(), "volume") != parsed.given.end();
   if (const std::string w = sky::viewLimitWarning(settings, host.argumentMode()); !w.empty()) warnings.push_back(w);
+  // A recording to fly again: its world becomes this run's. A bad one is a usage error on the
+  // desktop; the page says so and flies as it would have.
+  std::optional<sky::Recording> replay;
+  if (!settings.replayPath.empty()) {
+    sky::Recording recording;
+    if (sky::readRecording(settings.replayPath, recording, error)) {
+      sky::settingsForReplay(recording.world, settings);
+      replay = std::move(recording);
+    } else if (host.argumentMode() == sky::ParseMode::Strict) {
+      std::fprintf(stderr, "skyscape: %s\n", error.c_str());
+      return 2;
+    } else {
+      warnings.push_back("The flight could not be replayed: " + error);
+    }
+  }
   for (const std::string& w : warnings) host.warn(w);
   if (!settings.exportHeightmapPath.empty()) return sky::exportHeightmap(settings, host);  // no window, no App
-  static sky::App app(*platform.window, host, settings, {stored, storedText}, std::move(script));
+  static sky::App app(*platform.window, host, settings, {stored, storedText}, std::move(script), std::move(replay));
   if (!app.init(error)) {
     host.fatal(error);
     return 1;

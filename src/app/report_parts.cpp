@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "app/replays.h"
 #include "core/math/units.h"
 #include "core/flight/flight_instruments.h"
 #include "core/terrain/approach.h"
@@ -37,6 +38,7 @@ void reportSettings(FrameReport& r, const Settings& settings) {
 }
 
 void reportFlight(FrameReport& r, const Simulation& sim, const TerrainParams& params) {
+  reportReplay(r, sim);
   const FlightState& s = sim.flight().state();
   r.flight = flightPresetName(sim.flight().params().model);
   if (sim.flight().params().model == FlightPreset::Aero) {

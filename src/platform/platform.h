@@ -112,6 +112,9 @@ class Host {
   // NAME.ini), in the page its own localStorage entry. The same contract as the settings'.
   virtual std::string loadLandings(const std::string& settingsPath) = 0;
   virtual bool storeLandings(const std::string& settingsPath, const std::string& text, std::string& error) = 0;
+  // Saves a recorded flight (core/sim/replay.h) as `name`: on the desktop a file beside the
+  // screenshots, in the page a download. Returns where it went, or "" and `error` set.
+  virtual std::string saveFlight(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string& error) = 0;
   // Saves an RGBA image (rows bottom-up, as GL reads them); returns where it went, or "" and
   // `error` set.
   virtual std::string saveImage(const std::string& suggestedName, int width, int height,

@@ -159,6 +159,11 @@ class DesktopHost final : public Host {
     return replaceFile(file.string(), text, error);
   }
 
+  std::string saveFlight(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string& error) override {
+    const std::string path = (picturesFolder() / name).string();
+    return writeFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error) ? path : std::string();
+  }
+
   std::string saveImage(const std::string& suggestedName, int width, int height,
                         const std::vector<unsigned char>& rgba, std::string& error) override {
     std::string path = suggestedName;

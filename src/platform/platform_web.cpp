@@ -47,6 +47,16 @@ EM_JS(int, sky_js_store_item, (const char* key, const char* text, int length), {
   const s = new TextDecoder().decode(HEAPU8.slice(text, text + length));
   try { window.localStorage.setItem(UTF8ToString(key), s); return 1; } catch (e) { return 0; }
 });
+EM_JS(void, sky_js_download, (const char* name, const unsigned char* bytes, int length), {
+  const url = URL.createObjectURL(new Blob([HEAPU8.slice(bytes, bytes + length)], { type: 'application/octet-stream' }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = UTF8ToString(name);
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+});
 EM_JS(void, sky_js_download_png, (const char* name, int width, int height, const unsigned char* rgba), {
   // Rows arrive bottom-up from glReadPixels: flip into a canvas, then download it as a PNG.
   const canvas = document.createElement('canvas');
@@ -262,6 +272,11 @@ class WebHost final : public Host {
     if (sky_js_store_item(key, text.data(), static_cast<int>(text.size()))) return true;
     error = std::string("this browser does not let the page keep ") + what + " (localStorage is unavailable or full)";
     return false;
+  }
+
+  std::string saveFlight(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string&) override {
+    sky_js_download(name.c_str(), bytes.data(), static_cast<int>(bytes.size()));
+    return "downloaded " + name;
   }
 
   std::string saveImage(const std::string& suggestedName, int width, int height,

@@ -91,6 +91,8 @@ const std::vector<Option>& options() {
        kDesktopOnly},
       {"stats", "FILE.json", "write frame statistics as JSON at exit", &Settings::statsPath, 0, 0, kDesktopOnly},
       {"script", "FILE", "play a timed input script", &Settings::scriptPath, 0, 0, kDesktopOnly},
+      {"record", "FILE", "write the run's flight, replayable with --replay, to FILE at exit", &Settings::recordPath, 0, 0, kDesktopOnly},
+      {"replay", "FILE", "fly a recorded flight again, in its own world (the page: a shared link's #replay=)", &Settings::replayPath},
       {"shader-dir", "DIR", "load shaders from DIR instead of the built-in copies", &Settings::shaderDir, 0, 0, kDesktopOnly},
       {"pos", "X,Y,Z", "start position in metres", &Settings::startPosition, 0, kMaxCoordinate},
       {"heading", "DEG", "start heading in degrees (0 = east, 90 = south)", &Settings::headingDegrees, -360, 360},
@@ -494,7 +496,7 @@ SettingRange settingRange(double Settings::*field, const Settings& current) {
 }
 
 bool showsStartPanel(const Settings& s) {
-  if (s.startPanel == StartPanelMode::Off || !s.hud || s.startPosition) return false;
+  if (s.startPanel == StartPanelMode::Off || !s.hud || s.startPosition || !s.replayPath.empty()) return false;
   return s.startPanel == StartPanelMode::On || s.frames == 0;
 }
 

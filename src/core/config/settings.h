@@ -60,6 +60,8 @@ struct Settings {
   std::string screenshotDir;         // every frame as DIR/frame-NNNNNN.png (desktop)
   std::string statsPath;             // JSON stats at exit (desktop)
   std::string scriptPath;            // timed input script
+  std::string recordPath;            // the run's flight recording, written at exit (desktop; core/sim/replay.h)
+  std::string replayPath;            // a recorded flight to fly again, in its own world
   std::string shaderDir;             // read shaders from here instead of the embedded copies
   std::optional<glm::dvec3> startPosition;  // metres; default: above the terrain at the origin
   double headingDegrees = 0.0;       // 0 faces +x (east), 90 faces +z (south)

@@ -221,6 +221,11 @@ class FlightModel {
   // From the next step, the aero model's wheels may land here (the runways).
   void setRunways(RunwayQuery runways) { runways_ = std::move(runways); }
   double time() const { return time_; }  // seconds stepped since the start
+  // Puts the plane in `state` at `time` (a recording's snapshot: core/sim/replay.h), as it was.
+  void restore(const FlightState& state, double time) {
+    state_ = state;
+    time_ = time;
+  }
 
  private:
   void flySubstep(const FlightInput& input, double dt, const GroundQuery& ground);

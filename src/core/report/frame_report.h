@@ -123,6 +123,11 @@ struct FrameReport {
   // sky, the aerial perspective and the sky cube map (at start, on a new time of day, altitude
   // band or view distance), and how many bakes there were.
   double airSetupMs = 0, airBakeMs = 0;
+  // The flight's recording (core/sim/replay.h): a hash of the flight state's bits, the steps
+  // recorded, and while a recording is replayed, its next step and its steps in all.
+  std::string stateHash;
+  long long recordedSteps = 0, replayStep = -1, replaySteps = 0;
+  bool replayEnded = false;  // a replay ended, and nothing has started since
   // The run's start (core/report/startup_log.h): each step's name and when it ended (ms).
   std::vector<std::pair<std::string, double>> startupMs;
   long long airBakes = 0;

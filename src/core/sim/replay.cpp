@@ -112,6 +112,49 @@ bool readInputChange(Reader& r, FlightInput& input) {
   return true;
 }
 
+// The flight's state, every field, in a fixed order (a State change).
+void writeState(Writer& w, const FlightState& s, double time) {
+  for (const double v : {s.position.x, s.position.y, s.position.z, s.orientation.w, s.orientation.x, s.orientation.y,
+                         s.orientation.z, s.speed, s.throttle, s.timeSinceCrash, s.velocity.x, s.velocity.y, s.velocity.z,
+                         s.bodyRate.x, s.bodyRate.y, s.bodyRate.z, s.lever, s.angleOfAttack, s.heldPath, s.touchdown.runway.x,
+                         s.touchdown.runway.y, s.touchdown.sinkRate, s.touchdown.bank, s.touchdown.pitch, s.touchdown.speed,
+                         s.touchdown.centreline, s.touchdown.time, time}) {
+    w.f64(v);
+  }
+  w.byte(static_cast<std::uint8_t>(s.boost | s.crashed << 1 | s.stalled << 2 | s.stallWarning << 3 | s.onGround << 4 |
+                                   s.touchdown.landed << 5 | s.touchdown.onRunway << 6));
+  w.byte(static_cast<std::uint8_t>(s.crashCause));
+  w.varint(static_cast<std::uint64_t>(std::max(s.landings, 0)));
+  w.varint(static_cast<std::uint64_t>(std::max(s.touchdowns, 0)));
+}
+
+bool readState(Reader& r, FlightState& s, double& time) {
+  double* fields[] = {&s.position.x, &s.position.y, &s.position.z, &s.orientation.w, &s.orientation.x, &s.orientation.y,
+                      &s.orientation.z, &s.speed, &s.throttle, &s.timeSinceCrash, &s.velocity.x, &s.velocity.y, &s.velocity.z,
+                      &s.bodyRate.x, &s.bodyRate.y, &s.bodyRate.z, &s.lever, &s.angleOfAttack, &s.heldPath, &s.touchdown.runway.x,
+                      &s.touchdown.runway.y, &s.touchdown.sinkRate, &s.touchdown.bank, &s.touchdown.pitch, &s.touchdown.speed,
+                      &s.touchdown.centreline, &s.touchdown.time, &time};
+  for (double* f : fields) {
+    *f = r.f64();
+    if (!std::isfinite(*f)) return false;
+  }
+  const std::uint8_t flags = r.byte(), cause = r.byte();
+  if (flags > 127 || cause > static_cast<std::uint8_t>(CrashCause::Landing)) return false;
+  s.boost = flags & 1;
+  s.crashed = flags & 2;
+  s.stalled = flags & 4;
+  s.stallWarning = flags & 8;
+  s.onGround = flags & 16;
+  s.touchdown.landed = flags & 32;
+  s.touchdown.onRunway = flags & 64;
+  s.crashCause = static_cast<CrashCause>(cause);
+  const std::uint64_t landings = r.varint(), touchdowns = r.varint();
+  if (landings > 1000000 || touchdowns > 1000000) return false;
+  s.landings = static_cast<int>(landings);
+  s.touchdowns = static_cast<int>(touchdowns);
+  return std::abs(s.position.x) <= 1e10 && std::abs(s.position.z) <= 1e10 && std::abs(s.position.y) <= 1e7;
+}
+
 }  // namespace
 
 FlightInput quantized(const FlightInput& in) {
@@ -125,6 +168,7 @@ FlightInput quantized(const FlightInput& in) {
 }
 
 void Recorder::begin(const RecordedWorld& world) {
+  begun_ = true;
   world_ = world;
   body_.clear();
   input_ = FlightInput{};  // the controls before the first change: none, the lever left alone
@@ -151,6 +195,7 @@ void Recorder::add(const RecordedEvent& e) {
       break;
     case RecordedEvent::Kind::Respawn: break;
     case RecordedEvent::Kind::Model: w.byte(static_cast<std::uint8_t>(static_cast<int>(e.flight) | (e.assist ? 2 : 0))); break;
+    case RecordedEvent::Kind::State: writeState(w, e.state, e.flightTime); break;
   }
 }
 
@@ -257,6 +302,9 @@ RecordingParse parseRecording(const std::uint8_t* bytes, std::size_t size) {
         e.assist = (m & 2) != 0;
         break;
       }
+      case static_cast<std::uint8_t>(RecordedEvent::Kind::State):
+        if (!readState(r, e.state, e.flightTime)) return fail("the recording is damaged (a flight state that is none)");
+        break;
       default: return fail("the recording is damaged (an unknown kind of change, " + std::to_string(kind) + ")");
     }
     e.kind = static_cast<RecordedEvent::Kind>(kind);

@@ -6,7 +6,8 @@
 //
 // A recording keeps what changes, at the step it changes: the step's controls (quantized, in the
 // flight as in the file, so both fly the same numbers), a start or a parked start (with its
-// position and heading), a respawn, the flight model. The file: "SKYR", the format's version, the
+// position and heading), a respawn, the flight model, and first the flight's whole state as the
+// recording began (in mid-flight where the world's trees were turned on or off). The file: "SKYR", the format's version, the
 // world (seed, terrain preset, erosion, airfields, trees), the flight model, the time of day, then
 // the changes as (steps since the last, kind, what changed), the steps in all and an FNV-1a hash
 // of every byte before it. Compact: a two-minute keyboard flight is a few kilobytes.
@@ -31,6 +32,10 @@ inline constexpr double kInputQuantum = 1.0 / 4096.0;  // a step's axes are mult
 
 // What a flight depends on besides its starts and inputs.
 struct RecordedWorld {
+  // The same world for a flight (the time of day and the flight model aside).
+  bool sameGround(const RecordedWorld& o) const {
+    return seed == o.seed && terrain == o.terrain && erosion == o.erosion && airfields == o.airfields && trees == o.trees;
+  }
   std::uint32_t seed = 1;
   TerrainPreset terrain = TerrainPreset::Continents;
   bool erosion = true, airfields = true, trees = true;  // trees: what the plane can hit
@@ -44,7 +49,7 @@ FlightInput quantized(const FlightInput& in);
 
 // One change, at a step counted from the recording's start.
 struct RecordedEvent {
-  enum class Kind : std::uint8_t { Input, Start, Park, Respawn, Model };
+  enum class Kind : std::uint8_t { Input, Start, Park, Respawn, Model, State };
   Kind kind = Kind::Input;
   std::int64_t step = 0;
   FlightInput input;           // Input: the controls from this step on
@@ -53,6 +58,8 @@ struct RecordedEvent {
   bool clearOfTerrain = false;  // Start: lifted clear of the terrain there
   FlightPreset flight = FlightPreset::Aero;  // Model
   bool assist = true;                        // Model
+  FlightState state;        // State: the flight as it was (a recording begun in mid-flight)
+  double flightTime = 0.0;  // State: the flight model's clock
 };
 
 struct Recording {
@@ -79,6 +86,7 @@ std::string hexHash(std::uint64_t hash);  // 16 lower-case hex digits
 class Recorder {
  public:
   void begin(const RecordedWorld& world);  // a new recording; the last is gone
+  bool begun() const { return begun_; }
   const RecordedWorld& world() const { return world_; }
   void add(const RecordedEvent& e);  // at e.step, no earlier than the last
   // The step's controls: a change is recorded when they differ from the last step's.
@@ -92,6 +100,7 @@ class Recorder {
   std::vector<std::uint8_t> body_;  // the changes
   FlightInput input_;              // the controls of the last step
   std::int64_t last_ = 0;          // the step of the last change
+  bool begun_ = false;
 };
 
 // Plays a recording's steps back: before each step the changes due at it, in order.

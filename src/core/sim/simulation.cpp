@@ -72,17 +72,24 @@ void Simulation::record(RecordedEvent e) {
   recorder_.add(e);
 }
 
-void Simulation::beginRecording(RecordedWorld world) {
+void Simulation::beginRecording(RecordedWorld world, bool evenInTheSameWorld) {
+  if (recorder_.begun() && recorder_.world().sameGround(world) && !evenInTheSameWorld) return;
   world.flight = flight_.params().model;
   world.assist = flight_.params().levelAssist;
   recorder_.begin(world);
   recordingStart_ = steps_;
+  RecordedEvent e;
+  e.kind = RecordedEvent::Kind::State;
+  e.state = flight_.state();
+  e.flightTime = flight_.time();
+  record(e);
 }
 
 void Simulation::replay(Recording recording) {
   player_.reset();
+  replayEnded_ = false;
   setFlightModel(recording.world.flight, recording.world.assist);
-  beginRecording(recording.world);
+  beginRecording(recording.world, true);
   replayInput_ = FlightInput{};
   player_.emplace(std::move(recording));
   player_->applyDue([this](const RecordedEvent& e) { applyRecorded(e); });  // its first start, now
@@ -96,6 +103,10 @@ void Simulation::applyRecorded(const RecordedEvent& e) {
     case RecordedEvent::Kind::Park: park(e.position, e.heading); break;
     case RecordedEvent::Kind::Respawn: respawn(); break;
     case RecordedEvent::Kind::Model: setFlightModel(e.flight, e.assist); break;
+    case RecordedEvent::Kind::State:
+      flight_.restore(e.state, e.flightTime);
+      snapToPlane();
+      break;
   }
   applying_ = false;
 }
@@ -190,7 +201,10 @@ std::vector<Action> Simulation::advance(double seconds, bool realTime, const Gam
     time_ = static_cast<double>(steps_) * stepper_.step();  // no drift from summing steps
     if (player_) {
       player_->stepped();
-      if (player_->done()) player_.reset();  // the person's controls from the next step
+      if (player_->done()) {  // paused at its end; the person's controls from the next step
+        player_.reset();
+        replayEnded_ = paused_ = true;
+      }
     }
   }
   const FlightState shown = shownState();

@@ -60,11 +60,19 @@ class Simulation {
   }
   // Which flight model flies (flight_preset.h) and, for aero, whether the assist is on.
   void setFlightModel(FlightPreset model, bool assist);
+  // The person's choice of it (the settings, asked every frame): applied when it changes, and
+  // not during a replay, which flies its own.
+  void chooseFlightModel(FlightPreset model, bool assist) {
+    if (chosen_ == std::pair(model, assist)) return;
+    chosen_ = std::pair(model, assist);
+    if (!player_) setFlightModel(model, assist);
+  }
 
-  // Every flight is recorded (replay.h): a new world begins a new recording, with the world's
-  // seed, terrain and trees from the caller (the flight model is this simulation's). Its starts,
-  // respawns, model changes and each step's controls follow.
-  void beginRecording(RecordedWorld world);
+  // Every flight is recorded (replay.h): a new world begins a new recording (the same world
+  // again, as a view change makes it, goes on with the one there is), with the world's seed,
+  // terrain and trees from the caller (the flight model is this simulation's), the flight's state
+  // first; its starts, respawns, model changes and each step's controls follow.
+  void beginRecording(RecordedWorld world, bool evenInTheSameWorld = false);
   const Recorder& recorder() const { return recorder_; }
   std::int64_t recordedSteps() const { return steps_ - recordingStart_; }
   std::vector<std::uint8_t> recordingFile() const { return recorder_.file(recordedSteps()); }
@@ -74,6 +82,8 @@ class Simulation {
   // pause and the app's keys work meanwhile). A start from elsewhere (the map) ends it.
   void replay(Recording recording);
   const RecordingPlayer* replaying() const { return player_ ? &*player_ : nullptr; }
+  // A replay flew to its end (and paused there: P flies on, recorded), and nothing started since.
+  bool replayEnded() const { return replayEnded_; }
   bool paused() const { return paused_; }  // P: nothing moves until P again
   void setPaused(bool paused) { paused_ = paused; }
   // Plays a script from now on (its times count from the current simulated time), in place of
@@ -105,7 +115,11 @@ class Simulation {
   Action act(Action action);  // the simulation's own actions; the others are returned
   void record(RecordedEvent e);  // at this step
   void applyRecorded(const RecordedEvent& e);
-  void stopReplay() { if (!applying_) player_.reset(); }
+  void stopReplay() {
+    if (applying_) return;
+    player_.reset();
+    replayEnded_ = false;
+  }
 
   GroundQuery ground_;
   Controls controls_;
@@ -126,6 +140,8 @@ class Simulation {
   std::optional<RecordingPlayer> player_;
   FlightInput replayInput_;  // the replay's controls, from its last change
   bool applying_ = false;    // a replayed change is being applied
+  bool replayEnded_ = false;
+  std::optional<std::pair<FlightPreset, bool>> chosen_;  // chooseFlightModel's last
 };
 
 // Every number of the state is finite.

@@ -75,7 +75,7 @@ TEST(Settings, ThePageIgnoresFlagsThatNeedFiles) {
 
 // The command line docs/automation.md documents, flag by flag.
 const char* const kEveryFlag[] = {"seed", "terrain", "erosion", "airfields", "width", "height", "frames", "dt", "screenshot", "screenshot-dir",
-                                  "stats", "script", "shader-dir", "pos", "heading", "runway-start", "start-panel", "time", "moon", "view", "lod", "air", "shadows", "trees", "fog-start",
+                                  "stats", "script", "record", "replay", "shader-dir", "pos", "heading", "runway-start", "start-panel", "time", "moon", "view", "lod", "air", "shadows", "trees", "fog-start",
                                   "fog-end", "mouse", "invert-pitch", "flight", "assist", "wireframe", "msaa", "detail", "volume", "audio-out", "hud", "hud-layout",
                                   "paused",
                                   "settings", "export-heightmap", "export-area", "export-cell"};
