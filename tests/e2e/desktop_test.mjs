@@ -1268,6 +1268,50 @@ test('settings-links: a save through a dangling settings link creates its target
   assert.ok(fs.lstatSync(loop).isSymbolicLink() && fs.lstatSync(other).isSymbolicLink(), 'a link of the loop was replaced');
 });
 
+// Every flight is recorded (core/sim/replay.h): a scripted flight over land (a climb, a dive, a
+// turn, a respawn asked for and the boost; 12 steps a frame) written with --record replays
+// with --replay to the same state bits half way and at its end, in its own world whatever the
+// flags say, and pauses at its end; a damaged or foreign file is a usage error naming what is wrong.
+test('replay: a --record run replays with --replay to the same state bits, half way and at the end', async (t) => {
+  const script = path.join(t.out, 'replay-flight.txt');
+  fs.writeFileSync(script, '0 axis throttle 1\n0 axis pitch 0.3\n3 axis pitch -1\n9 axis pitch 0.2\n9 axis roll 0.5\n' +
+    '11 axis roll 0\n12 press R\n12.1 release R\n13 press SHIFT\n');
+  const file = path.join(t.out, 'flight.skyr');
+  fs.rmSync(file, { force: true });
+  const live = [...SMALL, '--hud', 'off', '--pos', overLand(500).join(','), '--heading', String(LAND.heading), '--dt', '0.1',
+    '--script', script];
+  const half = await runFrames(t, 'replay-live-half', live, 90);
+  const whole = await runFrames(t, 'replay-live', [...live, '--record', file], 180);
+  const bytes = fs.readFileSync(file);
+  t.note(`recorded ${whole.replay.recordedSteps} steps (${whole.simTime} s) in ${bytes.length} bytes; at 9 s ${half.stateHash}, ` +
+    `at 18 s ${whole.stateHash} ${showStats(whole)}`);
+  assert.equal(whole.replay.recordedSteps, 18 * 120);
+  assert.ok(whole.position[1] > 0 && half.stateHash !== whole.stateHash, 'the flight did not fly');
+  // Replayed with other flags for the world, which the recording's own replace.
+  const replay = [...SMALL, '--hud', 'off', '--dt', '0.1', '--seed', '5', '--terrain', 'classic', '--replay', file];
+  const halfAgain = await runFrames(t, 'replay-half', replay, 90);
+  const again = await runFrames(t, 'replay-whole', replay, 190);
+  t.note(`replayed: at 9 s ${halfAgain.stateHash} (${JSON.stringify(halfAgain.replay)}), at the end ${again.stateHash} ` +
+    `(${JSON.stringify(again.replay)}, paused ${again.paused})`);
+  assert.equal(halfAgain.seed, 1);
+  assert.equal(halfAgain.terrain, 'continents');
+  assert.equal(halfAgain.stateHash, half.stateHash, 'the replay differs from the flight half way');
+  assert.ok(halfAgain.replay.playing && halfAgain.replay.step === 9 * 120, 'the replay is not where the frames say');
+  assert.equal(again.stateHash, whole.stateHash, 'the replay ends in another state than the flight');
+  assert.ok(again.replay.ended && !again.replay.playing && again.paused, 'the replay did not pause at its end');
+  assert.equal(again.simTime, 18, 'the replay flew on past its end');
+
+  const damaged = path.join(t.out, 'damaged.skyr');
+  fs.writeFileSync(damaged, bytes.subarray(0, bytes.length - 20));
+  const cut = await t.run([...SMALL, '--frames', '2', '--replay', damaged]);
+  expectExit(cut, 2, 'replay-damaged');
+  t.note(`cut short: ${firstLine(cut.stderr)}`);
+  assert.match(cut.stderr, /damaged\.skyr: the recording is damaged or cut short/);
+  const foreign = await t.run([...SMALL, '--frames', '2', '--replay', script]);
+  expectExit(foreign, 2, 'replay-foreign');
+  assert.match(foreign.stderr, /not a Skyscape flight recording/);
+});
+
 test('stop-signals: Ctrl+C (SIGINT) and SIGTERM end a run at its next frame with its stats and screenshot written, exit 130 and 143', async (t) => {
   for (const [signal, code] of [['SIGINT', 130], ['SIGTERM', 143]]) {
     const frames = path.join(t.out, `stopped-${signal}-frames`);
