@@ -119,6 +119,7 @@ cmd_test() {
   suite server-e2e node tests/e2e/server_test.mjs
   suite page-e2e node tests/e2e/page_test.mjs --dist build/web/dist --out build/web/e2e
   suite image-e2e node tests/e2e/image_test.mjs --binary build/native/src/skyscape --dist build/web/dist --out build/image-e2e
+  suite replay-e2e node tests/e2e/replay_test.mjs --binary build/native/src/skyscape --dist build/web/dist --out build/replay-e2e
   if [ ${#suites_failed[@]} -gt 0 ]; then
     echo "failed suites: ${suites_failed[*]}"
   fi

@@ -188,7 +188,7 @@ if(EMSCRIPTEN)
     -sALLOW_MEMORY_GROWTH=1
     -sINITIAL_MEMORY=64MB
     $<IF:$<BOOL:${SKYSCAPE_WEB_THREADS}>,-sENVIRONMENT=web$<COMMA>worker,-sENVIRONMENT=web>
-    -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_skyscape_stats_json,_skyscape_set_touch,_skyscape_set_keyboard,_skyscape_cycle_hud,_skyscape_toggle_mute,_skyscape_set_brakes,_skyscape_run_script
+    -sEXPORTED_FUNCTIONS=_main,_malloc,_free,_skyscape_stats_json,_skyscape_set_touch,_skyscape_set_keyboard,_skyscape_cycle_hud,_skyscape_toggle_mute,_skyscape_set_brakes,_skyscape_run_script,_skyscape_link_flight
     -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8,abort,callMain
     -sDYNAMIC_EXECUTION=0  # no eval: the page's Content-Security-Policy forbids it
     -sFILESYSTEM=0

@@ -8,6 +8,7 @@
 //   Module.skyscapeStartingStep(text, done)  the program's start: the step about to run, and the
 //                                 share of the start done (the program runs a step a frame)
 //   Module.skyscapeFirstFrame()   called once the first frame is drawn: hide the loading screen
+//   Module.skyscapeShareFlight(bytes)  the HUD's Share flight: a link holding the recording
 //   Module.skyscapeWarn(text)     show a dismissable warning banner (e.g. a bad URL parameter)
 //   Module.skyscapeFatal(text)    show the error overlay (e.g. a shader that failed to compile)
 //   _skyscape_stats_json()        exported; returns a pointer to a UTF-8 JSON string
@@ -53,6 +54,7 @@
     sound: byId('sound'),
     share: byId('share'),
     shareUrl: byId('share-url'),
+    shareLabel: byId('share-label'),
     shareClose: byId('share-close'),
     toast: byId('toast'),
     touchControls: byId('touch-controls'),
@@ -287,8 +289,78 @@
      (?=5) is reported as such, not as a stray '--' and '5' */
   function argumentsFromQuery(query) {
     const args = [];
-    for (const [key, value] of new URLSearchParams(query)) args.push(value === '' ? `--${key}` : `--${key}=${value}`);
+    for (const [key, value] of new URLSearchParams(query)) {
+      if (key === 'replay') continue;  // a flight's link: replayFromLink() below
+      args.push(value === '' ? `--${key}` : `--${key}=${value}`);
+    }
     return args;
+  }
+
+  // ---- Flights shared as links (docs/replays.md) ------------------------------------------
+  // A link's fragment (#replay=..., or ?replay=...) holds a recorded flight: the recording's
+  // bytes compressed (deflate) and written in base64url. The page unpacks it while the program
+  // downloads and hands it to the program before its main runs (_skyscape_link_flight), which
+  // then flies it as the desktop flies --replay's file.
+
+  const LONGEST_LINK = 32 * 1024;  // characters: longer links break in mail and chat, and some browsers refuse them
+
+  function linkedFlight() {
+    const hash = new URLSearchParams(location.hash.slice(1)).get('replay');
+    return hash ?? new URLSearchParams(location.search).get('replay');
+  }
+
+  async function deflated(bytes, inflate) {
+    const stream = new Blob([bytes]).stream().pipeThrough(inflate ? new DecompressionStream('deflate-raw') : new CompressionStream('deflate-raw'));
+    return new Uint8Array(await new Response(stream).arrayBuffer());
+  }
+
+  function fromBase64Url(text) {
+    if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error('it holds characters a flight\'s link does not');
+    const binary = atob(text.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (text.length % 4)) % 4));
+    return Uint8Array.from(binary, (c) => c.charCodeAt(0));
+  }
+
+  function toBase64Url(bytes) {
+    let binary = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+    return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  }
+
+  // The link's flight, unpacked (null when there is none; a warning, and null, when it is broken).
+  const sharedFlight = (async () => {
+    const text = linkedFlight();
+    if (text === null) return null;
+    try {
+      if (typeof DecompressionStream !== 'function') throw new Error('this browser cannot unpack it (no DecompressionStream)');
+      return await deflated(fromBase64Url(text.trim()), true);
+    } catch (e) {
+      showWarning(`The link's flight could not be read (${describe(e)}): the page flies as it would without it.`);
+      return null;
+    }
+  })();
+
+  async function shareFlight(bytes) {
+    let link;
+    try {
+      if (typeof CompressionStream !== 'function') throw new Error('this browser cannot pack it (no CompressionStream)');
+      link = `${location.href.split(/[?#]/)[0]}#replay=${toBase64Url(await deflated(bytes, false))}`;
+    } catch (e) {
+      showToast(`The flight could not be made a link: ${describe(e)}`);
+      return;
+    }
+    window.skyscapeFlightLink = link;  // for tests and the curious
+    if (link.length > LONGEST_LINK) {
+      showToast(`This flight is too long for a link (${Math.round(link.length / 1024)} kB): Save flight keeps it as a file`);
+      return;
+    }
+    try {
+      await navigator.clipboard.writeText(link);
+      ui.share.hidden = true;
+      showToast(`Link to the flight copied (${(link.length / 1024).toFixed(1)} kB)`);
+    } catch (e) {
+      refused('clipboard', e);
+      showLinkBox(link, 'Copy this link to share the flight:');
+    }
   }
 
   function loadGlue() {
@@ -329,8 +401,17 @@
       phase = 'starting';
       performance.mark('skyscape:runtime-initialized');
       showProgress('Starting the program: its settings and its WebGL context…', 0);
-      requestAnimationFrame(() => setTimeout(() => Module.callMain(Module.arguments)));
+      sharedFlight.then((flight) => {
+        if (flight) {
+          const ptr = Module._malloc(flight.length);  // the program keeps a copy
+          Module.HEAPU8.set(flight, ptr);
+          Module._skyscape_link_flight(ptr, flight.length);
+          Module._free(ptr);
+        }
+        requestAnimationFrame(() => setTimeout(() => Module.callMain(Module.arguments)));
+      });
     },
+    skyscapeShareFlight: (bytes) => { shareFlight(bytes); },
     skyscapeStartingStep: (text, done) => {
       if (state === 'loading') showProgress(String(text), done);
     },
@@ -523,7 +604,8 @@
   }
 
   /* Where the clipboard is not available (an insecure origin, a refused permission). */
-  function showLinkBox(link) {
+  function showLinkBox(link, label = 'Copy this link to come back here:') {
+    ui.shareLabel.textContent = label;
     ui.shareUrl.value = link;
     ui.share.hidden = false;
     ui.shareUrl.focus();

@@ -28,4 +28,6 @@ jobs:
           path: |
             build/native/e2e
             build/web/e2e
+            build/image-e2e
+            build/replay-e2e
             build/test-logs

@@ -138,7 +138,7 @@ void App::applyHud(const HudActions& actions) {
   }
   if (actions.timeChanged) air_.setTime(scene_, settings_, sim_.chase().position().y, range_.farPlane);
   if (actions.toggleMap) toggleMap();
-  if (actions.saveFlight) say(saveFlight(sim_, host_));
+  if (actions.saveFlight || actions.shareFlight) say(keepFlight(sim_, host_, actions.shareFlight));
 }
 
 void App::act(Action action) {

@@ -338,9 +338,21 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   }
   if (layout == HudLayout::Full) fieldReadout(r);
   if (layout == HudLayout::Pilot) softestLanding(r);
-  actions.toggleMap = ImGui::SmallButton(state.touchScreen ? "Map" : "Map (N)");  // last: the rows above keep their places
+  // Last: the rows above keep their places.
+  state.buttons.clear();
+  const auto button = [&state](const char* label, const char* name) {
+    const bool pressed = ImGui::SmallButton(label);
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    state.buttons.emplace_back(name, glm::dvec2(0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y)));
+    return pressed;
+  };
+  actions.toggleMap = button(state.touchScreen ? "Map" : "Map (N)", "map");
   ImGui::SameLine();
-  actions.saveFlight = ImGui::SmallButton(r.replayStep >= 0 ? "Save flight (replaying)" : "Save flight");
+  actions.saveFlight = button("Save flight", "saveFlight");
+  if (state.shareFlights) {
+    ImGui::SameLine();
+    actions.shareFlight = button("Share flight", "shareFlight");
+  }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   state.rect[0] = at.x;
   state.rect[1] = at.y;

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "core/config/settings.h"
 #include "core/flight/flight_instruments.h"
@@ -38,10 +39,13 @@ struct HudState {
   // and size in pixels (zero when hidden).
   HudLayout shown = HudLayout::Pilot;
   float rect[4] = {0, 0, 0, 0};
+  std::vector<std::pair<std::string, glm::dvec2>> buttons;  // the panel's buttons' centres (the stats' hudButtons)
+  bool shareFlights = false;  // the host makes links of flights: a Share flight button
   // What the host and the renderer offer: touch hints, the corner the page's buttons take, the wireframe.
   void fit(const HostCapabilities& host, bool wireframe) {
     touchScreen = host.touchScreen;
     topRightInset = host.topRightInset;
+    shareFlights = host.shareFlights;
     wireframeAvailable = wireframe;
   }
 };
@@ -75,6 +79,7 @@ struct HudActions {
   bool settingsChanged = false;  // an edit finished: save the settings
   bool toggleMap = false;        // the Map button
   bool saveFlight = false;       // the Save flight button
+  bool shareFlight = false;      // the Share flight button
 };
 
 HudActions drawHud(const FrameReport& report, Settings& settings, HudState& state, float uiScale);

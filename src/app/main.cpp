@@ -74,12 +74,15 @@ int main(int argc, char** argv) {
   }
   settings.volumeGiven = std::find(parsed.given.begin(), parsed.given.end(), "volume") != parsed.given.end();
   if (const std::string w = sky::viewLimitWarning(settings, host.argumentMode()); !w.empty()) warnings.push_back(w);
-  // A recording to fly again: its world becomes this run's. A bad one is a usage error on the
-  // desktop; the page says so and flies as it would have.
+  // A recording to fly again (--replay's file, or the page's link): its world becomes this
+  // run's. A bad one is a usage error on the desktop; the page says so and flies as it would have.
   std::optional<sky::Recording> replay;
-  if (!settings.replayPath.empty()) {
+  const std::vector<std::uint8_t> linked = host.linkedFlight();
+  if (!settings.replayPath.empty() || !linked.empty()) {
     sky::Recording recording;
-    if (sky::readRecording(settings.replayPath, recording, error)) {
+    const bool read = linked.empty() ? sky::readRecording(settings.replayPath, recording, error)
+                                     : sky::parseLinkedRecording(linked, recording, error);
+    if (read) {
       sky::settingsForReplay(recording.world, settings);
       replay = std::move(recording);
     } else if (host.argumentMode() == sky::ParseMode::Strict) {

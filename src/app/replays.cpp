@@ -31,6 +31,13 @@ bool readRecording(const std::string& path, Recording& out, std::string& error) 
   return true;
 }
 
+bool parseLinkedRecording(const std::vector<std::uint8_t>& bytes, Recording& out, std::string& error) {
+  RecordingParse parsed = parseRecording(bytes.data(), bytes.size());
+  if (!parsed.ok()) return error = "the link's flight: " + parsed.error, false;
+  out = std::move(parsed.recording);
+  return true;
+}
+
 void settingsForReplay(const RecordedWorld& world, Settings& s) {
   s.seed = world.seed;
   s.terrain = world.terrain;
@@ -59,7 +66,11 @@ bool writeRecording(const Simulation& sim, const std::string& path, Host& host) 
   return false;
 }
 
-std::string saveFlight(const Simulation& sim, Host& host) {
+std::string keepFlight(const Simulation& sim, Host& host, bool share) {
+  if (share) {
+    host.shareFlight(sim.recordingFile());
+    return {};
+  }
   char name[64];
   const std::time_t t = std::time(nullptr);
   std::strftime(name, sizeof name, "skyscape-flight-%Y%m%d-%H%M%S.skyr", std::localtime(&t));

@@ -19,6 +19,7 @@ namespace sky {
 
 // Reads the recording at `path`; false with `error` naming the file and what is wrong with it.
 bool readRecording(const std::string& path, Recording& out, std::string& error);
+bool parseLinkedRecording(const std::vector<std::uint8_t>& bytes, Recording& out, std::string& error);  // a link's
 
 // The settings that make a recording's world (seed, terrain, erosion, airfields, the trees where
 // it has them, the flight model, the time of day): the rest, the view's, stay the person's.
@@ -30,8 +31,9 @@ std::string startReplay(Simulation& sim, Recording recording);
 
 // The flight recorded so far: written to --record's file (false, the host told, when it could
 // not be), or saved as the HUD's Save flight asks (what to say of it).
+// (or shared as a link, `share`: the host says what became of it).
 bool writeRecording(const Simulation& sim, const std::string& path, Host& host);
-std::string saveFlight(const Simulation& sim, Host& host);
+std::string keepFlight(const Simulation& sim, Host& host, bool share);
 
 void reportReplay(FrameReport& r, const Simulation& sim);
 

@@ -135,6 +135,7 @@ void reportHud(FrameReport& r, const HudState& hud, const Settings& settings, co
   r.touchScreen = hud.touchScreen;
   r.hudLayout = settings.hud ? hudLayoutName(hud.shown) : "hidden";
   r.hudRect.assign(std::begin(hud.rect), std::end(hud.rect));
+  r.hudButtons = hud.buttons;
 }
 
 }  // namespace sky

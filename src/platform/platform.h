@@ -84,6 +84,7 @@ struct HostCapabilities {
   ShadowQuality autoShadows = ShadowQuality::High;  // what --shadows auto draws here
   TreeQuality autoTrees = TreeQuality::High;        // what --trees auto draws here (in continents)
   bool backgroundBakes = false;  // the air's tables may be baked on a thread of their own
+  bool shareFlights = false;     // shareFlight() makes a link of a recorded flight (the page)
 };
 
 class Host {
@@ -115,6 +116,12 @@ class Host {
   // Saves a recorded flight (core/sim/replay.h) as `name`: on the desktop a file beside the
   // screenshots, in the page a download. Returns where it went, or "" and `error` set.
   virtual std::string saveFlight(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string& error) = 0;
+  // A recorded flight the person opened as a link (the page's #replay=), to fly as --replay's
+  // file would be; empty when there is none.
+  virtual std::vector<std::uint8_t> linkedFlight() const { return {}; }
+  // Only where capabilities() says so: a link that replays the flight (the page's, its fragment
+  // the compressed recording), copied for the person, who is told (or why not).
+  virtual void shareFlight(const std::vector<std::uint8_t>& /*bytes*/) {}
   // Saves an RGBA image (rows bottom-up, as GL reads them); returns where it went, or "" and
   // `error` set.
   virtual std::string saveImage(const std::string& suggestedName, int width, int height,

@@ -57,6 +57,9 @@ EM_JS(void, sky_js_download, (const char* name, const unsigned char* bytes, int 
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 });
+EM_JS(void, sky_js_share_flight, (const unsigned char* bytes, int length), {
+  if (Module['skyscapeShareFlight']) Module['skyscapeShareFlight'](HEAPU8.slice(bytes, bytes + length));
+});
 EM_JS(void, sky_js_download_png, (const char* name, int width, int height, const unsigned char* rgba), {
   // Rows arrive bottom-up from glReadPixels: flip into a canvas, then download it as a PNG.
   const canvas = document.createElement('canvas');
@@ -82,6 +85,7 @@ class WebWindow;
 WebWindow* gWindow = nullptr;  // the one window, for C callbacks from the browser
 class WebHost;
 WebHost* gHost = nullptr;      // the one host, for the page's calls into the module
+std::vector<std::uint8_t> gLinkedFlight;  // the flight of the link the page was opened with, handed over before main
 
 class WebWindow final : public GlfwWindow {
  public:
@@ -236,6 +240,7 @@ class WebHost final : public Host {
     c.statsExport = true;
     c.runtimeScripts = true;
     c.backgroundBakes = SKYSCAPE_WEB_WORKERS > 0;  // the threaded page's pool has a worker for them
+    c.shareFlights = true;
     c.autoShadows = ShadowQuality::Low;  // three small maps, one lookup: the page's frame budget
     c.autoTrees = TreeQuality::Low;      // fewer near meshes, nearer cards
     c.topRightInset = 190.0f;  // web/index.html's toolbar: four 36 px buttons, their gaps and margin
@@ -274,6 +279,8 @@ class WebHost final : public Host {
     return false;
   }
 
+  std::vector<std::uint8_t> linkedFlight() const override { return gLinkedFlight; }
+  void shareFlight(const std::vector<std::uint8_t>& bytes) override { sky_js_share_flight(bytes.data(), static_cast<int>(bytes.size())); }
   std::string saveFlight(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string&) override {
     sky_js_download(name.c_str(), bytes.data(), static_cast<int>(bytes.size()));
     return "downloaded " + name;
@@ -359,6 +366,10 @@ extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_set_keyboard(int toTheApp) {
 extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_run_script(const char* text, int length) {
   if (!sky::gHost) return "the app is not running yet";
   return sky::gHost->runScript(text && length > 0 ? std::string(text, static_cast<std::size_t>(length)) : "").c_str();
+}
+
+extern "C" EMSCRIPTEN_KEEPALIVE void skyscape_link_flight(const std::uint8_t* bytes, int length) {
+  if (bytes && length > 0) sky::gLinkedFlight.assign(bytes, bytes + length);
 }
 
 extern "C" EMSCRIPTEN_KEEPALIVE const char* skyscape_stats_json() {

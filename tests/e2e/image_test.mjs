@@ -13,11 +13,11 @@
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { closePageRig, startPageRig } from './browser.mjs';
-import { desktopHooks, desktopOptions, runUntilLoaded } from './desktop.mjs';
+import { runBothTargetsSuite } from './both_targets.mjs';
+import { runUntilLoaded } from './desktop.mjs';
 import { colourDistance, decodePng, luminance, meanColour, show } from './image.mjs';
-import { assertNoErrors, openPage, waitForTerrain } from './page.mjs';
-import { folderWith, REPO_ROOT, runSuite, test } from './runner.mjs';
+import { assertNoErrors, waitForTerrain } from './page.mjs';
+import { REPO_ROOT, test } from './runner.mjs';
 
 const WIDTH = 640, HEIGHT = 360;
 // The scenes are the classic world's (its lake, its snow above 50 m), which stays as it was.
@@ -438,28 +438,4 @@ for (const target of ['desktop', 'page']) {
 
 // ---- Runner ---------------------------------------------------------------------------------------
 
-runSuite({
-  suite: 'image',
-  script: 'image_test',
-  options: [...desktopOptions(), folderWith('dist', ['index.html', 'skyscape.js', 'skyscape.wasm'])],
-  defaultOut: path.join(REPO_ROOT, 'build', 'image-e2e'),
-  logPrefix: 'log',
-  async setup(options, env) {
-    await desktopHooks.setup(options, env);
-    await startPageRig(options.dist, {}, env);
-  },
-  extend: (t, env) => ({
-    ...desktopHooks.extend(t, env),
-    url: env.isolated.url,
-    /* A fresh page (openPage in page.mjs), closed when the test ends. */
-    open: (options) => openPage(t, env.browser, options),
-  }),
-  interrupt: (env) => {
-    desktopHooks.interrupt(env);
-    env.browser?.close().catch(() => {});
-  },
-  async teardown(env) {
-    await closePageRig(env);
-    await desktopHooks.teardown(env);
-  },
-});
+runBothTargetsSuite({ suite: 'image', script: 'image_test', defaultOut: path.join(REPO_ROOT, 'build', 'image-e2e') });

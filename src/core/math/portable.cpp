@@ -1,6 +1,7 @@
 #include "core/math/portable.h"
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace sky::portable {
@@ -19,35 +20,32 @@ constexpr double kHalfPi3 = 2.0222662487959506e-21;
 constexpr double kLn2Hi = 0.6931471806019545;
 constexpr double kLn2Lo = -4.2009150726810846e-11;
 
+// c[0] z^(N-1) + c[1] z^(N-2) + ... + c[N-1], by Horner's rule (a multiply, then an add, each
+// rounded: the same bits everywhere).
+template <std::size_t N>
+double horner(double z, const double (&c)[N]) {
+  double p = c[0];
+  for (std::size_t i = 1; i < N; ++i) p = p * z + c[i];
+  return p;
+}
+
 // The Taylor series on |r| <= pi/4, to the term whose size is far under an ulp there.
 double sinKernel(double r) {
+  static constexpr double kTerms[] = {-1.0 / 51090942171709440000.0, 1.0 / 121645100408832000.0,  // -1/21!, 1/19!
+                                      -1.0 / 355687428096000.0,      1.0 / 1307674368000.0,     -1.0 / 6227020800.0,
+                                      1.0 / 39916800.0,              -1.0 / 362880.0,            1.0 / 5040.0,
+                                      -1.0 / 120.0,                  1.0 / 6.0};  // ... 1/3!
   const double z = r * r;
-  double p = -1.0 / 51090942171709440000.0;  // -1/21!
-  p = p * z + 1.0 / 121645100408832000.0;    // 1/19!
-  p = p * z - 1.0 / 355687428096000.0;       // -1/17!
-  p = p * z + 1.0 / 1307674368000.0;         // 1/15!
-  p = p * z - 1.0 / 6227020800.0;            // -1/13!
-  p = p * z + 1.0 / 39916800.0;              // 1/11!
-  p = p * z - 1.0 / 362880.0;                // -1/9!
-  p = p * z + 1.0 / 5040.0;                  // ... 1/7!
-  p = p * z - 1.0 / 120.0;
-  p = p * z + 1.0 / 6.0;
-  return r - r * z * p;
+  return r - r * z * horner(z, kTerms);
 }
 
 double cosKernel(double r) {
+  static constexpr double kTerms[] = {1.0 / 1124000727777607680000.0, -1.0 / 2432902008176640000.0,  // 1/22!, -1/20!
+                                      1.0 / 6402373705728000.0,       -1.0 / 20922789888000.0,    1.0 / 87178291200.0,
+                                      -1.0 / 479001600.0,             1.0 / 3628800.0,            -1.0 / 40320.0,
+                                      1.0 / 720.0,                    -1.0 / 24.0};  // ... 1/4!
   const double z = r * r;
-  double p = 1.0 / 1124000727777607680000.0;  // 1/22!
-  p = p * z - 1.0 / 2432902008176640000.0;    // -1/20!
-  p = p * z + 1.0 / 6402373705728000.0;       // 1/18!
-  p = p * z - 1.0 / 20922789888000.0;         // -1/16!
-  p = p * z + 1.0 / 87178291200.0;            // 1/14!
-  p = p * z - 1.0 / 479001600.0;              // -1/12!
-  p = p * z + 1.0 / 3628800.0;                // 1/10!
-  p = p * z - 1.0 / 40320.0;                  // -1/8!
-  p = p * z + 1.0 / 720.0;
-  p = p * z - 1.0 / 24.0;
-  return 1.0 - z * (0.5 + z * p);
+  return 1.0 - z * (0.5 + z * horner(z, kTerms));
 }
 
 // x = n pi/2 + r with |r| <= pi/4 (a little more for large |x|); the quadrant n mod 4.
@@ -67,15 +65,9 @@ constexpr double kHalfPiLo = 6.123233995736766e-17;  // pi/2 - kHalfPi
 
 // atan on |u| <= 1/16 by its series, to the term far under an ulp there.
 double atanSeries(double u) {
+  static constexpr double kTerms[] = {1.0 / 15.0, -1.0 / 13.0, 1.0 / 11.0, -1.0 / 9.0, 1.0 / 7.0, -1.0 / 5.0, 1.0 / 3.0};
   const double z = u * u;
-  double p = 1.0 / 15.0;
-  p = p * z - 1.0 / 13.0;
-  p = p * z + 1.0 / 11.0;
-  p = p * z - 1.0 / 9.0;
-  p = p * z + 1.0 / 7.0;
-  p = p * z - 1.0 / 5.0;
-  p = p * z + 1.0 / 3.0;
-  return u - u * z * p;
+  return u - u * z * horner(z, kTerms);
 }
 
 // atan on [0, 1]: atan(c) + atan((t - c) / (1 + t c)) with c the nearest eighth, so that the
@@ -120,20 +112,11 @@ double exp(double x) {
   // x = k ln 2 + r, |r| <= ln 2 / 2; e^r by its series to r^14 / 14!.
   const double k = std::floor(x / 0.6931471805599453 + 0.5);
   const double r = (x - k * kLn2Hi) - k * kLn2Lo;
-  double p = 1.0 / 87178291200.0;  // 1/14!
-  p = p * r + 1.0 / 6227020800.0;  // 1/13!
-  p = p * r + 1.0 / 479001600.0;
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = 1.0 + r + r * r * p;
+  static constexpr double kTerms[] = {1.0 / 87178291200.0, 1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0,  // 1/14! ...
+                                      1.0 / 3628800.0,     1.0 / 362880.0,     1.0 / 40320.0,     1.0 / 5040.0,
+                                      1.0 / 720.0,         1.0 / 120.0,        1.0 / 24.0,        1.0 / 6.0,
+                                      0.5};  // ... 1/2!
+  const double p = 1.0 + r + r * r * horner(r, kTerms);
   return std::ldexp(p, static_cast<int>(k));  // exact: a change of the exponent
 }
 

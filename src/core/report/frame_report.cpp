@@ -7,6 +7,8 @@ std::string toJson(const FrameReport& r) {
   for (const auto& [name, at] : r.mapFields) mapFields.addArray(name, {at.x, at.y});
   JsonObject startButtons;
   for (const auto& [name, at] : r.startButtons) startButtons.addArray(name, {at.x, at.y});
+  JsonObject hudButtons;
+  for (const auto& [name, at] : r.hudButtons) hudButtons.addArray(name, {at.x, at.y});
   JsonObject startup;
   for (const auto& [name, ms] : r.startupMs) startup.add(name, ms);
   JsonObject o;
@@ -21,6 +23,7 @@ std::string toJson(const FrameReport& r) {
       .add("terrain", r.terrain)
       .add("flight", r.flight)
       .add("hudLayout", r.hudLayout)
+      .addObject("hudButtons", hudButtons)
       .addArray("hudRect", r.hudRect)
       .add("touchScreen", r.touchScreen)
       .add("timeOfDay", r.timeOfDay)

@@ -84,6 +84,7 @@ struct FrameReport {
   // The start panel (app/start_panel.h): up or not, and the middles of its buttons (HUD pixels).
   bool startPanel = false;
   std::vector<std::pair<std::string, glm::dvec2>> startButtons;
+  std::vector<std::pair<std::string, glm::dvec2>> hudButtons;  // the HUD panel's buttons' centres, pixels
   double mapSpan = 0;
   std::vector<std::pair<std::string, glm::dvec2>> mapFields;
   std::vector<double> mapPicture;

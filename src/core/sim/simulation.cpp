@@ -78,6 +78,7 @@ void Simulation::beginRecording(RecordedWorld world, bool evenInTheSameWorld) {
   world.assist = flight_.params().levelAssist;
   recorder_.begin(world);
   recordingStart_ = steps_;
+  if (player_) return;  // a replay's recording: its first change is the recorded flight's state
   RecordedEvent e;
   e.kind = RecordedEvent::Kind::State;
   e.state = flight_.state();
@@ -89,9 +90,9 @@ void Simulation::replay(Recording recording) {
   player_.reset();
   replayEnded_ = false;
   setFlightModel(recording.world.flight, recording.world.assist);
-  beginRecording(recording.world, true);
   replayInput_ = FlightInput{};
   player_.emplace(std::move(recording));
+  beginRecording(player_->recording().world, true);
   player_->applyDue([this](const RecordedEvent& e) { applyRecorded(e); });  // its first start, now
 }
 
@@ -104,6 +105,7 @@ void Simulation::applyRecorded(const RecordedEvent& e) {
     case RecordedEvent::Kind::Respawn: respawn(); break;
     case RecordedEvent::Kind::Model: setFlightModel(e.flight, e.assist); break;
     case RecordedEvent::Kind::State:
+      record(e);
       flight_.restore(e.state, e.flightTime);
       snapToPlane();
       break;
