@@ -351,7 +351,7 @@ HudActions drawHud(const FrameReport& r, Settings& settings, HudState& state, fl
   actions.saveFlight = button("Save flight", "saveFlight");
   if (state.shareFlights) {
     ImGui::SameLine();
-    actions.shareFlight = button("Share flight", "shareFlight");
+    actions.shareFlight = button(state.touchScreen ? "Share" : "Share flight", "shareFlight");  // a phone's panel is narrow
   }
   const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   state.rect[0] = at.x;

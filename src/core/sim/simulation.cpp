@@ -72,13 +72,13 @@ void Simulation::record(RecordedEvent e) {
   recorder_.add(e);
 }
 
-void Simulation::beginRecording(RecordedWorld world, bool evenInTheSameWorld) {
-  if (recorder_.begun() && recorder_.world().sameGround(world) && !evenInTheSameWorld) return;
+void Simulation::beginRecording(RecordedWorld world, bool forReplay) {
+  if (!forReplay && recorder_.begun() && recorder_.world().sameGround(world)) return;
   world.flight = flight_.params().model;
   world.assist = flight_.params().levelAssist;
   recorder_.begin(world);
   recordingStart_ = steps_;
-  if (player_) return;  // a replay's recording: its first change is the recorded flight's state
+  if (forReplay) return;  // its first change is the recorded flight's state
   RecordedEvent e;
   e.kind = RecordedEvent::Kind::State;
   e.state = flight_.state();

@@ -71,8 +71,9 @@ class Simulation {
   // Every flight is recorded (replay.h): a new world begins a new recording (the same world
   // again, as a view change makes it, goes on with the one there is), with the world's seed,
   // terrain and trees from the caller (the flight model is this simulation's), the flight's state
-  // first; its starts, respawns, model changes and each step's controls follow.
-  void beginRecording(RecordedWorld world, bool evenInTheSameWorld = false);
+  // first; its starts, respawns, model changes and each step's controls follow. (`forReplay`:
+  // replay()'s own, anew whatever the world, its first change the one the replay applies first.)
+  void beginRecording(RecordedWorld world, bool forReplay = false);
   const Recorder& recorder() const { return recorder_; }
   std::int64_t recordedSteps() const { return steps_ - recordingStart_; }
   std::vector<std::uint8_t> recordingFile() const { return recorder_.file(recordedSteps()); }
