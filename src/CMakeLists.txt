@@ -174,12 +174,19 @@ add_executable(skyscape
 target_link_libraries(skyscape PRIVATE skyscape_platform skyscape_render skyscape_imgui skyscape_core)
 if(EMSCRIPTEN)
   # For the page's download budget, as ImGui's: the app's wiring, its HUD and windows, and the
-  # core's settings, input and reports run once a frame or once a run, not once a vertex or a
-  # sample: built for size (the terrain, the sky and the flight stay -O3).
+  # core's settings, input, reports, recordings, the one plane's flight and meshes, the cascades'
+  # and the view's set-up run once a frame, a fixed step or a run, not once a vertex or a sample:
+  # built for size (the terrain, the air's bakes and the sound stay -O3).
   target_compile_options(skyscape PRIVATE $<$<CONFIG:Release>:-Os>)
   set_source_files_properties(core/config/settings.cpp core/input/bindings.cpp core/input/input_script.cpp
                               core/report/frame_report.cpp core/report/stats.cpp core/report/landing_records.cpp
-                              core/io/quote.cpp core/io/number_text.cpp
+                              core/io/quote.cpp core/io/number_text.cpp core/sim/replay.cpp core/sim/world_ties.cpp
+                              core/sim/simulation.cpp core/input/controls.cpp core/flight/chase_camera.cpp
+                              core/flight/flight_model.cpp core/flight/aerodynamics.cpp core/flight/aircraft_mesh.cpp
+                              core/flight/flight_instruments.cpp core/terrain/tree_mesh.cpp core/terrain/approach.cpp
+                              core/terrain/runway_lights.cpp core/report/heap.cpp core/report/startup_log.cpp
+                              core/terrain/view_range.cpp core/sky/night.cpp core/sky/shadow_cascades.cpp
+                              core/terrain/terrain_pipeline.cpp
                               PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-Os>)
 endif()
 

@@ -98,7 +98,8 @@ class App {
   StartupLog startup_;  // the run's start, step by step
   void startupStep(const char* name) { startup_.step(name, window_.seconds()); }
   int starting_ = 0;  // the start's steps begun (kStartingSteps)
-  bool startNext();  // false: it failed, and the host was told (failed)
+  // Once for the window and once a frame after: not inlined into both (the page's download).
+  [[gnu::noinline]] bool startNext();  // false: it failed, and the host was told (failed)
   bool failed(const std::string& error) { host_.fatal(error); exitCode_ = 1; return false; }
   void say(std::string message) { message_.say(std::move(message), window_.seconds()); }
   HudMessage message_;

@@ -93,7 +93,9 @@ int main(int argc, char** argv) {
     }
   }
   for (const std::string& w : warnings) host.warn(w);
+#ifndef __EMSCRIPTEN__  // the page writes no files (its flag is the desktop's): the export's code stays out of its download
   if (!settings.exportHeightmapPath.empty()) return sky::exportHeightmap(settings, host);  // no window, no App
+#endif
   static sky::App app(*platform.window, host, settings, {stored, storedText}, std::move(script), std::move(replay));
   if (!app.init(error)) {
     host.fatal(error);

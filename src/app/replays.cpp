@@ -1,7 +1,6 @@
 #include "app/replays.h"
 
 #include <cstdio>
-#include <ctime>
 
 #include "core/io/file_read.h"
 #include "core/io/file_write.h"
@@ -71,11 +70,8 @@ std::string keepFlight(const Simulation& sim, Host& host, bool share) {
     host.shareFlight(sim.recordingFile());
     return {};
   }
-  char name[64];
-  const std::time_t t = std::time(nullptr);
-  std::strftime(name, sizeof name, "skyscape-flight-%Y%m%d-%H%M%S.skyr", std::localtime(&t));
   std::string error;
-  const std::string where = host.saveFlight(name, sim.recordingFile(), error);
+  const std::string where = host.saveFlight(sim.recordingFile(), error);
   return where.empty() ? "Flight not saved: " + error : "Flight saved: " + where;
 }
 

@@ -113,9 +113,10 @@ class Host {
   // NAME.ini), in the page its own localStorage entry. The same contract as the settings'.
   virtual std::string loadLandings(const std::string& settingsPath) = 0;
   virtual bool storeLandings(const std::string& settingsPath, const std::string& text, std::string& error) = 0;
-  // Saves a recorded flight (core/sim/replay.h) as `name`: on the desktop a file beside the
-  // screenshots, in the page a download. Returns where it went, or "" and `error` set.
-  virtual std::string saveFlight(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string& error) = 0;
+  // Saves a recorded flight (core/sim/replay.h) as skyscape-flight-YYYYMMDD-HHMMSS.skyr: on the
+  // desktop a file beside the screenshots, in the page a download. Returns where it went, or ""
+  // and `error` set.
+  virtual std::string saveFlight(const std::vector<std::uint8_t>& bytes, std::string& error) = 0;
   // A recorded flight the person opened as a link (the page's #replay=), to fly as --replay's
   // file would be; empty when there is none.
   virtual std::vector<std::uint8_t> linkedFlight() const { return {}; }

@@ -159,20 +159,15 @@ class DesktopHost final : public Host {
     return replaceFile(file.string(), text, error);
   }
 
-  std::string saveFlight(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string& error) override {
-    const std::string path = (picturesFolder() / name).string();
+  std::string saveFlight(const std::vector<std::uint8_t>& bytes, std::string& error) override {
+    const std::string path = (picturesFolder() / datedName("skyscape-flight-%Y%m%d-%H%M%S.skyr")).string();
     return writeFile(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error) ? path : std::string();
   }
 
   std::string saveImage(const std::string& suggestedName, int width, int height,
                         const std::vector<unsigned char>& rgba, std::string& error) override {
     std::string path = suggestedName;
-    if (path.empty()) {  // F12: a dated file in the user's pictures folder
-      char name[64];
-      const std::time_t t = std::time(nullptr);
-      std::strftime(name, sizeof name, "skyscape-%Y%m%d-%H%M%S.png", std::localtime(&t));
-      path = (picturesFolder() / name).string();
-    }
+    if (path.empty()) path = (picturesFolder() / datedName("skyscape-%Y%m%d-%H%M%S.png")).string();  // F12
     stbi_flip_vertically_on_write(1);  // GL rows are bottom-up
     int size = 0;
     unsigned char* png = stbi_write_png_to_mem(rgba.data(), width * 4, width, height, 4, &size);
@@ -194,6 +189,12 @@ class DesktopHost final : public Host {
   void setScriptHandler(ScriptHandler) override {}
 
  private:
+  static std::string datedName(const char* format) {  // now, in local time
+    char name[64];
+    const std::time_t t = std::time(nullptr);
+    std::strftime(name, sizeof name, format, std::localtime(&t));
+    return name;
+  }
   // $XDG_PICTURES_DIR, else ~/Pictures when it exists, else the current folder (as an
   // absolute path, so the HUD says where the file went).
   static std::filesystem::path picturesFolder() {

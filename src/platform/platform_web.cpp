@@ -47,11 +47,15 @@ EM_JS(int, sky_js_store_item, (const char* key, const char* text, int length), {
   const s = new TextDecoder().decode(HEAPU8.slice(text, text + length));
   try { window.localStorage.setItem(UTF8ToString(key), s); return 1; } catch (e) { return 0; }
 });
-EM_JS(void, sky_js_download, (const char* name, const unsigned char* bytes, int length), {
+// Downloads a flight as skyscape-flight-YYYYMMDD-HHMMSS.skyr, in local time (the date made
+// here, not by the C library's strftime, whose time zones cost the page's download).
+EM_JS(void, sky_js_download_flight, (const unsigned char* bytes, int length), {
   const url = URL.createObjectURL(new Blob([HEAPU8.slice(bytes, bytes + length)], { type: 'application/octet-stream' }));
+  const d = new Date();
+  const two = (n) => String(n).padStart(2, '0');
   const a = document.createElement('a');
   a.href = url;
-  a.download = UTF8ToString(name);
+  a.download = `skyscape-flight-${d.getFullYear()}${two(d.getMonth() + 1)}${two(d.getDate())}-${two(d.getHours())}${two(d.getMinutes())}${two(d.getSeconds())}.skyr`;
   document.body.append(a);
   a.click();
   a.remove();
@@ -281,9 +285,9 @@ class WebHost final : public Host {
 
   std::vector<std::uint8_t> linkedFlight() const override { return gLinkedFlight; }
   void shareFlight(const std::vector<std::uint8_t>& bytes) override { sky_js_share_flight(bytes.data(), static_cast<int>(bytes.size())); }
-  std::string saveFlight(const std::string& name, const std::vector<std::uint8_t>& bytes, std::string&) override {
-    sky_js_download(name.c_str(), bytes.data(), static_cast<int>(bytes.size()));
-    return "downloaded " + name;
+  std::string saveFlight(const std::vector<std::uint8_t>& bytes, std::string&) override {
+    sky_js_download_flight(bytes.data(), static_cast<int>(bytes.size()));
+    return "downloaded";
   }
 
   std::string saveImage(const std::string& suggestedName, int width, int height,
