@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "core/flight/fixed_step.h"  // kStepsPerSecond
 #include "core/input/bindings.h"
 
 namespace sky {
@@ -80,7 +81,7 @@ void warnings(const FrameReport& r, bool compact = false) {
     ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "CRASHED%s - respawning (R)", into);
   }
   if (r.replayStep >= 0) {
-    const long long at = r.replayStep / 120, of = r.replaySteps / 120;  // the fixed steps' 120 Hz
+    const long long at = r.replayStep / kStepsPerSecond, of = r.replaySteps / kStepsPerSecond;
     ImGui::TextColored(kReplayColour, "REPLAY %lld:%02lld of %lld:%02lld", at / 60, at % 60, of / 60, of % 60);
   } else if (r.replayEnded) {
     ImGui::TextColored(kReplayColour, compact ? "REPLAY OVER - P flies on" : "REPLAY OVER - P flies on from here, recorded");

@@ -9,8 +9,6 @@ namespace sky {
 
 namespace {
 
-constexpr double kStepsPerSecond = 120.0;  // the fixed stepper's rate (core/flight/fixed_step.h)
-
 std::string minutesAndSeconds(double seconds) {
   char text[32];
   const long long s = static_cast<long long>(seconds);
@@ -42,7 +40,10 @@ void settingsForReplay(const RecordedWorld& world, Settings& s) {
   s.terrain = world.terrain;
   s.erosion = world.erosion;
   s.airfields = world.airfields;
-  if (world.trees && s.trees == TreeQuality::Off) s.trees = TreeQuality::Low;  // what the plane can hit stands, and is seen
+  // What the plane can hit stands, and is seen (auto draws none in classic).
+  if (world.trees && (s.trees == TreeQuality::Off || (s.trees == TreeQuality::Auto && world.terrain == TerrainPreset::Classic))) {
+    s.trees = TreeQuality::Low;
+  }
   if (!world.trees) s.trees = TreeQuality::Off;
   s.flight = world.flight;
   s.assist = world.assist;

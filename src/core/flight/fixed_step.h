@@ -13,11 +13,13 @@
 
 namespace sky {
 
+inline constexpr int kStepsPerSecond = 120;  // the simulation's fixed steps (a recording's clock)
+
 class FixedStepper {
  public:
   // hz > 0: simulation steps per second. How long a frame may be is the caller's policy
   // (core/sim/simulation.h clamps real frames).
-  explicit FixedStepper(double hz = 120.0) : step_(1.0 / hz) {}
+  explicit FixedStepper(double hz = kStepsPerSecond) : step_(1.0 / hz) {}
 
   // Adds one frame's time (negative or NaN counts as 0) and returns how many fixed steps to
   // run now.

@@ -23,7 +23,6 @@
 namespace sky {
 namespace {
 
-constexpr int kStepsPerSecond = 120;
 constexpr double kFrame = 1.0 / 60.0;
 
 ScriptEvent axis(double time, ScriptAxis a, double value) {
