@@ -290,7 +290,7 @@
   function argumentsFromQuery(query) {
     const args = [];
     for (const [key, value] of new URLSearchParams(query)) {
-      if (key === 'replay') continue;  // a flight's link: replayFromLink() below
+      if (key === 'replay') continue;  // a flight's link: linkedFlight() below
       args.push(value === '' ? `--${key}` : `--${key}=${value}`);
     }
     return args;
